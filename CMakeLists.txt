@@ -1,0 +1,30 @@
+cmake_minimum_required(VERSION 3.25)
+project(shadelab VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SHADELAB_BUILD_APP "Build the GLFW + Dear ImGui explorer" ON)
+option(SHADELAB_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(SHADELAB_BUILD_BENCH "Build shadelab-bench (Google Benchmark)" ON)
+option(SHADELAB_BUILD_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(SHADELAB_WERROR "Treat warnings as errors" OFF)
+
+# Warnings for our own targets only (the Dear ImGui backends from the Debian package are built with
+# their own, quieter flags in app/).
+add_library(shadelab_warnings INTERFACE)
+target_compile_options(shadelab_warnings INTERFACE -Wall -Wextra $<$<BOOL:${SHADELAB_WERROR}>:-Werror>)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/third_party)
+include(shadelab_dependencies)
+
+add_subdirectory(shaders)
+add_subdirectory(core)
+add_subdirectory(app)
+
+if(SHADELAB_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+endif()

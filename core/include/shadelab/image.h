@@ -1,0 +1,37 @@
+// image.h — linear float RGBA images and their writers.
+//
+// Row order: Image rows are stored TOP row first (row 0 is the top of the picture), as PNG stores them.
+// PFM files are written BOTTOM row first, as the PFM format specifies (Debevec's "PF" colour format,
+// little-endian, scale -1.0); readPfm flips back, so readPfm(writePfm(img)) == img.
+#pragma once
+
+#include <glm/vec4.hpp>
+
+#include <filesystem>
+#include <stdexcept>
+#include <vector>
+
+namespace shadelab {
+
+struct Image {
+    int width = 0;
+    int height = 0;
+    std::vector<glm::vec4> pixels;  // width*height, top row first, linear RGBA
+    glm::vec4& at(int x, int y) { return pixels[static_cast<std::size_t>(y) * width + x]; }
+    const glm::vec4& at(int x, int y) const { return pixels[static_cast<std::size_t>(y) * width + x]; }
+};
+
+class ImageError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// 8-bit RGBA PNG; values are clamped to [0,1] and rounded. `srgb` applies the sRGB transfer curve
+// first (otherwise the linear value is written as is). Writes atomically (temp file + rename).
+void writePng(const Image& image, const std::filesystem::path& path, bool srgb = false);
+// RGB float PFM (alpha dropped), bottom row first as the format requires.
+void writePfm(const Image& image, const std::filesystem::path& path);
+Image readPfm(const std::filesystem::path& path);
+Image readPng(const std::filesystem::path& path);  // 8-bit PNG to float [0,1] (no curve applied)
+
+}  // namespace shadelab

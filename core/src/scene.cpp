@@ -1,0 +1,79 @@
+#include "shadelab/scene.h"
+
+#include <array>
+#include <utility>
+
+namespace shadelab {
+
+Scene defaultScene() {
+    Scene scene;
+    scene.name = "Default scene";
+    scene.material.ambient = {0.24725, 0.1995, 0.0745};  // classic "gold" (see materials.cpp)
+    scene.material.diffuse = {0.75164, 0.60648, 0.22648};
+    scene.material.specular = {0.628281, 0.555802, 0.366065};
+    scene.material.shininess = 51.2;
+    scene.ambient_light = {0.3, 0.3, 0.3};
+
+    Light key;
+    key.type = LightType::Point;
+    key.position = {3.0, 3.0, 4.0};
+    key.color = {1.0, 1.0, 1.0};
+    scene.lights.push_back(key);
+
+    Light fill;
+    fill.type = LightType::Directional;
+    fill.direction = {1.0, 0.2, -0.5};
+    fill.color = {0.25, 0.25, 0.3};
+    scene.lights.push_back(fill);
+    return scene;
+}
+
+namespace {
+template <typename Enum, std::size_t N>
+using NameTable = std::array<std::pair<Enum, const char*>, N>;
+
+constexpr NameTable<ShadingModel, 3> kShadingNames{{
+    {ShadingModel::Flat, "flat"}, {ShadingModel::Gouraud, "gouraud"}, {ShadingModel::Phong, "phong"}}};
+constexpr NameTable<LightingModel, 2> kModelNames{{
+    {LightingModel::Phong, "phong"}, {LightingModel::BlinnPhong, "blinn-phong"}}};
+constexpr NameTable<SpecularApprox, 3> kApproxNames{{{SpecularApprox::Pow, "pow"},
+                                                     {SpecularApprox::Schlick, "schlick"},
+                                                     {SpecularApprox::SphericalGaussian, "spherical-gaussian"}}};
+constexpr NameTable<LightType, 3> kLightNames{{
+    {LightType::Directional, "directional"}, {LightType::Point, "point"}, {LightType::Spot, "spot"}}};
+constexpr NameTable<MeshShape, 6> kShapeNames{{{MeshShape::Sphere, "sphere"},
+                                               {MeshShape::Icosphere, "icosphere"},
+                                               {MeshShape::Cube, "cube"},
+                                               {MeshShape::Torus, "torus"},
+                                               {MeshShape::Plane, "plane"},
+                                               {MeshShape::Obj, "obj"}}};
+
+template <typename Enum, std::size_t N>
+const char* nameOf(const NameTable<Enum, N>& table, Enum value) {
+    for (const auto& [e, name] : table)
+        if (e == value) return name;
+    return "?";
+}
+template <typename Enum, std::size_t N>
+bool valueOf(const NameTable<Enum, N>& table, const std::string& name, Enum& out) {
+    for (const auto& [e, n] : table)
+        if (name == n) {
+            out = e;
+            return true;
+        }
+    return false;
+}
+}  // namespace
+
+const char* toString(ShadingModel v) { return nameOf(kShadingNames, v); }
+const char* toString(LightingModel v) { return nameOf(kModelNames, v); }
+const char* toString(SpecularApprox v) { return nameOf(kApproxNames, v); }
+const char* toString(LightType v) { return nameOf(kLightNames, v); }
+const char* toString(MeshShape v) { return nameOf(kShapeNames, v); }
+bool parse(const std::string& n, ShadingModel& out) { return valueOf(kShadingNames, n, out); }
+bool parse(const std::string& n, LightingModel& out) { return valueOf(kModelNames, n, out); }
+bool parse(const std::string& n, SpecularApprox& out) { return valueOf(kApproxNames, n, out); }
+bool parse(const std::string& n, LightType& out) { return valueOf(kLightNames, n, out); }
+bool parse(const std::string& n, MeshShape& out) { return valueOf(kShapeNames, n, out); }
+
+}  // namespace shadelab

@@ -1,0 +1,1 @@
+// placeholder: constant.frag (to be written)

@@ -1,0 +1,1 @@
+// placeholder: interface.glsl (to be written)

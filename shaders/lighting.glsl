@@ -1,0 +1,1 @@
+// placeholder: lighting.glsl (to be written)

@@ -1,0 +1,1 @@
+// placeholder: lights.glsl (to be written)

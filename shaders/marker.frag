@@ -1,0 +1,1 @@
+// placeholder: marker.frag (to be written)

@@ -1,0 +1,1 @@
+// placeholder: marker.vert (to be written)

@@ -1,0 +1,1 @@
+// placeholder: surface.frag (to be written)

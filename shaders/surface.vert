@@ -1,0 +1,1 @@
+// placeholder: surface.vert (to be written)
