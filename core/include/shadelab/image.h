@@ -26,11 +26,18 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-// 8-bit RGBA PNG; values are clamped to [0,1] and rounded. `srgb` applies the sRGB transfer curve
-// first (otherwise the linear value is written as is). Writes atomically (temp file + rename).
+// Every function throws ImageError naming the path and the reason (missing or unwritable folder,
+// malformed file, an Image whose pixel count does not match width x height, ...). Writers are atomic:
+// the bytes go to a temporary file in the same folder, which is then renamed over `path`, so a failed
+// write leaves an existing file untouched.
+
+// 8-bit RGBA PNG; values are clamped to [0,1] (NaN is written as 0) and rounded to the nearest of
+// the 256 levels. `srgb` applies the exact piecewise sRGB curve to RGB first (alpha stays linear);
+// otherwise the linear value is written as is (0.5 -> 128; with srgb 0.5 -> 188).
 void writePng(const Image& image, const std::filesystem::path& path, bool srgb = false);
 // RGB float PFM (alpha dropped), bottom row first as the format requires.
 void writePfm(const Image& image, const std::filesystem::path& path);
+// Reads "PF" (RGB) or "Pf" (grey) in either byte order; alpha is set to 1.
 Image readPfm(const std::filesystem::path& path);
 Image readPng(const std::filesystem::path& path);  // 8-bit PNG to float [0,1] (no curve applied)
 

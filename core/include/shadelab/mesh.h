@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -41,7 +42,45 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-// Built-in shapes, all centred at the origin and fitting the unit sphere (radius 1).
+// Valid range of MeshDesc::detail per built-in shape (inclusive). One definition shared by buildMesh
+// and the preset validator; docs/presets.md quotes the same numbers.
+struct DetailRange {
+    int min;
+    int max;
+    constexpr bool contains(int detail) const { return detail >= min && detail <= max; }
+};
+inline constexpr DetailRange kSphereDetailRange{3, 512};     // stacks = detail, slices = 2*detail
+inline constexpr DetailRange kIcosphereDetailRange{0, 7};    // subdivision level
+inline constexpr DetailRange kTorusDetailRange{3, 512};      // rings = detail, sides = max(3, detail/2)
+inline constexpr DetailRange kCubeDetailRange{1, 256};       // subdivisions per edge
+inline constexpr DetailRange kPlaneDetailRange{1, 256};      // subdivisions per edge
+// The range for `shape`; MeshShape::Obj ignores `detail`, so every int is accepted for it.
+constexpr DetailRange detailRange(MeshShape shape) {
+    switch (shape) {
+        case MeshShape::Sphere: return kSphereDetailRange;
+        case MeshShape::Icosphere: return kIcosphereDetailRange;
+        case MeshShape::Cube: return kCubeDetailRange;
+        case MeshShape::Torus: return kTorusDetailRange;
+        case MeshShape::Plane: return kPlaneDetailRange;
+        case MeshShape::Obj: break;
+    }
+    return {std::numeric_limits<int>::min(), std::numeric_limits<int>::max()};
+}
+
+// Built-in shapes, all centred at the origin and lying inside the unit sphere (radius 1), except the
+// plane, which is the square [-1,1]^2. Polygon ids: a UV-sphere or torus quad, a small square of a
+// cube face or of the plane is one polygon (two triangles); every sphere pole triangle and every
+// icosphere triangle is its own polygon. Bad arguments throw MeshError naming the argument; every
+// segment count is at most kMaxShapeSegments (which keeps the index buffer and memory bounded).
+//   makeUvSphere: stacks >= 2 (latitude bands), slices >= 3; unit normals = positions; one vertex
+//                 per pole, each pole closed by a triangle fan.
+//   makeIcosphere: subdivisions 0..7 (20 * 4^s triangles) of the icosahedron, projected on the sphere.
+//   makeCube:     the cube with its corners on the unit sphere (half-edge 1/sqrt(3)); each face is a
+//                 subdivisions x subdivisions grid with its own vertices (24 vertices at 1).
+//   makeTorus:    around the y axis; rings around the axis >= 3, sides around the tube >= 3,
+//                 0 < minor_radius < major_radius.
+//   makePlane:    y = 0, normal +y, counter-clockwise seen from +y.
+inline constexpr int kMaxShapeSegments = 1024;
 MeshData makeUvSphere(int stacks, int slices);
 MeshData makeIcosphere(int subdivisions);
 MeshData makeCube(int subdivisions);
@@ -51,26 +90,38 @@ MeshData makePlane(int subdivisions);  // the square [-1,1]^2 in the y = 0 plane
 // Limits for OBJ files (documented in docs/presets.md): larger files are refused with MeshError.
 inline constexpr std::uintmax_t kMaxObjFileBytes = 256u * 1024u * 1024u;
 
-// Loads an OBJ through tinyobjloader. Where the file has no normals, area-weighted vertex normals are
-// computed. Throws MeshError naming the file and the problem (missing, empty, out-of-range index,
-// non-finite coordinate, over the size limit).
+// Loads an OBJ through tinyobjloader. Polygons are triangulated (ear clipping in the polygon's plane)
+// and every original face keeps one polygon id. File normals are used when every face has them;
+// otherwise area-weighted vertex normals are computed. Vertices are shared where they repeat the
+// same (position, normal) pair of the file. Throws MeshError naming the file and the problem
+// (missing, empty, no faces, malformed line, out-of-range index, non-finite coordinate, over the
+// size limit — checked before the file is read).
 MeshData loadObj(const std::filesystem::path& path);
+// The same with another size limit (tests use a small one).
+MeshData loadObj(const std::filesystem::path& path, std::uintmax_t max_bytes);
 
-// Builds the mesh a MeshDesc asks for. `obj_path` is the resolved path for MeshShape::Obj.
+// Builds the mesh a MeshDesc asks for. `resolved_obj` is the resolved path for MeshShape::Obj (when
+// empty, desc.obj_path is used as is). A detail outside detailRange(desc.shape) throws MeshError
+// naming the shape, the range and the value.
 MeshData buildMesh(const MeshDesc& desc, const std::filesystem::path& resolved_obj = {});
 
-// Area-weighted vertex normals from the faces (replaces existing normals).
+// Area-weighted vertex normals from the faces (replaces existing normals): the sum of the incident
+// triangles' unnormalised cross products, normalised; (0,0,0) where that sum is zero.
 void computeVertexNormals(MeshData& mesh);
 
 // Flat expansion: every triangle gets its own three vertices carrying the polygon's area-weighted
 // normal; `face_centroid` holds the polygon's centroid for each expanded vertex (where flat shading
-// evaluates the lighting).
+// evaluates the lighting): the area-weighted mean of its triangles' centroids. A zero-area polygon
+// gets normal (0,0,0) and the plain mean of its triangles' centroids. triangle_polygon is kept.
+// Throws MeshError if an index is out of range or triangle_polygon has the wrong size.
 struct FlatMesh {
     MeshData mesh;                         // un-indexed (indices 0..n-1), normals = polygon normals
     std::vector<glm::vec3> face_centroid;  // one per vertex of `mesh`
 };
 FlatMesh expandFlat(const MeshData& mesh);
 
+// Conservative bounding sphere: centre of the axis-aligned box of the vertices, radius the largest
+// distance from it. An empty mesh gives centre 0, radius 0.
 BoundingSphere boundingSphere(const MeshData& mesh);
 
 }  // namespace shadelab
