@@ -1,1 +1,219 @@
-// placeholder: to be written
+// reference.cpp — the double-precision evaluator of the lecture's lighting formulas.
+//
+// Written from the lecture's equations (lecture 05, "Phong Model" and "Complete Blinn-Phong Model"),
+// not from the shaders, so that a shader bug cannot hide in both. Every guard below exists because
+// the plain formula would produce 0/0, x/0 or inf*0 for some input; docs/accuracy.md lists each case
+// with what the reference returns and what the shaders must do.
+#include "shadelab/reference.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace shadelab {
+namespace {
+
+bool isFinite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+// A unit direction together with the length it came from. `defined` is false for a zero or
+// non-finite vector, where no direction exists.
+struct Direction {
+    Vec3 unit{0.0};
+    double length = 0.0;
+    bool defined = false;
+};
+
+Direction directionOf(const Vec3& v) {
+    // hypot instead of sqrt(dot(v, v)): the squares underflow for components below ~1e-154 and
+    // overflow above ~1e154, while the length itself is representable.
+    const double length = std::hypot(v.x, v.y, v.z);
+    if (!(length > 0.0) || !std::isfinite(length)) return {};
+    return {v / length, length, true};
+}
+
+// x^e for x >= 0 and e >= 0, with x^0 = 1 for every x (including 0^0, which std::pow also gives, but
+// the GLSL spec leaves undefined; stating it here makes the reference's choice explicit).
+double powNonNegative(double x, double e) { return e == 0.0 ? 1.0 : std::pow(x, e); }
+
+double radians(double degrees) { return degrees * (std::numbers::pi / 180.0); }
+
+// The surface point with its unit normal and unit view vector (either may be undefined).
+struct Surface {
+    Vec3 position{0.0};
+    Direction n;
+    Direction v;
+};
+
+Surface surfaceAt(const Vec3& position, const Vec3& normal, const Vec3& eye) {
+    return {position, directionOf(normal), directionOf(eye - position)};
+}
+
+// Everything one light does at one surface point. The colour terms are zero whenever
+// `contributes` ends up false.
+LightTerms evaluateLight(const Scene& scene, const Light& light, const Surface& surface) {
+    LightTerms t;
+    if (!light.enabled) return t;
+
+    if (light.type == LightType::Directional) {
+        // `direction` is the way the light travels, so l points against it; no attenuation.
+        const Direction travel = directionOf(light.direction);
+        if (!travel.defined) return t;
+        t.l = -travel.unit;
+    } else {
+        const Direction to_light = directionOf(light.position - surface.position);
+        // d = 0: the light sits on the point and l has no direction. Non-finite: positions overflowed.
+        if (!to_light.defined) return t;
+        t.l = to_light.unit;
+        t.distance = to_light.length;
+        const double attenuation = attenuationAt(light.attenuation, t.distance);
+        // A(d) <= 0 or non-finite only happens for an invalid scene (or d^2 overflowing, where the
+        // light's true contribution is 0 anyway); 1/A(d) overflowing would make the colour infinite.
+        if (!(attenuation > 0.0) || !std::isfinite(attenuation) || !std::isfinite(1.0 / attenuation)) {
+            if (std::isfinite(attenuation)) t.attenuation = attenuation;
+            return t;
+        }
+        t.attenuation = attenuation;
+        if (light.type == LightType::Spot) {
+            t.spot = spotFactor(light, -t.l);
+            if (!(t.spot > 0.0)) return t;  // outside the cone (or an invalid spot light)
+        }
+    }
+    // Without a normal there is no n.l: the point is lit by the ambient term only.
+    if (!surface.n.defined) return t;
+
+    const Vec3& n = surface.n.unit;
+    t.n_dot_l = glm::dot(n, t.l);
+    t.r = 2.0 * t.n_dot_l * n - t.l;  // r = 2(l.n)n - l (lecture: "Compute the Reflection Vector r")
+
+    double specular_factor = 0.0;
+    if (surface.v.defined) {
+        const Vec3& v = surface.v.unit;
+        t.r_dot_v = glm::dot(t.r, v);
+        // l = -v leaves h undefined; the gates below reject that case anyway (n.l > 0 and n.v > 0
+        // give n.(l+v) > 0, so |l+v| > 0), h stays 0 only for the probe's display.
+        const Direction half = directionOf(t.l + v);
+        if (half.defined) {
+            t.h = half.unit;
+            t.n_dot_h = glm::dot(n, t.h);
+        }
+        const bool lit = t.n_dot_l > 0.0;
+        const bool seen = glm::dot(n, v) > 0.0;
+        if (lit && seen) {
+            const double base = scene.model == LightingModel::Phong ? t.r_dot_v : t.n_dot_h;
+            specular_factor = specularPower(scene.options.specular_approx, base, scene.material.shininess);
+            if (scene.options.energy_normalized)
+                specular_factor *= energyNormalization(scene.model, scene.material.shininess);
+        }
+    }
+    t.specular_factor = specular_factor;
+
+    // I_p / A(d_p) * spot_p, the light arriving at the point.
+    const Vec3 arriving = light.color * (t.spot / t.attenuation);
+    const Terms& terms = scene.options.terms;
+    t.diffuse = terms.diffuse ? arriving * scene.material.diffuse * std::max(t.n_dot_l, 0.0) : Vec3{0.0};
+    t.specular = terms.specular ? arriving * scene.material.specular * specular_factor : Vec3{0.0};
+    // Non-finite intensities or materials (an invalid scene) or an overflowing product: drop the light
+    // rather than poison the whole colour.
+    if (!isFinite(t.diffuse) || !isFinite(t.specular)) {
+        t.diffuse = Vec3{0.0};
+        t.specular = Vec3{0.0};
+        return t;
+    }
+    t.contributes = true;
+    return t;
+}
+
+Vec3 ambientTerm(const Scene& scene) {
+    if (!scene.options.terms.ambient) return Vec3{0.0};
+    const Vec3 ambient = scene.ambient_light * scene.material.ambient;  // I_a k_a
+    return isFinite(ambient) ? ambient : Vec3{0.0};
+}
+
+}  // namespace
+
+double attenuationAt(const Attenuation& a, double d) { return a.constant + a.linear * d + a.quadratic * d * d; }
+
+double specularPower(SpecularApprox approx, double x, double s) {
+    if (!std::isfinite(s) || s < 0.0) return 0.0;  // invalid shininess: no lobe at all
+    // Dot products of unit vectors can exceed 1 by an ulp; a negative base means "no highlight".
+    x = std::isnan(x) ? 0.0 : std::clamp(x, 0.0, 1.0);
+    if (s == 0.0) return 1.0;  // x^0 = 1, pow(0, 0) included, for every approximation
+    switch (approx) {
+        case SpecularApprox::Pow: return std::pow(x, s);
+        // Schlick's rational form; the denominator s(1 - x) + x is > 0 for s > 0 and x in [0, 1].
+        case SpecularApprox::Schlick: return x / (s - s * x + x);
+        // x^s = exp(s ln x) ~ exp(s (x - 1)) near x = 1, written with exp2 as the shaders do.
+        case SpecularApprox::SphericalGaussian: return std::exp2(s * std::numbers::log2e * (x - 1.0));
+    }
+    return 0.0;
+}
+
+double energyNormalization(LightingModel model, double shininess) {
+    // An invalid shininess has no lobe (specularPower returns 0); returning 0 here too keeps
+    // factor * lobe from becoming inf * 0.
+    if (!std::isfinite(shininess) || shininess < 0.0) return 0.0;
+    if (model == LightingModel::Phong) return (shininess + 2.0) / (2.0 * std::numbers::pi);
+    return (shininess + 8.0) / (8.0 * std::numbers::pi);
+}
+
+double spotFactor(const Light& light, const Vec3& to_point_unit) {
+    if (light.type != LightType::Spot) return 1.0;
+    const Direction axis = directionOf(light.direction);
+    const Direction to_point = directionOf(to_point_unit);
+    if (!axis.defined || !to_point.defined) return 0.0;
+    // Parameters outside scene.h's ranges (the preset loader refuses them) switch the light off.
+    const bool valid_cutoff = light.cutoff_deg > 0.0 && light.cutoff_deg <= 90.0;
+    const bool valid_exponent = light.exponent >= 0.0 && std::isfinite(light.exponent);
+    const bool valid_soft_edge = light.soft_edge_deg >= 0.0 && light.soft_edge_deg <= light.cutoff_deg;
+    if (!valid_cutoff || !valid_exponent || !valid_soft_edge) return 0.0;
+
+    // Compare cosines, not angles: acos is ill-conditioned near the axis and undefined past |x| > 1.
+    const double cos_angle = glm::dot(to_point.unit, axis.unit);
+    const double cos_cutoff = std::cos(radians(light.cutoff_deg));
+    if (!(cos_angle >= cos_cutoff)) return 0.0;  // classic OpenGL: outside the cone
+
+    double factor = powNonNegative(std::max(cos_angle, 0.0), light.exponent);
+    if (light.soft_edge_deg > 0.0) {
+        const double cos_inner = std::cos(radians(light.cutoff_deg - light.soft_edge_deg));
+        // An edge narrower than double resolution (cos_inner == cos_cutoff) is a hard edge; this also
+        // keeps smoothstep away from its undefined edge0 >= edge1 case.
+        if (cos_inner > cos_cutoff) {
+            const double t = std::clamp((cos_angle - cos_cutoff) / (cos_inner - cos_cutoff), 0.0, 1.0);
+            factor *= t * t * (3.0 - 2.0 * t);  // smoothstep(cos_cutoff, cos_inner, cos_angle)
+        }
+    }
+    return factor;
+}
+
+ShadeResult shadeReference(const Scene& scene, const Vec3& position, const Vec3& normal, const Vec3& eye) {
+    const Surface surface = surfaceAt(position, normal, eye);
+    ShadeResult result;
+    result.n = surface.n.unit;
+    result.v = surface.v.unit;
+    result.ambient = ambientTerm(scene);
+    result.lights.reserve(scene.lights.size());
+    for (const Light& light : scene.lights) {
+        result.lights.push_back(evaluateLight(scene, light, surface));
+        result.diffuse += result.lights.back().diffuse;
+        result.specular += result.lights.back().specular;
+    }
+    result.color = result.ambient + result.diffuse + result.specular;
+    return result;
+}
+
+Vec3 shadeColor(const Scene& scene, const Vec3& position, const Vec3& normal, const Vec3& eye) {
+    // The same operations in the same order as shadeReference, so the two agree bit for bit.
+    const Surface surface = surfaceAt(position, normal, eye);
+    Vec3 diffuse{0.0};
+    Vec3 specular{0.0};
+    for (const Light& light : scene.lights) {
+        const LightTerms terms = evaluateLight(scene, light, surface);
+        diffuse += terms.diffuse;
+        specular += terms.specular;
+    }
+    return ambientTerm(scene) + diffuse + specular;
+}
+
+}  // namespace shadelab

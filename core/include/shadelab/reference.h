@@ -6,8 +6,12 @@
 //   colour = I_a k_a + sum_p (I_p / A(d_p)) * spot_p * (k_d max(n.l, 0) + k_s spec_p)
 //   Phong:       spec = (max(r.v, 0))^alpha,  r = 2(l.n)n - l
 //   Blinn-Phong: spec = (max(n.h, 0))^beta,   h = (l+v)/|l+v|
-//   spec = 0 wherever n.l <= 0 (no highlights on the unlit side).
+//   spec = 0 wherever n.l <= 0 (no highlights on the unlit side) or n.v <= 0 (surface seen edge-on or
+//   from behind its normal); both models use both gates, which also rules out l = -v.
 //   Energy-normalised (option): spec *= (alpha+2)/(2pi) for Phong, (beta+8)/(8pi) for Blinn-Phong.
+//   Term toggles (options.terms) zero the colour of a switched-off term, in the totals and in every
+//   LightTerms; the intermediate values (dots, spot, specular_factor) are still filled in.
+//   The specular base x (r.v or n.h) is taken as max(x, 0) and clamped to at most 1 before x^s.
 //
 // All vectors are in one common space (the renderer uses world space). Every degenerate input has a
 // defined, finite result; docs/accuracy.md lists each one. In short:
@@ -15,12 +19,19 @@
 //   * light at the surface point (d = 0)         -> l undefined: that light contributes nothing
 //   * l = -v (half vector undefined)             -> cannot pass the n.l > 0 and n.v > 0 gates; spec = 0
 //   * eye at the surface point (v undefined)     -> spec = 0, diffuse kept
-//   * pow(0, 0) with shininess 0                 -> defined as 1 for x >= 0 (x^0 = 1), gated by n.l > 0
-//   * A(d) <= 0 or non-finite (invalid scene)    -> that light contributes nothing
+//   * pow(0, 0) with shininess 0                 -> defined as 1 for x >= 0 (x^0 = 1), still gated by
+//                                                   n.l > 0 and n.v > 0
+//   * A(d) <= 0 or non-finite (invalid scene),   -> that light contributes nothing
+//     or 1/A(d) overflowing
 //   * huge distances (1e6) and shininess (1e4)   -> evaluated in double, finite
+//   * invalid light parameters (zero direction, cutoff outside (0, 90], exponent < 0, soft edge outside
+//     [0, cutoff], non-finite values) or a contribution that would not be finite -> that light
+//     contributes nothing; shininess < 0 or non-finite -> no specular lobe
 #pragma once
 
 #include "shadelab/scene.h"
+
+#include <glm/geometric.hpp>  // dot, length, normalize: callers compare against these vectors
 
 #include <vector>
 
