@@ -7,8 +7,10 @@
 #   shadelab_osmesa — the OSMesa GlContext (links libOSMesa, which provides the GL symbols)
 
 add_library(shadelab_cpu STATIC
-    # --- scene (lead) ---
+    # --- scene, truth image, metrics (lead) ---
     src/scene.cpp
+    src/truth_image.cpp
+    src/image_metrics.cpp
     # --- reference + materials + camera ---
     src/reference.cpp
     src/materials.cpp
@@ -19,6 +21,9 @@ add_library(shadelab_cpu STATIC
     # --- meshes ---
     src/mesh.cpp
     src/obj_loader.cpp
+    # --- contact sheets (sheet) ---
+    src/contact_sheet.cpp
+    src/text_raster.cpp
 )
 target_include_directories(shadelab_cpu PUBLIC include)
 target_link_libraries(shadelab_cpu
@@ -31,6 +36,8 @@ add_library(shadelab_gl STATIC
     src/gl/gl_objects.cpp
     src/gl/shader_variant.cpp
     src/gl/program_cache.cpp
+    src/gl/uniform_blocks.cpp
+    src/gl/light_culling.cpp
     src/gl/renderer.cpp
 )
 target_include_directories(shadelab_gl PUBLIC include PRIVATE src)

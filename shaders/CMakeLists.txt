@@ -7,7 +7,6 @@ set(SHADELAB_SHADER_FILES
     lights.glsl
     surface.vert
     surface.frag
-    constant.frag
     marker.vert
     marker.frag
 )

@@ -1,1 +1,95 @@
-// placeholder: lighting.glsl (to be written)
+// lighting.glsl — the lecture's lobes, attenuation and spot cone, in float.
+//
+// Mirrors reference.h formula for formula (the reference is written independently, in double):
+//   colour = I_a k_a + sum_p (I_p / A(d_p)) * spot_p * (k_d max(n.l, 0) + k_s spec_p)
+//   Phong: spec = max(r.v, 0)^s with r = 2(n.l)n - l;  Blinn-Phong: spec = max(n.h, 0)^s
+//   spec = 0 unless n.l > 0 and n.v > 0; the base is clamped to [0, 1]; x^0 = 1 (pow(0, 0) included).
+// Every switch below is a constant in a specialised variant (the compiler drops the dead branch) and a
+// uniform in the GENERIC one, through the LIGHTING_* macros defined at the top.
+//
+// Needs the variant defines (shader_variant.cpp) and lights.glsl's Frame and MaterialBlock blocks;
+// lights.glsl includes it.
+
+#if GENERIC
+// Uniform switches: one program for every scene (the baseline of the specialisation benchmark).
+#define LIGHTING_BLINN_PHONG (u_modes.x == 1)
+#define LIGHTING_SPECULAR_APPROX (u_modes.y)
+#define LIGHTING_ENERGY_NORMALIZED (u_modes.z != 0)
+#define LIGHTING_HAS_AMBIENT ((u_modes.w & 1) != 0)
+#define LIGHTING_HAS_DIFFUSE ((u_modes.w & 2) != 0)
+#define LIGHTING_HAS_SPECULAR ((u_modes.w & 4) != 0)
+#define LIGHTING_HAS_ATTENUATION true
+#else
+#define LIGHTING_BLINN_PHONG (MODEL_BLINN_PHONG != 0)
+#define LIGHTING_SPECULAR_APPROX SPECULAR_APPROX
+#define LIGHTING_ENERGY_NORMALIZED (ENERGY_NORMALIZED != 0)
+#define LIGHTING_HAS_AMBIENT (HAS_AMBIENT != 0)
+#define LIGHTING_HAS_DIFFUSE (HAS_DIFFUSE != 0)
+#define LIGHTING_HAS_SPECULAR (HAS_SPECULAR != 0)
+#define LIGHTING_HAS_ATTENUATION (HAS_ATTENUATION != 0)
+#endif
+
+// Values of SPECULAR_APPROX (and of u_modes.y), in the order of shadelab::SpecularApprox.
+#define SPECULAR_APPROX_POW 0
+#define SPECULAR_APPROX_SCHLICK 1
+#define SPECULAR_APPROX_SPHERICAL_GAUSSIAN 2
+
+// normalize(0) is 0/0 (NaN on llvmpipe); this returns 0 for a zero vector instead, which the callers
+// read as "no direction": n.l = 0, so neither lobe contributes, as in the reference. 1e-30 stays far
+// above the denormal range that llvmpipe flushes to zero. sqrt and the division are correctly rounded
+// on llvmpipe, while inversesqrt is an estimate refined by one Newton step: with inversesqrt here and
+// in towardsLight the largest error against the reference at shininess 1000 was 1.5e-4, with sqrt and
+// a division 7.4e-5 (test_gl_reference), for no measurable cost.
+vec3 safeNormalize(vec3 v) {
+    return v / sqrt(max(dot(v, v), 1e-30));
+}
+
+// x^s as the chosen approximation evaluates it, x clamped to [0, 1] (dot products of unit vectors can
+// overshoot 1 by an ulp), s >= 0 (checked on the CPU). s = 0 gives 1 for every x: llvmpipe's pow
+// returns 0 for pow(0, 0), the reference defines it as 1.
+float specularPower(float x, float s) {
+    x = clamp(x, 0.0, 1.0);
+    if (s == 0.0) return 1.0;
+    if (LIGHTING_SPECULAR_APPROX == SPECULAR_APPROX_SCHLICK) return x / (s - s * x + x);
+    if (LIGHTING_SPECULAR_APPROX == SPECULAR_APPROX_SPHERICAL_GAUSSIAN)
+        return exp2(s * 1.4426950408889634 * (x - 1.0));  // log2(e)
+    return pow(x, s);
+}
+
+// 1 / A(d) with A(d) = a + b d + c d^2; 0 where A(d) <= 0 (an invalid scene: the reference drops that
+// light) so the colour never becomes infinite.
+float inverseAttenuation(vec3 abc, float d) {
+    if (!LIGHTING_HAS_ATTENUATION) return 1.0;
+    float a = abc.x + abc.y * d + abc.z * d * d;
+    return a > 0.0 ? 1.0 / a : 0.0;
+}
+
+// Classic OpenGL spot factor: (cos angle)^exponent inside the cone, 0 outside, times the soft edge's
+// smoothstep(cos_cutoff, cos_inner, cos angle). `cone` = (cos_cutoff, exponent, cos_inner, soft) where
+// soft is 1 only when cos_inner > cos_cutoff in float (smoothstep is undefined otherwise).
+float spotFactor(vec3 to_point_unit, vec3 axis_unit, vec4 cone) {
+    float cos_angle = dot(to_point_unit, axis_unit);
+    if (!(cos_angle >= cone.x)) return 0.0;
+    float factor = cone.y == 0.0 ? 1.0 : pow(max(cos_angle, 0.0), cone.y);
+    if (cone.w > 0.0) factor *= smoothstep(cone.x, cone.z, cos_angle);
+    return factor;
+}
+
+// k_d max(n.l, 0) + k_s spec for unit n, l, v (n may be 0: then nothing but the ambient term lights the
+// point). The light's colour, attenuation and spot factor are applied by the caller.
+vec3 surfaceResponse(vec3 n, vec3 l, vec3 v) {
+    float n_dot_l = dot(n, l);
+    vec3 response = vec3(0.0);
+    if (LIGHTING_HAS_DIFFUSE) response += u_diffuse.rgb * max(n_dot_l, 0.0);
+    if (LIGHTING_HAS_SPECULAR && n_dot_l > 0.0 && dot(n, v) > 0.0) {
+        float base;
+        if (LIGHTING_BLINN_PHONG)
+            base = dot(n, safeNormalize(l + v));     // n.h; |l + v| > 0 is guaranteed by the two gates
+        else
+            base = dot(2.0 * n_dot_l * n - l, v);    // r.v
+        float lobe = specularPower(base, u_lobe.x);
+        if (LIGHTING_ENERGY_NORMALIZED) lobe *= u_lobe.y;
+        response += u_specular.rgb * lobe;
+    }
+    return response;
+}

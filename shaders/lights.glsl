@@ -1,1 +1,90 @@
-// placeholder: lights.glsl (to be written)
+// lights.glsl — the uniform blocks and the light loop shared by every surface variant.
+//
+// The blocks are std140 and mirrored in C++ by core/src/gl/uniform_blocks.h (static_asserts on every
+// size and offset). Lighting happens in world space, camera-relative: every position here is
+// world position - eye, subtracted in double on the CPU, so large coordinates keep their precision.
+// Include after interface.glsl; it includes lighting.glsl itself, after the blocks that chunk reads.
+
+layout(std140) uniform Frame {
+    mat4 u_clip_from_relative;    // projection * view * translate(eye)
+    mat4 u_relative_from_object;  // translate(-eye) * model
+    mat3 u_normal_from_object;    // transpose(inverse(mat3(model))), cofactor form (camera.h)
+    ivec4 u_light_counts;         // GENERIC only: (directional, point, spot, 0) in the arrays below
+    ivec4 u_modes;                // GENERIC only: (model 1 = Blinn-Phong, specular approx, energy
+                                  //   normalisation 0/1, terms: 1 ambient | 2 diffuse | 4 specular)
+};
+
+layout(std140) uniform MaterialBlock {
+    vec4 u_ambient_term;  // I_a * k_a (rgb), multiplied in double on the CPU
+    vec4 u_diffuse;       // k_d (rgb)
+    vec4 u_specular;      // k_s (rgb)
+    vec4 u_lobe;          // x: shininess s >= 0, y: energy normalisation factor for s (CPU, double)
+};
+
+struct DirectionalLight {
+    vec4 to_light;  // xyz: unit vector towards the light (-direction)
+    vec4 color;     // rgb: I_p
+};
+struct PointLight {
+    vec4 position;     // xyz: camera-relative position
+    vec4 color;        // rgb: I_p
+    vec4 attenuation;  // xyz: (a, b, c) of A(d) = a + b d + c d^2
+};
+struct SpotLight {
+    vec4 position;     // xyz: camera-relative position
+    vec4 color;        // rgb: I_p
+    vec4 attenuation;  // xyz: (a, b, c)
+    vec4 axis;         // xyz: unit direction the light travels
+    vec4 cone;         // (cos cutoff, exponent, cos inner edge, soft edge on 1/0)
+};
+
+layout(std140) uniform Lights {
+    DirectionalLight u_directional[MAX_LIGHTS];
+    PointLight u_point[MAX_LIGHTS];
+    SpotLight u_spot[MAX_LIGHTS];
+};
+
+#if GENERIC
+#define LIGHT_COUNT_DIRECTIONAL u_light_counts.x
+#define LIGHT_COUNT_POINT u_light_counts.y
+#define LIGHT_COUNT_SPOT u_light_counts.z
+#else
+#define LIGHT_COUNT_DIRECTIONAL NUM_DIR_LIGHTS
+#define LIGHT_COUNT_POINT NUM_POINT_LIGHTS
+#define LIGHT_COUNT_SPOT NUM_SPOT_LIGHTS
+#endif
+
+#include "lighting.glsl"
+
+// The unit vector from `p` towards `light_position` and the distance between them. A light at the
+// point gives l = 0 (no direction): surfaceResponse then returns 0, as the reference drops the light.
+// sqrt + division rather than inversesqrt: see safeNormalize.
+vec3 towardsLight(vec3 light_position, vec3 p, out float distance_to_light) {
+    vec3 to_light = light_position - p;
+    float length2 = dot(to_light, to_light);
+    distance_to_light = sqrt(length2);
+    return to_light / max(distance_to_light, 1e-15);
+}
+
+// The colour of the surface point `p` (camera-relative) with unit normal `n` (or 0), seen from the eye
+// at the origin of the camera-relative frame. Unclamped.
+vec3 shadeSurface(vec3 p, vec3 n) {
+    vec3 v = safeNormalize(-p);
+    vec3 color = LIGHTING_HAS_AMBIENT ? u_ambient_term.rgb : vec3(0.0);
+    for (int i = 0; i < LIGHT_COUNT_DIRECTIONAL; ++i)
+        color += u_directional[i].color.rgb * surfaceResponse(n, u_directional[i].to_light.xyz, v);
+    for (int i = 0; i < LIGHT_COUNT_POINT; ++i) {
+        float d;
+        vec3 l = towardsLight(u_point[i].position.xyz, p, d);
+        vec3 arriving = u_point[i].color.rgb * inverseAttenuation(u_point[i].attenuation.xyz, d);
+        color += arriving * surfaceResponse(n, l, v);
+    }
+    for (int i = 0; i < LIGHT_COUNT_SPOT; ++i) {
+        float d;
+        vec3 l = towardsLight(u_spot[i].position.xyz, p, d);
+        float spot = spotFactor(-l, u_spot[i].axis.xyz, u_spot[i].cone);
+        vec3 arriving = u_spot[i].color.rgb * (spot * inverseAttenuation(u_spot[i].attenuation.xyz, d));
+        color += arriving * surfaceResponse(n, l, v);
+    }
+    return color;
+}

@@ -1,1 +1,58 @@
-// placeholder: surface.frag (to be written)
+// surface.frag — the fragment stage of every surface variant.
+//
+// Phong shading lights here with the interpolated, renormalised normal, flipped on back faces (planes
+// are seen from both sides; the renderer sets glFrontFace from the model matrix's determinant, so a
+// mirroring scale keeps the outside front-facing). Flat and Gouraud pick the vertex stage's front or
+// back colour. The colour is written unclamped (the float targets keep it; a fixed-point framebuffer
+// clamps on store). DEBUG_OUTPUTS variants also write the position, the normal used for lighting and
+// the polygon (flat) or triangle (others) id + 1 into float targets.
+#include "interface.glsl"
+#include "lights.glsl"
+
+in vec3 v_position;
+#if SHADING_PHONG
+in vec3 v_normal;
+#elif SHADING_FLAT
+flat in vec3 v_normal;
+flat in vec3 v_color_front;
+flat in vec3 v_color_back;
+flat in uint v_polygon_id;
+#else
+in vec3 v_normal;
+in vec3 v_color_front;
+in vec3 v_color_back;
+#endif
+
+layout(location = OUT_COLOR) out vec4 o_color;
+#if DEBUG_OUTPUTS
+layout(location = OUT_POSITION) out vec4 o_position;
+layout(location = OUT_NORMAL) out vec4 o_normal;
+layout(location = OUT_POLYGON) out vec4 o_polygon;
+#endif
+
+void main() {
+#if SHADING_PHONG
+    vec3 n = safeNormalize(v_normal);
+    if (!gl_FrontFacing) n = -n;
+    vec3 color = shadeSurface(v_position, n);
+#else
+    vec3 color = gl_FrontFacing ? v_color_front : v_color_back;
+#endif
+    o_color = vec4(color, 1.0);
+#if DEBUG_OUTPUTS
+#if SHADING_FLAT
+    vec3 debug_normal = gl_FrontFacing ? v_normal : -v_normal;  // exactly the vertex stage's normal
+    float polygon = float(v_polygon_id) + 1.0;
+#elif SHADING_GOURAUD
+    vec3 debug_normal = safeNormalize(v_normal);  // interpolated: the colour was lit at the vertices
+    if (!gl_FrontFacing) debug_normal = -debug_normal;
+    float polygon = float(gl_PrimitiveID) + 1.0;
+#else
+    vec3 debug_normal = n;
+    float polygon = float(gl_PrimitiveID) + 1.0;
+#endif
+    o_position = vec4(v_position, 1.0);
+    o_normal = vec4(debug_normal, 1.0);
+    o_polygon = vec4(polygon, 0.0, 0.0, 1.0);
+#endif
+}

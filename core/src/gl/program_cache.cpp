@@ -1,1 +1,108 @@
-// placeholder: to be written
+// program_cache.cpp — lazy program building (Filament's mCachedPrograms, keyed by VariantKey::bits).
+#include "gl/program_cache.h"
+
+#include "shadelab/gl_interface.h"
+
+#include <chrono>
+#include <iterator>
+#include <vector>
+
+namespace shadelab::gl {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double millisecondsSince(Clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+}  // namespace
+
+Program buildSurfaceProgram(const ShaderLibrary& library, const VariantKey& key) {
+    const VariantKey k = key.normalized();
+    const std::string label = k.describe();
+    const std::string defines = variantDefines(k);
+    const Shader vertex = Shader::compile(ShaderStage::Vertex, assembleStage(library, "surface.vert", defines, label));
+    const Shader fragment =
+        Shader::compile(ShaderStage::Fragment, assembleStage(library, "surface.frag", defines, label));
+    std::vector<std::string> varyings;
+    if (k.capture_vertices) varyings.assign(std::begin(kCapturedVaryings), std::end(kCapturedVaryings));
+    Program program = Program::link(vertex, fragment, varyings, label);
+    // GLSL 4.10 cannot state block bindings in the source; set them once here, never per draw.
+    program.bindUniformBlock("Frame", gl_interface::kFrameBlockBinding);
+    program.bindUniformBlock("MaterialBlock", gl_interface::kMaterialBlockBinding);
+    program.bindUniformBlock("Lights", gl_interface::kLightsBlockBinding);
+    return program;
+}
+
+MarkerProgram buildMarkerProgram(const ShaderLibrary& library) {
+    const std::string label = "light marker";
+    const Shader vertex = Shader::compile(ShaderStage::Vertex, assembleStage(library, "marker.vert", "", label));
+    const Shader fragment = Shader::compile(ShaderStage::Fragment, assembleStage(library, "marker.frag", "", label));
+    MarkerProgram marker;
+    marker.program = Program::link(vertex, fragment, {}, label);
+    marker.clip_from_relative = marker.program.uniformLocation("u_clip_from_relative");
+    marker.point_size = marker.program.uniformLocation("u_point_size");
+    marker.color = marker.program.uniformLocation("u_color");
+    return marker;
+}
+
+ProgramCache::ProgramCache(ShaderLibrary library) : library_(std::move(library)) {}
+
+bool ProgramCache::contains(const VariantKey& key) const { return programs_.contains(key.bits()); }
+
+const Program& ProgramCache::get(const VariantKey& key) {
+    const std::uint32_t bits = key.bits();
+    if (const auto it = programs_.find(bits); it != programs_.end()) {
+        ++stats_.hits;
+        return it->second.program;
+    }
+    const auto start = Clock::now();
+    Program program = buildSurfaceProgram(library_, key);
+    stats_.last_compile_ms = millisecondsSince(start);
+    ++stats_.compiles;
+    return programs_.emplace(bits, CachedProgram{key.normalized(), std::move(program)}).first->second.program;
+}
+
+const MarkerProgram& ProgramCache::marker() {
+    if (!marker_) {
+        const auto start = Clock::now();
+        marker_ = buildMarkerProgram(library_);
+        stats_.last_compile_ms = millisecondsSince(start);
+        ++stats_.compiles;
+    }
+    return *marker_;
+}
+
+bool ProgramCache::reload(ShaderLibrary library, const VariantKey& probe, std::string& error) {
+    // Build everything first; nothing is replaced until every program has compiled.
+    std::unordered_map<std::uint32_t, CachedProgram> rebuilt;
+    std::optional<MarkerProgram> rebuilt_marker;
+    try {
+        const auto start = Clock::now();
+        std::uint64_t built = 0;
+        for (const auto& [bits, cached] : programs_) {
+            rebuilt.emplace(bits, CachedProgram{cached.key, buildSurfaceProgram(library, cached.key)});
+            ++built;
+        }
+        if (!rebuilt.contains(probe.bits())) {
+            rebuilt.emplace(probe.bits(), CachedProgram{probe.normalized(), buildSurfaceProgram(library, probe)});
+            ++built;
+        }
+        if (marker_) {
+            rebuilt_marker = buildMarkerProgram(library);
+            ++built;
+        }
+        stats_.last_compile_ms = millisecondsSince(start);
+        stats_.compiles += built;
+    } catch (const std::exception& e) {
+        error = e.what();
+        return false;
+    }
+    library_ = std::move(library);
+    programs_ = std::move(rebuilt);
+    if (rebuilt_marker) marker_ = std::move(rebuilt_marker);
+    error.clear();
+    return true;
+}
+
+}  // namespace shadelab::gl

@@ -1,1 +1,550 @@
-// placeholder: to be written
+// renderer.cpp — the Renderer of renderer.h: meshes, uniform blocks, programs and targets.
+//
+// Per call: build (or reuse) the mesh, choose the lights (culling), derive the variant key, get the
+// program (compiled once per key), upload the blocks whose bytes changed, draw. Every GL object lives
+// in Impl, so the Renderer is destroyed with the context current, as renderer.h requires.
+#include "shadelab/renderer.h"
+
+#include "gl/gl_api.h"
+#include "gl/gl_objects.h"
+#include "gl/light_culling.h"
+#include "gl/program_cache.h"
+#include "gl/shader_variant.h"
+#include "gl/uniform_blocks.h"
+#include "shadelab/gl_interface.h"
+#include "shadelab/mesh.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <optional>
+#include <span>
+#include <stdexcept>
+
+namespace shadelab {
+namespace {
+
+template <typename T>
+std::span<const std::byte> bytesOf(const T& value) {
+    return std::as_bytes(std::span<const T>(&value, 1));
+}
+template <typename T>
+std::span<const std::byte> bytesOf(const std::vector<T>& values) {
+    return std::as_bytes(std::span<const T>(values));
+}
+
+// A vertex of the flat-expanded mesh: every vertex of a polygon carries the polygon's normal,
+// centroid and id, so the vertex stage lights the polygon identically at each of them.
+struct FlatVertex {
+    glm::vec3 position;
+    glm::vec3 normal;
+    glm::vec3 face_centroid;
+    std::uint32_t polygon_id;
+};
+static_assert(sizeof(FlatVertex) == 40);
+
+struct GpuMesh {
+    gl::VertexArray vertex_array;
+    gl::Buffer vertices;
+    gl::Buffer indices;  // empty for the flat (non-indexed) mesh
+    GLsizei vertex_count = 0;
+    GLsizei index_count = 0;
+};
+
+void enableFloatAttribute(GLuint location, GLsizei stride, std::size_t offset) {
+    glEnableVertexAttribArray(location);
+    glVertexAttribPointer(location, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offset));
+}
+
+GpuMesh uploadIndexed(const MeshData& mesh) {
+    GpuMesh gpu;
+    gpu.vertex_array = gl::VertexArray::create();
+    glBindVertexArray(gpu.vertex_array.id());
+    gpu.vertices = gl::Buffer::create();
+    gpu.vertices.setData(GL_ARRAY_BUFFER, bytesOf(mesh.vertices), GL_STATIC_DRAW);
+    constexpr auto stride = static_cast<GLsizei>(sizeof(Vertex));
+    enableFloatAttribute(gl_interface::kAttribPosition, stride, offsetof(Vertex, position));
+    enableFloatAttribute(gl_interface::kAttribNormal, stride, offsetof(Vertex, normal));
+    gpu.indices = gl::Buffer::create();
+    gpu.indices.setData(GL_ELEMENT_ARRAY_BUFFER, bytesOf(mesh.indices), GL_STATIC_DRAW);  // recorded in the VAO
+    glBindVertexArray(0);
+    gpu.vertex_count = static_cast<GLsizei>(mesh.vertices.size());
+    gpu.index_count = static_cast<GLsizei>(mesh.indices.size());
+    return gpu;
+}
+
+GpuMesh uploadFlat(const MeshData& mesh) {
+    const FlatMesh flat = expandFlat(mesh);
+    std::vector<FlatVertex> vertices(flat.mesh.vertices.size());
+    for (std::size_t i = 0; i < vertices.size(); ++i) {
+        vertices[i] = {flat.mesh.vertices[i].position, flat.mesh.vertices[i].normal, flat.face_centroid[i],
+                       flat.mesh.triangle_polygon[i / 3]};
+    }
+    GpuMesh gpu;
+    gpu.vertex_array = gl::VertexArray::create();
+    glBindVertexArray(gpu.vertex_array.id());
+    gpu.vertices = gl::Buffer::create();
+    gpu.vertices.setData(GL_ARRAY_BUFFER, bytesOf(vertices), GL_STATIC_DRAW);
+    constexpr auto stride = static_cast<GLsizei>(sizeof(FlatVertex));
+    enableFloatAttribute(gl_interface::kAttribPosition, stride, offsetof(FlatVertex, position));
+    enableFloatAttribute(gl_interface::kAttribNormal, stride, offsetof(FlatVertex, normal));
+    enableFloatAttribute(gl_interface::kAttribFaceCentroid, stride, offsetof(FlatVertex, face_centroid));
+    glEnableVertexAttribArray(gl_interface::kAttribPolygonId);
+    glVertexAttribIPointer(gl_interface::kAttribPolygonId, 1, GL_UNSIGNED_INT, stride,
+                           reinterpret_cast<const void*>(offsetof(FlatVertex, polygon_id)));
+    glBindVertexArray(0);
+    gpu.vertex_count = static_cast<GLsizei>(vertices.size());
+    return gpu;
+}
+
+// A uniform buffer that remembers the bytes it holds, so unchanged contents are never re-sent.
+class UniformBuffer {
+public:
+    // Returns true when it uploaded.
+    template <typename Block>
+    bool update(const Block& block) {
+        const auto bytes = bytesOf(block);
+        if (!buffer_) {
+            buffer_ = gl::Buffer::create();
+            buffer_.setData(GL_UNIFORM_BUFFER, bytes, GL_DYNAMIC_DRAW);
+        } else if (contents_.size() == bytes.size() && std::memcmp(contents_.data(), bytes.data(), bytes.size()) == 0) {
+            return false;
+        } else {
+            buffer_.setSubData(GL_UNIFORM_BUFFER, 0, bytes);
+        }
+        contents_.assign(bytes.begin(), bytes.end());
+        return true;
+    }
+    void bind(GLuint binding) const { glBindBufferBase(GL_UNIFORM_BUFFER, binding, buffer_.id()); }
+
+private:
+    gl::Buffer buffer_;
+    std::vector<std::byte> contents_;
+};
+
+// An offscreen float target: one RGBA32F colour texture (four for the debug outputs) plus depth.
+struct RenderTarget {
+    int width = 0;
+    int height = 0;
+    int color_count = 0;
+    gl::Framebuffer framebuffer;
+    std::array<gl::Texture2D, 4> colors;
+    gl::Renderbuffer depth;
+};
+
+void ensureTarget(std::optional<RenderTarget>& target, int width, int height, int color_count) {
+    if (target && target->width == width && target->height == height && target->color_count == color_count) return;
+    RenderTarget t;
+    t.width = width;
+    t.height = height;
+    t.color_count = color_count;
+    t.framebuffer = gl::Framebuffer::create();
+    for (int i = 0; i < color_count; ++i) {
+        t.colors[i] = gl::Texture2D::create(GL_RGBA32F, width, height);
+        t.framebuffer.attach(GL_COLOR_ATTACHMENT0 + i, t.colors[i]);
+    }
+    t.depth = gl::Renderbuffer::create(GL_DEPTH_COMPONENT24, width, height);
+    t.framebuffer.attach(GL_DEPTH_ATTACHMENT, t.depth);
+    t.framebuffer.checkComplete();
+    target = std::move(t);
+}
+
+// Reads one colour attachment of the bound framebuffer, flipping GL's bottom-up rows to Image's
+// top-row-first order.
+Image readAttachment(int index, int width, int height) {
+    std::vector<glm::vec4> rows(static_cast<std::size_t>(width) * height);
+    glReadBuffer(GL_COLOR_ATTACHMENT0 + index);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, rows.data());
+    Image image;
+    image.width = width;
+    image.height = height;
+    image.pixels.resize(rows.size());
+    for (int y = 0; y < height; ++y) {
+        const auto* source = rows.data() + static_cast<std::size_t>(height - 1 - y) * width;
+        std::copy(source, source + width, image.pixels.begin() + static_cast<std::ptrdiff_t>(y) * width);
+    }
+    return image;
+}
+
+bool anyNonZero(const Vec3& v) { return v.x != 0.0 || v.y != 0.0 || v.z != 0.0; }
+
+void requireSize(int width, int height) {
+    GLint max_size = 0;
+    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
+    if (width < 1 || height < 1 || width > max_size || height > max_size)
+        throw std::invalid_argument("render size " + std::to_string(width) + "x" + std::to_string(height) +
+                                    ": each side must be in 1.." + std::to_string(max_size));
+}
+
+// The GL state draw() changes and restores for the caller (an ImGui backend relies on these).
+class SavedState {
+public:
+    SavedState() {
+        glGetIntegerv(GL_CURRENT_PROGRAM, &program_);
+        glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &vertex_array_);
+        glGetIntegerv(GL_ARRAY_BUFFER_BINDING, &array_buffer_);
+        glGetIntegerv(GL_VIEWPORT, viewport_.data());
+        glGetIntegerv(GL_SCISSOR_BOX, scissor_.data());
+        glGetFloatv(GL_COLOR_CLEAR_VALUE, clear_color_.data());
+        glGetIntegerv(GL_FRONT_FACE, &front_face_);
+        glGetBooleanv(GL_DEPTH_WRITEMASK, &depth_mask_);
+        scissor_test_ = glIsEnabled(GL_SCISSOR_TEST);
+        depth_test_ = glIsEnabled(GL_DEPTH_TEST);
+        cull_face_ = glIsEnabled(GL_CULL_FACE);
+        blend_ = glIsEnabled(GL_BLEND);
+        program_point_size_ = glIsEnabled(GL_PROGRAM_POINT_SIZE);
+    }
+    ~SavedState() {
+        glUseProgram(static_cast<GLuint>(program_));
+        glBindVertexArray(static_cast<GLuint>(vertex_array_));
+        glBindBuffer(GL_ARRAY_BUFFER, static_cast<GLuint>(array_buffer_));
+        glViewport(viewport_[0], viewport_[1], viewport_[2], viewport_[3]);
+        glScissor(scissor_[0], scissor_[1], scissor_[2], scissor_[3]);
+        glClearColor(clear_color_[0], clear_color_[1], clear_color_[2], clear_color_[3]);
+        glFrontFace(static_cast<GLenum>(front_face_));
+        glDepthMask(depth_mask_);
+        set(GL_SCISSOR_TEST, scissor_test_);
+        set(GL_DEPTH_TEST, depth_test_);
+        set(GL_CULL_FACE, cull_face_);
+        set(GL_BLEND, blend_);
+        set(GL_PROGRAM_POINT_SIZE, program_point_size_);
+    }
+    SavedState(const SavedState&) = delete;
+    SavedState& operator=(const SavedState&) = delete;
+
+private:
+    static void set(GLenum capability, GLboolean on) { on ? glEnable(capability) : glDisable(capability); }
+    GLint program_ = 0, vertex_array_ = 0, array_buffer_ = 0, front_face_ = GL_CCW;
+    std::array<GLint, 4> viewport_{}, scissor_{};
+    std::array<GLfloat, 4> clear_color_{};
+    GLboolean depth_mask_ = GL_TRUE, scissor_test_ = GL_FALSE, depth_test_ = GL_FALSE, cull_face_ = GL_FALSE,
+              blend_ = GL_FALSE, program_point_size_ = GL_FALSE;
+};
+
+// Restores the framebuffer bindings and viewport after an offscreen render.
+class SavedFramebuffer {
+public:
+    SavedFramebuffer() {
+        glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw_);
+        glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read_);
+    }
+    ~SavedFramebuffer() {
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(draw_));
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(read_));
+    }
+    SavedFramebuffer(const SavedFramebuffer&) = delete;
+    SavedFramebuffer& operator=(const SavedFramebuffer&) = delete;
+
+private:
+    GLint draw_ = 0, read_ = 0;
+};
+
+}  // namespace
+
+struct Renderer::Impl {
+    explicit Impl(std::filesystem::path dir)
+        : shader_dir(std::move(dir)),
+          programs(shader_dir.empty() ? gl::ShaderLibrary::embedded() : gl::ShaderLibrary::fromDirectory(shader_dir)) {}
+
+    std::filesystem::path shader_dir;
+    gl::ProgramCache programs;
+    RenderOptions options;
+    DrawStats stats;
+    std::string last_shader_error;
+    std::optional<gl::VariantKey> last_key;
+
+    // The CPU mesh and what it was built from; the GPU meshes are uploaded from it on demand.
+    std::optional<MeshData> mesh;
+    MeshDesc mesh_desc;
+    std::filesystem::path mesh_obj;
+    BoundingSphere mesh_bounds;
+    std::optional<GpuMesh> indexed_mesh;
+    std::optional<GpuMesh> flat_mesh;
+
+    UniformBuffer frame_block, material_block, lights_block;
+    std::optional<RenderTarget> image_target, debug_target;
+    gl::Buffer marker_vertices;
+    gl::VertexArray marker_array;
+
+    void ensureMesh(const MeshDesc& desc, const std::filesystem::path& obj) {
+        if (mesh && mesh_desc == desc && mesh_obj == obj) return;
+        MeshData built = buildMesh(desc, obj);  // throws MeshError; the previous mesh stays
+        if (built.triangleCount() == 0) throw MeshError("mesh has no triangles");
+        mesh = std::move(built);
+        mesh_desc = desc;
+        mesh_obj = obj;
+        mesh_bounds = boundingSphere(*mesh);
+        indexed_mesh.reset();
+        flat_mesh.reset();
+    }
+
+    const GpuMesh& gpuMesh(bool flat) {
+        std::optional<GpuMesh>& slot = flat ? flat_mesh : indexed_mesh;
+        if (!slot) {
+            slot = flat ? uploadFlat(*mesh) : uploadIndexed(*mesh);
+            ++stats.mesh_uploads;
+        }
+        return *slot;
+    }
+
+    gl::VariantKey keyFor(const Scene& scene, const gl::LightSelection& lights, bool debug, bool capture) const {
+        const Terms& terms = scene.options.terms;
+        const Material& m = scene.material;
+        gl::VariantKey key;
+        key.shading = scene.shading;
+        key.model = scene.model;
+        key.specular_approx = scene.options.specular_approx;
+        key.energy_normalized = scene.options.energy_normalized;
+        key.attenuation = false;
+        for (const auto* kind : {&lights.point, &lights.spot})
+            for (std::size_t i : *kind) key.attenuation |= !scene.lights[i].attenuation.isConstantOne();
+        // A term whose coefficients are all zero is left out of the program, not multiplied by 0.
+        key.ambient = terms.ambient && anyNonZero(scene.ambient_light * m.ambient);
+        key.diffuse = terms.diffuse && anyNonZero(m.diffuse);
+        key.specular = terms.specular && anyNonZero(m.specular);
+        key.directional_lights = static_cast<int>(lights.directional.size());
+        key.point_lights = static_cast<int>(lights.point.size());
+        key.spot_lights = static_cast<int>(lights.spot.size());
+        key.generic = !options.specialize;
+        key.debug_outputs = debug;
+        key.capture_vertices = capture;
+        return key;
+    }
+
+    // Everything up to the draw call: mesh, lights, program, blocks and the per-draw state. Returns the
+    // mesh to draw. Throws ShaderError when the program cannot be built.
+    const GpuMesh& prepare(const Scene& scene, double aspect, const std::filesystem::path& obj, bool debug,
+                           bool capture) {
+        // pow(x, s) is undefined for s < 0 in GLSL (and NaN for a NaN s); the preset loader refuses
+        // these, and the renderer does not guess for a scene built in code.
+        const double shininess = scene.material.shininess;
+        if (!(shininess >= 0.0) || !std::isfinite(shininess))
+            throw std::invalid_argument("material.shininess: must be finite and >= 0, got " + std::to_string(shininess));
+        ensureMesh(scene.mesh, obj);
+        const gl::LightCulling culling =
+            gl::selectLights(scene, gl::worldBoundingSphere(mesh_bounds, scene.transform), options.cull_lights);
+        const gl::VariantKey key = keyFor(scene, culling.selection, debug, capture);
+        const gl::Program& program = programs.get(key);
+        last_key = key;
+
+        int uploads = 0;
+        uploads += frame_block.update(gl::packFrame(scene, aspect, culling.selection)) ? 1 : 0;
+        uploads += material_block.update(gl::packMaterial(scene)) ? 1 : 0;
+        uploads += lights_block.update(gl::packLights(scene, culling.selection)) ? 1 : 0;
+        frame_block.bind(gl_interface::kFrameBlockBinding);
+        material_block.bind(gl_interface::kMaterialBlockBinding);
+        lights_block.bind(gl_interface::kLightsBlockBinding);
+
+        stats.variant = key.describe();
+        stats.programs_compiled = programs.stats().compiles;
+        stats.cache_hits = programs.stats().hits;
+        stats.last_compile_ms = programs.stats().last_compile_ms;
+        stats.uniform_uploads += static_cast<std::uint64_t>(uploads);
+        stats.lights_drawn = culling.selection.total();
+        stats.lights_culled = culling.culled;
+
+        glUseProgram(program.id());
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_LESS);
+        glDepthMask(GL_TRUE);
+        glDisable(GL_CULL_FACE);  // planes are seen from both sides; the shaders light back faces
+        glDisable(GL_BLEND);
+        // A mirroring model matrix reverses the winding; keep the outside front-facing.
+        glFrontFace(gl::modelMirrors(scene.transform) ? GL_CW : GL_CCW);
+        return gpuMesh(scene.shading == ShadingModel::Flat);
+    }
+
+    static void drawMesh(const GpuMesh& gpu) {
+        glBindVertexArray(gpu.vertex_array.id());
+        if (gpu.index_count > 0)
+            glDrawElements(GL_TRIANGLES, gpu.index_count, GL_UNSIGNED_INT, nullptr);
+        else
+            glDrawArrays(GL_TRIANGLES, 0, gpu.vertex_count);
+        glBindVertexArray(0);
+    }
+
+    void drawMarkers(const Scene& scene, double aspect) {
+        std::vector<glm::vec3> positions;
+        std::vector<glm::vec3> colors;
+        for (const Light& light : scene.lights) {
+            if (!light.enabled || light.type == LightType::Directional) continue;
+            const Vec3 relative = light.position - scene.camera.eye;
+            positions.emplace_back(relative);
+            // The light's hue at full brightness, so a dim light still shows.
+            const double peak = std::max({light.color.x, light.color.y, light.color.z});
+            colors.emplace_back(peak > 0.0 ? light.color / peak : Vec3{0.3});
+        }
+        if (positions.empty()) return;
+        const gl::MarkerProgram& marker = programs.marker();
+        if (!marker_array) {
+            marker_array = gl::VertexArray::create();
+            marker_vertices = gl::Buffer::create();
+        }
+        glBindVertexArray(marker_array.id());
+        marker_vertices.setData(GL_ARRAY_BUFFER, bytesOf(positions), GL_STREAM_DRAW);
+        glEnableVertexAttribArray(gl_interface::kAttribPosition);
+        glVertexAttribPointer(gl_interface::kAttribPosition, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+        glUseProgram(marker.program.id());
+        const gl::FrameBlock frame = gl::packFrame(scene, aspect, {});
+        glUniformMatrix4fv(marker.clip_from_relative, 1, GL_FALSE, &frame.clip_from_relative[0][0]);
+        glUniform1f(marker.point_size, 9.0f);
+        glEnable(GL_PROGRAM_POINT_SIZE);
+        for (std::size_t i = 0; i < positions.size(); ++i) {
+            glUniform3f(marker.color, colors[i].x, colors[i].y, colors[i].z);
+            glDrawArrays(GL_POINTS, static_cast<GLint>(i), 1);
+        }
+        glBindVertexArray(0);
+    }
+
+    // Offscreen render of the surface into `target` (already bound and cleared).
+    void renderOffscreen(const Scene& scene, int width, int height, const std::filesystem::path& obj, bool debug) {
+        const GpuMesh& gpu = prepare(scene, static_cast<double>(width) / height, obj, debug, false);
+        drawMesh(gpu);
+        glUseProgram(0);
+    }
+
+    void bindAndClear(RenderTarget& target, const Scene& scene) {
+        glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer.id());
+        std::array<GLenum, 4> buffers{GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2,
+                                      GL_COLOR_ATTACHMENT3};
+        glDrawBuffers(target.color_count, buffers.data());
+        glViewport(0, 0, target.width, target.height);
+        glDisable(GL_SCISSOR_TEST);
+        glDepthMask(GL_TRUE);
+        const std::array<GLfloat, 4> background{static_cast<float>(scene.background.x),
+                                                static_cast<float>(scene.background.y),
+                                                static_cast<float>(scene.background.z), 1.0f};
+        const std::array<GLfloat, 4> empty{0.0f, 0.0f, 0.0f, 0.0f};
+        glClearBufferfv(GL_COLOR, 0, background.data());
+        for (int i = 1; i < target.color_count; ++i) glClearBufferfv(GL_COLOR, i, empty.data());
+        const GLfloat far_depth = 1.0f;
+        glClearBufferfv(GL_DEPTH, 0, &far_depth);
+    }
+};
+
+Renderer::Renderer(std::filesystem::path shader_dir) : impl_(std::make_unique<Impl>(std::move(shader_dir))) {}
+Renderer::~Renderer() = default;
+Renderer::Renderer(Renderer&&) noexcept = default;
+Renderer& Renderer::operator=(Renderer&&) noexcept = default;
+
+void Renderer::draw(const Scene& scene, const Viewport& viewport, const std::filesystem::path& resolved_obj) {
+    if (viewport.width < 1 || viewport.height < 1)
+        throw std::invalid_argument("draw: viewport " + std::to_string(viewport.width) + "x" +
+                                    std::to_string(viewport.height) + " must be at least 1x1");
+    const SavedState saved;
+    glViewport(viewport.x, viewport.y, viewport.width, viewport.height);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(viewport.x, viewport.y, viewport.width, viewport.height);
+    glClearColor(static_cast<float>(scene.background.x), static_cast<float>(scene.background.y),
+                 static_cast<float>(scene.background.z), 1.0f);
+    glDepthMask(GL_TRUE);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    const double aspect = static_cast<double>(viewport.width) / viewport.height;
+    try {
+        const GpuMesh& gpu = impl_->prepare(scene, aspect, resolved_obj, false, false);
+        Impl::drawMesh(gpu);
+        if (impl_->options.draw_light_markers) impl_->drawMarkers(scene, aspect);
+    } catch (const gl::ShaderError& e) {
+        // renderer.h: a program that fails to build never throws out of draw(); the picture keeps the
+        // background and the message waits in lastShaderError().
+        impl_->last_shader_error = e.what();
+    }
+}
+
+Image Renderer::renderImage(const Scene& scene, int width, int height, const std::filesystem::path& resolved_obj) {
+    requireSize(width, height);
+    const SavedState saved;
+    const SavedFramebuffer saved_framebuffer;
+    ensureTarget(impl_->image_target, width, height, 1);
+    impl_->bindAndClear(*impl_->image_target, scene);
+    impl_->renderOffscreen(scene, width, height, resolved_obj, false);
+    return readAttachment(0, width, height);
+}
+
+DebugImages Renderer::renderDebug(const Scene& scene, int width, int height, const std::filesystem::path& resolved_obj) {
+    requireSize(width, height);
+    const SavedState saved;
+    const SavedFramebuffer saved_framebuffer;
+    ensureTarget(impl_->debug_target, width, height, 4);
+    impl_->bindAndClear(*impl_->debug_target, scene);
+    impl_->renderOffscreen(scene, width, height, resolved_obj, true);
+    DebugImages images;
+    images.color = readAttachment(0, width, height);
+    images.relative_position = readAttachment(1, width, height);
+    images.normal = readAttachment(2, width, height);
+    images.polygon = readAttachment(3, width, height);
+    // Camera-relative to world, in double: a float sum on the GPU would lose the eye's low bits twice.
+    images.position = images.relative_position;
+    const Vec3& eye = scene.camera.eye;
+    for (glm::vec4& p : images.position.pixels)
+        if (p.w != 0.0f) p = glm::vec4(glm::vec3(Vec3(p.x, p.y, p.z) + eye), p.w);
+    return images;
+}
+
+std::vector<VertexLighting> Renderer::captureVertexLighting(const Scene& scene,
+                                                            const std::filesystem::path& resolved_obj) {
+    if (scene.shading == ShadingModel::Phong)
+        throw std::invalid_argument("captureVertexLighting: Phong shading lights per pixel, not per vertex");
+    const SavedState saved;
+    const GpuMesh& gpu = impl_->prepare(scene, 1.0, resolved_obj, false, true);
+    const auto floats = static_cast<std::size_t>(gpu.vertex_count) * gl::kCapturedFloatsPerVertex;
+    gl::Buffer captured = gl::Buffer::create();
+    captured.setData(GL_TRANSFORM_FEEDBACK_BUFFER, std::vector<std::byte>(floats * sizeof(float)), GL_STREAM_READ);
+    glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, captured.id());
+    glEnable(GL_RASTERIZER_DISCARD);
+    glBindVertexArray(gpu.vertex_array.id());
+    glBeginTransformFeedback(GL_POINTS);
+    // Points over the vertex buffer itself (no index buffer): every vertex exactly once, in order.
+    glDrawArrays(GL_POINTS, 0, gpu.vertex_count);
+    glEndTransformFeedback();
+    glBindVertexArray(0);
+    glDisable(GL_RASTERIZER_DISCARD);
+    glUseProgram(0);
+    std::vector<float> values(floats);
+    glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, captured.id());
+    glGetBufferSubData(GL_TRANSFORM_FEEDBACK_BUFFER, 0, static_cast<GLsizeiptr>(floats * sizeof(float)), values.data());
+    glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, 0);
+
+    std::vector<VertexLighting> result(static_cast<std::size_t>(gpu.vertex_count));
+    const Vec3& eye = scene.camera.eye;
+    for (std::size_t i = 0; i < result.size(); ++i) {
+        const float* v = values.data() + i * gl::kCapturedFloatsPerVertex;
+        result[i].position = Vec3(v[0], v[1], v[2]) + eye;
+        result[i].normal = Vec3(v[3], v[4], v[5]);
+        result[i].color = Vec3(v[6], v[7], v[8]);
+    }
+    return result;
+}
+
+RenderOptions& Renderer::options() { return impl_->options; }
+const DrawStats& Renderer::stats() const { return impl_->stats; }
+
+bool Renderer::reloadShadersFromDisk() {
+    if (impl_->shader_dir.empty()) {
+        impl_->last_shader_error = "reloadShadersFromDisk: the renderer uses the embedded shaders (no shader_dir)";
+        return false;
+    }
+    try {
+        gl::ShaderLibrary library = gl::ShaderLibrary::fromDirectory(impl_->shader_dir);
+        const gl::VariantKey probe = impl_->last_key.value_or(gl::VariantKey{});
+        const bool ok = impl_->programs.reload(std::move(library), probe, impl_->last_shader_error);
+        impl_->stats.programs_compiled = impl_->programs.stats().compiles;
+        impl_->stats.last_compile_ms = impl_->programs.stats().last_compile_ms;
+        return ok;
+    } catch (const std::exception& e) {
+        impl_->last_shader_error = e.what();
+        return false;
+    }
+}
+
+const std::string& Renderer::lastShaderError() const { return impl_->last_shader_error; }
+
+std::string Renderer::glRendererString() {
+    const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    const auto* version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+    return std::string(renderer ? renderer : "?") + " / " + (version ? version : "?");
+}
+
+}  // namespace shadelab

@@ -1,1 +1,205 @@
-// placeholder: to be written
+// shader_variant.cpp — variant keys, their #defines, shader libraries and stage assembly.
+#include "gl/shader_variant.h"
+
+#include "shadelab/embedded_shaders.h"
+#include "shadelab/gl_interface.h"
+
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+namespace shadelab::gl {
+
+VariantKey VariantKey::normalized() const {
+    VariantKey k = *this;
+    // Capture only exists for the vertex-lit pipelines.
+    if (k.shading == ShadingModel::Phong) k.capture_vertices = false;
+    if (k.generic) {
+        // Everything below is a uniform in the generic program; only the structure stays in the key.
+        const VariantKey structural{.shading = k.shading,
+                                    .model = LightingModel::Phong,
+                                    .specular_approx = SpecularApprox::Pow,
+                                    .energy_normalized = false,
+                                    .attenuation = false,
+                                    .ambient = false,
+                                    .diffuse = false,
+                                    .specular = false,
+                                    .directional_lights = 0,
+                                    .point_lights = 0,
+                                    .spot_lights = 0,
+                                    .generic = true,
+                                    .debug_outputs = k.debug_outputs,
+                                    .capture_vertices = k.capture_vertices};
+        return structural;
+    }
+    if (!k.specular) {
+        k.model = LightingModel::Phong;
+        k.specular_approx = SpecularApprox::Pow;
+        k.energy_normalized = false;
+    }
+    if (k.point_lights == 0 && k.spot_lights == 0) k.attenuation = false;
+    return k;
+}
+
+std::uint32_t VariantKey::bits() const {
+    const VariantKey k = normalized();
+    auto count = [](int n) {
+        if (n < 0 || n > gl_interface::kMaxLights)
+            throw std::invalid_argument("VariantKey: a light count must be in 0.." +
+                                        std::to_string(gl_interface::kMaxLights) + ", got " + std::to_string(n));
+        return static_cast<std::uint32_t>(n);
+    };
+    std::uint32_t b = 0;
+    b |= static_cast<std::uint32_t>(k.shading);                 // bits 0-1
+    b |= static_cast<std::uint32_t>(k.model) << 2;              // bit 2
+    b |= static_cast<std::uint32_t>(k.specular_approx) << 3;    // bits 3-4
+    b |= std::uint32_t{k.energy_normalized} << 5;
+    b |= std::uint32_t{k.attenuation} << 6;
+    b |= std::uint32_t{k.ambient} << 7;
+    b |= std::uint32_t{k.diffuse} << 8;
+    b |= std::uint32_t{k.specular} << 9;
+    b |= count(k.directional_lights) << 10;                     // bits 10-14
+    b |= count(k.point_lights) << 15;                           // bits 15-19
+    b |= count(k.spot_lights) << 20;                            // bits 20-24
+    b |= std::uint32_t{k.generic} << 25;
+    b |= std::uint32_t{k.debug_outputs} << 26;
+    b |= std::uint32_t{k.capture_vertices} << 27;
+    return b;
+}
+
+std::string VariantKey::describe() const {
+    const VariantKey k = normalized();
+    std::ostringstream out;
+    out << toString(k.shading);
+    if (k.generic) {
+        out << " generic";
+    } else {
+        if (k.specular) {
+            out << "/" << toString(k.model);
+            if (k.specular_approx != SpecularApprox::Pow) out << " " << toString(k.specular_approx);
+            if (k.energy_normalized) out << " normalized";
+        } else {
+            out << " no-specular";
+        }
+        out << " D" << k.directional_lights << " P" << k.point_lights << " S" << k.spot_lights;
+        if (k.attenuation) out << " att";
+        if (!k.ambient) out << " no-ambient";
+        if (!k.diffuse) out << " no-diffuse";
+    }
+    if (k.debug_outputs) out << " debug";
+    if (k.capture_vertices) out << " capture";
+    return out.str();
+}
+
+std::string variantDefines(const VariantKey& key) {
+    const VariantKey k = key.normalized();
+    std::ostringstream out;
+    auto define = [&out](const char* name, long value) { out << "#define " << name << " " << value << "\n"; };
+    define("SHADING_FLAT", k.shading == ShadingModel::Flat);
+    define("SHADING_GOURAUD", k.shading == ShadingModel::Gouraud);
+    define("SHADING_PHONG", k.shading == ShadingModel::Phong);
+    define("MODEL_BLINN_PHONG", k.model == LightingModel::BlinnPhong);
+    define("SPECULAR_APPROX", static_cast<long>(k.specular_approx));  // lighting.glsl's SPECULAR_APPROX_*
+    define("ENERGY_NORMALIZED", k.energy_normalized);
+    define("HAS_ATTENUATION", k.attenuation);
+    define("HAS_AMBIENT", k.ambient);
+    define("HAS_DIFFUSE", k.diffuse);
+    define("HAS_SPECULAR", k.specular);
+    define("NUM_DIR_LIGHTS", k.directional_lights);
+    define("NUM_POINT_LIGHTS", k.point_lights);
+    define("NUM_SPOT_LIGHTS", k.spot_lights);
+    define("GENERIC", k.generic);
+    define("DEBUG_OUTPUTS", k.debug_outputs);
+    define("CAPTURE_VERTICES", k.capture_vertices);
+    return out.str();
+}
+
+ShaderLibrary ShaderLibrary::embedded() {
+    ShaderLibrary library;
+    library.origin_ = "embedded";
+    for (const EmbeddedShaderFile& file : embeddedShaderFiles())
+        library.files_.emplace(std::string(file.name), std::string(file.text));
+    return library;
+}
+
+ShaderLibrary ShaderLibrary::fromDirectory(const std::filesystem::path& directory) {
+    ShaderLibrary library;
+    library.origin_ = directory.string();
+    for (const EmbeddedShaderFile& file : embeddedShaderFiles()) {
+        const std::filesystem::path path = directory / std::string(file.name);
+        std::ifstream in(path, std::ios::binary);
+        if (!in) throw std::runtime_error("shader file " + path.string() + ": cannot be opened");
+        std::ostringstream text;
+        text << in.rdbuf();
+        if (in.bad()) throw std::runtime_error("shader file " + path.string() + ": read error");
+        library.files_.emplace(std::string(file.name), text.str());
+    }
+    return library;
+}
+
+const std::string& ShaderLibrary::text(std::string_view name) const {
+    const auto it = files_.find(name);
+    if (it == files_.end())
+        throw std::runtime_error("shader library (" + origin_ + ") has no file '" + std::string(name) + "'");
+    return it->second;
+}
+
+namespace {
+
+// The file name of an `#include "name"` line, or empty if the line is something else.
+std::string includedName(const std::string& line) {
+    std::size_t i = line.find_first_not_of(" \t");
+    if (i == std::string::npos || line.compare(i, 8, "#include") != 0) return {};
+    const std::size_t open = line.find('"', i + 8);
+    const std::size_t close = open == std::string::npos ? open : line.find('"', open + 1);
+    if (close == std::string::npos) return {};
+    return line.substr(open + 1, close - open - 1);
+}
+
+class StageAssembler {
+public:
+    explicit StageAssembler(const ShaderLibrary& library) : library_(library) {}
+
+    void append(std::string_view file_name, std::string& out, std::vector<std::string>& file_names) {
+        const int number = static_cast<int>(file_names.size());
+        file_names.emplace_back(file_name);
+        included_.emplace(file_name);
+        // GLSL 4.10 §3.4: after "#line L S" the next line is line L of source string S.
+        out += "#line 1 " + std::to_string(number) + "\n";
+        std::istringstream lines(library_.text(file_name));
+        std::string line;
+        int line_number = 0;
+        while (std::getline(lines, line)) {
+            ++line_number;
+            const std::string include = includedName(line);
+            if (include.empty()) {
+                out += line;
+                out += '\n';
+                continue;
+            }
+            if (!included_.contains(include)) append(include, out, file_names);
+            out += "#line " + std::to_string(line_number + 1) + " " + std::to_string(number) + "\n";
+        }
+    }
+
+private:
+    const ShaderLibrary& library_;
+    std::set<std::string, std::less<>> included_;
+};
+
+}  // namespace
+
+ShaderSource assembleStage(const ShaderLibrary& library, std::string_view main_file, const std::string& defines,
+                           const std::string& label) {
+    ShaderSource source;
+    source.label = label;
+    source.file_names.push_back("<variant defines>");
+    // The version line must come first; the defines follow it, still in source string 0.
+    source.text = "#version 410 core\n" + defines;
+    StageAssembler(library).append(main_file, source.text, source.file_names);
+    return source;
+}
+
+}  // namespace shadelab::gl

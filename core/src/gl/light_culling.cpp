@@ -1,0 +1,114 @@
+// light_culling.cpp — the conservative per-light bound of light_culling.h.
+#include "gl/light_culling.h"
+
+#include "shadelab/camera.h"
+#include "shadelab/gl_interface.h"
+#include "shadelab/reference.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+namespace shadelab::gl {
+namespace {
+
+bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+double maxComponent(const Vec3& v) { return std::max({v.x, v.y, v.z}); }
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// The largest factor cos(angle)^exponent of a spot light over a sphere, 0 when the sphere is outside
+// the cone, 1 when the light is inside the sphere (every direction is possible).
+double spotConeBound(const Light& light, const BoundingSphere& sphere) {
+    const Vec3 to_centre = sphere.center - light.position;
+    const double distance = glm::length(to_centre);
+    if (!(distance > sphere.radius)) return 1.0;
+    const Vec3 axis = glm::normalize(light.direction);
+    const double cos_to_centre = std::clamp(glm::dot(to_centre / distance, axis), -1.0, 1.0);
+    const double angle_to_centre = std::acos(cos_to_centre);
+    const double angular_radius = std::asin(std::min(sphere.radius / distance, 1.0));
+    // 1e-9 rad of slack so a sphere that just touches the cone is never rounded out of it.
+    const double nearest_angle = std::max(0.0, angle_to_centre - angular_radius - 1e-9);
+    const double cutoff = light.cutoff_deg * (std::numbers::pi / 180.0);
+    if (nearest_angle > cutoff) return 0.0;
+    if (light.exponent == 0.0) return 1.0;
+    return std::pow(std::max(std::cos(nearest_angle), 0.0), light.exponent);
+}
+
+}  // namespace
+
+bool lightCanContribute(const Light& light) {
+    if (!light.enabled || !finite(light.color)) return false;
+    const bool needs_direction = light.type != LightType::Point;
+    if (needs_direction && (!finite(light.direction) || glm::length(light.direction) == 0.0)) return false;
+    if (light.type == LightType::Directional) return true;
+    const Attenuation& a = light.attenuation;
+    if (!finite(light.position) || !std::isfinite(a.constant) || !std::isfinite(a.linear) ||
+        !std::isfinite(a.quadratic))
+        return false;
+    if (light.type == LightType::Spot) {
+        const bool valid_cutoff = light.cutoff_deg > 0.0 && light.cutoff_deg <= 90.0;
+        const bool valid_exponent = light.exponent >= 0.0 && std::isfinite(light.exponent);
+        const bool valid_soft_edge = light.soft_edge_deg >= 0.0 && light.soft_edge_deg <= light.cutoff_deg;
+        if (!valid_cutoff || !valid_exponent || !valid_soft_edge) return false;
+    }
+    return true;
+}
+
+BoundingSphere worldBoundingSphere(const BoundingSphere& object, const Transform& transform) {
+    // Model = T * Rz * Ry * Rx * S: the rotations keep lengths, so the largest stretch is max |scale|.
+    const Vec3& s = transform.scale;
+    const double stretch = std::max({std::abs(s.x), std::abs(s.y), std::abs(s.z)});
+    const glm::dmat4 model = modelMatrix(transform);
+    const glm::dvec4 centre = model * glm::dvec4(object.center, 1.0);
+    return {Vec3(centre), object.radius * stretch};
+}
+
+double maxContribution(const Scene& scene, const Light& light, const BoundingSphere& sphere) {
+    const Terms& terms = scene.options.terms;
+    const Material& m = scene.material;
+    const double energy = scene.options.energy_normalized ? energyNormalization(scene.model, m.shininess) : 1.0;
+    Vec3 response{0.0};
+    if (terms.diffuse) response += glm::max(m.diffuse, Vec3{0.0});
+    if (terms.specular) response += glm::max(m.specular, Vec3{0.0}) * energy;
+    const double reach = maxComponent(glm::max(light.color, Vec3{0.0}) * response);
+    if (light.type == LightType::Directional) return reach;
+
+    const Attenuation& a = light.attenuation;
+    if (a.constant < 0.0 || a.linear < 0.0 || a.quadratic < 0.0) return kInfinity;
+    const double nearest = std::max(0.0, glm::length(light.position - sphere.center) - sphere.radius);
+    const double attenuation = attenuationAt(a, nearest);
+    if (!(attenuation > 0.0)) return kInfinity;
+    const double cone = light.type == LightType::Spot ? spotConeBound(light, sphere) : 1.0;
+    return reach / attenuation * cone;
+}
+
+LightCulling selectLights(const Scene& scene, const BoundingSphere& world_sphere, bool cull) {
+    LightCulling result;
+    int contributing = 0;
+    for (const Light& light : scene.lights) contributing += lightCanContribute(light) ? 1 : 0;
+    if (contributing > gl_interface::kMaxLights)
+        throw std::invalid_argument("scene.lights: " + std::to_string(contributing) +
+                                    " enabled lights, the renderer draws at most " +
+                                    std::to_string(gl_interface::kMaxLights));
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        const Light& light = scene.lights[i];
+        if (!lightCanContribute(light)) continue;
+        if (cull && maxContribution(scene, light, world_sphere) < kCullThreshold) {
+            ++result.culled;
+            continue;
+        }
+        switch (light.type) {
+            case LightType::Directional: result.selection.directional.push_back(i); break;
+            case LightType::Point: result.selection.point.push_back(i); break;
+            case LightType::Spot: result.selection.spot.push_back(i); break;
+        }
+    }
+    return result;
+}
+
+}  // namespace shadelab::gl

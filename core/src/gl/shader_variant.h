@@ -1,0 +1,77 @@
+// shader_variant.h — variant keys, the #defines they become, and the sources they are built from.
+//
+// One source per stage (surface.vert, surface.frag) plus shared chunks pulled in with
+// `#include "name"` lines (interface.glsl, lights.glsl, lighting.glsl). A VariantKey (Filament's
+// Variant bits) says which features a program has; variantDefines() turns it into the #define block
+// inserted right after `#version 410 core`, and assembleStage() joins the chunks with `#line`
+// directives so the driver's "string:line" positions map back to file names.
+#pragma once
+
+#include "gl/gl_objects.h"
+#include "shadelab/scene.h"
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <string_view>
+
+namespace shadelab::gl {
+
+// What one surface program does. Two keys compile to the same program exactly when they are equal
+// after normalized() (which also is what bits() packs).
+struct VariantKey {
+    ShadingModel shading = ShadingModel::Phong;
+    LightingModel model = LightingModel::BlinnPhong;
+    SpecularApprox specular_approx = SpecularApprox::Pow;
+    bool energy_normalized = false;
+    bool attenuation = false;   // some point or spot light has A(d) != 1
+    bool ambient = true;        // the term exists (toggled on and I_a k_a != 0)
+    bool diffuse = true;        // toggled on and k_d != 0
+    bool specular = true;       // toggled on and k_s != 0
+    int directional_lights = 0; // lights of each kind in the program's loops (0..kMaxLights in total)
+    int point_lights = 0;
+    int spot_lights = 0;
+    bool generic = false;       // all features; model, approximation, terms and counts are uniforms
+    bool debug_outputs = false; // MRT: colour, position, normal, polygon id
+    bool capture_vertices = false;  // transform feedback of the vertex stage's lighting (flat/Gouraud)
+
+    // The key with every field the program does not depend on reset: a generic key keeps only
+    // shading, generic, debug_outputs and capture_vertices; a key without specular drops the model,
+    // approximation and normalisation; without point/spot lights it drops attenuation.
+    VariantKey normalized() const;
+    // Unique packing of normalized() (28 bits used), the cache's index.
+    std::uint32_t bits() const;
+    // Human-readable, e.g. "phong/blinn-phong pow D1 P1 S0 att" or "gouraud generic debug".
+    std::string describe() const;
+    bool operator==(const VariantKey&) const = default;
+};
+
+// The #define block for `key` (every switch defined, 0 or 1, so a misspelt name in an #if is an error).
+std::string variantDefines(const VariantKey& key);
+
+// GLSL files by name, either the ones embedded at build time or a copy read from a folder.
+class ShaderLibrary {
+public:
+    static ShaderLibrary embedded();
+    // Reads every file embedded at build time from `directory` instead (the same names). Throws
+    // std::runtime_error naming the file that is missing or unreadable.
+    static ShaderLibrary fromDirectory(const std::filesystem::path& directory);
+    // The text of `name`; throws std::runtime_error if the library has no such file.
+    const std::string& text(std::string_view name) const;
+    const std::string& origin() const { return origin_; }  // "embedded" or the folder
+
+private:
+    std::map<std::string, std::string, std::less<>> files_;
+    std::string origin_;
+};
+
+// Joins `main_file` and its includes (each file at most once: a repeated #include is dropped, which
+// also rules out cycles; "#include" lines must stand alone) after
+// "#version 410 core" and `defines`. Source string 0 is the version + defines block ("<variant
+// defines>"), 1 the main file, 2.. the includes in first-use order. Throws std::runtime_error for an
+// include of an unknown file.
+ShaderSource assembleStage(const ShaderLibrary& library, std::string_view main_file, const std::string& defines,
+                           const std::string& label);
+
+}  // namespace shadelab::gl

@@ -1,0 +1,104 @@
+// uniform_blocks.cpp — fills the std140 mirrors from a Scene, in double until the last step.
+#include "gl/uniform_blocks.h"
+
+#include "shadelab/camera.h"
+#include "shadelab/reference.h"
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/mat3x3.hpp>
+
+#include <cmath>
+#include <numbers>
+
+namespace shadelab::gl {
+namespace {
+
+glm::vec4 point4(const Vec3& v) { return {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z), 1.0f}; }
+glm::vec4 vector4(const Vec3& v) { return {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z), 0.0f}; }
+
+// Unit vector in double, 0 for a zero or non-finite one (the reference then drops the light: a zero
+// direction in the GPU gives n.l = 0 and no contribution either).
+Vec3 unitOrZero(const Vec3& v) {
+    const double length = std::hypot(v.x, v.y, v.z);
+    if (!(length > 0.0) || !std::isfinite(length)) return Vec3{0.0};
+    return v / length;
+}
+
+glm::vec4 attenuation4(const Attenuation& a) {
+    return {static_cast<float>(a.constant), static_cast<float>(a.linear), static_cast<float>(a.quadratic), 0.0f};
+}
+
+}  // namespace
+
+FrameBlock packFrame(const Scene& scene, double aspect, const LightSelection& lights) {
+    const glm::dmat4 model = modelMatrix(scene.transform);
+    const glm::dmat4 view = viewMatrix(scene.camera);
+    const glm::dmat4 projection = projectionMatrix(scene.camera, aspect);
+    const glm::dmat4 from_eye = glm::translate(glm::dmat4(1.0), scene.camera.eye);
+    const glm::dmat4 to_eye = glm::translate(glm::dmat4(1.0), -scene.camera.eye);
+    const glm::dmat3 normal = normalMatrix(model);
+
+    FrameBlock block{};
+    block.clip_from_relative = glm::mat4(projection * view * from_eye);
+    block.relative_from_object = glm::mat4(to_eye * model);
+    for (int c = 0; c < 3; ++c) block.normal_from_object[c] = vector4(normal[c]);
+    block.light_counts = {static_cast<int>(lights.directional.size()), static_cast<int>(lights.point.size()),
+                          static_cast<int>(lights.spot.size()), 0};
+    const Terms& terms = scene.options.terms;
+    block.modes = {scene.model == LightingModel::BlinnPhong ? 1 : 0, static_cast<int>(scene.options.specular_approx),
+                   scene.options.energy_normalized ? 1 : 0,
+                   (terms.ambient ? kTermAmbientBit : 0) | (terms.diffuse ? kTermDiffuseBit : 0) |
+                       (terms.specular ? kTermSpecularBit : 0)};
+    return block;
+}
+
+MaterialBlock packMaterial(const Scene& scene) {
+    const Material& m = scene.material;
+    MaterialBlock block{};
+    block.ambient_term = vector4(scene.options.terms.ambient ? scene.ambient_light * m.ambient : Vec3{0.0});
+    block.diffuse = vector4(m.diffuse);
+    block.specular = vector4(m.specular);
+    block.lobe = {static_cast<float>(m.shininess), static_cast<float>(energyNormalization(scene.model, m.shininess)),
+                  0.0f, 0.0f};
+    return block;
+}
+
+LightsBlock packLights(const Scene& scene, const LightSelection& lights) {
+    LightsBlock block{};
+    const Vec3& eye = scene.camera.eye;
+    for (std::size_t i = 0; i < lights.directional.size() && i < block.directional.size(); ++i) {
+        const Light& light = scene.lights[lights.directional[i]];
+        block.directional[i].to_light = vector4(-unitOrZero(light.direction));
+        block.directional[i].color = vector4(light.color);
+    }
+    for (std::size_t i = 0; i < lights.point.size() && i < block.point.size(); ++i) {
+        const Light& light = scene.lights[lights.point[i]];
+        block.point[i].position = point4(light.position - eye);
+        block.point[i].color = vector4(light.color);
+        block.point[i].attenuation = attenuation4(light.attenuation);
+    }
+    for (std::size_t i = 0; i < lights.spot.size() && i < block.spot.size(); ++i) {
+        const Light& light = scene.lights[lights.spot[i]];
+        SpotLightStd140& out = block.spot[i];
+        out.position = point4(light.position - eye);
+        out.color = vector4(light.color);
+        out.attenuation = attenuation4(light.attenuation);
+        out.axis = vector4(unitOrZero(light.direction));
+        constexpr double kRadiansPerDegree = std::numbers::pi / 180.0;
+        const float cos_cutoff = static_cast<float>(std::cos(light.cutoff_deg * kRadiansPerDegree));
+        const float cos_inner =
+            static_cast<float>(std::cos((light.cutoff_deg - light.soft_edge_deg) * kRadiansPerDegree));
+        // smoothstep(e0, e1, x) is undefined for e0 >= e1: an edge thinner than float resolution is
+        // drawn hard (the reference does the same at double resolution).
+        const bool soft = light.soft_edge_deg > 0.0 && cos_inner > cos_cutoff;
+        out.cone = {cos_cutoff, static_cast<float>(light.exponent), cos_inner, soft ? 1.0f : 0.0f};
+    }
+    return block;
+}
+
+bool modelMirrors(const Transform& transform) {
+    return glm::determinant(glm::dmat3(modelMatrix(transform))) < 0.0;
+}
+
+}  // namespace shadelab::gl

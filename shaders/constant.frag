@@ -1,1 +1,0 @@
-// placeholder: constant.frag (to be written)
