@@ -28,3 +28,7 @@ if(SHADELAB_BUILD_TESTS)
     enable_testing()
     add_subdirectory(tests)
 endif()
+if(SHADELAB_BUILD_FUZZ)
+    # The whole fuzz build is instrumented for coverage so libFuzzer sees inside the preset loader.
+    add_subdirectory(tests/fuzz)
+endif()

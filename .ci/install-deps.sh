@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages shadelab builds, runs and tests with. Safe to re-run: it asks apt only
+# for what is missing. Needs root (or sudo).
+set -euo pipefail
+
+packages=(
+    cmake ninja-build g++ clang pkg-config
+    libglm-dev nlohmann-json3-dev libtinyobjloader-dev libstb-dev libcli11-dev
+    libosmesa6-dev libgl-dev libopengl-dev libglfw3-dev libimgui-dev
+    libgtest-dev libgmock-dev libbenchmark-dev
+    libclang-rt-14-dev              # sanitizer and libFuzzer runtimes for clang
+    xvfb xauth xdotool x11-utils    # window tests
+    imagemagick                     # window-test screenshots (import) and checks
+    python3
+)
+
+missing=()
+for p in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]} == 0)); then
+    echo "install-deps: all ${#packages[@]} packages present"
+    exit 0
+fi
+
+sudo=""
+if [[ $(id -u) -ne 0 ]]; then sudo="sudo"; fi
+echo "install-deps: installing ${missing[*]}"
+$sudo apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,69 @@
+#include "shadelab/truth_image.h"
+
+#include "shadelab/camera.h"
+#include "shadelab/reference.h"
+
+#include <glm/mat4x4.hpp>
+#include <glm/matrix.hpp>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace shadelab {
+
+bool hasAnalyticTruth(const Scene& scene) {
+    return scene.mesh.shape == MeshShape::Sphere || scene.mesh.shape == MeshShape::Icosphere;
+}
+
+Image renderTruthImage(const Scene& scene, int width, int height) {
+    if (!hasAnalyticTruth(scene))
+        throw std::invalid_argument(std::string("renderTruthImage: no analytic surface for mesh shape \"") +
+                                    toString(scene.mesh.shape) + "\" (only sphere and icosphere)");
+    const glm::dmat4 model = modelMatrix(scene.transform);
+    const glm::dmat4 inv_model = glm::inverse(model);
+    const glm::dmat3 normal_matrix = normalMatrix(model);
+    const glm::dmat4 inv_view_proj =
+        glm::inverse(projectionMatrix(scene.camera, double(width) / double(height)) * viewMatrix(scene.camera));
+    const Vec3 eye = scene.camera.eye;
+
+    Image image;
+    image.width = width;
+    image.height = height;
+    image.pixels.resize(static_cast<std::size_t>(width) * height);
+    for (int row = 0; row < height; ++row) {
+        for (int x = 0; x < width; ++x) {
+            // Row 0 is the top of the picture; GL's window y runs bottom-up.
+            const double ndc_x = 2.0 * (x + 0.5) / width - 1.0;
+            const double ndc_y = 1.0 - 2.0 * (row + 0.5) / height;
+            glm::dvec4 far_point = inv_view_proj * glm::dvec4(ndc_x, ndc_y, 1.0, 1.0);
+            far_point /= far_point.w;
+            // The ray from the eye through the pixel, in object space, where the surface is the unit sphere.
+            const Vec3 origin = Vec3(inv_model * glm::dvec4(eye, 1.0));
+            const Vec3 dir = Vec3(inv_model * glm::dvec4(Vec3(far_point) - eye, 0.0));
+            const double a = glm::dot(dir, dir);
+            const double b = 2.0 * glm::dot(origin, dir);
+            const double c = glm::dot(origin, origin) - 1.0;
+            const double disc = b * b - 4.0 * a * c;
+            glm::vec4& out = image.at(x, row);
+            out = glm::vec4(glm::vec3(scene.background), 0.0f);
+            if (disc < 0.0 || a <= 0.0) continue;
+            // Numerically stable roots (avoids cancellation when b is large).
+            const double q = -0.5 * (b + std::copysign(std::sqrt(disc), b));
+            double t0 = q / a, t1 = c / q;
+            if (t0 > t1) std::swap(t0, t1);
+            // Nearest hit in front of the eye; t = 1 is the far plane.
+            const double t = t0 > 0.0 ? t0 : t1;
+            if (!(t > 0.0) || t > 1.0) continue;
+            const Vec3 object_point = origin + t * dir;
+            const Vec3 world_point = Vec3(model * glm::dvec4(object_point, 1.0));
+            // From inside the sphere we see the inside: light the face that points to the eye.
+            Vec3 world_normal = glm::normalize(normal_matrix * object_point);
+            if (glm::dot(world_normal, eye - world_point) < 0.0) world_normal = -world_normal;
+            const Vec3 color = shadeColor(scene, world_point, world_normal, eye);
+            out = glm::vec4(glm::vec3(color), 1.0f);
+        }
+    }
+    return image;
+}
+
+}  // namespace shadelab
