@@ -6,17 +6,27 @@
 //    It never crashes and never clamps silently. Unknown keys are reported in `warnings`.
 //  * savePreset is atomic: it writes "<path>.tmp-XXXX" in the same folder, flushes it, then renames it
 //    over `path`. A failed save leaves the previous file untouched and throws PresetError.
-//  * save(load(x)) reproduces every value exactly (doubles are written with round-trip precision).
+//  * save(load(x)) reproduces every value exactly (doubles are written with round-trip precision), and
+//    load(save(scene)) == scene for every scene that passes validation.
+//  * Messages have the form "<source>: <field path>: <what is wrong>, got <value>"; warnings carry the
+//    field path only. The full schema, ranges and defaults are in docs/presets.md.
 #pragma once
 
 #include "shadelab/scene.h"
 
+#include <cstdint>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace shadelab {
+
+// The schema version this build reads and writes ("shadelab": 1).
+inline constexpr int kPresetSchemaVersion = 1;
+
+// Preset files larger than this are refused before they are read.
+inline constexpr std::uintmax_t kMaxPresetFileBytes = 16u * 1024u * 1024u;
 
 class PresetError : public std::runtime_error {
 public:
@@ -34,8 +44,13 @@ LoadedPreset parsePreset(const std::string& json_text, const std::filesystem::pa
                          const std::string& source_name = "preset");
 LoadedPreset loadPreset(const std::filesystem::path& path);
 
-// Serialises every field (defaults included) as schema version 1.
+// Serialises every field (defaults included) as schema version 1, pretty-printed, keys in schema order.
+// Fields a light's type does not use (e.g. a point light's cutoff_deg), a built-in shape's obj_path and
+// an OBJ mesh's detail are written only when they differ from their defaults, so files stay tidy and
+// the explorer can still switch a light or mesh back without losing values. Throws PresetError when a
+// string is not valid UTF-8 (JSON cannot hold it).
 std::string presetToJson(const Scene& scene);
+// Atomic save (see the contract above). `path` may be a symlink: its target is replaced.
 void savePreset(const Scene& scene, const std::filesystem::path& path);
 
 // Validation shared with the UI: returns an empty string when valid, else the message (without a path

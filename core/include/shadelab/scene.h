@@ -92,7 +92,8 @@ enum class MeshShape { Sphere, Icosphere, Cube, Torus, Plane, Obj };
 struct MeshDesc {
     MeshShape shape = MeshShape::Sphere;
     // Sphere: stacks = detail, slices = 2*detail. Icosphere: subdivision level (0..7).
-    // Torus: rings = detail, sides = detail/2. Cube and plane: subdivisions per edge.
+    // Torus: rings = detail, sides = max(3, detail/2). Cube and plane: subdivisions per edge.
+    // Valid ranges: detailRange() in mesh.h.
     int detail = 32;
     std::string obj_path;  // MeshShape::Obj only; as written in the preset (relative or absolute)
     bool operator==(const MeshDesc&) const = default;
