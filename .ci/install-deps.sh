@@ -11,6 +11,8 @@ packages=(
     libclang-rt-14-dev              # sanitizer and libFuzzer runtimes for clang
     xvfb xauth xdotool x11-utils    # window tests
     imagemagick                     # window-test screenshots (import) and checks
+    fonts-dejavu-core               # contact-sheet labels
+    gnuplot-nox                     # .ci/bench-plot.sh
     python3
 )
 
