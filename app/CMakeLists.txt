@@ -15,9 +15,52 @@ if(SHADELAB_BUILD_APP)
     target_include_directories(shadelab_imgui_backends PUBLIC /usr/include/imgui/backends)
     target_link_libraries(shadelab_imgui_backends PUBLIC shadelab::imgui glfw OpenGL::OpenGL)
 
+    add_subdirectory(instruments)  # teaching instruments (instr): library shadelab_instruments
+
+    # --- explorer (app) ---
+    # The explorer's logic without a UI: slider mappings, documents and recent files, camera gestures,
+    # shortcuts, edit checks, example discovery. Unit tested by shadelab_app_tests (tests/test_app_*).
+    add_library(shadelab_app_logic STATIC
+        slider_mappings.cpp
+        document.cpp
+        camera_control.cpp
+        shortcuts.cpp
+        edit_checks.cpp
+        example_files.cpp
+    )
+    target_include_directories(shadelab_app_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+    # glfw only for its key codes (shortcuts.cpp); nothing in this library opens a window.
+    target_link_libraries(shadelab_app_logic PUBLIC shadelab_cpu glfw
+                                             PRIVATE nlohmann_json::nlohmann_json shadelab_warnings)
+    target_compile_definitions(shadelab_app_logic PRIVATE SHADELAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+
+    # The platform layer (GLFW window, ImGui backends) and the UI that edits a Scene.
     add_executable(shadelab
         explorer_main.cpp
+        explorer_app.cpp
+        panel.cpp
+        dialogs.cpp
+        glfw_window.cpp
+        headless_fallback.cpp
     )
-    target_link_libraries(shadelab PRIVATE shadelab_gl shadelab_imgui_backends glfw OpenGL::OpenGL
-                                           CLI11::CLI11 shadelab_warnings)
+    target_link_libraries(shadelab PRIVATE shadelab_app_logic shadelab_gl shadelab_imgui_backends glfw
+                                           OpenGL::OpenGL CLI11::CLI11 shadelab_warnings)
+    # The headless fallback runs the sibling shadelab-render, so build it with the explorer.
+    add_dependencies(shadelab shadelab-render)
+    # --- end explorer (app) ---
+endif()
+
+if(SHADELAB_BUILD_BENCH)
+    # --- bench (perf) ---
+    add_executable(shadelab-bench
+        bench/bench_main.cpp
+        bench/bench_grid.cpp
+        bench/frame_timing.cpp
+        bench/grid_run.cpp
+        bench/targets.cpp
+        bench/reference_bench.cpp)
+    target_include_directories(shadelab-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(shadelab-bench PRIVATE shadelab_gl shadelab_osmesa CLI11::CLI11 benchmark::benchmark
+                                                 shadelab_warnings)
+    # --- end bench (perf) ---
 endif()

@@ -17,6 +17,8 @@ add_executable(shadelab_cpu_tests
     test_mesh.cpp
 )
 target_link_libraries(shadelab_cpu_tests PRIVATE shadelab_cpu GTest::gtest_main shadelab_warnings)
+# --- presets: test_preset.cpp reads JSON itself to check that saving keeps every value ---
+target_link_libraries(shadelab_cpu_tests PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(shadelab_cpu_tests PRIVATE
     SHADELAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     SHADELAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
@@ -34,3 +36,130 @@ target_compile_definitions(shadelab_gl_tests PRIVATE
     SHADELAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     SHADELAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 gtest_discover_tests(shadelab_gl_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
+
+# --- stress tier (stress) ---
+# CPU: 10^6 reference evaluations, and a child process SIGKILLed while it saves presets.
+add_executable(shadelab_stress_tests
+    test_stress_reference.cpp
+    test_save_kill.cpp
+)
+target_link_libraries(shadelab_stress_tests PRIVATE shadelab_cpu GTest::gtest_main shadelab_warnings)
+gtest_discover_tests(shadelab_stress_tests PROPERTIES LABELS stress DISCOVERY_TIMEOUT 60)
+# GPU: >= 10^3 small renders of random and adversarial scenes through every pipeline, the
+# float-vs-double table, bad OBJ files through the Renderer.
+add_executable(shadelab_stress_gpu_tests
+    test_stress_gpu.cpp
+    test_float_vs_double.cpp
+    test_bad_obj_render.cpp
+)
+target_link_libraries(shadelab_stress_gpu_tests PRIVATE shadelab_gl shadelab_osmesa shadelab_shaders
+                                                        GTest::gtest_main shadelab_warnings)
+target_include_directories(shadelab_stress_gpu_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
+target_compile_definitions(shadelab_stress_gpu_tests PRIVATE SHADELAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(shadelab_stress_gpu_tests PROPERTIES LABELS stress TIMEOUT 600 DISCOVERY_TIMEOUT 60)
+# Every input the preset fuzzer ever found (tests/fuzz/corpus_regressions/) replayed through
+# parsePreset: the cpu tier, so it runs without clang or libFuzzer.
+add_executable(shadelab_fuzz_regression_tests test_fuzz_regressions.cpp)
+target_link_libraries(shadelab_fuzz_regression_tests PRIVATE shadelab_cpu GTest::gtest_main shadelab_warnings)
+target_compile_definitions(shadelab_fuzz_regression_tests PRIVATE
+    SHADELAB_FUZZ_REGRESSIONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus_regressions"
+    SHADELAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+gtest_discover_tests(shadelab_fuzz_regression_tests PROPERTIES LABELS cpu DISCOVERY_TIMEOUT 60)
+
+# --- app (explorer) ---
+# Unit tests of the explorer's logic without a UI (cpu tier), and the real explorer under Xvfb driven
+# by xdotool (window tier, tests/window/run_window_tests.sh; skipped with code 77 where Xvfb or xdotool
+# is missing).
+if(TARGET shadelab_app_logic)
+    add_executable(shadelab_app_tests
+        test_app_slider_mappings.cpp
+        test_app_document.cpp
+        test_app_camera_control.cpp
+        test_app_shortcuts.cpp
+        test_app_edit_checks.cpp
+        test_app_example_files.cpp
+    )
+    target_link_libraries(shadelab_app_tests PRIVATE shadelab_app_logic shadelab_cpu GTest::gtest_main shadelab_warnings)
+    target_compile_definitions(shadelab_app_tests PRIVATE SHADELAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+    # Named "app.<Suite>.<Test>" (run them with: ctest -R "^app[.]"), in the cpu tier.
+    gtest_discover_tests(shadelab_app_tests TEST_PREFIX "app." PROPERTIES LABELS cpu DISCOVERY_TIMEOUT 60)
+
+    # Checks the window tests' screenshots (reads PNGs with shadelab::readPng).
+    add_executable(shadelab_screenshot_check window/screenshot_check.cpp)
+    target_link_libraries(shadelab_screenshot_check PRIVATE shadelab_cpu shadelab_warnings)
+
+    foreach(window_test IN ITEMS startup controls)
+        add_test(NAME window.${window_test}
+                 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/run_window_tests.sh ${window_test}
+                         $<TARGET_FILE:shadelab> $<TARGET_FILE:shadelab_screenshot_check>
+                         ${CMAKE_CURRENT_SOURCE_DIR}/window/data)
+        set_tests_properties(window.${window_test} PROPERTIES LABELS window SKIP_RETURN_CODE 77 TIMEOUT 300)
+    endforeach()
+endif()
+# --- end app (explorer) ---
+
+# --- contact sheets (sheet) ---
+# Sweep parsing, path application, layout and labels run in the cpu tier with the other core tests; the
+# gl tier checks every cell of a sheet against single renders, in-process and through shadelab-render.
+# Both need the label font from fonts-dejavu-core.
+target_sources(shadelab_cpu_tests PRIVATE test_contact_sheet.cpp)
+
+add_executable(shadelab_contact_sheet_gl_tests test_gl_contact_sheet.cpp)
+target_link_libraries(shadelab_contact_sheet_gl_tests PRIVATE shadelab_gl shadelab_osmesa GTest::gtest_main
+                                                              shadelab_warnings)
+target_compile_definitions(shadelab_contact_sheet_gl_tests PRIVATE
+    SHADELAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
+    SHADELAB_RENDER_EXE="$<TARGET_FILE:shadelab-render>")
+add_dependencies(shadelab_contact_sheet_gl_tests shadelab-render)
+gtest_discover_tests(shadelab_contact_sheet_gl_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
+# --- end contact sheets (sheet) ---
+
+# --- instruments (instr) ---
+# The teaching instruments' core logic (issue 6): probe numbers against the reference, plot samples,
+# GLSL/C++ export, lecture sequence, challenge score. cpu tier.
+#
+# "Copy as C++" is tested by compiling its output: shadelab_code_export_generator writes exportCpp()
+# of an awkward scene and of these presets into exported_scenes.cpp, compiled into the test below.
+set(SHADELAB_CODE_EXPORT_PRESETS
+    gold-sphere.json spot-on-plane.json attenuation-falloff.json obj-nonuniform-scale.json red-plastic.json
+    chrome-torus.json)
+list(TRANSFORM SHADELAB_CODE_EXPORT_PRESETS PREPEND ${PROJECT_SOURCE_DIR}/examples/ OUTPUT_VARIABLE
+     SHADELAB_CODE_EXPORT_PRESET_FILES)
+add_executable(shadelab_code_export_generator code_export/generate_exported_scenes.cpp)
+target_link_libraries(shadelab_code_export_generator PRIVATE shadelab_cpu shadelab_warnings)
+add_custom_command(
+    OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/exported_scenes.cpp
+    COMMAND shadelab_code_export_generator ${CMAKE_CURRENT_BINARY_DIR}/exported_scenes.cpp
+            ${PROJECT_SOURCE_DIR}/examples ${SHADELAB_CODE_EXPORT_PRESETS}
+    DEPENDS shadelab_code_export_generator ${SHADELAB_CODE_EXPORT_PRESET_FILES}
+    COMMENT "Exporting example scenes as C++ (exportCpp) to compile them into the tests"
+    VERBATIM)
+
+add_executable(shadelab_instrument_tests
+    test_probe.cpp
+    test_lobe.cpp
+    test_code_export.cpp
+    ${CMAKE_CURRENT_BINARY_DIR}/exported_scenes.cpp
+)
+target_include_directories(shadelab_instrument_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(shadelab_instrument_tests PRIVATE shadelab_cpu GTest::gtest_main shadelab_warnings)
+target_compile_definitions(shadelab_instrument_tests PRIVATE SHADELAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+gtest_discover_tests(shadelab_instrument_tests PROPERTIES LABELS cpu DISCOVERY_TIMEOUT 60)
+# gl tier: "copy as GLSL" compiles on OSMesa and its uniform initialisers hold the scene's values.
+add_executable(shadelab_instrument_gl_tests test_code_export_gl.cpp)
+target_link_libraries(shadelab_instrument_gl_tests PRIVATE shadelab_gl shadelab_osmesa GTest::gtest_main shadelab_warnings)
+target_include_directories(shadelab_instrument_gl_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
+target_compile_definitions(shadelab_instrument_gl_tests PRIVATE SHADELAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+gtest_discover_tests(shadelab_instrument_gl_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
+# --- end instruments (instr) ---
+
+# --- perf behaviour (perf) ---
+# What the renderer skips (issue 4), checked by behaviour, never by time (gl tier).
+add_executable(shadelab_gl_perf_tests
+    test_gl_perf_behaviour.cpp
+)
+target_link_libraries(shadelab_gl_perf_tests PRIVATE shadelab_gl shadelab_osmesa shadelab_shaders
+                                                     GTest::gtest_main shadelab_warnings)
+target_include_directories(shadelab_gl_perf_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
+gtest_discover_tests(shadelab_gl_perf_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
+# --- end perf behaviour (perf) ---

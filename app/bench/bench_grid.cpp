@@ -1,0 +1,102 @@
+// bench_grid.cpp — the benchmark scene and the grids of configurations (bench_grid.h).
+#include "bench/bench_grid.h"
+
+#include <cmath>
+
+namespace shadelab::bench {
+
+std::string GridConfig::name() const {
+    std::string n = std::string(toString(shading)) + " " + std::to_string(sphere_detail) + "x" +
+                    std::to_string(2 * sphere_detail) + " " + toString(model) + " L" + std::to_string(lights) +
+                    (specialize ? " spec" : " generic") + (cull ? " cull" : " nocull") + " " + toString(approx);
+    return n;
+}
+
+Scene gridScene(const GridConfig& c) {
+    Scene s;
+    s.name = c.name();
+    s.shading = c.shading;
+    s.model = c.model;
+    s.options.specular_approx = c.approx;
+    s.mesh = {MeshShape::Sphere, c.sphere_detail, {}};
+    s.material.ambient = {0.1, 0.1, 0.12};
+    s.material.diffuse = {0.55, 0.5, 0.45};
+    s.material.specular = {0.5, 0.5, 0.5};
+    s.material.shininess = 64.0;
+    s.ambient_light = {0.2, 0.2, 0.2};
+    s.camera.eye = {0.0, 0.0, 3.2};
+    s.background = {0.0, 0.0, 0.0};
+    const int near_lights = (c.lights + 1) / 2;
+    const int far_lights = c.lights / 2;
+    const double pi = std::acos(-1.0);
+    for (int i = 0; i < near_lights; ++i) {
+        Light l;
+        l.type = LightType::Point;
+        const double angle = 2.0 * pi * (i + 0.25) / near_lights;
+        l.position = {3.0 * std::cos(angle), 1.5 + 0.3 * i, 3.0 * std::sin(angle) + 1.0};
+        l.color = Vec3{1.6, 1.5, 1.4} / double(near_lights);
+        l.attenuation = {1.0, 0.09, 0.032};  // the classic range-50 triple
+        s.lights.push_back(l);
+    }
+    for (int i = 0; i < far_lights; ++i) {
+        Light l;
+        l.type = LightType::Point;
+        const double angle = 2.0 * pi * i / std::max(far_lights, 1);
+        l.position = {2000.0 * std::cos(angle), 5.0, 2000.0 * std::sin(angle)};
+        l.color = {1.0, 1.0, 1.0};
+        // At d = 1999, A = 128053: each adds at most 8.2e-6 to a channel, 60 of them 4.9e-4, below the
+        // culling budget of 1/510 (light_culling.h), so culling leaves them all out.
+        l.attenuation = {1.0, 0.09, 0.032};
+        s.lights.push_back(l);
+    }
+    return s;
+}
+
+std::vector<GridConfig> fullGrid() {
+    std::vector<GridConfig> grid;
+    for (ShadingModel shading : {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong})
+        for (int detail : {8, 16, 32, 64, 128})
+            for (LightingModel model : {LightingModel::Phong, LightingModel::BlinnPhong})
+                for (int lights : {1, 4, 16})
+                    for (bool specialize : {true, false})
+                        for (bool cull : {true, false})
+                            for (SpecularApprox approx :
+                                 {SpecularApprox::Pow, SpecularApprox::Schlick, SpecularApprox::SphericalGaussian})
+                                grid.push_back({shading, detail, model, lights, specialize, cull, approx});
+    return grid;
+}
+
+std::vector<GridConfig> sampledGrid() {
+    // Every shading x tessellation x model x light count with the default program (specialised, culled,
+    // exact pow); then, on two representative meshes, every program/culling/approximation choice.
+    std::vector<GridConfig> grid;
+    for (ShadingModel shading : {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong})
+        for (int detail : {8, 16, 32, 64, 128})
+            for (LightingModel model : {LightingModel::Phong, LightingModel::BlinnPhong})
+                for (int lights : {1, 4, 16}) grid.push_back({shading, detail, model, lights, true, true, SpecularApprox::Pow});
+    for (ShadingModel shading : {ShadingModel::Gouraud, ShadingModel::Phong})
+        for (int detail : {16, 64})
+            for (int lights : {1, 4, 16})
+                for (bool specialize : {true, false})
+                    for (bool cull : {true, false})
+                        for (SpecularApprox approx :
+                             {SpecularApprox::Pow, SpecularApprox::Schlick, SpecularApprox::SphericalGaussian}) {
+                            if (specialize && cull && approx == SpecularApprox::Pow) continue;  // already above
+                            grid.push_back({shading, detail, LightingModel::BlinnPhong, lights, specialize, cull, approx});
+                        }
+    return grid;
+}
+
+std::vector<GridConfig> quickGrid() {
+    std::vector<GridConfig> grid;
+    for (ShadingModel shading : {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong})
+        for (int detail : {8, 32, 128}) grid.push_back({shading, detail, LightingModel::BlinnPhong, 4, true, true, SpecularApprox::Pow});
+    for (bool specialize : {true, false})
+        for (bool cull : {true, false})
+            grid.push_back({ShadingModel::Phong, 32, LightingModel::Phong, 16, specialize, cull, SpecularApprox::Pow});
+    for (SpecularApprox approx : {SpecularApprox::Schlick, SpecularApprox::SphericalGaussian})
+        grid.push_back({ShadingModel::Phong, 64, LightingModel::BlinnPhong, 1, true, true, approx});
+    return grid;
+}
+
+}  // namespace shadelab::bench

@@ -1,0 +1,36 @@
+// bench_grid.h — the configurations shadelab-bench measures, and the scene each one renders.
+#pragma once
+
+#include "shadelab/scene.h"
+
+#include <string>
+#include <vector>
+
+namespace shadelab::bench {
+
+struct GridConfig {
+    ShadingModel shading = ShadingModel::Phong;
+    int sphere_detail = 32;  // UV sphere: detail stacks x 2*detail slices
+    LightingModel model = LightingModel::BlinnPhong;
+    int lights = 1;          // total point lights; half of them (rounded down) sit out of reach
+    bool specialize = true;
+    bool cull = true;
+    SpecularApprox approx = SpecularApprox::Pow;
+
+    std::string name() const;
+};
+
+// The benchmark scene for a configuration: a white-plastic-ish UV sphere of radius 1 at the origin,
+// seen from (0, 0, 3.2), shininess 64, ceil(lights/2) attenuated point lights on a ring near the
+// object and floor(lights/2) attenuated point lights 2000 units away (they cannot reach the object:
+// culling leaves them out of the program).
+Scene gridScene(const GridConfig& config);
+
+// The full grid (every combination: 3 shadings x 5 tessellations x 2 models x 3 light counts x
+// specialised/generic x culling on/off x 3 specular approximations = 1080) and the sampled subsets that
+// run by default (222) and with --quick (15, CI). docs/performance.md gives their run times.
+std::vector<GridConfig> fullGrid();
+std::vector<GridConfig> sampledGrid();  // the documented default run
+std::vector<GridConfig> quickGrid();    // CI: under a minute
+
+}  // namespace shadelab::bench

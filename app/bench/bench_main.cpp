@@ -1,0 +1,122 @@
+// shadelab-bench — run time against error (issue 4). docs/performance.md has the figures and how to
+// reproduce them.
+//
+//   shadelab-bench grid [--quick|--full] [--size WxH] [--csv FILE]   time and error of a grid of configurations
+//   shadelab-bench targets [--size WxH] [--repeat N]                  issue 4's ratio targets
+//   shadelab-bench images -o FILE.png [configuration flags]           GL | truth | error, to check by eye
+//   shadelab-bench reference [Google Benchmark flags]                 CPU reference evaluations per second
+//
+// Timing (frame_timing.h): every frame is timed on its own to glFinish, without read-back; warm-up
+// frames (the first pays the compile and llvmpipe's JIT) are excluded; medians are reported.
+#include "bench/bench_grid.h"
+#include "bench/grid_run.h"
+#include "bench/reference_bench.h"
+#include "bench/targets.h"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <exception>
+#include <iostream>
+#include <map>
+#include <string>
+
+namespace {
+
+using namespace shadelab;
+
+bool parseSize(const std::string& text, int& width, int& height) {
+    char tail = 0;
+    return std::sscanf(text.c_str(), "%dx%d%c", &width, &height, &tail) == 2 && width > 0 && height > 0 &&
+           width <= 8192 && height <= 8192;
+}
+
+template <typename Enum>
+std::map<std::string, Enum> namesOf(std::initializer_list<Enum> values) {
+    std::map<std::string, Enum> names;
+    for (Enum v : values) names.emplace(toString(v), v);
+    return names;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    using namespace shadelab::bench;
+    // Google Benchmark parses its own flags; CLI11 would refuse them.
+    if (argc >= 2 && std::string(argv[1]) == "reference") return runReferenceBenchmarks(argc - 1, argv + 1);
+
+    CLI::App cli{"shadelab-bench: run time against error, headless (OSMesa/llvmpipe). See docs/performance.md."};
+    cli.require_subcommand(1);
+
+    auto* grid = cli.add_subcommand("grid", "Time and error against the analytic truth for a grid of configurations");
+    bool quick = false, full = false;
+    std::string grid_size = "512x512", csv;
+    grid->add_flag("--quick", quick, "The CI subset: 15 configurations, under a minute");
+    grid->add_flag("--full", full, "Every combination: 1080 configurations");
+    grid->add_option("--size", grid_size, "Image size WxH")->capture_default_str();
+    grid->add_option("--csv", csv, "Also write the results as CSV (plot with .ci/bench-plot.sh CSV PNG)");
+    grid->callback([&] {
+        if (quick && full) throw CLI::ValidationError("--quick and --full", "choose one");
+    });
+
+    auto* targets = cli.add_subcommand("targets", "Measure issue 4's ratio targets (exit code 3 if one is missed)");
+    std::string target_size = "512x512";
+    int repeats = 3;
+    targets->add_option("--size", target_size, "Image size WxH for targets 1, 2 and 4 (target 3 is 800x600)")
+        ->capture_default_str();
+    targets->add_option("--repeat", repeats, "Runs of the whole set; the range over them is reported")
+        ->check(CLI::Range(1, 20))
+        ->capture_default_str();
+
+    auto* images = cli.add_subcommand("images", "Write GL | truth | error side by side for one configuration");
+    GridConfig image_config;
+    std::string image_size = "512x512", image_path;
+    double gain = 10.0;
+    images->add_option("-o,--output", image_path, "PNG to write")->required();
+    images->add_option("--size", image_size, "Size of each panel WxH")->capture_default_str();
+    images->add_option("--shading", image_config.shading, "flat | gouraud | phong")
+        ->transform(CLI::CheckedTransformer(namesOf({ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong})))
+        ->default_str("phong");
+    images->add_option("--model", image_config.model, "phong | blinn-phong")
+        ->transform(CLI::CheckedTransformer(namesOf({LightingModel::Phong, LightingModel::BlinnPhong})))
+        ->default_str("blinn-phong");
+    images->add_option("--specular", image_config.approx, "pow | schlick | spherical-gaussian")
+        ->transform(CLI::CheckedTransformer(
+            namesOf({SpecularApprox::Pow, SpecularApprox::Schlick, SpecularApprox::SphericalGaussian})))
+        ->default_str("pow");
+    images->add_option("--detail", image_config.sphere_detail, "UV sphere detail (stacks; slices = 2 x detail)")
+        ->check(CLI::Range(3, 512))
+        ->capture_default_str();
+    images->add_option("--lights", image_config.lights, "Point lights (half of them out of reach)")
+        ->check(CLI::Range(1, 16))
+        ->capture_default_str();
+    images->add_option("--gain", gain, "Factor applied to |GL - truth| in the third panel")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+
+    cli.add_subcommand("reference", "Google Benchmark microbenchmarks of the CPU reference (takes its flags)");
+    CLI11_PARSE(cli, argc, argv);
+
+    auto size = [](const std::string& text, int& width, int& height) {
+        if (parseSize(text, width, height)) return true;
+        std::cerr << "shadelab-bench: --size: expected WxH with sides in 1..8192, got \"" << text << "\"\n";
+        return false;
+    };
+    int width = 0, height = 0;
+    try {
+        if (grid->parsed()) {
+            if (!size(grid_size, width, height)) return 2;
+            const char* name = quick ? "quick" : full ? "full" : "sampled";
+            return runGrid(quick ? quickGrid() : full ? fullGrid() : sampledGrid(), name, width, height, csv);
+        }
+        if (targets->parsed()) {
+            if (!size(target_size, width, height)) return 2;
+            return runTargets(width, height, repeats);
+        }
+        if (!size(image_size, width, height)) return 2;
+        return writeComparisonImage(image_config, width, height, gain, image_path);
+    } catch (const std::exception& e) {
+        std::cerr << "shadelab-bench: " << e.what() << "\n";
+        return 1;
+    }
+}

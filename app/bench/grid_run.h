@@ -1,0 +1,37 @@
+// grid_run.h — `shadelab-bench grid`: time and error of every configuration of a grid.
+#pragma once
+
+#include "bench/bench_grid.h"
+#include "bench/frame_timing.h"
+#include "shadelab/image_metrics.h"
+
+#include <string>
+#include <vector>
+
+namespace shadelab::bench {
+
+struct GridResult {
+    GridConfig config;
+    FrameTiming timing;
+    ImageMetrics error;   // against the analytic truth image (exact pow, every light)
+    std::string variant;  // the program drawn (DrawStats::variant)
+    int lights_drawn = 0;
+    bool pareto = false;  // no other configuration is at least as fast and as accurate, and better in one
+};
+
+// Marks the Pareto front of time per frame against RMSE.
+void markParetoFront(std::vector<GridResult>& results);
+
+// Renders every configuration of `grid` at width x height: prints one table row per configuration as it
+// goes, then the Pareto front and the summary tables, and writes `csv_path` when given (columns in
+// docs/performance.md). Returns the process exit code.
+int runGrid(const std::vector<GridConfig>& grid, const std::string& grid_name, int width, int height,
+            const std::string& csv_path);
+
+// `shadelab-bench images`: one PNG with three panels side by side — the GL render, the truth image and
+// |GL - truth| scaled by `error_gain` (coverage that differs is magenta) — to check by eye that the
+// truth is aligned with the render.
+int writeComparisonImage(const GridConfig& config, int width, int height, double error_gain,
+                         const std::string& png_path);
+
+}  // namespace shadelab::bench

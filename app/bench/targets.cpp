@@ -1,0 +1,264 @@
+// targets.cpp — the ratio targets of issue 4 (targets.h), with the scenes they use.
+#include "bench/targets.h"
+
+#include "bench/bench_grid.h"
+#include "bench/frame_timing.h"
+#include "shadelab/osmesa_context.h"
+#include "shadelab/renderer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+namespace shadelab::bench {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// The grid's sphere (Phong shading, Blinn-Phong, shininess 64) with one near point light.
+Scene singleLightScene(bool attenuate, bool specular) {
+    GridConfig c;
+    c.lights = 1;
+    Scene s = gridScene(c);
+    s.lights[0].attenuation = attenuate ? Attenuation{1.0, 0.09, 0.032} : Attenuation{};
+    if (!specular) s.material.specular = {0.0, 0.0, 0.0};
+    return s;
+}
+
+// Four attenuated point lights near the sphere, plus `far_lights` 2000 units away: at d = 1999 the
+// classic (1, 0.09, 0.032) attenuation lets through at most 1/128053 of their intensity, so even 60 of
+// them stay below the culling budget of 1/510 (light_culling.h).
+Scene nearAndFarLights(int far_lights) {
+    GridConfig c;
+    c.lights = 8;  // gridScene: 4 near + 4 far
+    Scene s = gridScene(c);
+    s.lights.resize(4);
+    const double pi = std::acos(-1.0);
+    for (int i = 0; i < far_lights; ++i) {
+        Light far;
+        far.type = LightType::Point;
+        const double angle = 2.0 * pi * i / far_lights;
+        far.position = {2000.0 * std::cos(angle), 5.0 + 0.5 * i, 2000.0 * std::sin(angle)};
+        far.color = {1.0, 1.0, 1.0};
+        far.attenuation = {1.0, 0.09, 0.032};
+        s.lights.push_back(far);
+    }
+    return s;
+}
+
+RenderOptions specialised(bool constant_color = false) {
+    RenderOptions o;
+    o.specialize = true;
+    o.cull_lights = true;
+    o.constant_color = constant_color;
+    return o;
+}
+
+struct Measured {
+    double ratio1 = 0, ratio2 = 0, ratio3 = 0;
+    double generic_ms = 0, specialised_ms = 0;
+    double many_ms = 0, four_ms = 0;
+    int many_drawn = 0, many_culled = 0;
+    double lit_ms = 0, constant_ms = 0;
+    // target 4
+    std::uint64_t hit_compiles = 0;
+    int hit_frames = 0;
+    double compile_ms = 0, first_frame_ms = 0, steady_ms = 0;
+    double precompile_call_ms = 0, first_after_precompile_ms = 0;
+    double first_draw_cold_ms = 0, first_draw_after_precompile_ms = 0, steady_draw_ms = 0;
+    int precompiled = 0;
+};
+
+Measured measureOnce(int width, int height, int run) {
+    Measured m;
+    const TimingPlan plan{.min_frames = 40, .min_seconds = 1.0, .max_frames = 400, .warmup = 3};
+    {
+        Renderer renderer;
+        // 1. Specialised vs generic: Phong shading, one point light, A = 1, k_s = 0.
+        const Scene s = singleLightScene(false, false);
+        RenderOptions generic = specialised();
+        generic.specialize = false;
+        const auto t = timeInterleaved(renderer, {{s, generic}, {s, specialised()}}, width, height, plan);
+        m.generic_ms = t[0].median_ms;
+        m.specialised_ms = t[1].median_ms;
+        m.ratio1 = m.generic_ms / m.specialised_ms;
+
+        // 2. 64 point lights, 4 of which reach the object, vs only those 4 (both specialised, culled).
+        const Scene many = nearAndFarLights(60);
+        const Scene four = nearAndFarLights(0);
+        const auto u = timeInterleaved(renderer, {{many, specialised()}, {four, specialised()}}, width, height, plan);
+        m.many_ms = u[0].median_ms;
+        m.four_ms = u[1].median_ms;
+        m.ratio2 = m.many_ms / m.four_ms;
+        renderer.options() = specialised();
+        renderer.renderOffscreen(many, width, height);
+        m.many_drawn = renderer.stats().lights_drawn;
+        m.many_culled = renderer.stats().lights_culled;
+
+        // 3. Phong shading, one attenuated Blinn-Phong light, 800x600, vs constant colour k_d.
+        const Scene lit = singleLightScene(true, true);
+        const auto v = timeInterleaved(renderer, {{lit, specialised()}, {lit, specialised(true)}}, 800, 600, plan);
+        m.lit_ms = v[0].median_ms;
+        m.constant_ms = v[1].median_ms;
+        m.ratio3 = m.lit_ms / m.constant_ms;
+    }
+    {
+        // 4. A fresh renderer, so every key below is new to its program cache. The key differs per run
+        // (one more directional light each time) so Mesa's on-disk shader cache, when enabled, has not
+        // seen it in this process either (it may have in an earlier process: see docs/performance.md).
+        Renderer renderer;
+        renderer.options() = specialised();
+        Scene s = singleLightScene(true, true);
+        s.model = LightingModel::Phong;
+        s.options.specular_approx = SpecularApprox::Schlick;
+        for (int i = 0; i <= run; ++i) {
+            Light fill;
+            fill.type = LightType::Directional;
+            fill.direction = {0.3 * i, -1.0, -0.5};
+            fill.color = {0.05, 0.05, 0.05};
+            s.lights.push_back(fill);
+        }
+        const auto t0 = Clock::now();
+        renderer.renderOffscreen(s, width, height);
+        m.first_frame_ms = msSince(t0);
+        m.compile_ms = renderer.stats().last_compile_ms;
+        const std::uint64_t compiles_before_hits = renderer.stats().programs_compiled;
+        const FrameTiming hits = timeFrames(renderer, {s, specialised()}, width, height, plan);
+        m.hit_compiles = renderer.stats().programs_compiled - compiles_before_hits;
+        m.hit_frames = hits.frames + plan.warmup + 1;
+        m.steady_ms = hits.median_ms;
+
+        // Compile ahead as the explorer does when idle, then switch to neighbours: the other lighting
+        // model in renderOffscreen, flat shading in draw() into the bound framebuffer (here OSMesa's
+        // default one, in the explorer its window). Before that, a key nobody compiled ahead (Gouraud
+        // shading) drawn with draw() for comparison.
+        const Viewport window{0, 0, OsMesaContext::kDefaultBufferSize, OsMesaContext::kDefaultBufferSize};
+        Scene cold = s;
+        cold.shading = ShadingModel::Gouraud;
+        const auto t1 = Clock::now();
+        renderer.draw(cold, window);
+        Renderer::finish();
+        m.first_draw_cold_ms = msSince(t1);
+        const PrecompileStats pre = renderer.precompile(s, 1000);
+        m.precompile_call_ms = pre.ms;
+        m.precompiled = pre.compiled;
+        const std::uint64_t compiles_before_neighbours = renderer.stats().programs_compiled;
+        Scene neighbour = s;
+        neighbour.model = LightingModel::BlinnPhong;
+        const auto t2 = Clock::now();
+        renderer.renderOffscreen(neighbour, width, height);
+        m.first_after_precompile_ms = msSince(t2);
+        Scene flat_neighbour = s;
+        flat_neighbour.shading = ShadingModel::Flat;
+        const auto t3 = Clock::now();
+        renderer.draw(flat_neighbour, window);
+        Renderer::finish();
+        m.first_draw_after_precompile_ms = msSince(t3);
+        const auto t4 = Clock::now();
+        renderer.draw(flat_neighbour, window);
+        Renderer::finish();
+        m.steady_draw_ms = msSince(t4);
+        if (renderer.stats().programs_compiled != compiles_before_neighbours)
+            std::printf("  (unexpected: a precompiled neighbour compiled at its first frame)\n");
+    }
+    return m;
+}
+
+void printRun(const Measured& m, int run, int width, int height) {
+    std::printf("run %d\n", run + 1);
+    std::printf("  1. %dx%d, Phong shading, 1 point light, A = 1, k_s = 0: generic %.3f ms, specialised %.3f ms"
+                " -> %.2fx\n",
+                width, height, m.generic_ms, m.specialised_ms, m.ratio1);
+    std::printf("  2. %dx%d, 64 point lights (%d drawn, %d culled): %.3f ms; only the 4 near ones: %.3f ms -> %.3fx\n",
+                width, height, m.many_drawn, m.many_culled, m.many_ms, m.four_ms, m.ratio2);
+    std::printf("  3. 800x600, Phong shading, 1 attenuated Blinn-Phong light: %.3f ms; constant colour: %.3f ms"
+                " -> %.2fx\n",
+                m.lit_ms, m.constant_ms, m.ratio3);
+    std::printf("  4. new key: first frame %.2f ms (compile + link %.2f ms, the rest is llvmpipe's JIT and the "
+                "draw; a steady frame takes %.3f ms); %d cache-hit frames compiled %llu programs\n"
+                "     draw() of a key not compiled ahead (16x16 default framebuffer): first frame %.2f ms\n"
+                "     precompile of the neighbours: %d programs in %.1f ms; then first frame of a precompiled "
+                "neighbour: renderOffscreen %.3f ms, draw() %.3f ms (its second draw() %.3f ms)\n",
+                m.first_frame_ms, m.compile_ms, m.steady_ms, m.hit_frames, static_cast<unsigned long long>(m.hit_compiles),
+                m.first_draw_cold_ms, m.precompiled, m.precompile_call_ms, m.first_after_precompile_ms,
+                m.first_draw_after_precompile_ms, m.steady_draw_ms);
+    std::fflush(stdout);
+}
+
+struct Range {
+    double lo, median, hi;
+};
+Range rangeOf(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return {v.front(), v[v.size() / 2], v.back()};
+}
+
+}  // namespace
+
+int runTargets(int width, int height, int repeats) {
+    auto context = OsMesaContext::create();
+    const char* cache = std::getenv("MESA_SHADER_CACHE_DISABLE");
+    std::printf("shadelab-bench targets (%dx%d; target 3 at 800x600) on %s\n%s; Mesa shader disk cache %s\n"
+                "Each ratio: medians of >= 40 frames per contender, the two timed frame by frame in turn.\n\n",
+                width, height, Renderer::glRendererString().c_str(), llvmpipeThreadsNote().c_str(),
+                cache ? (std::string("MESA_SHADER_CACHE_DISABLE=") + cache).c_str() : "as configured (enabled by default)");
+    std::vector<Measured> runs;
+    for (int run = 0; run < repeats; ++run) {
+        runs.push_back(measureOnce(width, height, run));
+        printRun(runs.back(), run, width, height);
+    }
+    auto collect = [&](double Measured::*field) {
+        std::vector<double> v;
+        for (const Measured& m : runs) v.push_back(m.*field);
+        return rangeOf(v);
+    };
+    struct Row {
+        const char* what;
+        Range range;
+        double target;
+        bool higher_is_better;
+    };
+    std::uint64_t hit_compiles = 0;
+    for (const Measured& m : runs) hit_compiles += m.hit_compiles;
+    const Row rows[] = {
+        {"1. generic / specialised (1 light, A = 1, k_s = 0)", collect(&Measured::ratio1), 3.0, true},
+        {"2. 64 lights (4 reach) / only those 4", collect(&Measured::ratio2), 1.2, false},
+        {"3. Phong 1 light / constant colour (800x600)", collect(&Measured::ratio3), 2.0, false},
+        {"4. programs compiled during cache hits", {double(hit_compiles), double(hit_compiles), double(hit_compiles)}, 0.0,
+         false},
+    };
+    std::printf("\n%-52s %8s %18s %10s %s\n", "target", "median", "range", "target", "");
+    bool all = true;
+    for (const Row& r : rows) {
+        const bool met = r.higher_is_better ? r.range.median >= r.target : r.range.median <= r.target;
+        char range[64];
+        std::snprintf(range, sizeof range, "%.2f - %.2f", r.range.lo, r.range.hi);
+        std::printf("%-52s %8.2f %18s %s%8.2f  %s\n", r.what, r.range.median, range, r.higher_is_better ? ">=" : "<=",
+                    r.target, met ? "met" : "MISSED");
+        all = all && met;
+    }
+    const Range compile = collect(&Measured::compile_ms);
+    const Range first = collect(&Measured::first_frame_ms);
+    const Range after = collect(&Measured::first_after_precompile_ms);
+    const Range steady = collect(&Measured::steady_ms);
+    const Range cold_draw = collect(&Measured::first_draw_cold_ms);
+    const Range warm_draw = collect(&Measured::first_draw_after_precompile_ms);
+    std::printf("   first use of a new key (%dx%d offscreen): compile + link %.1f ms (%.1f - %.1f), first frame %.1f ms "
+                "(%.1f - %.1f), steady frame %.2f ms;\n"
+                "   after precompile, first frame of a neighbour: offscreen %.2f ms (%.2f - %.2f), draw() %.2f ms "
+                "(%.2f - %.2f; %.2f ms without precompile)\n",
+                width, height, compile.median, compile.lo, compile.hi, first.median, first.lo, first.hi, steady.median,
+                after.median, after.lo, after.hi, warm_draw.median, warm_draw.lo, warm_draw.hi, cold_draw.median);
+    return all ? 0 : 3;
+}
+
+}  // namespace shadelab::bench

@@ -1,0 +1,208 @@
+#include "dialogs.h"
+
+#include "shortcuts.h"
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <algorithm>
+#include <system_error>
+
+namespace shadelab::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+void recordRect(DialogState& state, const char* name) {
+    const ImVec2 min = ImGui::GetItemRectMin();
+    const ImVec2 size = ImGui::GetItemRectSize();
+    state.widget_rects[name] = WidgetRect{min.x, min.y, size.x, size.y};
+}
+
+void helpWindow(DialogState& state, float ui_scale) {
+    if (!state.help_visible) return;
+    ImGui::SetNextWindowSize(ImVec2(460.0f * ui_scale, 0.0f), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowPos(ImVec2(40.0f * ui_scale, 60.0f * ui_scale), ImGuiCond_FirstUseEver);
+    if (ImGui::Begin("Help", &state.help_visible)) {
+        ImGui::TextUnformatted("Keyboard (ignored while typing in a text field)");
+        if (ImGui::BeginTable("shortcuts", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
+            ImGui::TableSetupColumn("Keys", ImGuiTableColumnFlags_WidthFixed);
+            ImGui::TableSetupColumn("Does");
+            ImGui::TableHeadersRow();
+            for (const Shortcut& s : shortcutTable()) {
+                ImGui::TableNextRow();
+                ImGui::TableSetColumnIndex(0);
+                ImGui::TextUnformatted(s.keys);
+                ImGui::TableSetColumnIndex(1);
+                ImGui::TextUnformatted(s.description);
+            }
+            ImGui::EndTable();
+        }
+        ImGui::Spacing();
+        ImGui::TextUnformatted("Mouse, over the viewport");
+        ImGui::BulletText("Left drag: orbit around the target");
+        ImGui::BulletText("Right or middle drag: pan");
+        ImGui::BulletText("Wheel: zoom");
+        ImGui::Spacing();
+        ImGui::TextWrapped("Drop a .json preset or an .obj file on the window to open it.");
+    }
+    ImGui::End();
+}
+
+// The files an Open or Save-as dialog offers to pick from.
+void pathChoices(const char* title, const std::vector<fs::path>& paths, std::string& target, bool& activated) {
+    if (paths.empty()) return;
+    ImGui::TextDisabled("%s", title);
+    for (const fs::path& p : paths) {
+        const std::string text = p.string();
+        if (ImGui::Selectable(text.c_str(), target == text, ImGuiSelectableFlags_AllowDoubleClick)) {
+            target = text;
+            if (ImGui::IsMouseDoubleClicked(0)) activated = true;
+        }
+    }
+}
+
+void openDialog(DialogState& state, const DialogEnvironment& env, DialogResults& results, float ui_scale) {
+    if (state.open_requested) {
+        ImGui::OpenPopup("Open preset");
+        state.open_requested = false;
+    }
+    ImGui::SetNextWindowSize(ImVec2(560.0f * ui_scale, 0.0f), ImGuiCond_Appearing);
+    if (!ImGui::BeginPopupModal("Open preset", nullptr)) return;
+    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+    bool activated = ImGui::InputText("Path", &state.open_path, ImGuiInputTextFlags_EnterReturnsTrue);
+    // The lists scroll inside the dialog so it fits a small window.
+    const float rows = static_cast<float>(env.example_presets.size() + env.recent_presets.size() + 2);
+    const float list_height = std::min(rows * ImGui::GetTextLineHeightWithSpacing(),
+                                       ImGui::GetMainViewport()->Size.y * 0.6f);
+    ImGui::BeginChild("choices", ImVec2(0.0f, list_height));
+    pathChoices("Examples", env.example_presets, state.open_path, activated);
+    pathChoices("Recent", env.recent_presets, state.open_path, activated);
+    ImGui::EndChild();
+    ImGui::Separator();
+    ImGui::BeginDisabled(state.open_path.empty());
+    if (ImGui::Button("Open") || (activated && !state.open_path.empty())) {
+        results.open = fs::path(state.open_path);
+        ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+}
+
+void saveAsDialog(DialogState& state, DialogResults& results, float ui_scale) {
+    if (state.save_as_requested) {
+        ImGui::OpenPopup("Save preset as");
+        state.save_as_requested = false;
+    }
+    ImGui::SetNextWindowSize(ImVec2(560.0f * ui_scale, 0.0f), ImGuiCond_Appearing);
+    if (!ImGui::BeginPopupModal("Save preset as", nullptr)) return;
+    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+    const bool activated = ImGui::InputText("Path", &state.save_as_path, ImGuiInputTextFlags_EnterReturnsTrue);
+    std::error_code ec;
+    const bool exists = !state.save_as_path.empty() && fs::exists(fs::path(state.save_as_path), ec);
+    if (exists) ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "The file exists and will be replaced.");
+    ImGui::TextDisabled("Saving is atomic: a failed save leaves any existing file as it was.");
+    ImGui::Separator();
+    ImGui::BeginDisabled(state.save_as_path.empty());
+    if (ImGui::Button(exists ? "Replace" : "Save") || (activated && !state.save_as_path.empty())) {
+        results.save_as = fs::path(state.save_as_path);
+        ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+        state.quit_after_save = false;
+        ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+}
+
+void quitQuestion(DialogState& state, const DialogEnvironment& env, DialogResults& results) {
+    if (state.quit_requested) {
+        ImGui::OpenPopup("Unsaved changes");
+        state.quit_requested = false;
+    }
+    if (!ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+    ImGui::Text("%s has unsaved changes.", env.document_label.c_str());
+    ImGui::TextUnformatted("Save them before quitting?");
+    ImGui::Separator();
+    const bool save_clicked = ImGui::Button("Save");
+    recordRect(state, "quit.save");
+    if (save_clicked) {
+        if (env.has_path) {
+            results.save = true;
+            results.quit = true;
+        } else {
+            state.quit_after_save = true;
+            state.save_as_requested = true;
+        }
+        ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    const bool discard_clicked = ImGui::Button("Quit without saving");
+    recordRect(state, "quit.discard");
+    if (discard_clicked) {
+        results.quit = true;
+        ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    const bool cancel_clicked = ImGui::Button("Cancel");
+    recordRect(state, "quit.cancel");
+    if (cancel_clicked || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+}
+
+void discardQuestion(DialogState& state, const DialogEnvironment& env, DialogResults& results) {
+    if (state.discard_requested) {
+        ImGui::OpenPopup("Discard changes?");
+        state.discard_requested = false;
+    }
+    if (!ImGui::BeginPopupModal("Discard changes?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+    ImGui::Text("%s has unsaved changes.", env.document_label.c_str());
+    ImGui::TextUnformatted("Opening another scene discards them.");
+    ImGui::Separator();
+    if (ImGui::Button("Discard and open")) {
+        results.discard_confirmed = true;
+        ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+        results.discard_cancelled = true;
+        ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+}
+
+void errorMessages(DialogState& state, float ui_scale) {
+    if (state.errors.empty()) return;
+    if (!ImGui::IsPopupOpen("Error")) ImGui::OpenPopup("Error");
+    ImGui::SetNextWindowSize(ImVec2(520.0f * ui_scale, 0.0f), ImGuiCond_Appearing);
+    if (!ImGui::BeginPopupModal("Error", nullptr)) return;
+    ImGui::TextWrapped("%s", state.errors.front().c_str());
+    ImGui::Separator();
+    if (ImGui::Button("OK") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter)) ||
+        ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+        state.errors.erase(state.errors.begin());
+        ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+}
+
+}  // namespace
+
+DialogResults drawDialogs(DialogState& state, const DialogEnvironment& env, float ui_scale) {
+    DialogResults results;
+    state.widget_rects.clear();
+    helpWindow(state, ui_scale);
+    openDialog(state, env, results, ui_scale);
+    saveAsDialog(state, results, ui_scale);
+    quitQuestion(state, env, results);
+    discardQuestion(state, env, results);
+    errorMessages(state, ui_scale);
+    return results;
+}
+
+}  // namespace shadelab::app

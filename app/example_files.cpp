@@ -1,0 +1,65 @@
+#include "example_files.h"
+
+#include <algorithm>
+#include <cctype>
+#include <system_error>
+
+namespace shadelab::app {
+
+namespace fs = std::filesystem;
+
+std::vector<fs::path> exampleFolders() {
+    std::vector<fs::path> candidates;
+#ifdef SHADELAB_EXAMPLES_DIR
+    candidates.emplace_back(SHADELAB_EXAMPLES_DIR);
+#endif
+    std::error_code ec;
+    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+    if (!ec) {
+        candidates.push_back(exe.parent_path() / "examples");
+        candidates.push_back(exe.parent_path() / ".." / "share" / "shadelab" / "examples");
+    }
+    std::vector<fs::path> folders;
+    for (const fs::path& c : candidates) {
+        if (!fs::is_directory(c, ec)) continue;
+        const fs::path canonical = fs::canonical(c, ec);
+        if (ec) continue;
+        if (std::find(folders.begin(), folders.end(), canonical) == folders.end()) folders.push_back(canonical);
+    }
+    return folders;
+}
+
+namespace {
+bool hasExtension(const fs::path& p, const char* ext) {
+    std::string e = p.extension().string();
+    std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return e == ext;
+}
+bool byFileName(const fs::path& a, const fs::path& b) {
+    return a.filename() != b.filename() ? a.filename() < b.filename() : a < b;
+}
+}  // namespace
+
+ExampleFiles findExampleFiles(const std::vector<fs::path>& folders) {
+    ExampleFiles files;
+    for (const fs::path& folder : folders) {
+        std::error_code ec;
+        for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+            if (it->is_regular_file(ec) && hasExtension(it->path(), ".json")) files.presets.push_back(it->path());
+        }
+        ec.clear();
+        for (fs::recursive_directory_iterator it(folder, fs::directory_options::skip_permission_denied, ec), end;
+             !ec && it != end; it.increment(ec)) {
+            if (it.depth() > 3) {
+                it.disable_recursion_pending();
+                continue;
+            }
+            if (it->is_regular_file(ec) && hasExtension(it->path(), ".obj")) files.objs.push_back(it->path());
+        }
+    }
+    std::sort(files.presets.begin(), files.presets.end(), byFileName);
+    std::sort(files.objs.begin(), files.objs.end(), byFileName);
+    return files;
+}
+
+}  // namespace shadelab::app

@@ -1,0 +1,773 @@
+#include "explorer_app.h"
+
+#include "shortcuts.h"
+
+#include "shadelab/image.h"
+#include "shadelab/mesh.h"
+#include "shadelab/preset.h"
+
+#include <GLFW/glfw3.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <system_error>
+#include <unistd.h>
+
+namespace shadelab::app {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+constexpr const char* kFontCandidates[] = {
+    "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
+    "/usr/share/fonts/TTF/DejaVuSans.ttf",
+};
+constexpr int kFramesAfterInput = 3;  // ImGui settles hover/active states within a couple of frames
+constexpr std::size_t kTimingWindow = 60;
+
+double msSince(Clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+double median(std::vector<double> values) {
+    if (values.empty()) return 0.0;
+    std::sort(values.begin(), values.end());
+    const std::size_t n = values.size();
+    return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+void push(std::deque<double>& window, double value) {
+    window.push_back(value);
+    if (window.size() > kTimingWindow) window.pop_front();
+}
+
+// Writes `text` to `path` through a temporary file, so a reader never sees half a file.
+void writeAtomically(const fs::path& path, const std::string& text) {
+    const fs::path temp = path.string() + ".tmp-" + std::to_string(::getpid());
+    {
+        std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+        out << text;
+    }
+    std::error_code ec;
+    fs::rename(temp, path, ec);
+}
+
+std::string documentLabel(const Document& document) {
+    return document.hasPath() ? document.path().filename().string() : std::string("untitled");
+}
+
+}  // namespace
+
+// ---- construction --------------------------------------------------------------------------------
+
+ExplorerApp::ExplorerApp(GlfwWindow& window, ExplorerOptions options, Scene scene, fs::path preset_path)
+    : window_(window), options_(std::move(options)), scene_(std::move(scene)), document_(scene_) {
+    document_.reset(scene_, preset_path);
+    home_camera_ = scene_.camera;
+    last_good_mesh_ = MeshDesc{};
+    panel_.resetFor(scene_);
+    view_.screenshot_folder = options_.screenshot_folder.string();
+    gl_renderer_ = Renderer::glRendererString();
+    examples_ = findExampleFiles(exampleFolders());
+
+    config_dir_ = configDirectory();
+    if (!config_dir_.empty()) {
+        std::error_code ec;
+        fs::create_directories(config_dir_, ec);
+        if (ec) {
+            std::cerr << "shadelab: cannot create " << config_dir_.string() << " (" << ec.message()
+                      << "); settings will not be kept\n";
+            config_dir_.clear();
+        }
+    }
+    if (!config_dir_.empty()) {
+        if (const std::string warning = recent_.load(config_dir_ / "recent.json"); !warning.empty()) {
+            std::cerr << "shadelab: " << warning << "\n";
+        }
+    }
+    if (document_.hasPath()) {
+        recent_.add(document_.path());
+        persistRecent();
+    }
+
+    GLFWwindow* handle = window_.handle();
+    glfwSetWindowUserPointer(handle, this);
+    // The explorer installs every callback itself and forwards input to the ImGui GLFW backend
+    // (ImGui_ImplGlfw_InitForOpenGL with install_callbacks = false), so it can hold back key releases
+    // that Dear ImGui 1.86 would otherwise lose (see onKey).
+    glfwSetMouseButtonCallback(handle, onMouseButton);
+    glfwSetCursorPosCallback(handle, onCursorPos);
+    glfwSetScrollCallback(handle, onScroll);
+    glfwSetKeyCallback(handle, onKey);
+    glfwSetCharCallback(handle, onChar);
+    glfwSetWindowCloseCallback(handle, onWindowClose);
+    glfwSetFramebufferSizeCallback(handle, onFramebufferSize);
+    glfwSetWindowRefreshCallback(handle, onWindowRefresh);
+    glfwSetWindowContentScaleCallback(handle, onContentScale);
+    glfwSetWindowFocusCallback(handle, onFocus);
+    glfwSetCursorEnterCallback(handle, onCursorEnter);
+    glfwSetDropCallback(handle, onDrop);
+
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    if (!config_dir_.empty()) {
+        ini_path_ = (config_dir_ / "imgui.ini").string();
+        io.IniFilename = ini_path_.c_str();
+    } else {
+        io.IniFilename = nullptr;
+    }
+    ImGui_ImplGlfw_InitForOpenGL(handle, /*install_callbacks=*/false);
+    ImGui_ImplOpenGL3_Init("#version 410 core");
+    // Latin-1, Greek, general punctuation, arrows and maths operators (the messages use "·", "²", "≥").
+    glyph_ranges_ = {0x0020, 0x00FF, 0x0370, 0x03FF, 0x2010, 0x205E, 0x2190, 0x21FF, 0x2200, 0x22FF, 0, 0, 0};
+    buildFonts();
+    updateWindowTitle();
+}
+
+ExplorerApp::~ExplorerApp() {
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();  // also writes imgui.ini
+    glfwSetWindowUserPointer(window_.handle(), nullptr);
+}
+
+void ExplorerApp::buildFonts() {
+    GLFWwindow* handle = window_.handle();
+    int window_w = 0, window_h = 0, fb_w = 0, fb_h = 0;
+    glfwGetWindowSize(handle, &window_w, &window_h);
+    glfwGetFramebufferSize(handle, &fb_w, &fb_h);
+    float xscale = 1.0f, yscale = 1.0f;
+    glfwGetWindowContentScale(handle, &xscale, &yscale);
+    fb_scale_ = window_w > 0 && fb_w > 0 ? static_cast<float>(fb_w) / static_cast<float>(window_w) : 1.0f;
+    // Where window units are already physical pixels (X11, Windows) the content scale enlarges the
+    // UI; where the framebuffer is denser than the window (macOS) the fonts are rasterised at the
+    // framebuffer's resolution and drawn at 1/fb_scale, so text stays sharp at the same size.
+    ui_scale_ = std::clamp(yscale / fb_scale_, 0.5f, 4.0f);
+
+    ImGuiIO& io = ImGui::GetIO();
+    io.Fonts->Clear();
+    const float pixels = 15.0f * ui_scale_ * fb_scale_;
+    ImFont* font = nullptr;
+    for (const char* candidate : kFontCandidates) {
+        std::error_code ec;
+        if (fs::is_regular_file(candidate, ec)) {
+            font = io.Fonts->AddFontFromFileTTF(candidate, pixels, nullptr, glyph_ranges_.data());
+            if (font != nullptr) break;
+        }
+    }
+    if (font == nullptr) {
+        ImFontConfig config;
+        config.SizePixels = 13.0f * ui_scale_ * fb_scale_;
+        io.Fonts->AddFontDefault(&config);
+    }
+    io.FontGlobalScale = 1.0f / fb_scale_;
+
+    ImGuiStyle style;
+    ImGui::StyleColorsDark(&style);
+    style.WindowRounding = 0.0f;
+    style.FrameRounding = 2.0f;
+    style.Colors[ImGuiCol_WindowBg].w = 1.0f;
+    style.ScaleAllSizes(ui_scale_);
+    ImGui::GetStyle() = style;
+    if (fonts_built_) {
+        // Rebuilt after a content-scale change: the backend's texture holds the old atlas.
+        ImGui_ImplOpenGL3_DestroyFontsTexture();
+        ImGui_ImplOpenGL3_CreateFontsTexture();
+    }
+    fonts_built_ = true;
+    fonts_dirty_ = false;
+}
+
+// ---- callbacks -----------------------------------------------------------------------------------
+
+ExplorerApp& ExplorerApp::from(GLFWwindow* window) {
+    return *static_cast<ExplorerApp*>(glfwGetWindowUserPointer(window));
+}
+
+bool ExplorerApp::insideViewport(double x, double y) const {
+    return x >= viewport_rect_.x && y >= viewport_rect_.y && x < viewport_rect_.x + viewport_rect_.z &&
+           y < viewport_rect_.y + viewport_rect_.w;
+}
+
+void ExplorerApp::onMouseButton(GLFWwindow* window, int button, int action, int mods) {
+    ImGui_ImplGlfw_MouseButtonCallback(window, button, action, mods);  // 1.86 keeps quick clicks itself
+    ExplorerApp& app = from(window);
+    app.requestFrames(kFramesAfterInput);
+    if (action == GLFW_PRESS) {
+        // Whether ImGui wants this press is only known after the next ImGui::NewFrame(): the pointer
+        // may have just left the panel, and io.WantCaptureMouse still describes the previous frame.
+        // startViewportGestures() decides.
+        if (app.drag_button_ >= 0 || app.pending_press_) return;
+        PendingPress press;
+        press.button = button;
+        glfwGetCursorPos(window, &press.x, &press.y);
+        app.pending_press_ = press;
+    } else if (action == GLFW_RELEASE) {
+        if (app.pending_press_ && app.pending_press_->button == button) app.pending_press_->released = true;
+        if (button == app.drag_button_) {
+            app.camera_.endDrag();
+            app.drag_button_ = -1;
+        }
+    }
+}
+
+void ExplorerApp::onCursorPos(GLFWwindow* window, double x, double y) {
+    ExplorerApp& app = from(window);
+    app.requestFrames(kFramesAfterInput);
+    if (app.camera_.gesture() != CameraGesture::None) {
+        app.camera_.dragTo(x, y, app.viewport_rect_.w, app.scene_.camera);
+    }
+}
+
+void ExplorerApp::onScroll(GLFWwindow* window, double dx, double dy) {
+    ImGui_ImplGlfw_ScrollCallback(window, dx, dy);
+    ExplorerApp& app = from(window);
+    app.requestFrames(kFramesAfterInput);
+    app.pending_scroll_ += dy;  // applied by startViewportGestures(), for the same reason as presses
+}
+
+void ExplorerApp::startViewportGestures() {
+    const ImGuiIO& io = ImGui::GetIO();
+    const bool imgui_wants_mouse = io.WantCaptureMouse;  // up to date: called after ImGui::NewFrame()
+    if (pending_scroll_ != 0.0) {
+        double x = 0.0, y = 0.0;
+        glfwGetCursorPos(window_.handle(), &x, &y);
+        if (!imgui_wants_mouse && insideViewport(x, y)) CameraControl::zoom(pending_scroll_, scene_.camera);
+        pending_scroll_ = 0.0;
+    }
+    if (!pending_press_) return;
+    const PendingPress press = *pending_press_;
+    pending_press_.reset();
+    // A gesture starts only on the viewport and only when ImGui does not want the mouse (no window
+    // hovered, no popup open); once started it follows the cursor anywhere until the release.
+    if (press.released || imgui_wants_mouse || !insideViewport(press.x, press.y)) return;
+    MouseButton which = MouseButton::Left;
+    if (press.button == GLFW_MOUSE_BUTTON_RIGHT) which = MouseButton::Right;
+    else if (press.button == GLFW_MOUSE_BUTTON_MIDDLE) which = MouseButton::Middle;
+    else if (press.button != GLFW_MOUSE_BUTTON_LEFT) return;
+    camera_.beginDrag(which, press.x, press.y, scene_.camera);
+    if (camera_.gesture() == CameraGesture::None) return;
+    drag_button_ = press.button;
+    // Catch up with the motion that arrived between the press and this frame.
+    double x = 0.0, y = 0.0;
+    glfwGetCursorPos(window_.handle(), &x, &y);
+    camera_.dragTo(x, y, viewport_rect_.w, scene_.camera);
+}
+
+void ExplorerApp::onKey(GLFWwindow* window, int key, int scancode, int action, int mods) {
+    ExplorerApp& app = from(window);
+    app.requestFrames(kFramesAfterInput);
+    // Dear ImGui 1.86 samples key state once per frame (there is no input queue before 1.87): a press
+    // and its release arriving in one batch of events, as from a fast typist or xdotool, would never
+    // be seen, so Enter would not commit a text field. Such a release is handed on after the next
+    // frame instead (forwardDeferredKeyReleases).
+    if (action == GLFW_PRESS) {
+        app.keys_down_since_frame_.push_back(key);
+    } else if (action == GLFW_RELEASE &&
+               std::find(app.keys_down_since_frame_.begin(), app.keys_down_since_frame_.end(), key) !=
+                   app.keys_down_since_frame_.end()) {
+        app.deferred_key_releases_.push_back({key, scancode, mods});
+        return;
+    }
+    ImGui_ImplGlfw_KeyCallback(window, key, scancode, action, mods);
+    if (action == GLFW_RELEASE || ImGui::GetIO().WantTextInput) return;
+    const std::optional<Command> command = commandForKey(key, mods);
+    if (!command) return;
+    // Holding ] or [ keeps stepping the shininess; everything else fires once per press.
+    const bool repeatable = *command == Command::ShininessUp || *command == Command::ShininessDown;
+    if (action == GLFW_REPEAT && !repeatable) return;
+    app.runCommand(*command);
+}
+
+void ExplorerApp::onChar(GLFWwindow* window, unsigned int codepoint) {
+    ImGui_ImplGlfw_CharCallback(window, codepoint);
+    from(window).requestFrames(kFramesAfterInput);
+}
+
+void ExplorerApp::forwardDeferredKeyReleases() {
+    keys_down_since_frame_.clear();
+    if (deferred_key_releases_.empty()) return;
+    for (const DeferredKey& k : deferred_key_releases_) {
+        ImGui_ImplGlfw_KeyCallback(window_.handle(), k.key, k.scancode, GLFW_RELEASE, k.mods);
+    }
+    deferred_key_releases_.clear();
+    requestFrames(kFramesAfterInput);
+}
+
+void ExplorerApp::onWindowClose(GLFWwindow* window) {
+    ExplorerApp& app = from(window);
+    app.requestFrames(kFramesAfterInput);
+    if (app.options_.frames > 0) return;  // scripted runs never stop to ask
+    if (app.document_.isModified(app.scene_)) {
+        glfwSetWindowShouldClose(window, GLFW_FALSE);
+        app.dialogs_.quit_requested = true;
+    }
+}
+
+void ExplorerApp::onFramebufferSize(GLFWwindow* window, int, int) { from(window).requestFrames(kFramesAfterInput); }
+void ExplorerApp::onWindowRefresh(GLFWwindow* window) { from(window).requestFrames(1); }
+void ExplorerApp::onFocus(GLFWwindow* window, int focused) {
+    ImGui_ImplGlfw_WindowFocusCallback(window, focused);
+    from(window).requestFrames(kFramesAfterInput);
+}
+void ExplorerApp::onCursorEnter(GLFWwindow* window, int entered) {
+    ImGui_ImplGlfw_CursorEnterCallback(window, entered);
+    from(window).requestFrames(kFramesAfterInput);
+}
+
+void ExplorerApp::onContentScale(GLFWwindow* window, float, float) {
+    ExplorerApp& app = from(window);
+    app.fonts_dirty_ = true;  // rebuilt at the start of the next frame, outside ImGui's frame
+    app.requestFrames(kFramesAfterInput);
+}
+
+void ExplorerApp::onDrop(GLFWwindow* window, int count, const char** paths) {
+    ExplorerApp& app = from(window);
+    app.requestFrames(kFramesAfterInput);
+    for (int i = 0; i < count; ++i) {
+        const fs::path p(paths[i]);
+        std::string ext = p.extension().string();
+        std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+        if (ext == ".json") {
+            app.openPreset(p);
+        } else if (ext == ".obj") {
+            app.scene_.mesh.shape = MeshShape::Obj;
+            app.scene_.mesh.obj_path = fs::absolute(p).lexically_normal().string();
+            app.panel_.obj_path_input = app.scene_.mesh.obj_path;
+            app.panel_.mesh_error.clear();
+        } else {
+            app.status_message_ = "Dropped " + p.filename().string() + ": only .json presets and .obj models open here";
+        }
+    }
+}
+
+// ---- commands ------------------------------------------------------------------------------------
+
+void ExplorerApp::runCommand(Command command) {
+    if (applySceneCommand(command, scene_)) return;
+    switch (command) {
+    case Command::ToggleLightMarkers: view_.light_markers = !view_.light_markers; break;
+    case Command::ResetCamera: scene_.camera = home_camera_; break;
+    case Command::Screenshot: viewport_screenshot_requested_ = true; break;
+    case Command::ToggleHelp: dialogs_.help_visible = !dialogs_.help_visible; break;
+    case Command::Open: dialogs_.open_requested = true; break;
+    case Command::Save: save(); break;
+    case Command::SaveAs:
+        dialogs_.save_as_path =
+            (document_.hasPath() ? document_.path() : document_.baseDirectory() / "untitled.json").string();
+        dialogs_.save_as_requested = true;
+        break;
+    case Command::Quit: requestQuit(); break;
+    default: break;
+    }
+}
+
+void ExplorerApp::requestQuit() {
+    if (document_.isModified(scene_) && options_.frames == 0) {
+        dialogs_.quit_requested = true;
+    } else {
+        glfwSetWindowShouldClose(window_.handle(), GLFW_TRUE);
+    }
+}
+
+void ExplorerApp::carryOut(const PanelRequests& requests) {
+    if (requests.open_preset) openPreset(*requests.open_preset);
+    if (requests.show_open_dialog) dialogs_.open_requested = true;
+    if (requests.save) save();
+    if (requests.show_save_as_dialog) runCommand(Command::SaveAs);
+    if (requests.new_default_scene) {
+        if (document_.isModified(scene_)) {
+            pending_open_ = fs::path();  // empty path: the default scene
+            dialogs_.discard_requested = true;
+        } else {
+            useScene(defaultScene(), {});
+        }
+    }
+    if (requests.screenshot) viewport_screenshot_requested_ = true;
+    if (requests.reset_camera) scene_.camera = home_camera_;
+}
+
+void ExplorerApp::carryOut(const DialogResults& results) {
+    if (results.open) openPreset(*results.open);
+    if (results.save) {
+        if (save() && results.quit) glfwSetWindowShouldClose(window_.handle(), GLFW_TRUE);
+    } else if (results.quit) {
+        glfwSetWindowShouldClose(window_.handle(), GLFW_TRUE);
+    }
+    if (results.save_as) {
+        const bool saved = saveAs(*results.save_as);
+        if (saved && dialogs_.quit_after_save) glfwSetWindowShouldClose(window_.handle(), GLFW_TRUE);
+        dialogs_.quit_after_save = false;
+    }
+    if (results.discard_confirmed && pending_open_) {
+        const fs::path target = *pending_open_;
+        pending_open_.reset();
+        if (target.empty()) {
+            useScene(defaultScene(), {});
+        } else {
+            openPreset(target, /*discard_changes=*/true);
+        }
+    }
+    if (results.discard_cancelled) pending_open_.reset();
+}
+
+// ---- documents -----------------------------------------------------------------------------------
+
+fs::path ExplorerApp::resolvedObj() const { return resolveObjPath(scene_.mesh, document_.baseDirectory()); }
+
+void ExplorerApp::openPreset(const fs::path& path, bool discard_changes) {
+    if (!discard_changes && document_.isModified(scene_)) {
+        pending_open_ = path;
+        dialogs_.discard_requested = true;
+        return;
+    }
+    try {
+        const LoadedPreset loaded = loadPreset(path);
+        for (const std::string& warning : loaded.warnings) std::cerr << "shadelab: " << path.string() << ": " << warning << "\n";
+        useScene(loaded.scene, path);
+        status_message_ = "Opened " + path.filename().string();
+        if (!loaded.warnings.empty()) {
+            status_message_ += " (" + std::to_string(loaded.warnings.size()) + " warning(s): " + loaded.warnings.front() + ")";
+        }
+        recent_.add(path);
+        persistRecent();
+    } catch (const std::exception& e) {
+        dialogs_.errors.push_back(std::string("Cannot open the preset.\n\n") + e.what());
+        std::error_code ec;
+        if (!fs::exists(path, ec)) {
+            recent_.remove(path);
+            persistRecent();
+        }
+    }
+}
+
+void ExplorerApp::useScene(const Scene& scene, const fs::path& path) {
+    scene_ = scene;
+    document_.reset(scene_, path);
+    home_camera_ = scene_.camera;
+    panel_.resetFor(scene_);
+    requestFrames(kFramesAfterInput);
+}
+
+bool ExplorerApp::save() {
+    if (!document_.hasPath()) {
+        runCommand(Command::SaveAs);
+        return false;
+    }
+    return saveAs(document_.path());
+}
+
+bool ExplorerApp::saveAs(const fs::path& requested) {
+    std::error_code ec;
+    const fs::path path = fs::absolute(requested, ec).lexically_normal();
+    Scene to_save = scene_;
+    to_save.mesh = rebaseObjPath(scene_.mesh, document_.baseDirectory(), path.parent_path());
+    try {
+        savePreset(to_save, path);
+    } catch (const std::exception& e) {
+        dialogs_.errors.push_back("Cannot save " + path.string() + ".\n\n" + e.what());
+        return false;
+    }
+    scene_ = to_save;
+    document_.markSaved(scene_, path);
+    recent_.add(path);
+    persistRecent();
+    status_message_ = "Saved " + path.string();
+    return true;
+}
+
+void ExplorerApp::persistRecent() {
+    if (config_dir_.empty()) return;
+    try {
+        recent_.save(config_dir_ / "recent.json");
+    } catch (const std::exception& e) {
+        status_message_ = std::string("Recent files not saved: ") + e.what();
+    }
+}
+
+// ---- screenshots ---------------------------------------------------------------------------------
+
+fs::path ExplorerApp::nextScreenshotPath() const {
+    const fs::path folder = view_.screenshot_folder.empty() ? fs::current_path() : fs::path(view_.screenshot_folder);
+    for (int i = 1;; ++i) {
+        char name[64];
+        std::snprintf(name, sizeof name, "shadelab-%03d.png", i);
+        std::error_code ec;
+        if (!fs::exists(folder / name, ec)) return folder / name;
+    }
+}
+
+void ExplorerApp::takeViewportScreenshot() {
+    viewport_screenshot_requested_ = false;
+    const int width = view_.screenshot_custom_size ? view_.screenshot_width : viewport_fb_width_;
+    const int height = view_.screenshot_custom_size ? view_.screenshot_height : viewport_fb_height_;
+    if (width <= 0 || height <= 0) {
+        status_message_ = "No screenshot: the viewport is empty";
+        return;
+    }
+    try {
+        const fs::path path = nextScreenshotPath();
+        const Image image = renderer_.renderImage(scene_, width, height, resolvedObj());
+        writePng(image, path, scene_.srgb_output);
+        last_screenshot_ = path.string();
+        status_message_ = "Screenshot " + std::to_string(width) + "x" + std::to_string(height) + " written to " + path.string();
+        std::cout << "shadelab: screenshot written to " << path.string() << std::endl;
+    } catch (const std::exception& e) {
+        dialogs_.errors.push_back(std::string("Cannot write the screenshot.\n\n") + e.what());
+    }
+}
+
+bool ExplorerApp::writeWindowScreenshot(int fb_width, int fb_height) {
+    try {
+        const Image image = readBackBuffer(fb_width, fb_height);
+        writePng(image, *options_.window_screenshot, false);  // what the window shows, byte for byte
+        const float s = fb_scale_;
+        std::printf("shadelab: window screenshot written to %s\n", options_.window_screenshot->string().c_str());
+        // Machine-readable layout in PNG pixels (top-left origin), for the window tests.
+        std::printf("shadelab: layout viewport=%d,%d,%d,%d framebuffer=%dx%d\n", static_cast<int>(viewport_rect_.x * s),
+                    static_cast<int>(viewport_rect_.y * s), static_cast<int>(viewport_rect_.z * s),
+                    static_cast<int>(viewport_rect_.w * s), fb_width, fb_height);
+        std::fflush(stdout);
+        return true;
+    } catch (const std::exception& e) {
+        std::cerr << "shadelab: cannot write the window screenshot: " << e.what() << "\n";
+        return false;
+    }
+}
+
+// ---- the frame -----------------------------------------------------------------------------------
+
+void ExplorerApp::updateWindowTitle() {
+    const std::string title = document_.windowTitle(scene_);
+    if (title == last_title_) return;
+    glfwSetWindowTitle(window_.handle(), title.c_str());
+    last_title_ = title;
+}
+
+void ExplorerApp::drawMenuBar(PanelRequests& requests, float& menu_height) {
+    menu_height = 0.0f;
+    if (!ImGui::BeginMainMenuBar()) return;
+    if (ImGui::BeginMenu("File")) {
+        if (ImGui::MenuItem("Default scene")) requests.new_default_scene = true;
+        if (ImGui::MenuItem("Open...", "Ctrl+O")) requests.show_open_dialog = true;
+        if (ImGui::BeginMenu("Open recent", !recent_.items().empty())) {
+            for (const fs::path& p : recent_.items()) {
+                if (ImGui::MenuItem(p.string().c_str())) requests.open_preset = p;
+            }
+            ImGui::EndMenu();
+        }
+        if (ImGui::BeginMenu("Examples", !examples_.presets.empty())) {
+            for (const fs::path& p : examples_.presets) {
+                if (ImGui::MenuItem(p.filename().string().c_str())) requests.open_preset = p;
+            }
+            ImGui::EndMenu();
+        }
+        ImGui::Separator();
+        if (ImGui::MenuItem("Save", "Ctrl+S")) requests.save = true;
+        if (ImGui::MenuItem("Save as...", "Ctrl+Shift+S")) requests.show_save_as_dialog = true;
+        ImGui::Separator();
+        if (ImGui::MenuItem("Screenshot of the viewport", "S")) requests.screenshot = true;
+        ImGui::Separator();
+        if (ImGui::MenuItem("Quit", "Ctrl+Q")) requestQuit();
+        ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("View")) {
+        ImGui::MenuItem("Light markers", "L", &view_.light_markers);
+        if (ImGui::MenuItem("Reset camera", "R")) requests.reset_camera = true;
+        ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("Help")) {
+        ImGui::MenuItem("Shortcuts and mouse", "H / F1", &dialogs_.help_visible);
+        ImGui::EndMenu();
+    }
+    const std::string label = documentLabel(document_) + (document_.isModified(scene_) ? "  (modified)" : "");
+    ImGui::SameLine(ImGui::GetWindowWidth() - ImGui::CalcTextSize(label.c_str()).x - ImGui::GetStyle().ItemSpacing.x * 2.0f);
+    if (document_.isModified(scene_)) {
+        ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.3f, 1.0f), "%s", label.c_str());
+    } else {
+        ImGui::TextDisabled("%s", label.c_str());
+    }
+    menu_height = ImGui::GetWindowSize().y;
+    ImGui::EndMainMenuBar();
+}
+
+void ExplorerApp::drawStatusLine(float height) {
+    const ImGuiViewport* main = ImGui::GetMainViewport();
+    ImGui::SetNextWindowPos(ImVec2(main->Pos.x, main->Pos.y + main->Size.y - height));
+    ImGui::SetNextWindowSize(ImVec2(main->Size.x, height));
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(8.0f * ui_scale_, 3.0f * ui_scale_));
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 0.0f);
+    ImGui::Begin("##status", nullptr,
+                 ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
+                     ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoBringToFrontOnFocus);
+    // Medians: the frame that compiles a new shader variant would dominate a mean for a minute.
+    const double frame_ms = median({recent_frame_ms_.begin(), recent_frame_ms_.end()});
+    const DrawStats& stats = renderer_.stats();
+    ImGui::Text("frame %.2f ms (%.0f fps)  |  scene %.2f ms  |  variant %s  |  %d light(s) drawn, %d culled  |  %s",
+                frame_ms, frame_ms > 0.0 ? 1000.0 / frame_ms : 0.0, median({recent_scene_ms_.begin(), recent_scene_ms_.end()}),
+                stats.variant.empty() ? "-" : stats.variant.c_str(), stats.lights_drawn, stats.lights_culled,
+                gl_renderer_.c_str());
+    if (!status_message_.empty()) {
+        ImGui::SameLine();
+        ImGui::TextDisabled("|  %s", status_message_.c_str());
+    }
+    ImGui::End();
+    ImGui::PopStyleVar(2);
+}
+
+void ExplorerApp::drawScene(int fb_width, int fb_height) {
+    const float sx = static_cast<float>(fb_width) / std::max(1.0f, ImGui::GetIO().DisplaySize.x);
+    const float sy = static_cast<float>(fb_height) / std::max(1.0f, ImGui::GetIO().DisplaySize.y);
+    Viewport viewport;
+    viewport.x = static_cast<int>(viewport_rect_.x * sx);
+    viewport.width = static_cast<int>(viewport_rect_.z * sx);
+    viewport.height = static_cast<int>(viewport_rect_.w * sy);
+    // GL's viewport origin is the bottom-left corner; the rectangle is measured from the top.
+    viewport.y = fb_height - static_cast<int>((viewport_rect_.y + viewport_rect_.w) * sy);
+    viewport_fb_width_ = viewport.width;
+    viewport_fb_height_ = viewport.height;
+    if (viewport.width <= 0 || viewport.height <= 0) return;
+
+    renderer_.options().draw_light_markers = view_.light_markers;
+    const Clock::time_point start = Clock::now();
+    try {
+        renderer_.draw(scene_, viewport, resolvedObj());
+        last_good_mesh_ = scene_.mesh;
+    } catch (const std::exception& e) {
+        // The renderer kept its previous mesh; put the Scene back to the mesh it is showing so the
+        // panel and a saved preset describe what is on screen.
+        panel_.mesh_error = std::string("Mesh not changed: ") + e.what();
+        status_message_ = panel_.mesh_error;
+        scene_.mesh = last_good_mesh_;
+        requestFrames(kFramesAfterInput);
+    }
+    glFinish();  // so the time covers llvmpipe's rasterisation, not only the command submission
+    const double scene_ms = msSince(start);
+    push(recent_scene_ms_, scene_ms);
+    all_scene_ms_.push_back(scene_ms);
+}
+
+void ExplorerApp::writeLayoutFile() {
+    if (!options_.layout_file) return;
+    std::string text;
+    char line[160];
+    std::snprintf(line, sizeof line, "viewport %.1f %.1f %.1f %.1f\n", viewport_rect_.x, viewport_rect_.y,
+                  viewport_rect_.z, viewport_rect_.w);
+    text += line;
+    for (const WidgetRects* rects : {&panel_.widget_rects, &dialogs_.widget_rects}) {
+        for (const auto& [name, r] : *rects) {
+            std::snprintf(line, sizeof line, "%s %.1f %.1f %.1f %.1f\n", name.c_str(), r.x, r.y, r.w, r.h);
+            text += line;
+        }
+    }
+    std::snprintf(line, sizeof line, "grab_min_size %.1f\n", ImGui::GetStyle().GrabMinSize);
+    text += line;
+    if (text == last_layout_) return;
+    writeAtomically(*options_.layout_file, text);
+    last_layout_ = text;
+}
+
+void ExplorerApp::frame() {
+    const Clock::time_point frame_start = Clock::now();
+    if (fonts_dirty_) buildFonts();
+    const Scene before = scene_;
+
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    startViewportGestures();
+
+    PanelRequests requests;
+    float menu_height = 0.0f;
+    drawMenuBar(requests, menu_height);
+    const float status_height = ImGui::GetTextLineHeight() + 6.0f * ui_scale_;
+    const ImGuiViewport* main = ImGui::GetMainViewport();
+    const ImVec2 area_min(main->Pos.x, main->Pos.y + menu_height);
+    const ImVec2 area_size(main->Size.x, std::max(1.0f, main->Size.y - menu_height - status_height));
+
+    PanelEnvironment env;
+    env.document_label = documentLabel(document_);
+    env.modified = document_.isModified(scene_);
+    env.example_presets = examples_.presets;
+    env.example_objs = examples_.objs;
+    env.recent_presets = recent_.items();
+    env.viewport_width = viewport_fb_width_;
+    env.viewport_height = viewport_fb_height_;
+    env.last_screenshot = last_screenshot_;
+    float panel_left = area_min.x + area_size.x;
+    requests.merge(drawPanel(scene_, panel_, view_, env, area_min, area_size, ui_scale_, panel_left));
+    viewport_rect_ = ImVec4(area_min.x, area_min.y, std::max(0.0f, panel_left - area_min.x), area_size.y);
+    drawStatusLine(status_height);
+
+    DialogEnvironment dialog_env;
+    dialog_env.document_label = env.document_label;
+    dialog_env.has_path = document_.hasPath();
+    dialog_env.example_presets = examples_.presets;
+    dialog_env.recent_presets = recent_.items();
+    const DialogResults results = drawDialogs(dialogs_, dialog_env, ui_scale_);
+    ImGui::Render();
+
+    carryOut(requests);
+    carryOut(results);
+    if (viewport_screenshot_requested_) takeViewportScreenshot();
+
+    int fb_width = 0, fb_height = 0;
+    glfwGetFramebufferSize(window_.handle(), &fb_width, &fb_height);
+    // Window setup: clear the whole default framebuffer (the panel's side and the menu/status rows).
+    glViewport(0, 0, fb_width, fb_height);
+    const ImVec4 clear = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
+    glClearColor(clear.x, clear.y, clear.z, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    drawScene(fb_width, fb_height);
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+
+    ++frames_drawn_;
+    if (options_.window_screenshot && options_.frames > 0 && frames_drawn_ == options_.frames) {
+        if (!writeWindowScreenshot(fb_width, fb_height)) exit_status_ = 1;
+    }
+    glfwSwapBuffers(window_.handle());
+
+    forwardDeferredKeyReleases();
+    updateWindowTitle();
+    writeLayoutFile();
+    if (!(scene_ == before)) requestFrames(2);
+    const double frame_ms = msSince(frame_start);
+    push(recent_frame_ms_, frame_ms);
+    all_frame_ms_.push_back(frame_ms);
+}
+
+int ExplorerApp::run() {
+    GLFWwindow* handle = window_.handle();
+    const bool scripted = options_.frames > 0;
+    requestFrames(kFramesAfterInput);
+    while (!glfwWindowShouldClose(handle)) {
+        if (scripted || frames_pending_ > 0) {
+            glfwPollEvents();
+        } else if (ImGui::GetIO().WantTextInput) {
+            glfwWaitEventsTimeout(0.5);  // keep the text cursor blinking, at two frames a second
+            requestFrames(1);
+        } else {
+            glfwWaitEvents();  // idle: sleep until the next event
+        }
+        if (glfwWindowShouldClose(handle)) break;
+        if (!scripted && frames_pending_ == 0) continue;
+        if (frames_pending_ > 0) --frames_pending_;
+        frame();
+        if (scripted && frames_drawn_ >= options_.frames) break;
+    }
+    if (scripted) {
+        // The first frames compile shader variants; the median is the steady state.
+        std::printf("shadelab: %d frames, median frame %.2f ms, median scene draw %.2f ms (%s)\n", frames_drawn_,
+                    median(all_frame_ms_), median(all_scene_ms_), gl_renderer_.c_str());
+    }
+    return exit_status_;
+}
+
+}  // namespace shadelab::app

@@ -1,0 +1,160 @@
+// explorer_app.h — the explorer's state and main loop: one ExplorerApp holds everything, and the
+// GLFW callbacks reach it through glfwSetWindowUserPointer (no globals).
+//
+// Each frame: the UI (menu bar, panel, status line, dialogs) edits the Scene, the core's Renderer draws
+// the Scene into the viewport (the window left of the panel), ImGui draws on top, and the buffers are
+// swapped. Frames are drawn only when something happened — input, a resize, a changed Scene — and the
+// loop otherwise sleeps in glfwWaitEvents, so an idle explorer uses no CPU.
+#pragma once
+
+#include "camera_control.h"
+#include "dialogs.h"
+#include "document.h"
+#include "example_files.h"
+#include "glfw_window.h"
+#include "panel.h"
+
+#include "shadelab/renderer.h"
+#include "shadelab/scene.h"
+
+#include <imgui.h>
+
+#include <array>
+#include <chrono>
+#include <deque>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace shadelab::app {
+
+enum class Command;
+
+struct ExplorerOptions {
+    int width = 1280;   // window size, screen coordinates
+    int height = 720;
+    // > 0: draw exactly this many frames, then exit (with window_screenshot: write it from the last one).
+    int frames = 0;
+    std::optional<std::filesystem::path> window_screenshot;  // the WHOLE window, panel included
+    std::filesystem::path screenshot_folder;                 // viewport screenshots (S); empty: cwd
+    std::optional<std::filesystem::path> layout_file;        // hidden: widget rectangles for the tests
+};
+
+class ExplorerApp {
+public:
+    // `window`'s GL context must be current. `scene` comes from `preset_path` (empty: untitled).
+    ExplorerApp(GlfwWindow& window, ExplorerOptions options, Scene scene, std::filesystem::path preset_path);
+    ~ExplorerApp();
+    ExplorerApp(const ExplorerApp&) = delete;
+    ExplorerApp& operator=(const ExplorerApp&) = delete;
+
+    // Runs until the window closes (or the requested frames are drawn). Returns the exit status.
+    int run();
+
+private:
+    // ---- GLFW callbacks (they forward input to the ImGui GLFW backend themselves) ----
+    static ExplorerApp& from(GLFWwindow* window);
+    static void onMouseButton(GLFWwindow* window, int button, int action, int mods);
+    static void onCursorPos(GLFWwindow* window, double x, double y);
+    static void onScroll(GLFWwindow* window, double dx, double dy);
+    static void onKey(GLFWwindow* window, int key, int scancode, int action, int mods);
+    static void onChar(GLFWwindow* window, unsigned int codepoint);
+    static void onWindowClose(GLFWwindow* window);
+    static void onFramebufferSize(GLFWwindow* window, int width, int height);
+    static void onWindowRefresh(GLFWwindow* window);
+    static void onContentScale(GLFWwindow* window, float xscale, float yscale);
+    static void onFocus(GLFWwindow* window, int focused);
+    static void onCursorEnter(GLFWwindow* window, int entered);
+    static void onDrop(GLFWwindow* window, int count, const char** paths);
+
+    // ---- frame ----
+    void requestFrames(int count) { frames_pending_ = std::max(frames_pending_, count); }
+    void frame();
+    void drawMenuBar(PanelRequests& requests, float& menu_height);
+    void drawStatusLine(float height);
+    void drawScene(int framebuffer_width, int framebuffer_height);
+    void carryOut(const PanelRequests& requests);
+    void carryOut(const DialogResults& results);
+    void runCommand(Command command);
+    void buildFonts();
+    void updateWindowTitle();
+    void writeLayoutFile();
+    bool insideViewport(double x, double y) const;
+    void startViewportGestures();
+    void forwardDeferredKeyReleases();
+
+    // ---- documents ----
+    // Asks first when the scene has unsaved changes, unless `discard_changes`. A preset that does not
+    // load is reported in an error dialog and leaves the current scene as it was.
+    void openPreset(const std::filesystem::path& path, bool discard_changes = false);
+    void useScene(const Scene& scene, const std::filesystem::path& path);
+    bool save();
+    bool saveAs(const std::filesystem::path& path);
+    void requestQuit();
+    void persistRecent();
+    std::filesystem::path resolvedObj() const;
+
+    // ---- screenshots ----
+    void takeViewportScreenshot();
+    std::filesystem::path nextScreenshotPath() const;
+    bool writeWindowScreenshot(int framebuffer_width, int framebuffer_height);
+
+    GlfwWindow& window_;
+    ExplorerOptions options_;
+    Renderer renderer_;
+    Scene scene_;
+    Camera home_camera_;           // what "Reset camera" returns to: the camera the preset opened with
+    MeshDesc last_good_mesh_;      // restored when the renderer refuses a mesh
+    Document document_;
+    RecentFiles recent_;
+    std::filesystem::path config_dir_;
+    std::string ini_path_;         // io.IniFilename points into this
+    ExampleFiles examples_;
+
+    PanelState panel_;
+    ViewSettings view_;
+    DialogState dialogs_;
+    CameraControl camera_;
+    int drag_button_ = -1;      // the GLFW button of the gesture in progress, -1 when none
+    struct PendingPress {
+        int button = 0;
+        double x = 0.0, y = 0.0;  // window coordinates at the press
+        bool released = false;    // released again before the next frame looked at it
+    };
+    std::optional<PendingPress> pending_press_;
+    double pending_scroll_ = 0.0;
+    struct DeferredKey {
+        int key = 0, scancode = 0, mods = 0;
+    };
+    std::vector<int> keys_down_since_frame_;           // pressed since the last frame began
+    std::vector<DeferredKey> deferred_key_releases_;   // released before ImGui saw them pressed
+    std::optional<std::filesystem::path> pending_open_;  // waiting for "discard changes?"
+
+    // Layout of the last frame, window coordinates (x, y, w, h).
+    ImVec4 viewport_rect_{0, 0, 0, 0};
+    int viewport_fb_width_ = 0;
+    int viewport_fb_height_ = 0;
+    float ui_scale_ = 1.0f;   // content scale in window units (1 on a 96 dpi X11 screen)
+    float fb_scale_ = 1.0f;   // framebuffer pixels per window unit (2 on a macOS Retina screen)
+    bool fonts_built_ = false;
+    bool fonts_dirty_ = false;  // the content scale changed: rebuild the font atlas
+    std::array<ImWchar, 13> glyph_ranges_{};
+
+    int frames_pending_ = 0;
+    int frames_drawn_ = 0;
+    bool viewport_screenshot_requested_ = false;
+    std::string last_screenshot_;
+    int exit_status_ = 0;
+
+    std::deque<double> recent_frame_ms_;
+    std::deque<double> recent_scene_ms_;
+    std::vector<double> all_frame_ms_;
+    std::vector<double> all_scene_ms_;
+    std::string status_message_;
+    std::string gl_renderer_;
+    std::string last_title_;
+    std::string last_layout_;
+};
+
+}  // namespace shadelab::app

@@ -1,0 +1,84 @@
+#include "glfw_window.h"
+
+// GLFW brings in <GL/gl.h> (GL 1.x declarations): enough for the few calls the platform layer makes.
+#include <GLFW/glfw3.h>
+
+#include <cstdint>
+#include <stdexcept>
+#include <vector>
+
+namespace shadelab::app {
+
+std::string lastGlfwError() {
+    const char* description = nullptr;
+    glfwGetError(&description);
+    return description != nullptr ? std::string(description) : std::string("unknown GLFW error");
+}
+
+GlfwLibrary::~GlfwLibrary() {
+    if (initialised_) glfwTerminate();
+}
+
+GlfwLibrary GlfwLibrary::tryInit(std::string& error) {
+    if (glfwInit() == GLFW_TRUE) return GlfwLibrary(true);
+    error = lastGlfwError();
+    return GlfwLibrary(false);
+}
+
+GlfwWindow::GlfwWindow(int width, int height, const std::string& title) {
+    glfwDefaultWindowHints();
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 1);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);  // required for a core context on macOS
+    glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
+    glfwWindowHint(GLFW_DEPTH_BITS, 24);
+    // HiDPI: on Windows/X11 scale the window by the monitor's content scale; on macOS ask for a
+    // full-resolution framebuffer. The explorer then sizes fonts from the content scale.
+    glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
+    glfwWindowHint(GLFW_COCOA_RETINA_FRAMEBUFFER, GLFW_TRUE);
+    window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
+    if (window_ == nullptr) {
+        throw std::runtime_error("cannot open a window with an OpenGL 4.1 core context: " + lastGlfwError());
+    }
+    glfwMakeContextCurrent(window_);
+}
+
+GlfwWindow::~GlfwWindow() {
+    if (window_ != nullptr) glfwDestroyWindow(window_);
+}
+
+void GlfwWindow::makeCurrent() {
+    glfwMakeContextCurrent(window_);
+    if (glfwGetCurrentContext() != window_) throw std::runtime_error("cannot make the window's GL context current: " + lastGlfwError());
+}
+
+std::string GlfwWindow::description() const {
+    const auto* version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+    const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    return std::string("GLFW ") + glfwGetVersionString() + " window, GL " + (version ? version : "?") + ", " +
+           (renderer ? renderer : "?");
+}
+
+Image readBackBuffer(int width, int height) {
+    if (width <= 0 || height <= 0) throw std::invalid_argument("readBackBuffer: empty framebuffer");
+    std::vector<std::uint8_t> rgba(static_cast<std::size_t>(width) * height * 4);
+    glReadBuffer(GL_BACK);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    Image image;
+    image.width = width;
+    image.height = height;
+    image.pixels.resize(static_cast<std::size_t>(width) * height);
+    // GL rows start at the bottom; Image rows start at the top.
+    for (int y = 0; y < height; ++y) {
+        const std::uint8_t* row = rgba.data() + static_cast<std::size_t>(height - 1 - y) * width * 4;
+        for (int x = 0; x < width; ++x) {
+            const std::uint8_t* p = row + static_cast<std::size_t>(x) * 4;
+            image.at(x, y) = {p[0] / 255.0f, p[1] / 255.0f, p[2] / 255.0f, 1.0f};
+        }
+    }
+    return image;
+}
+
+}  // namespace shadelab::app

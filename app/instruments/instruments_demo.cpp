@@ -1,0 +1,240 @@
+// instruments_demo.cpp — shadelab-instruments-demo: the teaching instruments in a window of their
+// own, without the explorer. It exists so the instruments can be tried, and screenshotted under Xvfb
+// (tests/window/instruments.sh), before and independently of the explorer's menu hooks.
+//
+//   shadelab-instruments-demo [PRESET.json] [--show probe,plots,...] [--probe X,Y] [--frames N]
+//                             [--screenshot OUT.png] [--size WxH] [--plots-tab N] [--light N]
+//
+// The scene is drawn in the left part of the window (the "viewport"); the instruments float on the
+// right. Clicking the viewport probes the pixel under the cursor. With --frames N it draws N frames
+// and exits, writing the whole window to --screenshot from the last one.
+#include "instruments/plots_window.h"
+#include "instruments/probe_window.h"
+
+#include "shadelab/image.h"
+#include "shadelab/preset.h"
+#include "shadelab/renderer.h"
+
+#include <CLI/CLI.hpp>
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+
+#include <array>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+using namespace shadelab;
+
+namespace {
+
+// The explorer's font (DejaVu Sans, from fonts-dejavu-core) with its ranges: Latin-1, Greek, general
+// punctuation, arrows and maths operators, which the instruments' formulas use (· ² α β θ Σ − ≤ ∘).
+constexpr std::array<ImWchar, 11> kGlyphRanges{0x0020, 0x00FF, 0x0370, 0x03FF, 0x2010, 0x205E,
+                                               0x2190, 0x21FF, 0x2200, 0x22FF, 0};
+constexpr const char* kFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+
+Image readBackBuffer(int width, int height) {
+    std::vector<std::uint8_t> rgba(static_cast<std::size_t>(width) * height * 4);
+    glReadBuffer(GL_BACK);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    Image image;
+    image.width = width;
+    image.height = height;
+    image.pixels.resize(static_cast<std::size_t>(width) * height);
+    for (int y = 0; y < height; ++y) {  // GL rows start at the bottom, Image rows at the top
+        const std::uint8_t* row = rgba.data() + static_cast<std::size_t>(height - 1 - y) * width * 4;
+        for (int x = 0; x < width; ++x)
+            image.at(x, y) = {row[4 * x] / 255.0f, row[4 * x + 1] / 255.0f, row[4 * x + 2] / 255.0f, 1.0f};
+    }
+    return image;
+}
+
+struct Demo {
+    Scene scene;
+    fs::path resolved_obj;
+    Renderer renderer;
+    instruments::ProbeTool probe;
+    instruments::PlotsState plots;
+    std::set<std::string> shown;
+    bool probe_open = true, plots_open = true;
+    int selected_light = 0;
+    std::optional<std::array<int, 2>> pending_pick;
+    float viewport_fraction = 0.45f;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App cli{"The shadelab teaching instruments in a window of their own (see docs/instruments.md)."};
+    std::string preset_path;
+    std::string show = "probe,plots";
+    std::string probe_at;
+    std::string size = "1280x800";
+    std::string screenshot;
+    int frames = 0;
+    int plots_tab = -1;
+    int light = 0;
+    cli.add_option("preset", preset_path, "Preset to show (default: the built-in default scene)");
+    cli.add_option("--show", show, "Comma-separated instruments to open: probe, plots");
+    cli.add_option("--probe", probe_at, "Probe this viewport pixel after the first frame, as X,Y (top-left origin)");
+    cli.add_option("--frames", frames, "Draw this many frames, then exit (0: run until the window closes)");
+    cli.add_option("--screenshot", screenshot, "With --frames: write the whole window to this PNG");
+    cli.add_option("--size", size, "Window size WxH");
+    cli.add_option("--plots-tab", plots_tab, "Plots tab to show: 0 lobe, 1 polar, 2 alpha-beta, 3 attenuation");
+    cli.add_option("--light", light, "The selected light (the attenuation table applies to it)");
+    CLI11_PARSE(cli, argc, argv);
+
+    int width = 0, height = 0;
+    if (std::sscanf(size.c_str(), "%dx%d", &width, &height) != 2 || width < 200 || height < 200) {
+        std::cerr << "--size: expected WxH with both at least 200, got \"" << size << "\"\n";
+        return 2;
+    }
+    std::optional<std::array<int, 2>> pick;
+    if (!probe_at.empty()) {
+        int x = 0, y = 0;
+        if (std::sscanf(probe_at.c_str(), "%d,%d", &x, &y) != 2) {
+            std::cerr << "--probe: expected X,Y, got \"" << probe_at << "\"\n";
+            return 2;
+        }
+        pick = std::array<int, 2>{x, y};
+    }
+
+    Scene scene = defaultScene();
+    fs::path resolved_obj;
+    if (!preset_path.empty()) {
+        try {
+            LoadedPreset loaded = loadPreset(preset_path);
+            for (const std::string& warning : loaded.warnings) std::cerr << "warning: " << warning << "\n";
+            scene = loaded.scene;
+            resolved_obj = loaded.resolved_obj;
+        } catch (const PresetError& e) {
+            std::cerr << e.what() << "\n";
+            return 1;
+        }
+    }
+
+    if (glfwInit() != GLFW_TRUE) {
+        std::cerr << "cannot initialise GLFW (no display?)\n";
+        return 1;
+    }
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 1);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    glfwWindowHint(GLFW_DEPTH_BITS, 24);
+    GLFWwindow* window = glfwCreateWindow(width, height, "shadelab instruments", nullptr, nullptr);
+    if (window == nullptr) {
+        std::cerr << "cannot open a window with an OpenGL 4.1 core context\n";
+        glfwTerminate();
+        return 1;
+    }
+    glfwMakeContextCurrent(window);
+    glfwSwapInterval(1);
+
+    int status = 0;
+    {
+        Demo demo{scene, resolved_obj, Renderer{}, {}, {}, {}, true, true, light, pick, 0.45f};
+        std::stringstream list(show);
+        for (std::string item; std::getline(list, item, ',');) demo.shown.insert(item);
+        demo.plots.select_tab = plots_tab;
+
+        IMGUI_CHECKVERSION();
+        ImGui::CreateContext();
+        ImGuiIO& io = ImGui::GetIO();
+        io.IniFilename = nullptr;
+        ImGui_ImplGlfw_InitForOpenGL(window, true);
+        ImGui_ImplOpenGL3_Init("#version 410 core");
+        if (fs::is_regular_file(kFont)) io.Fonts->AddFontFromFileTTF(kFont, 15.0f, nullptr, kGlyphRanges.data());
+        else io.Fonts->AddFontDefault();
+        ImGui::StyleColorsDark();
+
+        for (int frame = 0; frames == 0 ? !glfwWindowShouldClose(window) : frame < frames; ++frame) {
+            if (frames == 0) glfwWaitEventsTimeout(0.1);
+            else glfwPollEvents();
+            int fb_w = 0, fb_h = 0, win_w = 0, win_h = 0;
+            glfwGetFramebufferSize(window, &fb_w, &fb_h);
+            glfwGetWindowSize(window, &win_w, &win_h);
+            const int viewport_w = std::max(1, static_cast<int>(fb_w * demo.viewport_fraction));
+            const float scale = win_w > 0 ? static_cast<float>(fb_w) / win_w : 1.0f;
+
+            glViewport(0, 0, fb_w, fb_h);
+            glClearColor(0.1f, 0.1f, 0.12f, 1.0f);
+            glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+            try {
+                demo.renderer.draw(demo.scene, Viewport{0, 0, viewport_w, fb_h}, demo.resolved_obj);
+            } catch (const std::exception& e) {
+                std::cerr << "draw: " << e.what() << "\n";
+                status = 1;
+                break;
+            }
+
+            ImGui_ImplOpenGL3_NewFrame();
+            ImGui_ImplGlfw_NewFrame();
+            ImGui::NewFrame();
+
+            // A click in the viewport (not on an ImGui window) probes the pixel under the cursor.
+            if (ImGui::IsMouseClicked(ImGuiMouseButton_Left) && !io.WantCaptureMouse &&
+                io.MousePos.x < viewport_w / scale)
+                demo.pending_pick = std::array<int, 2>{static_cast<int>(io.MousePos.x * scale),
+                                                       static_cast<int>(io.MousePos.y * scale)};
+            if (demo.pending_pick && frame > 0) {
+                const auto [x, y] = *demo.pending_pick;
+                if (!demo.probe.pick(demo.renderer, demo.scene, demo.resolved_obj, x, y, viewport_w, fb_h))
+                    std::cerr << "probe: pixel (" << x << ", " << y << ") shows the background\n";
+                demo.pending_pick.reset();
+            }
+
+            // Instruments in a column right of the viewport, one above the other.
+            const float column_x = viewport_w / scale + 8.0f;
+            const float column_w = win_w - column_x - 8.0f;
+            const int count = static_cast<int>(demo.shown.size());
+            const float slot_h = (win_h - 8.0f) / std::max(1, count);
+            int slot = 0;
+            auto place = [&] {
+                ImGui::SetNextWindowPos(ImVec2(column_x, 4.0f + slot * slot_h), ImGuiCond_Always);
+                ImGui::SetNextWindowSize(ImVec2(column_w, slot_h - 4.0f), ImGuiCond_Always);
+                ++slot;
+            };
+            if (demo.shown.count("probe")) {
+                place();
+                demo.probe.drawWindow(demo.scene, demo.renderer, demo.resolved_obj, &demo.probe_open);
+                demo.probe.drawVectors(demo.scene, ImVec2(0, 0), ImVec2(viewport_w / scale, fb_h / scale));
+            }
+            if (demo.shown.count("plots")) {
+                place();
+                instruments::drawPlotsWindow(demo.scene, demo.selected_light, demo.plots, &demo.plots_open);
+            }
+
+            ImGui::Render();
+            ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+            if (frames > 0 && frame == frames - 1 && !screenshot.empty()) {
+                try {
+                    writePng(readBackBuffer(fb_w, fb_h), screenshot);
+                    std::cout << "wrote " << screenshot << "\n";
+                } catch (const ImageError& e) {
+                    std::cerr << e.what() << "\n";
+                    status = 1;
+                }
+            }
+            glfwSwapBuffers(window);
+        }
+
+        ImGui_ImplOpenGL3_Shutdown();
+        ImGui_ImplGlfw_Shutdown();
+        ImGui::DestroyContext();
+    }
+    glfwDestroyWindow(window);
+    glfwTerminate();
+    return status;
+}

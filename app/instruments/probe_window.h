@@ -1,0 +1,74 @@
+// probe_window.h — the vector probe in the explorer: pick a pixel, see every number of the lighting
+// formula there (from the CPU reference, probe.h) beside the GPU's colour of that pixel, and the
+// vectors n, v, l, r, h drawn over the viewport, one colour per light.
+//
+// Contract:
+//  * All calls run between ImGui::NewFrame() and ImGui::Render() with the explorer's GL context
+//    current (pick and drawWindow render offscreen through the Renderer, which restores the GL state
+//    the ImGui backend relies on). Nothing here edits the Scene.
+//  * Pixels are framebuffer pixels of the viewport, (0, 0) at its TOP-left, as DebugImages rows are
+//    stored; width and height are the viewport's framebuffer size.
+//  * The reference numbers follow the scene live, every frame. The GPU colour needs a render: it is
+//    re-read (one Renderer::renderDebug of the viewport size) when the scene has changed and no widget
+//    is being dragged, so a slider drag stays smooth and the colour catches up when it is released.
+//    Until then the window says the GPU colour is from before the edit.
+//  * Failures (an invalid scene, a mesh the renderer refuses) are shown in the window, never thrown.
+#pragma once
+
+#include "shadelab/probe.h"
+#include "shadelab/renderer.h"
+#include "shadelab/scene.h"
+
+#include <imgui.h>
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace shadelab::instruments {
+
+// What the GPU drew at one pixel: the point it lit, its normal and its colour.
+struct ProbePoint {
+    int pixel_x = 0, pixel_y = 0;  // framebuffer pixel, top-left origin
+    int width = 0, height = 0;     // size of the image it came from (the viewport)
+    Vec3 position{0.0};            // world space (eye + camera-relative position, in double)
+    Vec3 normal{0.0};              // world-space unit normal the GPU lit with
+    Vec3 gpu_color{0.0};           // the GPU's unclamped linear colour
+};
+
+// The probe point at pixel (x, y) of a renderDebug result; nullopt for a background pixel or a pixel
+// outside the image. `eye` is the camera eye the images were rendered with (positions are rebuilt in
+// double as eye + relative_position, see DebugImages).
+std::optional<ProbePoint> probePointAt(const DebugImages& images, const Vec3& eye, int x, int y);
+
+class ProbeTool {
+public:
+    // Renders the scene's debug images at width x height and probes pixel (x, y). Returns false (and
+    // keeps no point) when the pixel shows the background; a render failure is kept for the window.
+    bool pick(Renderer& renderer, const Scene& scene, const std::filesystem::path& resolved_obj, int x, int y,
+              int width, int height);
+    // Uses a point the explorer read itself (e.g. from its own renderDebug call).
+    void setPoint(const ProbePoint& point, const Scene& scene_it_came_from);
+    void clear();
+    bool hasPoint() const { return point_.has_value(); }
+    const std::optional<ProbePoint>& point() const { return point_; }
+
+    // The window. Does nothing while *open is false. Re-reads the GPU colour as described above.
+    void drawWindow(const Scene& scene, Renderer& renderer, const std::filesystem::path& resolved_obj, bool* open);
+
+    // Draws n, v and each light's l, r, h at the probed point over the viewport rectangle
+    // [viewport_min, viewport_min + viewport_size] (window coordinates), into the background draw
+    // list so ImGui windows stay on top. Call once per frame after the scene is drawn.
+    void drawVectors(const Scene& scene, ImVec2 viewport_min, ImVec2 viewport_size) const;
+
+private:
+    void refreshGpuColour(const Scene& scene, Renderer& renderer, const std::filesystem::path& resolved_obj);
+
+    std::optional<ProbePoint> point_;
+    Scene probed_scene_;         // the scene the GPU colour was read with
+    bool gpu_stale_ = false;     // the scene changed since probed_scene_
+    std::string error_;          // the last render failure, shown in the window
+    std::string pixel_lost_;     // the probed pixel no longer shows the object (camera or mesh moved)
+};
+
+}  // namespace shadelab::instruments

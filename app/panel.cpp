@@ -1,0 +1,696 @@
+#include "panel.h"
+
+#include "edit_checks.h"
+#include "slider_mappings.h"
+
+#include "shadelab/gl_interface.h"
+#include "shadelab/materials.h"
+#include "shadelab/mesh.h"
+#include "shadelab/preset.h"
+#include "shadelab/reference.h"
+
+#include <imgui_stdlib.h>
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+
+namespace shadelab::app {
+
+namespace fs = std::filesystem;
+
+void PanelState::resetFor(const Scene& scene) {
+    link_ambient_to_diffuse = scene.material.ambient == scene.material.diffuse;
+    selected_light = 0;
+    mesh_error.clear();
+    refused.clear();
+    obj_path_input = scene.mesh.shape == MeshShape::Obj ? scene.mesh.obj_path : std::string();
+}
+
+void PanelRequests::merge(const PanelRequests& other) {
+    if (other.open_preset) open_preset = other.open_preset;
+    show_open_dialog |= other.show_open_dialog;
+    save |= other.save;
+    show_save_as_dialog |= other.show_save_as_dialog;
+    new_default_scene |= other.new_default_scene;
+    screenshot |= other.screenshot;
+    reset_camera |= other.reset_camera;
+}
+
+namespace {
+
+// (ImVec4 is not a literal type, so these are functions rather than constexpr constants.)
+ImVec4 refusedColour() { return {1.0f, 0.72f, 0.25f, 1.0f}; }
+ImVec4 modifiedColour() { return {1.0f, 0.85f, 0.3f, 1.0f}; }
+ImVec4 errorColour() { return {1.0f, 0.4f, 0.35f, 1.0f}; }
+constexpr double kZero = 0.0;
+
+// ---- refused edits -------------------------------------------------------------------------------
+
+// Applies an edit only when its check passed; otherwise remembers the message for the widget.
+bool accept(PanelState& state, ImGuiID id, bool edited, const std::string& problem) {
+    if (!edited) return false;
+    if (!problem.empty()) {
+        state.refused[id] = problem;
+        return false;
+    }
+    state.refused.erase(id);
+    return true;
+}
+
+void showRefusal(const PanelState& state, ImGuiID id) {
+    const auto it = state.refused.find(id);
+    if (it == state.refused.end()) return;
+    ImGui::PushStyleColor(ImGuiCol_Text, refusedColour());
+    ImGui::TextWrapped("Not applied: %s", it->second.c_str());
+    ImGui::PopStyleColor();
+}
+
+void recordRect(PanelState& state, const char* name) {
+    const ImVec2 min = ImGui::GetItemRectMin();
+    const ImVec2 size = ImGui::GetItemRectSize();
+    state.widget_rects[name] = WidgetRect{min.x, min.y, size.x, size.y};
+}
+
+void helpMarker(const char* text) {
+    ImGui::SameLine();
+    ImGui::TextDisabled("(?)");
+    if (ImGui::IsItemHovered()) {
+        ImGui::BeginTooltip();
+        ImGui::PushTextWrapPos(ImGui::GetFontSize() * 30.0f);
+        ImGui::TextUnformatted(text);
+        ImGui::PopTextWrapPos();
+        ImGui::EndTooltip();
+    }
+}
+
+// ---- typed edits ---------------------------------------------------------------------------------
+
+// A double drag whose result is applied only when `check` accepts it. Mouse drags stay inside
+// [drag_min, drag_max]; a value typed with Ctrl+click may leave that range and is then checked.
+template <typename Check>
+bool checkedDouble(const char* label, double& value, float speed, double drag_min, double drag_max,
+                   const char* format, PanelState& state, Check&& check) {
+    double edited_value = value;
+    const ImGuiID id = ImGui::GetID(label);
+    const bool edited =
+        ImGui::DragScalar(label, ImGuiDataType_Double, &edited_value, speed, &drag_min, &drag_max, format);
+    const bool ok = accept(state, id, edited, edited ? check(edited_value) : std::string());
+    if (ok) value = edited_value;
+    showRefusal(state, id);
+    return ok;
+}
+
+template <typename Check>
+bool checkedVec3(const char* label, Vec3& value, float speed, const char* format, PanelState& state, Check&& check) {
+    Vec3 edited_value = value;
+    const ImGuiID id = ImGui::GetID(label);
+    const bool edited = ImGui::DragScalarN(label, ImGuiDataType_Double, &edited_value.x, 3, speed, nullptr,
+                                           nullptr, format);
+    const bool ok = accept(state, id, edited, edited ? check(edited_value) : std::string());
+    if (ok) value = edited_value;
+    showRefusal(state, id);
+    return ok;
+}
+
+// A colour that may exceed 1, edited as a base colour (swatch with a picker) plus a strength drag.
+bool colorStrength(const char* label, Vec3& color, double max_strength, PanelState& state, const char* tooltip) {
+    ImGui::PushID(label);
+    bool changed = false;
+    const ColorStrength split = splitColor(color);
+    float base[3] = {static_cast<float>(split.base.x), static_cast<float>(split.base.y),
+                     static_cast<float>(split.base.z)};
+    const ImGuiID base_id = ImGui::GetID("##base");
+    const bool base_edited =
+        ImGui::ColorEdit3("##base", base, ImGuiColorEditFlags_NoInputs | ImGuiColorEditFlags_Float);
+    const Vec3 next_from_base = withBase(color, Vec3{base[0], base[1], base[2]});
+    if (accept(state, base_id, base_edited, base_edited ? checkColor(next_from_base) : std::string())) {
+        color = next_from_base;
+        changed = true;
+    }
+    ImGui::SameLine(0.0f, ImGui::GetStyle().ItemInnerSpacing.x);
+    double strength = splitColor(color).strength;
+    const ImGuiID strength_id = ImGui::GetID("##strength");
+    ImGui::SetNextItemWidth(ImGui::CalcItemWidth() - ImGui::GetFrameHeight() - ImGui::GetStyle().ItemInnerSpacing.x);
+    const bool strength_edited = ImGui::DragScalar("##strength", ImGuiDataType_Double, &strength, 0.005f, &kZero,
+                                                   &max_strength, "strength %.3f");
+    const std::string strength_problem =
+        !std::isfinite(strength) || strength < 0.0 ? "strength must be a finite number >= 0" : std::string();
+    if (accept(state, strength_id, strength_edited, strength_problem)) {
+        color = withStrength(color, strength);
+        changed = true;
+    }
+    if (ImGui::IsItemHovered()) {
+        ImGui::SetTooltip("%s\nRGB = (%.4g, %.4g, %.4g)\nThe swatch picks the colour; the strength scales it.",
+                          tooltip, color.x, color.y, color.z);
+    }
+    ImGui::SameLine(0.0f, ImGui::GetStyle().ItemInnerSpacing.x);
+    ImGui::TextUnformatted(label);
+    showRefusal(state, base_id);
+    showRefusal(state, strength_id);
+    ImGui::PopID();
+    return changed;
+}
+
+// ---- shininess -----------------------------------------------------------------------------------
+
+// The lecture's plastic (5-10) and metal (100-200) ranges as bands under the slider, with decade ticks.
+void drawShininessBands(ImVec2 frame_min, float frame_width) {
+    ImDrawList* draw = ImGui::GetWindowDrawList();
+    const float grab = ImGui::GetStyle().GrabMinSize;
+    const auto x = [&](double s) { return sliderPixelX(shininessToSlider(s), frame_min.x, frame_width, grab); };
+    const ImVec2 top = ImGui::GetCursorScreenPos();
+    const float bar = std::max(4.0f, ImGui::GetFontSize() * 0.35f);
+    const float line = ImGui::GetTextLineHeight();
+    const ImU32 plastic = IM_COL32(90, 170, 255, 255);
+    const ImU32 metal = IM_COL32(255, 170, 60, 255);
+    const ImU32 tick = ImGui::GetColorU32(ImGuiCol_TextDisabled);
+
+    draw->AddRectFilled(ImVec2(frame_min.x, top.y), ImVec2(frame_min.x + frame_width, top.y + bar),
+                        ImGui::GetColorU32(ImGuiCol_FrameBg));
+    draw->AddRectFilled(ImVec2(x(kPlasticShininessMin), top.y), ImVec2(x(kPlasticShininessMax), top.y + bar), plastic);
+    draw->AddRectFilled(ImVec2(x(kMetalShininessMin), top.y), ImVec2(x(kMetalShininessMax), top.y + bar), metal);
+
+    const std::array<std::pair<double, const char*>, 4> decades{{{1, "1"}, {10, "10"}, {100, "100"}, {1000, "1000"}}};
+    for (const auto& [value, text] : decades) {
+        const float tx = x(value);
+        draw->AddLine(ImVec2(tx, top.y), ImVec2(tx, top.y + bar + 2.0f), tick);
+        const float w = ImGui::CalcTextSize(text).x;
+        const float left = std::clamp(tx - 0.5f * w, frame_min.x, frame_min.x + frame_width - w);
+        draw->AddText(ImVec2(left, top.y + bar + 2.0f), tick, text);
+    }
+    // Each band's name centred under it; on a slider too narrow for both on one row, the metal label
+    // moves down a row instead of overlapping.
+    const auto place = [&](double lo, double hi, const char* text) {
+        const float w = ImGui::CalcTextSize(text).x;
+        const float centre = 0.5f * (x(lo) + x(hi));
+        return std::clamp(centre - 0.5f * w, frame_min.x, frame_min.x + frame_width - w);
+    };
+    const char* plastic_text = "plastic 5-10";
+    const char* metal_text = "metal 100-200";
+    const float plastic_left = place(kPlasticShininessMin, kPlasticShininessMax, plastic_text);
+    const float metal_left = place(kMetalShininessMin, kMetalShininessMax, metal_text);
+    const bool two_rows = plastic_left + ImGui::CalcTextSize(plastic_text).x + ImGui::GetFontSize() * 0.5f > metal_left;
+    const float label_y = top.y + bar + 2.0f + line;
+    draw->AddText(ImVec2(plastic_left, label_y), plastic, plastic_text);
+    draw->AddText(ImVec2(metal_left, two_rows ? label_y + line : label_y), metal, metal_text);
+    ImGui::Dummy(ImVec2(frame_width, bar + 2.0f + (two_rows ? 3.0f : 2.0f) * line));
+}
+
+void shininessEditor(Material& material, PanelState& state) {
+    const double t_min = 0.0, t_max = 1.0;
+    const double shown = shininessToSlider(material.shininess);
+    double t = std::clamp(shown, t_min, t_max);
+    // The slider moves t in [0,1]; its label shows the shininess itself. The text has no '%', so
+    // ImGui prints it as is (and NoRoundToFormat keeps t unrounded).
+    char text[64];
+    std::snprintf(text, sizeof text, "shininess %.1f", material.shininess);
+    const float width = ImGui::CalcItemWidth();
+    ImGui::SetNextItemWidth(width);
+    const bool moved = ImGui::SliderScalar("##shininess", ImGuiDataType_Double, &t, &t_min, &t_max, text,
+                                           ImGuiSliderFlags_NoInput | ImGuiSliderFlags_NoRoundToFormat);
+    const ImVec2 frame_min = ImGui::GetItemRectMin();
+    recordRect(state, "shininess");
+    ImGui::SameLine(0.0f, ImGui::GetStyle().ItemInnerSpacing.x);
+    ImGui::TextUnformatted("Shininess");
+    helpMarker("Logarithmic from 1 to 1000. Phong uses it as alpha in (r.v)^alpha, Blinn-Phong as beta in "
+               "(n.h)^beta. The lecture: plastics 5-10, metals 100-200.");
+    if (moved) material.shininess = sliderToShininess(t);
+    drawShininessBands(frame_min, width);
+
+    double exact = material.shininess;
+    const ImGuiID id = ImGui::GetID("exact##shininess");
+    const bool typed = ImGui::InputScalar("exact##shininess", ImGuiDataType_Double, &exact, nullptr, nullptr, "%.4g",
+                                          ImGuiInputTextFlags_EnterReturnsTrue);
+    if (accept(state, id, typed, typed ? checkShininess(exact) : std::string())) material.shininess = exact;
+    showRefusal(state, id);
+    if (!shininessOnSlider(material.shininess)) {
+        ImGui::TextDisabled("%.4g is outside the slider's 1-1000 range (kept as typed).", material.shininess);
+    }
+}
+
+// ---- sections ------------------------------------------------------------------------------------
+
+std::string displayName(const fs::path& p) { return p.filename().string(); }
+
+void presetSection(Scene& scene, const PanelEnvironment& env, PanelRequests& requests) {
+    ImGui::InputText("Name", &scene.name);
+    ImGui::TextDisabled("File:");
+    ImGui::SameLine();
+    ImGui::TextUnformatted(env.document_label.c_str());
+    if (env.modified) {
+        ImGui::SameLine();
+        ImGui::TextColored(modifiedColour(), "(modified)");
+    }
+    if (ImGui::Button("Open...")) requests.show_open_dialog = true;
+    ImGui::SameLine();
+    if (ImGui::Button("Save")) requests.save = true;
+    ImGui::SameLine();
+    if (ImGui::Button("Save as...")) requests.show_save_as_dialog = true;
+    ImGui::SameLine();
+    if (ImGui::Button("Default scene")) requests.new_default_scene = true;
+
+    if (ImGui::BeginCombo("Examples", env.example_presets.empty() ? "(none found)" : "choose...")) {
+        for (const fs::path& p : env.example_presets) {
+            if (ImGui::Selectable(displayName(p).c_str())) requests.open_preset = p;
+            if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", p.string().c_str());
+        }
+        ImGui::EndCombo();
+    }
+    if (ImGui::BeginCombo("Recent", env.recent_presets.empty() ? "(none yet)" : "choose...")) {
+        for (const fs::path& p : env.recent_presets) {
+            if (ImGui::Selectable(p.string().c_str())) requests.open_preset = p;
+        }
+        ImGui::EndCombo();
+    }
+}
+
+void shadingSection(Scene& scene, PanelState& state) {
+    ImGui::TextUnformatted("Shading");
+    helpMarker("Flat: one normal and one colour per polygon. Gouraud: lit per vertex, colours interpolated. "
+               "Phong: normals interpolated, lit per pixel. Keys 1 / 2 / 3.");
+    const std::array<std::pair<ShadingModel, const char*>, 3> shadings{
+        {{ShadingModel::Flat, "Flat (1)"}, {ShadingModel::Gouraud, "Gouraud (2)"}, {ShadingModel::Phong, "Phong (3)"}}};
+    const std::array<const char*, 3> shading_names{"shading.flat", "shading.gouraud", "shading.phong"};
+    for (std::size_t i = 0; i < shadings.size(); ++i) {
+        if (i > 0) ImGui::SameLine();
+        if (ImGui::RadioButton(shadings[i].second, scene.shading == shadings[i].first)) scene.shading = shadings[i].first;
+        recordRect(state, shading_names[i]);
+    }
+    ImGui::TextUnformatted("Lighting model");
+    helpMarker("Phong: k_s (r.v)^alpha with r = 2(l.n)n - l. Blinn-Phong: k_s (n.h)^beta with h = (l+v)/|l+v|. Key B.");
+    if (ImGui::RadioButton("Phong", scene.model == LightingModel::Phong)) scene.model = LightingModel::Phong;
+    recordRect(state, "model.phong");
+    ImGui::SameLine();
+    if (ImGui::RadioButton("Blinn-Phong (B)", scene.model == LightingModel::BlinnPhong)) scene.model = LightingModel::BlinnPhong;
+    recordRect(state, "model.blinn-phong");
+
+    ImGui::Checkbox("Energy-normalised specular (E)", &scene.options.energy_normalized);
+    helpMarker("Multiplies the lobe by (alpha+2)/(2 pi) for Phong or (beta+8)/(8 pi) for Blinn-Phong, so a "
+               "sharper highlight is also brighter and the reflected energy stays about the same.");
+    ImGui::TextUnformatted("Terms");
+    ImGui::SameLine();
+    ImGui::Checkbox("ambient", &scene.options.terms.ambient);
+    ImGui::SameLine();
+    ImGui::Checkbox("diffuse", &scene.options.terms.diffuse);
+    ImGui::SameLine();
+    ImGui::Checkbox("specular", &scene.options.terms.specular);
+
+    const std::array<SpecularApprox, 3> approxes{SpecularApprox::Pow, SpecularApprox::Schlick,
+                                                 SpecularApprox::SphericalGaussian};
+    if (ImGui::BeginCombo("Specular power", toString(scene.options.specular_approx))) {
+        for (SpecularApprox a : approxes) {
+            if (ImGui::Selectable(toString(a), a == scene.options.specular_approx)) scene.options.specular_approx = a;
+        }
+        ImGui::EndCombo();
+    }
+    helpMarker("How x^s is evaluated: pow (exact), Schlick's x/(s - s x + x), or a spherical Gaussian.");
+}
+
+void materialSection(Scene& scene, PanelState& state) {
+    Material& m = scene.material;
+    const auto library = materialLibrary();
+    const auto current = std::find_if(library.begin(), library.end(),
+                                      [&](const NamedMaterial& nm) { return nm.material == m; });
+    const std::string preview = current != library.end() ? std::string(current->name) : std::string("(custom)");
+    if (ImGui::BeginCombo("Library", preview.c_str())) {
+        for (const NamedMaterial& entry : library) {
+            const std::string name(entry.name);
+            if (ImGui::Selectable(name.c_str(), current != library.end() && entry.name == current->name)) {
+                m = entry.material;
+                state.link_ambient_to_diffuse = m.ambient == m.diffuse;
+            }
+        }
+        ImGui::EndCombo();
+    }
+    helpMarker("The classic OpenGL material table (McReynolds & Blythe).");
+
+    if (ImGui::Checkbox("Link k_a = k_d", &state.link_ambient_to_diffuse) && state.link_ambient_to_diffuse) {
+        m = linkAmbientToDiffuse(m);
+    }
+    helpMarker("The lecture: the ambient reflectance is usually the diffuse one.");
+    ImGui::BeginDisabled(state.link_ambient_to_diffuse);
+    colorStrength("k_a ambient", m.ambient, 10.0, state, "Ambient reflectance k_a");
+    ImGui::EndDisabled();
+    if (colorStrength("k_d diffuse", m.diffuse, 10.0, state, "Diffuse reflectance k_d") && state.link_ambient_to_diffuse) {
+        m = linkAmbientToDiffuse(m);
+    }
+    colorStrength("k_s specular", m.specular, 10.0, state, "Specular reflectance k_s");
+
+    if (ImGui::Button("Metal (k_s = k_d)")) m = makeMetal(m);
+    ImGui::SameLine();
+    if (ImGui::Button("Plastic (grey k_s)")) {
+        // Keep the specular strength, drop its tint (a white-ish highlight is what reads as plastic).
+        const double grey = splitColor(m.specular).strength;
+        m = makePlastic(m, grey > 0.0 ? std::min(grey, 1.0) : 0.5);
+    }
+    shininessEditor(m, state);
+}
+
+void attenuationPlot(const Light& light, const Scene& scene, float ui_scale) {
+    const double distance = glm::length(light.position - scene.transform.translate);
+    const double range = attenuationPlotRange(distance);
+    constexpr int kSamples = 160;
+    const AttenuationPlot plot = sampleAttenuation(light.attenuation, range, kSamples);
+
+    const ImVec2 size(ImGui::GetContentRegionAvail().x, 90.0f * ui_scale);
+    const ImVec2 p0 = ImGui::GetCursorScreenPos();
+    const ImVec2 p1(p0.x + size.x, p0.y + size.y);
+    ImGui::InvisibleButton("##attenuation_plot", size);
+    ImDrawList* draw = ImGui::GetWindowDrawList();
+    draw->AddRectFilled(p0, p1, ImGui::GetColorU32(ImGuiCol_FrameBg));
+    const float pad = 4.0f * ui_scale;
+    const float left = p0.x + pad, right = p1.x - pad, top = p0.y + pad + ImGui::GetTextLineHeight(), bottom = p1.y - pad;
+    const float y_max = plot.max_value > 0.0f ? plot.max_value : 1.0f;
+    const auto to_x = [&](double d) { return left + static_cast<float>(d / range) * (right - left); };
+    const auto to_y = [&](double v) { return bottom - static_cast<float>(v / y_max) * (bottom - top); };
+
+    std::vector<ImVec2> points;
+    points.reserve(plot.inverse_attenuation.size());
+    for (int i = 0; i < kSamples; ++i) {
+        points.emplace_back(to_x(range * i / (kSamples - 1)), to_y(plot.inverse_attenuation[static_cast<std::size_t>(i)]));
+    }
+    draw->AddPolyline(points.data(), static_cast<int>(points.size()), ImGui::GetColorU32(ImGuiCol_PlotLines), 0,
+                      2.0f * ui_scale);
+
+    const double a_object = attenuationAt(light.attenuation, distance);
+    const double at_object = a_object > 0.0 ? 1.0 / a_object : 0.0;
+    const ImU32 marker = IM_COL32(255, 210, 80, 255);
+    draw->AddLine(ImVec2(to_x(distance), top), ImVec2(to_x(distance), bottom), marker, 1.5f * ui_scale);
+    draw->AddCircleFilled(ImVec2(to_x(distance), to_y(at_object)), 3.5f * ui_scale, marker);
+    char caption[128];
+    std::snprintf(caption, sizeof caption, "1/A(d), d = 0..%.3g   object: d = %.3g, 1/A = %.3g", range, distance, at_object);
+    draw->AddText(ImVec2(p0.x + pad, p0.y + pad * 0.5f), ImGui::GetColorU32(ImGuiCol_Text), caption);
+    if (ImGui::IsItemHovered()) {
+        const double d = std::clamp((ImGui::GetIO().MousePos.x - left) / (right - left), 0.0f, 1.0f) * range;
+        const double a = attenuationAt(light.attenuation, d);
+        ImGui::SetTooltip("d = %.3g\nA(d) = %.4g\n1/A(d) = %.4g", d, a, a > 0.0 ? 1.0 / a : 0.0);
+    }
+}
+
+void lightEditor(Light& light, const Scene& scene, PanelState& state, float ui_scale) {
+    const std::array<LightType, 3> kinds{LightType::Directional, LightType::Point, LightType::Spot};
+    if (ImGui::BeginCombo("Kind", toString(light.type))) {
+        for (LightType k : kinds) {
+            if (ImGui::Selectable(toString(k), k == light.type)) light.type = k;
+        }
+        ImGui::EndCombo();
+    }
+    ImGui::Checkbox("Enabled", &light.enabled);
+    colorStrength("Colour / intensity", light.color, 100.0, state, "Light intensity I_p (linear RGB)");
+
+    if (light.type != LightType::Directional) {
+        checkedVec3("Position", light.position, 0.05f, "%.3f", state, checkPosition);
+    }
+    if (light.type != LightType::Point) {
+        checkedVec3("Direction", light.direction, 0.02f, "%.3f", state, checkDirection);
+        helpMarker("The way the light travels, from the light into the scene (need not be unit length).");
+        if (light.type == LightType::Spot && ImGui::Button("Aim at the object")) {
+            const Vec3 aim = scene.transform.translate - light.position;
+            if (checkDirection(aim).empty()) light.direction = aim;
+        }
+    }
+    if (light.type != LightType::Directional) {
+        ImGui::TextUnformatted("Attenuation A(d) = a + b d + c d^2");
+        const std::array<std::pair<const char*, double Attenuation::*>, 3> terms{
+            {{"a constant", &Attenuation::constant}, {"b linear", &Attenuation::linear}, {"c quadratic", &Attenuation::quadratic}}};
+        for (const auto& term : terms) {
+            // Each coefficient is checked together with the other two: A(d) must stay > 0 for d >= 0.
+            const auto member = term.second;
+            Attenuation candidate = light.attenuation;
+            checkedDouble(term.first, candidate.*member, 0.002f, 0.0, 1e6, "%.4f", state, [&](double v) {
+                Attenuation a = light.attenuation;
+                a.*member = v;
+                return validateAttenuation(a);
+            });
+            light.attenuation = candidate;
+        }
+        attenuationPlot(light, scene, ui_scale);
+    }
+    if (light.type == LightType::Spot) {
+        checkedDouble("Cutoff (deg)", light.cutoff_deg, 0.1f, 0.1, 90.0, "%.2f", state,
+                      [&](double v) { return checkSpotCutoff(v, light.soft_edge_deg); });
+        checkedDouble("Exponent", light.exponent, 0.1f, 0.0, 1000.0, "%.2f", state, checkSpotExponent);
+        checkedDouble("Soft edge (deg)", light.soft_edge_deg, 0.1f, 0.0, 90.0, "%.2f", state,
+                      [&](double v) { return checkSoftEdge(v, light.cutoff_deg); });
+        helpMarker("Classic OpenGL spot: (cos angle)^exponent inside the cutoff cone, 0 outside. A soft edge > 0 "
+                   "ramps smoothly from 0 at the cutoff to 1 at (cutoff - soft edge).");
+    }
+}
+
+void lightsSection(Scene& scene, PanelState& state, float ui_scale) {
+    colorStrength("Global ambient I_a", scene.ambient_light, 10.0, state, "Global ambient light I_a");
+    ImGui::Separator();
+    if (scene.lights.empty()) ImGui::TextDisabled("No lights: only the global ambient term lights the object.");
+    state.selected_light = std::clamp(state.selected_light, 0, std::max(0, static_cast<int>(scene.lights.size()) - 1));
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        Light& light = scene.lights[i];
+        ImGui::PushID(static_cast<int>(i));
+        ImGui::Checkbox("##enabled", &light.enabled);
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("Enable / disable this light");
+        ImGui::SameLine();
+        char label[64];
+        std::snprintf(label, sizeof label, "Light %zu: %s", i + 1, toString(light.type));
+        if (ImGui::Selectable(label, state.selected_light == static_cast<int>(i))) state.selected_light = static_cast<int>(i);
+        ImGui::PopID();
+    }
+    // The renderer draws at most gl_interface::kMaxLights enabled lights; the panel keeps the whole
+    // list within that, so every light can be enabled at once.
+    const bool full = scene.lights.size() >= static_cast<std::size_t>(gl_interface::kMaxLights);
+    ImGui::BeginDisabled(full);
+    if (ImGui::Button("Add...")) ImGui::OpenPopup("add_light");
+    if (ImGui::BeginPopup("add_light")) {
+        const std::array<LightType, 3> kinds{LightType::Point, LightType::Directional, LightType::Spot};
+        for (LightType k : kinds) {
+            if (ImGui::Selectable(toString(k))) {
+                Light light;  // scene.h's defaults: at (2,2,2), shining towards the origin
+                light.type = k;
+                scene.lights.push_back(light);
+                state.selected_light = static_cast<int>(scene.lights.size()) - 1;
+            }
+        }
+        ImGui::EndPopup();
+    }
+    ImGui::SameLine();
+    ImGui::BeginDisabled(scene.lights.empty());
+    if (ImGui::Button("Duplicate")) {
+        const Light copy = scene.lights[static_cast<std::size_t>(state.selected_light)];
+        scene.lights.insert(scene.lights.begin() + state.selected_light + 1, copy);
+        ++state.selected_light;
+    }
+    ImGui::EndDisabled();
+    ImGui::EndDisabled();
+    if (full) {
+        ImGui::SameLine();
+        ImGui::TextDisabled("(%d lights: the most the renderer draws)", gl_interface::kMaxLights);
+    }
+    ImGui::SameLine();
+    ImGui::BeginDisabled(scene.lights.empty());
+    if (ImGui::Button("Remove")) {
+        scene.lights.erase(scene.lights.begin() + state.selected_light);
+        state.selected_light = std::max(0, state.selected_light - 1);
+    }
+    ImGui::EndDisabled();
+    if (!scene.lights.empty()) {
+        ImGui::Separator();
+        ImGui::PushID("selected_light");
+        ImGui::PushID(state.selected_light);
+        lightEditor(scene.lights[static_cast<std::size_t>(state.selected_light)], scene, state, ui_scale);
+        ImGui::PopID();
+        ImGui::PopID();
+    }
+}
+
+int defaultDetail(MeshShape shape) {
+    switch (shape) {
+    case MeshShape::Sphere: return 32;
+    case MeshShape::Icosphere: return 3;
+    case MeshShape::Torus: return 32;
+    case MeshShape::Cube: return 1;
+    case MeshShape::Plane: return 8;
+    case MeshShape::Obj: return 0;
+    }
+    return 1;
+}
+
+void objectSection(Scene& scene, PanelState& state, const PanelEnvironment& env) {
+    MeshDesc& mesh = scene.mesh;
+    const std::array<MeshShape, 6> shapes{MeshShape::Sphere, MeshShape::Icosphere, MeshShape::Cube,
+                                          MeshShape::Torus,  MeshShape::Plane,     MeshShape::Obj};
+    const ImGuiID shape_id = ImGui::GetID("Mesh");
+    if (ImGui::BeginCombo("Mesh", toString(mesh.shape))) {
+        for (MeshShape s : shapes) {
+            if (!ImGui::Selectable(toString(s), s == mesh.shape)) continue;
+            if (s == MeshShape::Obj) {
+                if (mesh.obj_path.empty()) {
+                    state.refused[shape_id] = "type an OBJ file's path below and press Open";
+                } else {
+                    mesh.shape = s;
+                }
+            } else {
+                state.refused.erase(shape_id);
+                mesh.shape = s;
+                if (!checkMeshDetail(s, mesh.detail).empty()) mesh.detail = defaultDetail(s);
+            }
+        }
+        ImGui::EndCombo();
+    }
+    showRefusal(state, shape_id);
+    if (mesh.shape != MeshShape::Obj) {
+        const DetailRange range = detailRange(mesh.shape);
+        int detail = mesh.detail;
+        const ImGuiID id = ImGui::GetID("Detail");
+        const bool edited = ImGui::SliderInt("Detail", &detail, range.min, range.max);
+        if (accept(state, id, edited, edited ? checkMeshDetail(mesh.shape, detail) : std::string())) mesh.detail = detail;
+        showRefusal(state, id);
+        helpMarker("Sphere: stacks (slices = 2 x stacks). Icosphere: subdivision level. Torus: rings. "
+                   "Cube and plane: subdivisions per edge.");
+    }
+
+    ImGui::InputText("OBJ file", &state.obj_path_input);
+    const ImGuiID open_id = ImGui::GetID("Open OBJ");
+    if (ImGui::Button("Open OBJ")) {
+        std::error_code ec;
+        const fs::path typed(state.obj_path_input);
+        const fs::path absolute = typed.empty() ? typed : fs::absolute(typed, ec);
+        if (typed.empty()) {
+            state.refused[open_id] = "no path typed";
+        } else if (!fs::is_regular_file(absolute, ec)) {
+            state.refused[open_id] = absolute.string() + ": no such file";
+        } else {
+            state.refused.erase(open_id);
+            state.mesh_error.clear();
+            mesh.shape = MeshShape::Obj;
+            mesh.obj_path = absolute.lexically_normal().string();
+        }
+    }
+    if (!env.example_objs.empty()) {
+        ImGui::SameLine();
+        if (ImGui::BeginCombo("##example_objs", "examples...")) {
+            for (const fs::path& p : env.example_objs) {
+                if (ImGui::Selectable(displayName(p).c_str())) state.obj_path_input = p.string();
+            }
+            ImGui::EndCombo();
+        }
+    }
+    showRefusal(state, open_id);
+    if (mesh.shape == MeshShape::Obj) ImGui::TextDisabled("Showing %s", mesh.obj_path.c_str());
+    if (!state.mesh_error.empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, errorColour());
+        ImGui::TextWrapped("%s", state.mesh_error.c_str());
+        ImGui::PopStyleColor();
+    }
+
+    ImGui::Separator();
+    Transform& t = scene.transform;
+    checkedVec3("Translate", t.translate, 0.02f, "%.3f", state, checkPosition);
+    checkedVec3("Rotate (deg)", t.rotate_deg, 0.5f, "%.1f", state, checkAngles);
+    Vec3 scale = t.scale;
+    if (checkedVec3("Scale", scale, 0.01f, "%.3f", state, checkScale)) {
+        if (state.uniform_scale) {
+            // Spread the one component that changed to all three.
+            const double changed = scale.x != t.scale.x ? scale.x : scale.y != t.scale.y ? scale.y : scale.z;
+            scale = Vec3{changed};
+        }
+        t.scale = scale;
+    }
+    ImGui::Checkbox("Uniform scale", &state.uniform_scale);
+    helpMarker("Non-uniform scale shows why normals need the inverse transpose of the model matrix.");
+    ImGui::SameLine();
+    if (ImGui::Button("Reset transform")) t = Transform{};
+}
+
+void cameraSection(Scene& scene, PanelState& state, PanelRequests& requests) {
+    ImGui::TextDisabled("Viewport: left drag orbits, right/middle drag pans, wheel zooms.");
+    Camera& c = scene.camera;
+    const ImGuiID fov_id = ImGui::GetID("Field of view");
+    double fov = c.fov_deg;
+    const double fov_min = 5.0, fov_max = 150.0;
+    const bool fov_edited = ImGui::SliderScalar("Field of view", ImGuiDataType_Double, &fov, &fov_min, &fov_max, "%.1f deg");
+    if (accept(state, fov_id, fov_edited, fov_edited ? checkFieldOfView(fov) : std::string())) c.fov_deg = fov;
+    showRefusal(state, fov_id);
+    checkedVec3("Eye", c.eye, 0.02f, "%.3f", state, [&](const Vec3& v) { return checkCameraFrame(v, c.target, c.up); });
+    checkedVec3("Target", c.target, 0.02f, "%.3f", state, [&](const Vec3& v) { return checkCameraFrame(c.eye, v, c.up); });
+    checkedVec3("Up", c.up, 0.01f, "%.3f", state, [&](const Vec3& v) { return checkCameraFrame(c.eye, c.target, v); });
+    checkedDouble("Near", c.near, 0.001f, 1e-4, 1e6, "%.4g", state, [&](double v) { return checkClipPlanes(v, c.far); });
+    checkedDouble("Far", c.far, 0.5f, 1e-4, 1e9, "%.4g", state, [&](double v) { return checkClipPlanes(c.near, v); });
+    if (ImGui::Button("Reset camera (R)")) requests.reset_camera = true;
+}
+
+void viewSection(Scene& scene, ViewSettings& view, PanelState& state, const PanelEnvironment& env, PanelRequests& requests) {
+    float background[3] = {static_cast<float>(scene.background.x), static_cast<float>(scene.background.y),
+                           static_cast<float>(scene.background.z)};
+    const ImGuiID bg_id = ImGui::GetID("Background");
+    const bool bg_edited = ImGui::ColorEdit3("Background", background, ImGuiColorEditFlags_Float);
+    const Vec3 bg{background[0], background[1], background[2]};
+    if (accept(state, bg_id, bg_edited, bg_edited ? checkColor(bg) : std::string())) scene.background = bg;
+    showRefusal(state, bg_id);
+    ImGui::Checkbox("Light markers (L)", &view.light_markers);
+    ImGui::Checkbox("sRGB output for saved images", &scene.srgb_output);
+    helpMarker("Colours are linear. Off: PNGs store the linear values (as the preset format's default). "
+               "On: the sRGB curve is applied when an image is written.");
+
+    ImGui::Separator();
+    ImGui::TextUnformatted("Screenshot of the viewport");
+    char window_label[64];
+    std::snprintf(window_label, sizeof window_label, "Viewport size (%d x %d)", env.viewport_width, env.viewport_height);
+    if (ImGui::RadioButton(window_label, !view.screenshot_custom_size)) view.screenshot_custom_size = false;
+    ImGui::SameLine();
+    if (ImGui::RadioButton("Custom", view.screenshot_custom_size)) view.screenshot_custom_size = true;
+    if (view.screenshot_custom_size) {
+        int size[2] = {view.screenshot_width, view.screenshot_height};
+        const ImGuiID id = ImGui::GetID("Size (px)");
+        const bool edited = ImGui::InputInt2("Size (px)", size);
+        const bool ok_size = size[0] >= 16 && size[0] <= 8192 && size[1] >= 16 && size[1] <= 8192;
+        const std::string problem = ok_size ? std::string()
+                                            : "width and height must be in [16, 8192], got " + std::to_string(size[0]) +
+                                                  " x " + std::to_string(size[1]);
+        if (accept(state, id, edited, edited ? problem : std::string())) {
+            view.screenshot_width = size[0];
+            view.screenshot_height = size[1];
+        }
+        showRefusal(state, id);
+    }
+    ImGui::InputText("Folder", &view.screenshot_folder);
+    helpMarker("Where screenshots go; empty means the current working directory.");
+    if (ImGui::Button("Take screenshot (S)")) requests.screenshot = true;
+    if (!env.last_screenshot.empty()) ImGui::TextDisabled("Last: %s", env.last_screenshot.c_str());
+}
+
+}  // namespace
+
+PanelRequests drawPanel(Scene& scene, PanelState& state, ViewSettings& view, const PanelEnvironment& env,
+                        ImVec2 area_min, ImVec2 area_size, float ui_scale, float& panel_left) {
+    PanelRequests requests;
+    state.widget_rects.clear();
+    // Widths scale with the UI (fonts): a layout saved at another DPI is widened to the minimum.
+    const float min_width = std::min(area_size.x, 340.0f * ui_scale);
+    const float max_width = std::max(min_width, area_size.x * 0.7f);
+    ImGui::SetNextWindowPos(ImVec2(area_min.x + area_size.x, area_min.y), ImGuiCond_Always, ImVec2(1.0f, 0.0f));
+    ImGui::SetNextWindowSize(ImVec2(std::clamp(430.0f * ui_scale, min_width, max_width), area_size.y), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSizeConstraints(ImVec2(min_width, area_size.y), ImVec2(max_width, area_size.y));
+    ImGui::Begin("Controls", nullptr,
+                 ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar |
+                     ImGuiWindowFlags_NoBringToFrontOnFocus);
+    panel_left = ImGui::GetWindowPos().x;
+    state.widget_rects["panel"] = WidgetRect{ImGui::GetWindowPos().x, ImGui::GetWindowPos().y,
+                                             ImGui::GetWindowSize().x, ImGui::GetWindowSize().y};
+    ImGui::PushItemWidth(-ImGui::GetFontSize() * 9.0f);
+
+    if (ImGui::CollapsingHeader("Preset", ImGuiTreeNodeFlags_DefaultOpen)) presetSection(scene, env, requests);
+    if (ImGui::CollapsingHeader("Shading and model", ImGuiTreeNodeFlags_DefaultOpen)) shadingSection(scene, state);
+    if (ImGui::CollapsingHeader("Material", ImGuiTreeNodeFlags_DefaultOpen)) materialSection(scene, state);
+    if (ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen)) lightsSection(scene, state, ui_scale);
+    if (ImGui::CollapsingHeader("Object")) objectSection(scene, state, env);
+    if (ImGui::CollapsingHeader("Camera")) cameraSection(scene, state, requests);
+    if (ImGui::CollapsingHeader("View and screenshot")) viewSection(scene, view, state, env, requests);
+
+    ImGui::PopItemWidth();
+    ImGui::End();
+    return requests;
+}
+
+}  // namespace shadelab::app

@@ -1,0 +1,78 @@
+// panel.h — the Dear ImGui panel that edits a shadelab::Scene.
+//
+// Contract: drawPanel() must be called between ImGui::NewFrame() and ImGui::Render(). It edits the
+// Scene in place (only ever with values that pass edit_checks.h / validateAttenuation) and reports what
+// it cannot do itself — opening or saving files, screenshots, a camera reset — as PanelRequests for
+// the explorer to carry out. It holds no lighting maths and makes no GL calls.
+#pragma once
+
+#include "widget_rects.h"
+
+#include "shadelab/scene.h"
+
+#include <imgui.h>
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace shadelab::app {
+
+// Explorer settings the panel edits that are not part of the Scene (and so not saved in presets).
+struct ViewSettings {
+    bool light_markers = true;
+    bool screenshot_custom_size = false;
+    int screenshot_width = 1920;
+    int screenshot_height = 1080;
+    std::string screenshot_folder;  // empty: the current working directory
+};
+
+// Panel state that outlives a frame but is not part of the Scene.
+struct PanelState {
+    bool link_ambient_to_diffuse = false;
+    bool uniform_scale = false;
+    int selected_light = 0;
+    std::string obj_path_input;
+    std::string mesh_error;  // set by the explorer when the renderer refused a mesh
+    // Messages for edits that were refused, keyed by the widget's ImGui ID; shown under the widget
+    // until it receives a valid value.
+    std::map<ImGuiID, std::string> refused;
+    // Where some widgets were drawn this frame (window coordinates), for the window tests.
+    WidgetRects widget_rects;
+    // Sets link_ambient_to_diffuse from the scene (call after a preset is opened).
+    void resetFor(const Scene& scene);
+};
+
+// What the panel shows but does not own.
+struct PanelEnvironment {
+    std::string document_label;    // "gold_sphere.json" or "untitled"
+    bool modified = false;
+    std::vector<std::filesystem::path> example_presets;
+    std::vector<std::filesystem::path> example_objs;
+    std::vector<std::filesystem::path> recent_presets;
+    int viewport_width = 0;        // framebuffer pixels, for "screenshot at window size"
+    int viewport_height = 0;
+    std::string last_screenshot;   // path of the last screenshot written, if any
+};
+
+// Actions the explorer carries out after the frame.
+struct PanelRequests {
+    std::optional<std::filesystem::path> open_preset;
+    bool show_open_dialog = false;
+    bool save = false;
+    bool show_save_as_dialog = false;
+    bool new_default_scene = false;
+    bool screenshot = false;
+    bool reset_camera = false;
+    void merge(const PanelRequests& other);
+};
+
+// Draws the panel as an ImGui window pinned to the right edge of the area
+// [area_min, area_min + area_size] (window coordinates), resizable in width. Returns the requests
+// and writes the panel's left edge (the viewport's right edge) to `panel_left`.
+PanelRequests drawPanel(Scene& scene, PanelState& state, ViewSettings& view, const PanelEnvironment& env,
+                        ImVec2 area_min, ImVec2 area_size, float ui_scale, float& panel_left);
+
+}  // namespace shadelab::app

@@ -1,0 +1,89 @@
+#include "shortcuts.h"
+
+#include "slider_mappings.h"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include <algorithm>
+#include <array>
+
+namespace shadelab::app {
+
+static_assert(kModShift == GLFW_MOD_SHIFT && kModControl == GLFW_MOD_CONTROL && kModAlt == GLFW_MOD_ALT,
+              "shortcut modifier bits must match GLFW's");
+
+namespace {
+constexpr std::array kShortcuts{
+    Shortcut{GLFW_KEY_B, 0, "B", Command::ToggleLightingModel, "Phong / Blinn-Phong lighting model"},
+    Shortcut{GLFW_KEY_1, 0, "1", Command::ShadingFlat, "Flat shading"},
+    Shortcut{GLFW_KEY_2, 0, "2", Command::ShadingGouraud, "Gouraud shading"},
+    Shortcut{GLFW_KEY_3, 0, "3", Command::ShadingPhong, "Phong shading"},
+    Shortcut{GLFW_KEY_RIGHT_BRACKET, 0, "]", Command::ShininessUp, "Shininess x2 (narrower highlight)"},
+    Shortcut{GLFW_KEY_LEFT_BRACKET, 0, "[", Command::ShininessDown, "Shininess /2 (wider highlight)"},
+    Shortcut{GLFW_KEY_E, 0, "E", Command::ToggleEnergyNormalized, "Energy-normalised specular on/off"},
+    Shortcut{GLFW_KEY_L, 0, "L", Command::ToggleLightMarkers, "Light markers on/off"},
+    Shortcut{GLFW_KEY_R, 0, "R", Command::ResetCamera, "Reset the camera"},
+    Shortcut{GLFW_KEY_S, 0, "S", Command::Screenshot, "Screenshot of the viewport (PNG)"},
+    Shortcut{GLFW_KEY_H, 0, "H", Command::ToggleHelp, "This help window"},
+    Shortcut{GLFW_KEY_F1, 0, "F1", Command::ToggleHelp, "This help window"},
+    Shortcut{GLFW_KEY_O, kModControl, "Ctrl+O", Command::Open, "Open a preset"},
+    Shortcut{GLFW_KEY_S, kModControl, "Ctrl+S", Command::Save, "Save the preset"},
+    Shortcut{GLFW_KEY_S, kModControl | kModShift, "Ctrl+Shift+S", Command::SaveAs, "Save the preset as..."},
+    Shortcut{GLFW_KEY_Q, kModControl, "Ctrl+Q", Command::Quit, "Quit (asks when there are unsaved changes)"},
+};
+}  // namespace
+
+std::span<const Shortcut> shortcutTable() { return kShortcuts; }
+
+std::optional<Command> commandForKey(int key, int mods) {
+    const int relevant = mods & (kModShift | kModControl | kModAlt);
+    for (const Shortcut& s : kShortcuts) {
+        if (s.key == key && s.mods == relevant) return s.command;
+    }
+    return std::nullopt;
+}
+
+bool applySceneCommand(Command command, Scene& scene) {
+    switch (command) {
+    case Command::ToggleLightingModel:
+        scene.model = scene.model == LightingModel::Phong ? LightingModel::BlinnPhong : LightingModel::Phong;
+        return true;
+    case Command::ShadingFlat:
+    case Command::ShadingGouraud:
+    case Command::ShadingPhong: {
+        const ShadingModel wanted = command == Command::ShadingFlat      ? ShadingModel::Flat
+                                    : command == Command::ShadingGouraud ? ShadingModel::Gouraud
+                                                                         : ShadingModel::Phong;
+        if (scene.shading == wanted) return false;
+        scene.shading = wanted;
+        return true;
+    }
+    case Command::ShininessUp:
+    case Command::ShininessDown: {
+        // Steps stay inside the slider's range; a value a preset put outside it is brought to the
+        // nearest end by the first step (an explicit user action, so not a silent clamp).
+        const double s = scene.material.shininess;
+        const double stepped = command == Command::ShininessUp ? s * 2.0 : s / 2.0;
+        const double next = std::clamp(stepped, kShininessSliderMin, kShininessSliderMax);
+        if (next == s) return false;
+        scene.material.shininess = next;
+        return true;
+    }
+    case Command::ToggleEnergyNormalized:
+        scene.options.energy_normalized = !scene.options.energy_normalized;
+        return true;
+    case Command::ToggleLightMarkers:
+    case Command::ResetCamera:
+    case Command::Screenshot:
+    case Command::ToggleHelp:
+    case Command::Open:
+    case Command::Save:
+    case Command::SaveAs:
+    case Command::Quit:
+        return false;
+    }
+    return false;
+}
+
+}  // namespace shadelab::app

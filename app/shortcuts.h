@@ -1,0 +1,58 @@
+// shortcuts.h — the explorer's keyboard shortcuts: one table that both the key handler and the help
+// window read, so the two cannot disagree. No ImGui; GLFW only for its key codes.
+//
+// Shortcuts are ignored while an ImGui text field has the keyboard (the explorer checks
+// io.WantTextInput before calling commandForKey).
+#pragma once
+
+#include "shadelab/scene.h"
+
+#include <optional>
+#include <span>
+
+namespace shadelab::app {
+
+enum class Command {
+    ToggleLightingModel,  // Phong <-> Blinn-Phong
+    ShadingFlat,
+    ShadingGouraud,
+    ShadingPhong,
+    ShininessUp,          // x2, up to the slider's 1000
+    ShininessDown,        // /2, down to the slider's 1
+    ToggleEnergyNormalized,
+    ToggleLightMarkers,
+    ResetCamera,
+    Screenshot,           // the viewport alone, as a PNG
+    ToggleHelp,
+    Open,
+    Save,
+    SaveAs,
+    Quit,
+};
+
+// Modifier bits, the same values as GLFW's GLFW_MOD_* (checked in shortcuts.cpp).
+inline constexpr int kModShift = 0x0001;
+inline constexpr int kModControl = 0x0002;
+inline constexpr int kModAlt = 0x0004;
+
+struct Shortcut {
+    int key;                  // GLFW_KEY_*
+    int mods;                 // exact combination of kModShift/kModControl/kModAlt
+    const char* keys;         // as the help window shows it, e.g. "Ctrl+S"
+    Command command;
+    const char* description;  // e.g. "Phong / Blinn-Phong"
+};
+
+// Every shortcut, in the order the help window lists them.
+std::span<const Shortcut> shortcutTable();
+
+// The command bound to a key press, if any. Only Shift, Ctrl and Alt count: Caps Lock, Num Lock and
+// Super are ignored, so "B" works with Caps Lock on.
+std::optional<Command> commandForKey(int key, int mods);
+
+// Applies a command that only edits the scene (model, shading, shininess, energy normalisation).
+// Returns true when `scene` changed; false for commands the explorer itself handles (files, help,
+// screenshot, camera reset, markers) and for no-ops such as ShininessUp at the top of the range.
+bool applySceneCommand(Command command, Scene& scene);
+
+}  // namespace shadelab::app

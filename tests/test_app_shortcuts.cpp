@@ -1,0 +1,106 @@
+// Keyboard shortcuts: the table the help window shows is the one the key handler uses.
+#include "shortcuts.h"
+
+#include "slider_mappings.h"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <gtest/gtest.h>
+
+#include <set>
+#include <utility>
+
+namespace shadelab::app {
+namespace {
+
+TEST(Shortcuts, TheIssuesKeysAreBound) {
+    EXPECT_EQ(commandForKey(GLFW_KEY_B, 0), Command::ToggleLightingModel);
+    EXPECT_EQ(commandForKey(GLFW_KEY_1, 0), Command::ShadingFlat);
+    EXPECT_EQ(commandForKey(GLFW_KEY_2, 0), Command::ShadingGouraud);
+    EXPECT_EQ(commandForKey(GLFW_KEY_3, 0), Command::ShadingPhong);
+    EXPECT_EQ(commandForKey(GLFW_KEY_S, 0), Command::Screenshot);
+    EXPECT_EQ(commandForKey(GLFW_KEY_H, 0), Command::ToggleHelp);
+    EXPECT_EQ(commandForKey(GLFW_KEY_F1, 0), Command::ToggleHelp);
+    EXPECT_EQ(commandForKey(GLFW_KEY_S, GLFW_MOD_CONTROL), Command::Save);
+    EXPECT_EQ(commandForKey(GLFW_KEY_O, GLFW_MOD_CONTROL), Command::Open);
+    EXPECT_EQ(commandForKey(GLFW_KEY_S, GLFW_MOD_CONTROL | GLFW_MOD_SHIFT), Command::SaveAs);
+}
+
+TEST(Shortcuts, ModifiersMustMatchButLocksAreIgnored) {
+    EXPECT_EQ(commandForKey(GLFW_KEY_B, GLFW_MOD_CAPS_LOCK), Command::ToggleLightingModel);
+    EXPECT_EQ(commandForKey(GLFW_KEY_1, GLFW_MOD_NUM_LOCK), Command::ShadingFlat);
+    EXPECT_EQ(commandForKey(GLFW_KEY_S, GLFW_MOD_CONTROL | GLFW_MOD_CAPS_LOCK), Command::Save);
+    EXPECT_FALSE(commandForKey(GLFW_KEY_B, GLFW_MOD_CONTROL).has_value());
+    EXPECT_FALSE(commandForKey(GLFW_KEY_O, 0).has_value());
+    EXPECT_FALSE(commandForKey(GLFW_KEY_Z, 0).has_value());
+}
+
+TEST(Shortcuts, TableHasNoConflictsAndEveryEntryIsReachable) {
+    std::set<std::pair<int, int>> seen;
+    for (const Shortcut& s : shortcutTable()) {
+        EXPECT_TRUE(seen.insert({s.key, s.mods}).second) << s.keys << " is bound twice";
+        EXPECT_EQ(commandForKey(s.key, s.mods), s.command) << s.keys;
+        EXPECT_NE(std::string(s.description), "") << s.keys;
+        EXPECT_NE(std::string(s.keys), "");
+    }
+    EXPECT_GE(seen.size(), 10u);
+}
+
+TEST(SceneCommands, ToggleLightingModelFlipsBackAndForth) {
+    Scene scene = defaultScene();
+    const LightingModel original = scene.model;
+    ASSERT_TRUE(applySceneCommand(Command::ToggleLightingModel, scene));
+    EXPECT_NE(scene.model, original);
+    ASSERT_TRUE(applySceneCommand(Command::ToggleLightingModel, scene));
+    EXPECT_EQ(scene.model, original);
+}
+
+TEST(SceneCommands, ShadingKeysSetTheShadingModel) {
+    Scene scene = defaultScene();
+    scene.shading = ShadingModel::Phong;
+    EXPECT_TRUE(applySceneCommand(Command::ShadingFlat, scene));
+    EXPECT_EQ(scene.shading, ShadingModel::Flat);
+    EXPECT_TRUE(applySceneCommand(Command::ShadingGouraud, scene));
+    EXPECT_EQ(scene.shading, ShadingModel::Gouraud);
+    EXPECT_TRUE(applySceneCommand(Command::ShadingPhong, scene));
+    EXPECT_EQ(scene.shading, ShadingModel::Phong);
+    EXPECT_FALSE(applySceneCommand(Command::ShadingPhong, scene)) << "already Phong: nothing changed";
+}
+
+TEST(SceneCommands, ShininessStepsDoubleAndHalveWithinTheSlider) {
+    Scene scene = defaultScene();
+    scene.material.shininess = 8.0;
+    EXPECT_TRUE(applySceneCommand(Command::ShininessUp, scene));
+    EXPECT_EQ(scene.material.shininess, 16.0);
+    EXPECT_TRUE(applySceneCommand(Command::ShininessDown, scene));
+    EXPECT_TRUE(applySceneCommand(Command::ShininessDown, scene));
+    EXPECT_EQ(scene.material.shininess, 4.0);
+
+    scene.material.shininess = 600.0;
+    EXPECT_TRUE(applySceneCommand(Command::ShininessUp, scene));
+    EXPECT_EQ(scene.material.shininess, kShininessSliderMax);
+    EXPECT_FALSE(applySceneCommand(Command::ShininessUp, scene));
+    scene.material.shininess = 1.5;
+    EXPECT_TRUE(applySceneCommand(Command::ShininessDown, scene));
+    EXPECT_EQ(scene.material.shininess, kShininessSliderMin);
+    EXPECT_FALSE(applySceneCommand(Command::ShininessDown, scene));
+}
+
+TEST(SceneCommands, EnergyNormalisationToggles) {
+    Scene scene = defaultScene();
+    ASSERT_FALSE(scene.options.energy_normalized);
+    EXPECT_TRUE(applySceneCommand(Command::ToggleEnergyNormalized, scene));
+    EXPECT_TRUE(scene.options.energy_normalized);
+}
+
+TEST(SceneCommands, AppCommandsLeaveTheSceneAlone) {
+    for (Command c : {Command::Screenshot, Command::ToggleHelp, Command::Open, Command::Save, Command::SaveAs,
+                      Command::Quit, Command::ResetCamera, Command::ToggleLightMarkers}) {
+        Scene scene = defaultScene();
+        EXPECT_FALSE(applySceneCommand(c, scene));
+        EXPECT_EQ(scene, defaultScene());
+    }
+}
+
+}  // namespace
+}  // namespace shadelab::app
