@@ -24,6 +24,12 @@ add_library(shadelab_cpu STATIC
     # --- contact sheets (sheet) ---
     src/contact_sheet.cpp
     src/text_raster.cpp
+    # --- instruments (instr) ---
+    src/probe.cpp
+    src/lobe.cpp
+    src/code_export.cpp
+    src/lecture.cpp
+    src/challenge.cpp
 )
 target_include_directories(shadelab_cpu PUBLIC include)
 target_link_libraries(shadelab_cpu
@@ -38,6 +44,7 @@ add_library(shadelab_gl STATIC
     src/gl/program_cache.cpp
     src/gl/uniform_blocks.cpp
     src/gl/light_culling.cpp
+    src/gl/face_culling.cpp
     src/gl/renderer.cpp
 )
 target_include_directories(shadelab_gl PUBLIC include PRIVATE src)

@@ -2,12 +2,16 @@
 // own, without the explorer. It exists so the instruments can be tried, and screenshotted under Xvfb
 // (tests/window/instruments.sh), before and independently of the explorer's menu hooks.
 //
-//   shadelab-instruments-demo [PRESET.json] [--show probe,plots,...] [--probe X,Y] [--frames N]
-//                             [--screenshot OUT.png] [--size WxH] [--plots-tab N] [--light N]
+//   shadelab-instruments-demo [PRESET.json] [--show probe,plots,lecture,challenge,export] [--probe X,Y]
+//                             [--frames N] [--screenshot OUT.png] [--size WxH] [--plots-tab N]
+//                             [--light N] [--lecture-step N] [--challenge N] [--export-tab N]
 //
 // The scene is drawn in the left part of the window (the "viewport"); the instruments float on the
 // right. Clicking the viewport probes the pixel under the cursor. With --frames N it draws N frames
 // and exits, writing the whole window to --screenshot from the last one.
+#include "instruments/challenge_window.h"
+#include "instruments/export_window.h"
+#include "instruments/lecture_window.h"
 #include "instruments/plots_window.h"
 #include "instruments/probe_window.h"
 
@@ -66,8 +70,11 @@ struct Demo {
     Renderer renderer;
     instruments::ProbeTool probe;
     instruments::PlotsState plots;
+    instruments::LectureWindowState lecture;
+    instruments::ChallengeWindowState challenge;
+    instruments::ExportState exporting;
     std::set<std::string> shown;
-    bool probe_open = true, plots_open = true;
+    bool probe_open = true, plots_open = true, lecture_open = true, challenge_open = true, export_open = true;
     int selected_light = 0;
     std::optional<std::array<int, 2>> pending_pick;
     float viewport_fraction = 0.45f;
@@ -85,14 +92,20 @@ int main(int argc, char** argv) {
     int frames = 0;
     int plots_tab = -1;
     int light = 0;
+    int lecture_step = -1;
+    int challenge = -1;
+    int export_tab = -1;
     cli.add_option("preset", preset_path, "Preset to show (default: the built-in default scene)");
-    cli.add_option("--show", show, "Comma-separated instruments to open: probe, plots");
+    cli.add_option("--show", show, "Comma-separated instruments to open: probe, plots, lecture, challenge, export");
     cli.add_option("--probe", probe_at, "Probe this viewport pixel after the first frame, as X,Y (top-left origin)");
     cli.add_option("--frames", frames, "Draw this many frames, then exit (0: run until the window closes)");
     cli.add_option("--screenshot", screenshot, "With --frames: write the whole window to this PNG");
     cli.add_option("--size", size, "Window size WxH");
     cli.add_option("--plots-tab", plots_tab, "Plots tab to show: 0 lobe, 1 polar, 2 alpha-beta, 3 attenuation");
     cli.add_option("--light", light, "The selected light (the attenuation table applies to it)");
+    cli.add_option("--lecture-step", lecture_step, "Open the built-in lecture at this step (1-based)");
+    cli.add_option("--challenge", challenge, "Start this built-in challenge (1-based)");
+    cli.add_option("--export-tab", export_tab, "Export tab to show: 0 GLSL, 1 C++, 2 JSON");
     CLI11_PARSE(cli, argc, argv);
 
     int width = 0, height = 0;
@@ -144,10 +157,25 @@ int main(int argc, char** argv) {
 
     int status = 0;
     {
-        Demo demo{scene, resolved_obj, Renderer{}, {}, {}, {}, true, true, light, pick, 0.45f};
+        Demo demo{scene, resolved_obj, Renderer{}, {}, {}, {}, {}, {}, {}, true, true, true, true, true, light, pick, 0.45f};
         std::stringstream list(show);
         for (std::string item; std::getline(list, item, ',');) demo.shown.insert(item);
         demo.plots.select_tab = plots_tab;
+        demo.exporting.select_tab = export_tab;
+        if (lecture_step > 0) {
+            if (!instruments::openLecture(demo.lecture, instruments::defaultLectureIndex())) {
+                std::cerr << demo.lecture.error << "\n";
+                status = 1;
+            } else if (static_cast<std::size_t>(lecture_step) > demo.lecture.lecture->size()) {
+                std::cerr << "--lecture-step: the lecture has " << demo.lecture.lecture->size() << " steps, got "
+                          << lecture_step << "\n";
+                status = 2;
+            } else {
+                demo.lecture.lecture->goTo(static_cast<std::size_t>(lecture_step - 1));
+            }
+        }
+        bool start_challenge = challenge > 0;
+        if (status != 0) frames = 1;  // report the problem, draw nothing worth keeping
 
         IMGUI_CHECKVERSION();
         ImGui::CreateContext();
@@ -214,6 +242,31 @@ int main(int argc, char** argv) {
             if (demo.shown.count("plots")) {
                 place();
                 instruments::drawPlotsWindow(demo.scene, demo.selected_light, demo.plots, &demo.plots_open);
+            }
+            if (demo.shown.count("lecture")) {
+                place();
+                // Without documents, the demo takes the step's scene directly.
+                if (instruments::drawLectureWindow(demo.lecture, &demo.lecture_open)) {
+                    demo.scene = demo.lecture.lecture->current().scene;
+                    demo.resolved_obj = demo.lecture.lecture->current().resolved_obj;
+                }
+            }
+            if (demo.shown.count("challenge")) {
+                if (start_challenge) {
+                    instruments::openChallenges(demo.challenge, instruments::defaultChallengeIndex());
+                    if (!instruments::startChallenge(demo.challenge, static_cast<std::size_t>(challenge - 1), demo.scene,
+                                                     demo.renderer))
+                        std::cerr << "challenge " << challenge << ": " << demo.challenge.error << "\n";
+                    else if (demo.challenge.active)
+                        demo.resolved_obj = demo.challenge.active->resolved_obj;
+                    start_challenge = false;
+                }
+                place();
+                instruments::drawChallengeWindow(demo.challenge, demo.scene, demo.renderer, &demo.challenge_open);
+            }
+            if (demo.shown.count("export")) {
+                place();
+                instruments::drawExportWindow(demo.scene, demo.exporting, &demo.export_open);
             }
 
             ImGui::Render();

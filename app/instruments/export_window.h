@@ -1,0 +1,28 @@
+// export_window.h — "copy as GLSL", "copy as C++" and "copy as JSON" for the current scene
+// (code_export.h and presetToJson), shown as text with a Copy button that puts it on the clipboard.
+//
+// Contract: call between ImGui::NewFrame() and ImGui::Render(). Reads the Scene, never edits it. The
+// texts are regenerated only when the scene changes. A scene that cannot be exported (a non-finite
+// value; invalid UTF-8 in a name for JSON) shows the exporter's message instead of the text.
+#pragma once
+
+#include "shadelab/scene.h"
+
+#include <string>
+
+namespace shadelab::instruments {
+
+struct ExportState {
+    int select_tab = -1;  // one-shot: 0 GLSL, 1 C++, 2 JSON (reset after use)
+    std::string cpp_variable = "scene";
+    // Cache of the texts for `exported`.
+    Scene exported;
+    std::string exported_variable;
+    bool valid = false;
+    std::string glsl, cpp, json;
+    std::string last_copied;  // "GLSL copied to the clipboard", shown under the buttons
+};
+
+void drawExportWindow(const Scene& scene, ExportState& state, bool* open);
+
+}  // namespace shadelab::instruments

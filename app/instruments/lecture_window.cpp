@@ -1,0 +1,104 @@
+#include "instruments/lecture_window.h"
+
+#include <imgui.h>
+
+#include <string>
+
+namespace shadelab::instruments {
+
+namespace {
+
+// Dear ImGui 1.86 indexes io.KeysDown by the platform backend's key codes; for GLFW, letters are
+// their ASCII capitals (GLFW_KEY_N == 'N') and the named keys go through GetKeyIndex.
+bool pressed(ImGuiKey named) { return ImGui::IsKeyPressed(ImGui::GetKeyIndex(named), false); }
+bool pressedLetter(char upper) { return ImGui::IsKeyPressed(upper, false); }
+
+}  // namespace
+
+std::filesystem::path defaultLectureIndex() {
+    return std::filesystem::path(SHADELAB_EXAMPLES_DIR) / "lecture" / "lecture.json";
+}
+
+bool openLecture(LectureWindowState& state, const std::filesystem::path& index) {
+    try {
+        state.lecture = LectureSequence::load(index);
+        state.index_path = index;
+        state.error.clear();
+        state.pending_open = true;
+        return true;
+    } catch (const LectureError& e) {
+        state.error = e.what();
+        return false;
+    }
+}
+
+std::optional<std::filesystem::path> drawLectureWindow(LectureWindowState& state, bool* open) {
+    if (open != nullptr && !*open) return std::nullopt;
+    LectureSequence* lecture = state.lecture ? &*state.lecture : nullptr;
+    bool moved = false;
+    if (lecture != nullptr && state.keys && !ImGui::GetIO().WantTextInput) {
+        if (pressed(ImGuiKey_PageDown) || pressedLetter('N')) moved |= lecture->next();
+        if (pressed(ImGuiKey_PageUp) || pressedLetter('P')) moved |= lecture->previous();
+    }
+
+    ImGui::SetNextWindowSize(ImVec2(560, 300), ImGuiCond_FirstUseEver);
+    if (ImGui::Begin("Lecture", open)) {
+        if (!state.error.empty()) {
+            ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.4f, 0.35f, 1.0f));
+            ImGui::TextWrapped("%s", state.error.c_str());
+            ImGui::PopStyleColor();
+        }
+        if (lecture == nullptr) {
+            ImGui::TextWrapped("Lecture mode walks through the lecture with prepared scenes: ambient, diffuse, "
+                               "specular, Phong against Blinn-Phong, flat, Gouraud and Phong shading, attenuation, "
+                               "plastic against metal and shininess.");
+            if (ImGui::Button("Start the lecture")) openLecture(state, defaultLectureIndex());
+        } else {
+            const LectureStep& step = lecture->current();
+            ImGui::TextDisabled("%s   step %zu / %zu", lecture->title().c_str(), lecture->index() + 1, lecture->size());
+            ImGui::Separator();
+            ImGui::SetWindowFontScale(state.font_scale * 1.3f);
+            ImGui::TextWrapped("%s", step.title.c_str());
+            ImGui::SetWindowFontScale(state.font_scale);
+            ImGui::TextWrapped("%s", step.caption.c_str());
+            ImGui::SetWindowFontScale(1.0f);
+            ImGui::Separator();
+
+            ImGui::BeginDisabled(lecture->atFirst());
+            if (ImGui::Button("< Previous")) moved |= lecture->previous();
+            ImGui::EndDisabled();
+            ImGui::SameLine();
+            ImGui::BeginDisabled(lecture->atLast());
+            if (ImGui::Button("Next >")) moved |= lecture->next();
+            ImGui::EndDisabled();
+            ImGui::SameLine();
+            ImGui::SetNextItemWidth(ImGui::GetFontSize() * 14.0f);
+            if (ImGui::BeginCombo("##step", step.title.c_str())) {
+                for (std::size_t i = 0; i < lecture->size(); ++i) {
+                    const std::string label = std::to_string(i + 1) + ". " + lecture->step(i).title;
+                    if (ImGui::Selectable(label.c_str(), i == lecture->index()) && i != lecture->index()) {
+                        lecture->goTo(i);
+                        moved = true;
+                    }
+                }
+                ImGui::EndCombo();
+            }
+            ImGui::SetNextItemWidth(ImGui::GetFontSize() * 10.0f);
+            ImGui::SliderFloat("caption size", &state.font_scale, 1.0f, 4.0f, "%.1fx");
+            ImGui::SameLine();
+            ImGui::Checkbox("keys", &state.keys);
+            if (ImGui::IsItemHovered()) ImGui::SetTooltip("PageDown or N: next step\nPageUp or P: previous step");
+            for (const std::string& warning : lecture->warnings()) ImGui::TextDisabled("warning: %s", warning.c_str());
+        }
+    }
+    ImGui::End();
+
+    if (moved) state.pending_open = true;
+    if (state.lecture && state.pending_open) {
+        state.pending_open = false;
+        return state.lecture->current().preset;
+    }
+    return std::nullopt;
+}
+
+}  // namespace shadelab::instruments

@@ -1,0 +1,42 @@
+// lecture_window.h — lecture mode in the explorer: the built-in sequence of presets (lecture.h) with
+// each step's caption shown large, Next / Previous buttons and keys, and a font size for projectors.
+//
+// Contract: call between ImGui::NewFrame() and ImGui::Render(). The window does not edit the Scene
+// itself: drawLectureWindow returns the preset file of the step the user moved to (and of the first
+// step when a lecture is opened), for the explorer to open the way it opens any preset. Hosts without
+// documents can use state.lecture->current().scene (and .resolved_obj) directly.
+//
+// Keys (while the window is open and no text field has the keyboard): PageDown or N = next step,
+// PageUp or P = previous step. Navigation clamps at both ends, as LectureSequence does. A lecture that
+// fails to load shows its LectureError message in the window.
+#pragma once
+
+#include "shadelab/lecture.h"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace shadelab::instruments {
+
+struct LectureWindowState {
+    std::optional<LectureSequence> lecture;
+    std::filesystem::path index_path;
+    std::string error;         // the last load failure
+    float font_scale = 1.6f;   // captions; 1 = the UI font, up to 4 for a projector
+    bool keys = true;          // PageDown/PageUp and N/P move through the steps
+    bool pending_open = false; // the current step has not been handed to the explorer yet
+};
+
+// The built-in lecture, examples/lecture/lecture.json of the source tree.
+std::filesystem::path defaultLectureIndex();
+
+// Loads `index` (replacing any open lecture); on failure keeps the previous one and sets state.error.
+// Returns whether it loaded. A loaded lecture starts at its first step and asks for it to be opened.
+bool openLecture(LectureWindowState& state, const std::filesystem::path& index);
+
+// Draws the "Lecture" window (nothing while *open is false; the keys are then off too). Returns the
+// preset to open now, if any.
+std::optional<std::filesystem::path> drawLectureWindow(LectureWindowState& state, bool* open);
+
+}  // namespace shadelab::instruments

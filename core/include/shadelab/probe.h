@@ -1,0 +1,100 @@
+// probe.h — the vector probe: every number of the lighting formula at one surface point.
+//
+// Contract:
+//  * probeAt lights one world-space point with the CPU reference (shadeReference in reference.h, the
+//    eye at scene.camera.eye) and keeps every intermediate value per light: n·l, r·v, n·h, d, A(d),
+//    the spot factor, the specular factor, the RGB of each term and their sum, plus the unit vectors
+//    n, v, l, r and h for drawing. It adds nothing of its own to the lighting: each number is the one
+//    shadeReference computed, so the probe cannot disagree with the reference.
+//  * The GPU colour of the probed pixel is carried beside the reference, with the per-channel
+//    difference |gpu - reference|. For Phong shading that difference is the pipeline's error (about
+//    1e-5 on llvmpipe); for Gouraud and flat shading it also holds the interpolation the lecture
+//    explains (the GPU lit the vertices or the polygon, the reference lights the pixel's own point).
+//  * formatProbe renders a report as the plain text a panel prints: one line per formula with the
+//    numbers put in ("A(d) = 1 + 0.09·3.000 + 0.032·9.000 = 1.558"). UTF-8; the characters used
+//    (· ² α β Σ − ≤ ∘) are in the explorer's font ranges.
+//  * Degenerate points (zero normal, eye on the point, a light on the point) are reported, never
+//    thrown: `note` says what happened, and the numbers are shadeReference's defined results.
+#pragma once
+
+#include "shadelab/scene.h"
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace shadelab {
+
+// One light at the probed point.
+struct ProbeLight {
+    std::size_t index = 0;     // position in scene.lights
+    LightType type = LightType::Point;
+    bool enabled = true;
+    bool contributes = false;  // shadeReference's LightTerms::contributes
+    // Unit vectors from the point (0 where undefined): to the light, its mirror image about n, and
+    // the half vector between l and v.
+    Vec3 l{0.0};
+    Vec3 r{0.0};
+    Vec3 h{0.0};
+    double n_dot_l = 0.0;  // raw (not clamped)
+    double r_dot_v = 0.0;
+    double n_dot_h = 0.0;
+    double distance = 0.0;     // d (0 for directional lights)
+    Attenuation coefficients;  // a, b, c of A(d) (the light's own; 1, 0, 0 for directional lights)
+    double attenuation = 1.0;  // A(d) (1 for directional lights)
+    double spot = 1.0;         // spot factor (1 for non-spot lights)
+    double spot_cos_angle = 1.0;   // spot: cos of the angle between the axis and the light-to-point ray
+    double spot_cos_cutoff = 0.0;  // spot: cos(cutoff_deg)
+    double cutoff_deg = 0.0;       // spot: the light's cone parameters (0 for other lights)
+    double spot_exponent = 0.0;
+    double soft_edge_deg = 0.0;
+    // The specular base (r·v for Phong, n·h for Blinn-Phong) and the lobe after the n·l > 0 and
+    // n·v > 0 gates and the optional energy normalisation (LightTerms::specular_factor).
+    double specular_base = 0.0;
+    double specular_factor = 0.0;
+    Vec3 intensity{0.0};  // I_p (the light's colour)
+    Vec3 arriving{0.0};   // I_p / A(d) · spot, the light reaching the point (0 when it does not contribute)
+    Vec3 diffuse{0.0};    // I_p/A · spot · k_d · max(n·l, 0)
+    Vec3 specular{0.0};   // I_p/A · spot · k_s · spec
+    Vec3 sum{0.0};        // diffuse + specular
+    std::string note;     // why the light adds nothing or only part ("disabled", "outside the cone",
+                          // "faces away: n·l ≤ 0", ...); empty when it adds both terms
+};
+
+struct ProbeReport {
+    Vec3 position{0.0};  // the probed world-space point
+    Vec3 eye{0.0};       // scene.camera.eye
+    Vec3 n{0.0};         // unit normal used (0 when the given normal had no direction)
+    Vec3 v{0.0};         // unit vector to the eye (0 when the eye sits on the point)
+    double n_dot_v = 0.0;
+    LightingModel model = LightingModel::BlinnPhong;
+    ShadingModel shading = ShadingModel::Phong;
+    SpecularApprox specular_approx = SpecularApprox::Pow;
+    bool energy_normalized = false;
+    double energy_factor = 1.0;  // (α+2)/2π or (β+8)/8π when energy_normalized, else 1
+    Material material;
+    Vec3 ambient_light{0.0};  // I_a
+    Terms terms;              // which terms are switched on
+    Vec3 ambient{0.0};        // I_a k_a (0 when the ambient term is off)
+    Vec3 diffuse{0.0};        // Σ per-light diffuse
+    Vec3 specular{0.0};       // Σ per-light specular
+    Vec3 reference{0.0};      // ambient + diffuse + specular: the reference colour, unclamped
+    std::vector<ProbeLight> lights;  // one per scene light, in scene order
+    Vec3 gpu{0.0};            // the GPU colour passed in
+    Vec3 difference{0.0};     // |gpu - reference| per channel
+    double max_difference = 0.0;  // the largest channel of `difference`
+    std::string note;         // the point's own degenerate cases ("no normal: ambient only", ...)
+};
+
+// Probes `world_position` with `world_normal` (need not be unit length), seen from scene.camera.eye.
+// `gpu_color` is the GPU's colour of the pixel (e.g. DebugImages::color at the clicked pixel).
+ProbeReport probeAt(const Scene& scene, const Vec3& world_position, const Vec3& world_normal, const Vec3& gpu_color);
+
+// The report as formula text, one formula per line, for a panel or a terminal.
+std::string formatProbe(const ProbeReport& report);
+
+// Formats one number as formatProbe does: 3 decimals, or 3 significant digits in e-notation for
+// magnitudes below 0.001 (so a faint 2.4e-05 highlight does not print as 0.000). Non-finite: "nan"/"inf".
+std::string formatProbeNumber(double value);
+
+}  // namespace shadelab

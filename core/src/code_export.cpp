@@ -1,0 +1,282 @@
+// code_export.cpp — the scene as GLSL uniform declarations and as a C++ initialiser.
+//
+// Both exporters walk the Scene in the order of scene.h and name each value's field path as the
+// preset messages do ("lights[1].color"), so a value that cannot be written is reported where it is.
+#include "shadelab/code_export.h"
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <vector>
+
+namespace shadelab {
+
+std::string exportNumber(double value, std::string_view field) {
+    if (!std::isfinite(value)) {
+        throw CodeExportError(std::string(field) + ": " + (std::isnan(value) ? "nan" : value > 0 ? "inf" : "-inf") +
+                              " is not a finite number, so it has no literal");
+    }
+    std::array<char, 64> buffer{};
+    // Shortest text that reads back as the same double.
+    const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+    std::string text(buffer.data(), result.ptr);
+    // "1" would be an int literal in both languages; GLSL would then refuse `float x = 1` in some
+    // contexts and C++ would narrow nothing but read differently to a person. Keep it a float.
+    if (text.find_first_of(".e") == std::string::npos) text += ".0";
+    return text;
+}
+
+namespace {
+
+std::string indexed(std::string_view base, std::size_t i, std::string_view field) {
+    return std::string(base) + "[" + std::to_string(i) + "]." + std::string(field);
+}
+
+// ---- GLSL ----------------------------------------------------------------------------------------
+
+std::string glslVec3(const Vec3& v, std::string_view field) {
+    return "vec3(" + exportNumber(v.x, field) + ", " + exportNumber(v.y, field) + ", " + exportNumber(v.z, field) + ")";
+}
+
+std::string glslBool(bool b) { return b ? "true" : "false"; }
+
+// GLSL source is ASCII; a comment holding the scene's name keeps printable ASCII only.
+std::string asciiComment(const std::string& text) {
+    std::string out;
+    for (unsigned char c : text) out += c >= 0x20 && c < 0x7f ? static_cast<char>(c) : '?';
+    return out;
+}
+
+int glslLightType(LightType type) {
+    switch (type) {
+        case LightType::Directional: return 0;
+        case LightType::Point: return 1;
+        case LightType::Spot: return 2;
+    }
+    return 0;
+}
+
+int glslApprox(SpecularApprox approx) {
+    switch (approx) {
+        case SpecularApprox::Pow: return 0;
+        case SpecularApprox::Schlick: return 1;
+        case SpecularApprox::SphericalGaussian: return 2;
+    }
+    return 0;
+}
+
+// ---- C++ -----------------------------------------------------------------------------------------
+
+std::string cppVec3(const Vec3& v, std::string_view field) {
+    return "shadelab::Vec3{" + exportNumber(v.x, field) + ", " + exportNumber(v.y, field) + ", " +
+           exportNumber(v.z, field) + "}";
+}
+
+std::string cppBool(bool b) { return b ? "true" : "false"; }
+
+// A narrow string literal holding exactly the bytes of `text`. Control bytes become three-digit
+// octal escapes (which, unlike \x, cannot swallow the digits that follow); UTF-8 passes through, as
+// the compilers read source files as UTF-8.
+std::string cppString(const std::string& text) {
+    std::string out = "\"";
+    for (unsigned char c : text) {
+        if (c == '"' || c == '\\') {
+            out += '\\';
+            out += static_cast<char>(c);
+        } else if (c < 0x20 || c == 0x7f) {
+            char escape[8];
+            std::snprintf(escape, sizeof escape, "\\%03o", c);
+            out += escape;
+        } else {
+            out += static_cast<char>(c);
+        }
+    }
+    return out + "\"";
+}
+
+const char* cppEnum(ShadingModel m) {
+    switch (m) {
+        case ShadingModel::Flat: return "shadelab::ShadingModel::Flat";
+        case ShadingModel::Gouraud: return "shadelab::ShadingModel::Gouraud";
+        case ShadingModel::Phong: return "shadelab::ShadingModel::Phong";
+    }
+    return "";
+}
+const char* cppEnum(LightingModel m) {
+    return m == LightingModel::Phong ? "shadelab::LightingModel::Phong" : "shadelab::LightingModel::BlinnPhong";
+}
+const char* cppEnum(SpecularApprox a) {
+    switch (a) {
+        case SpecularApprox::Pow: return "shadelab::SpecularApprox::Pow";
+        case SpecularApprox::Schlick: return "shadelab::SpecularApprox::Schlick";
+        case SpecularApprox::SphericalGaussian: return "shadelab::SpecularApprox::SphericalGaussian";
+    }
+    return "";
+}
+const char* cppEnum(LightType t) {
+    switch (t) {
+        case LightType::Directional: return "shadelab::LightType::Directional";
+        case LightType::Point: return "shadelab::LightType::Point";
+        case LightType::Spot: return "shadelab::LightType::Spot";
+    }
+    return "";
+}
+const char* cppEnum(MeshShape s) {
+    switch (s) {
+        case MeshShape::Sphere: return "shadelab::MeshShape::Sphere";
+        case MeshShape::Icosphere: return "shadelab::MeshShape::Icosphere";
+        case MeshShape::Cube: return "shadelab::MeshShape::Cube";
+        case MeshShape::Torus: return "shadelab::MeshShape::Torus";
+        case MeshShape::Plane: return "shadelab::MeshShape::Plane";
+        case MeshShape::Obj: return "shadelab::MeshShape::Obj";
+    }
+    return "";
+}
+
+bool isIdentifier(std::string_view name) {
+    if (name.empty() || (name[0] >= '0' && name[0] <= '9')) return false;
+    for (char c : name) {
+        const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
+        if (!ok) return false;
+    }
+    return true;
+}
+
+}  // namespace
+
+std::string exportGlsl(const Scene& scene) {
+    std::string out;
+    auto line = [&out](const std::string& text) { out += text + "\n"; };
+    const Material& m = scene.material;
+    const bool phong = scene.model == LightingModel::Phong;
+
+    line("// shadelab scene \"" + asciiComment(scene.name) + "\"");
+    line(std::string("// lighting model: ") + (phong ? "Phong, k_s (r.v)^alpha" : "Blinn-Phong, k_s (n.h)^beta") +
+         "; shading: " + toString(scene.shading) + " (shadelab builds one shader variant per shading model)");
+    line("// Uniforms with initialisers (GLSL 4.10): the values below are the scene's; setting a uniform");
+    line("// from the application overrides its initialiser. Colours are linear RGB, positions world space,");
+    line("// and a light's direction is the way the light travels (l = -direction for a directional light).");
+    line("const int SHADELAB_PHONG = 0;");
+    line("const int SHADELAB_BLINN_PHONG = 1;");
+    line(std::string("uniform int u_lighting_model = ") + (phong ? "SHADELAB_PHONG" : "SHADELAB_BLINN_PHONG") + ";");
+    line("uniform vec3 u_ka = " + glslVec3(m.ambient, "material.ambient") + ";  // k_a, ambient reflectance");
+    line("uniform vec3 u_kd = " + glslVec3(m.diffuse, "material.diffuse") + ";  // k_d, diffuse reflectance");
+    line("uniform vec3 u_ks = " + glslVec3(m.specular, "material.specular") + ";  // k_s, specular reflectance");
+    line("uniform float u_shininess = " + exportNumber(m.shininess, "material.shininess") + ";  // " +
+         (phong ? "alpha" : "beta"));
+    line("uniform vec3 u_ambient_light = " + glslVec3(scene.ambient_light, "ambient_light") + ";  // I_a");
+    line("uniform bool u_energy_normalized = " + glslBool(scene.options.energy_normalized) +
+         ";  // lobe times (alpha+2)/2pi or (beta+8)/8pi");
+    line("uniform int u_specular_approx = " + std::to_string(glslApprox(scene.options.specular_approx)) +
+         ";  // 0 pow, 1 Schlick, 2 spherical Gaussian");
+    line("uniform bool u_term_ambient = " + glslBool(scene.options.terms.ambient) + ";");
+    line("uniform bool u_term_diffuse = " + glslBool(scene.options.terms.diffuse) + ";");
+    line("uniform bool u_term_specular = " + glslBool(scene.options.terms.specular) + ";");
+
+    const std::size_t n = scene.lights.size();
+    line("");
+    line("// Lights. u_light_type: 0 directional, 1 point, 2 spot. Attenuation A(d) = a + b*d + c*d*d as");
+    line("// vec3(a, b, c) (point and spot only). Spot: factor (cos angle)^exponent inside the cone of half-angle");
+    line("// cutoff_deg, times a smooth ramp over the outer soft_edge_deg; compare cosines in the shader.");
+    line("const int SHADELAB_LIGHT_COUNT = " + std::to_string(n) + ";");
+    if (n == 0) {
+        line("// (no lights: the light arrays are left out, GLSL has no zero-length arrays)");
+        return out;
+    }
+    const std::string size = std::to_string(n);
+    // One array per field: "uniform <type> <name>[N] = <type>[N](v0, v1, ...);"
+    auto array = [&](const char* type, const char* name, const std::function<std::string(std::size_t)>& value) {
+        std::string text = std::string("uniform ") + type + " " + name + "[" + size + "] = " + type + "[" + size + "](";
+        for (std::size_t i = 0; i < n; ++i) text += (i ? ", " : "") + value(i);
+        line(text + ");");
+    };
+    const auto& lights = scene.lights;
+    array("int", "u_light_type", [&](std::size_t i) { return std::to_string(glslLightType(lights[i].type)); });
+    array("bool", "u_light_enabled", [&](std::size_t i) { return glslBool(lights[i].enabled); });
+    array("vec3", "u_light_position",
+          [&](std::size_t i) { return glslVec3(lights[i].position, indexed("lights", i, "position")); });
+    array("vec3", "u_light_direction",
+          [&](std::size_t i) { return glslVec3(lights[i].direction, indexed("lights", i, "direction")); });
+    array("vec3", "u_light_color", [&](std::size_t i) { return glslVec3(lights[i].color, indexed("lights", i, "color")); });
+    array("vec3", "u_light_attenuation", [&](std::size_t i) {
+        const Attenuation& a = lights[i].attenuation;
+        return glslVec3(Vec3{a.constant, a.linear, a.quadratic}, indexed("lights", i, "attenuation"));
+    });
+    array("float", "u_light_cutoff_deg",
+          [&](std::size_t i) { return exportNumber(lights[i].cutoff_deg, indexed("lights", i, "cutoff_deg")); });
+    array("float", "u_light_exponent",
+          [&](std::size_t i) { return exportNumber(lights[i].exponent, indexed("lights", i, "exponent")); });
+    array("float", "u_light_soft_edge_deg",
+          [&](std::size_t i) { return exportNumber(lights[i].soft_edge_deg, indexed("lights", i, "soft_edge_deg")); });
+    return out;
+}
+
+std::string exportCpp(const Scene& scene, std::string_view variable) {
+    if (!isIdentifier(variable))
+        throw CodeExportError("variable: \"" + std::string(variable) + "\" is not a C++ identifier");
+    const Material& m = scene.material;
+    const Transform& t = scene.transform;
+    const Camera& c = scene.camera;
+    const Options& o = scene.options;
+    std::string out;
+    auto line = [&out](const std::string& text) { out += text + "\n"; };
+
+    line("// shadelab scene as C++20 (designated initialisers, every field in scene.h's order).");
+    line("// Needs #include \"shadelab/scene.h\"; the values are exact (shortest round-trip literals).");
+    line("shadelab::Scene " + std::string(variable) + "{");
+    line("    .name = " + cppString(scene.name) + ",");
+    line(std::string("    .shading = ") + cppEnum(scene.shading) + ",");
+    line(std::string("    .model = ") + cppEnum(scene.model) + ",");
+    line("    .material = {.ambient = " + cppVec3(m.ambient, "material.ambient") + ",");
+    line("                 .diffuse = " + cppVec3(m.diffuse, "material.diffuse") + ",");
+    line("                 .specular = " + cppVec3(m.specular, "material.specular") + ",");
+    line("                 .shininess = " + exportNumber(m.shininess, "material.shininess") + "},");
+    line("    .ambient_light = " + cppVec3(scene.ambient_light, "ambient_light") + ",");
+    if (scene.lights.empty()) {
+        line("    .lights = {},");
+    } else {
+        line("    .lights = {");
+        for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+            const Light& l = scene.lights[i];
+            const Attenuation& a = l.attenuation;
+            line(std::string("        shadelab::Light{.type = ") + cppEnum(l.type) + ",");
+            line("                        .enabled = " + cppBool(l.enabled) + ",");
+            line("                        .position = " + cppVec3(l.position, indexed("lights", i, "position")) + ",");
+            line("                        .direction = " + cppVec3(l.direction, indexed("lights", i, "direction")) + ",");
+            line("                        .color = " + cppVec3(l.color, indexed("lights", i, "color")) + ",");
+            const std::string field = indexed("lights", i, "attenuation");
+            line("                        .attenuation = {.constant = " + exportNumber(a.constant, field) +
+                 ", .linear = " + exportNumber(a.linear, field) + ", .quadratic = " + exportNumber(a.quadratic, field) +
+                 "},");
+            line("                        .cutoff_deg = " + exportNumber(l.cutoff_deg, indexed("lights", i, "cutoff_deg")) +
+                 ",");
+            line("                        .exponent = " + exportNumber(l.exponent, indexed("lights", i, "exponent")) + ",");
+            line("                        .soft_edge_deg = " +
+                 exportNumber(l.soft_edge_deg, indexed("lights", i, "soft_edge_deg")) + "},");
+        }
+        line("    },");
+    }
+    line(std::string("    .mesh = {.shape = ") + cppEnum(scene.mesh.shape) + ", .detail = " +
+         std::to_string(scene.mesh.detail) + ", .obj_path = " + cppString(scene.mesh.obj_path) + "},");
+    line("    .transform = {.translate = " + cppVec3(t.translate, "transform.translate") + ",");
+    line("                  .rotate_deg = " + cppVec3(t.rotate_deg, "transform.rotate_deg") + ",");
+    line("                  .scale = " + cppVec3(t.scale, "transform.scale") + "},");
+    line("    .camera = {.eye = " + cppVec3(c.eye, "camera.eye") + ",");
+    line("               .target = " + cppVec3(c.target, "camera.target") + ",");
+    line("               .up = " + cppVec3(c.up, "camera.up") + ",");
+    line("               .fov_deg = " + exportNumber(c.fov_deg, "camera.fov_deg") + ",");
+    line("               .near = " + exportNumber(c.near, "camera.near") + ",");
+    line("               .far = " + exportNumber(c.far, "camera.far") + "},");
+    line("    .background = " + cppVec3(scene.background, "background") + ",");
+    line("    .options = {.energy_normalized = " + cppBool(o.energy_normalized) + ",");
+    line(std::string("                .specular_approx = ") + cppEnum(o.specular_approx) + ",");
+    line("                .terms = {.ambient = " + cppBool(o.terms.ambient) + ", .diffuse = " + cppBool(o.terms.diffuse) +
+         ", .specular = " + cppBool(o.terms.specular) + "}},");
+    line("    .srgb_output = " + cppBool(scene.srgb_output) + ",");
+    line("};");
+    return out;
+}
+
+}  // namespace shadelab

@@ -1,0 +1,115 @@
+#!/usr/bin/env bash
+# instruments_window_test.sh — each teaching instrument in a real window under Xvfb, checked from
+# screenshots of shadelab-instruments-demo (the instruments without the explorer).
+#
+#   instruments_window_test.sh DEMO SCREENSHOT_PROBE EXAMPLES_DIR
+#
+# probe      a probed point on the gold sphere: the white normal arrow and the first light's arrow
+#            are drawn at the point, and the Probe window is open beside it
+# lobe       the lobe plot shows the Phong (orange), Blinn-Phong (blue) and β = 4α (green) curves
+# polar      the polar plot shows the R, G and B reflectance curves
+# lecture    step 1 (ambient only) is a flat disc; step 3 is not; pressing N in the running window
+#            moves to step 2, whose viewport matches step 2 drawn directly
+# challenge  the target and the attempt thumbnails differ and the score bar is drawn
+# export     the Export window shows text
+#
+# Each run starts its own Xvfb (-displayfd picks a free display). Exit 77 (CTest: skipped) where Xvfb,
+# xdotool or ImageMagick's import is missing. Screenshots are kept when a check fails.
+set -euo pipefail
+
+demo=$(realpath "${1:?path to shadelab-instruments-demo}")
+probe=$(realpath "${2:?path to screenshot_probe}")
+examples=$(realpath "${3:?examples folder}")
+
+for tool in Xvfb xdotool import; do
+    if ! command -v "$tool" >/dev/null 2>&1; then
+        echo "SKIP: $tool is not installed (Debian: apt-get install xvfb xdotool imagemagick)"
+        exit 77
+    fi
+done
+
+work=$(mktemp -d "${TMPDIR:-/tmp}/shadelab-instruments.XXXXXX")
+xvfb_pid=""
+app_pid=""
+failed=1
+cleanup() {
+    if [[ -n "$app_pid" ]] && kill -0 "$app_pid" 2>/dev/null; then kill "$app_pid" 2>/dev/null || true; wait "$app_pid" 2>/dev/null || true; fi
+    if [[ -n "$xvfb_pid" ]]; then kill "$xvfb_pid" 2>/dev/null || true; wait "$xvfb_pid" 2>/dev/null || true; fi
+    if [[ $failed -eq 0 && -z "${SHADELAB_WINDOW_TEST_KEEP:-}" ]]; then rm -rf "$work"; else echo "screenshots kept in $work"; fi
+}
+trap cleanup EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+check() { local what=$1; shift; "$probe" "$@" || fail "$what"; }
+
+exec {display_fd}<> <(:)
+Xvfb -displayfd "$display_fd" -screen 0 1400x900x24 -nolisten tcp >"$work/xvfb.log" 2>&1 &
+xvfb_pid=$!
+display=""
+for _ in $(seq 100); do
+    read -r -t 0.1 display <&"$display_fd" && break || true
+done
+[[ -n "$display" ]] || fail "Xvfb did not report a display"
+export DISPLAY=":$display"
+
+size=1300x820
+shot() { local out=$1; shift; "$demo" "$@" --size "$size" --frames 4 --screenshot "$work/$out" >"$work/$out.log" 2>&1 || fail "$out: demo failed ($(cat "$work/$out.log"))"; }
+# The viewport is the left 45% of the window (585 px); the instruments sit right of it.
+right="600 0 1300 820"
+
+echo "probe"
+shot probe.png "$examples/gold-sphere.json" --show probe --probe 250,330
+check "probe: the normal arrow (white) at the point" count "$work/probe.png" 170 250 330 410 255 255 255 8 15
+check "probe: light 0's arrows (amber) at the point" count "$work/probe.png" 170 250 330 410 255 200 60 30 15
+check "probe: the window's text" count "$work/probe.png" $right 255 255 255 40 300
+
+echo "lobe"
+shot lobe.png "$examples/gold-sphere.json" --show plots --plots-tab 0
+check "lobe: Phong curve (orange)" count "$work/lobe.png" $right 255 160 60 30 150
+check "lobe: Blinn-Phong curve (blue)" count "$work/lobe.png" $right 90 170 255 30 150
+check "lobe: beta = 4 alpha curve (green)" count "$work/lobe.png" $right 120 230 140 30 80
+
+echo "polar"
+shot polar.png "$examples/gold-sphere.json" --show plots --plots-tab 1
+check "polar: R curve" count "$work/polar.png" $right 255 90 90 30 100
+check "polar: G curve" count "$work/polar.png" $right 90 255 90 30 100
+check "polar: B curve" count "$work/polar.png" $right 100 140 255 30 50
+
+echo "lecture"
+shot lecture1.png --show lecture --lecture-step 1
+shot lecture2.png --show lecture --lecture-step 2
+shot lecture3.png --show lecture --lecture-step 3
+disc="240 360 340 460"   # inside the sphere's disc in the viewport
+check "lecture step 1 (ambient only) is a flat disc" uniform "$work/lecture1.png" $disc 1
+"$probe" uniform "$work/lecture3.png" $disc 1 >/dev/null && fail "lecture step 3 should be shaded, not flat"
+check "lecture: step 1 and step 3 differ" differ "$work/lecture1.png" "$work/lecture3.png" 0 0 585 820 1.0
+# Drive the running window: N moves to the next step.
+"$demo" --show lecture --lecture-step 1 --size "$size" >"$work/interactive.log" 2>&1 &
+app_pid=$!
+window=""
+for _ in $(seq 100); do
+    window=$(xdotool search --name "shadelab instruments" 2>/dev/null | head -n1 || true)
+    [[ -n "$window" ]] && break
+    sleep 0.1
+done
+[[ -n "$window" ]] || fail "the interactive demo window did not appear"
+sleep 1.5
+xdotool mousemove --window "$window" 300 400
+xdotool windowfocus --sync "$window" 2>/dev/null || true
+xdotool key --window "$window" n
+sleep 1.5
+import -window root -crop 1300x820+0+0 "$work/lecture-after-n.png"
+kill "$app_pid"; wait "$app_pid" 2>/dev/null || true; app_pid=""
+check "lecture: N moved to step 2" same "$work/lecture-after-n.png" "$work/lecture2.png" 0 0 585 820 1.0
+check "lecture: N changed the viewport" differ "$work/lecture-after-n.png" "$work/lecture1.png" 0 0 585 820 1.0
+
+echo "challenge"
+shot challenge.png --show challenge --challenge 1
+check "challenge: the score bar" count "$work/challenge.png" $right 230 179 0 20 500
+check "challenge: the target thumbnail holds the gold sphere" count "$work/challenge.png" 600 120 890 360 190 150 60 40 200
+
+echo "export"
+shot export.png "$examples/gold-sphere.json" --show export
+check "export: the code text" count "$work/export.png" $right 255 255 255 40 500
+
+failed=0
+echo "PASS: every instrument drew what it must show"

@@ -1,0 +1,52 @@
+// gl tier: the built-in challenges through the renderer. A render of the target scores 100 against
+// itself, the student's starting scene scores lower, and the score rises as the attempt approaches
+// the target (half way there scores between the two).
+#include "shadelab/challenge.h"
+#include "shadelab/osmesa_context.h"
+#include "shadelab/renderer.h"
+
+#include <glm/common.hpp>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <memory>
+
+namespace shadelab {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(ChallengeGl, RenderedTargetsScoreAsDefined) {
+    const auto context = OsMesaContext::create();
+    Renderer renderer;
+    const auto challenges = loadChallenges(fs::path(SHADELAB_EXAMPLES_DIR) / "challenges" / "challenges.json");
+    for (const Challenge& c : challenges) {
+        SCOPED_TRACE(c.file);
+        const Image target = renderer.renderImage(c.target, 128, 96, c.resolved_obj);
+        const Image again = renderer.renderImage(scoredAttempt(c.target, c.target), 128, 96, c.resolved_obj);
+        EXPECT_EQ(challengeScore(target, again), 100.0);
+
+        const Scene start = challengeStart(c.target, c.hidden);
+        const double start_score =
+            challengeScore(target, renderer.renderImage(scoredAttempt(start, c.target), 128, 96, c.resolved_obj));
+        EXPECT_LT(start_score, 99.0);
+
+        // Half way from the start to the target in every material colour: a better score.
+        if (std::find(c.hidden.begin(), c.hidden.end(), "material") != c.hidden.end()) {
+            Scene half = start;
+            half.material.ambient = glm::mix(start.material.ambient, c.target.material.ambient, 0.5);
+            half.material.diffuse = glm::mix(start.material.diffuse, c.target.material.diffuse, 0.5);
+            half.material.specular = glm::mix(start.material.specular, c.target.material.specular, 0.5);
+            half.material.shininess = c.target.material.shininess;
+            const double half_score =
+                challengeScore(target, renderer.renderImage(scoredAttempt(half, c.target), 128, 96, c.resolved_obj));
+            EXPECT_GT(half_score, start_score);
+            EXPECT_LT(half_score, 100.0);
+        }
+    }
+}
+
+}  // namespace
+}  // namespace shadelab
