@@ -27,6 +27,13 @@ if(SHADELAB_BUILD_APP)
         shortcuts.cpp
         edit_checks.cpp
         example_files.cpp
+        # teaching instruments in the explorer (issue 6): comparison scenes and panes, |A-B| heat
+        # maps, term views, the shader folder watch, overlay projection and wireframes
+        compare_scenes.cpp
+        difference_map.cpp
+        term_views.cpp
+        shader_watch.cpp
+        overlay_geometry.cpp
     )
     target_include_directories(shadelab_app_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
     # glfw only for its key codes (shortcuts.cpp); nothing in this library opens a window.
@@ -42,9 +49,14 @@ if(SHADELAB_BUILD_APP)
         dialogs.cpp
         glfw_window.cpp
         headless_fallback.cpp
+        explorer_instruments.cpp
+        probe_overlay.cpp
+        imgui_texture.cpp
     )
-    target_link_libraries(shadelab PRIVATE shadelab_app_logic shadelab_gl shadelab_imgui_backends glfw
-                                           OpenGL::OpenGL CLI11::CLI11 shadelab_warnings)
+    target_link_libraries(shadelab PRIVATE shadelab_app_logic shadelab_instruments shadelab_gl shadelab_imgui_backends
+                                           glfw OpenGL::OpenGL CLI11::CLI11 shadelab_warnings)
+    # The default folder of "watch shaders" (live editing): the source tree's shaders/.
+    target_compile_definitions(shadelab PRIVATE SHADELAB_SHADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/shaders")
     # The headless fallback runs the sibling shadelab-render, so build it with the explorer.
     add_dependencies(shadelab shadelab-render)
     # --- end explorer (app) ---

@@ -44,6 +44,7 @@ void helpWindow(DialogState& state, float ui_scale) {
         ImGui::BulletText("Left drag: orbit around the target");
         ImGui::BulletText("Right or middle drag: pan");
         ImGui::BulletText("Wheel: zoom");
+        ImGui::BulletText("Ctrl+click (or click with the probe tool, V): probe the point: n, l, v, r, h and the numbers");
         ImGui::Spacing();
         ImGui::TextWrapped("Drop a .json preset or an .obj file on the window to open it.");
     }

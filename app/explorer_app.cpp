@@ -58,6 +58,12 @@ void writeAtomically(const fs::path& path, const std::string& text) {
     fs::rename(temp, path, ec);
 }
 
+// The folder the renderer reads its shaders from at start-up: only when watching them was asked for.
+fs::path startupShaderFolder(const InstrumentOptions& options) {
+    if (!options.watch_shaders) return {};
+    return options.shader_dir.empty() ? fs::path(SHADELAB_SHADER_SOURCE_DIR) : options.shader_dir;
+}
+
 std::string documentLabel(const Document& document) {
     return document.hasPath() ? document.path().filename().string() : std::string("untitled");
 }
@@ -67,7 +73,13 @@ std::string documentLabel(const Document& document) {
 // ---- construction --------------------------------------------------------------------------------
 
 ExplorerApp::ExplorerApp(GlfwWindow& window, ExplorerOptions options, Scene scene, fs::path preset_path)
-    : window_(window), options_(std::move(options)), scene_(std::move(scene)), document_(scene_) {
+    : window_(window),
+      options_(std::move(options)),
+      renderer_(startupShaderFolder(options_.instruments)),
+      scene_(std::move(scene)),
+      document_(scene_),
+      instruments_(options_.instruments) {
+    instruments_.shaderFolderInUse(startupShaderFolder(options_.instruments));
     document_.reset(scene_, preset_path);
     home_camera_ = scene_.camera;
     last_good_mesh_ = MeshDesc{};
@@ -207,6 +219,7 @@ void ExplorerApp::onMouseButton(GLFWwindow* window, int button, int action, int 
         if (app.drag_button_ >= 0 || app.pending_press_) return;
         PendingPress press;
         press.button = button;
+        press.mods = mods;
         glfwGetCursorPos(window, &press.x, &press.y);
         app.pending_press_ = press;
     } else if (action == GLFW_RELEASE) {
@@ -248,6 +261,15 @@ void ExplorerApp::startViewportGestures() {
     // A gesture starts only on the viewport and only when ImGui does not want the mouse (no window
     // hovered, no popup open); once started it follows the cursor anywhere until the release.
     if (press.released || imgui_wants_mouse || !insideViewport(press.x, press.y)) return;
+    if (press.button == GLFW_MOUSE_BUTTON_LEFT && instruments_.probesOnClick(press.mods)) {
+        // The probe renders the pane's debug images once and reads the pixel under the cursor.
+        if (!instruments_.probeAt(press.x, press.y, scene_, renderer_, resolvedObj())) {
+            status_message_ = "Probe: that pixel shows the background; click the object";
+        } else {
+            status_message_.clear();
+        }
+        return;
+    }
     MouseButton which = MouseButton::Left;
     if (press.button == GLFW_MOUSE_BUTTON_RIGHT) which = MouseButton::Right;
     else if (press.button == GLFW_MOUSE_BUTTON_MIDDLE) which = MouseButton::Middle;
@@ -352,6 +374,7 @@ void ExplorerApp::onDrop(GLFWwindow* window, int count, const char** paths) {
 
 void ExplorerApp::runCommand(Command command) {
     if (applySceneCommand(command, scene_)) return;
+    if (instruments_.runCommand(command)) return;
     switch (command) {
     case Command::ToggleLightMarkers: view_.light_markers = !view_.light_markers; break;
     case Command::ResetCamera: scene_.camera = home_camera_; break;
@@ -416,6 +439,35 @@ void ExplorerApp::carryOut(const DialogResults& results) {
         }
     }
     if (results.discard_cancelled) pending_open_.reset();
+}
+
+void ExplorerApp::carryOut(const InstrumentRequests& requests) {
+    if (requests.open_preset) {
+        // Moving through a lecture leaves its previous step without asking: the steps are the
+        // lecture's own presets, and a slider touched during the lecture is not work to keep.
+        const bool within_lecture = requests.lecture_step && document_.hasPath() &&
+                                    document_.path().parent_path() == fs::absolute(*requests.open_preset).parent_path();
+        openPreset(*requests.open_preset, within_lecture);
+    }
+    if (requests.scene_replaced) {
+        const Scene started = scene_;
+        useScene(started, {});
+        status_message_ = "Challenge started: match the target with the panel's controls";
+    }
+    if (requests.use_shader_folder) useShaderFolder(*requests.use_shader_folder);
+}
+
+void ExplorerApp::useShaderFolder(const fs::path& folder) {
+    try {
+        Renderer replacement(folder);  // reads every shader file now; a missing one throws
+        replacement.options() = renderer_.options();
+        renderer_ = std::move(replacement);
+        instruments_.shaderFolderInUse(folder);
+        status_message_ = folder.empty() ? "Shaders: the built-in copies" : "Shaders: watching " + folder.string();
+    } catch (const std::exception& e) {
+        instruments_.shaderFolderRefused(e.what());
+    }
+    requestFrames(kFramesAfterInput);
 }
 
 // ---- documents -----------------------------------------------------------------------------------
@@ -583,6 +635,7 @@ void ExplorerApp::drawMenuBar(PanelRequests& requests, float& menu_height) {
         if (ImGui::MenuItem("Reset camera", "R")) requests.reset_camera = true;
         ImGui::EndMenu();
     }
+    instruments_.drawMenu(scene_);
     if (ImGui::BeginMenu("Help")) {
         ImGui::MenuItem("Shortcuts and mouse", "H / F1", &dialogs_.help_visible);
         ImGui::EndMenu();
@@ -623,30 +676,36 @@ void ExplorerApp::drawStatusLine(float height) {
 }
 
 void ExplorerApp::drawScene(int fb_width, int fb_height) {
-    const float sx = static_cast<float>(fb_width) / std::max(1.0f, ImGui::GetIO().DisplaySize.x);
-    const float sy = static_cast<float>(fb_height) / std::max(1.0f, ImGui::GetIO().DisplaySize.y);
-    Viewport viewport;
-    viewport.x = static_cast<int>(viewport_rect_.x * sx);
-    viewport.width = static_cast<int>(viewport_rect_.z * sx);
-    viewport.height = static_cast<int>(viewport_rect_.w * sy);
-    // GL's viewport origin is the bottom-left corner; the rectangle is measured from the top.
-    viewport.y = fb_height - static_cast<int>((viewport_rect_.y + viewport_rect_.w) * sy);
-    viewport_fb_width_ = viewport.width;
-    viewport_fb_height_ = viewport.height;
-    if (viewport.width <= 0 || viewport.height <= 0) return;
+    (void)fb_width;
+    const std::vector<PaneRect>& panes = instruments_.panes();
+    const PanePixels whole = instruments_.panes().empty()
+                                 ? PanePixels{}
+                                 : panePixels(PaneRect{viewport_rect_.x, viewport_rect_.y, viewport_rect_.z, viewport_rect_.w},
+                                              fb_scale_x_, fb_scale_y_, fb_height);
+    viewport_fb_width_ = whole.width;
+    viewport_fb_height_ = whole.height;
+    if (panes.empty() || whole.width <= 0 || whole.height <= 0) return;
 
-    renderer_.options().draw_light_markers = view_.light_markers;
+    // One draw per pane: scene A alone, A and B, or A in the three shadings (explorer_instruments.h).
+    const std::vector<Scene> scenes = instruments_.paneScenes(scene_);
     const Clock::time_point start = Clock::now();
-    try {
-        renderer_.draw(scene_, viewport, resolvedObj());
-        last_good_mesh_ = scene_.mesh;
-    } catch (const std::exception& e) {
-        // The renderer kept its previous mesh; put the Scene back to the mesh it is showing so the
-        // panel and a saved preset describe what is on screen.
-        panel_.mesh_error = std::string("Mesh not changed: ") + e.what();
-        status_message_ = panel_.mesh_error;
-        scene_.mesh = last_good_mesh_;
-        requestFrames(kFramesAfterInput);
+    for (std::size_t i = 0; i < panes.size() && i < scenes.size(); ++i) {
+        const PanePixels& p = instruments_.panePixels(static_cast<int>(i));
+        if (p.width <= 0 || p.height <= 0) continue;
+        Renderer& renderer = instruments_.paneRenderer(static_cast<int>(i), renderer_);
+        renderer.options().draw_light_markers = view_.light_markers;
+        try {
+            renderer.draw(scenes[i], Viewport{p.x, p.y_bottom, p.width, p.height}, resolvedObj());
+            if (i == 0) last_good_mesh_ = scene_.mesh;
+        } catch (const std::exception& e) {
+            // The renderer kept its previous mesh; put the Scene back to the mesh it is showing so the
+            // panel and a saved preset describe what is on screen.
+            panel_.mesh_error = std::string("Mesh not changed: ") + e.what();
+            status_message_ = panel_.mesh_error;
+            scene_.mesh = last_good_mesh_;
+            requestFrames(kFramesAfterInput);
+            break;
+        }
     }
     glFinish();  // so the time covers llvmpipe's rasterisation, not only the command submission
     const double scene_ms = msSince(start);
@@ -661,7 +720,9 @@ void ExplorerApp::writeLayoutFile() {
     std::snprintf(line, sizeof line, "viewport %.1f %.1f %.1f %.1f\n", viewport_rect_.x, viewport_rect_.y,
                   viewport_rect_.z, viewport_rect_.w);
     text += line;
-    for (const WidgetRects* rects : {&panel_.widget_rects, &dialogs_.widget_rects}) {
+    const std::initializer_list<const WidgetRects*> all_rects{&panel_.widget_rects, &dialogs_.widget_rects,
+                                                              &instruments_.widgetRects()};
+    for (const WidgetRects* rects : all_rects) {
         for (const auto& [name, r] : *rects) {
             std::snprintf(line, sizeof line, "%s %.1f %.1f %.1f %.1f\n", name.c_str(), r.x, r.y, r.w, r.h);
             text += line;
@@ -704,7 +765,16 @@ void ExplorerApp::frame() {
     float panel_left = area_min.x + area_size.x;
     requests.merge(drawPanel(scene_, panel_, view_, env, area_min, area_size, ui_scale_, panel_left));
     viewport_rect_ = ImVec4(area_min.x, area_min.y, std::max(0.0f, panel_left - area_min.x), area_size.y);
+    int fb_width = 0, fb_height = 0;
+    glfwGetFramebufferSize(window_.handle(), &fb_width, &fb_height);
+    fb_scale_x_ = static_cast<float>(fb_width) / std::max(1.0f, ImGui::GetIO().DisplaySize.x);
+    fb_scale_y_ = static_cast<float>(fb_height) / std::max(1.0f, ImGui::GetIO().DisplaySize.y);
+    instruments_.layout(PaneRect{viewport_rect_.x, viewport_rect_.y, viewport_rect_.z, viewport_rect_.w}, fb_width,
+                        fb_height, fb_scale_x_, fb_scale_y_);
     drawStatusLine(status_height);
+    const InstrumentRequests instrument_requests =
+        instruments_.drawWindows(scene_, renderer_, resolvedObj(), panel_.selected_light, ui_scale_);
+    instruments_.drawOverlays(scene_, resolvedObj(), ui_scale_);
 
     DialogEnvironment dialog_env;
     dialog_env.document_label = env.document_label;
@@ -716,10 +786,8 @@ void ExplorerApp::frame() {
 
     carryOut(requests);
     carryOut(results);
+    carryOut(instrument_requests);
     if (viewport_screenshot_requested_) takeViewportScreenshot();
-
-    int fb_width = 0, fb_height = 0;
-    glfwGetFramebufferSize(window_.handle(), &fb_width, &fb_height);
     // Window setup: clear the whole default framebuffer (the panel's side and the menu/status rows).
     glViewport(0, 0, fb_width, fb_height);
     const ImVec4 clear = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
@@ -729,6 +797,11 @@ void ExplorerApp::frame() {
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 
     ++frames_drawn_;
+    if (frames_drawn_ == 1) {
+        // The start-up probe needs the panes of a drawn frame.
+        instruments_.afterFirstFrame(scene_, renderer_, resolvedObj());
+        requestFrames(kFramesAfterInput);
+    }
     if (options_.window_screenshot && options_.frames > 0 && frames_drawn_ == options_.frames) {
         if (!writeWindowScreenshot(fb_width, fb_height)) exit_status_ = 1;
     }
@@ -750,6 +823,9 @@ int ExplorerApp::run() {
     while (!glfwWindowShouldClose(handle)) {
         if (scripted || frames_pending_ > 0) {
             glfwPollEvents();
+        } else if (instruments_.watchingShaders()) {
+            // Watching shader files: wake a few times a second to look at them (a stat() per file).
+            glfwWaitEventsTimeout(std::chrono::duration<double>(ExplorerInstruments::kShaderPollInterval).count());
         } else if (ImGui::GetIO().WantTextInput) {
             glfwWaitEventsTimeout(0.5);  // keep the text cursor blinking, at two frames a second
             requestFrames(1);
@@ -757,6 +833,7 @@ int ExplorerApp::run() {
             glfwWaitEvents();  // idle: sleep until the next event
         }
         if (glfwWindowShouldClose(handle)) break;
+        if (instruments_.pollShaders(renderer_)) requestFrames(kFramesAfterInput);
         if (!scripted && frames_pending_ == 0) continue;
         if (frames_pending_ > 0) --frames_pending_;
         frame();
@@ -766,6 +843,8 @@ int ExplorerApp::run() {
         // The first frames compile shader variants; the median is the steady state.
         std::printf("shadelab: %d frames, median frame %.2f ms, median scene draw %.2f ms (%s)\n", frames_drawn_,
                     median(all_frame_ms_), median(all_scene_ms_), gl_renderer_.c_str());
+        const std::string probe = instruments_.probeSummary(scene_);
+        if (!probe.empty()) std::printf("shadelab: %s\n", probe.c_str());
     }
     return exit_status_;
 }

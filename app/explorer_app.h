@@ -11,6 +11,7 @@
 #include "dialogs.h"
 #include "document.h"
 #include "example_files.h"
+#include "explorer_instruments.h"
 #include "glfw_window.h"
 #include "panel.h"
 
@@ -39,6 +40,7 @@ struct ExplorerOptions {
     std::optional<std::filesystem::path> window_screenshot;  // the WHOLE window, panel included
     std::filesystem::path screenshot_folder;                 // viewport screenshots (S); empty: cwd
     std::optional<std::filesystem::path> layout_file;        // hidden: widget rectangles for the tests
+    InstrumentOptions instruments;                           // instruments to open at start-up
 };
 
 class ExplorerApp {
@@ -76,6 +78,10 @@ private:
     void drawScene(int framebuffer_width, int framebuffer_height);
     void carryOut(const PanelRequests& requests);
     void carryOut(const DialogResults& results);
+    void carryOut(const InstrumentRequests& requests);
+    // Rebuilds the renderer on `folder`'s shader files (empty: the embedded ones); on failure the
+    // renderer in use stays and the instruments show why.
+    void useShaderFolder(const std::filesystem::path& folder);
     void runCommand(Command command);
     void buildFonts();
     void updateWindowTitle();
@@ -112,6 +118,7 @@ private:
     std::string ini_path_;         // io.IniFilename points into this
     ExampleFiles examples_;
 
+    ExplorerInstruments instruments_;
     PanelState panel_;
     ViewSettings view_;
     DialogState dialogs_;
@@ -119,6 +126,7 @@ private:
     int drag_button_ = -1;      // the GLFW button of the gesture in progress, -1 when none
     struct PendingPress {
         int button = 0;
+        int mods = 0;             // GLFW modifier bits at the press (Ctrl+click probes)
         double x = 0.0, y = 0.0;  // window coordinates at the press
         bool released = false;    // released again before the next frame looked at it
     };
@@ -137,6 +145,8 @@ private:
     int viewport_fb_height_ = 0;
     float ui_scale_ = 1.0f;   // content scale in window units (1 on a 96 dpi X11 screen)
     float fb_scale_ = 1.0f;   // framebuffer pixels per window unit (2 on a macOS Retina screen)
+    float fb_scale_x_ = 1.0f; // the same, measured this frame from the framebuffer and ImGui's display size
+    float fb_scale_y_ = 1.0f;
     bool fonts_built_ = false;
     bool fonts_dirty_ = false;  // the content scale changed: rebuild the font atlas
     std::array<ImWchar, 13> glyph_ranges_{};

@@ -1,10 +1,13 @@
 // shadelab — the lighting explorer: a GLFW window with the scene and a Dear ImGui panel.
 //
 //   shadelab [PRESET.json] [--screenshot OUT.png] [--frames N] [--size WxH] [--screenshot-dir DIR]
+//            [--open INSTRUMENT,...] [--probe FX,FY] [--shader-dir DIR] [--watch-shaders] [--plots-tab N]
+//            [--lecture-step N]
 //
 // Where no display is available it says so in one line and renders the preset headlessly with the
 // sibling shadelab-render instead.
 #include "explorer_app.h"
+#include "explorer_instruments.h"
 #include "glfw_window.h"
 #include "headless_fallback.h"
 
@@ -15,8 +18,13 @@
 
 #include <cstdlib>
 #include <iostream>
+#include <algorithm>
+#include <array>
+#include <cstdio>
 #include <optional>
+#include <sstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -48,6 +56,34 @@ std::optional<WindowSize> parseSize(const std::string& text, std::string& error)
     }
 }
 
+// "a,b,c" -> {"a", "b", "c"}, each a known instrument name; sets `error` otherwise.
+std::optional<std::vector<std::string>> parseInstruments(const std::string& text, std::string& error) {
+    std::vector<std::string> names;
+    std::stringstream list(text);
+    const auto& known = shadelab::app::instrumentNames();
+    for (std::string item; std::getline(list, item, ',');) {
+        if (std::find(known.begin(), known.end(), item) == known.end()) {
+            std::string all;
+            for (const std::string& k : known) all += (all.empty() ? "" : ", ") + k;
+            error = "--open: unknown instrument \"" + item + "\"; known: " + all;
+            return std::nullopt;
+        }
+        names.push_back(item);
+    }
+    return names;
+}
+
+// "FX,FY" with both in [0, 1].
+std::optional<std::array<double, 2>> parseFraction(const std::string& text, std::string& error) {
+    double x = 0.0, y = 0.0;
+    char tail = 0;
+    if (std::sscanf(text.c_str(), "%lf,%lf%c", &x, &y, &tail) != 2 || !(x >= 0.0 && x <= 1.0 && y >= 0.0 && y <= 1.0)) {
+        error = "--probe: expected FX,FY with both in [0, 1] (fractions of the viewport), got \"" + text + "\"";
+        return std::nullopt;
+    }
+    return std::array<double, 2>{x, y};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -75,6 +111,25 @@ int main(int argc, char** argv) {
         ->check(CLI::ExistingDirectory);
     // Hidden: the window tests read widget positions from here to click the real controls.
     cli.add_option("--layout-file", layout_file, "")->group("");
+    std::string open_instruments;
+    std::string probe_fraction;
+    std::string shader_dir;
+    bool watch_shaders = false;
+    int plots_tab = -1;
+    cli.add_option("--open", open_instruments,
+                   "Open these teaching instruments at start-up, comma-separated: probe, compare, shading, difference, "
+                   "plots, export, shaders, lecture, challenge, wireframe, normals");
+    cli.add_option("--probe", probe_fraction,
+                   "Probe the point at this fraction of the (left) viewport after the first frame, FX,FY in [0, 1]");
+    cli.add_option("--shader-dir", shader_dir, "Shader folder for live editing (default: the source tree's shaders/)")
+        ->check(CLI::ExistingDirectory);
+    cli.add_flag("--watch-shaders", watch_shaders,
+                 "Draw with the shader files of --shader-dir and reload them when they change on disk");
+    cli.add_option("--plots-tab", plots_tab, "With --open plots: 0 lobe, 1 polar, 2 alpha <-> beta, 3 attenuation table")
+        ->check(CLI::Range(0, 3));
+    int lecture_step = 1;
+    cli.add_option("--lecture-step", lecture_step, "With --open lecture: the step to start at (1 = the first)")
+        ->check(CLI::Range(1, 1000));
     CLI11_PARSE(cli, argc, argv);
 
     WindowSize size;
@@ -130,6 +185,27 @@ int main(int argc, char** argv) {
         if (options.frames == 0) options.frames = 5;
     }
     options.screenshot_folder = screenshot_dir;
+    if (!open_instruments.empty()) {
+        std::string error;
+        const auto names = parseInstruments(open_instruments, error);
+        if (!names) {
+            std::cerr << "shadelab: " << error << "\n";
+            return 2;
+        }
+        options.instruments.open = *names;
+    }
+    if (!probe_fraction.empty()) {
+        std::string error;
+        options.instruments.probe_fraction = parseFraction(probe_fraction, error);
+        if (!options.instruments.probe_fraction) {
+            std::cerr << "shadelab: " << error << "\n";
+            return 2;
+        }
+    }
+    options.instruments.shader_dir = shader_dir;
+    options.instruments.watch_shaders = watch_shaders;
+    options.instruments.plots_tab = plots_tab;
+    options.instruments.lecture_step = lecture_step;
     if (!layout_file.empty()) options.layout_file = fs::path(layout_file);
 
     std::optional<app::GlfwWindow> window;

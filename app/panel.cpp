@@ -2,6 +2,7 @@
 
 #include "edit_checks.h"
 #include "slider_mappings.h"
+#include "term_views.h"
 
 #include "shadelab/gl_interface.h"
 #include "shadelab/materials.h"
@@ -298,6 +299,47 @@ void shadingSection(Scene& scene, PanelState& state) {
     ImGui::Checkbox("diffuse", &scene.options.terms.diffuse);
     ImGui::SameLine();
     ImGui::Checkbox("specular", &scene.options.terms.specular);
+    // One click each: a single term alone, or the sum (keys 4-7).
+    ImGui::TextUnformatted("View");
+    const std::optional<TermView> shown = termViewOf(scene.options.terms);
+    const std::array<const char*, 4> term_buttons{"ambient (4)", "diffuse (5)", "specular (6)", "sum (7)"};
+    const std::array<const char*, 4> term_names{"terms.ambient", "terms.diffuse", "terms.specular", "terms.sum"};
+    for (std::size_t i = 0; i < kTermViews.size(); ++i) {
+        ImGui::SameLine();
+        const bool active = shown == kTermViews[i];
+        if (active) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
+        if (ImGui::SmallButton(term_buttons[i])) scene.options.terms = termsFor(kTermViews[i]);
+        if (active) ImGui::PopStyleColor();
+        recordRect(state, term_names[i]);
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s: %s", label(kTermViews[i]), formula(kTermViews[i]));
+    }
+
+    // The conventions switch (docs/conventions.md): which code base's reading of the model is drawn.
+    const std::array<std::pair<Convention, const char*>, 3> conventions{
+        {{Convention::Lecture, "lecture (default)"},
+         {Convention::OpenGL, "classic OpenGL fixed function"},
+         {Convention::LearnOpenGL, "LearnOpenGL style"}}};
+    const auto convention_label = [&](Convention c) {
+        for (const auto& [value, text] : conventions)
+            if (value == c) return text;
+        return "?";
+    };
+    if (ImGui::BeginCombo("Convention", convention_label(scene.options.convention))) {
+        for (const auto& [value, text] : conventions) {
+            if (ImGui::Selectable(text, value == scene.options.convention)) scene.options.convention = value;
+        }
+        ImGui::EndCombo();
+    }
+    recordRect(state, "convention");
+    helpMarker("Lecture: specular only where n.l > 0 and n.v > 0; classic spot with an optional soft edge. "
+               "Classic OpenGL: specular gated by n.l only, per-light ambient, spot exponent, local viewer "
+               "on or off. LearnOpenGL: no gate on the specular term (highlights can show on the unlit "
+               "side) and a linear inner/outer spot cone (inner = cutoff - soft edge).");
+    if (scene.options.convention == Convention::OpenGL) {
+        ImGui::Checkbox("Local viewer", &scene.options.local_viewer);
+        helpMarker("GL_LIGHT_MODEL_LOCAL_VIEWER. Off: v is one constant direction towards the viewer for the "
+                   "whole object, as fixed-function OpenGL does by default.");
+    }
 
     const std::array<SpecularApprox, 3> approxes{SpecularApprox::Pow, SpecularApprox::Schlick,
                                                  SpecularApprox::SphericalGaussian};
@@ -401,6 +443,11 @@ void lightEditor(Light& light, const Scene& scene, PanelState& state, float ui_s
     }
     ImGui::Checkbox("Enabled", &light.enabled);
     colorStrength("Colour / intensity", light.color, 100.0, state, "Light intensity I_p (linear RGB)");
+    if (scene.options.convention == Convention::OpenGL) {
+        // Classic fixed function only: the light's own ambient a_cli, attenuated and spotted.
+        colorStrength("Ambient of the light", light.ambient, 100.0, state,
+                      "Per-light ambient a_cli (classic OpenGL convention): adds k_a * ambient / A(d) * spot");
+    }
 
     if (light.type != LightType::Directional) {
         checkedVec3("Position", light.position, 0.05f, "%.3f", state, checkPosition);
@@ -436,6 +483,12 @@ void lightEditor(Light& light, const Scene& scene, PanelState& state, float ui_s
         checkedDouble("Exponent", light.exponent, 0.1f, 0.0, 1000.0, "%.2f", state, checkSpotExponent);
         checkedDouble("Soft edge (deg)", light.soft_edge_deg, 0.1f, 0.0, 90.0, "%.2f", state,
                       [&](double v) { return checkSoftEdge(v, light.cutoff_deg); });
+        if (scene.options.convention == Convention::OpenGL) {
+            ImGui::TextDisabled("Classic OpenGL ignores the soft edge.");
+        } else if (scene.options.convention == Convention::LearnOpenGL) {
+            ImGui::TextDisabled("LearnOpenGL: linear ramp from the cutoff (outer) to cutoff - soft edge (inner); "
+                                "no exponent.");
+        }
         helpMarker("Classic OpenGL spot: (cos angle)^exponent inside the cutoff cone, 0 outside. A soft edge > 0 "
                    "ramps smoothly from 0 at the cutoff to 1 at (cutoff - soft edge).");
     }

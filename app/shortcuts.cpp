@@ -1,6 +1,7 @@
 #include "shortcuts.h"
 
 #include "slider_mappings.h"
+#include "term_views.h"
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -22,6 +23,16 @@ constexpr std::array kShortcuts{
     Shortcut{GLFW_KEY_RIGHT_BRACKET, 0, "]", Command::ShininessUp, "Shininess x2 (narrower highlight)"},
     Shortcut{GLFW_KEY_LEFT_BRACKET, 0, "[", Command::ShininessDown, "Shininess /2 (wider highlight)"},
     Shortcut{GLFW_KEY_E, 0, "E", Command::ToggleEnergyNormalized, "Energy-normalised specular on/off"},
+    Shortcut{GLFW_KEY_4, 0, "4", Command::TermsAmbientOnly, "Ambient term only"},
+    Shortcut{GLFW_KEY_5, 0, "5", Command::TermsDiffuseOnly, "Diffuse term only"},
+    Shortcut{GLFW_KEY_6, 0, "6", Command::TermsSpecularOnly, "Specular term only"},
+    Shortcut{GLFW_KEY_7, 0, "7", Command::TermsSum, "All terms: the sum"},
+    Shortcut{GLFW_KEY_V, 0, "V", Command::ToggleProbeTool, "Vector probe: click a point (Ctrl+click always probes)"},
+    Shortcut{GLFW_KEY_C, 0, "C", Command::ToggleCompare, "Compare A | B side by side"},
+    Shortcut{GLFW_KEY_T, 0, "T", Command::ToggleShadingTriptych, "Flat, Gouraud and Phong side by side"},
+    Shortcut{GLFW_KEY_D, 0, "D", Command::ToggleDifference, "Difference |A - B| as a heat map"},
+    Shortcut{GLFW_KEY_W, 0, "W", Command::ToggleWireframe, "Wireframe overlay"},
+    Shortcut{GLFW_KEY_G, 0, "G", Command::TogglePlots, "Plots: lobes, polar plot, alpha <-> beta, attenuation"},
     Shortcut{GLFW_KEY_L, 0, "L", Command::ToggleLightMarkers, "Light markers on/off"},
     Shortcut{GLFW_KEY_R, 0, "R", Command::ResetCamera, "Reset the camera"},
     Shortcut{GLFW_KEY_S, 0, "S", Command::Screenshot, "Screenshot of the viewport (PNG)"},
@@ -73,6 +84,18 @@ bool applySceneCommand(Command command, Scene& scene) {
     case Command::ToggleEnergyNormalized:
         scene.options.energy_normalized = !scene.options.energy_normalized;
         return true;
+    case Command::TermsAmbientOnly:
+    case Command::TermsDiffuseOnly:
+    case Command::TermsSpecularOnly:
+    case Command::TermsSum: {
+        const TermView view = command == Command::TermsAmbientOnly   ? TermView::AmbientOnly
+                              : command == Command::TermsDiffuseOnly ? TermView::DiffuseOnly
+                              : command == Command::TermsSpecularOnly ? TermView::SpecularOnly
+                                                                      : TermView::Sum;
+        if (scene.options.terms == termsFor(view)) return false;
+        scene.options.terms = termsFor(view);
+        return true;
+    }
     case Command::ToggleLightMarkers:
     case Command::ResetCamera:
     case Command::Screenshot:
@@ -81,6 +104,12 @@ bool applySceneCommand(Command command, Scene& scene) {
     case Command::Save:
     case Command::SaveAs:
     case Command::Quit:
+    case Command::ToggleProbeTool:
+    case Command::ToggleCompare:
+    case Command::ToggleShadingTriptych:
+    case Command::ToggleDifference:
+    case Command::ToggleWireframe:
+    case Command::TogglePlots:
         return false;
     }
     return false;

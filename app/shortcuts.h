@@ -28,6 +28,18 @@ enum class Command {
     Save,
     SaveAs,
     Quit,
+    // Term views (issue 6): one term alone, or the sum (scene.options.terms).
+    TermsAmbientOnly,
+    TermsDiffuseOnly,
+    TermsSpecularOnly,
+    TermsSum,
+    // Teaching instruments (explorer_instruments.h).
+    ToggleProbeTool,        // left click probes the point under the cursor
+    ToggleCompare,          // A | B split
+    ToggleShadingTriptych,  // flat | Gouraud | Phong
+    ToggleDifference,       // |A - B| heat map
+    ToggleWireframe,
+    TogglePlots,
 };
 
 // Modifier bits, the same values as GLFW's GLFW_MOD_* (checked in shortcuts.cpp).
@@ -50,7 +62,7 @@ std::span<const Shortcut> shortcutTable();
 // Super are ignored, so "B" works with Caps Lock on.
 std::optional<Command> commandForKey(int key, int mods);
 
-// Applies a command that only edits the scene (model, shading, shininess, energy normalisation).
+// Applies a command that only edits the scene (model, shading, shininess, energy normalisation, term views).
 // Returns true when `scene` changed; false for commands the explorer itself handles (files, help,
 // screenshot, camera reset, markers) and for no-ops such as ShininessUp at the top of the range.
 bool applySceneCommand(Command command, Scene& scene);

@@ -93,9 +93,43 @@ TEST(SceneCommands, EnergyNormalisationToggles) {
     EXPECT_TRUE(scene.options.energy_normalized);
 }
 
+TEST(Shortcuts, TheInstrumentKeysAreBound) {
+    EXPECT_EQ(commandForKey(GLFW_KEY_4, 0), Command::TermsAmbientOnly);
+    EXPECT_EQ(commandForKey(GLFW_KEY_5, 0), Command::TermsDiffuseOnly);
+    EXPECT_EQ(commandForKey(GLFW_KEY_6, 0), Command::TermsSpecularOnly);
+    EXPECT_EQ(commandForKey(GLFW_KEY_7, 0), Command::TermsSum);
+    EXPECT_EQ(commandForKey(GLFW_KEY_V, 0), Command::ToggleProbeTool);
+    EXPECT_EQ(commandForKey(GLFW_KEY_C, 0), Command::ToggleCompare);
+    EXPECT_EQ(commandForKey(GLFW_KEY_T, 0), Command::ToggleShadingTriptych);
+    EXPECT_EQ(commandForKey(GLFW_KEY_D, 0), Command::ToggleDifference);
+    EXPECT_EQ(commandForKey(GLFW_KEY_W, 0), Command::ToggleWireframe);
+    EXPECT_EQ(commandForKey(GLFW_KEY_G, 0), Command::TogglePlots);
+    // Lecture mode reads N / P and PageDown / PageUp itself (instruments/lecture_window.h): none of
+    // them may be an explorer shortcut, or one press would do two things.
+    for (int key : {GLFW_KEY_N, GLFW_KEY_P, GLFW_KEY_PAGE_DOWN, GLFW_KEY_PAGE_UP})
+        EXPECT_FALSE(commandForKey(key, 0).has_value()) << key;
+}
+
+TEST(SceneCommands, TermViewKeysShowOneTermOrTheSum) {
+    Scene scene = defaultScene();
+    EXPECT_TRUE(applySceneCommand(Command::TermsSpecularOnly, scene));
+    EXPECT_EQ(scene.options.terms, (Terms{false, false, true}));
+    EXPECT_FALSE(applySceneCommand(Command::TermsSpecularOnly, scene)) << "already specular only";
+    EXPECT_TRUE(applySceneCommand(Command::TermsAmbientOnly, scene));
+    EXPECT_EQ(scene.options.terms, (Terms{true, false, false}));
+    EXPECT_TRUE(applySceneCommand(Command::TermsDiffuseOnly, scene));
+    EXPECT_EQ(scene.options.terms, (Terms{false, true, false}));
+    EXPECT_TRUE(applySceneCommand(Command::TermsSum, scene));
+    EXPECT_EQ(scene.options.terms, Terms{});
+    Scene expected = defaultScene();
+    EXPECT_EQ(scene, expected) << "only the terms changed, and the sum is the default";
+}
+
 TEST(SceneCommands, AppCommandsLeaveTheSceneAlone) {
     for (Command c : {Command::Screenshot, Command::ToggleHelp, Command::Open, Command::Save, Command::SaveAs,
-                      Command::Quit, Command::ResetCamera, Command::ToggleLightMarkers}) {
+                      Command::Quit, Command::ResetCamera, Command::ToggleLightMarkers, Command::ToggleProbeTool,
+                      Command::ToggleCompare, Command::ToggleShadingTriptych, Command::ToggleDifference,
+                      Command::ToggleWireframe, Command::TogglePlots}) {
         Scene scene = defaultScene();
         EXPECT_FALSE(applySceneCommand(c, scene));
         EXPECT_EQ(scene, defaultScene());

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # run_window_tests.sh — the explorer in a real window under Xvfb, checked from its screenshots.
 #
-#   run_window_tests.sh startup|controls SHADELAB SCREENSHOT_CHECK DATA_DIR
+#   run_window_tests.sh startup|controls|instruments|instrument-input|live-shaders SHADELAB SCREENSHOT_CHECK DATA_DIR
 #
 # startup   Without a display, shadelab says so in one line and falls back to the headless render.
 #           Under Xvfb, `shadelab --screenshot OUT --frames N` writes the whole window; the picture
@@ -12,6 +12,20 @@
 #           is the original), more shininess narrows the highlight, flat shading shows facets while
 #           Gouraud and Phong are smooth. Also: an idle window uses (almost) no CPU, quitting with
 #           unsaved changes asks first, the ImGui layout and the recent files persist.
+# instruments  Each teaching instrument (issue 6) opened from the command line (--open, --probe) and
+#           checked in the whole-window screenshot: the probe's legend shows the five vector colours and
+#           the vectors sit at the probed point, whose GPU colour matches the reference; the A | B split's
+#           halves differ and the |A - B| heat map has its dark-to-bright scale; flat | Gouraud | Phong
+#           shows facets, then smooth shading that misses the highlight, then the highlight, and the
+#           wireframe overlay adds its lines; the plots draw both lobes; lecture, challenge and export
+#           windows open.
+# instrument-input  The same instruments driven by xdotool in a running explorer: Ctrl+click and the
+#           probe tool (V) probe the clicked point, the term-view keys 4-7 and buttons show one term
+#           each and the three add up to the sum, C splits the viewport, lecture mode steps with
+#           PageDown / PageUp.
+# live-shaders  A copy of shaders/ is watched (--shader-dir, --watch-shaders): a syntax error put into
+#           it is shown in red in the Live shaders window while the object is still drawn with the last
+#           good program; a valid edit then reloads and changes the picture.
 #
 # Each run starts its own Xvfb (-displayfd picks a free display, so parallel runs do not collide) and
 # its own settings folder (XDG_CONFIG_HOME). Exit 77 (CTest: skipped) where Xvfb or xdotool is
@@ -179,6 +193,7 @@ run_startup() {
     grep -q "bad.json" "$work/bad.out" || fail "the message does not name the file"
     grep -q "shininess" "$work/bad.out" || fail "the message does not name the field"
     [[ ! -e "$work/bad.png" ]] || fail "a screenshot was written for a bad preset"
+    completed=1
 }
 
 run_controls() {
@@ -274,12 +289,294 @@ run_controls() {
     step "settings persist: ImGui layout and recent files"
     grep -q "^\[Window\]\[Controls\]" "$work/config/shadelab/imgui.ini" || fail "no ImGui layout in imgui.ini"
     grep -q "scene.json" "$work/config/shadelab/recent.json" || fail "the preset is not in recent.json"
+    completed=1
 }
 
+# ---- instruments (issue 6) -----------------------------------------------------------------------
+
+# "x y w h" of a widget as whole numbers, from the given layout file (default: the interactive one).
+irect() {  # name [layout_file]
+    local file=${2:-$work/layout.txt} line
+    line=$(grep -E "^$1 " "$file" || true)
+    [[ -n "$line" ]] || fail "widget '$1' is not in $file"
+    awk '{ printf "%d %d %d %d", $2, $3, $4, $5 }' <<<"$line"
+}
+
+# A band of a pane, from TOP to BOTTOM (fractions of its height), as a FILE@X,Y,W,H crop. The default
+# band leaves out the captions at the top and the Compare and Difference windows, which the explorer
+# puts in the bottom corners. Every pane's crop has the first pane's size, so they compare pixel for
+# pixel.
+pane_crop() {  # png layout_file pane_index [top bottom]
+    local x y w h x0 y0 w0 h0
+    read -r x0 y0 w0 h0 <<<"$(irect pane.0 "$2")"
+    read -r x y w h <<<"$(irect "pane.$3" "$2")"
+    awk -v f="$1" -v x="$x" -v y="$y0" -v w="$w0" -v h="$h0" -v t="${4:-0.06}" -v b="${5:-0.68}" \
+        'BEGIN { printf "%s@%d,%d,%d,%d", f, x, y + t * h, w - 2, (b - t) * h }'
+}
+
+# "x y w h" of a widget in a layout file (window units = PNG pixels under Xvfb), as FILE@X,Y,W,H crop.
+crop_of() {  # png layout_file widget
+    local line
+    line=$(grep -E "^$3 " "$2" || true)
+    [[ -n "$line" ]] || fail "widget '$3' is not in $2"
+    awk -v f="$1" '{ printf "%s@%d,%d,%d,%d", f, $2, $3, $4, $5 }' <<<"$line"
+}
+
+# A scripted run: shadelab ARGS... --screenshot NAME.png --frames N --layout-file NAME.txt
+scripted() {  # name frames args...
+    local name=$1 frames=$2
+    shift 2
+    "$shadelab" "$@" --size 1400x800 --screenshot "$work/$name.png" --frames "$frames" --layout-file "$work/$name.txt" \
+        >"$work/$name.out" 2>&1 || fail "shadelab $* failed: $(cat "$work/$name.out")"
+    [[ -s "$work/$name.png" ]] || fail "no screenshot for $name"
+    echo "screenshot $name ($*)"
+}
+
+# The vector colours of app/probe_overlay.cpp (probeVectorColour): n, l, v, r, h.
+probe_colours="255,255,255 255,200,40 80,190,255 255,70,70 80,230,100"
+
+run_instruments() {
+    start_xvfb
+    local shot
+
+    step "probe: --probe puts the probe on the object; legend, vectors and numbers"
+    scripted probe 8 "$data/red_plastic_coarse.json" --open probe --probe 0.58,0.42
+    grep -q "^probe.legend " "$work/probe.txt" || fail "no probe legend"
+    # shellcheck disable=SC2086
+    expect "the legend shows the five vector colours (n, l, v, r, h)" colours "$(crop_of "$work/probe.png" "$work/probe.txt" probe.legend)" $probe_colours
+    local px py vx vy vw vh
+    read -r vx vy vw vh <<<"$(irect pane.0 "$work/probe.txt")"
+    px=$(awk -v x="$vx" -v w="$vw" 'BEGIN { printf "%d", x + 0.58 * (w - 1) - 90 }')
+    py=$(awk -v y="$vy" -v h="$vh" 'BEGIN { printf "%d", y + 0.42 * (h - 1) - 90 }')
+    expect "n (white), l (yellow) and r (red, Phong's vector in bold) are drawn at the probed point" \
+        colours "$work/probe.png@$px,$py,180,180" 255,255,255 255,200,40 255,70,70
+    local summary
+    summary=$(grep "^shadelab: probe " "$work/probe.out" || true)
+    echo "$summary"
+    [[ -n "$summary" ]] || fail "the probe reported no point"
+    awk -v s="$summary" 'BEGIN { n = split(s, f, "max_difference="); exit !(n == 2 && f[2] + 0 < 1e-3) }' ||
+        fail "the GPU colour of the probed pixel is not within 1e-3 of the reference (Phong shading)"
+
+    step "compare: A | B split with the |A - B| heat map"
+    # The heat map's window is opened in a run of its own, since it floats over the right pane.
+    scripted split 8 "$data/red_plastic_coarse.json" --open compare
+    local a b
+    a=$(pane_crop "$work/split.png" "$work/split.txt" 0)
+    b=$(pane_crop "$work/split.png" "$work/split.txt" 1)
+    expect "the halves differ (A: Phong, B: Blinn-Phong)" differ "$a" "$b" 0.005
+    expect "B's wider Blinn-Phong highlight is on the right" narrower "$b" "$a"
+    scripted compare 8 "$data/red_plastic_coarse.json" --open compare,difference
+    expect "the heat map legend runs from dark to bright" heat-legend "$(crop_of "$work/compare.png" "$work/compare.txt" difference.legend)"
+    expect "the heat map shows the difference (bright pixels where the highlights differ)" \
+        greyish "$(crop_of "$work/compare.png" "$work/compare.txt" difference.image)" 4
+    grep -qE "^difference.image " "$work/compare.txt" || fail "no heat map image"
+
+    step "flat | Gouraud | Phong on a coarse sphere"
+    scripted triptych 6 "$data/coarse_highlight.json" --open shading
+    local p0 p1 p2
+    p0=$(pane_crop "$work/triptych.png" "$work/triptych.txt" 0)
+    p1=$(pane_crop "$work/triptych.png" "$work/triptych.txt" 1)
+    p2=$(pane_crop "$work/triptych.png" "$work/triptych.txt" 2)
+    expect "the left pane is flat shaded" faceted "$p0"
+    expect "the middle pane (Gouraud) is smooth" smooth "$p1"
+    expect "the right pane (Phong) is smooth" smooth "$p2"
+    expect "Gouraud misses the highlight that Phong shows" less-highlight "$p1" "$p2"
+    scripted triptych_wire 6 "$data/coarse_highlight.json" --open shading,wireframe
+    expect "the wireframe overlay draws the polygon edges over the Gouraud pane" differ "$p1" \
+        "$(pane_crop "$work/triptych_wire.png" "$work/triptych_wire.txt" 1)" 0.01
+    expect "... and over the flat pane" differ "$p0" "$(pane_crop "$work/triptych_wire.png" "$work/triptych_wire.txt" 0)" 0.01
+
+    step "plots: the lobe plot draws Phong and Blinn-Phong"
+    scripted plots 6 "$data/red_plastic_coarse.json" --open plots --plots-tab 0
+    expect "both lobes are drawn (Phong orange, Blinn-Phong blue)" colours \
+        "$(crop_of "$work/plots.png" "$work/plots.txt" viewport)" 255,160,60 90,170,255
+
+    step "lecture, challenge and export windows open"
+    scripted plain 5 "$data/red_plastic_coarse.json"
+    scripted lecture 6 --open lecture
+    expect "lecture mode opens its first step (a different scene)" differ "$work/plain.png" "$work/lecture.png" 0.05
+    scripted challenge 6 "$data/red_plastic_coarse.json" --open challenge
+    expect "the challenge window is drawn" differ "$work/plain.png" "$work/challenge.png" 0.02
+    scripted export 6 "$data/red_plastic_coarse.json" --open export
+    expect "the export window is drawn" differ "$work/plain.png" "$work/export.png" 0.02
+    completed=1
+}
+
+# Captures the explorer's X window (the whole window, as a user sees it).
+capture() {  # name
+    import -window "$wid" "$work/$1.png" || fail "cannot capture the window"
+    echo "capture $1"
+}
+
+start_interactive() {  # args...
+    "$shadelab" "$@" --screenshot-dir "$work/shots" --layout-file "$work/layout.txt" >"$work/app.out" 2>&1 &
+    app_pid=$!
+    wait_for_file "$work/layout.txt" 60 || fail "the explorer did not start: $(cat "$work/app.out")"
+    wid=$(xdotool search --sync --onlyvisible --name "shadelab" | head -n1)
+    [[ -n "$wid" ]] || fail "no explorer window"
+    xdotool windowfocus --sync "$wid" 2>/dev/null || true
+    sleep 0.5
+}
+
+# Waits until the layout file has (or, with "!", no longer has) a widget.
+wait_for_widget() {  # [!] name seconds
+    local negate=0
+    if [[ $1 == "!" ]]; then negate=1; shift; fi
+    local deadline=$((SECONDS + $2))
+    while ((SECONDS < deadline)); do
+        if grep -qE "^$1 " "$work/layout.txt" 2>/dev/null; then
+            ((negate == 0)) && return 0
+        else
+            ((negate == 1)) && return 0
+        fi
+        sleep 0.2
+    done
+    return 1
+}
+
+point_of() {  # widget fx fy -> "x y" inside it
+    local x y w h
+    read -r x y w h <<<"$(rect "$1")"
+    awk -v x="$x" -v y="$y" -v w="$w" -v h="$h" -v fx="$2" -v fy="$3" 'BEGIN { printf "%d %d", x + fx * w, y + fy * h }'
+}
+
+run_instrument_input() {
+    command -v import >/dev/null 2>&1 || { echo "SKIP: imagemagick's import is not installed"; exit 77; }
+    start_xvfb
+    cp "$data/red_plastic_coarse.json" "$work/scene.json"
+    start_interactive "$work/scene.json" --size 1400x800
+    local x y
+
+    step "C splits the viewport into A | B"
+    keys c
+    wait_for_widget pane.1 10 || fail "C did not split the viewport"
+    sleep 0.5
+    capture split
+    expect "the two halves differ" differ "$(pane_crop "$work/split.png" "$work/layout.txt" 0)" \
+        "$(pane_crop "$work/split.png" "$work/layout.txt" 1)" 0.005
+    expect "B (Blinn-Phong) has the wider highlight" narrower "$(pane_crop "$work/split.png" "$work/layout.txt" 1)" \
+        "$(pane_crop "$work/split.png" "$work/layout.txt" 0)"
+    keys d
+    wait_for_widget pane.2 10 || fail "D did not add the |A - B| pane"
+    wait_for_widget difference.legend 10 || fail "no heat map legend"
+    sleep 0.5
+    capture split_difference
+    expect "D adds the heat map with its dark-to-bright scale" heat-legend \
+        "$(crop_of "$work/split_difference.png" "$work/layout.txt" difference.legend)"
+    keys d c
+    wait_for_widget ! pane.1 10 || fail "C again did not join the halves"
+    step "Ctrl+click probes the point under the cursor"
+    read -r x y <<<"$(point_of pane.0 0.58 0.42)"
+    xdotool mousemove --window "$wid" "$x" "$y"
+    sleep 0.3
+    xdotool keydown ctrl mousedown 1
+    sleep 0.2
+    xdotool mouseup 1 keyup ctrl
+    wait_for_widget probe.legend 15 || fail "Ctrl+click did not probe"
+    sleep 0.5
+    capture ctrl_probe
+    # shellcheck disable=SC2086
+    expect "the probe legend shows the five vector colours" colours \
+        "$(crop_of "$work/ctrl_probe.png" "$work/layout.txt" probe.legend)" $probe_colours
+
+    step "the probe tool (V): a plain click probes another point"
+    keys v
+    read -r x y <<<"$(point_of pane.0 0.66 0.30)"  # clear of the probe window (lower left)
+    click_at "$x" "$y"
+    sleep 0.5
+    capture tool_probe
+    expect "the vectors moved to the new point" differ "$(crop_of "$work/ctrl_probe.png" "$work/layout.txt" pane.0)" \
+        "$(crop_of "$work/tool_probe.png" "$work/layout.txt" pane.0)" 0.001
+    keys v
+    pointer_to_viewport
+
+    step "term views: keys 4, 5, 6 show one term each and 7 the sum"
+    keys 4
+    shot ambient
+    keys 5
+    shot diffuse
+    keys 6
+    shot specular
+    keys 7
+    shot sum
+    expect "ambient + diffuse + specular = the sum, pixel by pixel" sum "$work/ambient.png" "$work/diffuse.png" \
+        "$work/specular.png" "$work/sum.png"
+    expect "the ambient term alone is one flat colour" faceted "$work/ambient.png"
+    expect "the diffuse term alone differs from the sum" differ "$work/diffuse.png" "$work/sum.png" 0.01
+    click_widget terms.diffuse
+    pointer_to_viewport
+    shot diffuse_button
+    expect "the panel's 'diffuse' button shows the same as key 5" same "$work/diffuse.png" "$work/diffuse_button.png"
+    keys 7
+
+    kill "$app_pid" 2>/dev/null || true
+    wait "$app_pid" 2>/dev/null || true
+    app_pid=""
+
+    step "lecture mode: PageDown and PageUp step through the lecture"
+    rm -f "$work/layout.txt"
+    start_interactive --size 1400x800 --open lecture
+    sleep 1
+    local first second back
+    first=$(xdotool getwindowname "$wid")
+    pointer_to_viewport
+    xdotool key --clearmodifiers Next
+    sleep 1.5
+    second=$(xdotool getwindowname "$wid")
+    xdotool key --clearmodifiers Prior
+    sleep 1.5
+    back=$(xdotool getwindowname "$wid")
+    echo "titles: '$first' -> '$second' -> '$back'"
+    [[ "$first" == *01-* ]] || fail "lecture mode did not open its first step"
+    [[ "$second" == *02-* ]] || fail "PageDown did not move to the second step"
+    [[ "$back" == "$first" ]] || fail "PageUp did not return to the first step"
+    completed=1
+}
+
+run_live_shaders() {
+    command -v import >/dev/null 2>&1 || { echo "SKIP: imagemagick's import is not installed"; exit 77; }
+    local shaders_src
+    shaders_src=$(realpath "$data/../../../shaders")
+    [[ -f "$shaders_src/surface.frag" ]] || fail "no shaders/ next to the tests ($shaders_src)"
+    start_xvfb
+    mkdir -p "$work/shaders"
+    cp "$shaders_src"/*.glsl "$shaders_src"/*.vert "$shaders_src"/*.frag "$work/shaders/"
+    cp "$work/shaders/surface.frag" "$work/surface.frag.good"
+    start_interactive "$data/red_plastic_coarse.json" --size 1400x800 --shader-dir "$work/shaders" --watch-shaders --open shaders
+    pointer_to_viewport
+    shot before
+
+    step "a syntax error is shown in red; the last good program keeps drawing"
+    printf '\nthis line is not GLSL\n' >>"$work/shaders/surface.frag"
+    wait_for_widget shaders.error 20 || fail "the compile error was not shown"
+    sleep 0.5
+    capture broken
+    expect "the error text is red" reddish "$(crop_of "$work/broken.png" "$work/layout.txt" shaders.error)" 40
+    expect "the object is still drawn" lit "$(crop_of "$work/broken.png" "$work/layout.txt" viewport)"
+    shot broken_viewport
+    expect "the viewport shows what it showed before the error" same "$work/before.png" "$work/broken_viewport.png"
+
+    step "a valid edit reloads: red and blue swapped in the fragment shader"
+    sed 's/o_color = vec4(color, 1\.0);/o_color = vec4(color.bgr, 1.0);/' "$work/surface.frag.good" >"$work/shaders/surface.frag"
+    grep -q "color.bgr" "$work/shaders/surface.frag" || fail "the test's edit did not apply to surface.frag"
+    wait_for_widget ! shaders.error 20 || fail "the error stayed after the fix"
+    sleep 0.5
+    shot swapped
+    expect "the reloaded shader changed the picture" differ "$work/before.png" "$work/swapped.png" 0.05
+    completed=1
+}
+
+# Each run_* ends by setting this, so a run that stops half-way (an expansion error abandons the
+# whole command without tripping set -e) can never be reported as passed.
+completed=0
 case "$mode" in
     startup) run_startup ;;
     controls) run_controls ;;
+    instruments) run_instruments ;;
+    instrument-input) run_instrument_input ;;
+    live-shaders) run_live_shaders ;;
     *) fail "unknown mode $mode" ;;
 esac
+[[ $completed -eq 1 ]] || fail "the test stopped before its end"
 failed=0
 echo "window test '$mode' passed"

@@ -8,6 +8,16 @@
 //   narrower WIDE NARROW     NARROW's specular highlight covers fewer pixels than WIDE's (both > 0)
 //   faceted IMG              the object is made of flat-coloured polygons
 //   smooth IMG               the object's colours vary smoothly (no flat polygons)
+//   less-highlight LESS MORE LESS's highlight area is under half of MORE's, which has one
+//   colours IMG R,G,B ...    every listed colour appears (within 12 per channel) in at least 6 pixels
+//   heat-legend IMG          a colour bar: brightness rises left to right, from near black to near white
+//   reddish IMG MIN_PIXELS   at least MIN_PIXELS pixels of error-message red (the explorer's error text)
+//   lit IMG                  an object clearly brighter than the background covers part of the image
+//   sum A B C SUM            A + B + C = SUM per pixel (within 3/255) on the object: the term views add up
+//   greyish IMG MIN_PIXELS   at least MIN_PIXELS light, unsaturated pixels (a wireframe overlay's lines)
+//
+// Any IMG may name a rectangle of a file as FILE@X,Y,W,H (PNG pixels, top-left origin), so a check
+// can look at one pane of a split viewport or at a legend.
 //
 // Exit status 0 when the check holds, 1 when it does not, 2 for bad arguments or unreadable files.
 // Every check prints what it measured, so a failing CTest log says why.
@@ -22,6 +32,7 @@
 #include <cstdlib>
 #include <exception>
 #include <set>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -39,14 +50,34 @@ struct Picture {
     const Rgb& at(int x, int y) const { return pixels[static_cast<std::size_t>(y) * width + x]; }
 };
 
-Picture load(const std::string& path) {
+// "FILE" or "FILE@X,Y,W,H": the whole picture or that rectangle of it.
+Picture load(const std::string& spec) {
+    std::string path = spec;
+    int cx = 0, cy = 0, cw = -1, ch = -1;
+    if (const auto at = spec.rfind('@'); at != std::string::npos) {
+        path = spec.substr(0, at);
+        if (std::sscanf(spec.c_str() + at + 1, "%d,%d,%d,%d", &cx, &cy, &cw, &ch) != 4 || cw <= 0 || ch <= 0)
+            throw std::runtime_error("bad crop in \"" + spec + "\" (expected FILE@X,Y,W,H)");
+    }
     const shadelab::Image image = shadelab::readPng(path);
+    if (cw < 0) {
+        cw = image.width;
+        ch = image.height;
+    }
+    if (cx < 0 || cy < 0 || cx + cw > image.width || cy + ch > image.height)
+        throw std::runtime_error("crop " + spec + " leaves the " + std::to_string(image.width) + "x" +
+                                 std::to_string(image.height) + " picture");
     Picture p;
-    p.width = image.width;
-    p.height = image.height;
-    p.pixels.reserve(image.pixels.size());
+    p.width = cw;
+    p.height = ch;
+    p.pixels.reserve(static_cast<std::size_t>(cw) * ch);
     const auto byte = [](float v) { return static_cast<int>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); };
-    for (const auto& px : image.pixels) p.pixels.push_back({byte(px.r), byte(px.g), byte(px.b)});
+    for (int y = cy; y < cy + ch; ++y) {
+        for (int x = cx; x < cx + cw; ++x) {
+            const auto& px = image.at(x, y);
+            p.pixels.push_back({byte(px.r), byte(px.g), byte(px.b)});
+        }
+    }
     return p;
 }
 
@@ -226,11 +257,122 @@ int checkFaceted(const Picture& p, bool want_faceted) {
     return (want_faceted ? share > 0.8 : share < 0.6) ? 0 : 1;
 }
 
+int checkLessHighlight(const Picture& less, const Picture& more) {
+    const long a = highlightArea(less), b = highlightArea(more);
+    std::printf("highlight area: %ld px, against %ld px\n", a, b);
+    if (b == 0) {
+        std::printf("FAIL: the second picture has no highlight\n");
+        return 1;
+    }
+    return static_cast<double>(a) < 0.5 * static_cast<double>(b) ? 0 : 1;
+}
+
+int checkColours(const Picture& p, const std::vector<Rgb>& wanted) {
+    bool ok = true;
+    for (const Rgb& w : wanted) {
+        long count = 0;
+        for (const Rgb& c : p.pixels) count += maxChannelDifference(c, w) <= 12;
+        std::printf("colour (%d, %d, %d): %ld pixel(s)\n", w.r, w.g, w.b, count);
+        if (count < 6) ok = false;
+    }
+    if (!ok) std::printf("FAIL: a colour is missing\n");
+    return ok ? 0 : 1;
+}
+
+int checkHeatLegend(const Picture& p) {
+    // The bar's middle row, averaged over a few pixels per sample.
+    const int y = p.height / 2;
+    constexpr int kSamples = 8;
+    std::vector<double> samples;
+    for (int i = 0; i < kSamples; ++i) {
+        const int x0 = i * p.width / kSamples, x1 = std::max(x0 + 1, (i + 1) * p.width / kSamples);
+        double sum = 0.0;
+        for (int x = x0; x < x1; ++x) {
+            const Rgb& c = p.at(x, y);
+            sum += (0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b) / 255.0;
+        }
+        samples.push_back(sum / (x1 - x0));
+    }
+    bool rising = true;
+    for (int i = 0; i + 1 < kSamples; ++i) rising &= samples[i + 1] > samples[i];
+    std::printf("legend luminance:");
+    for (double v : samples) std::printf(" %.3f", v);
+    std::printf("\n");
+    const bool ends = samples.front() < 0.1 && samples.back() > 0.85;
+    if (!rising || !ends) std::printf("FAIL: not a dark-to-bright colour bar\n");
+    return rising && ends ? 0 : 1;
+}
+
+int checkReddish(const Picture& p, long min_pixels) {
+    long count = 0;
+    for (const Rgb& c : p.pixels) count += c.r > 180 && c.g < 150 && c.b < 140 && c.r > c.g + 60;
+    std::printf("%ld reddish pixel(s) (need %ld)\n", count, min_pixels);
+    return count >= min_pixels ? 0 : 1;
+}
+
+int checkGreyish(const Picture& p, long min_pixels) {
+    long count = 0;
+    for (const Rgb& c : p.pixels) {
+        const int hi = std::max({c.r, c.g, c.b}), lo = std::min({c.r, c.g, c.b});
+        count += hi > 150 && hi - lo < 40;
+    }
+    std::printf("%ld light grey pixel(s) (need %ld)\n", count, min_pixels);
+    return count >= min_pixels ? 0 : 1;
+}
+
+int checkLit(const Picture& p) {
+    const Rgb background = backgroundOf(p, whole(p));
+    const auto object = objectPixels(p, whole(p));
+    double brightest = 0.0;
+    for (const auto& [x, y] : object) brightest = std::max(brightest, brightness(p.at(x, y)));
+    const double coverage = static_cast<double>(object.size()) / (static_cast<double>(p.width) * p.height);
+    std::printf("background %.3f, object covers %.1f%%, brightest %.3f\n", brightness(background), 100 * coverage, brightest);
+    return coverage > 0.05 && brightest > brightness(background) + 0.3 ? 0 : 1;
+}
+
+int checkSum(const Picture& a, const Picture& b, const Picture& c, const Picture& sum) {
+    for (const Picture* p : {&b, &c, &sum}) {
+        if (p->width != a.width || p->height != a.height) {
+            std::printf("FAIL: the pictures differ in size\n");
+            return 1;
+        }
+    }
+    const Rgb background = backgroundOf(sum, whole(sum));
+    long compared = 0, off = 0;
+    int worst = 0;
+    for (std::size_t i = 0; i < sum.pixels.size(); ++i) {
+        const Rgb& s = sum.pixels[i];
+        if (maxChannelDifference(s, background) <= 8) continue;          // not the object
+        if (std::max({s.r, s.g, s.b}) >= 250) continue;                 // clamped in 8 bits
+        const Rgb parts{a.pixels[i].r + b.pixels[i].r + c.pixels[i].r, a.pixels[i].g + b.pixels[i].g + c.pixels[i].g,
+                        a.pixels[i].b + b.pixels[i].b + c.pixels[i].b};
+        const int d = maxChannelDifference(parts, s);
+        worst = std::max(worst, d);
+        ++compared;
+        off += d > 3;
+    }
+    std::printf("%ld object pixels compared, %ld off by more than 3/255 (worst %d/255)\n", compared, off, worst);
+    return compared > 100 && off == 0 ? 0 : 1;
+}
+
+std::vector<Rgb> parseColours(int count, char** args) {
+    std::vector<Rgb> colours;
+    for (int i = 0; i < count; ++i) {
+        Rgb c;
+        if (std::sscanf(args[i], "%d,%d,%d", &c.r, &c.g, &c.b) != 3) throw std::runtime_error(std::string("bad colour ") + args[i]);
+        colours.push_back(c);
+    }
+    return colours;
+}
+
 int usage() {
     std::fprintf(stderr,
                  "usage: shadelab_screenshot_check window IMG VX VY VW VH | differ A B MIN_FRACTION |\n"
                  "                                 close A B MAX_FRACTION | same A B |\n"
-                 "                                 narrower WIDE NARROW | faceted IMG | smooth IMG\n");
+                 "                                 narrower WIDE NARROW | faceted IMG | smooth IMG |\n"
+                 "                                 less-highlight LESS MORE | colours IMG R,G,B... | heat-legend IMG |\n"
+                 "                                 reddish IMG N | greyish IMG N | lit IMG | sum A B C SUM\n"
+                 "  (IMG may be FILE@X,Y,W,H: a rectangle of FILE)\n");
     return 2;
 }
 
@@ -249,6 +391,13 @@ int main(int argc, char** argv) {
         if (command == "narrower" && argc == 4) return checkNarrower(load(argv[2]), load(argv[3]));
         if (command == "faceted" && argc == 3) return checkFaceted(load(argv[2]), true);
         if (command == "smooth" && argc == 3) return checkFaceted(load(argv[2]), false);
+        if (command == "less-highlight" && argc == 4) return checkLessHighlight(load(argv[2]), load(argv[3]));
+        if (command == "colours" && argc >= 4) return checkColours(load(argv[2]), parseColours(argc - 3, argv + 3));
+        if (command == "heat-legend" && argc == 3) return checkHeatLegend(load(argv[2]));
+        if (command == "reddish" && argc == 4) return checkReddish(load(argv[2]), std::atol(argv[3]));
+        if (command == "greyish" && argc == 4) return checkGreyish(load(argv[2]), std::atol(argv[3]));
+        if (command == "lit" && argc == 3) return checkLit(load(argv[2]));
+        if (command == "sum" && argc == 6) return checkSum(load(argv[2]), load(argv[3]), load(argv[4]), load(argv[5]));
     } catch (const std::exception& e) {
         std::fprintf(stderr, "shadelab_screenshot_check: %s\n", e.what());
         return 2;

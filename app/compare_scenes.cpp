@@ -1,0 +1,92 @@
+#include "compare_scenes.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace shadelab::app {
+
+Scene deriveSceneB(const Scene& a, const SceneOverrides& overrides) {
+    Scene b = a;
+    if (overrides.model) b.model = *overrides.model;
+    if (overrides.shading) b.shading = *overrides.shading;
+    if (overrides.material) b.material = *overrides.material;
+    return b;
+}
+
+SceneOverrides contrastingOverrides(const Scene& a) {
+    SceneOverrides overrides;
+    overrides.model = a.model == LightingModel::Phong ? LightingModel::BlinnPhong : LightingModel::Phong;
+    return overrides;
+}
+
+std::array<Scene, 3> shadingTriptych(const Scene& a) {
+    std::array<Scene, 3> scenes{a, a, a};
+    scenes[0].shading = ShadingModel::Flat;
+    scenes[1].shading = ShadingModel::Gouraud;
+    scenes[2].shading = ShadingModel::Phong;
+    return scenes;
+}
+
+Camera fitCameraToPane(const Camera& camera, double aspect) {
+    if (!std::isfinite(aspect) || !(aspect > 0.0)) {
+        throw std::invalid_argument("fitCameraToPane: aspect must be a positive finite number, got " + std::to_string(aspect));
+    }
+    if (aspect >= 1.0) return camera;
+    constexpr double kPi = 3.14159265358979323846;
+    constexpr double kMaxFovDeg = 150.0;
+    const double half = camera.fov_deg * kPi / 360.0;
+    const double widened = 2.0 * std::atan(std::tan(half) / aspect) * 180.0 / kPi;
+    Camera fitted = camera;
+    fitted.fov_deg = std::min(widened, std::max(camera.fov_deg, kMaxFovDeg));
+    return fitted;
+}
+
+std::vector<PaneRect> splitPanes(const PaneRect& area, int count, float gap) {
+    if (count < 1) throw std::invalid_argument("splitPanes: count must be >= 1, got " + std::to_string(count));
+    std::vector<PaneRect> panes;
+    panes.reserve(static_cast<std::size_t>(count));
+    const float total_gap = gap * static_cast<float>(count - 1);
+    const float width = std::max(0.0f, (area.w - total_gap) / static_cast<float>(count));
+    const float right = area.x + area.w;
+    float left = area.x;
+    for (int i = 0; i < count; ++i) {
+        // Whole units so that the framebuffer rectangles of two neighbours cannot share a pixel; each
+        // edge is placed from the area's origin, so rounding does not accumulate along the row.
+        const float ideal_end = area.x + static_cast<float>(i + 1) * width + static_cast<float>(i) * gap;
+        const float end = i + 1 == count ? right : std::clamp(std::round(ideal_end), left, right);
+        panes.push_back(PaneRect{left, area.y, std::max(0.0f, end - left), area.h});
+        left = std::min(right, end + gap);
+    }
+    return panes;
+}
+
+std::optional<int> paneAt(const std::vector<PaneRect>& panes, double x, double y) {
+    for (std::size_t i = 0; i < panes.size(); ++i) {
+        if (panes[i].contains(x, y)) return static_cast<int>(i);
+    }
+    return std::nullopt;
+}
+
+PanePixels panePixels(const PaneRect& pane, float scale_x, float scale_y, int framebuffer_height) {
+    PanePixels p;
+    p.x = static_cast<int>(pane.x * scale_x);
+    p.width = static_cast<int>(pane.w * scale_x);
+    p.y_top = static_cast<int>(pane.y * scale_y);
+    p.height = static_cast<int>(pane.h * scale_y);
+    // GL's viewport origin is the bottom-left corner; the rectangle is measured from the top.
+    p.y_bottom = framebuffer_height - static_cast<int>((pane.y + pane.h) * scale_y);
+    return p;
+}
+
+std::optional<PanePixel> pixelInPane(const PaneRect& pane, const PanePixels& pixels, double x, double y) {
+    if (!pane.contains(x, y) || pixels.width <= 0 || pixels.height <= 0 || pane.w <= 0.0f || pane.h <= 0.0f)
+        return std::nullopt;
+    // Window units to the pane's pixels; a point on the last unit maps to the last pixel.
+    const int px = static_cast<int>((x - pane.x) * pixels.width / pane.w);
+    const int py = static_cast<int>((y - pane.y) * pixels.height / pane.h);
+    return PanePixel{std::clamp(px, 0, pixels.width - 1), std::clamp(py, 0, pixels.height - 1)};
+}
+
+}  // namespace shadelab::app

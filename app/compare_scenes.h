@@ -1,0 +1,75 @@
+// compare_scenes.h — the explorer's comparison views without a UI (no ImGui, no GL): the second
+// scene B of an A/B split, the three scenes of "flat, Gouraud and Phong side by side", and how the
+// viewport is divided into panes.
+//
+// Scene B is not a copy the user edits separately: it is scene A with a few overrides (lighting
+// model, shading model, material), so every other edit — lights, camera, mesh, transform — shows on
+// both sides at once and the two sides differ only where the user asked them to.
+#pragma once
+
+#include "shadelab/scene.h"
+
+#include <array>
+#include <optional>
+#include <vector>
+
+namespace shadelab::app {
+
+// What side B changes in scene A. An empty optional keeps A's value.
+struct SceneOverrides {
+    std::optional<LightingModel> model;
+    std::optional<ShadingModel> shading;
+    std::optional<Material> material;
+    bool operator==(const SceneOverrides&) const = default;
+};
+
+// A with the overrides applied (everything else is A's).
+Scene deriveSceneB(const Scene& a, const SceneOverrides& overrides);
+
+// The overrides a fresh comparison starts with: the other lighting model (Phong <-> Blinn-Phong), so
+// the two halves differ the moment the split opens; shading and material follow A.
+SceneOverrides contrastingOverrides(const Scene& a);
+
+// A in flat, Gouraud and Phong shading, in that order (left to right).
+std::array<Scene, 3> shadingTriptych(const Scene& a);
+
+// The camera a pane narrower than it is tall shows a scene with: the vertical field of view widened so
+// that the pane's horizontal view spans what the vertical one spans in a landscape viewport, so a
+// side-by-side pane shows the whole object, smaller, instead of cutting it off at the sides. A pane
+// at least as wide as tall (aspect >= 1) keeps the camera as it is. The widened angle stays below
+// 150 degrees. Throws std::invalid_argument for an aspect that is not a positive finite number.
+Camera fitCameraToPane(const Camera& camera, double aspect);
+
+// A rectangle in window coordinates (x right, y down), as ImGui measures them.
+struct PaneRect {
+    float x = 0.0f, y = 0.0f, w = 0.0f, h = 0.0f;
+    bool contains(double px, double py) const { return px >= x && py >= y && px < x + w && py < y + h; }
+};
+
+// `count` side-by-side panes filling `area` left to right, separated by `gap` (window units). Each
+// pane's edges are rounded to whole units so neighbouring panes never overlap; the last pane takes
+// what rounding leaves. count >= 1; a gap that leaves no room gives zero-width panes (never negative).
+std::vector<PaneRect> splitPanes(const PaneRect& area, int count, float gap);
+
+// The index of the pane containing (x, y), if any.
+std::optional<int> paneAt(const std::vector<PaneRect>& panes, double x, double y);
+
+// A pane in framebuffer pixels: GL's viewport (origin bottom-left) and the same rectangle measured
+// from the top (for DebugImages and window screenshots, whose row 0 is the top).
+struct PanePixels {
+    int x = 0;          // left edge, pixels
+    int y_top = 0;      // top edge measured from the framebuffer's top
+    int y_bottom = 0;   // bottom edge measured from the framebuffer's bottom (glViewport's y)
+    int width = 0, height = 0;
+};
+// Converts `pane` (window units) with `scale_x`, `scale_y` framebuffer pixels per unit for a
+// framebuffer `framebuffer_height` pixels tall. Edges are truncated, as the single viewport always was.
+PanePixels panePixels(const PaneRect& pane, float scale_x, float scale_y, int framebuffer_height);
+
+// The framebuffer pixel (top-left origin) of the pane under window point (x, y); nullopt outside.
+struct PanePixel {
+    int x = 0, y = 0;
+};
+std::optional<PanePixel> pixelInPane(const PaneRect& pane, const PanePixels& pixels, double x, double y);
+
+}  // namespace shadelab::app

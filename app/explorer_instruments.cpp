@@ -1,0 +1,844 @@
+#include "explorer_instruments.h"
+
+#include "edit_checks.h"
+#include "probe_overlay.h"
+#include "slider_mappings.h"
+#include "term_views.h"
+
+#include "shadelab/materials.h"
+#include "shadelab/mesh.h"
+#include "shadelab/probe.h"
+
+#include <imgui_stdlib.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <fstream>
+#include <sstream>
+
+namespace shadelab::app {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+constexpr float kPaneGap = 3.0f;                // window units between panes
+constexpr int kDifferenceMaxWidth = 360;        // |A - B| render width, pixels
+constexpr auto kDifferenceDragInterval = std::chrono::milliseconds(120);  // while a slider is held
+constexpr std::size_t kMaxOverlaySegments = 40000;  // ImDrawList lines per overlay and pane
+
+ImVec4 errorColour() { return {1.0f, 0.4f, 0.35f, 1.0f}; }
+ImVec4 okColour() { return {0.55f, 0.85f, 0.55f, 1.0f}; }
+
+std::string materialName(const Material& m) {
+    for (const NamedMaterial& entry : materialLibrary()) {
+        if (entry.material == m) return std::string(entry.name);
+    }
+    return "custom material";
+}
+
+std::string describe(const Scene& s) {
+    return std::string(s.model == LightingModel::Phong ? "Phong" : "Blinn-Phong") + ", " + toString(s.shading) +
+           " shading, " + materialName(s.material);
+}
+
+const char* shadingTitle(ShadingModel s) {
+    switch (s) {
+    case ShadingModel::Flat: return "Flat: one colour per polygon";
+    case ShadingModel::Gouraud: return "Gouraud: lit per vertex";
+    case ShadingModel::Phong: return "Phong: lit per pixel";
+    }
+    return "";
+}
+
+std::string readText(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return "(cannot read " + path.string() + ")";
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+std::string formatScale(double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g", v);
+    return text;
+}
+
+void drawSegments(ImDrawList* list, const std::vector<ScreenSegment>& segments, ImU32 colour, float thickness) {
+    for (const ScreenSegment& s : segments) {
+        list->AddLine(ImVec2(static_cast<float>(s.from.x), static_cast<float>(s.from.y)),
+                      ImVec2(static_cast<float>(s.to.x), static_cast<float>(s.to.y)), colour, thickness);
+    }
+}
+
+}  // namespace
+
+const std::vector<std::string>& instrumentNames() {
+    static const std::vector<std::string> names{"probe",  "compare", "shading", "difference", "plots",    "export",
+                                                "shaders", "lecture", "challenge", "wireframe", "normals"};
+    return names;
+}
+
+ExplorerInstruments::ExplorerInstruments(const InstrumentOptions& options) : startup_probe_(options.probe_fraction) {
+    shaders_.folder_input = options.shader_dir.empty() ? std::string(SHADELAB_SHADER_SOURCE_DIR) : options.shader_dir.string();
+    plots_.select_tab = options.plots_tab;
+    for (const std::string& name : options.open) {
+        if (name == "probe") {
+            probe_tool_ = true;
+            probe_window_open_ = true;
+        } else if (name == "compare") {
+            setLayout(ViewLayout::CompareAB);
+        } else if (name == "shading") {
+            setLayout(ViewLayout::ShadingTriptych);
+        } else if (name == "difference") {
+            difference_.open = true;
+        } else if (name == "plots") {
+            plots_open_ = true;
+        } else if (name == "export") {
+            export_open_ = true;
+        } else if (name == "shaders") {
+            shaders_.window_open = true;
+        } else if (name == "lecture") {
+            lecture_open_ = true;
+            if (instruments::openLecture(lecture_, instruments::defaultLectureIndex()) && options.lecture_step > 1) {
+                const std::size_t step = static_cast<std::size_t>(options.lecture_step) - 1;
+                lecture_.lecture->goTo(std::min(step, lecture_.lecture->size() - 1));
+            }
+        } else if (name == "challenge") {
+            challenge_open_ = true;
+        } else if (name == "wireframe") {
+            overlays_.wireframe = true;
+        } else if (name == "normals") {
+            overlays_.normals_per_face = true;
+        }
+    }
+    if (startup_probe_) probe_window_open_ = true;
+}
+
+// ---- layout --------------------------------------------------------------------------------------
+
+void ExplorerInstruments::setLayout(ViewLayout layout) {
+    if (layout == layout_) return;
+    layout_ = layout;
+    // A probed pixel belongs to a pane that just changed size: the point would no longer be under it.
+    probe_.clear();
+    probe_pane_ = 0;
+    if (layout != ViewLayout::Single) compare_window_open_ = true;
+}
+
+void ExplorerInstruments::layout(const PaneRect& viewport, int, int framebuffer_height, float scale_x, float scale_y) {
+    viewport_ = viewport;
+    // A | B gets a third pane for |A - B| when the heat map is on; the triptych has three.
+    const int count = layout_ == ViewLayout::Single ? 1 : layout_ == ViewLayout::CompareAB ? (difference_.open ? 3 : 2) : 3;
+    if (count != static_cast<int>(panes_.size()) && !panes_.empty()) {
+        // The probed pixel's pane changed size: the point would no longer be under it.
+        probe_.clear();
+    }
+    panes_ = splitPanes(viewport, count, count == 1 ? 0.0f : kPaneGap);
+    pane_pixels_.clear();
+    for (std::size_t i = 0; i < panes_.size(); ++i) {
+        pane_pixels_.push_back(app::panePixels(panes_[i], scale_x, scale_y, framebuffer_height));
+        const std::string name = "pane." + std::to_string(i);
+        rects_[name] = WidgetRect{panes_[i].x, panes_[i].y, panes_[i].w, panes_[i].h};
+    }
+    for (std::size_t i = panes_.size(); i < 3; ++i) rects_.erase("pane." + std::to_string(i));
+}
+
+Scene ExplorerInstruments::sceneB(const Scene& a) const {
+    return deriveSceneB(a, compare_.overrides_set ? compare_.overrides : contrastingOverrides(a));
+}
+
+std::vector<Scene> ExplorerInstruments::paneScenes(const Scene& a) const {
+    std::vector<Scene> scenes;
+    switch (layout_) {
+    case ViewLayout::Single: return {a};
+    case ViewLayout::CompareAB: scenes = {a, sceneB(a)}; break;
+    case ViewLayout::ShadingTriptych: {
+        const auto three = shadingTriptych(a);
+        scenes.assign(three.begin(), three.end());
+        break;
+    }
+    }
+    // Side-by-side panes are narrow: widen their view so each shows the whole object.
+    for (std::size_t i = 0; i < scenes.size() && i < panes_.size(); ++i) {
+        if (panes_[i].w > 0.0f && panes_[i].h > 0.0f)
+            scenes[i].camera = fitCameraToPane(scenes[i].camera, static_cast<double>(panes_[i].w) / panes_[i].h);
+    }
+    return scenes;
+}
+
+Renderer& ExplorerInstruments::paneRenderer(int pane, Renderer& main) {
+    if (pane <= 0 || pane >= static_cast<int>(pane_renderers_.size())) return main;
+    std::optional<Renderer>& slot = pane_renderers_[static_cast<std::size_t>(pane)];
+    if (!slot) {
+        slot.emplace(shaders_.folder_in_use);
+        slot->options() = main.options();
+    }
+    return *slot;
+}
+
+// ---- input ---------------------------------------------------------------------------------------
+
+bool ExplorerInstruments::probesOnClick(int mods) const { return probe_tool_ || (mods & kModControl) != 0; }
+
+bool ExplorerInstruments::probeAt(double x, double y, const Scene& a, Renderer& main, const fs::path& obj) {
+    const std::optional<int> pane = paneAt(panes_, x, y);
+    if (!pane) return false;
+    const std::size_t i = static_cast<std::size_t>(*pane);
+    const std::optional<PanePixel> pixel = pixelInPane(panes_[i], pane_pixels_[i], x, y);
+    if (!pixel) return false;
+    const std::vector<Scene> scenes = paneScenes(a);
+    if (i >= scenes.size()) return false;  // the |A - B| pane shows no scene
+    probe_pane_ = *pane;
+    probe_window_open_ = true;
+    return probe_.pick(paneRenderer(*pane, main), scenes[i], obj, pixel->x, pixel->y, pane_pixels_[i].width,
+                       pane_pixels_[i].height);
+}
+
+void ExplorerInstruments::afterFirstFrame(const Scene& a, Renderer& main, const fs::path& obj) {
+    if (!startup_probe_ || panes_.empty()) return;
+    const PaneRect& pane = panes_.front();
+    const double x = pane.x + std::clamp((*startup_probe_)[0], 0.0, 1.0) * (pane.w - 1.0f);
+    const double y = pane.y + std::clamp((*startup_probe_)[1], 0.0, 1.0) * (pane.h - 1.0f);
+    startup_probe_.reset();
+    probeAt(x, y, a, main, obj);
+}
+
+std::string ExplorerInstruments::probeSummary(const Scene& a) const {
+    if (!probe_.hasPoint()) return {};
+    const std::vector<Scene> scenes = paneScenes(a);
+    const Scene& s = scenes[static_cast<std::size_t>(std::clamp(probe_pane_, 0, static_cast<int>(scenes.size()) - 1))];
+    const instruments::ProbePoint& p = *probe_.point();
+    const ProbeReport report = shadelab::probeAt(s, p.position, p.normal, p.gpu_color);
+    char line[320];
+    std::snprintf(line, sizeof line,
+                  "probe pane=%d pixel=%d,%d reference=%.6f,%.6f,%.6f gpu=%.6f,%.6f,%.6f max_difference=%.3g", probe_pane_,
+                  p.pixel_x, p.pixel_y, report.reference.x, report.reference.y, report.reference.z, report.gpu.x,
+                  report.gpu.y, report.gpu.z, report.max_difference);
+    return line;
+}
+
+bool ExplorerInstruments::runCommand(Command command) {
+    switch (command) {
+    case Command::ToggleProbeTool:
+        probe_tool_ = !probe_tool_;
+        if (probe_tool_) probe_window_open_ = true;
+        return true;
+    case Command::ToggleCompare:
+        setLayout(layout_ == ViewLayout::CompareAB ? ViewLayout::Single : ViewLayout::CompareAB);
+        return true;
+    case Command::ToggleShadingTriptych:
+        setLayout(layout_ == ViewLayout::ShadingTriptych ? ViewLayout::Single : ViewLayout::ShadingTriptych);
+        return true;
+    case Command::ToggleDifference: difference_.open = !difference_.open; return true;
+    case Command::ToggleWireframe: overlays_.wireframe = !overlays_.wireframe; return true;
+    case Command::TogglePlots: plots_open_ = !plots_open_; return true;
+    default: return false;
+    }
+}
+
+// ---- menu ----------------------------------------------------------------------------------------
+
+void ExplorerInstruments::drawMenu(Scene& scene) {
+    if (!ImGui::BeginMenu("Instruments")) return;
+    ImGui::MenuItem("Vector probe tool (click the object)", "V", &probe_tool_);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Ctrl+click probes a point at any time; left drag still orbits then.");
+    ImGui::MenuItem("Probe window", nullptr, &probe_window_open_);
+    ImGui::Separator();
+    if (ImGui::MenuItem("Compare A | B side by side", "C", layout_ == ViewLayout::CompareAB)) runCommand(Command::ToggleCompare);
+    if (ImGui::MenuItem("Flat, Gouraud and Phong side by side", "T", layout_ == ViewLayout::ShadingTriptych))
+        runCommand(Command::ToggleShadingTriptych);
+    ImGui::MenuItem("Difference |A - B| heat map", "D", &difference_.open);
+    ImGui::MenuItem("Compare settings", nullptr, &compare_window_open_);
+    ImGui::Separator();
+    ImGui::MenuItem("Wireframe overlay", "W", &overlays_.wireframe);
+    ImGui::MenuItem("Normals per vertex (glyphs)", nullptr, &overlays_.normals_per_vertex);
+    ImGui::MenuItem("Normals per face (glyphs)", nullptr, &overlays_.normals_per_face);
+    ImGui::Separator();
+    const std::optional<TermView> current = termViewOf(scene.options.terms);
+    const std::array<const char*, 4> keys{"4", "5", "6", "7"};
+    for (std::size_t i = 0; i < kTermViews.size(); ++i) {
+        const std::string text = std::string("Terms: ") + label(kTermViews[i]);
+        if (ImGui::MenuItem(text.c_str(), keys[i], current == kTermViews[i])) scene.options.terms = termsFor(kTermViews[i]);
+    }
+    ImGui::Separator();
+    ImGui::MenuItem("Plots: lobes, polar, alpha <-> beta, attenuation", "G", &plots_open_);
+    ImGui::MenuItem("Export: GLSL, C++, JSON", nullptr, &export_open_);
+    ImGui::MenuItem("Live shaders", nullptr, &shaders_.window_open);
+    ImGui::MenuItem("Lecture mode", nullptr, &lecture_open_);
+    ImGui::MenuItem("Challenge mode", nullptr, &challenge_open_);
+    ImGui::EndMenu();
+}
+
+// ---- windows -------------------------------------------------------------------------------------
+
+void ExplorerInstruments::recordItem(const char* name) {
+    const ImVec2 min = ImGui::GetItemRectMin();
+    const ImVec2 size = ImGui::GetItemRectSize();
+    rects_[name] = WidgetRect{min.x, min.y, size.x, size.y};
+}
+
+InstrumentRequests ExplorerInstruments::drawWindows(Scene& scene, Renderer& main, const fs::path& obj, int selected_light,
+                                                    float ui_scale) {
+    InstrumentRequests requests;
+    for (const char* transient : {"probe.legend", "difference.image", "difference.legend", "shaders.error", "probe.window"})
+        rects_.erase(transient);
+    if (!compare_.overrides_set && layout_ == ViewLayout::CompareAB) {
+        compare_.overrides = contrastingOverrides(scene);
+        compare_.overrides_set = true;
+    }
+    const ImVec2 corner(viewport_.x, viewport_.y);
+
+    if (compare_window_open_) compareWindow(scene, ui_scale);
+
+    if (probe_window_open_) {
+        const std::vector<Scene> scenes = paneScenes(scene);
+        probe_pane_ = std::clamp(probe_pane_, 0, static_cast<int>(scenes.size()) - 1);
+        // The probe window keeps to the viewport's lower left, narrow enough to leave the object in view.
+        ImGui::SetNextWindowPos(ImVec2(corner.x + 8.0f * ui_scale, corner.y + viewport_.h - 8.0f * ui_scale),
+                                ImGuiCond_FirstUseEver, ImVec2(0.0f, 1.0f));
+        ImGui::SetNextWindowSizeConstraints(ImVec2(260.0f * ui_scale, 160.0f * ui_scale),
+                                            ImVec2(std::max(300.0f, viewport_.w * 0.55f), std::max(200.0f, viewport_.h * 0.6f)));
+        probe_.drawWindow(scenes[static_cast<std::size_t>(probe_pane_)], paneRenderer(probe_pane_, main), obj,
+                          &probe_window_open_);
+        if (!probe_window_open_) probe_tool_ = false;
+    }
+
+    updateDifference(scene, main, obj);
+    differenceWindow(scene, ui_scale);
+
+    if (plots_open_) {
+        ImGui::SetNextWindowPos(ImVec2(corner.x + 8.0f * ui_scale, corner.y + 8.0f * ui_scale), ImGuiCond_FirstUseEver);
+        instruments::drawPlotsWindow(scene, selected_light, plots_, &plots_open_);
+    }
+    if (export_open_) {
+        ImGui::SetNextWindowPos(ImVec2(corner.x + 40.0f * ui_scale, corner.y + 40.0f * ui_scale), ImGuiCond_FirstUseEver);
+        instruments::drawExportWindow(scene, export_, &export_open_);
+    }
+    if (lecture_open_) {
+        ImGui::SetNextWindowPos(ImVec2(corner.x + 8.0f * ui_scale, corner.y + viewport_.h - 8.0f * ui_scale),
+                                ImGuiCond_FirstUseEver, ImVec2(0.0f, 1.0f));
+        if (auto step = instruments::drawLectureWindow(lecture_, &lecture_open_)) {
+            requests.open_preset = *step;
+            requests.lecture_step = true;
+        }
+    }
+    if (challenge_open_) {
+        ImGui::SetNextWindowPos(ImVec2(corner.x + 8.0f * ui_scale, corner.y + 8.0f * ui_scale), ImGuiCond_FirstUseEver);
+        if (instruments::drawChallengeWindow(challenge_, scene, main, &challenge_open_)) requests.scene_replaced = true;
+    }
+    if (shaders_.window_open) shadersWindow(main, requests, ui_scale);
+    return requests;
+}
+
+void ExplorerInstruments::compareWindow(Scene& scene, float ui_scale) {
+    // In the lower left corner, where a centred object leaves the pane empty, and clear of the panes'
+    // captions at the top.
+    ImGui::SetNextWindowPos(ImVec2(viewport_.x + 8.0f * ui_scale, viewport_.y + viewport_.h - 8.0f * ui_scale),
+                            ImGuiCond_FirstUseEver, ImVec2(0.0f, 1.0f));
+    ImGui::SetNextWindowSize(ImVec2(390.0f * ui_scale, 0.0f), ImGuiCond_FirstUseEver);
+    if (!ImGui::Begin("Compare", &compare_window_open_)) {
+        ImGui::End();
+        return;
+    }
+    recordRect("compare.window", PaneRect{ImGui::GetWindowPos().x, ImGui::GetWindowPos().y, ImGui::GetWindowSize().x,
+                                          ImGui::GetWindowSize().y});
+    int choice = static_cast<int>(layout_);
+    ImGui::RadioButton("One view", &choice, static_cast<int>(ViewLayout::Single));
+    ImGui::SameLine();
+    ImGui::RadioButton("A | B", &choice, static_cast<int>(ViewLayout::CompareAB));
+    recordItem("compare.split");
+    ImGui::SameLine();
+    ImGui::RadioButton("Flat | Gouraud | Phong", &choice, static_cast<int>(ViewLayout::ShadingTriptych));
+    recordItem("compare.triptych");
+    setLayout(static_cast<ViewLayout>(choice));
+
+    if (layout_ == ViewLayout::CompareAB) {
+        if (!compare_.overrides_set) {
+            compare_.overrides = contrastingOverrides(scene);
+            compare_.overrides_set = true;
+        }
+        SceneOverrides& o = compare_.overrides;
+        ImGui::TextDisabled("Left: A, the scene the panel edits. Right: B = A, except:");
+        bool own_model = o.model.has_value();
+        if (ImGui::Checkbox("its own lighting model", &own_model)) {
+            const LightingModel other = scene.model == LightingModel::Phong ? LightingModel::BlinnPhong : LightingModel::Phong;
+            o.model = own_model ? std::optional(other) : std::nullopt;
+        }
+        if (o.model) {
+            ImGui::Indent();
+            if (ImGui::RadioButton("Phong##B", *o.model == LightingModel::Phong)) o.model = LightingModel::Phong;
+            ImGui::SameLine();
+            if (ImGui::RadioButton("Blinn-Phong##B", *o.model == LightingModel::BlinnPhong)) o.model = LightingModel::BlinnPhong;
+            ImGui::Unindent();
+        }
+        bool own_shading = o.shading.has_value();
+        if (ImGui::Checkbox("its own shading", &own_shading))
+            o.shading = own_shading ? std::optional(scene.shading) : std::nullopt;
+        if (o.shading) {
+            ImGui::Indent();
+            for (ShadingModel s : {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong}) {
+                if (s != ShadingModel::Flat) ImGui::SameLine();
+                const std::string text = std::string(toString(s)) + "##B";
+                if (ImGui::RadioButton(text.c_str(), *o.shading == s)) o.shading = s;
+            }
+            ImGui::Unindent();
+        }
+        bool own_material = o.material.has_value();
+        if (ImGui::Checkbox("its own material", &own_material))
+            o.material = own_material ? std::optional(scene.material) : std::nullopt;
+        if (o.material) {
+            ImGui::Indent();
+            const std::string current = materialName(*o.material);
+            ImGui::SetNextItemWidth(ImGui::GetFontSize() * 12.0f);
+            if (ImGui::BeginCombo("Material##B", current.c_str())) {
+                for (const NamedMaterial& entry : materialLibrary()) {
+                    const std::string name(entry.name);
+                    if (ImGui::Selectable(name.c_str(), entry.material == *o.material)) o.material = entry.material;
+                }
+                ImGui::EndCombo();
+            }
+            // The panel's logarithmic shininess mapping (slider_mappings.h), 1 to 1000.
+            double t = std::clamp(shininessToSlider(o.material->shininess), 0.0, 1.0);
+            const double t_min = 0.0, t_max = 1.0;
+            char text[48];
+            std::snprintf(text, sizeof text, "shininess %.1f", o.material->shininess);
+            ImGui::SetNextItemWidth(ImGui::GetFontSize() * 12.0f);
+            if (ImGui::SliderScalar("##shininessB", ImGuiDataType_Double, &t, &t_min, &t_max, text,
+                                    ImGuiSliderFlags_NoInput | ImGuiSliderFlags_NoRoundToFormat)) {
+                o.material->shininess = sliderToShininess(t);
+            }
+            ImGui::Unindent();
+        }
+        if (ImGui::Button("Swap A and B")) {
+            // Exchanges exactly the overridden fields, so B becomes what A was and vice versa.
+            const Scene b = sceneB(scene);
+            SceneOverrides swapped = o;
+            if (o.model) swapped.model = scene.model;
+            if (o.shading) swapped.shading = scene.shading;
+            if (o.material) swapped.material = scene.material;
+            scene = b;
+            o = swapped;
+        }
+        ImGui::SameLine();
+        ImGui::Checkbox("|A - B| heat map (D)", &difference_.open);
+        if (difference_.open) differenceScaleControls();
+    } else if (layout_ == ViewLayout::ShadingTriptych) {
+        ImGui::TextWrapped("Gouraud lights the vertices only and interpolates the colours: on a coarse mesh a highlight "
+                           "that falls between vertices is blurred or missed. Phong lights every pixel and finds it.");
+        MeshDesc& mesh = scene.mesh;
+        if (mesh.shape == MeshShape::Obj) {
+            ImGui::TextDisabled("Tessellation: an OBJ model has a fixed mesh.");
+        } else {
+            const DetailRange range = detailRange(mesh.shape);
+            // A useful teaching range: coarse enough to see the facets, fine enough to converge.
+            const int shown_max = mesh.shape == MeshShape::Icosphere ? range.max : std::min(range.max, 96);
+            int detail = std::clamp(mesh.detail, range.min, std::max(range.min, shown_max));
+            ImGui::SetNextItemWidth(ImGui::GetFontSize() * 12.0f);
+            if (ImGui::SliderInt("Tessellation", &detail, range.min, shown_max) && checkMeshDetail(mesh.shape, detail).empty())
+                mesh.detail = detail;
+            recordItem("compare.tessellation");
+            if (mesh.detail > shown_max) ImGui::TextDisabled("(the mesh has detail %d, past the slider's end)", mesh.detail);
+        }
+    } else {
+        ImGui::TextDisabled("Split the viewport to compare two lighting setups.");
+    }
+    ImGui::Separator();
+    ImGui::Checkbox("Wireframe (W)", &overlays_.wireframe);
+    ImGui::SameLine();
+    ImGui::Checkbox("Normals: vertex", &overlays_.normals_per_vertex);
+    ImGui::SameLine();
+    ImGui::Checkbox("face", &overlays_.normals_per_face);
+    if (!overlays_.error.empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, errorColour());
+        ImGui::TextWrapped("%s", overlays_.error.c_str());
+        ImGui::PopStyleColor();
+    }
+    ImGui::End();
+}
+
+bool ExplorerInstruments::differenceInPane() const { return layout_ == ViewLayout::CompareAB && difference_.open; }
+
+void ExplorerInstruments::updateDifference(const Scene& a, Renderer& main, const fs::path& obj) {
+    DifferenceState& d = difference_;
+    if (!d.open || panes_.empty()) return;
+    // The size of the pane the map is shown in (the third pane of A | B | |A - B|, else A's), at most
+    // kDifferenceMaxWidth wide: the map then frames the scene exactly as A and B do.
+    const std::size_t shown_in = differenceInPane() && panes_.size() > 2 ? 2 : 0;
+    const PaneRect& pane = panes_[shown_in];
+    const int width = std::clamp(pane_pixels_[shown_in].width, 16, kDifferenceMaxWidth);
+    const int height = std::max(16, static_cast<int>(std::lround(width * static_cast<double>(pane.h) / std::max(1.0f, pane.w))));
+    // A and B as the panes show them (a split view widens narrow panes' cameras).
+    Scene shown_a = a;
+    Scene b = sceneB(a);
+    if (layout_ != ViewLayout::Single) {
+        const double aspect = static_cast<double>(width) / height;
+        shown_a.camera = fitCameraToPane(a.camera, aspect);
+        b.camera = fitCameraToPane(b.camera, aspect);
+    }
+    const bool stale = !d.rendered_a || !(*d.rendered_a == shown_a) || !d.rendered_b || !(*d.rendered_b == b) ||
+                       d.width != width || d.height != height;
+    // While a slider is held, re-render a few times a second rather than every frame.
+    const bool may_render = !ImGui::IsAnyItemActive() || Clock::now() - d.last_render > kDifferenceDragInterval;
+    bool repaint = false;
+    if (stale && may_render) {
+        d.last_render = Clock::now();
+        d.rendered_a = shown_a;
+        d.rendered_b = b;
+        d.width = width;
+        d.height = height;
+        try {
+            const Image image_a = main.renderImage(shown_a, width, height, obj);
+            const Image image_b = paneRenderer(1, main).renderImage(b, width, height, obj);
+            d.map = differenceOf(image_a, image_b);
+            d.error.clear();
+        } catch (const std::exception& e) {
+            d.error = e.what();
+            d.map = DifferenceMap{};
+        }
+        repaint = true;
+    }
+    const double scale = d.auto_scale ? d.map.max : d.fixed_scale;
+    if ((repaint || scale != d.shown_scale) && d.map.width > 0) {
+        d.texture.upload(heatMapRgba(d.map, scale), d.map.width, d.map.height);
+        d.shown_scale = scale;
+    }
+}
+
+float ExplorerInstruments::drawHeatLegend(ImDrawList* list, ImVec2 at, float width) {
+    const DifferenceState& d = difference_;
+    const float bar_h = ImGui::GetFontSize() * 0.9f;
+    constexpr int kSegments = 48;
+    const std::vector<glm::vec3> colours = heatLegend(kSegments + 1);
+    const auto col = [](const glm::vec3& c) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, 1.0f)); };
+    for (int i = 0; i < kSegments; ++i) {
+        const float x0 = at.x + width * static_cast<float>(i) / kSegments;
+        const float x1 = at.x + width * static_cast<float>(i + 1) / kSegments;
+        const ImU32 left = col(colours[static_cast<std::size_t>(i)]);
+        const ImU32 right = col(colours[static_cast<std::size_t>(i) + 1]);
+        list->AddRectFilledMultiColor(ImVec2(x0, at.y), ImVec2(x1, at.y + bar_h), left, right, right, left);
+    }
+    rects_["difference.legend"] = WidgetRect{at.x, at.y, width, bar_h};
+    // The scale's numbers under the bar: 0, the middle and the top (the largest difference, or the
+    // fixed top the user chose).
+    const std::string mid = formatScale(0.5 * d.shown_scale);
+    const std::string hi = formatScale(d.shown_scale);
+    const float text_y = at.y + bar_h + 2.0f;
+    const ImU32 text_colour = ImGui::GetColorU32(ImGuiCol_Text);
+    list->AddText(ImVec2(at.x, text_y), text_colour, "0");
+    list->AddText(ImVec2(at.x + 0.5f * (width - ImGui::CalcTextSize(mid.c_str()).x), text_y), text_colour, mid.c_str());
+    list->AddText(ImVec2(at.x + width - ImGui::CalcTextSize(hi.c_str()).x, text_y), text_colour, hi.c_str());
+    return bar_h + 2.0f + ImGui::GetTextLineHeight();
+}
+
+std::string ExplorerInstruments::differenceStats() const {
+    const DifferenceMap& m = difference_.map;
+    char text[200];
+    std::snprintf(text, sizeof text, "max %s  mean %s\n%.1f%% of the pixels differ by > 1/255", formatScale(m.max).c_str(),
+                  formatScale(m.mean).c_str(), 100.0 * m.differing_fraction);
+    std::string out = text;
+    if (m.nonfinite > 0) out += "  (" + std::to_string(m.nonfinite) + " NaN/inf pixels shown as 0)";
+    return out;
+}
+
+void ExplorerInstruments::differenceScaleControls() {
+    DifferenceState& d = difference_;
+    ImGui::Checkbox("Scale to the largest difference", &d.auto_scale);
+    if (!d.auto_scale) {
+        double typed = d.fixed_scale;
+        const double lo = 1e-4, hi = 10.0;
+        ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8.0f);
+        if (ImGui::DragScalar("top of the scale", ImGuiDataType_Double, &typed, 0.001f, &lo, &hi, "%.4g",
+                              ImGuiSliderFlags_Logarithmic) &&
+            std::isfinite(typed) && typed > 0.0) {
+            d.fixed_scale = typed;
+        }
+    }
+}
+
+void ExplorerInstruments::differenceWindow(const Scene& a, float ui_scale) {
+    DifferenceState& d = difference_;
+    if (!d.open || panes_.empty() || differenceInPane()) return;
+    const Scene b = sceneB(a);
+    // First shown in the lower right corner, the map about 30% of the viewport's height.
+    const float map_ratio = d.width > 0 ? static_cast<float>(d.height) / static_cast<float>(d.width) : 0.75f;
+    const float first_width = std::clamp(0.3f * viewport_.h / map_ratio, 180.0f * ui_scale, 320.0f * ui_scale);
+    ImGui::SetNextWindowPos(ImVec2(viewport_.x + viewport_.w - 8.0f * ui_scale, viewport_.y + viewport_.h - 8.0f * ui_scale),
+                            ImGuiCond_FirstUseEver, ImVec2(1.0f, 1.0f));
+    ImGui::SetNextWindowSize(ImVec2(first_width + 2.0f * ImGui::GetStyle().WindowPadding.x, 0.0f), ImGuiCond_FirstUseEver);
+    if (!ImGui::Begin("Difference |A - B|", &d.open)) {
+        ImGui::End();
+        return;
+    }
+    ImGui::TextDisabled("A: %s", describe(a).c_str());
+    ImGui::TextDisabled("B: %s", describe(b).c_str());
+    if (!d.error.empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, errorColour());
+        ImGui::TextWrapped("Cannot render: %s", d.error.c_str());
+        ImGui::PopStyleColor();
+    }
+    if (d.texture.valid()) {
+        // As wide as the window, but never taller than about half the viewport.
+        const float ratio = static_cast<float>(d.texture.height()) / static_cast<float>(d.texture.width());
+        const float shown_w = std::max(64.0f, std::min(ImGui::GetContentRegionAvail().x, 0.5f * viewport_.h / ratio));
+        ImGui::Image(d.texture.imguiId(), ImVec2(shown_w, shown_w * ratio));
+        recordItem("difference.image");
+        const float used = drawHeatLegend(ImGui::GetWindowDrawList(), ImGui::GetCursorScreenPos(), shown_w);
+        ImGui::Dummy(ImVec2(shown_w, used));
+        ImGui::TextWrapped("%s", differenceStats().c_str());
+        ImGui::TextDisabled("Per pixel: the largest channel of |A - B|, linear (1 = full white).");
+    }
+    differenceScaleControls();
+    ImGui::End();
+}
+
+void ExplorerInstruments::drawDifferencePane(ImDrawList* list, const PaneRect& pane, float ui_scale) {
+    const DifferenceState& d = difference_;
+    const float pad = 8.0f * ui_scale;
+    const float line = ImGui::GetTextLineHeightWithSpacing();
+    list->PushClipRect(ImVec2(pane.x, pane.y), ImVec2(pane.x + pane.w, pane.y + pane.h), true);
+    const ImU32 text_colour = IM_COL32(235, 235, 235, 255);
+    if (!d.error.empty()) {
+        list->AddText(nullptr, 0.0f, ImVec2(pane.x + pad, pane.y + pad), IM_COL32(255, 110, 90, 255),
+                      ("Cannot render: " + d.error).c_str(), nullptr, pane.w - 2.0f * pad);
+    } else if (d.texture.valid()) {
+        // The map fills the pane above its scale, framed like A and B (same aspect, same camera).
+        const float legend_h = 4.0f * line + pad;  // the bar, its numbers and two lines of statistics
+        const float room_h = std::max(16.0f, pane.h - legend_h);
+        const float ratio = static_cast<float>(d.texture.height()) / static_cast<float>(d.texture.width());
+        const float w = std::min(pane.w, room_h / ratio), h = w * ratio;
+        const ImVec2 min(pane.x + 0.5f * (pane.w - w), pane.y);
+        list->AddImage(d.texture.imguiId(), min, ImVec2(min.x + w, min.y + h));
+        rects_["difference.image"] = WidgetRect{min.x, min.y, w, h};
+        const float legend_w = pane.w - 2.0f * pad;
+        const float below = drawHeatLegend(list, ImVec2(pane.x + pad, pane.y + h + 0.5f * pad), legend_w);
+        list->AddText(ImVec2(pane.x + pad, pane.y + h + 0.5f * pad + below), text_colour, differenceStats().c_str());
+    }
+    const char* caption = "|A - B|: largest channel, linear";
+    const ImVec2 at(pane.x + pad, pane.y + 6.0f * ui_scale);
+    const ImVec2 size = ImGui::CalcTextSize(caption);
+    list->AddRectFilled(ImVec2(at.x - 4.0f, at.y - 2.0f), ImVec2(at.x + size.x + 4.0f, at.y + size.y + 2.0f),
+                        IM_COL32(0, 0, 0, 150), 3.0f);
+    list->AddText(at, text_colour, caption);
+    list->PopClipRect();
+}
+
+void ExplorerInstruments::shadersWindow(Renderer& main, InstrumentRequests& requests, float ui_scale) {
+    ShaderState& s = shaders_;
+    ImGui::SetNextWindowPos(ImVec2(viewport_.x + 8.0f * ui_scale, viewport_.y + 8.0f * ui_scale), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(std::min(560.0f * ui_scale, std::max(320.0f, viewport_.w - 16.0f)), 0.0f),
+                             ImGuiCond_FirstUseEver);
+    if (!ImGui::Begin("Live shaders", &s.window_open)) {
+        ImGui::End();
+        return;
+    }
+    ImGui::TextUnformatted("Active variant:");
+    ImGui::SameLine();
+    ImGui::TextColored(okColour(), "%s", main.stats().variant.empty() ? "(nothing drawn yet)" : main.stats().variant.c_str());
+    for (std::size_t i = 1; i < panes_.size(); ++i) {
+        if (pane_renderers_[i]) {
+            ImGui::TextDisabled("pane %zu:", i + 1);
+            ImGui::SameLine();
+            ImGui::TextDisabled("%s", pane_renderers_[i]->stats().variant.c_str());
+        }
+    }
+    ImGui::TextDisabled("%llu program(s) compiled, the last in %.1f ms",
+                        static_cast<unsigned long long>(main.stats().programs_compiled), main.stats().last_compile_ms);
+    ImGui::TextUnformatted("Shaders from:");
+    ImGui::SameLine();
+    ImGui::TextUnformatted(s.folder_in_use.empty() ? "the copies built into shadelab" : s.folder_in_use.string().c_str());
+
+    ImGui::BeginDisabled(s.watch.has_value());
+    ImGui::SetNextItemWidth(-1.0f);
+    ImGui::InputText("##shader_folder", &s.folder_input);
+    ImGui::EndDisabled();
+    bool watching = s.watch.has_value();
+    if (ImGui::Checkbox("Watch this folder: reload when a file changes", &watching)) {
+        requests.use_shader_folder = watching ? fs::path(s.folder_input) : fs::path();
+    }
+    if (s.watch) {
+        ImGui::SameLine();
+        if (ImGui::SmallButton("Reload now")) {
+            s.last_poll = Clock::time_point{};
+            s.watch.emplace(s.watch->folder());  // forget the stamps; the next poll reloads
+            const bool ok = main.reloadShadersFromDisk();
+            for (std::size_t i = 1; i < pane_renderers_.size(); ++i)
+                if (pane_renderers_[i]) pane_renderers_[i]->reloadShadersFromDisk();
+            s.last_reload_ok = ok;
+            s.error = ok ? std::string() : main.lastShaderError();
+            ++s.reloads;
+        }
+    }
+    if (!s.error.empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, errorColour());
+        ImGui::TextWrapped("%s", s.error.c_str());
+        ImGui::PopStyleColor();
+        recordItem("shaders.error");
+        ImGui::TextDisabled("The last program that compiled keeps drawing until the error is fixed.");
+    } else if (s.watch) {
+        ImGui::TextColored(okColour(), "Watching %zu file(s); %d reload(s)%s", s.watch->fileCount(), s.reloads,
+                           s.reloads > 0 ? ", the last one compiled" : "");
+        if (!s.watch->problem().empty()) ImGui::TextColored(errorColour(), "%s", s.watch->problem().c_str());
+    }
+    if (!s.last_changed.empty()) {
+        std::string changed;
+        for (const std::string& name : s.last_changed) changed += (changed.empty() ? "" : ", ") + name;
+        ImGui::TextDisabled("Last change: %s", changed.c_str());
+    }
+
+    // The sources: the files of the folder (the renderer prepends "#version 410 core" and the
+    // variant's #defines, which the key above names).
+    const fs::path folder = s.folder_in_use.empty() ? fs::path(s.folder_input) : s.folder_in_use;
+    std::vector<std::string> files;
+    std::error_code ec;
+    for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+        if (it->is_regular_file(ec) && isShaderFileName(it->path().filename())) files.push_back(it->path().filename().string());
+    }
+    std::sort(files.begin(), files.end());
+    if (files.empty()) {
+        ImGui::TextDisabled("No shader files in %s", folder.string().c_str());
+    } else {
+        if (s.viewed_file.empty() || std::find(files.begin(), files.end(), s.viewed_file) == files.end()) {
+            s.viewed_file = std::find(files.begin(), files.end(), "surface.frag") != files.end() ? "surface.frag" : files.front();
+            s.viewed_text = readText(folder / s.viewed_file);
+        }
+        ImGui::SetNextItemWidth(ImGui::GetFontSize() * 12.0f);
+        if (ImGui::BeginCombo("Source file", s.viewed_file.c_str())) {
+            for (const std::string& f : files) {
+                if (ImGui::Selectable(f.c_str(), f == s.viewed_file)) {
+                    s.viewed_file = f;
+                    s.viewed_text = readText(folder / f);
+                }
+            }
+            ImGui::EndCombo();
+        }
+        ImGui::InputTextMultiline("##source", &s.viewed_text, ImVec2(-1.0f, ImGui::GetTextLineHeight() * 14.0f),
+                                  ImGuiInputTextFlags_ReadOnly);
+    }
+    ImGui::End();
+}
+
+void ExplorerInstruments::shaderFolderInUse(const fs::path& folder) {
+    ShaderState& s = shaders_;
+    s.folder_in_use = folder;
+    s.error.clear();
+    s.last_reload_ok = true;
+    s.reloads = 0;
+    s.last_changed.clear();
+    s.viewed_file.clear();
+    if (folder.empty()) {
+        s.watch.reset();
+    } else {
+        s.watch.emplace(folder);
+        s.folder_input = folder.string();
+    }
+    // The other panes' renderers are rebuilt on their next use, from the same source.
+    for (auto& r : pane_renderers_) r.reset();
+}
+
+void ExplorerInstruments::shaderFolderRefused(const std::string& message) {
+    shaders_.error = "Not switched: " + message;
+    shaders_.window_open = true;
+}
+
+bool ExplorerInstruments::pollShaders(Renderer& main) {
+    ShaderState& s = shaders_;
+    if (!s.watch) return false;
+    const Clock::time_point now = Clock::now();
+    if (now - s.last_poll < kShaderPollInterval) return false;
+    s.last_poll = now;
+    std::vector<std::string> changed = s.watch->poll();
+    if (changed.empty()) return false;
+    const bool ok = main.reloadShadersFromDisk();
+    for (std::size_t i = 1; i < pane_renderers_.size(); ++i)
+        if (pane_renderers_[i]) pane_renderers_[i]->reloadShadersFromDisk();
+    s.last_reload_ok = ok;
+    s.error = ok ? std::string() : main.lastShaderError();
+    ++s.reloads;
+    s.last_changed = std::move(changed);
+    if (!s.viewed_file.empty()) s.viewed_text = readText(s.watch->folder() / s.viewed_file);
+    return true;
+}
+
+// ---- overlays ------------------------------------------------------------------------------------
+
+void ExplorerInstruments::ensureOverlayMesh(const Scene& scene, const fs::path& obj) {
+    OverlayState& o = overlays_;
+    if (o.built_for && *o.built_for == scene.mesh && o.built_obj == obj) return;
+    o.built_for = scene.mesh;
+    o.built_obj = obj;
+    try {
+        o.mesh = buildMesh(scene.mesh, obj);
+        o.edges = wireframeEdges(*o.mesh);
+        o.error.clear();
+    } catch (const std::exception& e) {
+        o.mesh.reset();
+        o.edges = {};
+        o.error = std::string("No wireframe: ") + e.what();
+    }
+}
+
+void ExplorerInstruments::drawOverlays(const Scene& scene, const fs::path& obj, float ui_scale) {
+    if (panes_.empty()) return;
+    ImDrawList* list = ImGui::GetBackgroundDrawList();
+    const std::vector<Scene> scenes = paneScenes(scene);
+    const bool any_mesh_overlay = overlays_.wireframe || overlays_.normals_per_vertex || overlays_.normals_per_face;
+    if (any_mesh_overlay) ensureOverlayMesh(scene, obj);
+
+    if (differenceInPane() && panes_.size() > scenes.size()) drawDifferencePane(list, panes_.back(), ui_scale);
+    for (std::size_t i = 0; i < panes_.size() && i < scenes.size(); ++i) {
+        const PaneRect& pane = panes_[i];
+        if (pane.w < 8.0f || pane.h < 8.0f) continue;
+        const Scene& s = scenes[i];
+        std::optional<ScreenProjector> projector;
+        try {
+            projector.emplace(s.camera, pane);
+        } catch (const std::exception&) {
+            continue;  // a degenerate camera: the panel reports it, nothing to project
+        }
+        list->PushClipRect(ImVec2(pane.x, pane.y), ImVec2(pane.x + pane.w, pane.y + pane.h), true);
+        if (any_mesh_overlay && overlays_.mesh) {
+            if (overlays_.wireframe) {
+                const auto segments = visibleWireframe(*overlays_.mesh, overlays_.edges, s.transform, s.camera.eye, *projector);
+                if (segments.size() <= kMaxOverlaySegments) drawSegments(list, segments, IM_COL32(235, 235, 235, 150), 1.0f);
+            }
+            const double glyph = 0.08 * std::max({std::abs(s.transform.scale.x), std::abs(s.transform.scale.y),
+                                                  std::abs(s.transform.scale.z)});
+            const auto glyphs = [&](GlyphKind kind, double length, ImU32 colour, float thickness) {
+                const auto segments = normalGlyphs(*overlays_.mesh, kind, s.transform, s.camera.eye, length, *projector);
+                if (segments.size() <= kMaxOverlaySegments) drawSegments(list, segments, colour, thickness * ui_scale);
+            };
+            if (overlays_.normals_per_vertex) glyphs(GlyphKind::PerVertex, glyph, IM_COL32(120, 220, 255, 220), 1.2f);
+            if (overlays_.normals_per_face) glyphs(GlyphKind::PerFace, glyph * 1.5, IM_COL32(255, 170, 80, 230), 1.5f);
+        }
+        // What the pane shows, top-left (only when there is more than one, or a term is switched off).
+        std::string caption;
+        if (layout_ == ViewLayout::CompareAB) caption = std::string(i == 0 ? "A: " : "B: ") + describe(s);
+        else if (layout_ == ViewLayout::ShadingTriptych) caption = shadingTitle(s.shading);
+        if (const auto view = termViewOf(s.options.terms); !view || *view != TermView::Sum) {
+            const std::string terms = view ? std::string(label(*view)) + " = " + formula(*view) : "some terms switched off";
+            caption += (caption.empty() ? "" : "\n") + terms;
+        }
+        if (!caption.empty()) {
+            const ImVec2 at(pane.x + 8.0f * ui_scale, pane.y + 6.0f * ui_scale);
+            const ImVec2 size = ImGui::CalcTextSize(caption.c_str());
+            list->AddRectFilled(ImVec2(at.x - 4.0f, at.y - 2.0f), ImVec2(at.x + size.x + 4.0f, at.y + size.y + 2.0f),
+                                IM_COL32(0, 0, 0, 150), 3.0f);
+            list->AddText(at, IM_COL32(235, 235, 235, 255), caption.c_str());
+        }
+        list->PopClipRect();
+
+        if (static_cast<int>(i) == probe_pane_ && probe_.hasPoint()) {
+            const instruments::ProbePoint& point = *probe_.point();
+            const ProbeReport report = shadelab::probeAt(s, point.position, point.normal, point.gpu_color);
+            drawProbeVectors(list, report, *projector, probeArrowLength(report, s.camera), ui_scale);
+            recordRect("probe.legend", drawProbeLegend(list, report, pane, ui_scale));
+        }
+    }
+}
+
+}  // namespace shadelab::app

@@ -1,0 +1,182 @@
+// The comparison views' logic: scene B is scene A with overrides, the triptych's three shadings, and
+// how panes divide the viewport and map window points to pixels.
+#include "compare_scenes.h"
+
+#include "shadelab/materials.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string_view>
+
+namespace shadelab::app {
+namespace {
+
+Material namedMaterial(std::string_view name) {
+    for (const NamedMaterial& m : materialLibrary()) {
+        if (m.name == name) return m.material;
+    }
+    ADD_FAILURE() << "no material " << name;
+    return {};
+}
+
+TEST(CompareScenes, NoOverridesGivesSceneA) {
+    const Scene a = defaultScene();
+    EXPECT_EQ(deriveSceneB(a, SceneOverrides{}), a);
+}
+
+TEST(CompareScenes, EachOverrideChangesOnlyItsField) {
+    Scene a = defaultScene();
+    a.model = LightingModel::Phong;
+    a.shading = ShadingModel::Phong;
+
+    SceneOverrides model_only;
+    model_only.model = LightingModel::BlinnPhong;
+    Scene b = deriveSceneB(a, model_only);
+    EXPECT_EQ(b.model, LightingModel::BlinnPhong);
+    b.model = a.model;
+    EXPECT_EQ(b, a) << "nothing but the model may differ";
+
+    SceneOverrides shading_only;
+    shading_only.shading = ShadingModel::Gouraud;
+    b = deriveSceneB(a, shading_only);
+    EXPECT_EQ(b.shading, ShadingModel::Gouraud);
+    b.shading = a.shading;
+    EXPECT_EQ(b, a);
+
+    SceneOverrides material_only;
+    material_only.material = namedMaterial("chrome");
+    b = deriveSceneB(a, material_only);
+    EXPECT_EQ(b.material, namedMaterial("chrome"));
+    b.material = a.material;
+    EXPECT_EQ(b, a);
+}
+
+TEST(CompareScenes, EditsToAShowOnBothSides) {
+    Scene a = defaultScene();
+    SceneOverrides overrides;
+    overrides.shading = ShadingModel::Flat;
+    a.lights.at(0).color = Vec3(0.3, 0.6, 0.9);
+    a.camera.eye = Vec3(1.0, 2.0, 5.0);
+    const Scene b = deriveSceneB(a, overrides);
+    EXPECT_EQ(b.lights, a.lights);
+    EXPECT_EQ(b.camera, a.camera);
+    EXPECT_EQ(b.shading, ShadingModel::Flat);
+}
+
+TEST(CompareScenes, AFreshComparisonContrastsTheLightingModel) {
+    Scene a = defaultScene();
+    a.model = LightingModel::Phong;
+    EXPECT_EQ(deriveSceneB(a, contrastingOverrides(a)).model, LightingModel::BlinnPhong);
+    a.model = LightingModel::BlinnPhong;
+    const SceneOverrides o = contrastingOverrides(a);
+    EXPECT_EQ(o.model, LightingModel::Phong);
+    EXPECT_FALSE(o.shading.has_value());
+    EXPECT_FALSE(o.material.has_value());
+}
+
+TEST(CompareScenes, TriptychIsFlatGouraudPhongOfTheSameScene) {
+    Scene a = defaultScene();
+    a.shading = ShadingModel::Gouraud;
+    a.material.shininess = 77.0;
+    const auto three = shadingTriptych(a);
+    EXPECT_EQ(three[0].shading, ShadingModel::Flat);
+    EXPECT_EQ(three[1].shading, ShadingModel::Gouraud);
+    EXPECT_EQ(three[2].shading, ShadingModel::Phong);
+    for (Scene s : three) {
+        s.shading = a.shading;
+        EXPECT_EQ(s, a);
+    }
+}
+
+TEST(CompareScenes, APortraitPaneWidensTheViewToKeepTheObjectWhole) {
+    Camera c;
+    c.fov_deg = 45.0;
+    EXPECT_EQ(fitCameraToPane(c, 1.5), c) << "a landscape pane keeps the camera";
+    EXPECT_EQ(fitCameraToPane(c, 1.0), c);
+    Camera fitted = fitCameraToPane(c, 0.5);
+    // The horizontal half-angle of the fitted camera is the original vertical half-angle.
+    const double pi = 3.14159265358979323846;
+    const double horizontal_half = std::atan(std::tan(fitted.fov_deg * pi / 360.0) * 0.5);
+    EXPECT_NEAR(horizontal_half, 22.5 * pi / 180.0, 1e-12);
+    fitted.fov_deg = c.fov_deg;
+    EXPECT_EQ(fitted, c) << "only the field of view changes";
+    EXPECT_LE(fitCameraToPane(c, 0.01).fov_deg, 150.0) << "a sliver of a pane does not get a fish-eye";
+    EXPECT_THROW(fitCameraToPane(c, 0.0), std::invalid_argument);
+    EXPECT_THROW(fitCameraToPane(c, std::nan("")), std::invalid_argument);
+}
+
+TEST(Panes, OnePaneIsTheWholeArea) {
+    const PaneRect area{10.0f, 20.0f, 640.0f, 480.0f};
+    const auto panes = splitPanes(area, 1, 4.0f);
+    ASSERT_EQ(panes.size(), 1u);
+    EXPECT_FLOAT_EQ(panes[0].x, 10.0f);
+    EXPECT_FLOAT_EQ(panes[0].w, 640.0f);
+    EXPECT_FLOAT_EQ(panes[0].h, 480.0f);
+}
+
+TEST(Panes, PanesTileTheAreaWithGapsAndNeverOverlap) {
+    const PaneRect area{0.0f, 19.0f, 1001.0f, 600.0f};
+    for (int count : {2, 3}) {
+        const auto panes = splitPanes(area, count, 3.0f);
+        ASSERT_EQ(panes.size(), static_cast<std::size_t>(count));
+        EXPECT_FLOAT_EQ(panes.front().x, area.x);
+        EXPECT_FLOAT_EQ(panes.back().x + panes.back().w, area.x + area.w) << "the last pane reaches the right edge";
+        for (std::size_t i = 0; i + 1 < panes.size(); ++i) {
+            EXPECT_FLOAT_EQ(panes[i + 1].x - (panes[i].x + panes[i].w), 3.0f) << "gap between " << i << " and " << i + 1;
+            EXPECT_NEAR(panes[i].w, panes[i + 1].w, 1.5f) << "panes are (nearly) equal";
+        }
+        for (const PaneRect& p : panes) {
+            EXPECT_FLOAT_EQ(p.y, area.y);
+            EXPECT_FLOAT_EQ(p.h, area.h);
+        }
+    }
+}
+
+TEST(Panes, AGapWiderThanTheAreaGivesEmptyPanesNotNegativeOnes) {
+    const auto panes = splitPanes(PaneRect{0.0f, 0.0f, 4.0f, 10.0f}, 3, 10.0f);
+    for (const PaneRect& p : panes) EXPECT_GE(p.w, 0.0f);
+    EXPECT_THROW(splitPanes(PaneRect{}, 0, 1.0f), std::invalid_argument);
+}
+
+TEST(Panes, PaneAtFindsTheRightPane) {
+    const auto panes = splitPanes(PaneRect{0.0f, 0.0f, 300.0f, 100.0f}, 2, 0.0f);
+    EXPECT_EQ(paneAt(panes, 10.0, 50.0), 0);
+    EXPECT_EQ(paneAt(panes, 290.0, 50.0), 1);
+    EXPECT_FALSE(paneAt(panes, 10.0, 150.0).has_value());
+    EXPECT_FALSE(paneAt(panes, -1.0, 50.0).has_value());
+}
+
+TEST(Panes, PixelsFollowTheFramebufferScaleAndGlOrigin) {
+    // A HiDPI framebuffer (2 pixels per window unit), 800 pixels tall.
+    const PaneRect pane{100.0f, 20.0f, 200.0f, 150.0f};
+    const PanePixels p = panePixels(pane, 2.0f, 2.0f, 800);
+    EXPECT_EQ(p.x, 200);
+    EXPECT_EQ(p.width, 400);
+    EXPECT_EQ(p.y_top, 40);
+    EXPECT_EQ(p.height, 300);
+    EXPECT_EQ(p.y_bottom, 800 - 340) << "glViewport's y counts from the bottom";
+}
+
+TEST(Panes, WindowPointsMapToPanePixelsTopLeftOrigin) {
+    const PaneRect pane{100.0f, 20.0f, 200.0f, 150.0f};
+    const PanePixels p = panePixels(pane, 2.0f, 2.0f, 800);
+    const auto corner = pixelInPane(pane, p, 100.0, 20.0);
+    ASSERT_TRUE(corner.has_value());
+    EXPECT_EQ(corner->x, 0);
+    EXPECT_EQ(corner->y, 0);
+    const auto centre = pixelInPane(pane, p, 200.0, 95.0);
+    ASSERT_TRUE(centre.has_value());
+    EXPECT_EQ(centre->x, 200);
+    EXPECT_EQ(centre->y, 150);
+    const auto last = pixelInPane(pane, p, 299.99, 169.99);
+    ASSERT_TRUE(last.has_value());
+    EXPECT_EQ(last->x, 399);
+    EXPECT_EQ(last->y, 299);
+    EXPECT_FALSE(pixelInPane(pane, p, 300.0, 100.0).has_value()) << "the right edge belongs to the next pane";
+    EXPECT_FALSE(pixelInPane(pane, p, 50.0, 100.0).has_value());
+}
+
+}  // namespace
+}  // namespace shadelab::app
