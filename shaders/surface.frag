@@ -5,7 +5,8 @@
 // mirroring scale keeps the outside front-facing). Flat and Gouraud pick the vertex stage's front or
 // back colour. The colour is written unclamped (the float targets keep it; a fixed-point framebuffer
 // clamps on store). DEBUG_OUTPUTS variants also write the position, the normal used for lighting and
-// the polygon (flat) or triangle (others) id + 1 into float targets.
+// the polygon (flat) or triangle (others) id + 1 into float targets. CONSTANT_COLOR variants write k_d
+// instead of lighting, with the same inputs: the floor the benchmark compares the lit variants with.
 #include "interface.glsl"
 #include "lights.glsl"
 
@@ -31,7 +32,18 @@ layout(location = OUT_POLYGON) out vec4 o_polygon;
 #endif
 
 void main() {
+#if CONSTANT_COLOR
+    // The benchmark floor: the inputs the lit variant reads are read here too, each component summed
+    // so that the compiler can drop none of them, so the vertex stage, triangle setup and
+    // interpolation cost what the lit variant's do and only the lighting is skipped. Finite inputs
+    // (every real scene) give exactly k_d.
 #if SHADING_PHONG
+    float inputs = dot(v_position, vec3(1.0)) + dot(v_normal, vec3(1.0));
+#else
+    float inputs = dot(v_color_front, vec3(1.0)) + dot(v_color_back, vec3(1.0));
+#endif
+    vec3 color = inputs < -3.0e38 ? vec3(0.0) : u_diffuse.rgb;
+#elif SHADING_PHONG
     vec3 n = safeNormalize(v_normal);
     if (!gl_FrontFacing) n = -n;
     vec3 color = shadeSurface(v_position, n);
@@ -48,7 +60,8 @@ void main() {
     if (!gl_FrontFacing) debug_normal = -debug_normal;
     float polygon = float(gl_PrimitiveID) + 1.0;
 #else
-    vec3 debug_normal = n;
+    vec3 debug_normal = safeNormalize(v_normal);  // the n lit above (the compiler shares the work)
+    if (!gl_FrontFacing) debug_normal = -debug_normal;
     float polygon = float(gl_PrimitiveID) + 1.0;
 #endif
     o_position = vec4(v_position, 1.0);

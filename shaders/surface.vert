@@ -1,8 +1,8 @@
 // surface.vert — the vertex stage of every surface variant (flat, Gouraud and Phong shading).
 //
 // Variant defines (inserted after #version by shader_variant.cpp): SHADING_FLAT / SHADING_GOURAUD /
-// SHADING_PHONG (one of them 1), DEBUG_OUTPUTS, CAPTURE_VERTICES and the lighting switches that
-// lighting.glsl and lights.glsl read.
+// SHADING_PHONG (one of them 1), DEBUG_OUTPUTS, CAPTURE_VERTICES, ONE_SIDED and the lighting switches
+// that lighting.glsl and lights.glsl read. CONSTANT_COLOR changes only the fragment stage.
 //   Phong:   passes the camera-relative position and the transformed normal; the fragment stage lights.
 //   Gouraud: lights here, once per vertex, and the colour is interpolated.
 //   flat:    lights here at the polygon's centroid with the polygon's normal (both carried by every
@@ -10,7 +10,7 @@
 //            passed `flat`: every pixel of the polygon gets exactly that one colour.
 // Flat and Gouraud light both sides (normal n for front faces, -n for back faces, like OpenGL's
 // two-sided lighting) so an open mesh such as the plane is lit from below too; the fragment stage
-// picks one with gl_FrontFacing.
+// picks one with gl_FrontFacing. ONE_SIDED variants (back faces culled) light the front side only.
 #include "interface.glsl"
 #include "lights.glsl"
 
@@ -57,8 +57,14 @@ void main() {
 #else
     vec3 lit_position = relative.xyz;
 #endif
+#if ONE_SIDED
+    // Back faces are culled (the renderer's face_culling.h): no fragment ever reads the back colour.
+    v_color_front = shadeSurface(lit_position, n);
+    v_color_back = vec3(0.0);
+#else
     v_color_front = shadeSurface(lit_position, n);
     v_color_back = shadeSurface(lit_position, -n);
+#endif
 #if CAPTURE_VERTICES
     v_lit_position = lit_position;
 #endif

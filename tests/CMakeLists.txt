@@ -55,7 +55,8 @@ add_executable(shadelab_stress_gpu_tests
 target_link_libraries(shadelab_stress_gpu_tests PRIVATE shadelab_gl shadelab_osmesa shadelab_shaders
                                                         GTest::gtest_main shadelab_warnings)
 target_include_directories(shadelab_stress_gpu_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
-target_compile_definitions(shadelab_stress_gpu_tests PRIVATE SHADELAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_compile_definitions(shadelab_stress_gpu_tests PRIVATE SHADELAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    SHADELAB_STRESS_REGRESSIONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/stress_regressions")
 gtest_discover_tests(shadelab_stress_gpu_tests PROPERTIES LABELS stress TIMEOUT 600 DISCOVERY_TIMEOUT 60)
 # Every input the preset fuzzer ever found (tests/fuzz/corpus_regressions/) replayed through
 # parsePreset: the cpu tier, so it runs without clang or libFuzzer.
@@ -78,6 +79,11 @@ if(TARGET shadelab_app_logic)
         test_app_shortcuts.cpp
         test_app_edit_checks.cpp
         test_app_example_files.cpp
+        test_app_compare.cpp
+        test_app_difference_map.cpp
+        test_app_term_views.cpp
+        test_app_shader_watch.cpp
+        test_app_overlay_geometry.cpp
     )
     target_link_libraries(shadelab_app_tests PRIVATE shadelab_app_logic shadelab_cpu GTest::gtest_main shadelab_warnings)
     target_compile_definitions(shadelab_app_tests PRIVATE SHADELAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
@@ -88,12 +94,19 @@ if(TARGET shadelab_app_logic)
     add_executable(shadelab_screenshot_check window/screenshot_check.cpp)
     target_link_libraries(shadelab_screenshot_check PRIVATE shadelab_cpu shadelab_warnings)
 
-    foreach(window_test IN ITEMS startup controls)
-        add_test(NAME window.${window_test}
+    # window.startup, window.controls (issue 3); window.explorer-instruments,
+    # window.explorer-instrument-input, window.explorer-live-shaders (issue 6, the instruments inside
+    # the explorer; window.instruments is the instruments' own demo window, below).
+    foreach(window_test IN ITEMS startup controls instruments instrument-input live-shaders)
+        set(test_name window.${window_test})
+        if(window_test MATCHES "^(instruments|instrument-input|live-shaders)$")
+            set(test_name window.explorer-${window_test})
+        endif()
+        add_test(NAME ${test_name}
                  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/run_window_tests.sh ${window_test}
                          $<TARGET_FILE:shadelab> $<TARGET_FILE:shadelab_screenshot_check>
                          ${CMAKE_CURRENT_SOURCE_DIR}/window/data)
-        set_tests_properties(window.${window_test} PROPERTIES LABELS window SKIP_RETURN_CODE 77 TIMEOUT 300)
+        set_tests_properties(${test_name} PROPERTIES LABELS window SKIP_RETURN_CODE 77 TIMEOUT 300)
     endforeach()
 endif()
 # --- end app (explorer) ---
@@ -140,17 +153,31 @@ add_executable(shadelab_instrument_tests
     test_lobe.cpp
     test_code_export.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/exported_scenes.cpp
+    test_lecture.cpp
+    test_challenge.cpp
 )
 target_include_directories(shadelab_instrument_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shadelab_instrument_tests PRIVATE shadelab_cpu GTest::gtest_main shadelab_warnings)
 target_compile_definitions(shadelab_instrument_tests PRIVATE SHADELAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 gtest_discover_tests(shadelab_instrument_tests PROPERTIES LABELS cpu DISCOVERY_TIMEOUT 60)
-# gl tier: "copy as GLSL" compiles on OSMesa and its uniform initialisers hold the scene's values.
-add_executable(shadelab_instrument_gl_tests test_code_export_gl.cpp)
+# gl tier: "copy as GLSL" compiles on OSMesa and its uniform initialisers hold the scene's values; the
+# built-in challenges score 100 against their own render and less from the starting scene.
+add_executable(shadelab_instrument_gl_tests test_code_export_gl.cpp test_challenge_gl.cpp)
 target_link_libraries(shadelab_instrument_gl_tests PRIVATE shadelab_gl shadelab_osmesa GTest::gtest_main shadelab_warnings)
 target_include_directories(shadelab_instrument_gl_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 target_compile_definitions(shadelab_instrument_gl_tests PRIVATE SHADELAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 gtest_discover_tests(shadelab_instrument_gl_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
+# window tier: every instrument in a real window under Xvfb (shadelab-instruments-demo), checked from
+# its screenshots; skipped (77) where Xvfb, xdotool or ImageMagick is missing.
+if(TARGET shadelab-instruments-demo)
+    add_executable(shadelab_instruments_screenshot_probe instruments_window/screenshot_probe.cpp)
+    target_link_libraries(shadelab_instruments_screenshot_probe PRIVATE shadelab_cpu shadelab_warnings)
+    add_test(NAME window.instruments
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/instruments_window/instruments_window_test.sh
+                     $<TARGET_FILE:shadelab-instruments-demo> $<TARGET_FILE:shadelab_instruments_screenshot_probe>
+                     ${PROJECT_SOURCE_DIR}/examples)
+    set_tests_properties(window.instruments PROPERTIES LABELS window SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()
 # --- end instruments (instr) ---
 
 # --- perf behaviour (perf) ---

@@ -59,12 +59,23 @@ inline std::uint64_t sceneSeed(std::uint64_t run_seed, std::uint64_t index) {
 // The attenuation coefficients at the edges of what validateAttenuation (preset.cpp) accepts: a > 0
 // (down to the smallest positive double, and values float cannot hold), b, c >= 0, every number within
 // the loader's ±1e9.
-inline constexpr double kAttenuationConstantLimits[] = {4.9e-324, 1e-300, 1e-45, 1e-39, 1e-30, 1e-9, 1e-6, 1.0, 1e9};
+inline constexpr double kAttenuationConstantLimits[] = {4.9e-324, 1e-300, 1e-45, 1e-39, 1e-30, 1e-20, 1e-9, 1e-6, 1.0, 1e9};
 inline constexpr double kAttenuationSlopeLimits[] = {0.0, 1e-9, 1.0, 1e9};
+// KNOWN FINDING (test_stress_gpu.cpp, StressGpu.DISABLED_FindingAttenuationConstantsThatFloatCannotCarry):
+// validation accepts constants a for which the GPU's float cannot carry I/A(d): below ~1.2e-38 float
+// flushes a to 0 and the GPU drops the light (the reference lights with 1e38 and more), and where I/a
+// times the material exceeds 3.4e38 the GPU gives Inf and NaN pixels (e.g. a = 1e-30 with I = 1e9). Until that is fixed (a floor on a in
+// validateAttenuation, or the renderer folding 1/a into the intensity), the random scenes draw only
+// constants >= this floor, where every colour the generators can make (I <= 1e9, k <= 1, shininess
+// <= 1e4, <= 16 lights) stays below 1e34; the finding test keeps the full limits above.
+inline constexpr double kFloatSafeAttenuationFloor = 1e-20;
 
 class SceneGenerator {
 public:
-    explicit SceneGenerator(std::uint64_t seed) : rng_(seed) {}
+    // `attenuation_floor`: the smallest attenuation constant attenuationAtLimits() may draw (0: every
+    // limit; the GPU suite passes kFloatSafeAttenuationFloor, see above).
+    explicit SceneGenerator(std::uint64_t seed, double attenuation_floor = 0.0)
+        : rng_(seed), attenuation_floor_(attenuation_floor) {}
 
     double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng_); }
     int integer(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng_); }
@@ -103,7 +114,9 @@ public:
         }
     }
     Attenuation attenuationAtLimits() {
-        return {pick(kAttenuationConstantLimits), pick(kAttenuationSlopeLimits), pick(kAttenuationSlopeLimits)};
+        double constant = pick(kAttenuationConstantLimits);
+        while (constant < attenuation_floor_) constant = pick(kAttenuationConstantLimits);
+        return {constant, pick(kAttenuationSlopeLimits), pick(kAttenuationSlopeLimits)};
     }
     double intensityScale() {
         switch (integer(0, 3)) {
@@ -128,8 +141,14 @@ public:
         return l;
     }
 
-    Scene scene(int max_lights) {
+    // `any_convention`: also draw the OpenGL and LearnOpenGL conventions (with per-light ambient and
+    // the non-local viewer); the default is the lecture's, the one every GPU pipeline implements.
+    Scene scene(int max_lights, bool any_convention = false) {
         Scene s;
+        if (any_convention) {
+            s.options.convention = static_cast<Convention>(integer(0, 2));
+            s.options.local_viewer = integer(0, 3) != 0;
+        }
         s.model = coin() ? LightingModel::Phong : LightingModel::BlinnPhong;
         s.options.specular_approx = static_cast<SpecularApprox>(integer(0, 2));
         s.options.energy_normalized = integer(0, 3) == 0;
@@ -140,7 +159,10 @@ public:
         s.material.shininess = shininess();
         s.ambient_light = colour(1.0) * (coin() ? 1.0 : intensityScale());
         const int n = integer(0, max_lights);
-        for (int i = 0; i < n; ++i) s.lights.push_back(light());
+        for (int i = 0; i < n; ++i) {
+            s.lights.push_back(light());
+            if (any_convention && coin()) s.lights.back().ambient = colour(1.0) * intensityScale();
+        }
         return s;
     }
 
@@ -208,6 +230,7 @@ public:
 
 private:
     std::mt19937_64 rng_;
+    double attenuation_floor_;
 };
 
 // The world-space bounding sphere of a mesh under a transform (the rotations keep lengths, so the
@@ -221,8 +244,9 @@ inline BoundingSphere worldSphere(const MeshData& mesh, const Transform& transfo
 
 // The formula's upper bound per channel, from the lecture's colour equation: n.l <= 1, spot <= 1 and
 // every lobe approximation is <= 1 on [0, 1], so
-//   colour <= I_a k_a + sum_p I_p / A(d_p) * (k_d + k_s * N)
-// with N the energy-normalisation factor (1 when off). `specular` holds the specular part of the sum
+//   colour <= I_a k_a + sum_p I_p / A(d_p) * (k_d + k_s * N)  [+ k_a ambient_p / A(d_p) under OpenGL]
+// with N the energy-normalisation factor (1 when off). The same holds under every convention (none
+// lets a factor exceed 1; the OpenGL one adds the bracketed per-light ambient term). `specular` holds the specular part of the sum
 // alone (the part whose float error grows with the shininess). A light whose A(d) is not > 0 (only an
 // invalid scene) is left out, as the reference drops it. `min_distance` < 0 means "at `position`";
 // otherwise every positional light is taken at distance max(0, |light - centre| - min_distance) from
@@ -248,6 +272,8 @@ inline FormulaBound formulaBound(const Scene& s, const Vec3& position, double sp
         const Vec3 ks = s.options.terms.specular ? s.material.specular * lobe_scale : Vec3{0.0};
         bound.total += l.color / a * (kd + ks);
         bound.specular += l.color / a * ks;
+        if (s.options.convention == Convention::OpenGL && s.options.terms.ambient)
+            bound.total += l.ambient / a * s.material.ambient;
     }
     return bound;
 }

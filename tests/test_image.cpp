@@ -78,7 +78,7 @@ TEST_F(ImageFiles, PngRoundTripsEightBitLevelsExactly) {
         }
     }
     const fs::path path = dir_ / "round.png";
-    writePng(image, path);
+    writePng(image, path, false, PngAlpha::Keep);
     const Image back = readPng(path);
     ASSERT_EQ(back.width, image.width);
     ASSERT_EQ(back.height, image.height);
@@ -99,7 +99,7 @@ TEST_F(ImageFiles, PngClampsAndRoundsToNearestLevel) {
                       -std::numeric_limits<float>::infinity(), 1.0f};
     image.at(3, 0) = {1.0f, 0.0f, 1.0f / 255.0f, 0.0f};
     const fs::path path = dir_ / "clamp.png";
-    writePng(image, path);
+    writePng(image, path, false, PngAlpha::Keep);
     const Image back = readPng(path);
     const auto byte = [&](int x, int c) { return static_cast<int>(std::lround(back.at(x, 0)[c] * 255.0f)); };
     EXPECT_EQ(byte(0, 0), 0);
@@ -120,7 +120,7 @@ TEST_F(ImageFiles, SrgbUsesTheExactPiecewiseCurve) {
     Image image = makeImage(static_cast<int>(linear.size()), 1);
     for (std::size_t i = 0; i < linear.size(); ++i) image.pixels[i] = {linear[i], linear[i], linear[i], 0.5f};
     const fs::path path = dir_ / "srgb.png";
-    writePng(image, path, true);
+    writePng(image, path, true, PngAlpha::Keep);
     const Image back = readPng(path);
     for (std::size_t i = 0; i < linear.size(); ++i) {
         const int written = static_cast<int>(std::lround(back.pixels[i].r * 255.0f));
@@ -275,6 +275,30 @@ TEST_F(ImageFiles, WritesAreAtomic) {
     std::size_t entries = 0;
     for ([[maybe_unused]] const auto& entry : fs::directory_iterator(dir_)) ++entries;
     EXPECT_EQ(entries, 1u);
+}
+
+}  // namespace
+}  // namespace shadelab
+
+namespace shadelab {
+namespace {
+
+// Renders carry coverage in alpha (0 on the background), so by default a PNG is written opaque: a
+// saved picture must not turn its background transparent.
+TEST(ImageFilesAlpha, PngIsOpaqueByDefaultAndKeepsAlphaOnRequest) {
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "shadelab-png-alpha-test";
+    std::filesystem::create_directories(dir);
+    Image image;
+    image.width = 2;
+    image.height = 1;
+    image.pixels = {glm::vec4(0.2f, 0.4f, 0.6f, 0.0f), glm::vec4(1.0f, 0.0f, 0.0f, 1.0f)};
+    writePng(image, dir / "opaque.png");
+    const Image opaque = readPng(dir / "opaque.png");
+    EXPECT_EQ(opaque.at(0, 0).a, 1.0f);
+    EXPECT_NEAR(opaque.at(0, 0).g, 102.0f / 255.0f, 1e-6f);  // the background keeps its colour
+    writePng(image, dir / "keep.png", false, PngAlpha::Keep);
+    EXPECT_EQ(readPng(dir / "keep.png").at(0, 0).a, 0.0f);
+    std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -17,6 +17,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <sys/stat.h>
@@ -164,6 +165,10 @@ std::vector<BadPreset> badPresets() {
         {"options-specular-fast.json", "options.specular: expected \"pow\", \"schlick\" or \"spherical-gaussian\", got \"fast\""},
         {"options-term-string.json", "options.terms.specular: expected true or false, got \"yes\""},
         {"output-srgb-string.json", "output.srgb: expected true or false, got \"true\""},
+        {"options-convention-unknown.json", "options.convention: expected \"lecture\", \"opengl\" or \"learnopengl\", got \"unity\""},
+        {"options-local-viewer-string.json", "options.local_viewer: expected true or false, got \"off\""},
+        {"light-ambient-negative.json", "lights[0].ambient: colour components must be ≥ 0, got [0.1, -0.2, 0.1]"},
+        {"light-ambient-two-components.json", "lights[0].ambient: expected an array of 3 numbers, got [0.2, 0.2]"},
     };
 }
 
@@ -334,6 +339,80 @@ TEST(PresetWarnings, FieldsAnotherLightTypeUsesAreKeptWithoutWarning) {
     // ...and still validated.
     EXPECT_TRUE(contains(parseError(R"({"shadelab": 1, "lights": [{"type": "point", "position": [1, 2, 3], "cutoff_deg": 95}]})"),
                          "lights[0].cutoff_deg: must be in (0, 90], got 95"));
+}
+
+// ---------------------------------------------------------------------------------------------------
+// The conventions switch (issue 6): options.convention, options.local_viewer, lights[i].ambient.
+
+TEST(PresetConventions, NamesRoundTripAndUnknownOnesAreRejected) {
+    const std::vector<std::pair<Convention, std::string>> names{
+        {Convention::Lecture, "lecture"}, {Convention::OpenGL, "opengl"}, {Convention::LearnOpenGL, "learnopengl"}};
+    for (const auto& [convention, name] : names) {
+        EXPECT_EQ(toString(convention), name);
+        Convention parsed = Convention::Lecture;
+        ASSERT_TRUE(parse(name, parsed)) << name;
+        EXPECT_EQ(parsed, convention);
+    }
+    Convention kept = Convention::OpenGL;
+    EXPECT_FALSE(parse("LearnOpenGL", kept));  // names are lower case, as every preset name
+    EXPECT_EQ(kept, Convention::OpenGL);
+}
+
+TEST(PresetConventions, DefaultsAreTheLectureWithALocalViewerAndNoLightAmbient) {
+    const Scene scene =
+        parsePreset(R"({"shadelab": 1, "lights": [{"type": "point", "position": [1, 2, 3]}]})").scene;
+    EXPECT_EQ(scene.options.convention, Convention::Lecture);
+    EXPECT_TRUE(scene.options.local_viewer);
+    ASSERT_EQ(scene.lights.size(), 1u);
+    EXPECT_EQ(scene.lights[0].ambient, Vec3(0.0));
+}
+
+TEST(PresetConventions, FieldsAreReadAndRoundTripExactly) {
+    const LoadedPreset loaded = parsePreset(R"({"shadelab": 1,
+        "lights": [{"type": "spot", "position": [0, 3, 0], "direction": [0, -1, 0], "ambient": [0.1, 0.2, 0.30000000000000004]},
+                   {"type": "directional", "direction": [1, -1, 0]}],
+        "options": {"convention": "opengl", "local_viewer": false}})");
+    EXPECT_TRUE(loaded.warnings.empty()) << loaded.warnings.front();
+    const Scene& scene = loaded.scene;
+    EXPECT_EQ(scene.options.convention, Convention::OpenGL);
+    EXPECT_FALSE(scene.options.local_viewer);
+    ASSERT_EQ(scene.lights.size(), 2u);
+    EXPECT_EQ(scene.lights[0].ambient, Vec3(0.1, 0.2, 0.30000000000000004));
+    EXPECT_EQ(scene.lights[1].ambient, Vec3(0.0));
+
+    const std::string text = presetToJson(scene);
+    const nlohmann::json saved = nlohmann::json::parse(text);
+    EXPECT_EQ(saved["options"]["convention"], "opengl");
+    EXPECT_EQ(saved["options"]["local_viewer"], false);
+    EXPECT_EQ(saved["lights"][0]["ambient"], nlohmann::json::parse("[0.1, 0.2, 0.30000000000000004]"));
+    // Under "opengl" the field is written even at its default, so the file shows what can be edited.
+    EXPECT_EQ(saved["lights"][1]["ambient"], nlohmann::json::parse("[0.0, 0.0, 0.0]"));
+    const LoadedPreset again = parsePreset(text);
+    EXPECT_TRUE(again.scene == scene);
+    EXPECT_EQ(presetToJson(again.scene), text);
+}
+
+TEST(PresetConventions, EveryConventionRoundTripsAndLightAmbientIsWrittenOnlyWhereItMatters) {
+    for (const Convention convention : {Convention::Lecture, Convention::OpenGL, Convention::LearnOpenGL}) {
+        Scene scene;
+        scene.options.convention = convention;
+        scene.options.local_viewer = convention != Convention::OpenGL;
+        Light plain;  // ambient left at 0
+        Light with_ambient;
+        with_ambient.ambient = {0.25, 0.5, 0.125};
+        scene.lights = {plain, with_ambient};
+        const std::string text = presetToJson(scene);
+        const nlohmann::json saved = nlohmann::json::parse(text);
+        const std::string label = toString(convention);
+        EXPECT_EQ(saved["options"]["convention"], label);
+        EXPECT_EQ(saved["options"]["local_viewer"], scene.options.local_viewer) << label;
+        EXPECT_EQ(saved["lights"][0].contains("ambient"), convention == Convention::OpenGL) << label;
+        // A non-zero value is kept under every convention, so switching back does not lose it.
+        EXPECT_EQ(saved["lights"][1]["ambient"], nlohmann::json::parse("[0.25, 0.5, 0.125]")) << label;
+        const LoadedPreset again = parsePreset(text);
+        EXPECT_TRUE(again.scene == scene) << label;
+        EXPECT_TRUE(again.warnings.empty()) << label;
+    }
 }
 
 // ---------------------------------------------------------------------------------------------------
@@ -563,6 +642,7 @@ Scene randomScene(RandomDoubles& r, int index) {
             light.exponent = r.nonNegative();
             light.soft_edge_deg = r.in(0.0, light.cutoff_deg);
         }
+        if (r.coin()) light.ambient = r.colour();  // kept under every convention
         scene.lights.push_back(light);
     }
     scene.mesh.shape = static_cast<MeshShape>(r.bits() % 5);  // built-in shapes (OBJ: own test)
@@ -582,6 +662,8 @@ Scene randomScene(RandomDoubles& r, int index) {
     scene.options.energy_normalized = r.coin();
     scene.options.specular_approx = static_cast<SpecularApprox>(r.bits() % 3);
     scene.options.terms = {r.coin(), r.coin(), r.coin()};
+    scene.options.convention = static_cast<Convention>(r.bits() % 3);
+    scene.options.local_viewer = r.coin();
     scene.srgb_output = r.coin();
     return scene;
 }

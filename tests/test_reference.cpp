@@ -649,5 +649,300 @@ TEST_F(ReferenceDegenerate, InvalidLightParametersSwitchTheLightOff) {
     }
 }
 
+// ---------------------------------------------------------------- conventions (docs/conventions.md)
+
+constexpr Convention kConventions[] = {Convention::Lecture, Convention::OpenGL, Convention::LearnOpenGL};
+
+Scene underConvention(Scene s, Convention convention) {
+    s.options.convention = convention;
+    return s;
+}
+
+// The light is 45 degrees BELOW the horizon: directional, travelling (-1,0,1), so l = (1,0,-1)/sqrt2 and
+// n.l = -1/sqrt2 (the point is unlit, diffuse 0). The eye is straight above, v = (0,0,1): h bisects
+// l (135 degrees from n) and v (0 degrees), so n.h = cos 67.5deg and, with shininess 2,
+// spec = cos^2(67.5deg) = (1 + cos 135deg) / 2 = (1 - 1/sqrt2) / 2 = 0.146447.
+TEST(ReferenceConventions, BlinnPhongHighlightOnTheUnlitSideOnlyUnderLearnOpenGL) {
+    const double spec = (1.0 - kInvSqrt2) / 2.0;
+    EXPECT_NEAR(spec, 0.146447, 1e-6);
+    const Scene base = handScene(LightingModel::BlinnPhong, directional({-1.0, 0.0, 1.0}));
+    for (Convention convention : kConventions) {
+        const ShadeResult r = shadeReference(underConvention(base, convention), kOrigin, kUp, {0.0, 0.0, 5.0});
+        EXPECT_NEAR(r.lights[0].n_dot_l, -kInvSqrt2, kTight);
+        EXPECT_NEAR(r.lights[0].n_dot_h, std::cos(3.0 * std::numbers::pi / 8.0), kTight);
+        EXPECT_EQ(r.diffuse, Vec3{0.0}) << toString(convention);
+        if (convention == Convention::LearnOpenGL) {
+            EXPECT_NEAR(r.lights[0].specular_factor, spec, kTight);
+            expectVecNear(r.color, kHandAmbient + kKs * spec, kTight, "learnopengl");
+        } else {
+            // Lecture and OpenGL gate specular on n.l > 0.
+            EXPECT_EQ(r.lights[0].specular_factor, 0.0) << toString(convention);
+            expectVecNear(r.color, kHandAmbient, kTight, toString(convention));
+        }
+    }
+}
+
+// Same light below the horizon, seen edge-on from -x: v = (-1,0,0). r = 2(n.l)n - l = (-1,0,-1)/sqrt2,
+// r.v = 1/sqrt2, so the Phong lobe with shininess 2 is 0.5 -- under LearnOpenGL only.
+TEST(ReferenceConventions, PhongHighlightOnTheUnlitSideOnlyUnderLearnOpenGL) {
+    const Scene base = handScene(LightingModel::Phong, directional({-1.0, 0.0, 1.0}));
+    for (Convention convention : kConventions) {
+        const ShadeResult r = shadeReference(underConvention(base, convention), kOrigin, kUp, {-5.0, 0.0, 0.0});
+        EXPECT_NEAR(r.lights[0].r_dot_v, kInvSqrt2, kTight);
+        const double expected = convention == Convention::LearnOpenGL ? 0.5 : 0.0;
+        EXPECT_NEAR(r.lights[0].specular_factor, expected, kTight) << toString(convention);
+        expectVecNear(r.color, kHandAmbient + kKs * expected, kTight, toString(convention));
+    }
+}
+
+// A lit point (l = (1,0,1)/sqrt2, n.l = 1/sqrt2) seen edge-on from -x (n.v = 0). The lecture gates on
+// n.v > 0 as well; OpenGL (f_i gates on n.l only) and LearnOpenGL do not. Phong: r = (-1,0,1)/sqrt2,
+// r.v = 1/sqrt2, spec = 0.5. Blinn-Phong: h bisects l (45deg on +x) and v (90deg on -x), so it lies
+// 22.5deg toward -x: n.h = cos 22.5deg, spec = cos^2 22.5deg = (1 + 1/sqrt2)/2.
+TEST(ReferenceConventions, OnlyTheLectureGatesSpecularOnNDotV) {
+    const Vec3 eye{-5.0, 0.0, 0.0};
+    for (LightingModel model : {LightingModel::Phong, LightingModel::BlinnPhong}) {
+        const double spec = model == LightingModel::Phong ? 0.5 : (1.0 + kInvSqrt2) / 2.0;
+        const Scene base = handScene(model, directional({-1.0, 0.0, -1.0}));
+        for (Convention convention : kConventions) {
+            const ShadeResult r = shadeReference(underConvention(base, convention), kOrigin, kUp, eye);
+            const double expected = convention == Convention::Lecture ? 0.0 : spec;
+            const std::string label = std::string(toString(model)) + " " + toString(convention);
+            EXPECT_NEAR(r.lights[0].specular_factor, expected, kTight) << label;
+            expectVecNear(r.color, kHandAmbient + kKd * kInvSqrt2 + kKs * expected, kTight, label.c_str());
+        }
+    }
+}
+
+// l = -v with the light in front (n.l > 0, so n.v < 0): the conventions without an n.v gate reach the
+// undefined half vector. Blinn-Phong is defined as 0 there (even at shininess 0, where x^0 = 1
+// elsewhere); Phong's r.v stays defined: r = (-1,0,1)/sqrt2, v = -(1,0,1)/sqrt2, r.v = 0, 0^0 = 1.
+TEST(ReferenceConventions, UndefinedHalfVectorWithoutTheNDotVGate) {
+    const Vec3 eye = -5.0 * Vec3{kInvSqrt2, 0.0, kInvSqrt2};
+    for (Convention convention : {Convention::OpenGL, Convention::LearnOpenGL}) {
+        Scene blinn = underConvention(handScene(LightingModel::BlinnPhong, directional({-1.0, 0.0, -1.0})), convention);
+        blinn.material.shininess = 0.0;
+        const ShadeResult b = shadeReference(blinn, kOrigin, kUp, eye);
+        EXPECT_EQ(b.lights[0].h, Vec3{0.0});
+        EXPECT_EQ(b.specular, Vec3{0.0}) << toString(convention);
+        expectVecNear(b.color, kHandAmbient + kKd * kInvSqrt2, kTight, toString(convention));
+
+        Scene phong = blinn;
+        phong.model = LightingModel::Phong;
+        const ShadeResult p = shadeReference(phong, kOrigin, kUp, eye);
+        EXPECT_NEAR(p.lights[0].r_dot_v, 0.0, kTight);
+        EXPECT_EQ(p.lights[0].specular_factor, 1.0) << toString(convention);
+    }
+}
+
+// LearnOpenGL's cone: outer = cutoff 60deg (cos 0.5), inner = 60 - 60 = 0deg (cos 1), so the ramp is
+// (cos g - 0.5) / 0.5 = 2 cos g - 1 and the exponent (8 here) plays no part. At 45deg: sqrt2 - 1.
+TEST(ReferenceConventions, LearnOpenGLSpotIsALinearInnerOuterRamp) {
+    const double deg = std::numbers::pi / 180.0;
+    const Light l = spot({0.0, 0.0, 0.0}, {0.0, 0.0, -1.0}, 60.0, 8.0, 60.0);
+    auto at = [&](double angle_deg) {
+        return Vec3{std::sin(angle_deg * deg), 0.0, -std::cos(angle_deg * deg)};
+    };
+    EXPECT_NEAR(spotFactor(l, at(0.0), Convention::LearnOpenGL), 1.0, kTight);
+    EXPECT_NEAR(spotFactor(l, at(45.0), Convention::LearnOpenGL), kSqrt2 - 1.0, kTight);
+    EXPECT_NEAR(spotFactor(l, at(60.0), Convention::LearnOpenGL), 0.0, kTight);
+    EXPECT_EQ(spotFactor(l, at(70.0), Convention::LearnOpenGL), 0.0);
+    // The same light under the others: lecture (cos 45)^8 = 1/16 times smoothstep(t = sqrt2 - 1)
+    // = t^2 (3 - 2t) = 0.372583; OpenGL ignores the soft edge: 1/16.
+    const double t = kSqrt2 - 1.0;
+    EXPECT_NEAR(spotFactor(l, at(45.0), Convention::Lecture), t * t * (3.0 - 2.0 * t) / 16.0, kTight);
+    EXPECT_NEAR(t * t * (3.0 - 2.0 * t), 0.372583, 1e-6);
+    EXPECT_NEAR(spotFactor(l, at(45.0), Convention::OpenGL), 1.0 / 16.0, kTight);
+    EXPECT_NEAR(spotFactor(l, at(45.0)), spotFactor(l, at(45.0), Convention::Lecture), 0.0);  // the default
+
+    // Inner 20deg, outer 30deg: at 25deg the ramp is (cos25 - cos30) / (cos20 - cos30)
+    // = (0.9063078 - 0.8660254) / (0.9396926 - 0.8660254) = 0.0402824 / 0.0736672 = 0.546816, between
+    // the two edges, linear in cos.
+    const Light narrow = spot({0.0, 0.0, 0.0}, {0.0, 0.0, -1.0}, 30.0, 0.0, 10.0);
+    EXPECT_NEAR(spotFactor(narrow, at(25.0), Convention::LearnOpenGL), 0.546816, 1e-6);
+    EXPECT_EQ(spotFactor(narrow, at(15.0), Convention::LearnOpenGL), 1.0);
+    EXPECT_EQ(spotFactor(narrow, at(31.0), Convention::LearnOpenGL), 0.0);
+}
+
+TEST(ReferenceConventions, LearnOpenGLSpotWithoutSoftEdgeIsHard) {
+    const double deg = std::numbers::pi / 180.0;
+    auto at = [&](double angle_deg) {
+        return Vec3{std::sin(angle_deg * deg), 0.0, -std::cos(angle_deg * deg)};
+    };
+    // soft_edge 0, and a soft edge so narrow that cos_inner - cos_outer is below kMinSpotConeWidth:
+    // 1 anywhere inside (no exponent), 0 outside.
+    for (double soft_edge : {0.0, 1e-7}) {
+        const Light l = spot({0.0, 0.0, 0.0}, {0.0, 0.0, -1.0}, 40.0, 5.0, soft_edge);
+        EXPECT_LT(std::cos((40.0 - soft_edge) * deg) - std::cos(40.0 * deg), kMinSpotConeWidth);
+        EXPECT_EQ(spotFactor(l, at(0.0), Convention::LearnOpenGL), 1.0) << soft_edge;
+        EXPECT_EQ(spotFactor(l, at(39.9), Convention::LearnOpenGL), 1.0) << soft_edge;
+        EXPECT_EQ(spotFactor(l, at(40.1), Convention::LearnOpenGL), 0.0) << soft_edge;
+    }
+    // Invalid parameters switch the light off under every convention.
+    const Light invalid = spot({0.0, 0.0, 0.0}, {0.0, 0.0, -1.0}, 40.0, 5.0, 41.0);
+    for (Convention convention : kConventions) EXPECT_EQ(spotFactor(invalid, at(0.0), convention), 0.0);
+}
+
+// The spot scene of SpotInsideConeBothModels (45deg off the axis, cutoff 60, exponent 2): the classic
+// factor 0.5 under the lecture and OpenGL; LearnOpenGL's hard cone (soft_edge 0) gives 1.
+TEST(ReferenceConventions, SpotLightShadedUnderEachConvention) {
+    const Scene base = handScene(LightingModel::BlinnPhong, spot(kSpotPosition, kSpotAxis, 60.0, 2.0, 0.0));
+    for (Convention convention : kConventions) {
+        const ShadeResult r = shadeReference(underConvention(base, convention), kSpotPoint, kUp, kSpotEye);
+        const double factor = convention == Convention::LearnOpenGL ? 1.0 : 0.5;
+        EXPECT_NEAR(r.lights[0].spot, factor, kTight) << toString(convention);
+        expectVecNear(r.color, kHandAmbient + factor * (kKd * kInvSqrt2 + kKs), kTight, toString(convention));
+    }
+}
+
+// OpenGL's per-light ambient a_cm * a_cli, attenuated and spotted. Spot at (0,0,1) pointing down,
+// cutoff 60, exponent 2; the point (1,0,0) is 45deg off the axis (spot = 0.5) at d = sqrt2; with
+// A = 1 + 0.5 d^2 = 2 the light reaches with 0.5 / 2 = 0.25. Its ambient 0.4 adds 0.25 * 0.4 k_a = 0.1 k_a.
+// l = (-1,0,1)/sqrt2 and the eye straight above the point, v = (0,0,1): Blinn-Phong spec with
+// shininess 2 = cos^2 22.5deg = (1 + 1/sqrt2)/2.
+TEST(ReferenceConventions, OpenGLPerLightAmbientIsAttenuatedAndSpotted) {
+    Light l = spot({0.0, 0.0, 1.0}, {0.0, 0.0, -1.0}, 60.0, 2.0, 0.0);
+    l.attenuation = {1.0, 0.0, 0.5};
+    l.ambient = {0.4, 0.4, 0.4};
+    const Vec3 ka{0.1, 0.2, 0.3};
+    const Vec3 point_at{1.0, 0.0, 0.0};
+    const Vec3 eye{1.0, 0.0, 5.0};
+    const Scene base = handScene(LightingModel::BlinnPhong, l);
+    const double spec = (1.0 + kInvSqrt2) / 2.0;
+
+    const ShadeResult gl = shadeReference(underConvention(base, Convention::OpenGL), point_at, kUp, eye);
+    EXPECT_NEAR(gl.lights[0].attenuation, 2.0, kTight);
+    EXPECT_NEAR(gl.lights[0].spot, 0.5, kTight);
+    expectVecNear(gl.lights[0].ambient, 0.1 * ka, kTight, "per-light ambient");
+    expectVecNear(gl.global_ambient, kHandAmbient, kTight, "global ambient");
+    expectVecNear(gl.ambient, kHandAmbient + 0.1 * ka, kTight, "all ambient");
+    expectVecNear(gl.color, kHandAmbient + 0.25 * (0.4 * ka + kKd * kInvSqrt2 + kKs * spec), kTight, "opengl");
+
+    // The lecture and LearnOpenGL have no per-light ambient; the rest is the same here (LearnOpenGL's
+    // hard cone gives spot 1 instead of 0.5).
+    const ShadeResult lecture = shadeReference(base, point_at, kUp, eye);
+    EXPECT_EQ(lecture.lights[0].ambient, Vec3{0.0});
+    expectVecNear(lecture.color, kHandAmbient + 0.25 * (kKd * kInvSqrt2 + kKs * spec), kTight, "lecture");
+    const ShadeResult learn = shadeReference(underConvention(base, Convention::LearnOpenGL), point_at, kUp, eye);
+    EXPECT_EQ(learn.lights[0].ambient, Vec3{0.0});
+    expectVecNear(learn.color, kHandAmbient + 0.5 * (kKd * kInvSqrt2 + kKs * spec), kTight, "learnopengl");
+
+    // Outside the cone (71.6deg off the axis at (3,0,0)) the per-light ambient is spotted away too.
+    const ShadeResult outside = shadeReference(underConvention(base, Convention::OpenGL), {3.0, 0.0, 0.0}, kUp, eye);
+    EXPECT_EQ(outside.lights[0].ambient, Vec3{0.0});
+    EXPECT_EQ(outside.color, kHandAmbient);
+}
+
+TEST(ReferenceConventions, OpenGLPerLightAmbientNeedsNoNormalAndFollowsTheAmbientToggle) {
+    // A directional light is not attenuated: its ambient 0.2 adds 0.2 k_a.
+    Light d = directional({-1.0, 0.0, -1.0});
+    d.ambient = {0.2, 0.2, 0.2};
+    Scene s = underConvention(handScene(LightingModel::Phong, d), Convention::OpenGL);
+    const Vec3 ka{0.1, 0.2, 0.3};
+    const ShadeResult r = shadeReference(s, kOrigin, kUp, {0.0, 0.0, 5.0});
+    expectVecNear(r.lights[0].ambient, 0.2 * ka, kTight, "directional");
+    expectVecNear(r.color, kHandAmbient + 0.2 * ka + kKd * kInvSqrt2 + kKs * 0.5, kTight, "directional");
+
+    // A zero normal: no diffuse or specular, but ambient light needs no direction.
+    const ShadeResult no_normal = shadeReference(s, kOrigin, Vec3{0.0}, {0.0, 0.0, 5.0});
+    EXPECT_FALSE(no_normal.lights[0].contributes);
+    expectVecNear(no_normal.color, kHandAmbient + 0.2 * ka, kTight, "no normal");
+
+    // The ambient toggle switches the per-light terms off with the global one.
+    s.options.terms.ambient = false;
+    const ShadeResult toggled = shadeReference(s, kOrigin, kUp, {0.0, 0.0, 5.0});
+    EXPECT_EQ(toggled.ambient, Vec3{0.0});
+    EXPECT_EQ(toggled.lights[0].ambient, Vec3{0.0});
+    expectVecNear(toggled.color, kKd * kInvSqrt2 + kKs * 0.5, kTight, "ambient off");
+
+    // A disabled light adds no ambient either.
+    s.options.terms.ambient = true;
+    s.lights[0].enabled = false;
+    EXPECT_EQ(shadeColor(s, kOrigin, kUp, {0.0, 0.0, 5.0}), kHandAmbient);
+}
+
+// Local viewer off: v is normalize(camera.eye - camera.target) = (0,0,1) at every point, whatever eye
+// is passed. At (3,0,0) with l = (1,0,1)/sqrt2 that is the hand case of DirectionalPhong and
+// DirectionalBlinnPhong: Phong spec 0.5, Blinn-Phong spec (1 + 1/sqrt2)/2. With the local viewer the
+// eye (0,0,10) is seen along v = (-3,0,10)/sqrt109 from (3,0,0) instead.
+TEST(ReferenceConventions, OpenGLWithoutLocalViewerUsesTheConstantViewDirection) {
+    const Vec3 far_point{3.0, 0.0, 0.0};
+    for (LightingModel model : {LightingModel::Phong, LightingModel::BlinnPhong}) {
+        const double spec = model == LightingModel::Phong ? 0.5 : (1.0 + kInvSqrt2) / 2.0;
+        Scene s = underConvention(handScene(model, directional({-1.0, 0.0, -1.0})), Convention::OpenGL);
+        s.camera.eye = {0.0, 0.0, 10.0};
+        s.camera.target = {0.0, 0.0, 0.0};
+        s.options.local_viewer = false;
+        for (const Vec3& eye : {s.camera.eye, Vec3{100.0, -50.0, 3.0}}) {
+            const ShadeResult r = shadeReference(s, far_point, kUp, eye);
+            expectVecNear(r.v, kUp, kTight, "v");
+            EXPECT_NEAR(r.lights[0].specular_factor, spec, kTight) << toString(model);
+            expectVecNear(r.color, kHandAmbient + kKd * kInvSqrt2 + kKs * spec, kTight, toString(model));
+        }
+        expectVecNear(viewVector(s, far_point, s.camera.eye), kUp, kTight, "viewVector");
+
+        // With the local viewer on, v points at the eye from the point.
+        s.options.local_viewer = true;
+        const ShadeResult local = shadeReference(s, far_point, kUp, s.camera.eye);
+        const Vec3 expected_v = Vec3{-3.0, 0.0, 10.0} / std::sqrt(109.0);
+        expectVecNear(local.v, expected_v, kTight, "local v");
+        const Vec3 r_vec{-kInvSqrt2, 0.0, kInvSqrt2};
+        EXPECT_NEAR(local.lights[0].r_dot_v, glm::dot(r_vec, expected_v), kTight);
+
+        // The other conventions ignore local_viewer: the lecture still sees the eye from the point.
+        Scene lecture = s;
+        lecture.options.convention = Convention::Lecture;
+        lecture.options.local_viewer = false;
+        expectVecNear(shadeReference(lecture, far_point, kUp, s.camera.eye).v, expected_v, kTight, "lecture v");
+        lecture.options.convention = Convention::LearnOpenGL;
+        expectVecNear(shadeReference(lecture, far_point, kUp, s.camera.eye).v, expected_v, kTight, "learnopengl v");
+    }
+}
+
+TEST(ReferenceConventions, OpenGLNonLocalViewerWithEyeAtTheTargetHasNoSpecular) {
+    Scene s = underConvention(handScene(LightingModel::BlinnPhong, directional({-1.0, 0.0, -1.0})), Convention::OpenGL);
+    s.options.local_viewer = false;
+    s.camera.target = s.camera.eye;  // an invalid camera (presets refuse it): v has no direction
+    const ShadeResult r = shadeReference(s, kOrigin, kUp, {0.0, 0.0, 5.0});
+    EXPECT_EQ(r.v, Vec3{0.0});
+    EXPECT_EQ(r.specular, Vec3{0.0});
+    expectVecNear(r.color, kHandAmbient + kKd * kInvSqrt2, kTight);
+}
+
+TEST(ReferenceConventions, TheDefaultIsTheLecture) {
+    const Options defaults;
+    EXPECT_EQ(defaults.convention, Convention::Lecture);
+    EXPECT_TRUE(defaults.local_viewer);
+    EXPECT_EQ(Light{}.ambient, Vec3{0.0});
+    // A per-light ambient value changes nothing under the lecture.
+    Light d = directional({-1.0, 0.0, -1.0});
+    const Scene plain = handScene(LightingModel::Phong, d);
+    d.ambient = {5.0, 5.0, 5.0};
+    const Scene with_ambient = handScene(LightingModel::Phong, d);
+    EXPECT_EQ(shadeColor(with_ambient, kOrigin, kUp, {0.0, 0.0, 5.0}), shadeColor(plain, kOrigin, kUp, {0.0, 0.0, 5.0}));
+}
+
+TEST_F(ReferenceProperties, ShadeColorEqualsShadeReferenceBitForBitUnderEveryConvention) {
+    for (int i = 0; i < 300; ++i) {
+        const RandomConfig c = frontConfig();
+        Scene s = handScene(i % 2 ? LightingModel::Phong : LightingModel::BlinnPhong, point(c.light_position));
+        s.lights.push_back(directional(unitVector(), {0.3, 0.4, 0.5}));
+        s.lights.push_back(spot(c.light_position, c.position - c.light_position + 0.2 * unitVector(), 30.0, 4.0, 5.0));
+        for (Light& l : s.lights) l.ambient = {uniform(0.0, 1.0), uniform(0.0, 1.0), uniform(0.0, 1.0)};
+        s.options.convention = kConventions[i % 3];
+        s.options.local_viewer = (i / 3) % 2 == 0;
+        s.camera.eye = c.eye;
+        s.options.energy_normalized = i % 5 == 0;
+        s.material.shininess = uniform(0.0, 300.0);
+        // Unit normals from either side: the conventions without gates light the back too.
+        const Vec3 n = (i % 7 == 0 ? -c.normal : c.normal) * uniform(0.1, 10.0);
+        const ShadeResult r = shadeReference(s, c.position, n, c.eye);
+        EXPECT_EQ(shadeColor(s, c.position, n, c.eye), r.color);
+        Vec3 ambient = r.global_ambient;
+        for (const LightTerms& t : r.lights) ambient += t.ambient;
+        EXPECT_EQ(r.ambient, ambient);
+    }
+}
+
 }  // namespace
 }  // namespace shadelab

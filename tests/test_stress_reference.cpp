@@ -1,5 +1,6 @@
 // Stress tier, CPU part: at least 10^6 evaluations of the double-precision reference over random and
-// adversarial inputs. What must hold for every one: a finite colour, every channel >= 0, and every
+// adversarial inputs, under every convention (Lecture, OpenGL with and without the local viewer,
+// LearnOpenGL). What must hold for every one: a finite colour, every channel >= 0, and every
 // channel within the bound the formula allows:
 //   colour <= I_a k_a + sum_p I_p / A(d_p) * (k_d + k_s * N)
 // where N is the energy-normalisation factor (1 when off), because n.l <= 1, spot <= 1 and the
@@ -15,25 +16,6 @@
 
 namespace shadelab {
 namespace {
-
-// The formula's upper bound for one channel (see the file comment). Disabled lights and invalid
-// attenuations contribute nothing.
-double channelBound(const Scene& s, const Vec3& position, int c) {
-    double bound = s.options.terms.ambient ? s.ambient_light[c] * s.material.ambient[c] : 0.0;
-    const double lobe_scale = s.options.energy_normalized ? energyNormalization(s.model, s.material.shininess) : 1.0;
-    for (const Light& l : s.lights) {
-        if (!l.enabled) continue;
-        double a = 1.0;
-        if (l.type != LightType::Directional) {
-            a = attenuationAt(l.attenuation, glm::length(l.position - position));
-            if (!(a > 0.0) || !std::isfinite(a)) continue;
-        }
-        const double kd = s.options.terms.diffuse ? s.material.diffuse[c] : 0.0;
-        const double ks = s.options.terms.specular ? s.material.specular[c] * lobe_scale : 0.0;
-        bound += l.color[c] / a * (kd + ks);
-    }
-    return bound;
-}
 
 // Normals of the adversarial lengths 0, 1e-20 and 1e20, or random unit normals.
 Vec3 adversarialNormal(stress::SceneGenerator& g) {
@@ -55,6 +37,7 @@ struct Counters {
 void check(const Scene& s, const Vec3& p, const Vec3& n, const Vec3& eye, Counters& counters) {
     const Vec3 c = shadeColor(s, p, n, eye);
     ++counters.evaluations;
+    const Vec3 bound_total = stress::formulaBound(s, p).total;
     for (int ch = 0; ch < 3; ++ch) {
         if (!std::isfinite(c[ch])) {
             ++counters.non_finite;
@@ -65,7 +48,7 @@ void check(const Scene& s, const Vec3& p, const Vec3& n, const Vec3& eye, Counte
             ++counters.negative;
             ADD_FAILURE() << "negative colour channel " << ch << " = " << c[ch];
         }
-        const double bound = channelBound(s, p, ch);
+        const double bound = bound_total[ch];
         // Relative slack for rounding in the sum only.
         if (c[ch] > bound * (1.0 + 1e-12) + 1e-300) {
             ++counters.over_bound;
@@ -80,7 +63,7 @@ TEST(StressReference, RandomAndAdversarialInputsStayFiniteAndBounded) {
     stress::SceneGenerator g(seed);
     Counters counters;
     while (counters.evaluations < target && !HasFailure()) {
-        const Scene s = g.scene(6);
+        const Scene s = g.scene(6, /*any_convention=*/true);
         // 50 surface points per scene, each with one of the adversarial configurations.
         for (int i = 0; i < 50; ++i) {
             Vec3 p = g.unitVector() * (g.coin() ? 1.0 : g.logUniform(1e-6, 1e6));

@@ -94,7 +94,7 @@ std::vector<GridConfig> quickGrid() {
     for (bool specialize : {true, false})
         for (bool cull : {true, false})
             grid.push_back({ShadingModel::Phong, 32, LightingModel::Phong, 16, specialize, cull, SpecularApprox::Pow});
-    for (SpecularApprox approx : {SpecularApprox::Schlick, SpecularApprox::SphericalGaussian})
+    for (SpecularApprox approx : {SpecularApprox::Pow, SpecularApprox::Schlick, SpecularApprox::SphericalGaussian})
         grid.push_back({ShadingModel::Phong, 64, LightingModel::BlinnPhong, 1, true, true, approx});
     return grid;
 }

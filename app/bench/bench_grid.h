@@ -28,7 +28,7 @@ Scene gridScene(const GridConfig& config);
 
 // The full grid (every combination: 3 shadings x 5 tessellations x 2 models x 3 light counts x
 // specialised/generic x culling on/off x 3 specular approximations = 1080) and the sampled subsets that
-// run by default (222) and with --quick (15, CI). docs/performance.md gives their run times.
+// run by default (222) and with --quick (16, CI). docs/performance.md gives their run times.
 std::vector<GridConfig> fullGrid();
 std::vector<GridConfig> sampledGrid();  // the documented default run
 std::vector<GridConfig> quickGrid();    // CI: under a minute

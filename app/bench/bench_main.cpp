@@ -1,7 +1,7 @@
 // shadelab-bench — run time against error (issue 4). docs/performance.md has the figures and how to
 // reproduce them.
 //
-//   shadelab-bench grid [--quick|--full] [--size WxH] [--csv FILE]   time and error of a grid of configurations
+//   shadelab-bench grid [--quick|--full] [--size WxH] [--passes N] [--csv FILE]   time and error of a grid
 //   shadelab-bench targets [--size WxH] [--repeat N]                  issue 4's ratio targets
 //   shadelab-bench images -o FILE.png [configuration flags]           GL | truth | error, to check by eye
 //   shadelab-bench reference [Google Benchmark flags]                 CPU reference evaluations per second
@@ -51,10 +51,14 @@ int main(int argc, char** argv) {
     auto* grid = cli.add_subcommand("grid", "Time and error against the analytic truth for a grid of configurations");
     bool quick = false, full = false;
     std::string grid_size = "512x512", csv;
-    grid->add_flag("--quick", quick, "The CI subset: 15 configurations, under a minute");
+    grid->add_flag("--quick", quick, "The CI subset: 16 configurations, under a minute");
     grid->add_flag("--full", full, "Every combination: 1080 configurations");
     grid->add_option("--size", grid_size, "Image size WxH")->capture_default_str();
     grid->add_option("--csv", csv, "Also write the results as CSV (plot with .ci/bench-plot.sh CSV PNG)");
+    int passes = 2;
+    grid->add_option("--passes", passes, "Time every configuration this many times and keep the lowest median")
+        ->check(CLI::Range(1, 10))
+        ->capture_default_str();
     grid->callback([&] {
         if (quick && full) throw CLI::ValidationError("--quick and --full", "choose one");
     });
@@ -107,7 +111,7 @@ int main(int argc, char** argv) {
         if (grid->parsed()) {
             if (!size(grid_size, width, height)) return 2;
             const char* name = quick ? "quick" : full ? "full" : "sampled";
-            return runGrid(quick ? quickGrid() : full ? fullGrid() : sampledGrid(), name, width, height, csv);
+            return runGrid(quick ? quickGrid() : full ? fullGrid() : sampledGrid(), name, width, height, passes, csv);
         }
         if (targets->parsed()) {
             if (!size(target_size, width, height)) return 2;

@@ -28,8 +28,9 @@ double quantile(const std::vector<double>& sorted, double q) {
 }
 
 FrameTiming summarise(std::vector<double> ms, double first_ms) {
-    std::sort(ms.begin(), ms.end());
     FrameTiming timing;
+    timing.frame_ms = ms;
+    std::sort(ms.begin(), ms.end());
     timing.first_ms = first_ms;
     timing.frames = static_cast<int>(ms.size());
     timing.median_ms = quantile(ms, 0.5);
@@ -64,6 +65,15 @@ std::vector<FrameTiming> timeInterleaved(Renderer& renderer, const std::vector<C
     std::vector<FrameTiming> result;
     for (std::size_t i = 0; i < contenders.size(); ++i) result.push_back(summarise(std::move(ms[i]), first[i]));
     return result;
+}
+
+double pairedRatio(const FrameTiming& a, const FrameTiming& b) {
+    std::vector<double> ratios;
+    for (std::size_t i = 0; i < a.frame_ms.size() && i < b.frame_ms.size(); ++i)
+        if (b.frame_ms[i] > 0.0) ratios.push_back(a.frame_ms[i] / b.frame_ms[i]);
+    if (ratios.empty()) return a.median_ms / b.median_ms;
+    std::sort(ratios.begin(), ratios.end());
+    return quantile(ratios, 0.5);
 }
 
 std::string llvmpipeThreadsNote() {

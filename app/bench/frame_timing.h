@@ -30,6 +30,7 @@ struct FrameTiming {
     double p75_ms = 0.0;
     double first_ms = 0.0;  // the first frame (compile + link + JIT when the program was new)
     int frames = 0;         // timed frames
+    std::vector<double> frame_ms;  // every timed frame, in the order they ran
 };
 
 // One configuration to time: a scene and the renderer options to draw it with.
@@ -47,6 +48,11 @@ FrameTiming timeFrames(Renderer& renderer, const Contender& contender, int width
 // compare. The plan applies to each contender (min_seconds to the whole run).
 std::vector<FrameTiming> timeInterleaved(Renderer& renderer, const std::vector<Contender>& contenders, int width,
                                          int height, const TimingPlan& plan = {});
+
+// The median over rounds of a.frame_ms[i] / b.frame_ms[i], for two contenders of one timeInterleaved
+// call: each ratio compares frames that ran next to each other, so a burst of load from another
+// process distorts only the rounds it hits, not the ratio of two medians taken over different moments.
+double pairedRatio(const FrameTiming& a, const FrameTiming& b);
 
 // "LP_NUM_THREADS=<value>" or "LP_NUM_THREADS unset (llvmpipe: one thread per CPU)".
 std::string llvmpipeThreadsNote();

@@ -41,6 +41,10 @@ Image truthFor(const GridConfig& config, int width, int height) {
     return renderTruthImage(exact, width, height);
 }
 
+// Configurations are compared (Pareto front) only when they draw the same lighting: errors of
+// different scenes are not comparable.
+bool sameScene(const GridConfig& a, const GridConfig& b) { return a.model == b.model && a.lights == b.lights; }
+
 const GridResult* find(const std::vector<GridResult>& results, const std::function<bool(const GridConfig&)>& match) {
     for (const GridResult& r : results)
         if (match(r.config)) return &r;
@@ -168,52 +172,75 @@ bool writeCsv(const std::vector<GridResult>& results, const std::string& path) {
 void markParetoFront(std::vector<GridResult>& results) {
     for (GridResult& a : results) {
         a.pareto = std::none_of(results.begin(), results.end(), [&](const GridResult& b) {
+            if (&a == &b || !sameScene(a.config, b.config)) return false;
             const bool no_worse = b.timing.median_ms <= a.timing.median_ms && b.error.rmse <= a.error.rmse;
             const bool better = b.timing.median_ms < a.timing.median_ms || b.error.rmse < a.error.rmse;
-            return &a != &b && no_worse && better;
+            return no_worse && better;
         });
     }
 }
 
-int runGrid(const std::vector<GridConfig>& grid, const std::string& grid_name, int width, int height,
+int runGrid(const std::vector<GridConfig>& grid, const std::string& grid_name, int width, int height, int passes,
             const std::string& csv_path) {
     const auto start = Clock::now();
     auto context = OsMesaContext::create();
     Renderer renderer;
-    std::printf("shadelab-bench grid (%s, %zu configurations, %dx%d) on %s, %s\n", grid_name.c_str(), grid.size(),
-                width, height, Renderer::glRendererString().c_str(), llvmpipeThreadsNote().c_str());
-    std::printf("Time: median of >= 15 frames and >= 0.3 s, each frame timed to glFinish; iqr = p75 - p25.\n"
+    std::printf("shadelab-bench grid (%s, %zu configurations, %dx%d, best of %d pass%s) on %s, %s\n", grid_name.c_str(),
+                grid.size(), width, height, passes, passes == 1 ? "" : "es", Renderer::glRendererString().c_str(),
+                llvmpipeThreadsNote().c_str());
+    std::printf("Time: median of >= 15 frames and >= 0.3 s, each frame timed to glFinish; the lowest median over the "
+                "passes is kept (other processes only ever add time); iqr = p75 - p25 of that pass.\n"
                 "Error: against the analytic sphere lit by the double reference (exact pow), over pixels both "
                 "cover; 8bit%% = pixels whose 8-bit RGB differs (all pixels).\n\n");
-    printHeader();
     std::map<std::string, Image> truths;
-    std::vector<GridResult> results;
-    for (const GridConfig& config : grid) {
-        const Contender contender{gridScene(config), optionsFor(config)};
-        GridResult r;
-        r.config = config;
-        r.timing = timeFrames(renderer, contender, width, height);
-        r.variant = renderer.stats().variant;
-        r.lights_drawn = renderer.stats().lights_drawn;
-        auto truth = truths.find(truthKey(config));
-        if (truth == truths.end()) truth = truths.emplace(truthKey(config), truthFor(config, width, height)).first;
-        renderer.options() = contender.options;
-        r.error = compareImages(renderer.renderImage(contender.scene, width, height), truth->second);
-        results.push_back(r);
-        printRow(r, width * height);
+    std::vector<GridResult> results(grid.size());
+    for (int pass = 0; pass < passes; ++pass) {
+        const bool last = pass + 1 == passes;
+        if (last) printHeader();
+        else std::printf("pass %d of %d ...\n", pass + 1, passes);
         std::fflush(stdout);
+        for (std::size_t i = 0; i < grid.size(); ++i) {
+            const GridConfig& config = grid[i];
+            const Contender contender{gridScene(config), optionsFor(config)};
+            GridResult& r = results[i];
+            const FrameTiming timing = timeFrames(renderer, contender, width, height);
+            if (pass == 0) {
+                r.config = config;
+                r.timing = timing;
+                r.variant = renderer.stats().variant;
+                r.lights_drawn = renderer.stats().lights_drawn;
+                auto truth = truths.find(truthKey(config));
+                if (truth == truths.end()) truth = truths.emplace(truthKey(config), truthFor(config, width, height)).first;
+                renderer.options() = contender.options;
+                r.error = compareImages(renderer.renderImage(contender.scene, width, height), truth->second);
+            } else if (timing.median_ms < r.timing.median_ms) {
+                const double first_ms = r.timing.first_ms;  // the pass that compiled the program
+                r.timing = timing;
+                r.timing.first_ms = first_ms;
+            }
+            if (last) {
+                printRow(r, width * height);
+                std::fflush(stdout);
+            }
+        }
     }
     markParetoFront(results);
-    std::printf("\nPareto front, fastest first (no other configuration is at least as fast and as accurate by "
-                "RMSE):\n");
-    std::vector<const GridResult*> front;
-    for (const GridResult& r : results)
-        if (r.pareto) front.push_back(&r);
-    std::sort(front.begin(), front.end(),
-              [](const GridResult* a, const GridResult* b) { return a->timing.median_ms < b->timing.median_ms; });
-    for (const GridResult* r : front)
-        std::printf("  %-52s %8.3f ms  rmse %.6f  max %.5f\n", r->config.name().c_str(), r->timing.median_ms,
-                    r->error.rmse, r->error.max_abs);
+    std::printf("\nPareto fronts per scene (lighting model and lights), fastest first: no other configuration of "
+                "the same scene is at least as fast and as accurate (RMSE), and better in one.\n");
+    for (LightingModel model : {LightingModel::Phong, LightingModel::BlinnPhong})
+        for (int lights : {1, 4, 16}) {
+            std::vector<const GridResult*> front;
+            for (const GridResult& r : results)
+                if (r.pareto && r.config.model == model && r.config.lights == lights) front.push_back(&r);
+            if (front.empty()) continue;
+            std::sort(front.begin(), front.end(), [](const GridResult* a, const GridResult* b) {
+                return a->timing.median_ms < b->timing.median_ms;
+            });
+            std::printf(" %s, %d light%s:\n", toString(model), lights, lights == 1 ? "" : "s");
+            for (const GridResult* r : front)
+                std::printf("  %-52s %8.3f ms  rmse %.6f  max %.5f\n", r->config.name().c_str(), r->timing.median_ms,
+                            r->error.rmse, r->error.max_abs);
+        }
     printSummaries(results);
 
     if (!csv_path.empty()) {

@@ -16,16 +16,19 @@ struct GridResult {
     ImageMetrics error;   // against the analytic truth image (exact pow, every light)
     std::string variant;  // the program drawn (DrawStats::variant)
     int lights_drawn = 0;
-    bool pareto = false;  // no other configuration is at least as fast and as accurate, and better in one
+    // On its scene's Pareto front: no configuration with the same lighting model and lights is at least
+    // as fast and as accurate (RMSE), and better in one.
+    bool pareto = false;
 };
 
-// Marks the Pareto front of time per frame against RMSE.
+// Marks the Pareto fronts of time per frame against RMSE, one per scene (lighting model, lights).
 void markParetoFront(std::vector<GridResult>& results);
 
-// Renders every configuration of `grid` at width x height: prints one table row per configuration as it
-// goes, then the Pareto front and the summary tables, and writes `csv_path` when given (columns in
-// docs/performance.md). Returns the process exit code.
-int runGrid(const std::vector<GridConfig>& grid, const std::string& grid_name, int width, int height,
+// Renders every configuration of `grid` at width x height, `passes` times over (the lowest median time
+// of each configuration is kept: load from other processes only adds time), prints one table row per
+// configuration during the last pass, then the Pareto fronts and the summary tables, and writes
+// `csv_path` when given (columns in docs/performance.md). Returns the process exit code.
+int runGrid(const std::vector<GridConfig>& grid, const std::string& grid_name, int width, int height, int passes,
             const std::string& csv_path);
 
 // `shadelab-bench images`: one PNG with three panels side by side — the GL render, the truth image and

@@ -65,7 +65,7 @@ RenderOptions specialised(bool constant_color = false) {
 
 struct Measured {
     double ratio1 = 0, ratio2 = 0, ratio3 = 0;
-    double generic_ms = 0, specialised_ms = 0;
+    double generic_ms = 0, specialised_ms = 0, floor1_ms = 0;
     double many_ms = 0, four_ms = 0;
     int many_drawn = 0, many_culled = 0;
     double lit_ms = 0, constant_ms = 0;
@@ -75,6 +75,8 @@ struct Measured {
     double compile_ms = 0, first_frame_ms = 0, steady_ms = 0;
     double precompile_call_ms = 0, first_after_precompile_ms = 0;
     double first_draw_cold_ms = 0, first_draw_after_precompile_ms = 0, steady_draw_ms = 0;
+    // not a target: back faces culled / drawn, for Phong 32x64 and Gouraud 128x256 (4 lights)
+    double faces_culled_ms[2] = {0, 0}, faces_drawn_ms[2] = {0, 0}, faces_ratio[2] = {0, 0};
     int precompiled = 0;
 };
 
@@ -87,10 +89,13 @@ Measured measureOnce(int width, int height, int run) {
         const Scene s = singleLightScene(false, false);
         RenderOptions generic = specialised();
         generic.specialize = false;
-        const auto t = timeInterleaved(renderer, {{s, generic}, {s, specialised()}}, width, height, plan);
+        // The constant-colour floor of the same scene shows how much of each frame is lighting at all.
+        const auto t =
+            timeInterleaved(renderer, {{s, generic}, {s, specialised()}, {s, specialised(true)}}, width, height, plan);
         m.generic_ms = t[0].median_ms;
         m.specialised_ms = t[1].median_ms;
-        m.ratio1 = m.generic_ms / m.specialised_ms;
+        m.floor1_ms = t[2].median_ms;
+        m.ratio1 = pairedRatio(t[0], t[1]);
 
         // 2. 64 point lights, 4 of which reach the object, vs only those 4 (both specialised, culled).
         const Scene many = nearAndFarLights(60);
@@ -98,7 +103,7 @@ Measured measureOnce(int width, int height, int run) {
         const auto u = timeInterleaved(renderer, {{many, specialised()}, {four, specialised()}}, width, height, plan);
         m.many_ms = u[0].median_ms;
         m.four_ms = u[1].median_ms;
-        m.ratio2 = m.many_ms / m.four_ms;
+        m.ratio2 = pairedRatio(u[0], u[1]);
         renderer.options() = specialised();
         renderer.renderOffscreen(many, width, height);
         m.many_drawn = renderer.stats().lights_drawn;
@@ -109,7 +114,22 @@ Measured measureOnce(int width, int height, int run) {
         const auto v = timeInterleaved(renderer, {{lit, specialised()}, {lit, specialised(true)}}, 800, 600, plan);
         m.lit_ms = v[0].median_ms;
         m.constant_ms = v[1].median_ms;
-        m.ratio3 = m.lit_ms / m.constant_ms;
+        m.ratio3 = pairedRatio(v[0], v[1]);
+
+        // Not a target: what skipping back faces saves (face_culling.h), on the grid's 4-light scene.
+        for (int i = 0; i < 2; ++i) {
+            GridConfig c;
+            c.lights = 4;
+            c.shading = i == 0 ? ShadingModel::Phong : ShadingModel::Gouraud;
+            c.sphere_detail = i == 0 ? 32 : 128;
+            const Scene sphere = gridScene(c);
+            RenderOptions two_sided = specialised();
+            two_sided.cull_back_faces = false;
+            const auto w = timeInterleaved(renderer, {{sphere, specialised()}, {sphere, two_sided}}, width, height, plan);
+            m.faces_culled_ms[i] = w[0].median_ms;
+            m.faces_drawn_ms[i] = w[1].median_ms;
+            m.faces_ratio[i] = pairedRatio(w[1], w[0]);
+        }
     }
     {
         // 4. A fresh renderer, so every key below is new to its program cache. The key differs per run
@@ -176,8 +196,8 @@ Measured measureOnce(int width, int height, int run) {
 void printRun(const Measured& m, int run, int width, int height) {
     std::printf("run %d\n", run + 1);
     std::printf("  1. %dx%d, Phong shading, 1 point light, A = 1, k_s = 0: generic %.3f ms, specialised %.3f ms"
-                " -> %.2fx\n",
-                width, height, m.generic_ms, m.specialised_ms, m.ratio1);
+                " -> %.2fx (constant-colour floor %.3f ms)\n",
+                width, height, m.generic_ms, m.specialised_ms, m.ratio1, m.floor1_ms);
     std::printf("  2. %dx%d, 64 point lights (%d drawn, %d culled): %.3f ms; only the 4 near ones: %.3f ms -> %.3fx\n",
                 width, height, m.many_drawn, m.many_culled, m.many_ms, m.four_ms, m.ratio2);
     std::printf("  3. 800x600, Phong shading, 1 attenuated Blinn-Phong light: %.3f ms; constant colour: %.3f ms"
@@ -191,6 +211,10 @@ void printRun(const Measured& m, int run, int width, int height) {
                 m.first_frame_ms, m.compile_ms, m.steady_ms, m.hit_frames, static_cast<unsigned long long>(m.hit_compiles),
                 m.first_draw_cold_ms, m.precompiled, m.precompile_call_ms, m.first_after_precompile_ms,
                 m.first_draw_after_precompile_ms, m.steady_draw_ms);
+    std::printf("     (not a target) back faces culled vs drawn, 4 lights: Phong 32x64 %.3f vs %.3f ms (%.2fx), "
+                "Gouraud 128x256 %.3f vs %.3f ms (%.2fx)\n",
+                m.faces_culled_ms[0], m.faces_drawn_ms[0], m.faces_ratio[0], m.faces_culled_ms[1], m.faces_drawn_ms[1],
+                m.faces_ratio[1]);
     std::fflush(stdout);
 }
 
@@ -199,7 +223,9 @@ struct Range {
 };
 Range rangeOf(std::vector<double> v) {
     std::sort(v.begin(), v.end());
-    return {v.front(), v[v.size() / 2], v.back()};
+    const std::size_t n = v.size();
+    const double median = n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+    return {v.front(), median, v.back()};
 }
 
 }  // namespace
@@ -208,7 +234,8 @@ int runTargets(int width, int height, int repeats) {
     auto context = OsMesaContext::create();
     const char* cache = std::getenv("MESA_SHADER_CACHE_DISABLE");
     std::printf("shadelab-bench targets (%dx%d; target 3 at 800x600) on %s\n%s; Mesa shader disk cache %s\n"
-                "Each ratio: medians of >= 40 frames per contender, the two timed frame by frame in turn.\n\n",
+                "Each ratio: the two contenders are timed frame by frame in turn (>= 40 frames and 1 s each); the\n"
+                "ratio is the median over those rounds of (frame of A / next frame of B); the ms are medians.\n\n",
                 width, height, Renderer::glRendererString().c_str(), llvmpipeThreadsNote().c_str(),
                 cache ? (std::string("MESA_SHADER_CACHE_DISABLE=") + cache).c_str() : "as configured (enabled by default)");
     std::vector<Measured> runs;

@@ -134,7 +134,7 @@ bool isPfmSpace(unsigned char c) { return c == ' ' || c == '\t' || c == '\n' || 
 
 }  // namespace
 
-void writePng(const Image& image, const std::filesystem::path& path, bool srgb) {
+void writePng(const Image& image, const std::filesystem::path& path, bool srgb, PngAlpha alpha) {
     requireWellFormed(image, path);
     std::vector<unsigned char> rgba(image.pixels.size() * 4);
     for (std::size_t i = 0; i < image.pixels.size(); ++i) {
@@ -142,7 +142,8 @@ void writePng(const Image& image, const std::filesystem::path& path, bool srgb) 
         rgba[4 * i + 0] = toByte(p.r, srgb);
         rgba[4 * i + 1] = toByte(p.g, srgb);
         rgba[4 * i + 2] = toByte(p.b, srgb);
-        rgba[4 * i + 3] = toByte(p.a, false);  // alpha is coverage, never sRGB-encoded
+        // Alpha is coverage, never sRGB-encoded.
+        rgba[4 * i + 3] = alpha == PngAlpha::Keep ? toByte(p.a, false) : static_cast<unsigned char>(255);
     }
     std::vector<unsigned char> png;
     // Row 0 is the top in both Image and PNG, so no flip is needed.

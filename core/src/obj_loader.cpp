@@ -78,7 +78,8 @@ NumberStatus parseNumber(std::string_view token, double& value) {
     const auto [end, ec] = std::from_chars(first, last, value);
     if (ec == std::errc::result_out_of_range) return NumberStatus::NotFinite;
     if (ec != std::errc() || end != last) return NumberStatus::NotANumber;
-    return std::isfinite(value) ? NumberStatus::Ok : NumberStatus::NotFinite;
+    // tinyobjloader and the GPU hold coordinates as float: past float's range (1e39) they become inf.
+    return std::abs(value) <= std::numeric_limits<float>::max() ? NumberStatus::Ok : NumberStatus::NotFinite;
 }
 
 std::string quoted(std::string_view text) {

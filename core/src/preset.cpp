@@ -331,6 +331,8 @@ constexpr std::initializer_list<SpecularApprox> kSpecularApproxes{
     SpecularApprox::Pow, SpecularApprox::Schlick, SpecularApprox::SphericalGaussian};
 constexpr std::initializer_list<LightType> kLightTypes{LightType::Directional, LightType::Point,
                                                       LightType::Spot};
+constexpr std::initializer_list<Convention> kConventions{Convention::Lecture, Convention::OpenGL,
+                                                        Convention::LearnOpenGL};
 constexpr std::initializer_list<MeshShape> kMeshShapes{MeshShape::Sphere, MeshShape::Icosphere,
                                                       MeshShape::Cube,   MeshShape::Torus,
                                                       MeshShape::Plane,  MeshShape::Obj};
@@ -379,6 +381,8 @@ Light readLight(const Json& value, const std::string& path, ReadContext& context
         light.direction = readDirection(*v, object.pathOf("direction"));
     }
     optionalColour(object, "color", light.color);
+    // Read under every convention (only "opengl" uses it), so switching the convention keeps it.
+    optionalColour(object, "ambient", light.ambient);
     if (const Json* v = object.find("attenuation")) light.attenuation = readAttenuation(*v, object.pathOf("attenuation"));
 
     if (const Json* v = object.find("cutoff_deg")) {
@@ -540,6 +544,10 @@ void readOptions(const Json& value, const std::string& path, ReadContext& contex
         optionalBool(terms, "specular", options.terms.specular);
         terms.warnAboutUnknownKeys();
     }
+    if (const Json* v = object.find("convention")) {
+        options.convention = readEnum(*v, object.pathOf("convention"), kConventions);
+    }
+    optionalBool(object, "local_viewer", options.local_viewer);
     object.warnAboutUnknownKeys();
 }
 
@@ -689,7 +697,9 @@ LoadedPreset parseWith(const std::string& json_text, ReadContext context, const 
 
 Json vec3Json(const Vec3& v) { return Json::array({v.x, v.y, v.z}); }
 
-Json lightJson(const Light& light) {
+// `convention` decides whether the per-light ambient is written at its default (0): only the "opengl"
+// convention uses it, so other presets stay tidy unless a light carries a non-zero value.
+Json lightJson(const Light& light, Convention convention) {
     const Light defaults;
     const bool positional = light.type != LightType::Directional;
     const bool directed = light.type != LightType::Point;
@@ -701,6 +711,7 @@ Json lightJson(const Light& light) {
     if (positional || light.position != defaults.position) j["position"] = vec3Json(light.position);
     if (directed || light.direction != defaults.direction) j["direction"] = vec3Json(light.direction);
     j["color"] = vec3Json(light.color);
+    if (convention == Convention::OpenGL || light.ambient != defaults.ambient) j["ambient"] = vec3Json(light.ambient);
     if (positional || light.attenuation != defaults.attenuation) {
         j["attenuation"] = Json::array({light.attenuation.constant, light.attenuation.linear, light.attenuation.quadratic});
     }
@@ -722,7 +733,7 @@ Json sceneJson(const Scene& scene) {
                      {"shininess", scene.material.shininess}};
     j["ambient_light"] = vec3Json(scene.ambient_light);
     j["lights"] = Json::array();
-    for (const Light& light : scene.lights) j["lights"].push_back(lightJson(light));
+    for (const Light& light : scene.lights) j["lights"].push_back(lightJson(light, scene.options.convention));
 
     Json mesh = Json::object();
     if (scene.mesh.shape == MeshShape::Obj) {
@@ -747,7 +758,9 @@ Json sceneJson(const Scene& scene) {
                     {"terms",
                      {{"ambient", scene.options.terms.ambient},
                       {"diffuse", scene.options.terms.diffuse},
-                      {"specular", scene.options.terms.specular}}}};
+                      {"specular", scene.options.terms.specular}}},
+                    {"convention", toString(scene.options.convention)},
+                    {"local_viewer", scene.options.local_viewer}};
     j["output"] = {{"srgb", scene.srgb_output}};
     return j;
 }

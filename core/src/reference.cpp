@@ -3,7 +3,9 @@
 // Written from the lecture's equations (lecture 05, "Phong Model" and "Complete Blinn-Phong Model"),
 // not from the shaders, so that a shader bug cannot hide in both. Every guard below exists because
 // the plain formula would produce 0/0, x/0 or inf*0 for some input; docs/accuracy.md lists each case
-// with what the reference returns and what the shaders must do.
+// with what the reference returns and what the shaders must do. The conventions switch
+// (docs/conventions.md) changes the gates, the spot cone, the view vector and the per-light ambient
+// term; each difference is one branch on scene.options.convention below.
 #include "shadelab/reference.h"
 
 #include <glm/geometric.hpp>
@@ -46,12 +48,29 @@ struct Surface {
     Direction v;
 };
 
-Surface surfaceAt(const Vec3& position, const Vec3& normal, const Vec3& eye) {
-    return {position, directionOf(normal), directionOf(eye - position)};
+bool nonLocalViewer(const Scene& scene) {
+    return scene.options.convention == Convention::OpenGL && !scene.options.local_viewer;
 }
 
-// Everything one light does at one surface point. The colour terms are zero whenever
-// `contributes` ends up false.
+Surface surfaceAt(const Scene& scene, const Vec3& position, const Vec3& normal, const Vec3& eye) {
+    // GL without GL_LIGHT_MODEL_LOCAL_VIEWER uses the eye-space constant (0,0,1): the direction from
+    // the target back to the eye in world space, the same at every point.
+    const Vec3 toward_viewer = nonLocalViewer(scene) ? scene.camera.eye - scene.camera.target : eye - position;
+    return {position, directionOf(normal), directionOf(toward_viewer)};
+}
+
+// Whether the convention lets a specular lobe through at this point (before the lobe is evaluated).
+bool specularPasses(Convention convention, double n_dot_l, double n_dot_v) {
+    switch (convention) {
+        case Convention::Lecture: return n_dot_l > 0.0 && n_dot_v > 0.0;
+        case Convention::OpenGL: return n_dot_l > 0.0;  // f_i of GL 2.1 (2.14.1); GL has no n.v gate
+        case Convention::LearnOpenGL: return true;      // pow(max(x, 0), s) with no gate at all
+    }
+    return false;
+}
+
+// Everything one light does at one surface point. The diffuse and specular terms are zero whenever
+// `contributes` ends up false; the OpenGL per-light ambient term survives a missing normal.
 LightTerms evaluateLight(const Scene& scene, const Light& light, const Surface& surface) {
     LightTerms t;
     if (!light.enabled) return t;
@@ -76,11 +95,19 @@ LightTerms evaluateLight(const Scene& scene, const Light& light, const Surface& 
         }
         t.attenuation = attenuation;
         if (light.type == LightType::Spot) {
-            t.spot = spotFactor(light, -t.l);
+            t.spot = spotFactor(light, -t.l, scene.options.convention);
             if (!(t.spot > 0.0)) return t;  // outside the cone (or an invalid spot light)
         }
     }
-    // Without a normal there is no n.l: the point is lit by the ambient term only.
+    const Terms& terms = scene.options.terms;
+    // I_p / A(d_p) * spot_p, the light arriving at the point.
+    const double reach = t.spot / t.attenuation;
+    if (scene.options.convention == Convention::OpenGL && terms.ambient) {
+        // a_cm * a_cli, attenuated and spotted like the other terms of the light (GL 2.1, 2.14.1).
+        t.ambient = light.ambient * reach * scene.material.ambient;
+        if (!isFinite(t.ambient)) t.ambient = Vec3{0.0};
+    }
+    // Without a normal there is no n.l: the point is lit by the ambient terms only.
     if (!surface.n.defined) return t;
 
     const Vec3& n = surface.n.unit;
@@ -91,16 +118,16 @@ LightTerms evaluateLight(const Scene& scene, const Light& light, const Surface& 
     if (surface.v.defined) {
         const Vec3& v = surface.v.unit;
         t.r_dot_v = glm::dot(t.r, v);
-        // l = -v leaves h undefined; the gates below reject that case anyway (n.l > 0 and n.v > 0
-        // give n.(l+v) > 0, so |l+v| > 0), h stays 0 only for the probe's display.
+        // l = -v leaves h undefined. The lecture's gates reject that case anyway (n.l > 0 and n.v > 0
+        // give n.(l+v) > 0, so |l+v| > 0); OpenGL and LearnOpenGL have no n.v gate, so there the
+        // Blinn-Phong lobe is defined as 0 (normalize(0) would be NaN in GLSL).
         const Direction half = directionOf(t.l + v);
         if (half.defined) {
             t.h = half.unit;
             t.n_dot_h = glm::dot(n, t.h);
         }
-        const bool lit = t.n_dot_l > 0.0;
-        const bool seen = glm::dot(n, v) > 0.0;
-        if (lit && seen) {
+        const bool lobe_defined = scene.model == LightingModel::Phong || half.defined;
+        if (lobe_defined && specularPasses(scene.options.convention, t.n_dot_l, glm::dot(n, v))) {
             const double base = scene.model == LightingModel::Phong ? t.r_dot_v : t.n_dot_h;
             specular_factor = specularPower(scene.options.specular_approx, base, scene.material.shininess);
             if (scene.options.energy_normalized)
@@ -109,9 +136,7 @@ LightTerms evaluateLight(const Scene& scene, const Light& light, const Surface& 
     }
     t.specular_factor = specular_factor;
 
-    // I_p / A(d_p) * spot_p, the light arriving at the point.
-    const Vec3 arriving = light.color * (t.spot / t.attenuation);
-    const Terms& terms = scene.options.terms;
+    const Vec3 arriving = light.color * reach;
     t.diffuse = terms.diffuse ? arriving * scene.material.diffuse * std::max(t.n_dot_l, 0.0) : Vec3{0.0};
     t.specular = terms.specular ? arriving * scene.material.specular * specular_factor : Vec3{0.0};
     // Non-finite intensities or materials (an invalid scene) or an overflowing product: drop the light
@@ -119,6 +144,7 @@ LightTerms evaluateLight(const Scene& scene, const Light& light, const Surface& 
     if (!isFinite(t.diffuse) || !isFinite(t.specular)) {
         t.diffuse = Vec3{0.0};
         t.specular = Vec3{0.0};
+        t.ambient = Vec3{0.0};
         return t;
     }
     t.contributes = true;
@@ -158,7 +184,7 @@ double energyNormalization(LightingModel model, double shininess) {
     return (shininess + 8.0) / (8.0 * std::numbers::pi);
 }
 
-double spotFactor(const Light& light, const Vec3& to_point_unit) {
+double spotFactor(const Light& light, const Vec3& to_point_unit, Convention convention) {
     if (light.type != LightType::Spot) return 1.0;
     const Direction axis = directionOf(light.direction);
     const Direction to_point = directionOf(to_point_unit);
@@ -172,7 +198,19 @@ double spotFactor(const Light& light, const Vec3& to_point_unit) {
     // Compare cosines, not angles: acos is ill-conditioned near the axis and undefined past |x| > 1.
     const double cos_angle = glm::dot(to_point.unit, axis.unit);
     const double cos_cutoff = std::cos(radians(light.cutoff_deg));
+
+    if (convention == Convention::LearnOpenGL) {
+        // intensity = clamp((theta - outerCutOff) / epsilon, 0, 1), theta = cos_angle, no exponent.
+        const double cos_inner = std::cos(radians(light.cutoff_deg - light.soft_edge_deg));
+        const double width = cos_inner - cos_cutoff;
+        if (width > kMinSpotConeWidth) return std::clamp((cos_angle - cos_cutoff) / width, 0.0, 1.0);
+        // The ramp's limit as the edge narrows: 0 at and outside the outer cone, 1 inside it.
+        return cos_angle > cos_cutoff ? 1.0 : 0.0;
+    }
+
     if (!(cos_angle >= cos_cutoff)) return 0.0;  // classic OpenGL: outside the cone
+    // GL's spot has no soft edge: (max(-l.s, 0))^exponent inside the cutoff.
+    if (convention == Convention::OpenGL) return powNonNegative(std::max(cos_angle, 0.0), light.exponent);
 
     double factor = powNonNegative(std::max(cos_angle, 0.0), light.exponent);
     if (light.soft_edge_deg > 0.0) {
@@ -187,15 +225,21 @@ double spotFactor(const Light& light, const Vec3& to_point_unit) {
     return factor;
 }
 
+Vec3 viewVector(const Scene& scene, const Vec3& position, const Vec3& eye) {
+    return surfaceAt(scene, position, Vec3{0.0}, eye).v.unit;
+}
+
 ShadeResult shadeReference(const Scene& scene, const Vec3& position, const Vec3& normal, const Vec3& eye) {
-    const Surface surface = surfaceAt(position, normal, eye);
+    const Surface surface = surfaceAt(scene, position, normal, eye);
     ShadeResult result;
     result.n = surface.n.unit;
     result.v = surface.v.unit;
-    result.ambient = ambientTerm(scene);
+    result.global_ambient = ambientTerm(scene);
+    result.ambient = result.global_ambient;
     result.lights.reserve(scene.lights.size());
     for (const Light& light : scene.lights) {
         result.lights.push_back(evaluateLight(scene, light, surface));
+        result.ambient += result.lights.back().ambient;
         result.diffuse += result.lights.back().diffuse;
         result.specular += result.lights.back().specular;
     }
@@ -205,15 +249,17 @@ ShadeResult shadeReference(const Scene& scene, const Vec3& position, const Vec3&
 
 Vec3 shadeColor(const Scene& scene, const Vec3& position, const Vec3& normal, const Vec3& eye) {
     // The same operations in the same order as shadeReference, so the two agree bit for bit.
-    const Surface surface = surfaceAt(position, normal, eye);
+    const Surface surface = surfaceAt(scene, position, normal, eye);
+    Vec3 ambient = ambientTerm(scene);
     Vec3 diffuse{0.0};
     Vec3 specular{0.0};
     for (const Light& light : scene.lights) {
         const LightTerms terms = evaluateLight(scene, light, surface);
+        ambient += terms.ambient;
         diffuse += terms.diffuse;
         specular += terms.specular;
     }
-    return ambientTerm(scene) + diffuse + specular;
+    return ambient + diffuse + specular;
 }
 
 }  // namespace shadelab

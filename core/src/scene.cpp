@@ -47,6 +47,9 @@ constexpr NameTable<MeshShape, 6> kShapeNames{{{MeshShape::Sphere, "sphere"},
                                                {MeshShape::Torus, "torus"},
                                                {MeshShape::Plane, "plane"},
                                                {MeshShape::Obj, "obj"}}};
+constexpr NameTable<Convention, 3> kConventionNames{{{Convention::Lecture, "lecture"},
+                                                    {Convention::OpenGL, "opengl"},
+                                                    {Convention::LearnOpenGL, "learnopengl"}}};
 
 template <typename Enum, std::size_t N>
 const char* nameOf(const NameTable<Enum, N>& table, Enum value) {
@@ -70,10 +73,12 @@ const char* toString(LightingModel v) { return nameOf(kModelNames, v); }
 const char* toString(SpecularApprox v) { return nameOf(kApproxNames, v); }
 const char* toString(LightType v) { return nameOf(kLightNames, v); }
 const char* toString(MeshShape v) { return nameOf(kShapeNames, v); }
+const char* toString(Convention v) { return nameOf(kConventionNames, v); }
 bool parse(const std::string& n, ShadingModel& out) { return valueOf(kShadingNames, n, out); }
 bool parse(const std::string& n, LightingModel& out) { return valueOf(kModelNames, n, out); }
 bool parse(const std::string& n, SpecularApprox& out) { return valueOf(kApproxNames, n, out); }
 bool parse(const std::string& n, LightType& out) { return valueOf(kLightNames, n, out); }
 bool parse(const std::string& n, MeshShape& out) { return valueOf(kShapeNames, n, out); }
+bool parse(const std::string& n, Convention& out) { return valueOf(kConventionNames, n, out); }
 
 }  // namespace shadelab

@@ -18,7 +18,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                                                                    "/nonexistent-fuzz-dir", "fuzz");
         if (!(again.scene == loaded.scene)) std::abort();
     } catch (const shadelab::PresetError& e) {
-        if (std::string(e.what()).empty()) std::abort();
+        // "<source>: <field path>: <what is wrong>" (preset.h): never empty, always saying where.
+        const std::string message = e.what();
+        if (message.rfind("fuzz: ", 0) != 0 || message.size() <= 6) std::abort();
     }
     return 0;
 }

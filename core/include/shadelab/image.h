@@ -31,10 +31,19 @@ public:
 // the bytes go to a temporary file in the same folder, which is then renamed over `path`, so a failed
 // write leaves an existing file untouched.
 
+// What writePng does with the alpha channel. Renders carry coverage in alpha (0 for background
+// pixels, see Renderer::renderImage), which would make a picture's background transparent, so PNGs are
+// opaque unless the caller asks to keep alpha.
+enum class PngAlpha {
+    Opaque,  // every pixel gets alpha 255; RGB as below (a background keeps its colour)
+    Keep,    // alpha is written like a colour channel (clamped, rounded, never sRGB-encoded)
+};
+
 // 8-bit RGBA PNG; values are clamped to [0,1] (NaN is written as 0) and rounded to the nearest of
 // the 256 levels. `srgb` applies the exact piecewise sRGB curve to RGB first (alpha stays linear);
 // otherwise the linear value is written as is (0.5 -> 128; with srgb 0.5 -> 188).
-void writePng(const Image& image, const std::filesystem::path& path, bool srgb = false);
+void writePng(const Image& image, const std::filesystem::path& path, bool srgb = false,
+              PngAlpha alpha = PngAlpha::Opaque);
 // RGB float PFM (alpha dropped), bottom row first as the format requires.
 void writePfm(const Image& image, const std::filesystem::path& path);
 // Reads "PF" (RGB) or "Pf" (grey) in either byte order; alpha is set to 1.

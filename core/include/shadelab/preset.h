@@ -47,7 +47,8 @@ LoadedPreset loadPreset(const std::filesystem::path& path);
 // Serialises every field (defaults included) as schema version 1, pretty-printed, keys in schema order.
 // Fields a light's type does not use (e.g. a point light's cutoff_deg), a built-in shape's obj_path and
 // an OBJ mesh's detail are written only when they differ from their defaults, so files stay tidy and
-// the explorer can still switch a light or mesh back without losing values. Throws PresetError when a
+// the explorer can still switch a light or mesh back without losing values. Likewise a light's
+// "ambient" (used by the "opengl" convention only) is written under that convention or when non-zero. Throws PresetError when a
 // string is not valid UTF-8 (JSON cannot hold it).
 std::string presetToJson(const Scene& scene);
 // Atomic save (see the contract above). `path` may be a symlink: its target is replaced.

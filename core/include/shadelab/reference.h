@@ -1,7 +1,7 @@
 // reference.h — the double-precision CPU evaluator of the lecture's lighting formulas.
 //
 // This is what "accurate" is measured against. It is written from the formulas, independently of the
-// shaders:
+// shaders. Under the default convention (Convention::Lecture):
 //
 //   colour = I_a k_a + sum_p (I_p / A(d_p)) * spot_p * (k_d max(n.l, 0) + k_s spec_p)
 //   Phong:       spec = (max(r.v, 0))^alpha,  r = 2(l.n)n - l
@@ -13,20 +13,37 @@
 //   LightTerms; the intermediate values (dots, spot, specular_factor) are still filled in.
 //   The specular base x (r.v or n.h) is taken as max(x, 0) and clamped to at most 1 before x^s.
 //
+// scene.options.convention changes exactly these parts (docs/conventions.md has the full definitions):
+//   * OpenGL (GL 2.1 section 2.14.1): each light adds a per-light ambient term k_a * ambient_p, divided
+//     by A(d_p) and multiplied by spot_p like the others (and zeroed by the ambient term toggle);
+//     spec is gated by n.l > 0 only (f_i; no n.v gate); spot_p = (max(-l.s, 0))^exponent inside the
+//     cutoff, 0 outside, soft_edge_deg ignored; with options.local_viewer false, v is the constant
+//     unit vector normalize(camera.eye - camera.target) instead of normalize(eye - point), for h and
+//     r.v alike (the `eye` argument is then unused).
+//   * LearnOpenGL: spec = pow(max(x, 0), s) with no gate at all (highlights on the unlit side are
+//     kept); spot_p = clamp((cos - cos_outer) / (cos_inner - cos_outer), 0, 1), outer = cutoff_deg,
+//     inner = cutoff_deg - soft_edge_deg, no exponent; when cos_inner - cos_outer <= kMinSpotConeWidth
+//     (soft_edge_deg = 0 included) the cone has a hard edge: 1 where cos > cos_outer, else 0.
+//   Light::ambient is ignored outside OpenGL, options.local_viewer outside OpenGL.
+//
 // All vectors are in one common space (the renderer uses world space). Every degenerate input has a
 // defined, finite result; docs/accuracy.md lists each one. In short:
-//   * zero-length (or non-finite) normal        -> the point gets ambient only (no direction defined)
+//   * zero-length (or non-finite) normal        -> the point gets ambient only (no direction defined);
+//                                                   under OpenGL the per-light ambient terms included
 //   * light at the surface point (d = 0)         -> l undefined: that light contributes nothing
-//   * l = -v (half vector undefined)             -> cannot pass the n.l > 0 and n.v > 0 gates; spec = 0
-//   * eye at the surface point (v undefined)     -> spec = 0, diffuse kept
-//   * pow(0, 0) with shininess 0                 -> defined as 1 for x >= 0 (x^0 = 1), still gated by
-//                                                   n.l > 0 and n.v > 0
+//   * l = -v (half vector undefined)             -> Lecture: cannot pass the n.l > 0 and n.v > 0 gates.
+//                                                   OpenGL, LearnOpenGL (no n.v gate): Blinn-Phong spec
+//                                                   is defined as 0 there; Phong's r.v stays defined
+//   * eye at the surface point (v undefined)     -> spec = 0, diffuse kept (also the OpenGL non-local
+//                                                   viewer with camera.eye == camera.target)
+//   * pow(0, 0) with shininess 0                 -> defined as 1 for x >= 0 (x^0 = 1), still subject to
+//                                                   the convention's gates
 //   * A(d) <= 0 or non-finite (invalid scene),   -> that light contributes nothing
 //     or 1/A(d) overflowing
 //   * huge distances (1e6) and shininess (1e4)   -> evaluated in double, finite
 //   * invalid light parameters (zero direction, cutoff outside (0, 90], exponent < 0, soft edge outside
 //     [0, cutoff], non-finite values) or a contribution that would not be finite -> that light
-//     contributes nothing; shininess < 0 or non-finite -> no specular lobe
+//     contributes nothing (under every convention); shininess < 0 or non-finite -> no specular lobe
 #pragma once
 
 #include "shadelab/scene.h"
@@ -50,23 +67,29 @@ struct LightTerms {
     double attenuation = 1.0;   // A(d_p) (1 for directional lights)
     double spot = 1.0;          // spot factor in [0,1] (1 for non-spot lights)
     double specular_factor = 0.0;  // spec_p after the n.l gate and normalisation
+    Vec3 ambient{0.0};          // OpenGL only: ambient_p/A * spot * k_a (0 under the other
+                                // conventions). Needs no normal, so it is kept where the normal is
+                                // undefined (contributes is false there)
     Vec3 diffuse{0.0};          // I_p/A * spot * k_d max(n.l,0)
     Vec3 specular{0.0};         // I_p/A * spot * k_s spec_p
 };
 
 struct ShadeResult {
-    Vec3 ambient{0.0};   // I_a k_a (zero when the ambient term is off)
+    Vec3 ambient{0.0};   // every ambient term: I_a k_a plus, under OpenGL, the sum of the per-light
+                         // ambient terms (zero when the ambient term is off)
+    Vec3 global_ambient{0.0};  // I_a k_a alone (equal to `ambient` outside the OpenGL convention)
     Vec3 diffuse{0.0};   // sum of the per-light diffuse terms
     Vec3 specular{0.0};  // sum of the per-light specular terms
     Vec3 color{0.0};     // ambient + diffuse + specular, unclamped
     Vec3 n{0.0};         // the unit normal actually used
-    Vec3 v{0.0};         // unit vector from the point to the eye
+    Vec3 v{0.0};         // the unit view vector used: toward the eye, or the OpenGL non-local constant
     std::vector<LightTerms> lights;  // one entry per scene light, same order as scene.lights
 };
 
 // Lights the surface point `position` with (not necessarily unit) normal `normal`, seen from `eye`.
 // Uses scene.material, scene.ambient_light, scene.lights, scene.model and scene.options; ignores the
-// mesh, transform, camera and shading model. Disabled lights contribute nothing.
+// mesh, transform and shading model, and the camera too except for the OpenGL convention's non-local
+// viewer (v = normalize(camera.eye - camera.target)). Disabled lights contribute nothing.
 ShadeResult shadeReference(const Scene& scene, const Vec3& position, const Vec3& normal, const Vec3& eye);
 
 // Only the colour (no per-light breakdown, no allocation) — for the stress suite and benchmarks.
@@ -81,8 +104,18 @@ double energyNormalization(LightingModel model, double shininess);
 // A(d) = a + b d + c d^2.
 double attenuationAt(const Attenuation& a, double d);
 
-// Spot factor for a unit vector `to_point` from the light to the point (classic exponent, hard cutoff,
-// optional soft edge). Returns 0 outside the cone; 1 for non-spot lights.
-double spotFactor(const Light& light, const Vec3& to_point_unit);
+// Below this width in cosine (cos_inner - cos_outer) the LearnOpenGL cone is a hard edge: the ramp's
+// division would be ill-conditioned in float (float resolves cosines near 1 to about 6e-8), and the
+// shaders make the same choice from the same double-precision decision made at upload.
+inline constexpr double kMinSpotConeWidth = 1e-6;
+
+// Spot factor for a unit vector `to_point` from the light to the point, as `convention` defines it
+// (see above). Lecture: classic exponent, hard cutoff, optional soft edge. Returns 0 outside the cone
+// and for an invalid spot light; 1 for non-spot lights.
+double spotFactor(const Light& light, const Vec3& to_point_unit, Convention convention = Convention::Lecture);
+
+// The unit view vector at `position` under scene.options (see shadeReference); {0,0,0} where it is
+// undefined (eye at the point, or eye == target for the OpenGL non-local viewer).
+Vec3 viewVector(const Scene& scene, const Vec3& position, const Vec3& eye);
 
 }  // namespace shadelab

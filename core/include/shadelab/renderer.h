@@ -8,7 +8,8 @@
 //    it needs and restores what an ImGui backend relies on (program, VAO, viewport, scissor, depth test).
 //  * Programs are compiled the first time their variant key is needed and cached; a cache hit never
 //    recompiles. Meshes are rebuilt only when scene.mesh changes; uniforms are uploaded only when the
-//    scene's lighting values change.
+//    scene's lighting values change. precompile() builds the programs the explorer is likely to need
+//    next, so an edit does not stall on a compile (docs/performance.md).
 //  * A shader that fails to compile (hot reload, see reloadShadersFromDisk) throws nothing from draw():
 //    the last good program keeps drawing and lastShaderError() holds the message.
 #pragma once
@@ -38,11 +39,14 @@ struct DrawStats {
     std::uint64_t uniform_uploads = 0;
     int lights_drawn = 0;            // lights in the key after culling
     int lights_culled = 0;
+    bool back_faces_culled = false;  // the last surface draw skipped back faces (RenderOptions::cull_back_faces)
+    bool depth_test_skipped = false; // ... and, offscreen, the depth buffer (a convex mesh: see cull_back_faces)
 };
 
 // Per-pixel debug outputs, all linear float, top row first (as Image).
 struct DebugImages {
-    Image color;      // shaded colour before any clamp (alpha 1; background pixels hold the background)
+    Image color;      // shaded colour before any clamp; alpha 1 where covered, 0 for background (whose
+                      // RGB holds scene.background), as renderImage
     // World-space position (xyz); alpha = 1 where covered, 0 for background. The GPU lights in
     // camera-relative space, so this is its float camera-relative position plus the eye, added in
     // double on the CPU and rounded to float once.
@@ -68,7 +72,26 @@ struct VertexLighting {
 struct RenderOptions {
     bool specialize = true;   // false: use the generic program (all features, uniform loops)
     bool cull_lights = true;  // leave out lights that cannot reach the object (issue 4)
+    // Skip back faces (GL_CULL_FACE) where that cannot change a pixel: a closed, outward-oriented mesh
+    // (sphere, icosphere, cube, torus, a closed OBJ) with the eye and the near plane outside its
+    // bounding sphere. Planes, open meshes and views from inside stay two-sided. Flat and Gouraud then
+    // light one side per vertex instead of two. For a convex mesh (sphere, icosphere, cube) the
+    // offscreen renders (renderImage, renderOffscreen, renderDebug) also skip the depth buffer: front
+    // faces of a convex surface never overlap. draw() keeps it (the light markers are depth-tested).
+    bool cull_back_faces = true;
     bool draw_light_markers = false;  // draw() only: a small disc at each enabled point/spot light
+    // Benchmark floor: every covered pixel gets the constant colour k_d (material.diffuse) instead of
+    // its lighting. Everything else is the scene's lit program: the same mesh, vertex stage (flat and
+    // Gouraud still light their vertices), varyings, rasterisation, depth test and target; only the
+    // fragment's lighting is skipped. What drawing those pixels costs at all (issue 4, target 3).
+    bool constant_color = false;
+};
+
+// What precompile() did.
+struct PrecompileStats {
+    int compiled = 0;   // programs built by this call
+    int remaining = 0;  // neighbouring programs still not built (call again when idle)
+    double ms = 0.0;    // wall time of the call (compile + link + the warm-up draws)
 };
 
 class Renderer {
@@ -87,12 +110,20 @@ public:
     // an OBJ file. Throws MeshError if the mesh cannot be built (the previous mesh is kept).
     void draw(const Scene& scene, const Viewport& viewport, const std::filesystem::path& resolved_obj = {});
 
-    // Renders offscreen into a float target of the given size and reads it back (top row first).
+    // Renders offscreen into a float target of the given size and reads it back (top row first). The
+    // colour is unclamped linear RGB; alpha is coverage: 1 where the surface covers the pixel, 0 for
+    // background pixels (whose RGB is scene.background). writePng writes opaque PNGs by default.
     Image renderImage(const Scene& scene, int width, int height, const std::filesystem::path& resolved_obj = {});
+    // The same render as renderImage without the read-back, ending with glFinish: the frame is complete
+    // when it returns. For timing (shadelab-bench); the result stays in the renderer's offscreen target.
+    // Throws as renderImage.
+    void renderOffscreen(const Scene& scene, int width, int height, const std::filesystem::path& resolved_obj = {});
     DebugImages renderDebug(const Scene& scene, int width, int height, const std::filesystem::path& resolved_obj = {});
     // renderImage/renderDebug throw std::invalid_argument for a size outside 1..GL_MAX_RENDERBUFFER_SIZE,
-    // more than gl_interface::kMaxLights enabled lights or a negative or non-finite shininess (draw()
-    // throws for the last two as well), MeshError for a bad mesh, and
+    // more than gl_interface::kMaxLights lights to draw (enabled lights that can contribute; with
+    // cull_lights on, only those that can reach the object count, so a scene may hold more far away) or
+    // a negative or non-finite shininess (draw() throws for the last two as well), MeshError for a bad
+    // mesh, and
     // std::runtime_error (with the file:line message) if a program fails to compile. They never draw
     // light markers, so they match the CPU reference.
 
@@ -102,6 +133,19 @@ public:
     // no per-vertex colour).
     std::vector<VertexLighting> captureVertexLighting(const Scene& scene, const std::filesystem::path& resolved_obj = {});
 
+    // Compiles ahead, so that the explorer never stalls on a compile when the user changes one thing:
+    // builds the programs of the keys next to the scene's current key (the other lighting model, the
+    // other shading models, one light more or fewer of each kind, the specular term on/off, attenuation
+    // on/off, and the generic program), at most `max_programs` per call, nearest first, and draws each
+    // once, scissored to nothing (no pixel changes), into the bound draw framebuffer and into
+    // renderImage's target when it exists, so that llvmpipe's JIT, which it runs at a program's first
+    // draw into a framebuffer of a given format, runs now rather than at the first frame.
+    // Call it when idle (e.g. once per frame in which nothing changed); a call that finds everything
+    // built costs a few microseconds. Respects options().specialize and cull_lights like draw(). Never
+    // throws for a program that fails to build (that key is skipped; draw() reports it when it is used);
+    // throws as renderImage for an invalid scene.
+    PrecompileStats precompile(const Scene& scene, int max_programs = 1, const std::filesystem::path& resolved_obj = {});
+
     RenderOptions& options();
     const DrawStats& stats() const;
 
@@ -109,6 +153,10 @@ public:
     // keeps the previous programs if any stage fails; the message is then in lastShaderError().
     bool reloadShadersFromDisk();
     const std::string& lastShaderError() const;
+
+    // Waits until every GL command issued so far on the current context has executed (glFinish): for
+    // timing draw() from outside core/, which makes no GL calls of its own.
+    static void finish();
 
     // GL_RENDERER / GL_VERSION of the current context, for the status line.
     static std::string glRendererString();

@@ -44,6 +44,19 @@ enum class SpecularApprox {
 
 enum class LightType { Directional, Point, Spot };
 
+// Which code base's reading of "the Phong model" is evaluated (issue 6, docs/conventions.md). Real code
+// bases disagree in the details; the reference, the shaders and the explorer all follow this choice.
+enum class Convention {
+    Lecture,      // shadelab's default: spec gated by n.l > 0 and n.v > 0; classic spot (exponent, hard
+                  // cutoff, optional soft edge); no per-light ambient
+    OpenGL,       // classic fixed function (GL 2.1 section 2.14.1): per-light ambient k_a * Light::ambient,
+                  // attenuated and spotted; spec gated by n.l > 0 only; spot (cos)^exponent inside the
+                  // cutoff (soft_edge_deg ignored); Options::local_viewer chooses v
+    LearnOpenGL,  // LearnOpenGL's lighting chapters: no gate on spec at all (highlights may appear on the
+                  // unlit side); spot = clamp((cos - cos_outer)/(cos_inner - cos_outer), 0, 1) with
+                  // outer = cutoff_deg, inner = cutoff_deg - soft_edge_deg, no exponent
+};
+
 struct Material {
     Vec3 ambient{0.2, 0.2, 0.2};   // k_a
     Vec3 diffuse{0.8, 0.8, 0.8};   // k_d
@@ -76,6 +89,9 @@ struct Light {
     double cutoff_deg = 25.0;    // (0, 90]
     double exponent = 0.0;       // >= 0
     double soft_edge_deg = 0.0;  // [0, cutoff_deg]
+    // Per-light ambient intensity a_cli (linear RGB, >= 0), used only by Convention::OpenGL, where the
+    // light adds k_a * ambient / A(d) * spot. The other conventions ignore it.
+    Vec3 ambient{0.0, 0.0, 0.0};
     bool operator==(const Light&) const = default;
 };
 
@@ -122,6 +138,12 @@ struct Options {
     bool energy_normalized = false;  // multiply lobes by (alpha+2)/2pi (Phong) or (beta+8)/8pi (Blinn)
     SpecularApprox specular_approx = SpecularApprox::Pow;
     Terms terms{};
+    Convention convention = Convention::Lecture;  // see the enum and docs/conventions.md
+    // Convention::OpenGL only (GL_LIGHT_MODEL_LOCAL_VIEWER). true: v = normalize(eye - point). false: v
+    // is the constant direction toward the viewer, (0,0,1) in eye space, i.e. in world space
+    // normalize(camera.eye - camera.target), for the half vector and for r.v alike. The other
+    // conventions always use the local viewer.
+    bool local_viewer = true;
     bool operator==(const Options&) const = default;
 };
 
@@ -151,11 +173,13 @@ const char* toString(LightingModel);
 const char* toString(SpecularApprox);
 const char* toString(LightType);
 const char* toString(MeshShape);
+const char* toString(Convention);  // "lecture", "opengl", "learnopengl"
 // Parsers return false (and leave `out` untouched) for an unknown name.
 bool parse(const std::string& name, ShadingModel& out);
 bool parse(const std::string& name, LightingModel& out);
 bool parse(const std::string& name, SpecularApprox& out);
 bool parse(const std::string& name, LightType& out);
 bool parse(const std::string& name, MeshShape& out);
+bool parse(const std::string& name, Convention& out);
 
 }  // namespace shadelab

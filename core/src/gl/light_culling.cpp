@@ -13,6 +13,8 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace shadelab::gl {
 namespace {
@@ -91,23 +93,45 @@ LightCulling selectLights(const Scene& scene, const BoundingSphere& world_sphere
     LightCulling result;
     int contributing = 0;
     for (const Light& light : scene.lights) contributing += lightCanContribute(light) ? 1 : 0;
-    if (contributing > gl_interface::kMaxLights)
+    if (!cull && contributing > gl_interface::kMaxLights)
         throw std::invalid_argument("scene.lights: " + std::to_string(contributing) +
                                     " enabled lights, the renderer draws at most " +
-                                    std::to_string(gl_interface::kMaxLights));
+                                    std::to_string(gl_interface::kMaxLights) +
+                                    " (with light culling on, lights that cannot reach the object do not count)");
+    // Lights are left out smallest bound first while the bounds of all the lights left out add up to
+    // less than kCullThreshold: however many lights a scene holds far away, the image moves by less
+    // than half an 8-bit step (a per-light test alone would let 60 lights of 1/600 each add up to 0.1).
+    std::vector<bool> left_out(scene.lights.size(), false);
+    if (cull) {
+        std::vector<std::pair<double, std::size_t>> bounds;
+        for (std::size_t i = 0; i < scene.lights.size(); ++i)
+            if (lightCanContribute(scene.lights[i]))
+                bounds.emplace_back(maxContribution(scene, scene.lights[i], world_sphere), i);
+        std::sort(bounds.begin(), bounds.end());  // by bound, then by index: deterministic
+        double budget_used = 0.0;
+        for (const auto& [bound, index] : bounds) {
+            if (!(budget_used + bound < kCullThreshold)) break;
+            budget_used += bound;
+            left_out[index] = true;
+            ++result.culled;
+        }
+        result.culled_bound = budget_used;
+    }
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
         const Light& light = scene.lights[i];
-        if (!lightCanContribute(light)) continue;
-        if (cull && maxContribution(scene, light, world_sphere) < kCullThreshold) {
-            ++result.culled;
-            continue;
-        }
+        if (!lightCanContribute(light) || left_out[i]) continue;
         switch (light.type) {
             case LightType::Directional: result.selection.directional.push_back(i); break;
             case LightType::Point: result.selection.point.push_back(i); break;
             case LightType::Spot: result.selection.spot.push_back(i); break;
         }
     }
+    // Culling is conservative, so the lights left are those that may change a pixel: more than the
+    // program's arrays hold cannot be drawn correctly, and dropping any would be a silent error.
+    if (result.selection.total() > gl_interface::kMaxLights)
+        throw std::invalid_argument("scene.lights: " + std::to_string(result.selection.total()) +
+                                    " enabled lights can reach the object, the renderer draws at most " +
+                                    std::to_string(gl_interface::kMaxLights));
     return result;
 }
 

@@ -1,7 +1,10 @@
 // light_culling.h — which lights a program needs to draw (issue 4's CPU light culling).
 //
-// A light is left out of the variant key when its largest possible contribution to any colour
-// channel, anywhere on the object, stays below kCullThreshold (half an 8-bit step). The bound used:
+// Lights are left out of the variant key when their largest possible contributions to any colour
+// channel, anywhere on the object, add up to less than kCullThreshold (half an 8-bit step): each
+// light's bound is below it, and so is their sum, taken smallest first. So the culled image differs
+// from the unculled one by less than 1/510 per channel at every pixel, however many lights are culled.
+// The bound used for one light:
 //
 //   max_c I_c (k_d,c [diffuse on] + k_s,c E [specular on])  /  A(d_min)  *  cone
 //
@@ -34,12 +37,15 @@ double maxContribution(const Scene& scene, const Light& light, const BoundingSph
 
 struct LightCulling {
     LightSelection selection;
-    int culled = 0;  // lights that could contribute but were left out by the bound
+    int culled = 0;            // lights that could contribute but were left out by the bound
+    double culled_bound = 0.0; // the sum of their bounds (< kCullThreshold)
 };
 
-// Splits the contributing lights by kind (scene order). With `cull`, also leaves out the lights whose
-// bound is below kCullThreshold. Throws std::invalid_argument when more than kMaxLights lights can
-// contribute (before culling, so validity never depends on the camera or the mesh).
+// Splits the contributing lights by kind (scene order). With `cull`, also leaves out lights, smallest
+// bound first, while the sum of the bounds left out stays below kCullThreshold. Throws std::invalid_argument when more than kMaxLights lights are left
+// to draw: without `cull`, every contributing light counts; with it, only those that can reach the
+// object, so a scene may hold many lights far away (issue 4's 64-light target). The validity of such a
+// scene then depends on the mesh and transform (never on the camera: the bound ignores the viewer).
 LightCulling selectLights(const Scene& scene, const BoundingSphere& world_sphere, bool cull);
 
 }  // namespace shadelab::gl

@@ -6,6 +6,7 @@
 #include "shadelab/renderer.h"
 
 #include "gl/gl_api.h"
+#include "gl/face_culling.h"
 #include "gl/gl_objects.h"
 #include "gl/light_culling.h"
 #include "gl/program_cache.h"
@@ -16,6 +17,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <optional>
@@ -189,6 +191,7 @@ public:
         glGetIntegerv(GL_SCISSOR_BOX, scissor_.data());
         glGetFloatv(GL_COLOR_CLEAR_VALUE, clear_color_.data());
         glGetIntegerv(GL_FRONT_FACE, &front_face_);
+        glGetIntegerv(GL_CULL_FACE_MODE, &cull_face_mode_);
         glGetBooleanv(GL_DEPTH_WRITEMASK, &depth_mask_);
         scissor_test_ = glIsEnabled(GL_SCISSOR_TEST);
         depth_test_ = glIsEnabled(GL_DEPTH_TEST);
@@ -204,6 +207,7 @@ public:
         glScissor(scissor_[0], scissor_[1], scissor_[2], scissor_[3]);
         glClearColor(clear_color_[0], clear_color_[1], clear_color_[2], clear_color_[3]);
         glFrontFace(static_cast<GLenum>(front_face_));
+        glCullFace(static_cast<GLenum>(cull_face_mode_));
         glDepthMask(depth_mask_);
         set(GL_SCISSOR_TEST, scissor_test_);
         set(GL_DEPTH_TEST, depth_test_);
@@ -216,7 +220,7 @@ public:
 
 private:
     static void set(GLenum capability, GLboolean on) { on ? glEnable(capability) : glDisable(capability); }
-    GLint program_ = 0, vertex_array_ = 0, array_buffer_ = 0, front_face_ = GL_CCW;
+    GLint program_ = 0, vertex_array_ = 0, array_buffer_ = 0, front_face_ = GL_CCW, cull_face_mode_ = GL_BACK;
     std::array<GLint, 4> viewport_{}, scissor_{};
     std::array<GLfloat, 4> clear_color_{};
     GLboolean depth_mask_ = GL_TRUE, scissor_test_ = GL_FALSE, depth_test_ = GL_FALSE, cull_face_ = GL_FALSE,
@@ -260,6 +264,8 @@ struct Renderer::Impl {
     MeshDesc mesh_desc;
     std::filesystem::path mesh_obj;
     BoundingSphere mesh_bounds;
+    bool mesh_closed = false;  // gl::isClosedOutward(*mesh)
+    bool mesh_convex = false;  // a built-in shape that is convex by construction (sphere, icosphere, cube)
     std::optional<GpuMesh> indexed_mesh;
     std::optional<GpuMesh> flat_mesh;
 
@@ -276,6 +282,10 @@ struct Renderer::Impl {
         mesh_desc = desc;
         mesh_obj = obj;
         mesh_bounds = boundingSphere(*mesh);
+        mesh_closed = gl::isClosedOutward(*mesh);
+        // Every vertex of the spheres lies on the unit sphere and the cube's faces are planar: their
+        // surfaces are convex (and stay so under the affine model matrix). OBJ files are not assumed to be.
+        mesh_convex = desc.shape == MeshShape::Sphere || desc.shape == MeshShape::Icosphere || desc.shape == MeshShape::Cube;
         indexed_mesh.reset();
         flat_mesh.reset();
     }
@@ -289,7 +299,8 @@ struct Renderer::Impl {
         return *slot;
     }
 
-    gl::VariantKey keyFor(const Scene& scene, const gl::LightSelection& lights, bool debug, bool capture) const {
+    gl::VariantKey keyFor(const Scene& scene, const gl::LightSelection& lights, bool debug, bool capture,
+                          bool back_faces_culled) const {
         const Terms& terms = scene.options.terms;
         const Material& m = scene.material;
         gl::VariantKey key;
@@ -310,32 +321,81 @@ struct Renderer::Impl {
         key.generic = !options.specialize;
         key.debug_outputs = debug;
         key.capture_vertices = capture;
+        key.constant_color = options.constant_color && !capture;
+        key.one_sided = back_faces_culled;
         return key;
     }
 
-    // Everything up to the draw call: mesh, lights, program, blocks and the per-draw state. Returns the
-    // mesh to draw. Throws ShaderError when the program cannot be built.
-    const GpuMesh& prepare(const Scene& scene, double aspect, const std::filesystem::path& obj, bool debug,
-                           bool capture) {
+    // Checks what the GL side cannot represent, builds the mesh and chooses the lights.
+    gl::LightCulling selectFor(const Scene& scene, const std::filesystem::path& obj) {
         // pow(x, s) is undefined for s < 0 in GLSL (and NaN for a NaN s); the preset loader refuses
         // these, and the renderer does not guess for a scene built in code.
         const double shininess = scene.material.shininess;
         if (!(shininess >= 0.0) || !std::isfinite(shininess))
             throw std::invalid_argument("material.shininess: must be finite and >= 0, got " + std::to_string(shininess));
         ensureMesh(scene.mesh, obj);
-        const gl::LightCulling culling =
-            gl::selectLights(scene, gl::worldBoundingSphere(mesh_bounds, scene.transform), options.cull_lights);
-        const gl::VariantKey key = keyFor(scene, culling.selection, debug, capture);
-        const gl::Program& program = programs.get(key);
-        last_key = key;
+        return gl::selectLights(scene, gl::worldBoundingSphere(mesh_bounds, scene.transform), options.cull_lights);
+    }
 
+    // Uploads the blocks whose bytes changed and binds them; returns how many were uploaded.
+    int updateBlocks(const Scene& scene, double aspect, const gl::LightSelection& lights) {
         int uploads = 0;
-        uploads += frame_block.update(gl::packFrame(scene, aspect, culling.selection)) ? 1 : 0;
+        uploads += frame_block.update(gl::packFrame(scene, aspect, lights)) ? 1 : 0;
         uploads += material_block.update(gl::packMaterial(scene)) ? 1 : 0;
-        uploads += lights_block.update(gl::packLights(scene, culling.selection)) ? 1 : 0;
+        uploads += lights_block.update(gl::packLights(scene, lights)) ? 1 : 0;
         frame_block.bind(gl_interface::kFrameBlockBinding);
         material_block.bind(gl_interface::kMaterialBlockBinding);
         lights_block.bind(gl_interface::kLightsBlockBinding);
+        return uploads;
+    }
+
+    // True when this draw may skip back faces without changing a pixel (face_culling.h).
+    bool cullBackFaces(const Scene& scene, double aspect) const {
+        return options.cull_back_faces && mesh_closed &&
+               gl::backFacesHidden(gl::worldBoundingSphere(mesh_bounds, scene.transform), scene.camera, aspect);
+    }
+
+    // True when an offscreen render (no light markers) needs no depth buffer: with back faces culled,
+    // the front faces of a convex surface never overlap on screen, so each covered pixel is drawn once
+    // and the depth test could only pass. Builds the mesh (throws MeshError as the draw would).
+    bool depthSkippable(const Scene& scene, double aspect, const std::filesystem::path& obj) {
+        ensureMesh(scene.mesh, obj);
+        return mesh_convex && cullBackFaces(scene, aspect);
+    }
+
+    // The per-draw fixed-function state every surface draw uses.
+    static void setSurfaceState(const Scene& scene, bool cull_back_faces, bool depth_test = true) {
+        if (depth_test) {
+            glEnable(GL_DEPTH_TEST);
+            glDepthFunc(GL_LESS);
+            glDepthMask(GL_TRUE);
+        } else {
+            glDisable(GL_DEPTH_TEST);
+            glDepthMask(GL_FALSE);
+        }
+        // Planes and open meshes are seen from both sides (the shaders light back faces); a closed mesh
+        // seen from outside never shows a back face, so llvmpipe need not set them up.
+        if (cull_back_faces) {
+            glEnable(GL_CULL_FACE);
+            glCullFace(GL_BACK);
+        } else {
+            glDisable(GL_CULL_FACE);
+        }
+        glDisable(GL_BLEND);
+        // A mirroring model matrix reverses the winding; keep the outside front-facing.
+        glFrontFace(gl::modelMirrors(scene.transform) ? GL_CW : GL_CCW);
+    }
+
+    // Everything up to the draw call: mesh, lights, program, blocks and the per-draw state. Returns the
+    // mesh to draw. Throws ShaderError when the program cannot be built.
+    const GpuMesh& prepare(const Scene& scene, double aspect, const std::filesystem::path& obj, bool debug,
+                           bool capture, bool depth_test = true) {
+        const gl::LightCulling culling = selectFor(scene, obj);
+        const bool cull_faces = cullBackFaces(scene, aspect) && !capture;
+        const gl::VariantKey key = keyFor(scene, culling.selection, debug, capture, cull_faces);
+        const gl::Program& program = programs.get(key);
+        last_key = key;
+        const int uploads = updateBlocks(scene, aspect, culling.selection);
 
         stats.variant = key.describe();
         stats.programs_compiled = programs.stats().compiles;
@@ -344,16 +404,79 @@ struct Renderer::Impl {
         stats.uniform_uploads += static_cast<std::uint64_t>(uploads);
         stats.lights_drawn = culling.selection.total();
         stats.lights_culled = culling.culled;
+        stats.back_faces_culled = cull_faces;
+        stats.depth_test_skipped = !depth_test;
 
         glUseProgram(program.id());
-        glEnable(GL_DEPTH_TEST);
-        glDepthFunc(GL_LESS);
-        glDepthMask(GL_TRUE);
-        glDisable(GL_CULL_FACE);  // planes are seen from both sides; the shaders light back faces
-        glDisable(GL_BLEND);
-        // A mirroring model matrix reverses the winding; keep the outside front-facing.
-        glFrontFace(gl::modelMirrors(scene.transform) ? GL_CW : GL_CCW);
+        setSurfaceState(scene, cull_faces, depth_test);
         return gpuMesh(scene.shading == ShadingModel::Flat);
+    }
+
+    // Keys precompile() found unbuildable; never retried (draw() reports the error when one is used).
+    std::vector<std::uint32_t> failed_precompiles;
+
+    PrecompileStats precompile(const Scene& scene, int max_programs, const std::filesystem::path& obj) {
+        using Clock = std::chrono::steady_clock;
+        const auto start = Clock::now();
+        PrecompileStats result;
+        const gl::LightCulling culling = selectFor(scene, obj);
+        // The aspect ratio only moves the near plane's corners (face_culling.h): the bound viewport's
+        // is the one the next draw() will most likely use.
+        std::array<GLint, 4> viewport{};
+        glGetIntegerv(GL_VIEWPORT, viewport.data());
+        const double aspect = viewport[2] > 0 && viewport[3] > 0 ? double(viewport[2]) / viewport[3] : 1.0;
+        const bool cull_faces = cullBackFaces(scene, aspect);
+        const gl::VariantKey current = keyFor(scene, culling.selection, false, false, cull_faces);
+        std::vector<gl::VariantKey> keys{current.normalized()};
+        for (const gl::VariantKey& k : gl::neighbourKeys(current, cull_faces)) keys.push_back(k);
+        const SavedState saved;
+        bool blocks_bound = false;
+        for (const gl::VariantKey& key : keys) {
+            if (programs.contains(key) ||
+                std::find(failed_precompiles.begin(), failed_precompiles.end(), key.bits()) != failed_precompiles.end())
+                continue;
+            if (result.compiled >= max_programs) {
+                ++result.remaining;
+                continue;
+            }
+            try {
+                const gl::Program& program = programs.get(key);
+                ++result.compiled;
+                if (!blocks_bound) {
+                    // Whatever the blocks hold, every program reads in-range data; no pixel is drawn.
+                    stats.uniform_uploads += static_cast<std::uint64_t>(updateBlocks(scene, aspect, culling.selection));
+                    blocks_bound = true;
+                }
+                // llvmpipe compiles the machine code of a program at its first draw, keyed on the
+                // framebuffer's formats and the depth state, not on the scissor box. A draw with the real
+                // state, scissored to nothing, runs that JIT now and changes no pixel: into the bound
+                // framebuffer (the explorer's window) and into the float target of renderImage and
+                // renderOffscreen once they have made it.
+                glUseProgram(program.id());
+                setSurfaceState(scene, cull_faces);
+                glEnable(GL_SCISSOR_TEST);
+                glScissor(0, 0, 0, 0);
+                const GpuMesh& gpu = gpuMesh(key.shading == ShadingModel::Flat);
+                drawMesh(gpu);
+                if (image_target) {
+                    const SavedFramebuffer saved_framebuffer;
+                    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, image_target->framebuffer.id());
+                    const GLenum color0 = GL_COLOR_ATTACHMENT0;
+                    glDrawBuffers(1, &color0);
+                    const double image_aspect = double(image_target->width) / image_target->height;
+                    setSurfaceState(scene, cullBackFaces(scene, image_aspect),
+                                    !depthSkippable(scene, image_aspect, obj));
+                    drawMesh(gpu);
+                }
+            } catch (const gl::ShaderError&) {
+                failed_precompiles.push_back(key.bits());
+            }
+        }
+        glFinish();  // the JIT runs when the draw is executed
+        stats.programs_compiled = programs.stats().compiles;
+        stats.last_compile_ms = programs.stats().last_compile_ms;
+        result.ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+        return result;
     }
 
     static void drawMesh(const GpuMesh& gpu) {
@@ -399,13 +522,15 @@ struct Renderer::Impl {
     }
 
     // Offscreen render of the surface into `target` (already bound and cleared).
-    void renderOffscreen(const Scene& scene, int width, int height, const std::filesystem::path& obj, bool debug) {
-        const GpuMesh& gpu = prepare(scene, static_cast<double>(width) / height, obj, debug, false);
+    void renderSurface(const Scene& scene, int width, int height, const std::filesystem::path& obj, bool debug,
+                       bool depth_test) {
+        const GpuMesh& gpu = prepare(scene, static_cast<double>(width) / height, obj, debug, false, depth_test);
         drawMesh(gpu);
         glUseProgram(0);
     }
 
-    void bindAndClear(RenderTarget& target, const Scene& scene) {
+    // Binds `target` and clears it, with its depth buffer only when the render will test depth.
+    void bindAndClear(RenderTarget& target, const Scene& scene, bool depth_test) {
         glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer.id());
         std::array<GLenum, 4> buffers{GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2,
                                       GL_COLOR_ATTACHMENT3};
@@ -415,12 +540,23 @@ struct Renderer::Impl {
         glDepthMask(GL_TRUE);
         const std::array<GLfloat, 4> background{static_cast<float>(scene.background.x),
                                                 static_cast<float>(scene.background.y),
-                                                static_cast<float>(scene.background.z), 1.0f};
+                                                static_cast<float>(scene.background.z), 0.0f};  // alpha: coverage
         const std::array<GLfloat, 4> empty{0.0f, 0.0f, 0.0f, 0.0f};
         glClearBufferfv(GL_COLOR, 0, background.data());
         for (int i = 1; i < target.color_count; ++i) glClearBufferfv(GL_COLOR, i, empty.data());
-        const GLfloat far_depth = 1.0f;
-        glClearBufferfv(GL_DEPTH, 0, &far_depth);
+        if (depth_test) {
+            const GLfloat far_depth = 1.0f;
+            glClearBufferfv(GL_DEPTH, 0, &far_depth);
+        }
+    }
+
+    // The offscreen renders (renderImage, renderOffscreen, renderDebug) into `target`.
+    void renderInto(std::optional<RenderTarget>& target, int color_count, const Scene& scene, int width, int height,
+                    const std::filesystem::path& obj, bool debug) {
+        ensureTarget(target, width, height, color_count);
+        const bool depth_test = !(options.cull_back_faces && depthSkippable(scene, double(width) / height, obj));
+        bindAndClear(*target, scene, depth_test);
+        renderSurface(scene, width, height, obj, debug, depth_test);
     }
 };
 
@@ -457,19 +593,23 @@ Image Renderer::renderImage(const Scene& scene, int width, int height, const std
     requireSize(width, height);
     const SavedState saved;
     const SavedFramebuffer saved_framebuffer;
-    ensureTarget(impl_->image_target, width, height, 1);
-    impl_->bindAndClear(*impl_->image_target, scene);
-    impl_->renderOffscreen(scene, width, height, resolved_obj, false);
+    impl_->renderInto(impl_->image_target, 1, scene, width, height, resolved_obj, false);
     return readAttachment(0, width, height);
+}
+
+void Renderer::renderOffscreen(const Scene& scene, int width, int height, const std::filesystem::path& resolved_obj) {
+    requireSize(width, height);
+    const SavedState saved;
+    const SavedFramebuffer saved_framebuffer;
+    impl_->renderInto(impl_->image_target, 1, scene, width, height, resolved_obj, false);
+    glFinish();
 }
 
 DebugImages Renderer::renderDebug(const Scene& scene, int width, int height, const std::filesystem::path& resolved_obj) {
     requireSize(width, height);
     const SavedState saved;
     const SavedFramebuffer saved_framebuffer;
-    ensureTarget(impl_->debug_target, width, height, 4);
-    impl_->bindAndClear(*impl_->debug_target, scene);
-    impl_->renderOffscreen(scene, width, height, resolved_obj, true);
+    impl_->renderInto(impl_->debug_target, 4, scene, width, height, resolved_obj, true);
     DebugImages images;
     images.color = readAttachment(0, width, height);
     images.relative_position = readAttachment(1, width, height);
@@ -518,6 +658,12 @@ std::vector<VertexLighting> Renderer::captureVertexLighting(const Scene& scene,
     return result;
 }
 
+PrecompileStats Renderer::precompile(const Scene& scene, int max_programs, const std::filesystem::path& resolved_obj) {
+    if (max_programs < 0)
+        throw std::invalid_argument("precompile: max_programs must be >= 0, got " + std::to_string(max_programs));
+    return impl_->precompile(scene, max_programs, resolved_obj);
+}
+
 RenderOptions& Renderer::options() { return impl_->options; }
 const DrawStats& Renderer::stats() const { return impl_->stats; }
 
@@ -540,6 +686,8 @@ bool Renderer::reloadShadersFromDisk() {
 }
 
 const std::string& Renderer::lastShaderError() const { return impl_->last_shader_error; }
+
+void Renderer::finish() { glFinish(); }
 
 std::string Renderer::glRendererString() {
     const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));

@@ -16,6 +16,9 @@ VariantKey VariantKey::normalized() const {
     VariantKey k = *this;
     // Capture only exists for the vertex-lit pipelines.
     if (k.shading == ShadingModel::Phong) k.capture_vertices = false;
+    // Phong shading has no per-vertex colours; capture reads both sides.
+    if (k.shading == ShadingModel::Phong || k.capture_vertices || k.generic) k.one_sided = false;
+    if (k.capture_vertices) k.constant_color = false;
     if (k.generic) {
         // Everything below is a uniform in the generic program; only the structure stays in the key.
         const VariantKey structural{.shading = k.shading,
@@ -31,7 +34,8 @@ VariantKey VariantKey::normalized() const {
                                     .spot_lights = 0,
                                     .generic = true,
                                     .debug_outputs = k.debug_outputs,
-                                    .capture_vertices = k.capture_vertices};
+                                    .capture_vertices = k.capture_vertices,
+                                    .constant_color = k.constant_color};
         return structural;
     }
     if (!k.specular) {
@@ -66,6 +70,8 @@ std::uint32_t VariantKey::bits() const {
     b |= std::uint32_t{k.generic} << 25;
     b |= std::uint32_t{k.debug_outputs} << 26;
     b |= std::uint32_t{k.capture_vertices} << 27;
+    b |= std::uint32_t{k.constant_color} << 28;
+    b |= std::uint32_t{k.one_sided} << 29;
     return b;
 }
 
@@ -88,6 +94,7 @@ std::string VariantKey::describe() const {
         if (!k.ambient) out << " no-ambient";
         if (!k.diffuse) out << " no-diffuse";
     }
+    if (k.constant_color) out << " constant-colour";
     if (k.debug_outputs) out << " debug";
     if (k.capture_vertices) out << " capture";
     return out.str();
@@ -113,7 +120,67 @@ std::string variantDefines(const VariantKey& key) {
     define("GENERIC", k.generic);
     define("DEBUG_OUTPUTS", k.debug_outputs);
     define("CAPTURE_VERTICES", k.capture_vertices);
+    define("CONSTANT_COLOR", k.constant_color);
+    define("ONE_SIDED", k.one_sided);
     return out.str();
+}
+
+std::vector<VariantKey> neighbourKeys(const VariantKey& key, bool back_faces_culled) {
+    VariantKey base = key;
+    base.one_sided = back_faces_culled;
+    base = base.normalized();
+    std::vector<VariantKey> keys;
+    std::set<std::uint32_t> seen{base.bits()};
+    auto add = [&](const VariantKey& k) {
+        if (seen.insert(k.bits()).second) keys.push_back(k.normalized());
+    };
+    for (ShadingModel shading : {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong}) {
+        VariantKey k = key;
+        k.shading = shading;
+        k.one_sided = back_faces_culled;
+        if (shading != base.shading) add(k);
+    }
+    if (base.generic) return keys;
+
+    VariantKey other_model = base;
+    other_model.model = base.model == LightingModel::Phong ? LightingModel::BlinnPhong : LightingModel::Phong;
+    // A key without specular does not depend on the model: the neighbour is then the same program.
+    add(other_model);
+    const int total = base.directional_lights + base.point_lights + base.spot_lights;
+    for (int VariantKey::*count : {&VariantKey::point_lights, &VariantKey::directional_lights, &VariantKey::spot_lights}) {
+        if (total < gl_interface::kMaxLights) {
+            VariantKey more = base;
+            ++(more.*count);
+            add(more);
+        }
+        if (base.*count > 0) {
+            VariantKey fewer = base;
+            --(fewer.*count);
+            add(fewer);
+        }
+    }
+    for (bool VariantKey::*term : {&VariantKey::specular, &VariantKey::ambient, &VariantKey::diffuse}) {
+        VariantKey toggled = base;
+        toggled.*term = !(base.*term);
+        add(toggled);
+    }
+    if (base.point_lights + base.spot_lights > 0) {
+        VariantKey toggled = base;
+        toggled.attenuation = !base.attenuation;
+        add(toggled);
+    }
+    for (SpecularApprox approx : {SpecularApprox::Pow, SpecularApprox::Schlick, SpecularApprox::SphericalGaussian}) {
+        VariantKey k = base;
+        k.specular_approx = approx;
+        add(k);
+    }
+    VariantKey normalisation = base;
+    normalisation.energy_normalized = !base.energy_normalized;
+    add(normalisation);
+    VariantKey generic = base;
+    generic.generic = true;
+    add(generic);
+    return keys;
 }
 
 ShaderLibrary ShaderLibrary::embedded() {

@@ -15,6 +15,7 @@
 #include <map>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace shadelab::gl {
 
@@ -35,17 +36,37 @@ struct VariantKey {
     bool generic = false;       // all features; model, approximation, terms and counts are uniforms
     bool debug_outputs = false; // MRT: colour, position, normal, polygon id
     bool capture_vertices = false;  // transform feedback of the vertex stage's lighting (flat/Gouraud)
+    // The benchmark floor (RenderOptions::constant_color): the fragment stage writes k_d instead of
+    // lighting; everything else (vertex stage, varyings) is the key's lit program.
+    bool constant_color = false;
+    // Back faces are culled (face_culling.h), so flat and Gouraud light only the front side at each
+    // vertex instead of both: half the vertex lighting. Only specialised flat/Gouraud keys keep it.
+    bool one_sided = false;
 
     // The key with every field the program does not depend on reset: a generic key keeps only
-    // shading, generic, debug_outputs and capture_vertices; a key without specular drops the model,
-    // approximation and normalisation; without point/spot lights it drops attenuation.
+    // shading, generic, debug_outputs, capture_vertices and constant_color; a key without specular
+    // drops the model, approximation and normalisation; without point/spot lights it drops
+    // attenuation; one_sided stays only for specialised flat and Gouraud keys without capture;
+    // constant_color never goes with capture.
     VariantKey normalized() const;
-    // Unique packing of normalized() (28 bits used), the cache's index.
+    // Unique packing of normalized() (30 bits used), the cache's index.
     std::uint32_t bits() const;
-    // Human-readable, e.g. "phong/blinn-phong pow D1 P1 S0 att" or "gouraud generic debug".
+    // Human-readable, e.g. "phong/blinn-phong pow D1 P1 S0 att" or "gouraud generic debug". It names
+    // what the program computes; one_sided (a consequence of back-face culling, reported as
+    // DrawStats::back_faces_culled) is not shown.
     std::string describe() const;
     bool operator==(const VariantKey&) const = default;
 };
+
+// The keys a user is one edit away from (Renderer::precompile), nearest first, without `key` itself
+// and without duplicates (compared after normalized()): the other lighting model, the other shading
+// models, one light more of each kind (while the total stays <= kMaxLights) and one fewer of each kind
+// present, the specular and ambient terms toggled, attenuation toggled (with point or spot lights),
+// the other specular approximations, energy normalisation toggled, and the generic program. For a
+// generic key: the other shading models (the specialised key is not known).
+// `back_faces_culled` is what the renderer decides for the scene's mesh and camera: it sets one_sided
+// in every neighbour where that applies (the key of a Phong-shaded scene cannot carry it).
+std::vector<VariantKey> neighbourKeys(const VariantKey& key, bool back_faces_culled);
 
 // The #define block for `key` (every switch defined, 0 or 1, so a misspelt name in an #if is an error).
 std::string variantDefines(const VariantKey& key);

@@ -1,0 +1,493 @@
+// What the renderer skips (issue 4), checked by behaviour, never by time: a cache hit compiles
+// nothing, an unchanged scene uploads nothing, culled lights change no pixel by more than 1/255, the
+// specialised key drops the terms a scene does not need, back-face culling changes no pixel, the
+// constant-colour floor is exactly k_d, precompile() leaves nothing to compile, and renderImage's alpha
+// is coverage. Speed itself is measured by shadelab-bench (docs/performance.md), not here.
+#include "gl/face_culling.h"
+#include "gl/gl_api.h"
+#include "gl/gl_objects.h"
+#include "gl/light_culling.h"
+#include "gl/program_cache.h"
+#include "gl/shader_variant.h"
+#include "shadelab/mesh.h"
+#include "shadelab/osmesa_context.h"
+#include "shadelab/renderer.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace shadelab {
+namespace {
+
+class GlPerfBehaviour : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() { context_ = OsMesaContext::create(); }
+    static void TearDownTestSuite() { context_.reset(); }
+    void SetUp() override { context_->makeCurrent(); }
+    void TearDown() override {
+        const GLenum error = glGetError();
+        EXPECT_EQ(error, static_cast<GLenum>(GL_NO_ERROR)) << gl::glErrorName(error);
+    }
+    static std::unique_ptr<OsMesaContext> context_;
+};
+std::unique_ptr<OsMesaContext> GlPerfBehaviour::context_;
+
+constexpr int kSize = 48;
+
+Light pointLight(const Vec3& position, const Vec3& color, const Attenuation& attenuation = {}) {
+    Light l;
+    l.type = LightType::Point;
+    l.position = position;
+    l.color = color;
+    l.attenuation = attenuation;
+    return l;
+}
+
+// A lit sphere with one point light near it and a directional fill light.
+Scene litSphere() {
+    Scene s;
+    s.mesh = {MeshShape::Sphere, 12, {}};
+    s.camera.eye = {0.0, 0.0, 3.5};
+    s.material.shininess = 24.0;
+    s.lights = {pointLight({2.0, 2.0, 2.5}, {0.9, 0.8, 0.7}, {1.0, 0.09, 0.032})};
+    Light fill;
+    fill.type = LightType::Directional;
+    fill.direction = {1.0, -0.5, -1.0};
+    fill.color = {0.2, 0.25, 0.3};
+    s.lights.push_back(fill);
+    return s;
+}
+
+// litSphere plus lights that cannot reach the object: attenuated point lights far away, a spot light
+// whose cone points away from the sphere, and a dim far light with a strong quadratic falloff.
+Scene withFarLights(Scene s) {
+    for (int i = 0; i < 6; ++i) {
+        const double angle = 1.05 * i;
+        s.lights.push_back(pointLight({600.0 * std::cos(angle), 4.0, 600.0 * std::sin(angle)}, {1.0, 1.0, 1.0},
+                                      {1.0, 0.09, 0.032}));
+    }
+    Light away;
+    away.type = LightType::Spot;
+    away.position = {0.0, 3.0, 0.0};
+    away.direction = {0.0, 1.0, 0.0};  // travels up, away from the sphere below it
+    away.cutoff_deg = 20.0;
+    away.color = {3.0, 3.0, 3.0};
+    s.lights.push_back(away);
+    s.lights.push_back(pointLight({0.0, -40.0, 0.0}, {0.5, 0.5, 0.5}, {1.0, 0.0, 1.0}));
+    return s;
+}
+
+double largestDifference(const Image& a, const Image& b) {
+    double largest = 0.0;
+    for (std::size_t i = 0; i < a.pixels.size(); ++i)
+        for (int c = 0; c < 4; ++c)
+            largest = std::max(largest, std::abs(double(a.pixels[i][c]) - double(b.pixels[i][c])));
+    return largest;
+}
+
+std::size_t coveredPixels(const Image& image) {
+    return static_cast<std::size_t>(
+        std::count_if(image.pixels.begin(), image.pixels.end(), [](const glm::vec4& p) { return p.a > 0.5f; }));
+}
+
+TEST_F(GlPerfBehaviour, ACacheHitCompilesNothing) {
+    Renderer renderer;
+    const Scene scene = litSphere();
+    renderer.renderImage(scene, kSize, kSize);
+    const DrawStats first = renderer.stats();
+    EXPECT_EQ(first.programs_compiled, 1u);
+    for (int i = 0; i < 3; ++i) renderer.renderOffscreen(scene, kSize, kSize);
+    renderer.draw(scene, Viewport{0, 0, OsMesaContext::kDefaultBufferSize, OsMesaContext::kDefaultBufferSize});
+    EXPECT_EQ(renderer.stats().programs_compiled, first.programs_compiled);
+    EXPECT_EQ(renderer.stats().cache_hits, first.cache_hits + 4);
+    // A value that is a uniform (not in the key) must not compile either.
+    Scene brighter = scene;
+    brighter.lights[0].color *= 1.5;
+    brighter.material.shininess = 80.0;
+    renderer.renderImage(brighter, kSize, kSize);
+    EXPECT_EQ(renderer.stats().programs_compiled, first.programs_compiled);
+}
+
+TEST_F(GlPerfBehaviour, AnUnchangedSceneUploadsNoUniformsAndNoMesh) {
+    Renderer renderer;
+    const Scene scene = litSphere();
+    renderer.renderImage(scene, kSize, kSize);
+    const DrawStats first = renderer.stats();
+    EXPECT_EQ(first.mesh_uploads, 1u);
+    EXPECT_EQ(first.uniform_uploads, 3u);  // frame, material, lights: each once
+    for (int i = 0; i < 3; ++i) renderer.renderOffscreen(scene, kSize, kSize);
+    EXPECT_EQ(renderer.stats().mesh_uploads, first.mesh_uploads);
+    EXPECT_EQ(renderer.stats().uniform_uploads, first.uniform_uploads);
+
+    // One light's colour changes: only the lights block goes up again, the mesh stays.
+    Scene changed = scene;
+    changed.lights[0].color.x = 0.5;
+    renderer.renderOffscreen(changed, kSize, kSize);
+    EXPECT_EQ(renderer.stats().uniform_uploads, first.uniform_uploads + 1);
+    EXPECT_EQ(renderer.stats().mesh_uploads, first.mesh_uploads);
+    // A new mesh detail uploads the mesh once.
+    changed.mesh.detail = 20;
+    renderer.renderOffscreen(changed, kSize, kSize);
+    renderer.renderOffscreen(changed, kSize, kSize);
+    EXPECT_EQ(renderer.stats().mesh_uploads, first.mesh_uploads + 1);
+}
+
+TEST_F(GlPerfBehaviour, CulledLightsChangeNoPixelByMoreThanOneIn255) {
+    for (ShadingModel shading : {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong})
+        for (LightingModel model : {LightingModel::Phong, LightingModel::BlinnPhong}) {
+            Scene scene = withFarLights(litSphere());
+            scene.shading = shading;
+            scene.model = model;
+            scene.options.energy_normalized = model == LightingModel::BlinnPhong;  // a larger specular bound
+            Renderer renderer;
+            renderer.options().cull_lights = false;
+            const Image all = renderer.renderImage(scene, kSize, kSize);
+            EXPECT_EQ(renderer.stats().lights_culled, 0);
+            renderer.options().cull_lights = true;
+            const Image culled = renderer.renderImage(scene, kSize, kSize);
+            EXPECT_EQ(renderer.stats().lights_culled, 8) << toString(shading) << " " << toString(model);
+            EXPECT_EQ(renderer.stats().lights_drawn, 2);
+            const double difference = largestDifference(all, culled);
+            EXPECT_LE(difference, 1.0 / 255.0) << toString(shading) << " " << toString(model);
+            // The far lights do light the object a little: culling is not comparing equal images.
+            EXPECT_GT(difference, 0.0) << toString(shading) << " " << toString(model);
+        }
+}
+
+TEST_F(GlPerfBehaviour, ManyLightsBelowTheThresholdAreCulledOnlyWhileTheirSumStaysBelowIt) {
+    // Each of these 14 lights alone is below 1/510, but not all of them together.
+    Scene scene = litSphere();
+    for (int i = 0; i < 14; ++i) {
+        const double angle = 0.45 * i;
+        scene.lights.push_back(pointLight({150.0 * std::cos(angle), 2.0, 150.0 * std::sin(angle)}, {1.0, 1.0, 1.0},
+                                          {1.0, 0.09, 0.032}));
+    }
+    const BoundingSphere sphere = gl::worldBoundingSphere(boundingSphere(buildMesh(scene.mesh)), scene.transform);
+    double sum_of_far = 0.0;
+    for (std::size_t i = 2; i < scene.lights.size(); ++i) {
+        const double bound = gl::maxContribution(scene, scene.lights[i], sphere);
+        EXPECT_LT(bound, gl::kCullThreshold);
+        sum_of_far += bound;
+    }
+    ASSERT_GT(sum_of_far, gl::kCullThreshold);
+    const gl::LightCulling culling = gl::selectLights(scene, sphere, true);
+    EXPECT_GT(culling.culled, 0);
+    EXPECT_LT(culling.culled, 14);
+    EXPECT_LT(culling.culled_bound, gl::kCullThreshold);
+
+    Renderer renderer;
+    const Image culled = renderer.renderImage(scene, kSize, kSize);
+    EXPECT_EQ(renderer.stats().lights_culled, culling.culled);
+    renderer.options().cull_lights = false;
+    const Image all = renderer.renderImage(scene, kSize, kSize);
+    EXPECT_LE(largestDifference(all, culled), 1.0 / 255.0);
+}
+
+TEST_F(GlPerfBehaviour, SixtyFourLightsOfWhichFourReachDrawOnlyTheFour) {
+    Scene scene = litSphere();
+    scene.lights.resize(1);
+    for (int i = 0; i < 3; ++i) scene.lights.push_back(pointLight({-2.0 + i, 2.0, 2.0}, {0.3, 0.3, 0.3}));
+    for (int i = 0; i < 60; ++i)
+        scene.lights.push_back(pointLight({2000.0 * std::cos(0.1 * i), 5.0, 2000.0 * std::sin(0.1 * i)},
+                                          {1.0, 1.0, 1.0}, {1.0, 0.09, 0.032}));
+    Renderer renderer;
+    const Image many = renderer.renderImage(scene, kSize, kSize);
+    EXPECT_EQ(renderer.stats().lights_drawn, 4);
+    EXPECT_EQ(renderer.stats().lights_culled, 60);
+    EXPECT_NE(renderer.stats().variant.find("P4"), std::string::npos) << renderer.stats().variant;
+    Scene four = scene;
+    four.lights.resize(4);
+    EXPECT_LE(largestDifference(many, renderer.renderImage(four, kSize, kSize)), 1.0 / 255.0);
+    // Without culling every enabled light counts against the limit, with a message that says so.
+    renderer.options().cull_lights = false;
+    try {
+        renderer.renderImage(scene, kSize, kSize);
+        FAIL() << "64 lights drawn without culling";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("scene.lights: 64 enabled lights"), std::string::npos) << e.what();
+    }
+}
+
+TEST_F(GlPerfBehaviour, TheSpecialisedKeyDropsAttenuationAndZeroTerms) {
+    Renderer renderer;
+    Scene scene = litSphere();
+    renderer.renderImage(scene, kSize, kSize);
+    EXPECT_EQ(renderer.stats().variant, "phong/blinn-phong D1 P1 S0 att");
+
+    scene.lights[0].attenuation = {};  // A = 1: no attenuation code
+    renderer.renderImage(scene, kSize, kSize);
+    EXPECT_EQ(renderer.stats().variant, "phong/blinn-phong D1 P1 S0");
+
+    scene.material.specular = {0.0, 0.0, 0.0};  // k_s = 0: no lobe, and the model no longer matters
+    renderer.renderImage(scene, kSize, kSize);
+    EXPECT_EQ(renderer.stats().variant, "phong no-specular D1 P1 S0");
+    const std::uint64_t compiles = renderer.stats().programs_compiled;
+    scene.model = LightingModel::Phong;
+    renderer.renderImage(scene, kSize, kSize);
+    EXPECT_EQ(renderer.stats().programs_compiled, compiles) << "the lobe-free program depends on no model";
+
+    scene.material.ambient = {0.0, 0.0, 0.0};  // k_a = 0
+    renderer.renderImage(scene, kSize, kSize);
+    EXPECT_EQ(renderer.stats().variant, "phong no-specular D1 P1 S0 no-ambient");
+    scene.material.ambient = {0.2, 0.2, 0.2};
+    scene.ambient_light = {0.0, 0.0, 0.0};  // I_a = 0 drops it as well
+    renderer.renderImage(scene, kSize, kSize);
+    EXPECT_EQ(renderer.stats().variant, "phong no-specular D1 P1 S0 no-ambient");
+}
+
+TEST_F(GlPerfBehaviour, SpecialisedAndGenericProgramsDrawTheSameImage) {
+    Scene scene = withFarLights(litSphere());
+    Light spot;
+    spot.type = LightType::Spot;
+    spot.position = {-1.5, 1.5, 2.0};
+    spot.direction = -spot.position;
+    spot.cutoff_deg = 30.0;
+    spot.exponent = 3.0;
+    spot.soft_edge_deg = 4.0;
+    scene.lights.push_back(spot);
+    for (ShadingModel shading : {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong})
+        for (SpecularApprox approx : {SpecularApprox::Pow, SpecularApprox::Schlick, SpecularApprox::SphericalGaussian}) {
+            scene.shading = shading;
+            scene.options.specular_approx = approx;
+            Renderer renderer;
+            const Image specialised = renderer.renderImage(scene, kSize, kSize);
+            renderer.options().specialize = false;
+            const Image generic = renderer.renderImage(scene, kSize, kSize);
+            EXPECT_NE(renderer.stats().variant.find("generic"), std::string::npos);
+            // Same formulas in float; only the compiler's constant folding differs.
+            EXPECT_LE(largestDifference(specialised, generic), 2e-5) << toString(shading) << " " << toString(approx);
+        }
+}
+
+TEST_F(GlPerfBehaviour, TheConstantColourVariantWritesKdOverTheSameCoverage) {
+    for (ShadingModel shading : {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong}) {
+        Scene scene = litSphere();
+        scene.shading = shading;
+        scene.material.diffuse = {0.25, 0.5, 0.75};
+        Renderer renderer;
+        const Image lit = renderer.renderImage(scene, kSize, kSize);
+        const std::string lit_variant = renderer.stats().variant;
+        const std::uint64_t lit_compiles = renderer.stats().programs_compiled;
+        renderer.options().constant_color = true;
+        const Image flat_colour = renderer.renderImage(scene, kSize, kSize);
+        // The lit program's key with the floor's switch: the same vertex stage, a second program.
+        EXPECT_EQ(renderer.stats().variant, lit_variant + " constant-colour");
+        EXPECT_EQ(renderer.stats().programs_compiled, lit_compiles + 1);
+        ASSERT_GT(coveredPixels(flat_colour), 0u);
+        for (std::size_t i = 0; i < lit.pixels.size(); ++i) {
+            const glm::vec4& p = flat_colour.pixels[i];
+            ASSERT_EQ(p.a, lit.pixels[i].a) << "pixel " << i << ": coverage differs from the lit render";
+            if (p.a > 0.5f) {
+                ASSERT_EQ(glm::vec3(p), glm::vec3(0.25f, 0.5f, 0.75f)) << "pixel " << i;
+            }
+        }
+    }
+}
+
+TEST_F(GlPerfBehaviour, ConstantColourAndOneSidedProgramsCompile) {
+    const gl::ShaderLibrary library = gl::ShaderLibrary::embedded();
+    for (ShadingModel shading : {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong})
+        for (bool debug : {false, true}) {
+            const gl::VariantKey key{.shading = shading, .point_lights = 1, .debug_outputs = debug, .constant_color = true};
+            EXPECT_NE(gl::variantDefines(key).find("#define CONSTANT_COLOR 1"), std::string::npos);
+            EXPECT_NO_THROW(gl::buildSurfaceProgram(library, key)) << key.describe();
+        }
+    for (ShadingModel shading : {ShadingModel::Flat, ShadingModel::Gouraud}) {
+        const gl::VariantKey key{.shading = shading, .point_lights = 2, .one_sided = true};
+        EXPECT_NE(gl::variantDefines(key).find("#define ONE_SIDED 1"), std::string::npos);
+        EXPECT_NO_THROW(gl::buildSurfaceProgram(library, key)) << key.describe();
+    }
+    EXPECT_EQ((gl::VariantKey{.one_sided = true}.bits()), (gl::VariantKey{}.bits())) << "Phong shading is never one-sided";
+    // The floor is its lit key plus one switch: a different program, but never a capture one.
+    const gl::VariantKey lit{.point_lights = 3};
+    const gl::VariantKey floor_key{.point_lights = 3, .constant_color = true};
+    EXPECT_NE(floor_key.bits(), lit.bits());
+    EXPECT_FALSE((gl::VariantKey{.shading = ShadingModel::Gouraud, .capture_vertices = true, .constant_color = true})
+                     .normalized()
+                     .constant_color);
+}
+
+TEST_F(GlPerfBehaviour, RenderImageAlphaIsCoverage) {
+    Renderer renderer;
+    Scene scene = litSphere();
+    scene.background = {0.1, 0.2, 0.3};
+    const Image image = renderer.renderImage(scene, kSize, kSize);
+    std::size_t covered = 0, background = 0;
+    for (const glm::vec4& p : image.pixels) {
+        if (p.a == 1.0f) {
+            ++covered;
+        } else {
+            ASSERT_EQ(p.a, 0.0f);
+            ASSERT_EQ(glm::vec3(p), glm::vec3(0.1f, 0.2f, 0.3f));
+            ++background;
+        }
+    }
+    EXPECT_GT(covered, 0u);
+    EXPECT_GT(background, 0u);
+    EXPECT_EQ(image.at(0, 0).a, 0.0f);                   // a corner is background
+    EXPECT_EQ(image.at(kSize / 2, kSize / 2).a, 1.0f);  // the centre is the sphere
+    EXPECT_EQ(renderer.renderDebug(scene, kSize, kSize).color.pixels, image.pixels);
+}
+
+TEST_F(GlPerfBehaviour, ClosedMeshesAreRecognisedAndOpenOnesAreNot) {
+    EXPECT_TRUE(gl::isClosedOutward(buildMesh({MeshShape::Sphere, 8, {}})));
+    EXPECT_TRUE(gl::isClosedOutward(buildMesh({MeshShape::Icosphere, 2, {}})));
+    EXPECT_TRUE(gl::isClosedOutward(buildMesh({MeshShape::Cube, 3, {}})));
+    EXPECT_TRUE(gl::isClosedOutward(buildMesh({MeshShape::Torus, 12, {}})));
+    EXPECT_FALSE(gl::isClosedOutward(buildMesh({MeshShape::Plane, 4, {}})));
+    MeshData inside_out = buildMesh({MeshShape::Sphere, 8, {}});
+    for (std::size_t t = 0; t < inside_out.indices.size(); t += 3) std::swap(inside_out.indices[t], inside_out.indices[t + 1]);
+    EXPECT_FALSE(gl::isClosedOutward(inside_out)) << "inward winding: the visible side would be culled";
+    MeshData holed = buildMesh({MeshShape::Sphere, 8, {}});
+    holed.indices.resize(holed.indices.size() - 3);
+    holed.triangle_polygon.pop_back();
+    EXPECT_FALSE(gl::isClosedOutward(holed));
+}
+
+TEST_F(GlPerfBehaviour, BackFaceCullingAndTheConvexDepthSkipChangeNoPixel) {
+    struct Case {
+        MeshDesc mesh;
+        Vec3 eye;
+        bool expect_culled;
+        bool expect_no_depth;  // convex as well: the offscreen render needs no depth buffer
+    };
+    const Case cases[] = {
+        {{MeshShape::Sphere, 12, {}}, {0.0, 0.0, 3.5}, true, true},
+        {{MeshShape::Icosphere, 2, {}}, {1.0, -2.0, 3.0}, true, true},
+        {{MeshShape::Cube, 2, {}}, {2.0, 1.5, 3.0}, true, true},
+        {{MeshShape::Torus, 16, {}}, {0.0, 2.5, 2.5}, true, false},     // closed, not convex
+        {{MeshShape::Plane, 2, {}}, {0.0, 2.0, 2.0}, false, false},     // open: both sides are drawn
+        {{MeshShape::Sphere, 12, {}}, {0.0, 0.0, 0.3}, false, false},   // from inside: the inside shows
+    };
+    for (const Case& c : cases)
+        for (ShadingModel shading : {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong}) {
+            Scene scene = litSphere();
+            scene.mesh = c.mesh;
+            scene.shading = shading;
+            scene.camera.eye = c.eye;
+            scene.transform.rotate_deg = {10.0, 20.0, 0.0};
+            scene.transform.scale = {1.0, 0.8, -1.2};  // mirrored: the winding flips, the culling must not
+            Renderer renderer;
+            renderer.options().cull_back_faces = false;
+            const Image both = renderer.renderImage(scene, kSize, kSize);
+            EXPECT_FALSE(renderer.stats().back_faces_culled);
+            renderer.options().cull_back_faces = true;
+            const Image front = renderer.renderImage(scene, kSize, kSize);
+            EXPECT_EQ(renderer.stats().back_faces_culled, c.expect_culled) << toString(c.mesh.shape);
+            EXPECT_EQ(renderer.stats().depth_test_skipped, c.expect_no_depth) << toString(c.mesh.shape);
+            // Culled back faces need no back-side colour: flat and Gouraud then use a program that
+            // lights one side only (a second compile); Phong shading has no vertex colours to halve.
+            const bool one_sided = c.expect_culled && shading != ShadingModel::Phong;
+            EXPECT_EQ(renderer.stats().programs_compiled, one_sided ? 2u : 1u)
+                << toString(c.mesh.shape) << " " << toString(shading);
+            EXPECT_GT(coveredPixels(front), 0u) << toString(c.mesh.shape);
+            EXPECT_EQ(largestDifference(both, front), 0.0) << toString(c.mesh.shape) << " " << toString(shading);
+            // The debug outputs too (position, normal, polygon id): the same fragments won.
+            const DebugImages debug_front = renderer.renderDebug(scene, kSize, kSize);
+            renderer.options().cull_back_faces = false;
+            const DebugImages debug_both = renderer.renderDebug(scene, kSize, kSize);
+            EXPECT_EQ(largestDifference(debug_both.relative_position, debug_front.relative_position), 0.0);
+            EXPECT_EQ(largestDifference(debug_both.polygon, debug_front.polygon), 0.0) << toString(c.mesh.shape);
+        }
+}
+
+TEST_F(GlPerfBehaviour, NeighbourKeysAreOneEditAwayAndDistinct) {
+    const gl::VariantKey key{.model = LightingModel::BlinnPhong, .attenuation = true, .directional_lights = 1,
+                             .point_lights = 2};
+    const std::vector<gl::VariantKey> neighbours = gl::neighbourKeys(key, false);
+    std::set<std::uint32_t> bits;
+    for (const gl::VariantKey& k : neighbours) {
+        EXPECT_NE(k.bits(), key.bits()) << k.describe();
+        EXPECT_TRUE(bits.insert(k.bits()).second) << "twice: " << k.describe();
+    }
+    auto has = [&](gl::VariantKey k) { return bits.contains(k.bits()); };
+    gl::VariantKey other_model = key;
+    other_model.model = LightingModel::Phong;
+    gl::VariantKey gouraud = key;
+    gouraud.shading = ShadingModel::Gouraud;
+    gl::VariantKey one_more = key;
+    one_more.point_lights = 3;
+    gl::VariantKey one_fewer = key;
+    one_fewer.directional_lights = 0;
+    gl::VariantKey generic = key;
+    generic.generic = true;
+    EXPECT_TRUE(has(other_model));
+    EXPECT_TRUE(has(gouraud));
+    EXPECT_TRUE(has(one_more));
+    EXPECT_TRUE(has(one_fewer));
+    EXPECT_TRUE(has(generic));
+    // A Phong-shaded scene whose back faces are culled: its flat and Gouraud neighbours light one side.
+    const std::vector<gl::VariantKey> culled = gl::neighbourKeys(key, true);
+    const auto flat = std::find_if(culled.begin(), culled.end(),
+                                   [](const gl::VariantKey& k) { return k.shading == ShadingModel::Flat; });
+    ASSERT_NE(flat, culled.end());
+    EXPECT_TRUE(flat->one_sided);
+    EXPECT_TRUE(std::none_of(culled.begin(), culled.end(), [](const gl::VariantKey& k) {
+        return k.shading == ShadingModel::Phong && k.one_sided;
+    }));
+    // Never past the light limit.
+    const gl::VariantKey full{.point_lights = gl_interface::kMaxLights};
+    for (const gl::VariantKey& k : gl::neighbourKeys(full, false))
+        EXPECT_LE(k.directional_lights + k.point_lights + k.spot_lights, gl_interface::kMaxLights) << k.describe();
+}
+
+TEST_F(GlPerfBehaviour, PrecompileBuildsTheNeighboursSoAnEditCompilesNothing) {
+    Renderer renderer;
+    const Scene scene = litSphere();
+    const Viewport window{0, 0, OsMesaContext::kDefaultBufferSize, OsMesaContext::kDefaultBufferSize};
+    renderer.draw(scene, window);
+    const std::uint64_t after_first_draw = renderer.stats().programs_compiled;
+
+    const PrecompileStats one = renderer.precompile(scene, 1);
+    EXPECT_EQ(one.compiled, 1);
+    EXPECT_GT(one.remaining, 5);
+    EXPECT_EQ(renderer.stats().programs_compiled, after_first_draw + 1);
+
+    // The warm-up draws are scissored to nothing: the framebuffer keeps every pixel.
+    std::vector<float> before(4 * OsMesaContext::kDefaultBufferSize * OsMesaContext::kDefaultBufferSize);
+    std::vector<float> after(before.size());
+    glReadPixels(0, 0, window.width, window.height, GL_RGBA, GL_FLOAT, before.data());
+    const PrecompileStats rest = renderer.precompile(scene, 1000);
+    glReadPixels(0, 0, window.width, window.height, GL_RGBA, GL_FLOAT, after.data());
+    EXPECT_EQ(before, after);
+    EXPECT_EQ(rest.compiled, one.remaining);
+    EXPECT_EQ(rest.remaining, 0);
+    EXPECT_EQ(renderer.precompile(scene, 1000).compiled, 0) << "everything was built";
+
+    // One edit away: another lighting model, shading model, a light more or fewer, k_s = 0.
+    const std::uint64_t compiles = renderer.stats().programs_compiled;
+    std::vector<Scene> edits(6, scene);
+    edits[0].model = LightingModel::Phong;
+    edits[1].shading = ShadingModel::Gouraud;
+    edits[2].shading = ShadingModel::Flat;
+    edits[3].lights.push_back(pointLight({-2.0, 1.0, 2.0}, {0.3, 0.3, 0.3}));
+    edits[4].lights.pop_back();
+    edits[5].material.specular = {0.0, 0.0, 0.0};
+    for (const Scene& edit : edits) renderer.draw(edit, window);
+    renderer.options().specialize = false;
+    renderer.draw(scene, window);
+    EXPECT_EQ(renderer.stats().programs_compiled, compiles) << "an edit one step away compiled a program";
+    EXPECT_THROW(renderer.precompile(scene, -1), std::invalid_argument);
+}
+
+TEST_F(GlPerfBehaviour, RenderOffscreenDrawsWhatRenderImageReads) {
+    Renderer renderer;
+    const Scene scene = litSphere();
+    renderer.renderOffscreen(scene, kSize, kSize);
+    const std::uint64_t compiles = renderer.stats().programs_compiled;
+    EXPECT_EQ(compiles, 1u);
+    const Image image = renderer.renderImage(scene, kSize, kSize);
+    EXPECT_EQ(renderer.stats().programs_compiled, compiles);
+    EXPECT_GT(coveredPixels(image), 0u);
+    EXPECT_THROW(renderer.renderOffscreen(scene, 0, kSize), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace shadelab

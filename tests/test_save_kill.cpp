@@ -1,0 +1,158 @@
+// Killing the process during a save (issue 5): a forked child saves two large presets in turn, over
+// and over, into one file, and is SIGKILLed at a random moment — many times. After every kill the
+// file must be one of the two complete versions, byte for byte, and load back to that scene: the
+// atomic save (temporary file + fsync + rename, preset.h) never lets a partial file replace it.
+// Temporary files a kill leaves behind ("<name>.tmp-XXXX") are allowed, but only those.
+#include "shadelab/preset.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <random>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include <csignal>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace shadelab {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A scene whose preset is about 256 KB, so one save takes long enough to be interrupted in the middle
+// (the name carries most of the bytes; every light is different so the versions differ throughout).
+Scene largeScene(char tag, std::size_t name_bytes) {
+    Scene scene = defaultScene();
+    scene.name = std::string(name_bytes, tag);
+    scene.lights.clear();
+    for (int i = 0; i < 16; ++i) {
+        Light light;
+        light.type = static_cast<LightType>(i % 3);
+        light.position = {i * 0.25 + (tag == 'a' ? 0.0 : 0.125), 1.0 + i, -2.0};
+        light.direction = {0.1 * i - 0.7, -1.0, tag == 'a' ? -0.5 : -0.25};
+        light.color = {0.05 * i, tag == 'a' ? 0.3 : 0.6, 0.9};
+        light.attenuation = {1.0, 0.01 * i, tag == 'a' ? 0.002 : 0.004};
+        scene.lights.push_back(light);
+    }
+    return scene;
+}
+
+std::string readAll(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+class SaveKill : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() / ("shadelab-save-kill-" + std::to_string(::getpid()));
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+    }
+    void TearDown() override {
+        std::error_code ignored;
+        fs::remove_all(dir_, ignored);
+    }
+    fs::path dir_;
+};
+
+TEST_F(SaveKill, KilledMidSaveLeavesThePreviousFileIntact) {
+    const Scene version_a = largeScene('a', 256u << 10);
+    const Scene version_b = largeScene('b', 256u << 10);
+    const std::string text_a = presetToJson(version_a);
+    const std::string text_b = presetToJson(version_b);
+    ASSERT_NE(text_a, text_b);
+    const fs::path path = dir_ / "scene.json";
+    savePreset(version_a, path);
+
+    // How long one save takes here, to spread the kills over whole save cycles.
+    const auto start = std::chrono::steady_clock::now();
+    savePreset(version_b, path);
+    savePreset(version_a, path);
+    const double save_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count() / 2.0;
+
+    std::mt19937_64 random(20261213);
+    constexpr int kKills = 40;
+    int left_temporary = 0;  // kills that interrupted a save after its temporary file existed
+    int saw_a = 0, saw_b = 0;
+    for (int kill = 0; kill < kKills; ++kill) {
+        const pid_t child = ::fork();
+        ASSERT_GE(child, 0) << "fork failed";
+        if (child == 0) {
+            // The child: save the two versions in turn until killed, starting with B for two kills,
+            // then with A for two (so the kills aimed at the first write interrupt both versions).
+            // Only async-signal-safe exits on error.
+            const bool b_first = (kill / 2) % 2 == 0;
+            try {
+                for (;;) {
+                    savePreset(b_first ? version_b : version_a, path);
+                    savePreset(b_first ? version_a : version_b, path);
+                }
+            } catch (...) {
+                ::_exit(3);
+            }
+        }
+        if (kill % 2 == 0) {
+            // Anywhere in 0.2 .. 4 save durations: mostly inside a save, at any of its stages
+            // (serialising, validating, writing, syncing, renaming) or between two saves.
+            const double delay_us = std::uniform_real_distribution<double>(0.2, 4.0)(random) * save_us;
+            std::this_thread::sleep_for(std::chrono::microseconds(static_cast<long>(delay_us)));
+        } else {
+            // While the bytes are being written: wait for the temporary file to appear, then kill
+            // within the next 0 .. 2 ms (writing and syncing a few MB takes longer than that).
+            const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+            bool writing = false;
+            while (!writing && std::chrono::steady_clock::now() < give_up) {
+                std::error_code error;
+                for (const fs::directory_entry& entry : fs::directory_iterator(dir_, error))
+                    writing |= entry.path().filename().string().rfind("scene.json.tmp-", 0) == 0;
+            }
+            EXPECT_TRUE(writing) << "kill " << kill << ": no temporary file appeared within 10 s";
+            std::this_thread::sleep_for(std::chrono::microseconds(std::uniform_int_distribution<int>(0, 2000)(random)));
+        }
+        ASSERT_EQ(::kill(child, SIGKILL), 0);
+        int status = 0;
+        ASSERT_EQ(::waitpid(child, &status, 0), child);
+        ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL)
+            << "the child ended by itself (status " << status << "): a save failed";
+
+        // The file is one complete version, byte for byte, and loads back to it.
+        const std::string text = readAll(path);
+        const bool is_a = text == text_a, is_b = text == text_b;
+        ASSERT_TRUE(is_a || is_b) << "kill " << kill << ": the preset file is neither version (" << text.size()
+                                  << " bytes, the versions have " << text_a.size() << ")";
+        saw_a += is_a;
+        saw_b += is_b;
+        const LoadedPreset loaded = loadPreset(path);
+        EXPECT_TRUE(loaded.scene == (is_a ? version_a : version_b)) << "kill " << kill;
+
+        // Nothing else in the folder but temporary files of interrupted saves; remove them so the
+        // next kill's count is its own.
+        for (const fs::directory_entry& entry : fs::directory_iterator(dir_)) {
+            if (entry.path() == path) continue;
+            const std::string name = entry.path().filename().string();
+            ASSERT_EQ(name.rfind("scene.json.tmp-", 0), 0u) << "unexpected file " << name;
+            ++left_temporary;
+            fs::remove(entry.path());
+        }
+    }
+    std::printf("[stress] save-kill: %d kills (one save of %zu bytes takes %.1f ms); %d left a temporary file "
+                "(killed mid-save); the file was version A %d times, B %d times\n",
+                kKills, text_a.size(), save_us / 1000.0, left_temporary, saw_a, saw_b);
+    // The kills really landed inside saves (at least the ones aimed at the write), and both versions
+    // were seen (the child did save).
+    EXPECT_GE(left_temporary, kKills / 4);
+    EXPECT_GT(saw_a, 0);
+    EXPECT_GT(saw_b, 0);
+}
+
+}  // namespace
+}  // namespace shadelab
