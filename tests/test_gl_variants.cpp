@@ -58,7 +58,9 @@ TEST(GlInterface, InterfaceGlslAndGlInterfaceHAgreeOnEveryConstant) {
         ASSERT_NE(it, glsl.end()) << constant.name << " is in gl_interface.h but not in interface.glsl";
         EXPECT_EQ(it->second, constant.value) << constant.name;
     }
-    for (const auto& [name, value] : glsl) {
+    for (const auto& entry : glsl) {
+        // A plain reference, not a structured binding: clang 14 cannot capture those in a lambda.
+        const std::string& name = entry.first;
         const bool mirrored = std::any_of(gl_interface::kInterfaceConstants.begin(),
                                           gl_interface::kInterfaceConstants.end(),
                                           [&](const auto& c) { return c.name == name; });
