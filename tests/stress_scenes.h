@@ -8,6 +8,7 @@
 
 #include "shadelab/camera.h"
 #include "shadelab/mesh.h"
+#include "shadelab/preset.h"
 #include "shadelab/reference.h"
 #include "shadelab/scene.h"
 
@@ -56,26 +57,15 @@ inline std::uint64_t sceneSeed(std::uint64_t run_seed, std::uint64_t index) {
     return z ^ (z >> 31);
 }
 
-// The attenuation coefficients at the edges of what validateAttenuation (preset.cpp) accepts: a > 0
-// (down to the smallest positive double, and values float cannot hold), b, c >= 0, every number within
-// the loader's ±1e9.
-inline constexpr double kAttenuationConstantLimits[] = {4.9e-324, 1e-300, 1e-45, 1e-39, 1e-30, 1e-20, 1e-9, 1e-6, 1.0, 1e9};
+// The attenuation coefficients at the edges of what validateAttenuation (preset.cpp) accepts: a at its
+// floor kMinAttenuationConstant (1e-9, below which float cannot carry I/A(d): StressGpu.
+// ValidationRefusesAttenuationConstantsFloatCannotCarry) and up to the loader's 1e9, b and c >= 0.
+inline constexpr double kAttenuationConstantLimits[] = {kMinAttenuationConstant, 1e-6, 1e-3, 1.0, 1e9};
 inline constexpr double kAttenuationSlopeLimits[] = {0.0, 1e-9, 1.0, 1e9};
-// KNOWN FINDING (test_stress_gpu.cpp, StressGpu.DISABLED_FindingAttenuationConstantsThatFloatCannotCarry):
-// validation accepts constants a for which the GPU's float cannot carry I/A(d): below ~1.2e-38 float
-// flushes a to 0 and the GPU drops the light (the reference lights with 1e38 and more), and where I/a
-// times the material exceeds 3.4e38 the GPU gives Inf and NaN pixels (e.g. a = 1e-30 with I = 1e9). Until that is fixed (a floor on a in
-// validateAttenuation, or the renderer folding 1/a into the intensity), the random scenes draw only
-// constants >= this floor, where every colour the generators can make (I <= 1e9, k <= 1, shininess
-// <= 1e4, <= 16 lights) stays below 1e34; the finding test keeps the full limits above.
-inline constexpr double kFloatSafeAttenuationFloor = 1e-20;
 
 class SceneGenerator {
 public:
-    // `attenuation_floor`: the smallest attenuation constant attenuationAtLimits() may draw (0: every
-    // limit; the GPU suite passes kFloatSafeAttenuationFloor, see above).
-    explicit SceneGenerator(std::uint64_t seed, double attenuation_floor = 0.0)
-        : rng_(seed), attenuation_floor_(attenuation_floor) {}
+    explicit SceneGenerator(std::uint64_t seed) : rng_(seed) {}
 
     double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng_); }
     int integer(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng_); }
@@ -114,9 +104,7 @@ public:
         }
     }
     Attenuation attenuationAtLimits() {
-        double constant = pick(kAttenuationConstantLimits);
-        while (constant < attenuation_floor_) constant = pick(kAttenuationConstantLimits);
-        return {constant, pick(kAttenuationSlopeLimits), pick(kAttenuationSlopeLimits)};
+        return {pick(kAttenuationConstantLimits), pick(kAttenuationSlopeLimits), pick(kAttenuationSlopeLimits)};
     }
     double intensityScale() {
         switch (integer(0, 3)) {
@@ -230,7 +218,6 @@ public:
 
 private:
     std::mt19937_64 rng_;
-    double attenuation_floor_;
 };
 
 // The world-space bounding sphere of a mesh under a transform (the rotations keep lengths, so the

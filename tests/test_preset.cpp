@@ -115,6 +115,7 @@ std::vector<BadPreset> badPresets() {
         {"version-missing.json", "shadelab: missing; a preset starts with \"shadelab\": 1"},
         {"version-2.json", "shadelab: unsupported schema version 2 (this build reads version 1)"},
         {"version-string.json", "shadelab: expected the schema version 1, got \"1\""},
+        {"version-float.json", "shadelab: the schema version must be written as the integer 1, got 1 written as a floating-point number (such as 1.0 or 1e0)"},
         {"duplicate-key.json", "material.diffuse: given twice"},
         {"name-number.json", "name: expected a string, got 42"},
         {"shading-smooth.json", "shading: expected \"flat\", \"gouraud\" or \"phong\", got \"smooth\""},
@@ -132,6 +133,7 @@ std::vector<BadPreset> badPresets() {
         {"light-type-area.json", "lights[0].type: expected \"directional\", \"point\" or \"spot\", got \"area\""},
         {"attenuation-zero.json", "lights[1].attenuation: a + b·d + c·d² must stay > 0 for d ≥ 0, got [0, 0, 0]"},
         {"attenuation-inverse-square-only.json", "lights[0].attenuation: a + b·d + c·d² must stay > 0 for d ≥ 0, got [0, 0, 1] (A(0) = a = 0"},
+        {"attenuation-constant-too-small.json", "lights[0].attenuation: the constant a must be ≥ 1e-9 (the GPU divides by A(d) in float, where 1/a would overflow or a would round to 0), got [1e-30, 0, 0]"},
         {"attenuation-negative.json", "lights[0].attenuation: coefficients [a, b, c] must be ≥ 0, got [1, -0.5, 0]"},
         {"attenuation-four-numbers.json", "lights[0].attenuation: expected an array of 3 numbers, got [1, 0, 0, 0]"},
         {"point-without-position.json", "lights[0].position: missing; a point light needs it"},
@@ -244,6 +246,11 @@ TEST(AttenuationValidation, AcceptsPositiveConstantAndNamesTheProblemOtherwise) 
     EXPECT_EQ(validateAttenuation({1.0, 0.0, 0.0}), "");
     EXPECT_EQ(validateAttenuation({1.0, 0.09, 0.032}), "");
     EXPECT_EQ(validateAttenuation({1e-3, 0.0, 1.0}), "");
+    EXPECT_EQ(validateAttenuation({kMinAttenuationConstant, 1e9, 1e9}), "");
+    EXPECT_EQ(validateAttenuation({1e-10, 0.0, 1.0}),
+              "the constant a must be ≥ 1e-9 (the GPU divides by A(d) in float, where 1/a would overflow or a "
+              "would round to 0), got [1e-10, 0, 1]");
+    EXPECT_TRUE(contains(validateAttenuation({4.9e-324, 0.0, 0.0}), "the constant a must be ≥ 1e-9"));
     EXPECT_EQ(validateAttenuation({0.0, 0.0, 0.0}), "a + b·d + c·d² must stay > 0 for d ≥ 0, got [0, 0, 0]");
     EXPECT_TRUE(contains(validateAttenuation({0.0, 1.0, 0.0}), "must stay > 0 for d ≥ 0, got [0, 1, 0] (A(0) = a = 0"));
     EXPECT_EQ(validateAttenuation({1.0, 0.0, -0.25}), "coefficients [a, b, c] must be ≥ 0, got [1, 0, -0.25]");
@@ -596,10 +603,11 @@ public:
         }
     }
     double nonNegative() { return std::abs(any()); }
-    double positive() {
+    // An attenuation constant validation accepts: [kMinAttenuationConstant, 1e9].
+    double attenuationConstant() {
         while (true) {
             const double x = nonNegative();
-            if (x > 0.0) return x;
+            if (x >= kMinAttenuationConstant) return x;
         }
     }
     double in(double lo, double hi) {  // uniform in [lo, hi], with full-length mantissas
@@ -635,7 +643,7 @@ Scene randomScene(RandomDoubles& r, int index) {
         }
         light.color = r.colour();
         if (light.type != LightType::Directional || r.coin()) {
-            light.attenuation = {r.positive(), r.nonNegative(), r.nonNegative()};
+            light.attenuation = {r.attenuationConstant(), r.nonNegative(), r.nonNegative()};
         }
         if (light.type == LightType::Spot || r.coin()) {
             light.cutoff_deg = r.in(1e-6, 90.0);
@@ -694,7 +702,7 @@ TEST(PresetRoundTrip, EveryDoubleComesBackBitForBit) {
             const Vec3& d = light.direction;
             if (std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z) < 1e-9) light.direction = {1.0, 0.0, 0.0};
             light.color = random.colour();
-            light.attenuation = {random.positive(), random.nonNegative(), random.nonNegative()};
+            light.attenuation = {random.attenuationConstant(), random.nonNegative(), random.nonNegative()};
             light.cutoff_deg = random.in(0.5, 90.0);
             light.exponent = random.nonNegative();
             light.soft_edge_deg = random.in(0.0, light.cutoff_deg);

@@ -289,12 +289,10 @@ std::vector<StressCase> stressCases() {
          }},
         {"attenuation at the validation limits",
          [](auto& g, auto&) {
-             // One point or spot light per limit of the constant term (down to the smallest positive
-             // double, and values float cannot hold), each with b and c at their limits too.
-             // (stress_scenes.h: constants float cannot carry are left to the Finding test below.)
+             // One point or spot light per limit of the constant term (down to validation's floor
+             // kMinAttenuationConstant), each with b and c at their limits too.
              Scene s = randomScene(g);
              for (double constant : stress::kAttenuationConstantLimits) {
-                 if (constant < stress::kFloatSafeAttenuationFloor) continue;
                  Light l = pointAt(g, g.unitVector() * g.uniform(0.5, 5.0));
                  if (g.coin()) l.type = LightType::Spot;
                  l.attenuation = {constant, g.pick(stress::kAttenuationSlopeLimits), g.pick(stress::kAttenuationSlopeLimits)};
@@ -646,7 +644,7 @@ protected:
             result.failures.push_back("kSpecialisedEvery must be coprime with the number of cases, or some "
                                       "cases never meet the specialised programs");
         for (long i = first; i < first + count; ++i) {
-            stress::SceneGenerator g(stress::sceneSeed(seed, static_cast<std::uint64_t>(i)), stress::kFloatSafeAttenuationFloor);
+            stress::SceneGenerator g(stress::sceneSeed(seed, static_cast<std::uint64_t>(i)));
             const StressCase& c = cases[static_cast<std::size_t>(i) % cases.size()];
             Renderer* renderer = &generic;
             if (i % kSpecialisedEvery == 0) {
@@ -733,40 +731,55 @@ TEST_F(StressGpu, RandomAndAdversarialScenesStayFiniteBoundedAndMatchTheReferenc
 // ---------------------------------------------------------------------------------------------
 // Findings: minimal reproductions of the bugs this suite found; docs/accuracy.md ("Stress testing").
 
-// FINDING (open): validation accepts attenuation constants a > 0 that the GPU's float cannot carry. For
-// a = 1e-30 and I = 1e9, I/a = 1e39 overflows float: Inf and NaN pixels (0 * Inf in the colour
-// channel that is 0, Inf * 0 where n.l <= 0), in every pipeline. For a below float's normal range
-// (1e-39, 1e-45, 1e-300) float holds a as 0 (or a flushed denormal), inverseAttenuation() returns 0
-// and the GPU silently drops the light, while the reference lights the sphere with I/a = 1e39 ..
-// 1e300. The scenes below load from JSON without a warning.
-// Known open finding (docs/accuracy.md): DISABLED_ so CI stays green while it is open; run it with
-// --gtest_also_run_disabled_tests. The fix (refusing a < 1e-9 in validateAttenuation) conflicts with the
-// random round-trip tests and the stress generator's "validation limits", which must move together.
-TEST_F(StressGpu, DISABLED_FindingAttenuationConstantsThatFloatCannotCarry) {
-    Renderer renderer;
-    renderer.options().cull_lights = false;
+// FINDING (fixed): validation used to accept every attenuation constant a > 0, including ones the
+// GPU's float cannot carry. For a = 1e-30 and I = 1e9, I/a = 1e39 overflowed float: Inf and NaN pixels
+// (0 * Inf in a channel that is 0, Inf * 0 where n.l <= 0), in every pipeline. For a below float's
+// normal range (1e-39, 1e-45, 1e-300) float held a as 0 (or a flushed denormal), inverseAttenuation()
+// returned 0 and the GPU silently dropped the light, while the reference lit the sphere with I/a =
+// 1e39 .. 1e300. The fix is the floor a >= kMinAttenuationConstant (1e-9) in validateAttenuation: the
+// reproductions are refused with a message naming the field, and the floor itself with the largest
+// intensity the loader allows renders clean, within the reference's tolerance.
+TEST_F(StressGpu, ValidationRefusesAttenuationConstantsFloatCannotCarry) {
+    const auto presetWith = [](const std::string& a, const std::string& intensity, const std::string& half) {
+        return std::string(R"({"shadelab": 1, "name": "finding", "mesh": {"shape": "sphere", "detail": 8},)") +
+               R"( "lights": [{"type": "point", "position": [2, 2, 2], "color": [)" + intensity + ", 0, " + half +
+               R"(], "attenuation": [)" + a + ", 0, 0]}]}";
+    };
     struct Reproduction {
         const char* a;
         const char* intensity;
         const char* half_intensity;
     };
     const Reproduction reproductions[] = {{"1e-30", "1e9", "5e8"}, {"1e-39", "1", "0.5"}, {"1e-45", "1", "0.5"},
-                                          {"1e-300", "1", "0.5"}};
+                                          {"1e-300", "1", "0.5"}, {"9.99e-10", "1e9", "5e8"}};
     for (const Reproduction& r : reproductions) {
-        const std::string json = std::string(R"({"shadelab": 1, "name": "finding", "mesh": {"shape": "sphere", "detail": 8},)") +
-                                 R"( "lights": [{"type": "point", "position": [2, 2, 2], "color": [)" + r.intensity +
-                                 ", 0, " + r.half_intensity + R"(], "attenuation": [)" + r.a + ", 0, 0]}]}";
+        const std::string json = presetWith(r.a, r.intensity, r.half_intensity);
+        SCOPED_TRACE(json);
+        try {
+            parsePreset(json);
+            ADD_FAILURE() << "a = " << r.a << " loads: validation no longer refuses it";
+        } catch (const PresetError& e) {
+            EXPECT_NE(std::string(e.what()).find("lights[0].attenuation: the constant a must be ≥ 1e-9"), std::string::npos)
+                << e.what();
+        }
+    }
+
+    Renderer renderer;
+    renderer.options().cull_lights = false;
+    Tally tally;
+    std::vector<std::string> failures;
+    for (const char* intensity : {"1", "1e9"}) {
+        const std::string json = presetWith("1e-9", intensity, "0.5");
         SCOPED_TRACE(json);
         LoadedPreset loaded;
-        ASSERT_NO_THROW(loaded = parsePreset(json)) << "validation refuses it now: update this test";
+        ASSERT_NO_THROW(loaded = parsePreset(json));
         EXPECT_TRUE(loaded.warnings.empty());
-        Tally tally;
-        std::vector<std::string> failures;
-        renderAndCheck(renderer, loaded.scene, std::string("finding a = ") + r.a + ", I = " + r.intensity, tally, failures);
-        for (std::size_t i = 0; i < std::min<std::size_t>(failures.size(), 3); ++i) ADD_FAILURE() << failures[i];
-        EXPECT_EQ(tally.non_finite, 0) << "NaN/Inf pixels or vertices";
-        EXPECT_EQ(tally.over_tolerance, 0) << "points where the GPU is far from the reference";
+        renderAndCheck(renderer, loaded.scene, std::string("a = 1e-9, I = ") + intensity, tally, failures);
     }
+    for (std::size_t i = 0; i < std::min<std::size_t>(failures.size(), 3); ++i) ADD_FAILURE() << failures[i];
+    EXPECT_EQ(tally.non_finite, 0) << "NaN/Inf pixels or vertices";
+    EXPECT_EQ(tally.over_tolerance, 0) << "points where the GPU is far from the reference";
+    EXPECT_GT(tally.compared, 0);
 }
 
 // Scenes that once failed, kept as presets in tests/stress_regressions/ (a failure prints the

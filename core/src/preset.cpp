@@ -562,6 +562,11 @@ Scene readScene(const Json& root, ReadContext& context) {
     ObjectReader object(root, "", context);
 
     const Json& version = object.require("shadelab", "a preset starts with \"shadelab\": 1 (the schema version)");
+    if (version.is_number_float()) {
+        // nlohmann keeps 1.0 as a float; describe() prints it as "1", so say what is wrong with it.
+        fail("shadelab", "the schema version must be written as the integer 1, got " + describe(version) +
+                             " written as a floating-point number (such as 1.0 or 1e0)");
+    }
     if (!version.is_number_integer()) {
         fail("shadelab", "expected the schema version 1, got " + describe(version));
     }
@@ -893,6 +898,10 @@ std::string validateAttenuation(const Attenuation& a) {
         const bool has_falloff = a.linear > 0.0 || a.quadratic > 0.0;
         return "a + b·d + c·d² must stay > 0 for d ≥ 0, " + got +
                (has_falloff ? " (A(0) = a = 0; a small a such as 0.001 keeps an inverse-square falloff)" : "");
+    }
+    if (a.constant < kMinAttenuationConstant) {
+        return "the constant a must be ≥ 1e-9 (the GPU divides by A(d) in float, where 1/a would overflow or a "
+               "would round to 0), " + got;
     }
     return {};
 }

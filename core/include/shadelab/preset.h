@@ -54,8 +54,16 @@ std::string presetToJson(const Scene& scene);
 // Atomic save (see the contract above). `path` may be a symlink: its target is replaced.
 void savePreset(const Scene& scene, const std::filesystem::path& path);
 
+// The smallest attenuation constant a that validation accepts. The GPU divides by A(d) in float: with
+// a >= 1e-9 and every preset number within ±1e9, I/A(d) times the largest material and energy factor
+// stays below 1e36, far from float's 3.4e38 (docs/accuracy.md). Below it float would overflow to Inf
+// (a = 1e-30, I = 1e9) or hold a as 0 and drop the light (a < 1.2e-38), while the reference in double
+// would light the object with 1e38 and more.
+inline constexpr double kMinAttenuationConstant = 1e-9;
+
 // Validation shared with the UI: returns an empty string when valid, else the message (without a path
-// prefix), e.g. "a + b·d + c·d² must stay > 0 for d ≥ 0, got [0, 0, 0]".
+// prefix), e.g. "a + b·d + c·d² must stay > 0 for d ≥ 0, got [0, 0, 0]". Requires finite a, b, c >= 0
+// and a >= kMinAttenuationConstant.
 std::string validateAttenuation(const Attenuation& a);
 
 }  // namespace shadelab
