@@ -14,6 +14,10 @@ if(SHADELAB_BUILD_APP)
     # The backend headers are installed in /usr/include/imgui/backends.
     target_include_directories(shadelab_imgui_backends PUBLIC /usr/include/imgui/backends)
     target_link_libraries(shadelab_imgui_backends PUBLIC shadelab::imgui glfw OpenGL::OpenGL)
+    # GL through libOpenGL's exported prototypes, not the backend's embedded loader, which overflows
+    # its function table in 1.86 (imgui_backend_gl.h).
+    target_compile_definitions(shadelab_imgui_backends PRIVATE IMGUI_IMPL_OPENGL_LOADER_CUSTOM)
+    target_compile_options(shadelab_imgui_backends PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/imgui_backend_gl.h)
 
     add_subdirectory(instruments)  # teaching instruments (instr): library shadelab_instruments
 
