@@ -89,4 +89,42 @@ std::optional<PanePixel> pixelInPane(const PaneRect& pane, const PanePixels& pix
     return PanePixel{std::clamp(px, 0, pixels.width - 1), std::clamp(py, 0, pixels.height - 1)};
 }
 
+std::vector<ScreenshotTile> screenshotTiles(const std::vector<PanePixels>& panes, const PanePixels& viewport, int width,
+                                            int height) {
+    if (width <= 0 || height <= 0)
+        throw std::invalid_argument("screenshotTiles: the screenshot must be at least 1x1 pixels, got " +
+                                    std::to_string(width) + "x" + std::to_string(height));
+    if (viewport.width <= 0 || viewport.height <= 0) throw std::invalid_argument("screenshotTiles: the viewport is empty");
+    const double sx = static_cast<double>(width) / viewport.width;
+    const double sy = static_cast<double>(height) / viewport.height;
+    // Each edge is mapped on its own, so two panes that share an edge in the window share it here.
+    const auto edgeX = [&](int x) { return std::clamp(static_cast<int>(std::lround((x - viewport.x) * sx)), 0, width); };
+    const auto edgeY = [&](int y) { return std::clamp(static_cast<int>(std::lround((y - viewport.y_top) * sy)), 0, height); };
+    std::vector<ScreenshotTile> tiles;
+    tiles.reserve(panes.size());
+    for (const PanePixels& p : panes) {
+        ScreenshotTile t;
+        t.x = std::min(edgeX(p.x), width - 1);
+        t.y = std::min(edgeY(p.y_top), height - 1);
+        t.width = std::max(1, edgeX(p.x + p.width) - t.x);
+        t.height = std::max(1, edgeY(p.y_top + p.height) - t.y);
+        tiles.push_back(t);
+    }
+    return tiles;
+}
+
+void pasteTile(Image& target, const Image& tile_image, const ScreenshotTile& tile) {
+    if (tile_image.width != tile.width || tile_image.height != tile.height ||
+        tile_image.pixels.size() != static_cast<std::size_t>(tile.width) * static_cast<std::size_t>(tile.height))
+        throw std::invalid_argument("pasteTile: the image is " + std::to_string(tile_image.width) + "x" +
+                                    std::to_string(tile_image.height) + ", the tile " + std::to_string(tile.width) + "x" +
+                                    std::to_string(tile.height));
+    if (tile.x < 0 || tile.y < 0 || tile.x + tile.width > target.width || tile.y + tile.height > target.height)
+        throw std::invalid_argument("pasteTile: the tile does not lie inside the " + std::to_string(target.width) + "x" +
+                                    std::to_string(target.height) + " screenshot");
+    for (int y = 0; y < tile.height; ++y)
+        std::copy_n(tile_image.pixels.begin() + static_cast<std::ptrdiff_t>(y) * tile.width, tile.width,
+                    target.pixels.begin() + static_cast<std::ptrdiff_t>(tile.y + y) * target.width + tile.x);
+}
+
 }  // namespace shadelab::app

@@ -7,6 +7,7 @@
 // both sides at once and the two sides differ only where the user asked them to.
 #pragma once
 
+#include "shadelab/image.h"
 #include "shadelab/scene.h"
 
 #include <array>
@@ -71,5 +72,22 @@ struct PanePixel {
     int x = 0, y = 0;
 };
 std::optional<PanePixel> pixelInPane(const PaneRect& pane, const PanePixels& pixels, double x, double y);
+
+// A viewport screenshot of a split layout (A | B, A | B | |A-B|, flat | Gouraud | Phong) is one image
+// of `width` x `height` pixels holding every pane where the window shows it. screenshotTiles maps each
+// pane (framebuffer pixels, inside `viewport`, also framebuffer pixels) to its rectangle in that
+// image (top-left origin), scaled by width / viewport.width and height / viewport.height so a custom
+// screenshot size keeps the layout. Tiles are clipped to the image and never empty (at least 1x1);
+// adjacent panes stay adjacent (edges are rounded, not sizes). Throws std::invalid_argument for a
+// non-positive size or an empty viewport.
+struct ScreenshotTile {
+    int x = 0, y = 0;  // top-left, pixels of the screenshot
+    int width = 1, height = 1;
+};
+std::vector<ScreenshotTile> screenshotTiles(const std::vector<PanePixels>& panes, const PanePixels& viewport, int width,
+                                            int height);
+// Copies `tile_image` (exactly tile.width x tile.height) into `target` at the tile's position. Throws
+// std::invalid_argument if the sizes do not match or the tile does not lie inside `target`.
+void pasteTile(Image& target, const Image& tile_image, const ScreenshotTile& tile);
 
 }  // namespace shadelab::app

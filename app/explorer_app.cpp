@@ -1,5 +1,7 @@
 #include "explorer_app.h"
 
+#include "compare_scenes.h"
+#include "difference_map.h"
 #include "shortcuts.h"
 
 #include "shadelab/image.h"
@@ -11,6 +13,7 @@
 #include <imgui_impl_opengl3.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -556,6 +559,51 @@ fs::path ExplorerApp::nextScreenshotPath() const {
     }
 }
 
+namespace {
+
+// The exact sRGB decoding curve: the heat map's colours are display values, and writePng encodes the
+// screenshot to sRGB when the scene asks for it.
+float linearFromSrgb(float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); }
+
+}  // namespace
+
+Image ExplorerApp::renderSplitScreenshot(int width, int height) {
+    const std::vector<Scene> scenes = instruments_.paneScenes(scene_);
+    std::vector<PanePixels> panes;
+    for (std::size_t i = 0; i < instruments_.panes().size(); ++i) panes.push_back(instruments_.panePixels(static_cast<int>(i)));
+    Image shot;
+    shot.width = width;
+    shot.height = height;
+    const glm::vec4 gap(scene_.background.x, scene_.background.y, scene_.background.z, 1.0f);
+    shot.pixels.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), gap);
+    const std::vector<ScreenshotTile> tiles = screenshotTiles(panes, viewport_pixels_, width, height);
+    for (std::size_t i = 0; i < tiles.size(); ++i) {
+        const ScreenshotTile& tile = tiles[i];
+        if (i < scenes.size()) {
+            Renderer& renderer = instruments_.paneRenderer(static_cast<int>(i), renderer_);
+            pasteTile(shot, renderer.renderImage(scenes[i], tile.width, tile.height, resolvedObj()), tile);
+            continue;
+        }
+        // The |A - B| pane: the heat map of A and B rendered at this tile's size, scaled to its
+        // largest difference (the window's pane may use a fixed scale).
+        if (scenes.size() < 2) continue;
+        const DifferenceMap map = differenceOf(renderer_.renderImage(scenes[0], tile.width, tile.height, resolvedObj()),
+                                               instruments_.paneRenderer(1, renderer_)
+                                                   .renderImage(scenes[1], tile.width, tile.height, resolvedObj()));
+        Image heat;
+        heat.width = tile.width;
+        heat.height = tile.height;
+        heat.pixels.reserve(map.values.size());
+        for (float value : map.values) {
+            glm::vec3 c = heatColour(map.max > 0.0 ? value / map.max : 0.0);
+            if (scene_.srgb_output) c = {linearFromSrgb(c.x), linearFromSrgb(c.y), linearFromSrgb(c.z)};
+            heat.pixels.emplace_back(c, 1.0f);
+        }
+        pasteTile(shot, heat, tile);
+    }
+    return shot;
+}
+
 void ExplorerApp::takeViewportScreenshot() {
     viewport_screenshot_requested_ = false;
     const int width = view_.screenshot_custom_size ? view_.screenshot_width : viewport_fb_width_;
@@ -566,7 +614,8 @@ void ExplorerApp::takeViewportScreenshot() {
     }
     try {
         const fs::path path = nextScreenshotPath();
-        const Image image = renderer_.renderImage(scene_, width, height, resolvedObj());
+        const Image image = instruments_.panes().size() > 1 ? renderSplitScreenshot(width, height)
+                                                            : renderer_.renderImage(scene_, width, height, resolvedObj());
         writePng(image, path, scene_.srgb_output);
         last_screenshot_ = path.string();
         status_message_ = "Screenshot " + std::to_string(width) + "x" + std::to_string(height) + " written to " + path.string();
@@ -663,10 +712,11 @@ void ExplorerApp::drawStatusLine(float height) {
     // Medians: the frame that compiles a new shader variant would dominate a mean for a minute.
     const double frame_ms = median({recent_frame_ms_.begin(), recent_frame_ms_.end()});
     const DrawStats& stats = renderer_.stats();
-    ImGui::Text("frame %.2f ms (%.0f fps)  |  scene %.2f ms  |  variant %s  |  %d light(s) drawn, %d culled  |  %s",
+    ImGui::Text("frame %.2f ms (%.0f fps)  |  scene %.2f ms  |  variant %s  |  %d light(s) drawn, %d culled  |  "
+                "%d programs (%d built ahead)  |  %s",
                 frame_ms, frame_ms > 0.0 ? 1000.0 / frame_ms : 0.0, median({recent_scene_ms_.begin(), recent_scene_ms_.end()}),
                 stats.variant.empty() ? "-" : stats.variant.c_str(), stats.lights_drawn, stats.lights_culled,
-                gl_renderer_.c_str());
+                static_cast<int>(stats.programs_compiled), programs_built_ahead_, gl_renderer_.c_str());
     if (!status_message_.empty()) {
         ImGui::SameLine();
         ImGui::TextDisabled("|  %s", status_message_.c_str());
@@ -684,6 +734,7 @@ void ExplorerApp::drawScene(int fb_width, int fb_height) {
                                               fb_scale_x_, fb_scale_y_, fb_height);
     viewport_fb_width_ = whole.width;
     viewport_fb_height_ = whole.height;
+    viewport_pixels_ = whole;
     if (panes.empty() || whole.width <= 0 || whole.height <= 0) return;
 
     // One draw per pane: scene A alone, A and B, or A in the three shadings (explorer_instruments.h).
@@ -811,9 +862,22 @@ void ExplorerApp::frame() {
     updateWindowTitle();
     writeLayoutFile();
     if (!(scene_ == before)) requestFrames(2);
+    precompile_pending_ = true;  // the scene (and so its neighbours) may have changed
     const double frame_ms = msSince(frame_start);
     push(recent_frame_ms_, frame_ms);
     all_frame_ms_.push_back(frame_ms);
+}
+
+void ExplorerApp::precompileWhileIdle() {
+    try {
+        const PrecompileStats built = renderer_.precompile(scene_, 1, resolvedObj());
+        programs_built_ahead_ += built.compiled;
+        precompile_pending_ = built.remaining > 0 && built.compiled > 0;
+        if (built.compiled > 0 && !precompile_pending_) requestFrames(1);  // show the count in the status line
+    } catch (const std::exception&) {
+        // An invalid scene: draw() reports it when the frame is drawn; nothing to build ahead.
+        precompile_pending_ = false;
+    }
 }
 
 int ExplorerApp::run() {
@@ -823,6 +887,12 @@ int ExplorerApp::run() {
     while (!glfwWindowShouldClose(handle)) {
         if (scripted || frames_pending_ > 0) {
             glfwPollEvents();
+        } else if (precompile_pending_) {
+            // Idle, with programs still to build ahead: one per turn, then look at the events again,
+            // so input waits at most one compile (~15 ms on llvmpipe). Scripted runs skip this: their
+            // frame times would include the compiles.
+            glfwPollEvents();
+            if (frames_pending_ == 0 && !glfwWindowShouldClose(handle)) precompileWhileIdle();
         } else if (instruments_.watchingShaders()) {
             // Watching shader files: wake a few times a second to look at them (a stat() per file).
             glfwWaitEventsTimeout(std::chrono::duration<double>(ExplorerInstruments::kShaderPollInterval).count());

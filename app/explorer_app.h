@@ -89,6 +89,11 @@ private:
     bool insideViewport(double x, double y) const;
     void startViewportGestures();
     void forwardDeferredKeyReleases();
+    // Idle work: builds one of the programs next to the scene's current variant
+    // (Renderer::precompile), so that the next edit (the other lighting model, one more light, ...)
+    // does not stall on a compile. Called only while no frame is pending; clears precompile_pending_
+    // when every neighbour is built.
+    void precompileWhileIdle();
 
     // ---- documents ----
     // Asks first when the scene has unsaved changes, unless `discard_changes`. A preset that does not
@@ -103,6 +108,9 @@ private:
 
     // ---- screenshots ----
     void takeViewportScreenshot();
+    // The viewport screenshot of a split layout: every pane at its place, each rendered offscreen at
+    // its share of `width` x `height` (the |A - B| pane as its heat map).
+    Image renderSplitScreenshot(int width, int height);
     std::filesystem::path nextScreenshotPath() const;
     bool writeWindowScreenshot(int framebuffer_width, int framebuffer_height);
 
@@ -143,6 +151,7 @@ private:
     ImVec4 viewport_rect_{0, 0, 0, 0};
     int viewport_fb_width_ = 0;
     int viewport_fb_height_ = 0;
+    PanePixels viewport_pixels_{};  // the whole viewport in framebuffer pixels (the panes lie inside it)
     float ui_scale_ = 1.0f;   // content scale in window units (1 on a 96 dpi X11 screen)
     float fb_scale_ = 1.0f;   // framebuffer pixels per window unit (2 on a macOS Retina screen)
     float fb_scale_x_ = 1.0f; // the same, measured this frame from the framebuffer and ImGui's display size
@@ -153,6 +162,8 @@ private:
 
     int frames_pending_ = 0;
     int frames_drawn_ = 0;
+    bool precompile_pending_ = false;  // a frame was drawn since the neighbours were last all built
+    int programs_built_ahead_ = 0;     // by precompileWhileIdle, since start-up
     bool viewport_screenshot_requested_ = false;
     std::string last_screenshot_;
     int exit_status_ = 0;

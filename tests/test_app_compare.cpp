@@ -178,5 +178,60 @@ TEST(Panes, WindowPointsMapToPanePixelsTopLeftOrigin) {
     EXPECT_FALSE(pixelInPane(pane, p, 50.0, 100.0).has_value());
 }
 
+// A | B | |A-B| at the window's own size: the tiles are the panes, moved to the viewport's origin.
+TEST(SplitScreenshot, TilesAtTheViewportSizeAreThePanesRelativeToTheViewport) {
+    const PanePixels viewport{0, 21, 21, 850, 678};
+    const std::vector<PanePixels> panes{{0, 21, 21, 283, 678}, {283, 21, 21, 283, 678}, {566, 21, 21, 284, 678}};
+    const std::vector<ScreenshotTile> tiles = screenshotTiles(panes, viewport, 850, 678);
+    ASSERT_EQ(tiles.size(), 3u);
+    for (std::size_t i = 0; i < 3; ++i) {
+        EXPECT_EQ(tiles[i].x, panes[i].x) << i;
+        EXPECT_EQ(tiles[i].y, 0) << i;
+        EXPECT_EQ(tiles[i].width, panes[i].width) << i;
+        EXPECT_EQ(tiles[i].height, 678) << i;
+    }
+}
+
+// A custom size scales the layout; neighbours stay adjacent and the tiles cover the image exactly.
+TEST(SplitScreenshot, CustomSizeKeepsTheLayoutWithoutGapsOrOverlaps) {
+    const PanePixels viewport{10, 30, 0, 850, 678};
+    const std::vector<PanePixels> panes{{10, 30, 0, 283, 678}, {293, 30, 0, 283, 678}, {576, 30, 0, 284, 678}};
+    for (const auto& [w, h] : {std::pair{1920, 1080}, std::pair{101, 37}, std::pair{3, 1}}) {
+        const std::vector<ScreenshotTile> tiles = screenshotTiles(panes, viewport, w, h);
+        ASSERT_EQ(tiles.size(), 3u);
+        EXPECT_EQ(tiles[0].x, 0);
+        for (std::size_t i = 0; i + 1 < tiles.size(); ++i) EXPECT_EQ(tiles[i].x + tiles[i].width, tiles[i + 1].x) << w;
+        EXPECT_EQ(tiles.back().x + tiles.back().width, w);
+        for (const ScreenshotTile& t : tiles) {
+            EXPECT_EQ(t.y, 0);
+            EXPECT_EQ(t.height, h);
+        }
+        // Proportions follow the panes: the middle tile is a third of the width, to a pixel.
+        EXPECT_NEAR(tiles[1].width, w * 283.0 / 850.0, 1.0) << w;
+    }
+    EXPECT_THROW(screenshotTiles(panes, viewport, 0, 10), std::invalid_argument);
+    EXPECT_THROW(screenshotTiles(panes, PanePixels{}, 10, 10), std::invalid_argument);
+}
+
+TEST(SplitScreenshot, PasteTileCopiesRowsIntoPlaceAndRefusesMismatches) {
+    Image target;
+    target.width = 5;
+    target.height = 4;
+    target.pixels.assign(20, glm::vec4(0.0f));
+    Image tile;
+    tile.width = 2;
+    tile.height = 3;
+    for (int i = 0; i < 6; ++i) tile.pixels.emplace_back(static_cast<float>(i + 1), 0.0f, 0.0f, 1.0f);
+    pasteTile(target, tile, ScreenshotTile{3, 1, 2, 3});
+    for (int y = 0; y < 4; ++y)
+        for (int x = 0; x < 5; ++x) {
+            const bool inside = x >= 3 && y >= 1;
+            const float expected = inside ? static_cast<float>((y - 1) * 2 + (x - 3) + 1) : 0.0f;
+            EXPECT_EQ(target.at(x, y).x, expected) << x << "," << y;
+        }
+    EXPECT_THROW(pasteTile(target, tile, ScreenshotTile{4, 1, 2, 3}), std::invalid_argument);  // sticks out
+    EXPECT_THROW(pasteTile(target, tile, ScreenshotTile{0, 0, 3, 2}), std::invalid_argument);  // wrong size
+}
+
 }  // namespace
 }  // namespace shadelab::app

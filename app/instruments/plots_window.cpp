@@ -265,9 +265,9 @@ bool attenuationTab(Scene& scene, int selected_light) {
         ImGui::TextWrapped("No light is selected: add or select a light in the panel to apply a row.");
     else if (!attenuates)
         ImGui::TextWrapped("Light %d is directional: directional lights do not attenuate. Select a point or spot light.",
-                           selected_light);
+                           selected_light + 1);  // numbered from 1, as in the lights panel
     else
-        ImGui::Text("Applies to light %d (%s), now A(d) = %g + %g·d + %g·d²", selected_light, toString(light->type),
+        ImGui::Text("Applies to light %d (%s), now A(d) = %g + %g·d + %g·d²", selected_light + 1, toString(light->type),
                     light->attenuation.constant, light->attenuation.linear, light->attenuation.quadratic);
     ImGui::TextWrapped("The usual triples (LearnOpenGL, Ogre3D) for a light that should reach a given range; at d = "
                        "range about 1%% of the light is left. \"1%% at\" is where 1/A(d) = 0.01 exactly.");

@@ -211,7 +211,8 @@ void ProbeTool::drawWindow(const Scene& scene, Renderer& renderer, const std::fi
             ImGui::PushID(static_cast<int>(p.index));
             ImGui::TableNextColumn();
             ImGui::PushStyleColor(ImGuiCol_Text, ImGui::ColorConvertU32ToFloat4(lightColour(p.index)));
-            ImGui::Text("%zu %s", p.index, typeName(p.type));
+            // Numbered from 1, as the lights panel and the viewport's labels (l1, r1, h1) number them.
+            ImGui::Text("%zu %s", p.index + 1, typeName(p.type));
             ImGui::PopStyleColor();
             if (!p.note.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", p.note.c_str());
             const bool numbers = p.contributes;
@@ -237,7 +238,7 @@ void ProbeTool::drawWindow(const Scene& scene, Renderer& renderer, const std::fi
         ImGui::EndTable();
     }
     for (const ProbeLight& p : report.lights)
-        if (!p.note.empty()) ImGui::TextWrapped("light %zu: %s", p.index, p.note.c_str());
+        if (!p.note.empty()) ImGui::TextWrapped("light %zu: %s", p.index + 1, p.note.c_str());
 
     ImGui::Separator();
     // The sum, the GPU's colour and their difference.
@@ -300,12 +301,12 @@ void ProbeTool::drawVectors(const Scene& scene, ImVec2 viewport_min, ImVec2 view
         const ImU32 colour = lightColour(p.index);
         const ImU32 faint = lightColour(p.index, 150);
         const bool phong = report.model == LightingModel::Phong;
-        std::snprintf(label, sizeof label, "l%zu", p.index);
+        std::snprintf(label, sizeof label, "l%zu", p.index + 1);
         arrow(list, projector, report.position, p.l, length, colour, 2.5f, label);
         // The vector the current model uses is drawn bold, the other one faint.
-        std::snprintf(label, sizeof label, "r%zu", p.index);
+        std::snprintf(label, sizeof label, "r%zu", p.index + 1);
         arrow(list, projector, report.position, p.r, length, phong ? colour : faint, phong ? 2.5f : 1.2f, label);
-        std::snprintf(label, sizeof label, "h%zu", p.index);
+        std::snprintf(label, sizeof label, "h%zu", p.index + 1);
         arrow(list, projector, report.position, p.h, length, phong ? faint : colour, phong ? 1.2f : 2.5f, label);
     }
     arrow(list, projector, report.position, report.n, length, normalColour(), 3.0f, "n");

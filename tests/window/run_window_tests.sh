@@ -456,6 +456,14 @@ run_instrument_input() {
         "$(pane_crop "$work/split.png" "$work/layout.txt" 1)" 0.005
     expect "B (Blinn-Phong) has the wider highlight" narrower "$(pane_crop "$work/split.png" "$work/layout.txt" 1)" \
         "$(pane_crop "$work/split.png" "$work/layout.txt" 0)"
+    step "S in A | B saves both panes, side by side"
+    pointer_to_viewport
+    shot split_viewport
+    convert "$work/split_viewport.png" -crop 50%x100% +repage "$work/split_viewport_%d.png"
+    expect "the screenshot's halves differ as the panes do" differ "$work/split_viewport_0.png" \
+        "$work/split_viewport_1.png" 0.005
+    expect "its right half (B, Blinn-Phong) has the wider highlight" narrower "$work/split_viewport_1.png" \
+        "$work/split_viewport_0.png"
     keys d
     wait_for_widget pane.2 10 || fail "D did not add the |A - B| pane"
     wait_for_widget difference.legend 10 || fail "no heat map legend"
