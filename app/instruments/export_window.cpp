@@ -26,6 +26,8 @@ void codeTab(const char* what, const std::string& text, ExportState& state) {
         ImGui::SetClipboardText(text.c_str());
         state.last_copied = std::string(what) + " copied to the clipboard";
     }
+    const ImVec2 button_min = ImGui::GetItemRectMin(), button_max = ImGui::GetItemRectMax();
+    state.copy_button = {button_min.x, button_min.y, button_max.x - button_min.x, button_max.y - button_min.y};
     if (!state.last_copied.empty()) {
         ImGui::SameLine();
         ImGui::TextDisabled("%s", state.last_copied.c_str());

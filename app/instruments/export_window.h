@@ -8,6 +8,7 @@
 
 #include "shadelab/scene.h"
 
+#include <array>
 #include <string>
 
 namespace shadelab::instruments {
@@ -21,6 +22,9 @@ struct ExportState {
     bool valid = false;
     std::string glsl, cpp, json;
     std::string last_copied;  // "GLSL copied to the clipboard", shown under the buttons
+    // Where the visible tab's Copy button was drawn last frame (x, y, width, height in window
+    // coordinates), for scripted clicks in the window tests.
+    std::array<float, 4> copy_button{};
 };
 
 void drawExportWindow(const Scene& scene, ExportState& state, bool* open);

@@ -5,6 +5,7 @@
 //   shadelab-instruments-demo [PRESET.json] [--show probe,plots,lecture,challenge,export] [--probe X,Y]
 //                             [--frames N] [--screenshot OUT.png] [--size WxH] [--plots-tab N]
 //                             [--light N] [--lecture-step N] [--challenge N] [--export-tab N]
+//                             [--challenge-attempt PRESET.json] [--report REPORT.json]
 //
 // The scene is drawn in the left part of the window (the "viewport"); the instruments float on the
 // right. Clicking the viewport probes the pixel under the cursor. With --frames N it draws N frames
@@ -21,6 +22,7 @@
 
 #include <CLI/CLI.hpp>
 #include <GLFW/glfw3.h>
+#include <nlohmann/json.hpp>
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
@@ -29,6 +31,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <optional>
 #include <set>
@@ -62,6 +65,28 @@ Image readBackBuffer(int width, int height) {
             image.at(x, y) = {row[4 * x] / 255.0f, row[4 * x + 1] / 255.0f, row[4 * x + 2] / 255.0f, 1.0f};
     }
     return image;
+}
+
+// What the window tests read back (--report): the challenge's score as the window shows it, where
+// the Export window's Copy button is, and what the last Copy put on the clipboard (read back through
+// GLFW, i.e. from the X selection the backend set). Written atomically (temporary file + rename)
+// whenever it changes, so a test polling it never reads half a file.
+void writeReport(const fs::path& path, const nlohmann::json& report, std::string& last_written) {
+    const std::string text = report.dump(2) + "\n";
+    if (text == last_written) return;
+    const fs::path temporary = path.string() + ".tmp";
+    {
+        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+        out << text;
+        if (!out) {
+            std::cerr << "--report: cannot write " << temporary.string() << "\n";
+            return;
+        }
+    }
+    std::error_code error;
+    fs::rename(temporary, path, error);
+    if (error) std::cerr << "--report: cannot replace " << path.string() << ": " << error.message() << "\n";
+    else last_written = text;
 }
 
 struct Demo {
@@ -106,7 +131,24 @@ int main(int argc, char** argv) {
     cli.add_option("--lecture-step", lecture_step, "Open the built-in lecture at this step (1-based)");
     cli.add_option("--challenge", challenge, "Start this built-in challenge (1-based)");
     cli.add_option("--export-tab", export_tab, "Export tab to show: 0 GLSL, 1 C++, 2 JSON");
+    std::string attempt_path;
+    cli.add_option("--challenge-attempt", attempt_path,
+                   "With --challenge: once it has started, set the scene to this preset, as a student who moved "
+                   "every slider to its values would");
+    std::string report_path;
+    cli.add_option("--report", report_path,
+                   "Keep this JSON file up to date with the challenge score, the Export window's Copy button "
+                   "and the text the last Copy put on the clipboard (for the window tests)");
     CLI11_PARSE(cli, argc, argv);
+    std::optional<LoadedPreset> attempt;
+    if (!attempt_path.empty()) {
+        try {
+            attempt = loadPreset(attempt_path);
+        } catch (const PresetError& e) {
+            std::cerr << "--challenge-attempt: " << e.what() << "\n";
+            return 1;
+        }
+    }
 
     int width = 0, height = 0;
     if (std::sscanf(size.c_str(), "%dx%d", &width, &height) != 2 || width < 200 || height < 200) {
@@ -175,6 +217,7 @@ int main(int argc, char** argv) {
             }
         }
         bool start_challenge = challenge > 0;
+        std::string last_report, last_copied, clipboard;  // --report state
         if (status != 0) frames = 1;  // report the problem, draw nothing worth keeping
 
         IMGUI_CHECKVERSION();
@@ -259,6 +302,10 @@ int main(int argc, char** argv) {
                         std::cerr << "challenge " << challenge << ": " << demo.challenge.error << "\n";
                     else if (demo.challenge.active)
                         demo.resolved_obj = demo.challenge.active->resolved_obj;
+                    if (attempt) {
+                        demo.scene = attempt->scene;
+                        demo.resolved_obj = attempt->resolved_obj;
+                    }
                     start_challenge = false;
                 }
                 place();
@@ -271,6 +318,28 @@ int main(int argc, char** argv) {
 
             ImGui::Render();
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+            if (!report_path.empty()) {
+                nlohmann::json report;
+                report["frame"] = frame;
+                if (demo.challenge.active) {
+                    report["challenge"] = {{"title", demo.challenge.active->title},
+                                           {"score", demo.challenge.score.score},
+                                           {"best", demo.challenge.best}};
+                }
+                if (demo.shown.count("export")) {
+                    const auto& b = demo.exporting.copy_button;
+                    report["export"] = {{"copy_button", {b[0], b[1], b[2], b[3]}},
+                                        {"last_copied", demo.exporting.last_copied}};
+                    if (demo.exporting.last_copied != last_copied) {
+                        // Only after a Copy: with no owner, reading the X clipboard waits for a timeout.
+                        const char* text = glfwGetClipboardString(window);
+                        clipboard = text != nullptr ? text : "";
+                        last_copied = demo.exporting.last_copied;
+                    }
+                    report["clipboard"] = clipboard;
+                }
+                writeReport(report_path, report, last_report);
+            }
             if (frames > 0 && frame == frames - 1 && !screenshot.empty()) {
                 try {
                     writePng(readBackBuffer(fb_w, fb_h), screenshot);

@@ -10,8 +10,10 @@
 # polar      the polar plot shows the R, G and B reflectance curves
 # lecture    step 1 (ambient only) is a flat disc; step 3 is not; pressing N in the running window
 #            moves to step 2, whose viewport matches step 2 drawn directly
-# challenge  the target and the attempt thumbnails differ and the score bar is drawn
-# export     the Export window shows text
+# challenge  the target thumbnail and the score bar are drawn; the start scores below 90, and the
+#            target's own values (--challenge-attempt) score 100 with a full bar
+# export     the Export window shows text; clicking each tab's Copy button in the running window puts
+#            the GLSL / C++ / JSON of the preset on the clipboard (read back with --report)
 #
 # Each run starts its own Xvfb (-displayfd picks a free display). Exit 77 (CTest: skipped) where Xvfb,
 # xdotool or ImageMagick's import is missing. Screenshots are kept when a check fails.
@@ -103,13 +105,73 @@ check "lecture: N moved to step 2" same "$work/lecture-after-n.png" "$work/lectu
 check "lecture: N changed the viewport" differ "$work/lecture-after-n.png" "$work/lecture1.png" 0 0 585 820 1.0
 
 echo "challenge"
-shot challenge.png --show challenge --challenge 1
+shot challenge.png --show challenge --challenge 1 --report "$work/challenge.json"
 check "challenge: the score bar" count "$work/challenge.png" $right 230 179 0 20 500
 check "challenge: the target thumbnail holds the gold sphere" count "$work/challenge.png" 600 120 890 360 190 150 60 40 200
+# The start hides the material: the score the window shows is well below the full 100.
+python3 - "$work/challenge.json" <<'PY' || fail "challenge: the starting score"
+import json, sys
+c = json.load(open(sys.argv[1]))["challenge"]
+print(f"challenge: '{c['title']}' starts at {c['score']:.1f}")
+assert 0.0 <= c["score"] < 90.0, c
+PY
+# A student who sets every slider to the target's values (the target is an ordinary preset) scores 100,
+# and the bar is full: its amber fill reaches the bar's right end.
+shot challenge-solved.png --show challenge --challenge 1 --challenge-attempt "$examples/challenges/gold.json" \
+    --report "$work/challenge-solved.json"
+python3 - "$work/challenge-solved.json" <<'PY' || fail "challenge: matching the target scores 100"
+import json, sys
+c = json.load(open(sys.argv[1]))["challenge"]
+print(f"challenge: the target's own values score {c['score']:.4f} (best {c['best']:.4f})")
+assert c["score"] > 99.999 and c["best"] > 99.999, c
+PY
+check "challenge: the full bar's right end is amber" count "$work/challenge-solved.png" 1100 370 1190 410 230 179 0 20 300
+"$probe" count "$work/challenge.png" 1100 370 1190 410 230 179 0 20 300 >/dev/null &&
+    fail "challenge: the starting bar should not be full"
 
 echo "export"
 shot export.png "$examples/gold-sphere.json" --show export
 check "export: the code text" count "$work/export.png" $right 255 255 255 40 500
+# Each tab's Copy button, clicked in the running window, puts that tab's text on the clipboard; the
+# demo reads the clipboard back through GLFW (--report). The text holds the preset's values.
+for tab in 0 1 2; do
+    report="$work/export-$tab.json"
+    "$demo" "$examples/gold-sphere.json" --show export --export-tab "$tab" --size "$size" --report "$report" \
+        >"$work/export-$tab.log" 2>&1 &
+    app_pid=$!
+    for _ in $(seq 100); do
+        [[ -s "$report" ]] && python3 -c 'import json,sys; b=json.load(open(sys.argv[1]))["export"]["copy_button"]; sys.exit(0 if b[2] > 0 else 1)' "$report" 2>/dev/null && break
+        sleep 0.1
+    done
+    read -r bx by <<<"$(python3 -c 'import json,sys; b=json.load(open(sys.argv[1]))["export"]["copy_button"]; print(int(b[0] + b[2] / 2), int(b[1] + b[3] / 2))' "$report")"
+    window=$(xdotool search --name "shadelab instruments" 2>/dev/null | head -n1 || true)
+    [[ -n "$window" ]] || fail "export: the interactive demo window did not appear"
+    xdotool mousemove --window "$window" "$bx" "$by" click 1
+    copied=""
+    for _ in $(seq 50); do
+        copied=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["export"]["last_copied"])' "$report" 2>/dev/null || true)
+        [[ -n "$copied" ]] && break
+        sleep 0.1
+    done
+    sleep 0.3  # the clipboard is read back in the frame after the click
+    kill "$app_pid"; wait "$app_pid" 2>/dev/null || true; app_pid=""
+    [[ -n "$copied" ]] || fail "export tab $tab: clicking Copy at $bx,$by did nothing"
+    python3 - "$report" "$tab" "$examples/gold-sphere.json" <<'PY' || fail "export tab $tab: the clipboard text"
+import json, re, sys
+report, tab, preset = json.load(open(sys.argv[1])), int(sys.argv[2]), json.load(open(sys.argv[3]))
+text = report["clipboard"]
+print(f"export tab {tab}: {report['export']['last_copied']}; {len(text)} characters")
+shininess = preset["material"]["shininess"]
+if tab == 0:
+    assert re.search(r"^uniform vec3 u_ka = vec3\(0\.24725, 0\.1995, 0\.0745\);", text, re.M), "k_a declaration"
+    assert f"{shininess}" in text and "u_lighting_model = SHADELAB_PHONG" in text, "shininess and model"
+elif tab == 1:
+    assert "shadelab::Scene" in text and "0.24725" in text and f"{shininess}" in text, "C++ statement"
+else:
+    copied = json.loads(text)
+    assert copied["material"]["shininess"] == shininess and copied["name"] == preset["name"], "JSON preset"
+PY
+done
 
 failed=0
 echo "PASS: every instrument drew what it must show"
