@@ -8,14 +8,14 @@
 # tests/lsan.supp suppresses reports whose stacks lie inside Mesa, LLVM and the GL dispatch libraries
 # only, never ones in shadelab's code (each entry is explained there). UBSan needs no suppressions.
 #
-# The window tier (label `window`) is left out here by default: the explorer compiles Dear ImGui 1.86's
-# OpenGL backend from the Debian package, whose embedded GL loader writes one function pointer past
-# its table (imgui_impl_opengl3_loader.h:751, `imgl3wProcs.ptr[53]` filled from 54 names; upstream
-# ocornut/imgui#4830, fixed in 1.87). UBSan aborts the explorer on it before the first frame, so every
-# window test fails on third-party code. The explorer's logic still runs here (label `app`, cpu tier).
-# Once the app builds the backend with IMGUI_IMPL_OPENGL_LOADER_CUSTOM (GL prototypes from glvnd
-# instead of the loader), run them too: SANITIZER_EXCLUDE_LABELS= bash .ci/sanitizers.sh
-# SANITIZER_EXCLUDE_LABELS is a CTest label regex (-LE); empty runs every tier.
+# The window tier (label `window`) runs too, as a second pass with leak detection off (ASan's memory
+# errors and UBSan still abort the explorer there). The X11 GL stack (glvnd, libGLX_mesa, the DRI
+# driver) leaves some 5 KB of strdup'd strings at exit from a driver it has already unloaded, so
+# LeakSanitizer sees an "<unknown module>" stack that no suppression can name. Every other tier,
+# which includes the explorer's logic (label `app`) and all of core/, keeps leak detection on.
+# (Before the app built ImGui's OpenGL3 backend against libOpenGL, app/imgui_backend_gl.h, UBSan also
+# stopped the explorer at start-up on the 1.86 loader's table overflow, ocornut/imgui#4830.)
+# SANITIZER_SKIP_WINDOW=1 leaves the window pass out (e.g. on a machine without Xvfb).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 start=$(date +%s)
@@ -23,11 +23,13 @@ bash .ci/build.sh asan
 built=$(date +%s)
 # The test preset sets ASAN_OPTIONS and UBSAN_OPTIONS; LSAN_OPTIONS is ours.
 export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp:print_suppressions=0"
-exclude=()
-labels=${SANITIZER_EXCLUDE_LABELS-window}
-if [[ -n $labels ]]; then exclude=(-LE "$labels"); fi
 status=0
-ctest --preset asan "${exclude[@]}" || status=$?
+ctest --preset asan -LE window || status=$?
+if [[ -z ${SANITIZER_SKIP_WINDOW:-} ]]; then
+    # Not through the preset, whose environment would set ASAN_OPTIONS back to detect_leaks=1.
+    ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1 \
+        ctest --test-dir build/asan -L window -j2 --output-on-failure || status=$?
+fi
 done_at=$(date +%s)
 echo "sanitizers: build $((built - start)) s, tests $((done_at - built)) s, total $((done_at - start)) s"
 exit "$status"

@@ -107,15 +107,20 @@ TEST_F(SaveKill, KilledMidSaveLeavesThePreviousFileIntact) {
             std::this_thread::sleep_for(std::chrono::microseconds(static_cast<long>(delay_us)));
         } else {
             // While the bytes are being written: wait for the temporary file to appear, then kill
-            // within the next 0 .. 2 ms (writing and syncing a few MB takes longer than that).
-            const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+            // within the next 0 .. 2 ms (writing and syncing a few MB takes longer than that). The
+            // poll sleeps between looks so that it does not take a core from the child: on a loaded
+            // 2-core machine under AddressSanitizer (a save takes ~0.4 s there) a busy loop starved
+            // it for over 10 s. The limit is generous for the same reason; a save that has not
+            // started its temporary file in 60 s is a hang, not slowness.
+            const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
             bool writing = false;
             while (!writing && std::chrono::steady_clock::now() < give_up) {
                 std::error_code error;
                 for (const fs::directory_entry& entry : fs::directory_iterator(dir_, error))
                     writing |= entry.path().filename().string().rfind("scene.json.tmp-", 0) == 0;
+                if (!writing) std::this_thread::sleep_for(std::chrono::microseconds(200));
             }
-            EXPECT_TRUE(writing) << "kill " << kill << ": no temporary file appeared within 10 s";
+            EXPECT_TRUE(writing) << "kill " << kill << ": no temporary file appeared within 60 s";
             std::this_thread::sleep_for(std::chrono::microseconds(std::uniform_int_distribution<int>(0, 2000)(random)));
         }
         ASSERT_EQ(::kill(child, SIGKILL), 0);
