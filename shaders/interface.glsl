@@ -25,4 +25,4 @@
 #define MAX_LIGHTS 16
 
 // Bumped whenever a uniform block's layout changes (core/src/gl/uniform_blocks.h mirrors the blocks).
-#define INTERFACE_VERSION 1
+#define INTERFACE_VERSION 2

@@ -4,11 +4,18 @@
 //   colour = I_a k_a + sum_p (I_p / A(d_p)) * spot_p * (k_d max(n.l, 0) + k_s spec_p)
 //   Phong: spec = max(r.v, 0)^s with r = 2(n.l)n - l;  Blinn-Phong: spec = max(n.h, 0)^s
 //   spec = 0 unless n.l > 0 and n.v > 0; the base is clamped to [0, 1]; x^0 = 1 (pow(0, 0) included).
+// The conventions switch (docs/conventions.md) changes the gate (specularPasses), the undefined half
+// vector, the spot cone (spotFactor) and, in lights.glsl, the view vector and the per-light ambient.
 // Every switch below is a constant in a specialised variant (the compiler drops the dead branch) and a
 // uniform in the GENERIC one, through the LIGHTING_* macros defined at the top.
 //
 // Needs the variant defines (shader_variant.cpp) and lights.glsl's Frame and MaterialBlock blocks;
 // lights.glsl includes it.
+
+// Values of u_convention.x, in the order of shadelab::Convention.
+#define CONVENTION_ID_LECTURE 0
+#define CONVENTION_ID_OPENGL 1
+#define CONVENTION_ID_LEARNOPENGL 2
 
 #if GENERIC
 // Uniform switches: one program for every scene (the baseline of the specialisation benchmark).
@@ -19,6 +26,13 @@
 #define LIGHTING_HAS_DIFFUSE ((u_modes.w & 2) != 0)
 #define LIGHTING_HAS_SPECULAR ((u_modes.w & 4) != 0)
 #define LIGHTING_HAS_ATTENUATION true
+#define LIGHTING_LECTURE (u_convention.x == CONVENTION_ID_LECTURE)
+#define LIGHTING_OPENGL (u_convention.x == CONVENTION_ID_OPENGL)
+#define LIGHTING_LEARNOPENGL (u_convention.x == CONVENTION_ID_LEARNOPENGL)
+#define LIGHTING_NON_LOCAL_VIEWER (u_convention.y != 0)
+// The CPU uploads a zero per-light ambient outside OpenGL and with the ambient term off; checking here
+// as well skips the work, as the specialised programs do.
+#define LIGHTING_HAS_LIGHT_AMBIENT (LIGHTING_OPENGL && LIGHTING_HAS_AMBIENT)
 #else
 #define LIGHTING_BLINN_PHONG (MODEL_BLINN_PHONG != 0)
 #define LIGHTING_SPECULAR_APPROX SPECULAR_APPROX
@@ -27,6 +41,11 @@
 #define LIGHTING_HAS_DIFFUSE (HAS_DIFFUSE != 0)
 #define LIGHTING_HAS_SPECULAR (HAS_SPECULAR != 0)
 #define LIGHTING_HAS_ATTENUATION (HAS_ATTENUATION != 0)
+#define LIGHTING_LECTURE (CONVENTION_LECTURE != 0)
+#define LIGHTING_OPENGL (CONVENTION_OPENGL != 0)
+#define LIGHTING_LEARNOPENGL (CONVENTION_LEARNOPENGL != 0)
+#define LIGHTING_NON_LOCAL_VIEWER (LOCAL_VIEWER == 0)
+#define LIGHTING_HAS_LIGHT_AMBIENT (HAS_LIGHT_AMBIENT != 0)
 #endif
 
 // Values of SPECULAR_APPROX (and of u_modes.y), in the order of shadelab::SpecularApprox.
@@ -64,31 +83,55 @@ float inverseAttenuation(vec3 abc, float d) {
     return a > 0.0 ? 1.0 / a : 0.0;
 }
 
-// Classic OpenGL spot factor: (cos angle)^exponent inside the cone, 0 outside, times the soft edge's
-// smoothstep(cos_cutoff, cos_inner, cos angle). `cone` = (cos_cutoff, exponent, cos_inner, soft) where
-// soft is 1 only when cos_inner > cos_cutoff in float (smoothstep is undefined otherwise).
-float spotFactor(vec3 to_point_unit, vec3 axis_unit, vec4 cone) {
+// The spot factor for the unit vector from the light to the point, as the convention defines it.
+//   lecture:     (cos angle)^exponent inside the cone, 0 outside, times the soft edge's
+//                smoothstep(cos_cutoff, cos_inner, cos angle). `cone` = (cos_cutoff, exponent,
+//                cos_inner, soft), soft 1 only when cos_inner > cos_cutoff in float (smoothstep is
+//                undefined otherwise).
+//   opengl:      (max(cos angle, 0))^exponent inside the cutoff, 0 outside; the soft edge is ignored.
+//   learnopengl: clamp((cos angle - cos_outer) / width, 0, 1), no exponent; `ramp` = (cos_outer, width,
+//                ramp 1/0, 0) where width = cos_inner - cos_outer was computed in double and ramp is 1
+//                when it exceeds the reference's kMinSpotConeWidth; otherwise a hard edge, 1 where
+//                cos angle > cos_outer (the same decision as the reference's, made on the CPU).
+float spotFactor(vec3 to_point_unit, vec3 axis_unit, vec4 cone, vec4 ramp) {
     float cos_angle = dot(to_point_unit, axis_unit);
+    if (LIGHTING_LEARNOPENGL) {
+        if (ramp.z > 0.0) return clamp((cos_angle - ramp.x) / ramp.y, 0.0, 1.0);
+        return cos_angle > ramp.x ? 1.0 : 0.0;
+    }
     if (!(cos_angle >= cone.x)) return 0.0;
     float factor = cone.y == 0.0 ? 1.0 : pow(max(cos_angle, 0.0), cone.y);
-    if (cone.w > 0.0) factor *= smoothstep(cone.x, cone.z, cos_angle);
+    if (LIGHTING_LECTURE && cone.w > 0.0) factor *= smoothstep(cone.x, cone.z, cos_angle);
     return factor;
 }
 
-// k_d max(n.l, 0) + k_s spec for unit n, l, v (n may be 0: then nothing but the ambient term lights the
+// Whether the convention lets the specular lobe through (reference.cpp's specularPasses), for unit or
+// zero n and v. The lecture gates on n.l > 0 and n.v > 0, which also rules out a zero n or v. OpenGL
+// gates on n.l > 0 only (f_i of GL 2.1, 2.14.1; it implies a non-zero n) and LearnOpenGL not at all, so
+// these two check that v (and, for LearnOpenGL, n) exists: the reference has no lobe without them.
+bool specularPasses(float n_dot_l, vec3 n, vec3 v) {
+    if (LIGHTING_LECTURE) return n_dot_l > 0.0 && dot(n, v) > 0.0;
+    if (LIGHTING_OPENGL) return n_dot_l > 0.0 && dot(v, v) > 0.0;
+    return dot(n, n) > 0.0 && dot(v, v) > 0.0;
+}
+
+// k_d max(n.l, 0) + k_s spec for unit n, l, v (n may be 0: then nothing but the ambient terms light the
 // point). The light's colour, attenuation and spot factor are applied by the caller.
 vec3 surfaceResponse(vec3 n, vec3 l, vec3 v) {
     float n_dot_l = dot(n, l);
     vec3 response = vec3(0.0);
     if (LIGHTING_HAS_DIFFUSE) response += u_diffuse.rgb * max(n_dot_l, 0.0);
-    if (LIGHTING_HAS_SPECULAR && n_dot_l > 0.0 && dot(n, v) > 0.0) {
+    if (LIGHTING_HAS_SPECULAR && specularPasses(n_dot_l, n, v)) {
         float base;
         if (LIGHTING_BLINN_PHONG)
-            base = dot(n, safeNormalize(l + v));     // n.h; |l + v| > 0 is guaranteed by the two gates
+            base = dot(n, safeNormalize(l + v));     // n.h; the lecture's two gates guarantee |l + v| > 0
         else
             base = dot(2.0 * n_dot_l * n - l, v);    // r.v
         float lobe = specularPower(base, u_lobe.x);
         if (LIGHTING_ENERGY_NORMALIZED) lobe *= u_lobe.y;
+        // Without the n.v gate (OpenGL, LearnOpenGL) l = -v gets through: the half vector is undefined
+        // and the reference defines the Blinn-Phong lobe as 0 there, shininess 0 included.
+        if (LIGHTING_BLINN_PHONG && !LIGHTING_LECTURE && !(dot(l + v, l + v) > 0.0)) lobe = 0.0;
         response += u_specular.rgb * lobe;
     }
     return response;

@@ -12,6 +12,10 @@ layout(std140) uniform Frame {
     ivec4 u_light_counts;         // GENERIC only: (directional, point, spot, 0) in the arrays below
     ivec4 u_modes;                // GENERIC only: (model 1 = Blinn-Phong, specular approx, energy
                                   //   normalisation 0/1, terms: 1 ambient | 2 diffuse | 4 specular)
+    vec4 u_view_direction;        // xyz: normalize(camera.eye - camera.target) (CPU, double), the
+                                  //   OpenGL convention's non-local viewer; w: 1 when it is in use
+    ivec4 u_convention;           // GENERIC only: (convention 0 lecture / 1 opengl / 2 learnopengl,
+                                  //   non-local viewer 1/0, 0, 0)
 };
 
 layout(std140) uniform MaterialBlock {
@@ -21,21 +25,27 @@ layout(std140) uniform MaterialBlock {
     vec4 u_lobe;          // x: shininess s >= 0, y: energy normalisation factor for s (CPU, double)
 };
 
+// `ambient` (every kind): the OpenGL convention's per-light ambient k_a * a_cli (rgb, CPU, double),
+// attenuated and spotted here like the light's other terms; 0 under the other conventions.
 struct DirectionalLight {
     vec4 to_light;  // xyz: unit vector towards the light (-direction)
     vec4 color;     // rgb: I_p
+    vec4 ambient;   // rgb: k_a * a_cli
 };
 struct PointLight {
     vec4 position;     // xyz: camera-relative position
     vec4 color;        // rgb: I_p
     vec4 attenuation;  // xyz: (a, b, c) of A(d) = a + b d + c d^2
+    vec4 ambient;      // rgb: k_a * a_cli
 };
 struct SpotLight {
     vec4 position;     // xyz: camera-relative position
     vec4 color;        // rgb: I_p
     vec4 attenuation;  // xyz: (a, b, c)
     vec4 axis;         // xyz: unit direction the light travels
-    vec4 cone;         // (cos cutoff, exponent, cos inner edge, soft edge on 1/0)
+    vec4 cone;         // lecture, opengl: (cos cutoff, exponent, cos inner edge, soft edge on 1/0)
+    vec4 ramp;         // learnopengl: (cos outer, cos inner - cos outer (double), ramp 1 / hard edge 0, 0)
+    vec4 ambient;      // rgb: k_a * a_cli
 };
 
 layout(std140) uniform Lights {
@@ -67,24 +77,32 @@ vec3 towardsLight(vec3 light_position, vec3 p, out float distance_to_light) {
 }
 
 // The colour of the surface point `p` (camera-relative) with unit normal `n` (or 0), seen from the eye
-// at the origin of the camera-relative frame. Unclamped.
+// at the origin of the camera-relative frame (or, for the OpenGL convention's non-local viewer, from the
+// constant direction u_view_direction). Unclamped. The per-light ambient terms (OpenGL) need no normal;
+// like the reference, a light at the point (d = 0) adds none.
 vec3 shadeSurface(vec3 p, vec3 n) {
-    vec3 v = safeNormalize(-p);
+    vec3 v = LIGHTING_NON_LOCAL_VIEWER ? u_view_direction.xyz : safeNormalize(-p);
     vec3 color = LIGHTING_HAS_AMBIENT ? u_ambient_term.rgb : vec3(0.0);
-    for (int i = 0; i < LIGHT_COUNT_DIRECTIONAL; ++i)
+    for (int i = 0; i < LIGHT_COUNT_DIRECTIONAL; ++i) {
         color += u_directional[i].color.rgb * surfaceResponse(n, u_directional[i].to_light.xyz, v);
+        if (LIGHTING_HAS_LIGHT_AMBIENT) color += u_directional[i].ambient.rgb;
+    }
     for (int i = 0; i < LIGHT_COUNT_POINT; ++i) {
         float d;
         vec3 l = towardsLight(u_point[i].position.xyz, p, d);
-        vec3 arriving = u_point[i].color.rgb * inverseAttenuation(u_point[i].attenuation.xyz, d);
+        float reach = inverseAttenuation(u_point[i].attenuation.xyz, d);
+        vec3 arriving = u_point[i].color.rgb * reach;
         color += arriving * surfaceResponse(n, l, v);
+        if (LIGHTING_HAS_LIGHT_AMBIENT && d > 0.0) color += u_point[i].ambient.rgb * reach;
     }
     for (int i = 0; i < LIGHT_COUNT_SPOT; ++i) {
         float d;
         vec3 l = towardsLight(u_spot[i].position.xyz, p, d);
-        float spot = spotFactor(-l, u_spot[i].axis.xyz, u_spot[i].cone);
-        vec3 arriving = u_spot[i].color.rgb * (spot * inverseAttenuation(u_spot[i].attenuation.xyz, d));
+        float spot = spotFactor(-l, u_spot[i].axis.xyz, u_spot[i].cone, u_spot[i].ramp);
+        float reach = spot * inverseAttenuation(u_spot[i].attenuation.xyz, d);
+        vec3 arriving = u_spot[i].color.rgb * reach;
         color += arriving * surfaceResponse(n, l, v);
+        if (LIGHTING_HAS_LIGHT_AMBIENT && d > 0.0) color += u_spot[i].ambient.rgb * reach;
     }
     return color;
 }

@@ -11,8 +11,10 @@
 #include "gl/shader_variant.h"
 #include "shadelab/mesh.h"
 #include "shadelab/osmesa_context.h"
+#include "shadelab/reference.h"
 #include "shadelab/renderer.h"
 
+#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -188,6 +190,197 @@ TEST_F(GlPerfBehaviour, ManyLightsBelowTheThresholdAreCulledOnlyWhileTheirSumSta
     renderer.options().cull_lights = false;
     const Image all = renderer.renderImage(scene, kSize, kSize);
     EXPECT_LE(largestDifference(all, culled), 1.0 / 255.0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Light culling under the conventions switch (docs/conventions.md): the bound of light_culling.h must
+// hold for OpenGL's per-light ambient, which needs no n.l, and for LearnOpenGL's gate-free specular and
+// exponent-free cone.
+
+TEST_F(GlPerfBehaviour, AnAmbientOnlyOpenGLLightIsDrawnWhileItReachesTheObject) {
+    // No colour, only a per-light ambient: nothing under the lecture, k_a a / A(d) under OpenGL.
+    Scene scene = litSphere();
+    Light ambient_only = pointLight({0.0, -3.0, 1.0}, {0.0, 0.0, 0.0}, {1.0, 0.0, 0.2});
+    ambient_only.ambient = {1.5, 1.5, 1.5};
+    scene.lights.push_back(ambient_only);
+    const BoundingSphere sphere = gl::worldBoundingSphere(boundingSphere(buildMesh(scene.mesh)), scene.transform);
+    EXPECT_EQ(gl::maxContribution(scene, ambient_only, sphere), 0.0) << "the lecture ignores Light::ambient";
+    scene.options.convention = Convention::OpenGL;
+    const double nearest = glm::length(ambient_only.position - sphere.center) - sphere.radius;
+    EXPECT_NEAR(gl::maxContribution(scene, ambient_only, sphere),
+                1.5 * std::max({scene.material.ambient.x, scene.material.ambient.y, scene.material.ambient.z}) /
+                    attenuationAt(ambient_only.attenuation, nearest),
+                1e-12);
+
+    for (Convention convention : {Convention::Lecture, Convention::OpenGL}) {
+        scene.options.convention = convention;
+        Renderer renderer;
+        renderer.options().cull_lights = false;
+        const Image all = renderer.renderImage(scene, kSize, kSize);
+        renderer.options().cull_lights = true;
+        const Image culled = renderer.renderImage(scene, kSize, kSize);
+        const bool opengl = convention == Convention::OpenGL;
+        EXPECT_EQ(renderer.stats().lights_culled, opengl ? 0 : 1) << toString(convention);
+        EXPECT_EQ(renderer.stats().lights_drawn, opengl ? 3 : 2) << toString(convention);
+        EXPECT_LE(largestDifference(all, culled), 1.0 / 255.0) << toString(convention);
+        // The light really lights the object under OpenGL (and not under the lecture): leaving it out
+        // changes the image.
+        Scene without = scene;
+        without.lights.pop_back();
+        const double its_share = largestDifference(all, renderer.renderImage(without, kSize, kSize));
+        if (opengl) {
+            EXPECT_GT(its_share, 0.05);
+        } else {
+            EXPECT_LE(its_share, 1e-6);  // two programs (P2 and P1) may round differently, nothing more
+        }
+    }
+    // Far away its ambient falls below the threshold and it is culled, changing no pixel visibly.
+    scene.options.convention = Convention::OpenGL;
+    scene.lights.back().position = {0.0, -300.0, 0.0};
+    Renderer renderer;
+    const Image culled = renderer.renderImage(scene, kSize, kSize);
+    EXPECT_EQ(renderer.stats().lights_culled, 1);
+    renderer.options().cull_lights = false;
+    EXPECT_LE(largestDifference(renderer.renderImage(scene, kSize, kSize), culled), 1.0 / 255.0);
+}
+
+TEST_F(GlPerfBehaviour, ALearnOpenGLSpotIsNotCulledByTheExponentItIgnores) {
+    // A spot with exponent 200 whose cone reaches the sphere only 15 degrees or more off its axis:
+    // cos(15 deg)^200 ~ 1e-3 leaves the classic spot below the threshold, while LearnOpenGL's ramp
+    // (no exponent) lights that part of the sphere fully.
+    Scene scene = litSphere();
+    Light spot;
+    spot.type = LightType::Spot;
+    spot.position = {0.0, 5.0, 0.0};
+    const double degrees = std::acos(-1.0) / 180.0;
+    // Angle to the centre = 15 deg + the sphere's angular radius asin(r / 5).
+    const BoundingSphere sphere = gl::worldBoundingSphere(boundingSphere(buildMesh(scene.mesh)), scene.transform);
+    const double aim = 15.0 * degrees + std::asin(sphere.radius / glm::length(spot.position - sphere.center));
+    spot.direction = {std::sin(aim), -std::cos(aim), 0.0};
+    spot.cutoff_deg = 25.0;
+    spot.soft_edge_deg = 10.0;
+    spot.exponent = 200.0;
+    spot.color = {1.0, 1.0, 1.0};
+    scene.lights.push_back(spot);
+    EXPECT_LT(gl::maxContribution(scene, spot, sphere), gl::kCullThreshold);
+    scene.options.convention = Convention::LearnOpenGL;
+    EXPECT_GT(gl::maxContribution(scene, spot, sphere), 1.0);
+
+    for (Convention convention : {Convention::Lecture, Convention::OpenGL, Convention::LearnOpenGL}) {
+        scene.options.convention = convention;
+        Renderer renderer;
+        renderer.options().cull_lights = false;
+        const Image all = renderer.renderImage(scene, kSize, kSize);
+        renderer.options().cull_lights = true;
+        const Image culled = renderer.renderImage(scene, kSize, kSize);
+        const bool learnopengl = convention == Convention::LearnOpenGL;
+        EXPECT_EQ(renderer.stats().lights_culled, learnopengl ? 0 : 1) << toString(convention);
+        EXPECT_LE(largestDifference(all, culled), 1.0 / 255.0) << toString(convention);
+        if (learnopengl) {
+            Scene without = scene;
+            without.lights.pop_back();
+            EXPECT_GT(largestDifference(all, renderer.renderImage(without, kSize, kSize)), 0.05);
+        }
+    }
+}
+
+TEST_F(GlPerfBehaviour, TheCullingBoundHoldsUnderEveryConvention) {
+    // The reference's own colour of one light, sampled over the sphere with front- and back-facing
+    // normals, normals turned toward and away from the light, and eyes on every side (LearnOpenGL puts
+    // highlights where n.l < 0; OpenGL's ambient needs no n.l at all), never exceeds the bound.
+    Scene scene = litSphere();
+    scene.ambient_light = {0.0, 0.0, 0.0};  // only the light's own contribution is bounded
+    scene.material.shininess = 6.0;
+    scene.options.energy_normalized = true;
+    Light spot;
+    spot.type = LightType::Spot;
+    spot.position = {0.5, 2.5, 0.3};
+    spot.direction = {-0.2, -1.0, 0.1};
+    spot.cutoff_deg = 35.0;
+    spot.soft_edge_deg = 12.0;
+    spot.exponent = 4.0;
+    spot.attenuation = {0.5, 0.2, 0.1};
+    spot.ambient = {0.8, 0.6, 0.4};
+    Light point = pointLight({1.8, -0.4, 0.9}, {0.9, 0.8, 0.7}, {0.7, 0.1, 0.05});
+    point.ambient = {0.3, 0.3, 0.6};
+    const BoundingSphere sphere{{0.2, 0.1, -0.1}, 0.8};
+    const Vec3 eyes[] = {{0.0, 0.0, 5.0}, {5.0, 0.0, 0.0}, {0.0, -5.0, 0.0}, {-3.0, 3.0, -3.0}};
+    for (Convention convention : {Convention::Lecture, Convention::OpenGL, Convention::LearnOpenGL})
+        for (LightingModel model : {LightingModel::Phong, LightingModel::BlinnPhong})
+            for (const Light& light : {spot, point}) {
+                scene.options.convention = convention;
+                scene.model = model;
+                scene.lights = {light};
+                const double bound = gl::maxContribution(scene, light, sphere);
+                double largest = 0.0;
+                for (int i = 0; i < 1500; ++i) {
+                    const double u = (i % 39) / 38.0, w = (i / 39) / 39.0;
+                    const double theta = std::acos(1.0 - 2.0 * u), phi = 2.0 * std::acos(-1.0) * w;
+                    const Vec3 dir{std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi)};
+                    const Vec3 p = sphere.center + dir * sphere.radius;
+                    const Vec3 to_light = glm::normalize(light.position - p);
+                    const Vec3 sideways = glm::normalize(glm::cross(to_light, Vec3{0.3, 0.9, 0.1}));
+                    for (const Vec3& n : {dir, -dir, to_light, -to_light, glm::normalize(sideways - 0.2 * to_light)})
+                        for (const Vec3& eye : eyes) {
+                            const Vec3 c = shadeColor(scene, p, n, eye);
+                            largest = std::max({largest, c.x, c.y, c.z});
+                        }
+                    // The eye in the mirror direction of a normal just past the terminator: the largest
+                    // gate-free highlight on the unlit side.
+                    const Vec3 n = glm::normalize(sideways - 0.05 * to_light);
+                    const Vec3 mirror = 2.0 * glm::dot(n, to_light) * n - to_light;
+                    const Vec3 c = shadeColor(scene, p, n, p + 3.0 * mirror);
+                    largest = std::max({largest, c.x, c.y, c.z});
+                }
+                const std::string what = std::string(toString(convention)) + " " + toString(model) + " " +
+                                         toString(light.type);
+                EXPECT_GT(largest, 0.0) << what;
+                EXPECT_LE(largest, bound + 1e-12) << what << ": largest sampled " << largest << ", bound " << bound;
+            }
+}
+
+TEST_F(GlPerfBehaviour, ChangingTheConventionOrTheViewerUploadsUniformsAndSwitchesTheProgram) {
+    Renderer renderer;
+    Scene scene = litSphere();
+    scene.lights[0].ambient = {0.4, 0.4, 0.4};
+    const Image lecture = renderer.renderImage(scene, kSize, kSize);
+    const DrawStats first = renderer.stats();
+    EXPECT_EQ(first.variant.find("opengl"), std::string::npos) << first.variant;
+
+    // OpenGL with a per-light ambient: a new program, and the Frame (convention) and Lights (ambient)
+    // blocks go up again; the material and the mesh stay.
+    scene.options.convention = Convention::OpenGL;
+    const Image opengl = renderer.renderImage(scene, kSize, kSize);
+    EXPECT_EQ(renderer.stats().programs_compiled, first.programs_compiled + 1);
+    EXPECT_EQ(renderer.stats().uniform_uploads, first.uniform_uploads + 2);
+    EXPECT_EQ(renderer.stats().mesh_uploads, first.mesh_uploads);
+    EXPECT_EQ(renderer.stats().variant, "phong/blinn-phong D1 P1 S0 att opengl light-ambient");
+    EXPECT_GT(largestDifference(lecture, opengl), 0.01);
+
+    // The non-local viewer: another program, only the Frame block (its flag) changes.
+    scene.options.local_viewer = false;
+    const Image infinite = renderer.renderImage(scene, kSize, kSize);
+    EXPECT_EQ(renderer.stats().programs_compiled, first.programs_compiled + 2);
+    EXPECT_EQ(renderer.stats().uniform_uploads, first.uniform_uploads + 3);
+    EXPECT_EQ(renderer.stats().variant, "phong/blinn-phong D1 P1 S0 att opengl light-ambient infinite-viewer");
+    EXPECT_GT(largestDifference(opengl, infinite), 1e-3);
+
+    // Back to the lecture: a cache hit, the blocks as they were, the first image exactly.
+    scene.options.convention = Convention::Lecture;
+    const Image again = renderer.renderImage(scene, kSize, kSize);
+    EXPECT_EQ(renderer.stats().programs_compiled, first.programs_compiled + 2);
+    EXPECT_EQ(renderer.stats().uniform_uploads, first.uniform_uploads + 5);
+    EXPECT_EQ(largestDifference(lecture, again), 0.0);
+
+    // The generic program follows the same switch through its uniforms, without compiling.
+    renderer.options().specialize = false;
+    const Image generic_lecture = renderer.renderImage(scene, kSize, kSize);
+    const std::uint64_t generic_compiles = renderer.stats().programs_compiled;
+    scene.options.convention = Convention::OpenGL;
+    const Image generic_opengl = renderer.renderImage(scene, kSize, kSize);
+    EXPECT_EQ(renderer.stats().programs_compiled, generic_compiles);
+    EXPECT_LE(largestDifference(generic_opengl, infinite), 1e-5);
+    EXPECT_LE(largestDifference(generic_lecture, lecture), 1e-5);
 }
 
 TEST_F(GlPerfBehaviour, SixtyFourLightsOfWhichFourReachDrawOnlyTheFour) {
@@ -402,7 +595,7 @@ TEST_F(GlPerfBehaviour, NeighbourKeysAreOneEditAwayAndDistinct) {
     const gl::VariantKey key{.model = LightingModel::BlinnPhong, .attenuation = true, .directional_lights = 1,
                              .point_lights = 2};
     const std::vector<gl::VariantKey> neighbours = gl::neighbourKeys(key, false);
-    std::set<std::uint32_t> bits;
+    std::set<std::uint64_t> bits;
     for (const gl::VariantKey& k : neighbours) {
         EXPECT_NE(k.bits(), key.bits()) << k.describe();
         EXPECT_TRUE(bits.insert(k.bits()).second) << "twice: " << k.describe();

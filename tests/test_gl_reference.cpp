@@ -37,17 +37,41 @@ constexpr double kPi = 3.14159265358979323846;
 // spot cutoff) are not comparable between float and double: a 1e-7 difference in the inputs flips
 // the branch. Points closer than this to such an edge are counted and left out.
 constexpr double kEdgeMargin = 1e-4;
+// Without the lecture's n.v gate (OpenGL, LearnOpenGL) the Blinn-Phong lobe is defined as 0 at l = -v,
+// where the half vector does not exist; next to it h = (l+v)/|l+v| turns by float's 6e-8 / |l+v|
+// radians for a rounding in l or v, so points with |l + v| below this are left out as well.
+constexpr double kHalfVectorMargin = 1e-2;
+
+// Whether the convention's spot cone has a jump at the cutoff: the lecture's without a soft edge,
+// OpenGL's always (it ignores the soft edge), LearnOpenGL's when its ramp is narrower than the
+// reference's kMinSpotConeWidth.
+bool hardSpotEdge(const Light& light, Convention convention) {
+    switch (convention) {
+        case Convention::Lecture: return light.soft_edge_deg == 0.0;
+        case Convention::OpenGL: return true;
+        case Convention::LearnOpenGL:
+            return std::cos((light.cutoff_deg - light.soft_edge_deg) * kPi / 180.0) -
+                       std::cos(light.cutoff_deg * kPi / 180.0) <=
+                   kMinSpotConeWidth;
+    }
+    return true;
+}
 
 bool nearADiscontinuity(const Scene& scene, const Vec3& position, const ShadeResult& ref) {
-    if (std::abs(glm::dot(ref.n, ref.v)) < kEdgeMargin) return true;
+    const Convention convention = scene.options.convention;
+    // The n.v gate is the lecture's alone; OpenGL gates on n.l, LearnOpenGL not at all.
+    if (convention == Convention::Lecture && std::abs(glm::dot(ref.n, ref.v)) < kEdgeMargin) return true;
     for (const Light& light : scene.lights) {
         if (!light.enabled) continue;
         // l computed here rather than taken from LightTerms, which leaves it 0 for a light that does
         // not reach the point (outside a spot's cone).
         const Vec3 l = light.type == LightType::Directional ? -glm::normalize(light.direction)
                                                             : glm::normalize(light.position - position);
-        if (std::abs(glm::dot(ref.n, l)) < kEdgeMargin) return true;
-        if (light.type == LightType::Spot && light.soft_edge_deg == 0.0) {
+        if (convention != Convention::LearnOpenGL && std::abs(glm::dot(ref.n, l)) < kEdgeMargin) return true;
+        if (convention != Convention::Lecture && scene.model == LightingModel::BlinnPhong &&
+            glm::length(l + ref.v) < kHalfVectorMargin)
+            return true;
+        if (light.type == LightType::Spot && hardSpotEdge(light, convention)) {
             const double cos_angle = glm::dot(-l, glm::normalize(light.direction));
             if (std::abs(cos_angle - std::cos(light.cutoff_deg * kPi / 180.0)) < kEdgeMargin) return true;
         }
@@ -161,9 +185,106 @@ Scene baseScene() {
 }
 
 std::string describe(const Scene& scene, const char* lights) {
+    const Options& o = scene.options;
+    const std::string convention =
+        o.convention == Convention::Lecture
+            ? ""
+            : std::string(" ") + toString(o.convention) +
+                  (o.convention == Convention::OpenGL && !o.local_viewer ? " non-local-viewer" : "");
     return std::string(toString(scene.shading)) + "/" + toString(scene.model) + " " +
            toString(scene.options.specular_approx) + (scene.options.energy_normalized ? " normalized" : "") +
-           " s=" + std::to_string(scene.material.shininess) + " [" + lights + "] " + toString(scene.mesh.shape);
+           convention + " s=" + std::to_string(scene.material.shininess) + " [" + lights + "] " +
+           toString(scene.mesh.shape);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The conventions switch (docs/conventions.md): one scene per convention setting, every light kind.
+
+struct ConventionCase {
+    const char* name;
+    Convention convention;
+    bool local_viewer;
+};
+
+const ConventionCase kConventionCases[] = {
+    {"lecture", Convention::Lecture, true},
+    {"opengl", Convention::OpenGL, true},
+    {"opengl non-local viewer", Convention::OpenGL, false},
+    {"learnopengl", Convention::LearnOpenGL, true},
+};
+
+// Every light kind (the soft spot's 7 degree edge is LearnOpenGL's ramp, the hard spot its hard edge),
+// each with a per-light ambient (used by OpenGL only), and one point light behind the sphere's left
+// side whose highlights LearnOpenGL keeps on the unlit side.
+std::vector<Light> conventionLights() {
+    std::vector<Light> lights = lightSets().back().lights;
+    lights[0].ambient = {0.5, 0.4, 0.3};   // point
+    lights[1].ambient = {0.1, 0.2, 0.3};   // directional
+    lights[2].ambient = {0.6, 0.6, 0.5};   // soft spot
+    lights[3].ambient = {0.3, 0.5, 0.4};   // hard spot
+    Light behind = pointLight();
+    behind.position = {-2.5, 0.5, -1.5};
+    behind.color = {0.7, 0.7, 0.9};
+    behind.ambient = {0.4, 0.3, 0.2};
+    lights.push_back(behind);
+    return lights;
+}
+
+Scene conventionScene(const ConventionCase& c) {
+    Scene scene = baseScene();
+    scene.lights = conventionLights();
+    scene.options.convention = c.convention;
+    scene.options.local_viewer = c.local_viewer;
+    // The non-local viewer looks along eye - target; aim the camera off-centre so that direction is
+    // not the local one at the image centre.
+    scene.camera.target = {0.2, -0.1, 0.0};
+    return scene;
+}
+
+// What the comparisons saw of the convention's distinguishing features, so a test can show they
+// were exercised: per-light ambient on the unlit side, a highlight where n.l <= 0, a point inside
+// LearnOpenGL's ramp (spot factor strictly between 0 and 1).
+struct ConventionCoverage {
+    std::size_t ambient_on_unlit_side = 0;
+    std::size_t highlight_on_unlit_side = 0;
+    std::size_t inside_ramp = 0;
+    void add(const Scene& scene, const ShadeResult& ref) {
+        for (std::size_t i = 0; i < ref.lights.size(); ++i) {
+            const LightTerms& t = ref.lights[i];
+            const bool unlit = t.n_dot_l <= 0.0;
+            if (unlit && glm::length(t.ambient) > 1e-3) ++ambient_on_unlit_side;
+            if (unlit && glm::length(t.specular) > 1e-3) ++highlight_on_unlit_side;
+            if (scene.lights[i].type == LightType::Spot && scene.lights[i].soft_edge_deg > 0.0 && t.spot > 0.0 &&
+                t.spot < 1.0 && scene.options.convention == Convention::LearnOpenGL)
+                ++inside_ramp;
+        }
+    }
+};
+
+// The bound of the convention comparisons: kTolerance (1e-4), except at the top shininess 1000, where
+// float itself cannot hold it everywhere. There the lobe x^s has the slope s x^(s-1) ~ 850 at a
+// highlight's brightest pixels, and float resolves r.v (or n.h) near 1 only to 6e-8, so each rounding
+// of x (in l, r and the dot product) moves the colour by ~5e-5 per unit of I k_s / A. Measured: 9.1e-5
+// (lecture, opengl, learnopengl) and 1.2e-4 (opengl with the non-local viewer, the Phong lobe at
+// r.v = 0.99983, where about 4 float ulps of r.v account for it). The foundation scenes of
+// PhongPipelineMatchesTheReferencePerPixel keep 1e-4 at every shininess.
+constexpr double kTopShininess = 1000.0;
+constexpr double kTopShininessTolerance = 2e-4;
+double conventionTolerance(const Scene& scene) {
+    return scene.material.shininess >= kTopShininess ? kTopShininessTolerance : toleranceFor(scene);
+}
+
+// The largest error per convention, printed at the end of each convention test.
+void reportConventions(const char* pipeline, const std::map<std::string, ErrorRecord>& records) {
+    for (const auto& [name, record] : records) {
+        const std::string label = std::string(pipeline) + ", " + name;
+        std::cout << "[ accuracy ] " << label << ": largest |GPU - reference| = " << std::scientific
+                  << std::setprecision(3) << record.error << std::defaultfloat << " over " << record.compared
+                  << " points (" << record.skipped << " near a jump left out); worst: " << record.where << "\n";
+        std::string property = std::string("max_error_") + pipeline + "_" + name;
+        std::replace(property.begin(), property.end(), ' ', '_');
+        ::testing::Test::RecordProperty(property, std::to_string(record.error));
+    }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -500,6 +621,226 @@ TEST_F(GlReference, PlaneSeenFromBelowIsLitOnItsUnderside) {
             EXPECT_GT(images.color.pixels[i].r, 0.1f * 0.2f + 0.01f);
         }
         EXPECT_GT(covered, 100u) << toString(shading);
+    }
+}
+
+TEST_F(GlReference, PhongPipelineMatchesTheReferenceUnderEachConvention) {
+    // Per pixel, to the same 1e-4 bound, under each convention, with both lighting models, shininess
+    // 1 to 1000, and the specialised as well as the generic program (which reads the convention from
+    // a uniform).
+    Renderer renderer;
+    std::map<std::string, ErrorRecord> records;
+    std::map<std::string, ConventionCoverage> coverage;
+    std::map<std::string, double> largest_by_shininess;
+    for (bool specialize : {true, false}) {
+        renderer.options().specialize = specialize;
+        for (const ConventionCase& c : kConventionCases)
+            for (LightingModel model : {LightingModel::Phong, LightingModel::BlinnPhong})
+                for (double shininess : {1.0, 10.0, 100.0, 1000.0}) {
+                    Scene scene = conventionScene(c);
+                    scene.model = model;
+                    scene.material.shininess = shininess;
+                    const int size = 96;
+                    const DebugImages images = renderer.renderDebug(scene, size, size);
+                    const std::string what = describe(scene, c.name) + (specialize ? "" : " generic");
+                    expectNoGlError(what);
+                    EXPECT_EQ(renderer.stats().variant.find("generic") != std::string::npos, !specialize)
+                        << renderer.stats().variant;
+                    ErrorRecord& record = records[c.name];
+                    double scene_error = 0.0;
+                    std::size_t covered = 0;
+                    for (int y = 0; y < size; ++y)
+                        for (int x = 0; x < size; ++x) {
+                            const glm::vec4& p = images.relative_position.at(x, y);
+                            if (p.w == 0.0f) continue;
+                            ++covered;
+                            const Vec3 position = Vec3(p.x, p.y, p.z) + scene.camera.eye;
+                            const glm::vec4& n = images.normal.at(x, y);
+                            const glm::vec4& colour = images.color.at(x, y);
+                            const ShadeResult ref = shadeReference(scene, position, Vec3(n.x, n.y, n.z), scene.camera.eye);
+                            if (nearADiscontinuity(scene, position, ref)) {
+                                ++record.skipped;
+                                continue;
+                            }
+                            coverage[c.name].add(scene, ref);
+                            const double e = channelError(Vec3(colour.x, colour.y, colour.z), ref.color);
+                            scene_error = std::max(scene_error, e);
+                            record.add(e, what + " pixel (" + std::to_string(x) + "," + std::to_string(y) + ")");
+                        }
+                    EXPECT_GT(covered, 3000u) << what;
+                    EXPECT_LE(scene_error, conventionTolerance(scene)) << what;
+                    double& by_shininess = largest_by_shininess[std::string(c.name) + ", shininess " +
+                                                                std::to_string(static_cast<int>(shininess))];
+                    by_shininess = std::max(by_shininess, scene_error);
+                }
+    }
+    for (const auto& [what, error] : largest_by_shininess)
+        std::cout << "[ accuracy ] phong pipeline, " << what << ": largest error " << error << "\n";
+    // Each convention's own features were compared, not just present in the scene.
+    EXPECT_EQ(coverage["lecture"].ambient_on_unlit_side, 0u);
+    EXPECT_EQ(coverage["lecture"].highlight_on_unlit_side, 0u);
+    EXPECT_GT(coverage["opengl"].ambient_on_unlit_side, 1000u);
+    EXPECT_GT(coverage["opengl non-local viewer"].ambient_on_unlit_side, 1000u);
+    EXPECT_EQ(coverage["opengl"].highlight_on_unlit_side, 0u);
+    EXPECT_GT(coverage["learnopengl"].highlight_on_unlit_side, 100u);
+    EXPECT_GT(coverage["learnopengl"].inside_ramp, 100u);
+    EXPECT_EQ(coverage["learnopengl"].ambient_on_unlit_side, 0u);
+    reportConventions("phong", records);
+}
+
+TEST_F(GlReference, GouraudAndFlatVerticesMatchTheReferenceUnderEachConvention) {
+    // The vertex stage's lighting through transform feedback (Gouraud: at every vertex; flat: at each
+    // polygon's centroid with its normal), under each convention, specialised and generic.
+    Renderer renderer;
+    std::map<std::string, ErrorRecord> records;
+    const MeshDesc gouraud_meshes[] = {{MeshShape::Sphere, 12, {}}, {MeshShape::Icosphere, 2, {}},
+                                       {MeshShape::Plane, 8, {}}};
+    const MeshDesc flat_meshes[] = {{MeshShape::Sphere, 10, {}}, {MeshShape::Cube, 3, {}}};
+    for (bool specialize : {true, false}) {
+        renderer.options().specialize = specialize;
+        for (ShadingModel shading : {ShadingModel::Gouraud, ShadingModel::Flat}) {
+            const auto& meshes = shading == ShadingModel::Gouraud ? std::vector<MeshDesc>(std::begin(gouraud_meshes), std::end(gouraud_meshes))
+                                                                   : std::vector<MeshDesc>(std::begin(flat_meshes), std::end(flat_meshes));
+            for (const MeshDesc& mesh : meshes)
+                for (const ConventionCase& c : kConventionCases)
+                    for (LightingModel model : {LightingModel::Phong, LightingModel::BlinnPhong})
+                        for (double shininess : {1.0, 100.0, 1000.0}) {
+                            Scene scene = conventionScene(c);
+                            scene.shading = shading;
+                            scene.mesh = mesh;
+                            scene.model = model;
+                            scene.material.shininess = shininess;
+                            const std::string what =
+                                describe(scene, c.name) + (specialize ? "" : " generic");
+                            const std::vector<VertexLighting> vertices = renderer.captureVertexLighting(scene);
+                            expectNoGlError("capture " + what);
+                            ASSERT_FALSE(vertices.empty()) << what;
+                            ErrorRecord& record = records[std::string(toString(shading)) + " " + c.name];
+                            double scene_error = 0.0;
+                            for (std::size_t i = 0; i < vertices.size(); ++i) {
+                                const VertexLighting& v = vertices[i];
+                                const ShadeResult ref = shadeReference(scene, v.position, v.normal, scene.camera.eye);
+                                if (nearADiscontinuity(scene, v.position, ref)) {
+                                    ++record.skipped;
+                                    continue;
+                                }
+                                const double e = channelError(v.color, ref.color);
+                                scene_error = std::max(scene_error, e);
+                                record.add(e, what + " vertex " + std::to_string(i));
+                            }
+                            EXPECT_LE(scene_error, conventionTolerance(scene)) << what;
+                        }
+        }
+    }
+    reportConventions("vertex", records);
+}
+
+// A plane facing +y seen from above, lit only by a directional light from just below its horizon: n.l
+// < 0 everywhere, so no diffuse, while the mirror and half vectors still lean toward the eye.
+Scene unlitSidePlane() {
+    Scene scene = baseScene();
+    scene.mesh = {MeshShape::Plane, 4, {}};
+    scene.transform = {};
+    scene.camera.eye = {0.0, 2.5, 1.5};
+    scene.ambient_light = {0.0, 0.0, 0.0};
+    scene.material.shininess = 2.0;
+    Light grazing = directionalLight();
+    grazing.direction = {0.0, 0.2, 1.0};  // l = normalize(0, -0.2, -1): below the plane's horizon
+    grazing.color = {1.0, 1.0, 1.0};
+    scene.lights = {grazing};
+    return scene;
+}
+
+TEST_F(GlReference, LearnOpenGLKeepsTheHighlightOnTheUnlitSideWhereTheOthersHaveNone) {
+    Renderer renderer;
+    for (bool specialize : {true, false})
+        for (LightingModel model : {LightingModel::Phong, LightingModel::BlinnPhong}) {
+            renderer.options().specialize = specialize;
+            Scene scene = unlitSidePlane();
+            scene.model = model;
+            std::map<Convention, double> brightest;
+            for (Convention convention : {Convention::Lecture, Convention::OpenGL, Convention::LearnOpenGL}) {
+                scene.options.convention = convention;
+                const DebugImages images = renderer.renderDebug(scene, 48, 48);
+                const std::string what = describe(scene, "grazing") + (specialize ? "" : " generic");
+                expectNoGlError(what);
+                const Vec3 l = -glm::normalize(scene.lights[0].direction);
+                std::size_t covered = 0;
+                double largest_error = 0.0;
+                for (std::size_t i = 0; i < images.color.pixels.size(); ++i) {
+                    if (images.relative_position.pixels[i].w == 0.0f) continue;
+                    ++covered;
+                    const Vec3 n = Vec3(glm::vec3(images.normal.pixels[i]));
+                    ASSERT_LT(glm::dot(n, l), 0.0) << what << ": the light must be below every visible point";
+                    const Vec3 colour = Vec3(glm::vec3(images.color.pixels[i]));
+                    brightest[convention] = std::max({brightest[convention], colour.x, colour.y, colour.z});
+                    const glm::vec4& p = images.relative_position.pixels[i];
+                    const Vec3 position = Vec3(p.x, p.y, p.z) + scene.camera.eye;
+                    largest_error = std::max(
+                        largest_error, channelError(colour, shadeReference(scene, position, n, scene.camera.eye).color));
+                }
+                EXPECT_GT(covered, 500u) << what;
+                EXPECT_LE(largest_error, kTolerance) << what;
+            }
+            // Gated by n.l > 0: exactly black. Not gated: a visible highlight.
+            EXPECT_EQ(brightest[Convention::Lecture], 0.0) << toString(model);
+            EXPECT_EQ(brightest[Convention::OpenGL], 0.0) << toString(model);
+            EXPECT_GT(brightest[Convention::LearnOpenGL], 0.05) << toString(model);
+        }
+}
+
+TEST_F(GlReference, OpenGLPerLightAmbientLightsTheUnlitSide) {
+    // A point light to the right of the sphere, with no global ambient: the left half gets nothing
+    // from it under the lecture, and k_a a_cli / A(d) under OpenGL, falling off with the distance.
+    Renderer renderer;
+    for (bool specialize : {true, false}) {
+        renderer.options().specialize = specialize;
+        Scene scene = baseScene();
+        scene.transform = {};
+        scene.ambient_light = {0.0, 0.0, 0.0};
+        Light side = pointLight();
+        side.position = {3.0, 0.0, 0.0};
+        side.attenuation = {1.0, 0.3, 0.0};
+        side.ambient = {2.0, 1.5, 1.0};
+        scene.lights = {side};
+        std::map<Convention, std::pair<double, double>> unlit_range;  // darkest and brightest unlit pixel
+        for (Convention convention : {Convention::Lecture, Convention::OpenGL}) {
+            scene.options.convention = convention;
+            const DebugImages images = renderer.renderDebug(scene, 64, 64);
+            const std::string what = describe(scene, "side") + (specialize ? "" : " generic");
+            expectNoGlError(what);
+            EXPECT_EQ(renderer.stats().lights_drawn, 1) << what;
+            if (specialize && convention == Convention::OpenGL) {
+                EXPECT_NE(renderer.stats().variant.find("opengl light-ambient"), std::string::npos)
+                    << renderer.stats().variant;
+            }
+            auto& [darkest, brightest] = unlit_range[convention];
+            darkest = 1e9;
+            brightest = 0.0;
+            std::size_t unlit = 0;
+            for (std::size_t i = 0; i < images.color.pixels.size(); ++i) {
+                const glm::vec4& p = images.relative_position.pixels[i];
+                if (p.w == 0.0f) continue;
+                const Vec3 position = Vec3(p.x, p.y, p.z) + scene.camera.eye;
+                const Vec3 n = Vec3(glm::vec3(images.normal.pixels[i]));
+                if (glm::dot(n, glm::normalize(side.position - position)) > -1e-3) continue;
+                ++unlit;
+                const Vec3 colour = Vec3(glm::vec3(images.color.pixels[i]));
+                const ShadeResult ref = shadeReference(scene, position, n, scene.camera.eye);
+                EXPECT_LE(channelError(colour, ref.color), kTolerance) << what << " pixel " << i;
+                darkest = std::min(darkest, colour.x);
+                brightest = std::max(brightest, colour.x);
+            }
+            EXPECT_GT(unlit, 500u) << what;
+        }
+        EXPECT_EQ(unlit_range[Convention::Lecture].second, 0.0) << "the lecture has no per-light ambient";
+        // On the unit sphere n = p, so n.l < 0 means 3x < 1, and d = |light - p| = sqrt(10 - 6x) lies in
+        // (sqrt 8, 4]: k_a a / A(d) over that range brackets every unlit pixel, and falls off across it.
+        const double k_a = scene.material.ambient.x, a = side.ambient.x;
+        EXPECT_GE(unlit_range[Convention::OpenGL].first, k_a * a / attenuationAt(side.attenuation, 4.0) - kTolerance);
+        EXPECT_LE(unlit_range[Convention::OpenGL].second,
+                  k_a * a / attenuationAt(side.attenuation, std::sqrt(8.0)) + kTolerance);
+        EXPECT_GT(unlit_range[Convention::OpenGL].second, unlit_range[Convention::OpenGL].first * 1.1);
     }
 }
 

@@ -23,6 +23,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <numbers>
 #include <set>
 #include <sstream>
 #include <string>
@@ -118,11 +119,40 @@ std::vector<VariantKey> enumerateKeys() {
             keys.push_back(VariantKey{.shading = shading, .attenuation = true, .directional_lights = 1,
                                       .point_lights = 1, .spot_lights = 1, .capture_vertices = true});
     }
+    // The conventions switch: each convention (OpenGL with and without the local viewer and the
+    // per-light ambient) x shading x lighting model, with and without debug outputs, a few light
+    // counts, and the capture programs.
+    struct ConventionVariant {
+        Convention convention;
+        bool local_viewer;
+        bool light_ambient;
+    };
+    const ConventionVariant conventions[] = {{Convention::OpenGL, true, false},
+                                             {Convention::OpenGL, true, true},
+                                             {Convention::OpenGL, false, true},
+                                             {Convention::LearnOpenGL, true, false}};
+    for (ShadingModel shading : {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong})
+        for (LightingModel model : {LightingModel::Phong, LightingModel::BlinnPhong})
+            for (const ConventionVariant& c : conventions)
+                for (const auto& counts : few_counts)
+                    for (bool debug : {false, true}) {
+                        VariantKey key{.shading = shading, .model = model, .attenuation = true,
+                                       .directional_lights = counts[0], .point_lights = counts[1],
+                                       .spot_lights = counts[2], .debug_outputs = debug};
+                        key.convention = c.convention;
+                        key.local_viewer = c.local_viewer;
+                        key.light_ambient = c.light_ambient;
+                        keys.push_back(key);
+                        if (shading != ShadingModel::Phong && !debug) {
+                            key.capture_vertices = true;
+                            keys.push_back(key);
+                        }
+                    }
     return keys;
 }
 
 TEST(GlVariantKey, DistinctProgramsHaveDistinctBits) {
-    std::map<std::uint32_t, std::string> seen;  // bits -> the defines they stand for
+    std::map<std::uint64_t, std::string> seen;  // bits -> the defines they stand for
     for (const VariantKey& key : enumerateKeys()) {
         const std::string defines = variantDefines(key);
         const auto [it, inserted] = seen.emplace(key.bits(), defines);
@@ -162,6 +192,61 @@ TEST(GlVariantKey, DescribeAndDefinesFollowTheKey) {
     VariantKey no_spec_blinn{.model = LightingModel::BlinnPhong, .specular = false, .point_lights = 1};
     EXPECT_EQ(no_spec_phong.bits(), no_spec_blinn.bits());
     EXPECT_THROW((VariantKey{.point_lights = gl_interface::kMaxLights + 1}.bits()), std::invalid_argument);
+}
+
+VariantKey withConvention(VariantKey key, Convention convention, bool local_viewer = true, bool light_ambient = false) {
+    key.convention = convention;
+    key.local_viewer = local_viewer;
+    key.light_ambient = light_ambient;
+    return key;
+}
+
+TEST(GlVariantKey, TheConventionIsKeptOnlyWhereItChangesTheProgram) {
+    const VariantKey lit{.model = LightingModel::BlinnPhong, .attenuation = true, .point_lights = 1, .spot_lights = 1};
+    const VariantKey lecture = withConvention(lit, Convention::Lecture);
+    const VariantKey opengl = withConvention(lit, Convention::OpenGL);
+    const VariantKey opengl_all = withConvention(lit, Convention::OpenGL, false, true);
+    const VariantKey learnopengl = withConvention(lit, Convention::LearnOpenGL);
+    std::set<std::uint64_t> distinct{lecture.bits(), opengl.bits(), opengl_all.bits(), learnopengl.bits()};
+    EXPECT_EQ(distinct.size(), 4u);
+    EXPECT_EQ(lecture.describe(), "phong/blinn-phong D0 P1 S1 att");
+    EXPECT_EQ(opengl.describe(), "phong/blinn-phong D0 P1 S1 att opengl");
+    EXPECT_EQ(opengl_all.describe(), "phong/blinn-phong D0 P1 S1 att opengl light-ambient infinite-viewer");
+    EXPECT_EQ(learnopengl.describe(), "phong/blinn-phong D0 P1 S1 att learnopengl");
+
+    // Every CONVENTION_* switch is defined, exactly one of them 1.
+    const std::string defines = variantDefines(opengl_all);
+    for (const char* line : {"#define CONVENTION_LECTURE 0\n", "#define CONVENTION_OPENGL 1\n",
+                             "#define CONVENTION_LEARNOPENGL 0\n", "#define LOCAL_VIEWER 0\n",
+                             "#define HAS_LIGHT_AMBIENT 1\n"})
+        EXPECT_NE(defines.find(line), std::string::npos) << line;
+    const std::string lecture_defines = variantDefines(lecture);
+    for (const char* line : {"#define CONVENTION_LECTURE 1\n", "#define CONVENTION_OPENGL 0\n",
+                             "#define LOCAL_VIEWER 1\n", "#define HAS_LIGHT_AMBIENT 0\n"})
+        EXPECT_NE(lecture_defines.find(line), std::string::npos) << line;
+    EXPECT_NE(variantDefines(learnopengl).find("#define CONVENTION_LEARNOPENGL 1\n"), std::string::npos);
+
+    // A diffuse-only point light is lit alike by all three: one program.
+    const VariantKey diffuse_only{.specular = false, .point_lights = 2};
+    EXPECT_EQ(withConvention(diffuse_only, Convention::OpenGL).bits(), diffuse_only.bits());
+    EXPECT_EQ(withConvention(diffuse_only, Convention::LearnOpenGL).bits(), diffuse_only.bits());
+    EXPECT_EQ(withConvention(diffuse_only, Convention::OpenGL).describe(), "phong no-specular D0 P2 S0");
+    // ... unless it has a per-light ambient (OpenGL only) or a spot light (the cones differ).
+    EXPECT_NE(withConvention(diffuse_only, Convention::OpenGL, true, true).bits(), diffuse_only.bits());
+    EXPECT_EQ(withConvention(diffuse_only, Convention::LearnOpenGL, true, true).bits(),
+              diffuse_only.bits()) << "light_ambient is OpenGL's alone";
+    const VariantKey diffuse_spot{.specular = false, .spot_lights = 1};
+    EXPECT_NE(withConvention(diffuse_spot, Convention::LearnOpenGL).bits(), diffuse_spot.bits());
+    // The viewer only matters to the specular lobe, and only under OpenGL.
+    EXPECT_EQ(withConvention(diffuse_spot, Convention::OpenGL, false).bits(),
+              withConvention(diffuse_spot, Convention::OpenGL, true).bits());
+    EXPECT_EQ(withConvention(lit, Convention::LearnOpenGL, false).bits(), learnopengl.bits());
+    // No lights at all: only I_a k_a, the same everywhere.
+    EXPECT_EQ(withConvention(VariantKey{}, Convention::LearnOpenGL).bits(), VariantKey{}.bits());
+    // The generic program reads the convention from Frame.u_convention.
+    const VariantKey generic{.point_lights = 1, .generic = true};
+    EXPECT_EQ(withConvention(generic, Convention::OpenGL, false, true).bits(), generic.bits());
+    EXPECT_EQ(withConvention(generic, Convention::OpenGL, false, true).describe(), "phong generic");
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -280,7 +365,7 @@ std::unique_ptr<OsMesaContext> GlVariants::context_;
 
 TEST_F(GlVariants, EveryVariantCompilesAndLinks) {
     const ShaderLibrary library = ShaderLibrary::embedded();
-    std::set<std::uint32_t> built;
+    std::set<std::uint64_t> built;
     const auto start = std::chrono::steady_clock::now();
     for (const VariantKey& key : enumerateKeys()) {
         if (!built.insert(key.bits()).second) continue;
@@ -329,12 +414,102 @@ TEST_F(GlVariants, Std140MirrorsMatchTheDriversLayout) {
     EXPECT_EQ(offsetOf("u_point[0].attenuation"), offsetof(LightsBlock, point) + offsetof(PointLightStd140, attenuation));
     EXPECT_EQ(offsetOf("u_spot[2].cone"),
               offsetof(LightsBlock, spot) + 2 * sizeof(SpotLightStd140) + offsetof(SpotLightStd140, cone));
+    // The conventions switch's members.
+    EXPECT_EQ(offsetOf("u_view_direction"), offsetof(FrameBlock, view_direction));
+    EXPECT_EQ(offsetOf("u_convention"), offsetof(FrameBlock, convention));
+    EXPECT_EQ(offsetOf("u_directional[3].ambient"),
+              3 * sizeof(DirectionalLightStd140) + offsetof(DirectionalLightStd140, ambient));
+    EXPECT_EQ(offsetOf("u_point[1].ambient"),
+              offsetof(LightsBlock, point) + sizeof(PointLightStd140) + offsetof(PointLightStd140, ambient));
+    EXPECT_EQ(offsetOf("u_spot[1].ramp"),
+              offsetof(LightsBlock, spot) + sizeof(SpotLightStd140) + offsetof(SpotLightStd140, ramp));
+    EXPECT_EQ(offsetOf("u_spot[15].ambient"),
+              offsetof(LightsBlock, spot) + 15 * sizeof(SpotLightStd140) + offsetof(SpotLightStd140, ambient));
 }
 
 Scene smallScene() {
     Scene scene = defaultScene();
     scene.mesh.detail = 12;
     return scene;
+}
+
+TEST_F(GlVariants, PackedBlocksCarryTheConvention) {
+    Scene scene = smallScene();
+    scene.camera.eye = {1.0, 2.0, 5.0};
+    scene.camera.target = {1.0, 0.0, 1.0};
+    Light spot;
+    spot.type = LightType::Spot;
+    spot.cutoff_deg = 30.0;
+    spot.soft_edge_deg = 10.0;
+    spot.ambient = {0.5, 0.25, 2.0};
+    scene.lights.push_back(spot);
+    scene.lights[0].ambient = {1.0, 1.0, 1.0};
+    const LightSelection all{{1}, {0}, {2}};
+    // The lecture ignores the per-light ambient and the viewer option.
+    scene.options.local_viewer = false;
+    const FrameBlock lecture_frame = packFrame(scene, 1.0, all);
+    EXPECT_EQ(lecture_frame.convention, glm::ivec4(0, 0, 0, 0));
+    EXPECT_EQ(lecture_frame.view_direction.w, 0.0f);
+    EXPECT_EQ(packLights(scene, all).spot[0].ambient, glm::vec4(0.0f));
+    // OpenGL: k_a * a_cli per light, the non-local viewer's direction normalised in double.
+    scene.options.convention = Convention::OpenGL;
+    const FrameBlock frame = packFrame(scene, 1.0, all);
+    EXPECT_EQ(frame.convention, glm::ivec4(1, 1, 0, 0));
+    const Vec3 toward = glm::normalize(scene.camera.eye - scene.camera.target);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(frame.view_direction[c], toward[c], 1e-7) << c;
+    EXPECT_EQ(frame.view_direction.w, 1.0f);
+    const LightsBlock lights = packLights(scene, all);
+    EXPECT_EQ(lights.point[0].ambient, glm::vec4(glm::vec3(scene.material.ambient), 0.0f));
+    EXPECT_EQ(lights.spot[0].ambient, glm::vec4(glm::vec3(spot.ambient * scene.material.ambient), 0.0f));
+    EXPECT_EQ(lights.directional[0].ambient, glm::vec4(0.0f));  // the fill light has none
+    scene.options.terms.ambient = false;
+    EXPECT_EQ(packLights(scene, all).point[0].ambient, glm::vec4(0.0f)) << "the ambient toggle switches it off";
+    // LearnOpenGL: the ramp's width is taken in double, the decision against kMinSpotConeWidth too.
+    scene.options.convention = Convention::LearnOpenGL;
+    const SpotLightStd140 ramp_spot = packLights(scene, all).spot[0];
+    constexpr double kRadiansPerDegree = std::numbers::pi / 180.0;
+    const double width = std::cos(20.0 * kRadiansPerDegree) - std::cos(30.0 * kRadiansPerDegree);
+    EXPECT_EQ(ramp_spot.ramp, glm::vec4(static_cast<float>(std::cos(30.0 * kRadiansPerDegree)),
+                                        static_cast<float>(width), 1.0f, 0.0f));
+    EXPECT_EQ(packFrame(scene, 1.0, all).convention, glm::ivec4(2, 0, 0, 0));
+    scene.lights[2].soft_edge_deg = 0.0;
+    EXPECT_EQ(packLights(scene, all).spot[0].ramp.z, 0.0f) << "no edge: LearnOpenGL's hard cone";
+}
+
+TEST_F(GlVariants, ActiveShaderSourcesAreWhatTheLastDrawCompiled) {
+    Renderer renderer;
+    const ShaderSources before = renderer.activeShaderSources();
+    EXPECT_TRUE(before.variant.empty() && before.vertex.empty() && before.fragment.empty());
+    Scene scene = smallScene();
+    scene.model = LightingModel::BlinnPhong;
+    scene.options.convention = Convention::LearnOpenGL;
+    renderer.renderImage(scene, 16, 16);
+    const ShaderSources sources = renderer.activeShaderSources();
+    EXPECT_EQ(sources.variant, renderer.stats().variant);
+    EXPECT_EQ(sources.variant, "phong/blinn-phong D1 P1 S0 learnopengl");
+    for (const std::string* stage : {&sources.vertex, &sources.fragment}) {
+        EXPECT_EQ(stage->rfind("#version 410 core\n", 0), 0u) << "the version line comes first";
+        for (const char* text : {"#define MODEL_BLINN_PHONG 1\n", "#define CONVENTION_LEARNOPENGL 1\n",
+                                 "#define NUM_POINT_LIGHTS 1\n", "#define SHADING_PHONG 1\n",
+                                 "vec3 surfaceResponse(vec3 n, vec3 l, vec3 v)", "bool specularPasses(",
+                                 "#line 1 1\n"})
+            EXPECT_NE(stage->find(text), std::string::npos) << text;
+        EXPECT_EQ(stage->find("#include"), std::string::npos) << "the includes are resolved";
+    }
+    EXPECT_NE(sources.vertex.find("void main()"), std::string::npos);
+    EXPECT_NE(sources.fragment.find("layout(location = OUT_COLOR) out vec4 o_color;"), std::string::npos);
+    // Exactly the text that was compiled: it compiles, and the defines are the key's.
+    EXPECT_NE(sources.vertex.find(variantDefines(VariantKey{.model = LightingModel::BlinnPhong, .directional_lights = 1,
+                                                            .point_lights = 1, .convention = Convention::LearnOpenGL})),
+              std::string::npos);
+    // A different scene's draw switches the sources with it.
+    scene.shading = ShadingModel::Gouraud;
+    scene.options.convention = Convention::Lecture;
+    renderer.renderImage(scene, 16, 16);
+    const ShaderSources gouraud = renderer.activeShaderSources();
+    EXPECT_EQ(gouraud.variant, "gouraud/blinn-phong D1 P1 S0");
+    EXPECT_NE(gouraud.vertex.find("#define SHADING_GOURAUD 1\n"), std::string::npos);
+    EXPECT_NE(gouraud.vertex.find("#define CONVENTION_LECTURE 1\n"), std::string::npos);
 }
 
 TEST_F(GlVariants, SecondDrawOfTheSameKeyCompilesNothingAndUploadsNothing) {

@@ -34,7 +34,7 @@ inline constexpr unsigned kOutPolygon = 3;   // x = polygon id + 1 (flat) or tri
 inline constexpr int kMaxLights = 16;
 
 // Bumped whenever a uniform block's layout changes (uniform_blocks.h mirrors the blocks).
-inline constexpr int kInterfaceVersion = 1;
+inline constexpr int kInterfaceVersion = 2;
 
 struct InterfaceConstant {
     std::string_view name;

@@ -87,6 +87,16 @@ struct RenderOptions {
     bool constant_color = false;
 };
 
+// The GLSL of one surface program, for the explorer's live-shader panel: each stage as it was handed to
+// the driver (the "#version 410 core" line, the variant's #define block, then the shader files joined
+// with #line directives; the n of "#line L n" indexes the file names in order of first use, 0 being the
+// define block).
+struct ShaderSources {
+    std::string variant;   // DrawStats::variant of that program, e.g. "phong/blinn-phong D1 P1 S0 att"
+    std::string vertex;
+    std::string fragment;
+};
+
 // What precompile() did.
 struct PrecompileStats {
     int compiled = 0;   // programs built by this call
@@ -148,6 +158,11 @@ public:
 
     RenderOptions& options();
     const DrawStats& stats() const;
+
+    // The sources of the program the most recent draw, render or capture used (all three strings empty
+    // before the first one). After a successful reloadShadersFromDisk it is that program rebuilt from
+    // the new files, which the next draw of the same scene uses; a failed reload changes nothing.
+    ShaderSources activeShaderSources() const;
 
     // Development feature: re-read shaders from the shader_dir given at construction. Returns false and
     // keeps the previous programs if any stage fails; the message is then in lastShaderError().

@@ -23,9 +23,10 @@ bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && 
 double maxComponent(const Vec3& v) { return std::max({v.x, v.y, v.z}); }
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-// The largest factor cos(angle)^exponent of a spot light over a sphere, 0 when the sphere is outside
-// the cone, 1 when the light is inside the sphere (every direction is possible).
-double spotConeBound(const Light& light, const BoundingSphere& sphere) {
+// The largest spot factor of a spot light over a sphere under `convention`, 0 when the sphere is outside
+// the cone, 1 when the light is inside the sphere (every direction is possible): cos(angle)^exponent
+// for the classic cones, 1 for LearnOpenGL's ramp (which has no exponent and reaches 1 inside).
+double spotConeBound(const Light& light, const BoundingSphere& sphere, Convention convention) {
     const Vec3 to_centre = sphere.center - light.position;
     const double distance = glm::length(to_centre);
     if (!(distance > sphere.radius)) return 1.0;
@@ -37,7 +38,7 @@ double spotConeBound(const Light& light, const BoundingSphere& sphere) {
     const double nearest_angle = std::max(0.0, angle_to_centre - angular_radius - 1e-9);
     const double cutoff = light.cutoff_deg * (std::numbers::pi / 180.0);
     if (nearest_angle > cutoff) return 0.0;
-    if (light.exponent == 0.0) return 1.0;
+    if (light.exponent == 0.0 || convention == Convention::LearnOpenGL) return 1.0;
     return std::pow(std::max(std::cos(nearest_angle), 0.0), light.exponent);
 }
 
@@ -77,7 +78,12 @@ double maxContribution(const Scene& scene, const Light& light, const BoundingSph
     Vec3 response{0.0};
     if (terms.diffuse) response += glm::max(m.diffuse, Vec3{0.0});
     if (terms.specular) response += glm::max(m.specular, Vec3{0.0}) * energy;
-    const double reach = maxComponent(glm::max(light.color, Vec3{0.0}) * response);
+    Vec3 per_channel = glm::max(light.color, Vec3{0.0}) * response;
+    // The OpenGL per-light ambient term: attenuated and spotted like the rest, but independent of n.l,
+    // so a light with ambient and no colour still lights the object (and its unlit side).
+    if (scene.options.convention == Convention::OpenGL && terms.ambient)
+        per_channel += glm::max(light.ambient, Vec3{0.0}) * glm::max(m.ambient, Vec3{0.0});
+    const double reach = maxComponent(per_channel);
     if (light.type == LightType::Directional) return reach;
 
     const Attenuation& a = light.attenuation;
@@ -85,7 +91,7 @@ double maxContribution(const Scene& scene, const Light& light, const BoundingSph
     const double nearest = std::max(0.0, glm::length(light.position - sphere.center) - sphere.radius);
     const double attenuation = attenuationAt(a, nearest);
     if (!(attenuation > 0.0)) return kInfinity;
-    const double cone = light.type == LightType::Spot ? spotConeBound(light, sphere) : 1.0;
+    const double cone = light.type == LightType::Spot ? spotConeBound(light, sphere, scene.options.convention) : 1.0;
     return reach / attenuation * cone;
 }
 

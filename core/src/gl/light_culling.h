@@ -6,13 +6,18 @@
 // from the unculled one by less than 1/510 per channel at every pixel, however many lights are culled.
 // The bound used for one light:
 //
-//   max_c I_c (k_d,c [diffuse on] + k_s,c E [specular on])  /  A(d_min)  *  cone
+//   max_c ( I_c (k_d,c [diffuse on] + k_s,c E [specular on]) + k_a,c a_c [OpenGL, ambient on] )
+//     /  A(d_min)  *  cone
 //
 // where E is the energy-normalisation factor (1 when off; every lobe approximation is <= 1 on [0,1]),
-// d_min the distance from the light to the nearest point of the world-space bounding sphere (A grows
-// with d for a, b, c >= 0), and cone, for spot lights, is 0 when the sphere lies wholly outside the
-// cone and cos(smallest angle to the sphere)^exponent otherwise (the soft edge only lowers it).
-// n.l <= 1 is the only other factor, so the bound is conservative. Directional lights have A = 1.
+// a the light's per-light ambient (Light::ambient; only the OpenGL convention adds it, and it needs no
+// n.l, so it reaches the unlit side too), d_min the distance from the light to the nearest point of the
+// world-space bounding sphere (A grows with d for a, b, c >= 0), and cone, for spot lights, 0 when the
+// sphere lies wholly outside the cone and otherwise: cos(smallest angle to the sphere)^exponent for the
+// lecture and OpenGL conventions (the lecture's soft edge only lowers it), 1 for LearnOpenGL (its
+// ramp has no exponent and reaches 1). n.l <= 1 is the only other factor, and the lobe bound holds
+// with or without a gate (LearnOpenGL's gate-free highlights on the unlit side are still <= k_s E), so
+// the bound is conservative under every convention. Directional lights have A = 1.
 #pragma once
 
 #include "gl/uniform_blocks.h"

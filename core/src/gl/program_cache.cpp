@@ -17,13 +17,15 @@ double millisecondsSince(Clock::time_point start) {
 
 }  // namespace
 
-Program buildSurfaceProgram(const ShaderLibrary& library, const VariantKey& key) {
+Program buildSurfaceProgram(const ShaderLibrary& library, const VariantKey& key, SurfaceSources* sources) {
     const VariantKey k = key.normalized();
     const std::string label = k.describe();
     const std::string defines = variantDefines(k);
-    const Shader vertex = Shader::compile(ShaderStage::Vertex, assembleStage(library, "surface.vert", defines, label));
-    const Shader fragment =
-        Shader::compile(ShaderStage::Fragment, assembleStage(library, "surface.frag", defines, label));
+    const ShaderSource vertex_source = assembleStage(library, "surface.vert", defines, label);
+    const ShaderSource fragment_source = assembleStage(library, "surface.frag", defines, label);
+    if (sources) *sources = {vertex_source.text, fragment_source.text};
+    const Shader vertex = Shader::compile(ShaderStage::Vertex, vertex_source);
+    const Shader fragment = Shader::compile(ShaderStage::Fragment, fragment_source);
     std::vector<std::string> varyings;
     if (k.capture_vertices) varyings.assign(std::begin(kCapturedVaryings), std::end(kCapturedVaryings));
     Program program = Program::link(vertex, fragment, varyings, label);
@@ -50,17 +52,24 @@ ProgramCache::ProgramCache(ShaderLibrary library) : library_(std::move(library))
 
 bool ProgramCache::contains(const VariantKey& key) const { return programs_.contains(key.bits()); }
 
+const SurfaceSources* ProgramCache::sources(const VariantKey& key) const {
+    const auto it = programs_.find(key.bits());
+    return it == programs_.end() ? nullptr : &it->second.sources;
+}
+
 const Program& ProgramCache::get(const VariantKey& key) {
-    const std::uint32_t bits = key.bits();
+    const std::uint64_t bits = key.bits();
     if (const auto it = programs_.find(bits); it != programs_.end()) {
         ++stats_.hits;
         return it->second.program;
     }
     const auto start = Clock::now();
-    Program program = buildSurfaceProgram(library_, key);
+    SurfaceSources sources;
+    Program program = buildSurfaceProgram(library_, key, &sources);
     stats_.last_compile_ms = millisecondsSince(start);
     ++stats_.compiles;
-    return programs_.emplace(bits, CachedProgram{key.normalized(), std::move(program)}).first->second.program;
+    return programs_.emplace(bits, CachedProgram{key.normalized(), std::move(program), std::move(sources)})
+        .first->second.program;
 }
 
 const MarkerProgram& ProgramCache::marker() {
@@ -75,17 +84,21 @@ const MarkerProgram& ProgramCache::marker() {
 
 bool ProgramCache::reload(ShaderLibrary library, const VariantKey& probe, std::string& error) {
     // Build everything first; nothing is replaced until every program has compiled.
-    std::unordered_map<std::uint32_t, CachedProgram> rebuilt;
+    std::unordered_map<std::uint64_t, CachedProgram> rebuilt;
     std::optional<MarkerProgram> rebuilt_marker;
     try {
         const auto start = Clock::now();
         std::uint64_t built = 0;
         for (const auto& [bits, cached] : programs_) {
-            rebuilt.emplace(bits, CachedProgram{cached.key, buildSurfaceProgram(library, cached.key)});
+            SurfaceSources sources;
+            Program program = buildSurfaceProgram(library, cached.key, &sources);
+            rebuilt.emplace(bits, CachedProgram{cached.key, std::move(program), std::move(sources)});
             ++built;
         }
         if (!rebuilt.contains(probe.bits())) {
-            rebuilt.emplace(probe.bits(), CachedProgram{probe.normalized(), buildSurfaceProgram(library, probe)});
+            SurfaceSources sources;
+            Program program = buildSurfaceProgram(library, probe, &sources);
+            rebuilt.emplace(probe.bits(), CachedProgram{probe.normalized(), std::move(program), std::move(sources)});
             ++built;
         }
         if (marker_) {

@@ -36,9 +36,17 @@ struct ProgramCacheStats {
     double last_compile_ms = 0.0;  // compile + link time of the most recent build
 };
 
+// The assembled text of both stages of a surface program (version line, #define block and the files
+// joined with #line), exactly as it was handed to glShaderSource.
+struct SurfaceSources {
+    std::string vertex;
+    std::string fragment;
+};
+
 // Builds one surface program from `library` (both stages, blocks bound to gl_interface's points,
-// feedback varyings for capture keys). Throws ShaderError.
-Program buildSurfaceProgram(const ShaderLibrary& library, const VariantKey& key);
+// feedback varyings for capture keys). Throws ShaderError. When `sources` is given, it receives the
+// compiled text (also when a stage fails to compile).
+Program buildSurfaceProgram(const ShaderLibrary& library, const VariantKey& key, SurfaceSources* sources = nullptr);
 MarkerProgram buildMarkerProgram(const ShaderLibrary& library);
 
 class ProgramCache {
@@ -48,6 +56,8 @@ public:
     const Program& get(const VariantKey& key);
     // True when the key's program is already built (no compile on the next get()).
     bool contains(const VariantKey& key) const;
+    // The sources the key's cached program was compiled from; nullptr when it is not built.
+    const SurfaceSources* sources(const VariantKey& key) const;
     const MarkerProgram& marker();
 
     // Rebuilds every cached program (and `probe`, so a reload is checked even before the first draw)
@@ -62,9 +72,10 @@ private:
     struct CachedProgram {
         VariantKey key;  // normalised
         Program program;
+        SurfaceSources sources;
     };
     ShaderLibrary library_;
-    std::unordered_map<std::uint32_t, CachedProgram> programs_;
+    std::unordered_map<std::uint64_t, CachedProgram> programs_;
     std::optional<MarkerProgram> marker_;
     ProgramCacheStats stats_;
 };

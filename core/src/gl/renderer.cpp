@@ -323,6 +323,13 @@ struct Renderer::Impl {
         key.capture_vertices = capture;
         key.constant_color = options.constant_color && !capture;
         key.one_sided = back_faces_culled;
+        key.convention = scene.options.convention;
+        key.local_viewer = scene.options.local_viewer;
+        // As for the global term: a per-light ambient that is zero in every drawn light is left out.
+        key.light_ambient = false;
+        if (scene.options.convention == Convention::OpenGL && terms.ambient)
+            for (const auto* kind : {&lights.directional, &lights.point, &lights.spot})
+                for (std::size_t i : *kind) key.light_ambient |= anyNonZero(scene.lights[i].ambient * m.ambient);
         return key;
     }
 
@@ -413,7 +420,7 @@ struct Renderer::Impl {
     }
 
     // Keys precompile() found unbuildable; never retried (draw() reports the error when one is used).
-    std::vector<std::uint32_t> failed_precompiles;
+    std::vector<std::uint64_t> failed_precompiles;
 
     PrecompileStats precompile(const Scene& scene, int max_programs, const std::filesystem::path& obj) {
         using Clock = std::chrono::steady_clock;
@@ -666,6 +673,14 @@ PrecompileStats Renderer::precompile(const Scene& scene, int max_programs, const
 
 RenderOptions& Renderer::options() { return impl_->options; }
 const DrawStats& Renderer::stats() const { return impl_->stats; }
+
+ShaderSources Renderer::activeShaderSources() const {
+    if (!impl_->last_key) return {};
+    // The cache keeps the text each program was compiled from (reload swaps both together).
+    const gl::SurfaceSources* sources = impl_->programs.sources(*impl_->last_key);
+    if (!sources) return {};
+    return {impl_->last_key->describe(), sources->vertex, sources->fragment};
+}
 
 bool Renderer::reloadShadersFromDisk() {
     if (impl_->shader_dir.empty()) {

@@ -44,34 +44,45 @@ VariantKey VariantKey::normalized() const {
         k.energy_normalized = false;
     }
     if (k.point_lights == 0 && k.spot_lights == 0) k.attenuation = false;
+    // The conventions differ in the specular gate (and, for OpenGL, the view vector), the spot cone
+    // and the per-light ambient term; a program with none of these is the same under all three.
+    const bool has_lights = k.directional_lights + k.point_lights + k.spot_lights > 0;
+    if (k.convention != Convention::OpenGL || !has_lights) k.light_ambient = false;
+    if (k.convention != Convention::OpenGL || !has_lights || !k.specular) k.local_viewer = true;
+    const bool convention_matters = (has_lights && k.specular) || k.spot_lights > 0 || k.light_ambient;
+    if (!convention_matters) k.convention = Convention::Lecture;
     return k;
 }
 
-std::uint32_t VariantKey::bits() const {
+std::uint64_t VariantKey::bits() const {
     const VariantKey k = normalized();
     auto count = [](int n) {
         if (n < 0 || n > gl_interface::kMaxLights)
             throw std::invalid_argument("VariantKey: a light count must be in 0.." +
                                         std::to_string(gl_interface::kMaxLights) + ", got " + std::to_string(n));
-        return static_cast<std::uint32_t>(n);
+        return static_cast<std::uint64_t>(n);
     };
-    std::uint32_t b = 0;
-    b |= static_cast<std::uint32_t>(k.shading);                 // bits 0-1
-    b |= static_cast<std::uint32_t>(k.model) << 2;              // bit 2
-    b |= static_cast<std::uint32_t>(k.specular_approx) << 3;    // bits 3-4
-    b |= std::uint32_t{k.energy_normalized} << 5;
-    b |= std::uint32_t{k.attenuation} << 6;
-    b |= std::uint32_t{k.ambient} << 7;
-    b |= std::uint32_t{k.diffuse} << 8;
-    b |= std::uint32_t{k.specular} << 9;
-    b |= count(k.directional_lights) << 10;                     // bits 10-14
-    b |= count(k.point_lights) << 15;                           // bits 15-19
-    b |= count(k.spot_lights) << 20;                            // bits 20-24
-    b |= std::uint32_t{k.generic} << 25;
-    b |= std::uint32_t{k.debug_outputs} << 26;
-    b |= std::uint32_t{k.capture_vertices} << 27;
-    b |= std::uint32_t{k.constant_color} << 28;
-    b |= std::uint32_t{k.one_sided} << 29;
+    using Bits = std::uint64_t;
+    Bits b = 0;
+    b |= static_cast<Bits>(k.shading);                 // bits 0-1
+    b |= static_cast<Bits>(k.model) << 2;              // bit 2
+    b |= static_cast<Bits>(k.specular_approx) << 3;    // bits 3-4
+    b |= Bits{k.energy_normalized} << 5;
+    b |= Bits{k.attenuation} << 6;
+    b |= Bits{k.ambient} << 7;
+    b |= Bits{k.diffuse} << 8;
+    b |= Bits{k.specular} << 9;
+    b |= count(k.directional_lights) << 10;            // bits 10-14
+    b |= count(k.point_lights) << 15;                  // bits 15-19
+    b |= count(k.spot_lights) << 20;                   // bits 20-24
+    b |= Bits{k.generic} << 25;
+    b |= Bits{k.debug_outputs} << 26;
+    b |= Bits{k.capture_vertices} << 27;
+    b |= Bits{k.constant_color} << 28;
+    b |= Bits{k.one_sided} << 29;
+    b |= static_cast<Bits>(k.convention) << 30;        // bits 30-31
+    b |= Bits{k.local_viewer} << 32;
+    b |= Bits{k.light_ambient} << 33;
     return b;
 }
 
@@ -93,6 +104,9 @@ std::string VariantKey::describe() const {
         if (k.attenuation) out << " att";
         if (!k.ambient) out << " no-ambient";
         if (!k.diffuse) out << " no-diffuse";
+        if (k.convention != Convention::Lecture) out << " " << toString(k.convention);
+        if (k.light_ambient) out << " light-ambient";
+        if (!k.local_viewer) out << " infinite-viewer";
     }
     if (k.constant_color) out << " constant-colour";
     if (k.debug_outputs) out << " debug";
@@ -122,6 +136,12 @@ std::string variantDefines(const VariantKey& key) {
     define("CAPTURE_VERTICES", k.capture_vertices);
     define("CONSTANT_COLOR", k.constant_color);
     define("ONE_SIDED", k.one_sided);
+    // Exactly one CONVENTION_* is 1 (lighting.glsl's LIGHTING_* switches read them).
+    define("CONVENTION_LECTURE", k.convention == Convention::Lecture);
+    define("CONVENTION_OPENGL", k.convention == Convention::OpenGL);
+    define("CONVENTION_LEARNOPENGL", k.convention == Convention::LearnOpenGL);
+    define("LOCAL_VIEWER", k.local_viewer);
+    define("HAS_LIGHT_AMBIENT", k.light_ambient);
     return out.str();
 }
 
@@ -130,7 +150,7 @@ std::vector<VariantKey> neighbourKeys(const VariantKey& key, bool back_faces_cul
     base.one_sided = back_faces_culled;
     base = base.normalized();
     std::vector<VariantKey> keys;
-    std::set<std::uint32_t> seen{base.bits()};
+    std::set<std::uint64_t> seen{base.bits()};
     auto add = [&](const VariantKey& k) {
         if (seen.insert(k.bits()).second) keys.push_back(k.normalized());
     };

@@ -42,23 +42,38 @@ struct VariantKey {
     // Back faces are culled (face_culling.h), so flat and Gouraud light only the front side at each
     // vertex instead of both: half the vertex lighting. Only specialised flat/Gouraud keys keep it.
     bool one_sided = false;
+    // The conventions switch (docs/conventions.md, Options::convention): the specular gate, the spot
+    // cone, the per-light ambient term and the view vector. A specialised key carries it as defines
+    // (CONVENTION_*, LOCAL_VIEWER, HAS_LIGHT_AMBIENT); the generic program reads it from Frame.u_convention.
+    Convention convention = Convention::Lecture;
+    // OpenGL only (Options::local_viewer): false uses the constant view direction Frame.u_view_direction.
+    bool local_viewer = true;
+    // OpenGL only: some light in the key adds a per-light ambient term (ambient toggled on and
+    // k_a * Light::ambient != 0), read from each light's `ambient` member of the Lights block.
+    bool light_ambient = false;
 
     // The key with every field the program does not depend on reset: a generic key keeps only
     // shading, generic, debug_outputs, capture_vertices and constant_color; a key without specular
     // drops the model, approximation and normalisation; without point/spot lights it drops
     // attenuation; one_sided stays only for specialised flat and Gouraud keys without capture;
-    // constant_color never goes with capture.
+    // constant_color never goes with capture. light_ambient stays only under OpenGL with lights;
+    // local_viewer (reset to true) only under OpenGL with specular and lights; the convention only
+    // where it changes the program: lights with specular (the gate), spot lights (the cone) or
+    // light_ambient; elsewhere it is reset to Lecture, so e.g. a diffuse-only point-light program is
+    // shared by all three conventions.
     VariantKey normalized() const;
-    // Unique packing of normalized() (30 bits used), the cache's index.
-    std::uint32_t bits() const;
+    // Unique packing of normalized() (34 bits used), the cache's index.
+    std::uint64_t bits() const;
     // Human-readable, e.g. "phong/blinn-phong pow D1 P1 S0 att" or "gouraud generic debug". It names
     // what the program computes; one_sided (a consequence of back-face culling, reported as
-    // DrawStats::back_faces_culled) is not shown.
+    // DrawStats::back_faces_culled) is not shown. A non-lecture convention is appended as " opengl"
+    // (with " light-ambient" and " infinite-viewer" where they apply) or " learnopengl".
     std::string describe() const;
     bool operator==(const VariantKey&) const = default;
 };
 
 // The keys a user is one edit away from (Renderer::precompile), nearest first, without `key` itself
+// (a neighbour keeps the key's convention: switching conventions is a rare edit, compiled on demand)
 // and without duplicates (compared after normalized()): the other lighting model, the other shading
 // models, one light more of each kind (while the total stays <= kMaxLights) and one fewer of each kind
 // present, the specular and ambient terms toggled, attenuation toggled (with point or spot lights),

@@ -29,6 +29,17 @@ glm::vec4 attenuation4(const Attenuation& a) {
     return {static_cast<float>(a.constant), static_cast<float>(a.linear), static_cast<float>(a.quadratic), 0.0f};
 }
 
+bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+// k_a * a_cli, the OpenGL convention's per-light ambient term before attenuation and spot (0 where
+// the convention or the ambient toggle leaves it out, and where the product is not finite, which the
+// reference drops too).
+glm::vec4 lightAmbient4(const Scene& scene, const Light& light) {
+    if (scene.options.convention != Convention::OpenGL || !scene.options.terms.ambient) return glm::vec4(0.0f);
+    const Vec3 term = light.ambient * scene.material.ambient;
+    return finite(term) ? vector4(term) : glm::vec4(0.0f);
+}
+
 }  // namespace
 
 FrameBlock packFrame(const Scene& scene, double aspect, const LightSelection& lights) {
@@ -50,6 +61,13 @@ FrameBlock packFrame(const Scene& scene, double aspect, const LightSelection& li
                    scene.options.energy_normalized ? 1 : 0,
                    (terms.ambient ? kTermAmbientBit : 0) | (terms.diffuse ? kTermDiffuseBit : 0) |
                        (terms.specular ? kTermSpecularBit : 0)};
+    // GL's eye-space (0, 0, 1) in world space, as the reference's surfaceAt computes it: normalised in
+    // double, so every pixel gets the same correctly rounded unit vector.
+    const bool non_local_viewer = scene.options.convention == Convention::OpenGL && !scene.options.local_viewer;
+    const Vec3 toward_viewer = unitOrZero(scene.camera.eye - scene.camera.target);
+    block.view_direction = {static_cast<float>(toward_viewer.x), static_cast<float>(toward_viewer.y),
+                            static_cast<float>(toward_viewer.z), non_local_viewer ? 1.0f : 0.0f};
+    block.convention = {static_cast<int>(scene.options.convention), non_local_viewer ? 1 : 0, 0, 0};
     return block;
 }
 
@@ -71,12 +89,14 @@ LightsBlock packLights(const Scene& scene, const LightSelection& lights) {
         const Light& light = scene.lights[lights.directional[i]];
         block.directional[i].to_light = vector4(-unitOrZero(light.direction));
         block.directional[i].color = vector4(light.color);
+        block.directional[i].ambient = lightAmbient4(scene, light);
     }
     for (std::size_t i = 0; i < lights.point.size() && i < block.point.size(); ++i) {
         const Light& light = scene.lights[lights.point[i]];
         block.point[i].position = point4(light.position - eye);
         block.point[i].color = vector4(light.color);
         block.point[i].attenuation = attenuation4(light.attenuation);
+        block.point[i].ambient = lightAmbient4(scene, light);
     }
     for (std::size_t i = 0; i < lights.spot.size() && i < block.spot.size(); ++i) {
         const Light& light = scene.lights[lights.spot[i]];
@@ -93,6 +113,13 @@ LightsBlock packLights(const Scene& scene, const LightSelection& lights) {
         // drawn hard (the reference does the same at double resolution).
         const bool soft = light.soft_edge_deg > 0.0 && cos_inner > cos_cutoff;
         out.cone = {cos_cutoff, static_cast<float>(light.exponent), cos_inner, soft ? 1.0f : 0.0f};
+        // LearnOpenGL's linear ramp: its width is taken in double, where the reference decides between
+        // the ramp and the hard edge, so the GPU makes the same decision.
+        const double width = std::cos((light.cutoff_deg - light.soft_edge_deg) * kRadiansPerDegree) -
+                             std::cos(light.cutoff_deg * kRadiansPerDegree);
+        const bool ramp = width > kMinSpotConeWidth;
+        out.ramp = {cos_cutoff, ramp ? static_cast<float>(width) : 0.0f, ramp ? 1.0f : 0.0f, 0.0f};
+        out.ambient = lightAmbient4(scene, light);
     }
     return block;
 }

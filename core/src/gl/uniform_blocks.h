@@ -26,12 +26,20 @@ struct FrameBlock {
     std::array<glm::vec4, 3> normal_from_object;  // mat3 columns, w unused
     glm::ivec4 light_counts;          // generic: (directional, point, spot, 0)
     glm::ivec4 modes;                 // generic: (model, approximation, energy 0/1, terms mask)
+    // The OpenGL convention's non-local viewer (local_viewer false): xyz = normalize(camera.eye -
+    // camera.target), normalised in double (0 when eye == target: no view direction, no specular);
+    // w = 1 when the scene uses it, else 0. Specialised programs read xyz only when LOCAL_VIEWER is 0.
+    glm::vec4 view_direction;
+    glm::ivec4 convention;            // generic: (Convention 0 lecture / 1 opengl / 2 learnopengl,
+                                      //   non-local viewer 1/0, 0, 0)
 };
-static_assert(sizeof(FrameBlock) == 208);
+static_assert(sizeof(FrameBlock) == 240);
 static_assert(offsetof(FrameBlock, relative_from_object) == 64);
 static_assert(offsetof(FrameBlock, normal_from_object) == 128);
 static_assert(offsetof(FrameBlock, light_counts) == 176);
 static_assert(offsetof(FrameBlock, modes) == 192);
+static_assert(offsetof(FrameBlock, view_direction) == 208);
+static_assert(offsetof(FrameBlock, convention) == 224);
 
 struct MaterialBlock {
     glm::vec4 ambient_term;  // I_a * k_a (0 where the ambient term is off)
@@ -42,34 +50,45 @@ struct MaterialBlock {
 static_assert(sizeof(MaterialBlock) == 64);
 static_assert(offsetof(MaterialBlock, lobe) == 48);
 
+// `ambient` in every light: the OpenGL convention's per-light ambient term k_a * a_cli (rgb),
+// multiplied in double on the CPU; 0 under the other conventions, with the ambient term toggled off, or
+// where the product is not finite (the reference drops it there).
 struct DirectionalLightStd140 {
     glm::vec4 to_light;
     glm::vec4 color;
+    glm::vec4 ambient;
 };
 struct PointLightStd140 {
     glm::vec4 position;
     glm::vec4 color;
     glm::vec4 attenuation;
+    glm::vec4 ambient;
 };
 struct SpotLightStd140 {
     glm::vec4 position;
     glm::vec4 color;
     glm::vec4 attenuation;
     glm::vec4 axis;
-    glm::vec4 cone;  // (cos cutoff, exponent, cos inner, soft 1/0)
+    glm::vec4 cone;  // lecture, opengl: (cos cutoff, exponent, cos inner, soft 1/0)
+    // learnopengl: (cos outer = cos cutoff, cos inner - cos outer computed in double, ramp 1/0, 0);
+    // ramp is 1 when that width is > kMinSpotConeWidth (reference.h), else the edge is hard.
+    glm::vec4 ramp;
+    glm::vec4 ambient;
 };
-static_assert(sizeof(DirectionalLightStd140) == 32);
-static_assert(sizeof(PointLightStd140) == 48);
-static_assert(sizeof(SpotLightStd140) == 80);
+static_assert(sizeof(DirectionalLightStd140) == 48);
+static_assert(sizeof(PointLightStd140) == 64);
+static_assert(sizeof(SpotLightStd140) == 112);
+static_assert(offsetof(SpotLightStd140, ramp) == 80);
+static_assert(offsetof(SpotLightStd140, ambient) == 96);
 
 struct LightsBlock {
     std::array<DirectionalLightStd140, gl_interface::kMaxLights> directional;
     std::array<PointLightStd140, gl_interface::kMaxLights> point;
     std::array<SpotLightStd140, gl_interface::kMaxLights> spot;
 };
-static_assert(offsetof(LightsBlock, point) == 32 * gl_interface::kMaxLights);
-static_assert(offsetof(LightsBlock, spot) == (32 + 48) * gl_interface::kMaxLights);
-static_assert(sizeof(LightsBlock) == (32 + 48 + 80) * gl_interface::kMaxLights);
+static_assert(offsetof(LightsBlock, point) == 48 * gl_interface::kMaxLights);
+static_assert(offsetof(LightsBlock, spot) == (48 + 64) * gl_interface::kMaxLights);
+static_assert(sizeof(LightsBlock) == (48 + 64 + 112) * gl_interface::kMaxLights);
 
 // Terms mask bits of FrameBlock::modes.w (lighting.glsl's LIGHTING_HAS_*).
 inline constexpr int kTermAmbientBit = 1;
@@ -87,7 +106,8 @@ struct LightSelection {
 // `aspect` = viewport width / height. Matrices are composed in double and rounded to float once.
 FrameBlock packFrame(const Scene& scene, double aspect, const LightSelection& lights);
 MaterialBlock packMaterial(const Scene& scene);
-// Positions are made camera-relative (light - eye) in double before they become floats.
+// Positions are made camera-relative (light - eye) in double before they become floats. The per-light
+// ambient terms follow scene.options.convention (non-zero only under OpenGL with the ambient term on).
 LightsBlock packLights(const Scene& scene, const LightSelection& lights);
 
 // True when the model matrix mirrors (det < 0): the renderer then flips glFrontFace so the outside of
