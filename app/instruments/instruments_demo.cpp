@@ -6,6 +6,8 @@
 //                             [--frames N] [--screenshot OUT.png] [--size WxH] [--plots-tab N]
 //                             [--light N] [--lecture-step N] [--challenge N] [--export-tab N]
 //                             [--challenge-attempt PRESET.json] [--report REPORT.json]
+// --report keeps a JSON file with the challenge score, the lights' attenuation, and where the Copy
+// and "Use" buttons are, so the window tests can click them and see what changed.
 //
 // The scene is drawn in the left part of the window (the "viewport"); the instruments float on the
 // right. Clicking the viewport probes the pixel under the cursor. With --frames N it draws N frames
@@ -326,6 +328,15 @@ int main(int argc, char** argv) {
                                            {"score", demo.challenge.score.score},
                                            {"best", demo.challenge.best}};
                 }
+                if (demo.shown.count("plots")) {
+                    nlohmann::json buttons = nlohmann::json::array();
+                    for (const auto& b : demo.plots.use_buttons) buttons.push_back({b[0], b[1], b[2], b[3]});
+                    report["plots"] = {{"use_buttons", buttons}};
+                }
+                nlohmann::json lights = nlohmann::json::array();
+                for (const Light& l : demo.scene.lights)
+                    lights.push_back({{"attenuation", {l.attenuation.constant, l.attenuation.linear, l.attenuation.quadratic}}});
+                report["lights"] = lights;
                 if (demo.shown.count("export")) {
                     const auto& b = demo.exporting.copy_button;
                     report["export"] = {{"copy_button", {b[0], b[1], b[2], b[3]}},

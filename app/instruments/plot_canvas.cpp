@@ -54,6 +54,8 @@ void PlotCanvas::gridY(double step, const char* format) const {
     for (double y = std::ceil(y_min_ / step) * step; y <= y_max_ + 1e-9 * step; y += step) {
         const ImVec2 left = toScreen(x_min_, y), right = toScreen(x_max_, y);
         draw_list_->AddLine(left, right, gridColour());
+        // The bottom line's label would sit on the x axis's first label, in the same corner.
+        if (std::abs(y - y_min_) <= 1e-9 * step) continue;
         std::snprintf(label, sizeof label, format, y);
         draw_list_->AddText(ImVec2(left.x + 2.0f, left.y - ImGui::GetFontSize()), axisTextColour(), label);
     }

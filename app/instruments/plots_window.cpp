@@ -256,7 +256,7 @@ bool converterTab(Scene& scene, PlotsState& state) {
 
 // ---- attenuation table ---------------------------------------------------------------------------
 
-bool attenuationTab(Scene& scene, int selected_light) {
+bool attenuationTab(Scene& scene, int selected_light, PlotsState& state) {
     bool changed = false;
     const bool valid_index = selected_light >= 0 && static_cast<std::size_t>(selected_light) < scene.lights.size();
     Light* light = valid_index ? &scene.lights[static_cast<std::size_t>(selected_light)] : nullptr;
@@ -303,6 +303,9 @@ bool attenuationTab(Scene& scene, int selected_light) {
                 light->attenuation = row.attenuation;
                 changed = true;
             }
+            const ImVec2 button_min = ImGui::GetItemRectMin(), button_max = ImGui::GetItemRectMax();
+            if (state.use_buttons.size() <= i) state.use_buttons.resize(i + 1);
+            state.use_buttons[i] = {button_min.x, button_min.y, button_max.x - button_min.x, button_max.y - button_min.y};
             if (!attenuates) ImGui::EndDisabled();
             ImGui::PopID();
         }
@@ -326,7 +329,7 @@ bool attenuationTab(Scene& scene, int selected_light) {
         canvas.gridY(0.25, "%.2f");
         canvas.curve(xs, ys, IM_COL32(255, 220, 120, 255), 2.0f);
         canvas.line(reach, 0.0, reach, y_max, IM_COL32(255, 255, 255, 90));
-        canvas.legend({{IM_COL32(255, 220, 120, 255), "1/A(d) of light " + std::to_string(selected_light)}});
+        canvas.legend({{IM_COL32(255, 220, 120, 255), "1/A(d) of light " + std::to_string(selected_light + 1)}});
     }
     return changed;
 }
@@ -363,7 +366,7 @@ bool drawPlotsWindow(Scene& scene, int selected_light, PlotsState& state, bool* 
             ImGui::EndTabItem();
         }
         if (ImGui::BeginTabItem("Attenuation", nullptr, flags(3))) {
-            changed |= attenuationTab(scene, selected_light);
+            changed |= attenuationTab(scene, selected_light, state);
             ImGui::EndTabItem();
         }
         state.select_tab = -1;

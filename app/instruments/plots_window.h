@@ -11,7 +11,9 @@
 
 #include "shadelab/scene.h"
 
+#include <array>
 #include <string>
+#include <vector>
 
 namespace shadelab::instruments {
 
@@ -29,6 +31,10 @@ struct PlotsState {
     double fitted_for_alpha = -1.0;
     double fitted_beta = 0.0;
     std::string converter_problem;  // a typed value that was refused, shown until a valid one
+    // Where the attenuation table's "Use" buttons were drawn last frame, one per row in table order
+    // (x, y, width, height in window coordinates; empty until the tab is shown), for scripted clicks in
+    // the window tests.
+    std::vector<std::array<float, 4>> use_buttons;
 };
 
 // Draws the "Plots" window (nothing while *open is false). `selected_light` is the light the

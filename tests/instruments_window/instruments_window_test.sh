@@ -8,6 +8,8 @@
 #            are drawn at the point, and the Probe window is open beside it
 # lobe       the lobe plot shows the Phong (orange), Blinn-Phong (blue) and β = 4α (green) curves
 # polar      the polar plot shows the R, G and B reflectance curves
+# alpha-beta the converter's Phong and matched Blinn-Phong curves
+# attenuation clicking a row's Use in the running window sets the light's attenuation to that row
 # lecture    step 1 (ambient only) is a flat disc; step 3 is not; pressing N in the running window
 #            moves to step 2, whose viewport matches step 2 drawn directly
 # challenge  the target thumbnail and the score bar are drawn; the start scores below 90, and the
@@ -75,6 +77,35 @@ shot polar.png "$examples/gold-sphere.json" --show plots --plots-tab 1
 check "polar: R curve" count "$work/polar.png" $right 255 90 90 30 100
 check "polar: G curve" count "$work/polar.png" $right 90 255 90 30 100
 check "polar: B curve" count "$work/polar.png" $right 100 140 255 30 50
+
+echo "alpha-beta"
+shot alphabeta.png "$examples/gold-sphere.json" --show plots --plots-tab 2
+check "alpha-beta: Phong alpha curve (orange)" count "$work/alphabeta.png" $right 255 160 60 30 150
+check "alpha-beta: the matched Blinn-Phong curves (green)" count "$work/alphabeta.png" $right 120 230 140 30 80
+
+echo "attenuation table"
+# Clicking a row's "Use" in the running window gives the selected light that row's triple.
+report="$work/attenuation.json"
+"$demo" "$examples/attenuation-falloff.json" --show plots --plots-tab 3 --light 0 --size "$size" --report "$report" \
+    >"$work/attenuation.log" 2>&1 &
+app_pid=$!
+for _ in $(seq 100); do
+    [[ -s "$report" ]] && python3 -c 'import json,sys; sys.exit(0 if len(json.load(open(sys.argv[1]))["plots"]["use_buttons"]) >= 5 else 1)' "$report" 2>/dev/null && break
+    sleep 0.1
+done
+read -r bx by <<<"$(python3 -c 'import json,sys; b=json.load(open(sys.argv[1]))["plots"]["use_buttons"][4]; print(int(b[0] + b[2] / 2), int(b[1] + b[3] / 2))' "$report")"
+window=$(xdotool search --name "shadelab instruments" 2>/dev/null | head -n1 || true)
+[[ -n "$window" ]] || fail "attenuation: the interactive demo window did not appear"
+xdotool mousemove --window "$window" "$bx" "$by" click 1
+applied=""
+for _ in $(seq 50); do
+    applied=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["lights"][0]["attenuation"])' "$report" 2>/dev/null || true)
+    [[ $applied == "[1.0, 0.09, 0.032]" ]] && break
+    sleep 0.1
+done
+kill "$app_pid"; wait "$app_pid" 2>/dev/null || true; app_pid=""
+echo "attenuation: light 1 after clicking the range-50 row: $applied"
+[[ $applied == "[1.0, 0.09, 0.032]" ]] || fail "attenuation: Use on the range-50 row did not apply (1, 0.09, 0.032)"
 
 echo "lecture"
 shot lecture1.png --show lecture --lecture-step 1
