@@ -129,8 +129,12 @@ sleep 1.5
 xdotool mousemove --window "$window" 300 400
 xdotool windowfocus --sync "$window" 2>/dev/null || true
 xdotool key --window "$window" n
-sleep 1.5
-import -window root -crop 1300x820+0+0 "$work/lecture-after-n.png"
+# Poll: the next step renders within a frame or two, but a sanitizer build is several times slower.
+for _ in $(seq 20); do
+    sleep 0.5
+    import -window root -crop 1300x820+0+0 "$work/lecture-after-n.png"
+    "$probe" same "$work/lecture-after-n.png" "$work/lecture2.png" 0 0 585 820 1.0 >/dev/null 2>&1 && break
+done
 kill "$app_pid"; wait "$app_pid" 2>/dev/null || true; app_pid=""
 check "lecture: N moved to step 2" same "$work/lecture-after-n.png" "$work/lecture2.png" 0 0 585 820 1.0
 check "lecture: N changed the viewport" differ "$work/lecture-after-n.png" "$work/lecture1.png" 0 0 585 820 1.0

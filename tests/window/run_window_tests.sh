@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # run_window_tests.sh — the explorer in a real window under Xvfb, checked from its screenshots.
 #
-#   run_window_tests.sh startup|controls|instruments|instrument-input|live-shaders SHADELAB SCREENSHOT_CHECK DATA_DIR
+#   run_window_tests.sh startup|controls|instruments|instrument-input|live-shaders|false-color SHADELAB SCREENSHOT_CHECK DATA_DIR
 #
 # startup   Without a display, shadelab says so in one line and falls back to the headless render.
 #           Under Xvfb, `shadelab --screenshot OUT --frames N` writes the whole window; the picture
@@ -26,6 +26,12 @@
 # live-shaders  A copy of shaders/ is watched (--shader-dir, --watch-shaders): a syntax error put into
 #           it is shown in red in the Live shaders window while the object is still drawn with the last
 #           good program; a valid edit then reloads and changes the picture.
+# false-color  The false-colour term views (--view): n·l is warm on the lit side, blue on the unlit side
+#           and the map's zero colour (black) along the terminator, with its -1..0..1 bar; normals show
+#           -x, +x, +y and +z as their colours; the spot factor is 1 in a narrow cone and 0 outside; the
+#           attenuation factor is largest nearest the light; a directional light's attenuation and the
+#           background are the no-data grey. Needs SHADELAB_FALSE_COLOR_CHECK (the mean-colour tool,
+#           set by CTest); the keys 8 and 8 again switch the view on and back off in a running explorer.
 #
 # Each run starts its own Xvfb (-displayfd picks a free display, so parallel runs do not collide) and
 # its own settings folder (XDG_CONFIG_HOME). Exit 77 (CTest: skipped) where Xvfb or xdotool is
@@ -210,14 +216,21 @@ run_controls() {
     sleep 0.5
 
     step "idle: no input, no frames, (almost) no CPU"
-    local clk before after
+    # Right after start-up the explorer builds the programs next to the scene's variant while idle
+    # (bounded work: a dozen compiles, about 0.3 s here, several seconds under sanitizers). Once they
+    # are built it must sleep: some 3-s window within the first 40 s uses at most 0.15 s of CPU.
+    local clk before after tries=0 settled=0
     clk=$(getconf CLK_TCK)
     sleep 1
-    before=$(awk '{ print $14 + $15 }' "/proc/$app_pid/stat")
-    sleep 3
-    after=$(awk '{ print $14 + $15 }' "/proc/$app_pid/stat")
-    echo "CPU over 3 s idle: $(awk -v t=$((after - before)) -v c="$clk" 'BEGIN { printf "%.2f s", t / c }')"
-    (((after - before) * 100 <= 15 * clk)) || fail "the idle explorer used more than 0.15 s of CPU in 3 s"
+    while ((tries < 12)); do
+        tries=$((tries + 1))
+        before=$(awk '{ print $14 + $15 }' "/proc/$app_pid/stat")
+        sleep 3
+        after=$(awk '{ print $14 + $15 }' "/proc/$app_pid/stat")
+        echo "CPU over 3 s idle (window $tries): $(awk -v t=$((after - before)) -v c="$clk" 'BEGIN { printf "%.2f s", t / c }')"
+        if (((after - before) * 100 <= 15 * clk)); then settled=1; break; fi
+    done
+    ((settled == 1)) || fail "the idle explorer used more than 0.15 s of CPU in every 3 s for 36 s"
 
     step "keys: B toggles Phong / Blinn-Phong"
     shot phong_s8
@@ -577,12 +590,129 @@ run_live_shaders() {
 # Each run_* ends by setting this, so a run that stops half-way (an expansion error abandons the
 # whole command without tripping set -e) can never be reported as passed.
 completed=0
+# ---- false-colour term views (issue 6) -----------------------------------------------------------
+
+# "R G B" mean of a rectangle (FILE@X,Y,W,H), from shadelab_false_color_check.
+mean_of() {
+    "$SHADELAB_FALSE_COLOR_CHECK" mean "$1" || fail "cannot measure $1"
+}
+
+# Checks an awk condition on the mean colour (r, g, b in 0..255) of a rectangle.
+expect_mean() {  # description crop condition
+    local m
+    m=$(mean_of "$2")
+    if awk -v m="$m" 'BEGIN { split(m, c, " "); r = c[1]; g = c[2]; b = c[3]; exit !('"$3"') }'; then
+        echo "ok: $1 (mean $m)"
+    else
+        fail "$1: mean colour $m of $2 does not satisfy $3"
+    fi
+}
+
+# A square box of side S*R centred at (CX + FX*R, CY + FY*R) of the sphere (centre CX,CY, radius R in
+# window pixels) in pane 0 of a layout file, as FILE@X,Y,W,H.
+sphere_box() {  # png layout fx fy [side]
+    local x y w h
+    read -r x y w h <<<"$(irect falsecolor.image.0 "$2")"
+    # A unit sphere 4 units from the eye under a 45 degree vertical field of view: its outline's
+    # radius is tan(asin(1/4)) / tan(22.5 degrees) of half the pane's height.
+    awk -v f="$1" -v x="$x" -v y="$y" -v w="$w" -v h="$h" -v fx="$3" -v fy="$4" -v s="${5:-0.12}" 'BEGIN {
+        r = 0.6233 * h / 2; cx = x + w / 2; cy = y + h / 2; side = s * r; if (side < 3) side = 3
+        printf "%s@%d,%d,%d,%d", f, cx + fx * r - side / 2, cy + fy * r - side / 2, side, side }'
+}
+
+run_false_color() {
+    [[ -n "${SHADELAB_FALSE_COLOR_CHECK:-}" && -x "${SHADELAB_FALSE_COLOR_CHECK:-}" ]] ||
+        fail "SHADELAB_FALSE_COLOR_CHECK must name shadelab_false_color_check (CTest sets it)"
+    start_xvfb
+    local scene="$data/false_color_lights.json"
+
+    step "n·l of light 1 (a sun from +x): lit side warm, unlit side blue, the terminator black"
+    scripted ndotl 6 "$scene" --view n-dot-l --view-light 1
+    grep -qE "^falsecolor.image.0 " "$work/ndotl.txt" || fail "the view's picture is not in pane 0"
+    expect_mean "the right half (n·l near 0.6) is bright and warm" "$(sphere_box "$work/ndotl.png" "$work/ndotl.txt" 0.6 0)" \
+        "r > 180 && r > b + 80"
+    expect_mean "the left half (n·l near -0.6) is blue" "$(sphere_box "$work/ndotl.png" "$work/ndotl.txt" -0.6 0)" \
+        "b > 150 && b > r + 60"
+    # Just right of the terminator (n·l from 0 to about 0.05): the map's zero colour, black; just left
+    # of it the unlit blue starts at once.
+    expect_mean "the terminator (n·l = 0+) has the map's zero colour, black" \
+        "$(sphere_box "$work/ndotl.png" "$work/ndotl.txt" 0.03 0 0.03)" "r < 45 && g < 45 && b < 45"
+    expect_mean "just across the terminator (n·l = 0-) is already clearly blue" \
+        "$(sphere_box "$work/ndotl.png" "$work/ndotl.txt" -0.03 0 0.03)" "b > 100 && b > r + 60"
+    expect_mean "the background is the no-data grey" "$(sphere_box "$work/ndotl.png" "$work/ndotl.txt" -1.35 -1.3 0.15)" \
+        "r > 80 && r < 100 && g > 80 && g < 100 && b > 80 && b < 100"
+    # shellcheck disable=SC2046
+    expect "the scale bar runs from the map's -1 (light blue) through 0 (black) to 1 (pale yellow)" colours \
+        "$(crop_of "$work/ndotl.png" "$work/ndotl.txt" falsecolor.legend.0)" 153,217,255 0,0,0 255,247,179
+
+    step "normals as colours: -x, +x, +y and +z"
+    scripted normal 6 "$scene" --view normal
+    expect_mean "the left side faces -x (little red)" "$(sphere_box "$work/normal.png" "$work/normal.txt" -0.75 0)" "r < 80"
+    expect_mean "the right side faces +x (red)" "$(sphere_box "$work/normal.png" "$work/normal.txt" 0.75 0)" "r > 175"
+    expect_mean "the top faces +y (green)" "$(sphere_box "$work/normal.png" "$work/normal.txt" 0 -0.75)" "g > 175"
+    expect_mean "the centre faces the eye, +z (blue)" "$(sphere_box "$work/normal.png" "$work/normal.txt" 0 0)" \
+        "b > 230 && r > 110 && r < 146 && g > 110 && g < 146"
+
+    step "spot factor of light 2: 1 inside the 6 degree cone, 0 outside"
+    scripted spot 6 "$scene" --view spot --view-light 2
+    expect_mean "inside the cone: the top of the map (yellow)" "$(sphere_box "$work/spot.png" "$work/spot.txt" 0 0)" \
+        "r > 200 && g > 190 && b < 100"
+    expect_mean "outside the cone: the bottom of the map (dark violet)" "$(sphere_box "$work/spot.png" "$work/spot.txt" 0.8 0)" \
+        "r < 110 && g < 40 && b > 50"
+
+    step "attenuation 1/A(d) of light 2: largest nearest the light; light 1 (directional) has none"
+    scripted attenuation 6 "$scene" --view attenuation --view-light 2
+    local centre edge
+    centre=$(mean_of "$(sphere_box "$work/attenuation.png" "$work/attenuation.txt" 0 0)")
+    edge=$(mean_of "$(sphere_box "$work/attenuation.png" "$work/attenuation.txt" 0.85 0)")
+    echo "attenuation: centre $centre, edge $edge"
+    awk -v c="$centre" -v e="$edge" 'BEGIN { split(c, a, " "); split(e, b, " "); exit !(a[1] > 200 && a[2] > 190 && b[1] < a[1] - 30) }' ||
+        fail "the nearest point is not the top of the scale, or the far edge is not darker"
+    scripted sun_attenuation 6 "$scene" --view attenuation --view-light 1
+    expect_mean "a directional light's attenuation is shown as no data" \
+        "$(sphere_box "$work/sun_attenuation.png" "$work/sun_attenuation.txt" 0 0 0.3)" \
+        "r > 80 && r < 100 && g > 80 && g < 100 && b > 80 && b < 100"
+
+    step "a bad --view or --view-light is refused"
+    if "$shadelab" "$scene" --view n-dot-1 --screenshot "$work/bad.png" --frames 2 >"$work/bad.out" 2>&1; then
+        fail "--view n-dot-1 was accepted"
+    fi
+    grep -q "expected n-dot-l, attenuation, spot or normal" "$work/bad.out" || fail "no message: $(cat "$work/bad.out")"
+    if "$shadelab" "$scene" --view spot --view-light 3 --screenshot "$work/bad.png" --frames 2 >"$work/bad.out" 2>&1; then
+        fail "--view-light 3 was accepted for a scene of 2 lights"
+    fi
+    grep -q "view-light 3" "$work/bad.out" || fail "no message: $(cat "$work/bad.out")"
+
+    step "keys: 8 shows n·l in a running explorer, 8 again the shaded picture"
+    if command -v import >/dev/null 2>&1; then
+        start_interactive "$scene" --size 1400x800
+        pointer_to_viewport
+        capture shaded
+        keys 8
+        wait_for_widget falsecolor.image.0 10 || fail "8 did not switch the n·l view on"
+        sleep 0.5
+        capture keyed_ndotl
+        expect "8 replaces the shaded picture" differ "$(pane_crop "$work/shaded.png" "$work/layout.txt" 0)" \
+            "$(pane_crop "$work/keyed_ndotl.png" "$work/layout.txt" 0)" 0.1
+        keys 8
+        wait_for_widget ! falsecolor.image.0 10 || fail "8 again did not switch the view off"
+        sleep 0.5
+        capture shaded_again
+        expect "8 again gives back the shaded picture" close "$(pane_crop "$work/shaded.png" "$work/layout.txt" 0)" \
+            "$(pane_crop "$work/shaded_again.png" "$work/layout.txt" 0)" 0.01
+    else
+        echo "(imagemagick's import is missing: the key step is left out)"
+    fi
+    completed=1
+}
+
 case "$mode" in
     startup) run_startup ;;
     controls) run_controls ;;
     instruments) run_instruments ;;
     instrument-input) run_instrument_input ;;
     live-shaders) run_live_shaders ;;
+    false-color) run_false_color ;;
     *) fail "unknown mode $mode" ;;
 esac
 [[ $completed -eq 1 ]] || fail "the test stopped before its end"
