@@ -117,6 +117,11 @@ ExplorerInstruments::ExplorerInstruments(const InstrumentOptions& options) : sta
         }
     }
     if (startup_probe_) probe_window_open_ = true;
+    if (options.false_color_view) {
+        false_color_.view = options.false_color_view;
+        false_color_.light = options.false_color_light.value_or(0);
+        false_color_.choose_light = !options.false_color_light.has_value();
+    }
 }
 
 // ---- layout --------------------------------------------------------------------------------------
@@ -237,6 +242,15 @@ bool ExplorerInstruments::runCommand(Command command) {
     case Command::ToggleDifference: difference_.open = !difference_.open; return true;
     case Command::ToggleWireframe: overlays_.wireframe = !overlays_.wireframe; return true;
     case Command::TogglePlots: plots_open_ = !plots_open_; return true;
+    case Command::FalseColorNDotL:
+    case Command::FalseColorAttenuation:
+    case Command::FalseColorSpot:
+    case Command::FalseColorNormal: {
+        // The key of the view on screen goes back to the shaded picture.
+        const std::optional<FalseColorView> view = falseColorViewFor(command);
+        setFalseColorView(false_color_.view == view ? std::nullopt : view);
+        return true;
+    }
     default: return false;
     }
 }
@@ -266,6 +280,23 @@ void ExplorerInstruments::drawMenu(Scene& scene) {
         if (ImGui::MenuItem(text.c_str(), keys[i], current == kTermViews[i])) scene.options.terms = termsFor(kTermViews[i]);
     }
     ImGui::Separator();
+    // The false-colour views: a display mode of the panes, not a scene setting (not saved).
+    for (FalseColorView view : kFalseColorViews) {
+        const std::string text = std::string("False colour: ") + label(view);
+        if (ImGui::MenuItem(text.c_str(), falseColorKey(view), false_color_.view == view))
+            setFalseColorView(false_color_.view == view ? std::nullopt : std::optional(view));
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", falseColorDescription(view));
+    }
+    if (scene.lights.size() > 1 && ImGui::BeginMenu("False-colour light")) {
+        for (int i = 0; i < static_cast<int>(scene.lights.size()); ++i) {
+            if (ImGui::MenuItem(lightChoiceLabel(scene, i).c_str(), nullptr, false_color_.light == i)) {
+                false_color_.light = i;
+                false_color_.choose_light = false;
+            }
+        }
+        ImGui::EndMenu();
+    }
+    ImGui::Separator();
     ImGui::MenuItem("Plots: lobes, polar, alpha <-> beta, attenuation", "G", &plots_open_);
     ImGui::MenuItem("Export: GLSL, C++, JSON", nullptr, &export_open_);
     ImGui::MenuItem("Live shaders", nullptr, &shaders_.window_open);
@@ -285,8 +316,13 @@ void ExplorerInstruments::recordItem(const char* name) {
 InstrumentRequests ExplorerInstruments::drawWindows(Scene& scene, Renderer& main, const fs::path& obj, int selected_light,
                                                     float ui_scale) {
     InstrumentRequests requests;
-    for (const char* transient : {"probe.legend", "difference.image", "difference.legend", "shaders.error", "probe.window"})
+    for (const char* transient : {"probe.legend", "difference.image", "difference.legend", "shaders.error", "probe.window",
+                                  "falsecolor.window", "falsecolor.light"})
         rects_.erase(transient);
+    for (std::size_t i = 0; i < false_color_.panes.size(); ++i) {
+        rects_.erase("falsecolor.image." + std::to_string(i));
+        rects_.erase("falsecolor.legend." + std::to_string(i));
+    }
     if (!compare_.overrides_set && layout_ == ViewLayout::CompareAB) {
         compare_.overrides = contrastingOverrides(scene);
         compare_.overrides_set = true;
@@ -310,6 +346,8 @@ InstrumentRequests ExplorerInstruments::drawWindows(Scene& scene, Renderer& main
 
     updateDifference(scene, main, obj);
     differenceWindow(scene, ui_scale);
+    updateFalseColor(scene, main, obj);
+    falseColorWindow(scene, ui_scale);
 
     if (plots_open_) {
         ImGui::SetNextWindowPos(ImVec2(corner.x + 8.0f * ui_scale, corner.y + 8.0f * ui_scale), ImGuiCond_FirstUseEver);
@@ -764,6 +802,204 @@ bool ExplorerInstruments::pollShaders(Renderer& main) {
     return true;
 }
 
+// ---- false-colour views --------------------------------------------------------------------------
+
+void ExplorerInstruments::setFalseColorView(std::optional<FalseColorView> view) {
+    false_color_.view = view;
+    false_color_.choose_light = view.has_value();
+}
+
+void ExplorerInstruments::updateFalseColor(const Scene& a, Renderer& main, const fs::path& obj) {
+    FalseColorState& f = false_color_;
+    if (!f.view) {
+        // Off: give the images and textures back (a pane's images are five float pictures).
+        for (FalseColorPane& p : f.panes)
+            if (p.images_of) p = FalseColorPane{};
+        return;
+    }
+    if (f.choose_light || f.light < 0 || static_cast<std::size_t>(f.light) >= a.lights.size()) {
+        f.light = preferredLight(a, *f.view, f.light);
+        f.choose_light = false;
+    }
+    const std::vector<Scene> scenes = paneScenes(a);
+    for (std::size_t i = 0; i < f.panes.size(); ++i) {
+        FalseColorPane& p = f.panes[i];
+        if (i >= scenes.size() || i >= pane_pixels_.size()) {
+            if (p.images_of) p = FalseColorPane{};  // the pane is gone (or shows |A - B|)
+            continue;
+        }
+        const PanePixels& pixels = pane_pixels_[i];
+        if (pixels.width <= 0 || pixels.height <= 0) continue;
+        const Scene& s = scenes[i];
+        // The GPU part: only when the surface the pane shows changed.
+        const bool new_images = !p.images_of || !sameSurfaceGeometry(*p.images_of, s) || p.width != pixels.width ||
+                                p.height != pixels.height || p.images_obj != obj;
+        if (new_images) {
+            p.images_of = s;
+            p.images_obj = obj;
+            p.width = pixels.width;
+            p.height = pixels.height;
+            try {
+                p.images = paneRenderer(static_cast<int>(i), main).renderDebug(s, pixels.width, pixels.height, obj);
+                p.error.clear();
+                ++p.gpu_renders;
+            } catch (const std::exception& e) {
+                p.images = DebugImages{};
+                p.error = e.what();
+            }
+        }
+        // The CPU part: whenever anything of the scene, the view or its light changed.
+        const int light = usesLight(*f.view) ? f.light : -1;
+        if (!new_images && p.field_of && *p.field_of == s && p.field_view == *f.view && p.field_light == light) continue;
+        p.field_of = s;
+        p.field_view = *f.view;
+        p.field_light = light;
+        if (new_images && !p.error.empty()) continue;  // renderDebug refused: its message stays
+        if (usesLight(*f.view) && s.lights.empty()) {
+            p.error = std::string("The ") + label(*f.view) + " view needs a light, and the scene has none.";
+            continue;
+        }
+        try {
+            const Clock::time_point start = Clock::now();
+            p.field = computeFalseColor(s, *f.view, light, p.images.relative_position, p.images.normal, s.camera.eye);
+            p.legend = falseColorLegend(s, p.field);
+            p.texture.upload(falseColorRgba(p.field), p.field.width, p.field.height);
+            p.last_cpu_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+            p.error.clear();
+            if (!new_images) ++p.cpu_updates;
+        } catch (const std::exception& e) {
+            p.error = e.what();
+        }
+    }
+}
+
+void ExplorerInstruments::falseColorWindow(const Scene& a, float ui_scale) {
+    FalseColorState& f = false_color_;
+    if (!f.view) return;
+    // Small, in the viewport's top right corner, clear of a centred object.
+    ImGui::SetNextWindowPos(ImVec2(viewport_.x + viewport_.w - 8.0f * ui_scale, viewport_.y + 8.0f * ui_scale),
+                            ImGuiCond_FirstUseEver, ImVec2(1.0f, 0.0f));
+    bool open = true;
+    if (!ImGui::Begin("False colour", &open, ImGuiWindowFlags_AlwaysAutoResize)) {
+        ImGui::End();
+        if (!open) setFalseColorView(std::nullopt);
+        return;
+    }
+    recordRect("falsecolor.window",
+               PaneRect{ImGui::GetWindowPos().x, ImGui::GetWindowPos().y, ImGui::GetWindowSize().x, ImGui::GetWindowSize().y});
+    static constexpr std::array<const char*, 4> kShortNames{"n·l", "1/A(d)", "spot", "normal"};
+    for (std::size_t k = 0; k < kFalseColorViews.size(); ++k) {
+        const FalseColorView view = kFalseColorViews[k];
+        if (k > 0) ImGui::SameLine();
+        if (ImGui::RadioButton(kShortNames[k], f.view == view) && f.view != view) setFalseColorView(view);
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (key %s)", falseColorDescription(view), falseColorKey(view));
+    }
+    if (!usesLight(*f.view)) {
+        ImGui::TextDisabled("(belongs to no light)");
+    } else if (a.lights.empty()) {
+        ImGui::TextDisabled("The scene has no lights.");
+    } else if (a.lights.size() == 1) {
+        ImGui::TextDisabled("%s", lightChoiceLabel(a, 0).c_str());
+    } else {
+        ImGui::SetNextItemWidth(ImGui::GetFontSize() * 10.0f);
+        if (ImGui::BeginCombo("Light", lightChoiceLabel(a, f.light).c_str())) {
+            for (int i = 0; i < static_cast<int>(a.lights.size()); ++i) {
+                if (ImGui::Selectable(lightChoiceLabel(a, i).c_str(), f.light == i)) {
+                    f.light = i;
+                    f.choose_light = false;
+                }
+            }
+            ImGui::EndCombo();
+        }
+        recordItem("falsecolor.light");
+    }
+    const FalseColorPane& first = f.panes[0];
+    ImGui::TextDisabled("GPU renders %d, CPU-only updates %d (%.0f ms)", first.gpu_renders, first.cpu_updates,
+                        first.last_cpu_ms);
+    if (ImGui::IsItemHovered()) {
+        ImGui::SetTooltip("The GPU renders each pixel's position and normal; the values come from the CPU reference.\n"
+                          "A light or material edit reuses the images and only recomputes the values.\n"
+                          "A display mode: not saved in presets. The probe still reads the scene.");
+    }
+    if (ImGui::SmallButton("Shaded picture")) setFalseColorView(std::nullopt);
+    ImGui::End();
+    if (!open) setFalseColorView(std::nullopt);
+}
+
+void ExplorerInstruments::drawFalseColorPane(ImDrawList* list, std::size_t pane, float ui_scale) {
+    if (pane >= false_color_.panes.size() || pane >= panes_.size()) return;
+    const FalseColorPane& p = false_color_.panes[pane];
+    const PaneRect& rect = panes_[pane];
+    if (!p.error.empty()) {
+        const float pad = 8.0f * ui_scale;
+        const std::string text = "False colour: " + p.error;
+        const ImVec2 at(rect.x + pad, rect.y + rect.h - pad - 2.0f * ImGui::GetTextLineHeightWithSpacing());
+        list->AddText(nullptr, 0.0f, at, IM_COL32(255, 110, 90, 255), text.c_str(), nullptr, rect.w - 2.0f * pad);
+        return;
+    }
+    if (!p.texture.valid() || p.texture.width() != p.width || p.texture.height() != p.height) return;
+    // The texture has the pane's own pixel size, so each false-colour pixel covers the pixel it was
+    // computed for.
+    list->AddImage(p.texture.imguiId(), ImVec2(rect.x, rect.y), ImVec2(rect.x + rect.w, rect.y + rect.h));
+    recordRect(("falsecolor.image." + std::to_string(pane)).c_str(), rect);
+}
+
+float ExplorerInstruments::drawFalseColorLegend(ImDrawList* list, const FalseColorLegend& legend, ImVec2 bottom_left,
+                                                float width, float ui_scale, const std::string& bar_rect_name) {
+    const float pad = 6.0f * ui_scale;
+    const float line = ImGui::GetTextLineHeight();
+    const float bar_h = ImGui::GetFontSize() * 0.9f;
+    const bool has_bar = legend.bar.size() >= 2;
+    const bool has_swatches = !legend.swatches.empty();
+    float height = pad + line + 2.0f;
+    if (has_bar) height += bar_h + 2.0f + line;
+    if (has_swatches) height += std::max(bar_h, line) + 2.0f;
+    height += static_cast<float>(legend.lines.size()) * line + pad;
+    const ImVec2 min(bottom_left.x, bottom_left.y - height);
+    const ImVec2 max(bottom_left.x + width, bottom_left.y);
+    list->AddRectFilled(min, max, IM_COL32(0, 0, 0, 185), 3.0f);
+    list->PushClipRect(min, max, true);
+    const ImU32 text = IM_COL32(235, 235, 235, 255);
+    const float inner_w = width - 2.0f * pad;
+    float y = min.y + pad;
+    list->AddText(ImVec2(min.x + pad, y), text, legend.title.c_str());
+    y += line + 2.0f;
+    const auto col = [](const glm::vec3& c) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, 1.0f)); };
+    if (has_bar) {
+        const std::size_t segments = legend.bar.size() - 1;
+        for (std::size_t k = 0; k < segments; ++k) {
+            const float x0 = min.x + pad + inner_w * static_cast<float>(k) / static_cast<float>(segments);
+            const float x1 = min.x + pad + inner_w * static_cast<float>(k + 1) / static_cast<float>(segments);
+            const ImU32 left = col(legend.bar[k]), right = col(legend.bar[k + 1]);
+            list->AddRectFilledMultiColor(ImVec2(x0, y), ImVec2(x1, y + bar_h), left, right, right, left);
+        }
+        rects_[bar_rect_name] = WidgetRect{min.x + pad, y, inner_w, bar_h};
+        y += bar_h + 2.0f;
+        for (const LegendTick& tick : legend.ticks) {
+            const float w = ImGui::CalcTextSize(tick.text.c_str()).x;
+            const float at = static_cast<float>(tick.at);
+            list->AddText(ImVec2(min.x + pad + at * inner_w - at * w, y), text, tick.text.c_str());
+        }
+        y += line;
+    }
+    if (has_swatches) {
+        float x = min.x + pad;
+        for (const LegendSwatch& swatch : legend.swatches) {
+            list->AddRectFilled(ImVec2(x, y), ImVec2(x + bar_h, y + bar_h), col(swatch.colour));
+            x += bar_h + 3.0f * ui_scale;
+            list->AddText(ImVec2(x, y + 0.5f * (bar_h - line)), text, swatch.text.c_str());
+            x += ImGui::CalcTextSize(swatch.text.c_str()).x + 8.0f * ui_scale;
+        }
+        y += std::max(bar_h, line) + 2.0f;
+    }
+    for (const std::string& l : legend.lines) {
+        list->AddText(ImVec2(min.x + pad, y), IM_COL32(210, 210, 210, 255), l.c_str());
+        y += line;
+    }
+    list->PopClipRect();
+    return height;
+}
+
 // ---- overlays ------------------------------------------------------------------------------------
 
 void ExplorerInstruments::ensureOverlayMesh(const Scene& scene, const fs::path& obj) {
@@ -801,6 +1037,8 @@ void ExplorerInstruments::drawOverlays(const Scene& scene, const fs::path& obj, 
             continue;  // a degenerate camera: the panel reports it, nothing to project
         }
         list->PushClipRect(ImVec2(pane.x, pane.y), ImVec2(pane.x + pane.w, pane.y + pane.h), true);
+        // The false-colour picture replaces the shaded one under every overlay.
+        if (false_color_.view) drawFalseColorPane(list, i, ui_scale);
         if (any_mesh_overlay && overlays_.mesh) {
             if (overlays_.wireframe) {
                 const auto segments = visibleWireframe(*overlays_.mesh, overlays_.edges, s.transform, s.camera.eye, *projector);
@@ -819,7 +1057,8 @@ void ExplorerInstruments::drawOverlays(const Scene& scene, const fs::path& obj, 
         std::string caption;
         if (layout_ == ViewLayout::CompareAB) caption = std::string(i == 0 ? "A: " : "B: ") + describe(s);
         else if (layout_ == ViewLayout::ShadingTriptych) caption = shadingTitle(s.shading);
-        if (const auto view = termViewOf(s.options.terms); !view || *view != TermView::Sum) {
+        // A false-colour view does not depend on the term toggles, so they are not named over it.
+        if (const auto view = termViewOf(s.options.terms); !false_color_.view && (!view || *view != TermView::Sum)) {
             const std::string terms = view ? std::string(label(*view)) + " = " + formula(*view) : "some terms switched off";
             caption += (caption.empty() ? "" : "\n") + terms;
         }
@@ -829,6 +1068,15 @@ void ExplorerInstruments::drawOverlays(const Scene& scene, const fs::path& obj, 
             list->AddRectFilled(ImVec2(at.x - 4.0f, at.y - 2.0f), ImVec2(at.x + size.x + 4.0f, at.y + size.y + 2.0f),
                                 IM_COL32(0, 0, 0, 150), 3.0f);
             list->AddText(at, IM_COL32(235, 235, 235, 255), caption.c_str());
+        }
+        if (false_color_.view && i < false_color_.panes.size() && false_color_.panes[i].error.empty()) {
+            // The scale in the pane's lower right corner (the probe and compare windows keep to the left).
+            const float pad = 8.0f * ui_scale;
+            const float width = std::min(pane.w - 2.0f * pad, 360.0f * ui_scale);
+            if (width > 40.0f) {
+                drawFalseColorLegend(list, false_color_.panes[i].legend, ImVec2(pane.x + pane.w - pad - width, pane.y + pane.h - pad),
+                                     width, ui_scale, "falsecolor.legend." + std::to_string(i));
+            }
         }
         list->PopClipRect();
 

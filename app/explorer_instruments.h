@@ -1,13 +1,15 @@
 // explorer_instruments.h — the teaching instruments inside the explorer (issue 6): the vector probe,
 // the A/B comparison and its |A − B| heat map, flat/Gouraud/Phong side by side with a tessellation
-// slider and a wireframe overlay, normal glyphs, the live shader folder, and the instruments' own
-// windows (plots, export, lecture mode, challenge mode; app/instruments/).
+// slider and a wireframe overlay, normal glyphs, the live shader folder, the false-colour term views
+// (n·l, 1/A(d), the spot factor and normals as colours; shadelab/false_color.h), and the instruments'
+// own windows (plots, export, lecture mode, challenge mode; app/instruments/).
 //
 // One ExplorerInstruments lives in the ExplorerApp and holds all of their state (no globals). Each
 // frame the explorer asks it how to divide the viewport (panes()), which scene each pane shows
 // (paneScenes()) and which renderer draws it (paneRenderer()), then lets it draw its windows and its
-// overlays. It makes no GL calls of its own beyond the heat map's texture (imgui_texture.h); every
-// picture comes from the core's Renderer and every number from the core's reference (probe.h).
+// overlays. It makes no GL calls of its own beyond the heat map's and the false-colour views'
+// textures (imgui_texture.h); every picture comes from the core's Renderer and every number from the
+// core's reference (probe.h, false_color.h).
 #pragma once
 
 #include "compare_scenes.h"
@@ -24,6 +26,7 @@
 #include "instruments/plots_window.h"
 #include "instruments/probe_window.h"
 
+#include "shadelab/false_color.h"
 #include "shadelab/renderer.h"
 #include "shadelab/scene.h"
 
@@ -55,6 +58,10 @@ struct InstrumentOptions {
     bool watch_shaders = false;
     int plots_tab = -1;                // 0 lobe, 1 polar, 2 alpha <-> beta, 3 attenuation
     int lecture_step = 1;              // with "lecture": the step to open first (1-based; past the end: the last) table
+    // A false-colour view to show from the start (explorer --view), and its light (0-based; unset:
+    // the first light that suits the view, see preferredLight in term_views.h).
+    std::optional<FalseColorView> false_color_view;
+    std::optional<int> false_color_light;
 };
 
 // The instrument names InstrumentOptions::open accepts.
@@ -94,9 +101,15 @@ public:
     // Probes window point (x, y) if it lies on a pane. Returns false when it does not (or shows the
     // background there, which the probe window then says).
     bool probeAt(double x, double y, const Scene& a, Renderer& main, const std::filesystem::path& obj);
-    // Instrument commands (probe tool, compare, triptych, difference, wireframe, plots). Returns false
-    // for commands that are not the instruments'.
+    // Instrument commands (probe tool, compare, triptych, difference, wireframe, plots, false-colour
+    // views). Returns false for commands that are not the instruments'.
     bool runCommand(Command command);
+
+    // ---- false-colour views ----------------------------------------------------------------------
+    // The view every scene pane shows instead of the shaded picture (nullopt: the shaded picture),
+    // and its light (0-based). A display mode: never part of the Scene or a preset.
+    std::optional<FalseColorView> falseColorView() const { return false_color_.view; }
+    int falseColorLight() const { return false_color_.light; }
 
     // ---- each frame ----------------------------------------------------------------------------
     void drawMenu(Scene& scene);
@@ -152,6 +165,31 @@ private:
         WireframeEdges edges;
         std::string error;
     };
+    // One scene pane's false-colour view. The debug images are rendered again only when the pane's
+    // surface changes (sameSurfaceGeometry, its size, the OBJ); a light or material edit only runs the
+    // CPU part (computeFalseColor) again.
+    struct FalseColorPane {
+        std::optional<Scene> images_of;  // the pane's scene when `images` were rendered
+        std::filesystem::path images_obj;
+        int width = 0, height = 0;
+        DebugImages images;
+        std::optional<Scene> field_of;   // the pane's scene when `field` was computed
+        FalseColorView field_view = FalseColorView::Normal;
+        int field_light = -1;
+        FalseColorField field;
+        FalseColorLegend legend;
+        ImGuiTexture texture;
+        std::string error;               // renderDebug or computeFalseColor refused (shown in the pane)
+        int gpu_renders = 0;             // renderDebug calls, and CPU-only recomputations, for the window
+        int cpu_updates = 0;
+        double last_cpu_ms = 0.0;        // the last computeFalseColor + colour map
+    };
+    struct FalseColorState {
+        std::optional<FalseColorView> view;
+        int light = 0;
+        bool choose_light = false;  // the view just changed: move to a light that suits it
+        std::array<FalseColorPane, 3> panes;
+    };
     struct ShaderState {
         bool window_open = false;
         std::string folder_input;
@@ -179,6 +217,14 @@ private:
     void differenceScaleControls();
     void shadersWindow(Renderer& main, InstrumentRequests& requests, float ui_scale);
     void ensureOverlayMesh(const Scene& scene, const std::filesystem::path& obj);
+    void setFalseColorView(std::optional<FalseColorView> view);
+    void updateFalseColor(const Scene& a, Renderer& main, const std::filesystem::path& obj);
+    void falseColorWindow(const Scene& a, float ui_scale);
+    void drawFalseColorPane(ImDrawList* list, std::size_t pane, float ui_scale);
+    // The legend box (title, bar, numbers, swatches, lines) with its bottom-left corner at
+    // `bottom_left`; records the bar's rectangle as `bar_rect_name`. Returns the box's height.
+    float drawFalseColorLegend(ImDrawList* list, const FalseColorLegend& legend, ImVec2 bottom_left, float width,
+                               float ui_scale, const std::string& bar_rect_name);
     void recordRect(const char* name, const PaneRect& rect) { rects_[name] = WidgetRect{rect.x, rect.y, rect.w, rect.h}; }
     void recordItem(const char* name);
 
@@ -191,6 +237,7 @@ private:
     CompareState compare_;
     bool compare_window_open_ = false;
     DifferenceState difference_;
+    FalseColorState false_color_;
     OverlayState overlays_;
     ShaderState shaders_;
 

@@ -2,7 +2,7 @@
 //
 //   shadelab [PRESET.json] [--screenshot OUT.png] [--frames N] [--size WxH] [--screenshot-dir DIR]
 //            [--open INSTRUMENT,...] [--probe FX,FY] [--shader-dir DIR] [--watch-shaders] [--plots-tab N]
-//            [--lecture-step N]
+//            [--lecture-step N] [--view n-dot-l|attenuation|spot|normal [--view-light N]]
 //
 // Where no display is available it says so in one line and renders the preset headlessly with the
 // sibling shadelab-render instead.
@@ -11,6 +11,7 @@
 #include "glfw_window.h"
 #include "headless_fallback.h"
 
+#include "shadelab/false_color.h"
 #include "shadelab/preset.h"
 #include "shadelab/scene.h"
 
@@ -130,6 +131,12 @@ int main(int argc, char** argv) {
     int lecture_step = 1;
     cli.add_option("--lecture-step", lecture_step, "With --open lecture: the step to start at (1 = the first)")
         ->check(CLI::Range(1, 1000));
+    std::string view_name;
+    int view_light = 0;
+    cli.add_option("--view", view_name,
+                   "Show a false-colour term view from the start: n-dot-l, attenuation, spot or normal (keys 8 9 0 -)");
+    auto* view_light_option =
+        cli.add_option("--view-light", view_light, "With --view: the light it shows, numbered from 1 as in the panel");
     CLI11_PARSE(cli, argc, argv);
 
     WindowSize size;
@@ -155,6 +162,26 @@ int main(int argc, char** argv) {
             std::cerr << "shadelab: " << e.what() << "\n";
             return 2;
         }
+    }
+
+    // --view and --view-light are checked against the scene, with or without a display.
+    std::optional<FalseColorView> start_view;
+    std::optional<int> start_light;
+    if (!view_name.empty()) {
+        FalseColorView view = FalseColorView::NDotL;
+        if (!parse(view_name, view)) {
+            std::cerr << "shadelab: --view: expected n-dot-l, attenuation, spot or normal, got \"" << view_name << "\"\n";
+            return 2;
+        }
+        start_view = view;
+    }
+    if (view_light_option->count() > 0) {
+        if (view_name.empty() || view_light < 1 || static_cast<std::size_t>(view_light) > scene.lights.size()) {
+            std::cerr << "shadelab: --view-light " << view_light << ": needs --view and a light of the scene (it has "
+                      << scene.lights.size() << ", numbered from 1)\n";
+            return 2;
+        }
+        start_light = view_light - 1;
     }
 
     const auto fallBack = [&](const std::string& why) {
@@ -206,6 +233,8 @@ int main(int argc, char** argv) {
     options.instruments.watch_shaders = watch_shaders;
     options.instruments.plots_tab = plots_tab;
     options.instruments.lecture_step = lecture_step;
+    options.instruments.false_color_view = start_view;
+    options.instruments.false_color_light = start_light;
     if (!layout_file.empty()) options.layout_file = fs::path(layout_file);
 
     std::optional<app::GlfwWindow> window;

@@ -1,7 +1,9 @@
 // shadelab-render — renders one preset headlessly through OSMesa and writes a PNG (and optionally the
 // linear float image as PFM). With --sweep it renders every combination of the swept preset fields into
-// one labelled contact sheet instead. See `shadelab-render --help` and docs/headless.md.
+// one labelled contact sheet instead; with --view it writes a false-colour term view (n·l, 1/A(d), the
+// spot factor or the normals) with its labelled scale. See `shadelab-render --help` and docs/headless.md.
 #include "shadelab/contact_sheet.h"
+#include "shadelab/false_color.h"
 #include "shadelab/image.h"
 #include "shadelab/mesh.h"
 #include "shadelab/osmesa_context.h"
@@ -14,6 +16,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -137,6 +140,56 @@ int renderSingle(const BaseScene& base, const Size& size, bool timing, const std
     return 0;
 }
 
+// What --view asks for, checked before any GL work.
+struct ViewRequest {
+    shadelab::FalseColorView view = shadelab::FalseColorView::NDotL;
+    int light = 0;  // 0-based; --view-light is 1-based, as the explorer numbers lights
+};
+
+double medianOf(std::vector<double> ms) {
+    std::sort(ms.begin(), ms.end());
+    return ms[ms.size() / 2];
+}
+
+// The GPU renders the surface (renderDebug); the view's values come from the reference in double.
+int renderView(const BaseScene& base, const Size& size, const ViewRequest& request, bool timing,
+               const std::string& output_path) {
+    const shadelab::Font font = shadelab::Font::loadDefault();
+    auto context = shadelab::OsMesaContext::create();
+    shadelab::Renderer renderer;
+    shadelab::DebugImages images = renderer.renderDebug(base.scene, size.width, size.height, base.resolved_obj);
+    const auto compute = [&] {
+        return shadelab::computeFalseColor(base.scene, request.view, request.light, images.relative_position,
+                                           images.normal, base.scene.camera.eye);
+    };
+    shadelab::FalseColorField field = compute();
+    if (timing) {
+        // The two halves separately: what a camera move costs (GPU + read-back) and what a light or
+        // material edit costs (the CPU alone, the images reused).
+        std::vector<double> gpu_ms, cpu_ms;
+        for (int i = 0; i < 10; ++i) {
+            auto t0 = std::chrono::steady_clock::now();
+            images = renderer.renderDebug(base.scene, size.width, size.height, base.resolved_obj);
+            gpu_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+            t0 = std::chrono::steady_clock::now();
+            field = compute();
+            const std::vector<std::uint8_t> rgba = shadelab::falseColorRgba(field);  // what the explorer uploads
+            if (rgba.empty() && !field.states.empty()) return 1;  // (keeps the call from being optimised away)
+            cpu_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+        }
+        std::printf("median %.3f ms renderDebug (GPU and read-back), %.3f ms computing the %s view and its colours on "
+                    "the CPU (%dx%d)\n",
+                    medianOf(gpu_ms), medianOf(cpu_ms), shadelab::toString(request.view), size.width, size.height);
+    }
+    const shadelab::FalseColorLegend legend = shadelab::falseColorLegend(base.scene, field);
+    // The map's colours are display values: never through the sRGB curve.
+    shadelab::writePng(shadelab::falseColorPicture(field, legend, font), output_path, false);
+    std::cout << "wrote " << std::filesystem::absolute(output_path).string() << "\n";
+    std::cout << legend.title << "\n";
+    for (const std::string& line : legend.lines) std::cout << "  " << line << "\n";
+    return 0;
+}
+
 int renderSheet(const BaseScene& base, const std::vector<std::string>& sweep_args, const Size& cell_size,
                 const std::string& font_path, bool timing, const std::string& output_path, const std::string& raw_path,
                 const Overrides& overrides) {
@@ -187,7 +240,10 @@ int main(int argc, char** argv) {
                  "little-endian).\n"
                  "With one or more --sweep FIELD=V1,V2,... it renders every combination into one labelled\n"
                  "contact sheet: the last --sweep varies along the columns, the others along the rows.\n"
-                 "Example: --sweep material.shininess=5,10,50,150 --sweep model=phong,blinn-phong",
+                 "Example: --sweep material.shininess=5,10,50,150 --sweep model=phong,blinn-phong\n"
+                 "With --view n-dot-l|attenuation|spot|normal [--view-light N] it writes that false-colour term\n"
+                 "view instead: the values come from the CPU reference at each pixel's rendered position and\n"
+                 "normal, and a labelled scale is drawn below the picture (PNG only, no sRGB curve).",
                  "shadelab-render"};
     std::string preset_path;
     std::string output_path;
@@ -208,18 +264,51 @@ int main(int argc, char** argv) {
     cli.add_option("--raw", raw_path, "Also write the linear float image as PFM (bottom row first)");
     cli.add_flag("--srgb", overrides.srgb, "Encode the PNG with the sRGB curve (default: linear, unless the preset asks)");
     cli.add_flag("--time", timing, "Print the median time per frame over 20 frames after warm-up "
-                                   "(with --sweep: the time of the whole sheet)");
+                                   "(with --sweep: the time of the whole sheet; with --view: renderDebug and the view's CPU "
+                                   "part, median of 10)");
     cli.add_option("--sweep", sweep_args,
                    "FIELD=V1,V2,... Render a contact sheet of every combination. FIELD is a preset field path "
                    "(material.shininess, model, lights[0].color); values are JSON (5, [1,0,0]) or bare words "
                    "(phong). Repeat for more dimensions; at most 256 cells")
         ->allow_extra_args(false);
+    std::string view_name;
+    int view_light = 0;
+    cli.add_option("--view", view_name,
+                   "Write a false-colour term view instead of the shaded picture: n-dot-l (n·l, -1..1), attenuation "
+                   "(1/A(d)), spot (the spot factor) or normal (n*0.5+0.5). The picture is --size, with its "
+                   "labelled scale in a strip below it");
+    auto* view_light_option =
+        cli.add_option("--view-light", view_light, "With --view n-dot-l, attenuation or spot: the light, numbered from 1 "
+                                                   "(default 1)");
     cli.add_option("--font", font_path,
                    std::string("TrueType font for contact-sheet labels (default ") + shadelab::kDefaultFontPath +
                        ", from the Debian package " + shadelab::kDefaultFontPackage + ")");
     CLI11_PARSE(cli, argc, argv);
 
     const bool sheet = !sweep_args.empty();
+    std::optional<ViewRequest> view_request;
+    if (!view_name.empty()) {
+        ViewRequest request;
+        if (!shadelab::parse(view_name, request.view)) {
+            std::cerr << "shadelab-render: --view: expected n-dot-l, attenuation, spot or normal, got \"" << view_name
+                      << "\"\n";
+            return 2;
+        }
+        if (sheet || !raw_path.empty()) {
+            std::cerr << "shadelab-render: --view writes one false-colour picture; it cannot be combined with "
+                      << (sheet ? "--sweep" : "--raw") << "\n";
+            return 2;
+        }
+        if (view_light_option->count() > 0 && !shadelab::usesLight(request.view)) {
+            std::cerr << "shadelab-render: --view-light does not apply to --view " << view_name << " (it shows no light)\n";
+            return 2;
+        }
+        request.light = view_light_option->count() > 0 ? view_light - 1 : 0;
+        view_request = request;
+    } else if (view_light_option->count() > 0) {
+        std::cerr << "shadelab-render: --view-light needs --view n-dot-l, attenuation or spot\n";
+        return 2;
+    }
     if (!sheet && !font_path.empty()) {
         std::cerr << "shadelab-render: --font only applies to contact sheets (--sweep)\n";
         return 2;
@@ -248,6 +337,15 @@ int main(int argc, char** argv) {
         }
         if (!applyOverrides(overrides, base.scene)) return 2;
 
+        if (view_request) {
+            const int count = static_cast<int>(base.scene.lights.size());
+            if (shadelab::usesLight(view_request->view) && (view_request->light < 0 || view_request->light >= count)) {
+                std::cerr << "shadelab-render: --view-light " << view_request->light + 1 << ": the scene has " << count
+                          << " light(s), numbered from 1\n";
+                return 2;
+            }
+            return renderView(base, *size, *view_request, timing, output_path);
+        }
         if (sheet) return renderSheet(base, sweep_args, *size, font_path, timing, output_path, raw_path, overrides);
         return renderSingle(base, *size, timing, output_path, raw_path);
     } catch (const shadelab::ContactSheetError& e) {

@@ -27,6 +27,10 @@ constexpr std::array kShortcuts{
     Shortcut{GLFW_KEY_5, 0, "5", Command::TermsDiffuseOnly, "Diffuse term only"},
     Shortcut{GLFW_KEY_6, 0, "6", Command::TermsSpecularOnly, "Specular term only"},
     Shortcut{GLFW_KEY_7, 0, "7", Command::TermsSum, "All terms: the sum"},
+    Shortcut{GLFW_KEY_8, 0, "8", Command::FalseColorNDotL, "False colour: n·l of the chosen light (again: off)"},
+    Shortcut{GLFW_KEY_9, 0, "9", Command::FalseColorAttenuation, "False colour: attenuation 1/A(d) (again: off)"},
+    Shortcut{GLFW_KEY_0, 0, "0", Command::FalseColorSpot, "False colour: spot factor (again: off)"},
+    Shortcut{GLFW_KEY_MINUS, 0, "-", Command::FalseColorNormal, "False colour: normals as colours (again: off)"},
     Shortcut{GLFW_KEY_V, 0, "V", Command::ToggleProbeTool, "Vector probe: click a point (Ctrl+click always probes)"},
     Shortcut{GLFW_KEY_C, 0, "C", Command::ToggleCompare, "Compare A | B side by side"},
     Shortcut{GLFW_KEY_T, 0, "T", Command::ToggleShadingTriptych, "Flat, Gouraud and Phong side by side"},
@@ -110,9 +114,23 @@ bool applySceneCommand(Command command, Scene& scene) {
     case Command::ToggleDifference:
     case Command::ToggleWireframe:
     case Command::TogglePlots:
+    case Command::FalseColorNDotL:
+    case Command::FalseColorAttenuation:
+    case Command::FalseColorSpot:
+    case Command::FalseColorNormal:
         return false;
     }
     return false;
+}
+
+std::optional<FalseColorView> falseColorViewFor(Command command) {
+    switch (command) {
+    case Command::FalseColorNDotL: return FalseColorView::NDotL;
+    case Command::FalseColorAttenuation: return FalseColorView::Attenuation;
+    case Command::FalseColorSpot: return FalseColorView::Spot;
+    case Command::FalseColorNormal: return FalseColorView::Normal;
+    default: return std::nullopt;
+    }
 }
 
 }  // namespace shadelab::app

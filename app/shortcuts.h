@@ -5,6 +5,7 @@
 // io.WantTextInput before calling commandForKey).
 #pragma once
 
+#include "shadelab/false_color.h"
 #include "shadelab/scene.h"
 
 #include <optional>
@@ -40,6 +41,12 @@ enum class Command {
     ToggleDifference,       // |A - B| heat map
     ToggleWireframe,
     TogglePlots,
+    // False-colour term views (shadelab/false_color.h): each key shows its view in every pane, and
+    // pressed again goes back to the shaded picture. A display mode, not a scene edit.
+    FalseColorNDotL,
+    FalseColorAttenuation,
+    FalseColorSpot,
+    FalseColorNormal,
 };
 
 // Modifier bits, the same values as GLFW's GLFW_MOD_* (checked in shortcuts.cpp).
@@ -66,5 +73,8 @@ std::optional<Command> commandForKey(int key, int mods);
 // Returns true when `scene` changed; false for commands the explorer itself handles (files, help,
 // screenshot, camera reset, markers) and for no-ops such as ShininessUp at the top of the range.
 bool applySceneCommand(Command command, Scene& scene);
+
+// The false-colour view a command toggles; nullopt for every other command.
+std::optional<FalseColorView> falseColorViewFor(Command command);
 
 }  // namespace shadelab::app

@@ -30,6 +30,8 @@ add_library(shadelab_cpu STATIC
     src/code_export.cpp
     src/lecture.cpp
     src/challenge.cpp
+    # --- false-colour term views (falsecolor) ---
+    src/false_color.cpp
 )
 target_include_directories(shadelab_cpu PUBLIC include)
 target_link_libraries(shadelab_cpu

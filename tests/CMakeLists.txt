@@ -15,6 +15,8 @@ add_executable(shadelab_cpu_tests
     test_image.cpp
     # --- meshes ---
     test_mesh.cpp
+    # --- false-colour term views (falsecolor) ---
+    test_false_color.cpp
 )
 target_link_libraries(shadelab_cpu_tests PRIVATE shadelab_cpu GTest::gtest_main shadelab_warnings)
 # --- presets: test_preset.cpp reads JSON itself to check that saving keeps every value ---
@@ -28,6 +30,8 @@ add_executable(shadelab_gl_tests
     test_gl_objects.cpp
     test_gl_variants.cpp
     test_gl_reference.cpp
+    # --- false-colour term views (falsecolor) ---
+    test_gl_false_color.cpp
 )
 target_link_libraries(shadelab_gl_tests PRIVATE shadelab_gl shadelab_osmesa shadelab_shaders
                                                 GTest::gtest_main shadelab_warnings)
@@ -190,3 +194,25 @@ target_link_libraries(shadelab_gl_perf_tests PRIVATE shadelab_gl shadelab_osmesa
 target_include_directories(shadelab_gl_perf_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 gtest_discover_tests(shadelab_gl_perf_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
 # --- end perf behaviour (perf) ---
+
+# --- false-colour term views (falsecolor) ---
+# test_false_color.cpp (cpu) and test_gl_false_color.cpp (gl) are in the binaries above; the gl tests
+# also run `shadelab-render --view` and compare its PNG with the view computed in-process.
+target_compile_definitions(shadelab_gl_tests PRIVATE SHADELAB_RENDER_EXE="$<TARGET_FILE:shadelab-render>")
+add_dependencies(shadelab_gl_tests shadelab-render)
+# The explorer's keys, light choice and light names for the views (cpu tier, with the other app tests).
+if(TARGET shadelab_app_tests)
+    target_sources(shadelab_app_tests PRIVATE test_app_false_color_views.cpp)
+endif()
+# window.explorer-false-color: each view opened with the explorer's --view and checked in the window's
+# screenshot by the mean colours of regions of the sphere (shadelab_false_color_check), plus the keys.
+if(TARGET shadelab_screenshot_check)
+    add_executable(shadelab_false_color_check window/false_color_check.cpp)
+    target_link_libraries(shadelab_false_color_check PRIVATE shadelab_cpu shadelab_warnings)
+    add_test(NAME window.explorer-false-color
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/run_window_tests.sh false-color
+                     $<TARGET_FILE:shadelab> $<TARGET_FILE:shadelab_screenshot_check> ${CMAKE_CURRENT_SOURCE_DIR}/window/data)
+    set_tests_properties(window.explorer-false-color PROPERTIES LABELS window SKIP_RETURN_CODE 77 TIMEOUT 300
+                         ENVIRONMENT "SHADELAB_FALSE_COLOR_CHECK=$<TARGET_FILE:shadelab_false_color_check>")
+endif()
+# --- end false-colour term views (falsecolor) ---

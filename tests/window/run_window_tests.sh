@@ -690,13 +690,13 @@ run_false_color() {
         capture shaded
         keys 8
         wait_for_widget falsecolor.image.0 10 || fail "8 did not switch the n·l view on"
-        sleep 0.5
+        sleep 1
         capture keyed_ndotl
         expect "8 replaces the shaded picture" differ "$(pane_crop "$work/shaded.png" "$work/layout.txt" 0)" \
             "$(pane_crop "$work/keyed_ndotl.png" "$work/layout.txt" 0)" 0.1
         keys 8
         wait_for_widget ! falsecolor.image.0 10 || fail "8 again did not switch the view off"
-        sleep 0.5
+        sleep 1
         capture shaded_again
         expect "8 again gives back the shaded picture" close "$(pane_crop "$work/shaded.png" "$work/layout.txt" 0)" \
             "$(pane_crop "$work/shaded_again.png" "$work/layout.txt" 0)" 0.01
