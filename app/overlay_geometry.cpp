@@ -40,38 +40,8 @@ std::optional<double> ScreenProjector::depth(const Vec3& world) const {
 }
 
 WireframeEdges wireframeEdges(const MeshData& mesh) {
-    // Each undirected edge with the triangles that use it. Two triangles of one polygon sharing an
-    // edge make it an inner diagonal.
-    struct Uses {
-        std::uint32_t first = 0;
-        std::int64_t second = -1;
-        int count = 0;
-    };
-    std::map<std::pair<std::uint32_t, std::uint32_t>, Uses> uses;
-    const std::size_t triangles = mesh.triangleCount();
-    for (std::size_t t = 0; t < triangles; ++t) {
-        for (int k = 0; k < 3; ++k) {
-            std::uint32_t a = mesh.indices[3 * t + k];
-            std::uint32_t b = mesh.indices[3 * t + (k + 1) % 3];
-            if (a == b) continue;  // a degenerate triangle's collapsed edge
-            if (a > b) std::swap(a, b);
-            Uses& u = uses[{a, b}];
-            if (u.count == 0) u.first = static_cast<std::uint32_t>(t);
-            else if (u.count == 1) u.second = static_cast<std::int64_t>(t);
-            ++u.count;
-        }
-    }
-    const auto polygonOf = [&](std::size_t t) {
-        return t < mesh.triangle_polygon.size() ? mesh.triangle_polygon[t] : static_cast<std::uint32_t>(t);
-    };
     WireframeEdges out;
-    out.edges.reserve(uses.size());
-    for (const auto& [ends, u] : uses) {
-        const bool inner_diagonal =
-            u.count == 2 && polygonOf(u.first) == polygonOf(static_cast<std::size_t>(u.second));
-        if (inner_diagonal) continue;
-        out.edges.push_back({ends.first, ends.second, u.first, u.count == 2 ? u.second : -1});
-    }
+    for (const MeshEdge& e : polygonEdges(mesh)) out.edges.push_back({e.a, e.b, e.triangle0, e.triangle1});
     return out;
 }
 

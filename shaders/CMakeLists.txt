@@ -9,6 +9,8 @@ set(SHADELAB_SHADER_FILES
     surface.frag
     marker.vert
     marker.frag
+    wireframe.vert
+    wireframe.frag
 )
 list(TRANSFORM SHADELAB_SHADER_FILES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/ OUTPUT_VARIABLE _shader_paths)
 string(REPLACE ";" "|" _shader_paths_arg "${_shader_paths}")  # a list cannot cross COMMAND intact

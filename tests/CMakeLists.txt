@@ -30,6 +30,7 @@ add_executable(shadelab_gl_tests
     test_gl_objects.cpp
     test_gl_variants.cpp
     test_gl_reference.cpp
+    test_gl_wireframe.cpp
     # --- false-colour term views (falsecolor) ---
     test_gl_false_color.cpp
 )

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <map>
 #include <numbers>
 #include <string>
 #include <unordered_map>
@@ -359,6 +360,42 @@ BoundingSphere boundingSphere(const MeshData& mesh) {
         sphere.radius = std::max(sphere.radius, glm::length(glm::dvec3(v.position) - sphere.center));
     }
     return sphere;
+}
+
+std::vector<MeshEdge> polygonEdges(const MeshData& mesh) {
+    // Each undirected edge with the triangles that use it. Two triangles of one polygon sharing an
+    // edge make it an inner diagonal.
+    struct Uses {
+        std::uint32_t first = 0;
+        std::int64_t second = -1;
+        int count = 0;
+    };
+    std::map<std::pair<std::uint32_t, std::uint32_t>, Uses> uses;
+    const std::size_t triangles = mesh.triangleCount();
+    for (std::size_t t = 0; t < triangles; ++t) {
+        for (int k = 0; k < 3; ++k) {
+            std::uint32_t a = mesh.indices[3 * t + k];
+            std::uint32_t b = mesh.indices[3 * t + (k + 1) % 3];
+            if (a == b) continue;
+            if (a > b) std::swap(a, b);
+            Uses& u = uses[{a, b}];
+            if (u.count == 0) u.first = static_cast<std::uint32_t>(t);
+            else if (u.count == 1) u.second = static_cast<std::int64_t>(t);
+            ++u.count;
+        }
+    }
+    const auto polygonOf = [&](std::size_t t) {
+        return t < mesh.triangle_polygon.size() ? mesh.triangle_polygon[t] : static_cast<std::uint32_t>(t);
+    };
+    std::vector<MeshEdge> edges;
+    edges.reserve(uses.size());
+    for (const auto& entry : uses) {
+        const Uses& u = entry.second;
+        const bool inner_diagonal = u.count == 2 && polygonOf(u.first) == polygonOf(static_cast<std::size_t>(u.second));
+        if (inner_diagonal) continue;
+        edges.push_back({entry.first.first, entry.first.second, u.first, u.count == 2 ? u.second : -1});
+    }
+    return edges;
 }
 
 }  // namespace shadelab

@@ -120,6 +120,17 @@ struct FlatMesh {
 };
 FlatMesh expandFlat(const MeshData& mesh);
 
+// The edges a wireframe draws: every polygon boundary edge (the diagonal that splits a quad into two
+// triangles is left out, as flat shading shows polygons, not triangles), each once, with the one or
+// two triangles on either side. Vertex indices are into mesh.vertices; a degenerate triangle's
+// collapsed edge (a == b) is left out. Sorted by (a, b), a < b.
+struct MeshEdge {
+    std::uint32_t a = 0, b = 0;   // vertex indices
+    std::uint32_t triangle0 = 0;  // a triangle with this edge
+    std::int64_t triangle1 = -1;  // the triangle on the other side; -1 at an open border or a seam
+};
+std::vector<MeshEdge> polygonEdges(const MeshData& mesh);
+
 // Conservative bounding sphere: centre of the axis-aligned box of the vertices, radius the largest
 // distance from it. An empty mesh gives centre 0, radius 0.
 BoundingSphere boundingSphere(const MeshData& mesh);

@@ -80,6 +80,12 @@ struct RenderOptions {
     // faces of a convex surface never overlap. draw() keeps it (the light markers are depth-tested).
     bool cull_back_faces = true;
     bool draw_light_markers = false;  // draw() only: a small disc at each enabled point/spot light
+    // draw() only: the mesh's polygon edges (polygonEdges in mesh.h: quad diagonals left out), one
+    // pixel wide in `wireframe_color` (linear RGB), depth-tested against the surface, so the edges
+    // behind the object stay hidden, also on a concave mesh. The surface is drawn with a polygon offset
+    // (glPolygonOffset(1, 1)) while the wireframe is on, so edges on visible faces pass the test.
+    bool wireframe = false;
+    Vec3 wireframe_color{0.9, 0.9, 0.9};
     // Benchmark floor: every covered pixel gets the constant colour k_d (material.diffuse) instead of
     // its lighting. Everything else is the scene's lit program: the same mesh, vertex stage (flat and
     // Gouraud still light their vertices), varyings, rasterisation, depth test and target; only the

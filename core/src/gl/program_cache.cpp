@@ -48,6 +48,18 @@ MarkerProgram buildMarkerProgram(const ShaderLibrary& library) {
     return marker;
 }
 
+WireframeProgram buildWireframeProgram(const ShaderLibrary& library) {
+    const std::string label = "wireframe";
+    const Shader vertex = Shader::compile(ShaderStage::Vertex, assembleStage(library, "wireframe.vert", "", label));
+    const Shader fragment = Shader::compile(ShaderStage::Fragment, assembleStage(library, "wireframe.frag", "", label));
+    WireframeProgram wireframe;
+    wireframe.program = Program::link(vertex, fragment, {}, label);
+    wireframe.clip_from_relative = wireframe.program.uniformLocation("u_clip_from_relative");
+    wireframe.relative_from_object = wireframe.program.uniformLocation("u_relative_from_object");
+    wireframe.color = wireframe.program.uniformLocation("u_color");
+    return wireframe;
+}
+
 ProgramCache::ProgramCache(ShaderLibrary library) : library_(std::move(library)) {}
 
 bool ProgramCache::contains(const VariantKey& key) const { return programs_.contains(key.bits()); }
@@ -82,10 +94,21 @@ const MarkerProgram& ProgramCache::marker() {
     return *marker_;
 }
 
+const WireframeProgram& ProgramCache::wireframe() {
+    if (!wireframe_) {
+        const auto start = Clock::now();
+        wireframe_ = buildWireframeProgram(library_);
+        stats_.last_compile_ms = millisecondsSince(start);
+        ++stats_.compiles;
+    }
+    return *wireframe_;
+}
+
 bool ProgramCache::reload(ShaderLibrary library, const VariantKey& probe, std::string& error) {
     // Build everything first; nothing is replaced until every program has compiled.
     std::unordered_map<std::uint64_t, CachedProgram> rebuilt;
     std::optional<MarkerProgram> rebuilt_marker;
+    std::optional<WireframeProgram> rebuilt_wireframe;
     try {
         const auto start = Clock::now();
         std::uint64_t built = 0;
@@ -105,6 +128,10 @@ bool ProgramCache::reload(ShaderLibrary library, const VariantKey& probe, std::s
             rebuilt_marker = buildMarkerProgram(library);
             ++built;
         }
+        if (wireframe_) {
+            rebuilt_wireframe = buildWireframeProgram(library);
+            ++built;
+        }
         stats_.last_compile_ms = millisecondsSince(start);
         stats_.compiles += built;
     } catch (const std::exception& e) {
@@ -114,6 +141,7 @@ bool ProgramCache::reload(ShaderLibrary library, const VariantKey& probe, std::s
     library_ = std::move(library);
     programs_ = std::move(rebuilt);
     if (rebuilt_marker) marker_ = std::move(rebuilt_marker);
+    if (rebuilt_wireframe) wireframe_ = std::move(rebuilt_wireframe);
     error.clear();
     return true;
 }

@@ -30,6 +30,14 @@ struct MarkerProgram {
     GLint color = -1;
 };
 
+// The wireframe overlay (shaders/wireframe.*).
+struct WireframeProgram {
+    Program program;
+    GLint clip_from_relative = -1;
+    GLint relative_from_object = -1;
+    GLint color = -1;
+};
+
 struct ProgramCacheStats {
     std::uint64_t compiles = 0;    // programs built (successfully) since construction
     std::uint64_t hits = 0;        // get() calls answered from the cache
@@ -48,6 +56,7 @@ struct SurfaceSources {
 // compiled text (also when a stage fails to compile).
 Program buildSurfaceProgram(const ShaderLibrary& library, const VariantKey& key, SurfaceSources* sources = nullptr);
 MarkerProgram buildMarkerProgram(const ShaderLibrary& library);
+WireframeProgram buildWireframeProgram(const ShaderLibrary& library);
 
 class ProgramCache {
 public:
@@ -59,6 +68,7 @@ public:
     // The sources the key's cached program was compiled from; nullptr when it is not built.
     const SurfaceSources* sources(const VariantKey& key) const;
     const MarkerProgram& marker();
+    const WireframeProgram& wireframe();
 
     // Rebuilds every cached program (and `probe`, so a reload is checked even before the first draw)
     // from `library`. On success replaces the library and the programs and returns true; on failure
@@ -77,6 +87,7 @@ private:
     ShaderLibrary library_;
     std::unordered_map<std::uint64_t, CachedProgram> programs_;
     std::optional<MarkerProgram> marker_;
+    std::optional<WireframeProgram> wireframe_;
     ProgramCacheStats stats_;
 };
 

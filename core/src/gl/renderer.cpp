@@ -273,6 +273,10 @@ struct Renderer::Impl {
     std::optional<RenderTarget> image_target, debug_target;
     gl::Buffer marker_vertices;
     gl::VertexArray marker_array;
+    // The wireframe's GL_LINES over indexed_mesh's vertex buffer (built on first use per mesh).
+    gl::VertexArray wireframe_array;
+    gl::Buffer wireframe_indices;
+    GLsizei wireframe_index_count = 0;
 
     void ensureMesh(const MeshDesc& desc, const std::filesystem::path& obj) {
         if (mesh && mesh_desc == desc && mesh_obj == obj) return;
@@ -288,6 +292,9 @@ struct Renderer::Impl {
         mesh_convex = desc.shape == MeshShape::Sphere || desc.shape == MeshShape::Icosphere || desc.shape == MeshShape::Cube;
         indexed_mesh.reset();
         flat_mesh.reset();
+        wireframe_array = {};
+        wireframe_indices = {};
+        wireframe_index_count = 0;
     }
 
     const GpuMesh& gpuMesh(bool flat) {
@@ -528,6 +535,44 @@ struct Renderer::Impl {
         glBindVertexArray(0);
     }
 
+    // The polygon edges over the surface just drawn (RenderOptions::wireframe): depth-tested with
+    // GL_LEQUAL and without writing depth, against a surface drawn with a polygon offset.
+    void drawWireframe(const Scene& scene, double aspect) {
+        const GpuMesh& indexed = gpuMesh(false);
+        if (!wireframe_array) {
+            const std::vector<MeshEdge> edges = polygonEdges(*mesh);
+            std::vector<std::uint32_t> indices;
+            indices.reserve(2 * edges.size());
+            for (const MeshEdge& e : edges) {
+                indices.push_back(e.a);
+                indices.push_back(e.b);
+            }
+            wireframe_array = gl::VertexArray::create();
+            glBindVertexArray(wireframe_array.id());
+            glBindBuffer(GL_ARRAY_BUFFER, indexed.vertices.id());
+            enableFloatAttribute(gl_interface::kAttribPosition, static_cast<GLsizei>(sizeof(Vertex)), offsetof(Vertex, position));
+            wireframe_indices = gl::Buffer::create();
+            wireframe_indices.setData(GL_ELEMENT_ARRAY_BUFFER, bytesOf(indices), GL_STATIC_DRAW);  // recorded in the VAO
+            glBindVertexArray(0);
+            wireframe_index_count = static_cast<GLsizei>(indices.size());
+        }
+        const gl::WireframeProgram& wireframe = programs.wireframe();
+        const gl::FrameBlock frame = gl::packFrame(scene, aspect, {});
+        glUseProgram(wireframe.program.id());
+        glUniformMatrix4fv(wireframe.clip_from_relative, 1, GL_FALSE, &frame.clip_from_relative[0][0]);
+        glUniformMatrix4fv(wireframe.relative_from_object, 1, GL_FALSE, &frame.relative_from_object[0][0]);
+        const Vec3& c = options.wireframe_color;
+        glUniform3f(wireframe.color, static_cast<float>(c.x), static_cast<float>(c.y), static_cast<float>(c.z));
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_LEQUAL);
+        glDepthMask(GL_FALSE);
+        glBindVertexArray(wireframe_array.id());
+        glDrawElements(GL_LINES, wireframe_index_count, GL_UNSIGNED_INT, nullptr);
+        glBindVertexArray(0);
+        glDepthMask(GL_TRUE);
+        glDepthFunc(GL_LESS);
+    }
+
     // Offscreen render of the surface into `target` (already bound and cleared).
     void renderSurface(const Scene& scene, int width, int height, const std::filesystem::path& obj, bool debug,
                        bool depth_test) {
@@ -587,7 +632,17 @@ void Renderer::draw(const Scene& scene, const Viewport& viewport, const std::fil
     const double aspect = static_cast<double>(viewport.width) / viewport.height;
     try {
         const GpuMesh& gpu = impl_->prepare(scene, aspect, resolved_obj, false, false);
+        const bool wireframe = impl_->options.wireframe;
+        if (wireframe) {
+            // Push the surface's depth back by its slope and a unit, so the edges drawn on it win.
+            glEnable(GL_POLYGON_OFFSET_FILL);
+            glPolygonOffset(1.0f, 1.0f);
+        }
         Impl::drawMesh(gpu);
+        if (wireframe) {
+            glDisable(GL_POLYGON_OFFSET_FILL);
+            impl_->drawWireframe(scene, aspect);
+        }
         if (impl_->options.draw_light_markers) impl_->drawMarkers(scene, aspect);
     } catch (const gl::ShaderError& e) {
         // renderer.h: a program that fails to build never throws out of draw(); the picture keeps the
