@@ -745,6 +745,7 @@ void ExplorerApp::drawScene(int fb_width, int fb_height) {
         if (p.width <= 0 || p.height <= 0) continue;
         Renderer& renderer = instruments_.paneRenderer(static_cast<int>(i), renderer_);
         renderer.options().draw_light_markers = view_.light_markers;
+        renderer.options().wireframe = instruments_.rendererWireframe();
         try {
             renderer.draw(scenes[i], Viewport{p.x, p.y_bottom, p.width, p.height}, resolvedObj());
             if (i == 0) last_good_mesh_ = scene_.mesh;

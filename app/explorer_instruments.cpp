@@ -728,6 +728,32 @@ void ExplorerInstruments::shadersWindow(Renderer& main, InstrumentRequests& requ
         ImGui::TextDisabled("Last change: %s", changed.c_str());
     }
 
+    if (!ImGui::BeginTabBar("shader_views")) {
+        ImGui::End();
+        return;
+    }
+    if (ImGui::BeginTabItem("Active program, as compiled")) {
+        // What the driver compiled for the variant above: "#version 410 core", the variant's #define
+        // block and the files joined with #line directives (so an error's "file:line" is findable).
+        const ShaderSources active = main.activeShaderSources();
+        ImGui::RadioButton("vertex stage", &s.compiled_stage, 0);
+        ImGui::SameLine();
+        ImGui::RadioButton("fragment stage", &s.compiled_stage, 1);
+        const std::string& text = s.compiled_stage == 0 ? active.vertex : active.fragment;
+        if (active.variant + std::to_string(s.compiled_stage) != s.compiled_variant || text.size() != s.compiled_text.size()) {
+            s.compiled_variant = active.variant + std::to_string(s.compiled_stage);
+            s.compiled_text = text.empty() ? std::string("(nothing drawn yet)") : text;
+        }
+        ImGui::InputTextMultiline("##compiled", &s.compiled_text, ImVec2(-1.0f, ImGui::GetTextLineHeight() * 16.0f),
+                                  ImGuiInputTextFlags_ReadOnly);
+        recordItem("shaders.compiled");
+        ImGui::EndTabItem();
+    }
+    if (!ImGui::BeginTabItem("Files")) {
+        ImGui::EndTabBar();
+        ImGui::End();
+        return;
+    }
     // The sources: the files of the folder (the renderer prepends "#version 410 core" and the
     // variant's #defines, which the key above names).
     const fs::path folder = s.folder_in_use.empty() ? fs::path(s.folder_input) : s.folder_in_use;
@@ -757,6 +783,8 @@ void ExplorerInstruments::shadersWindow(Renderer& main, InstrumentRequests& requ
         ImGui::InputTextMultiline("##source", &s.viewed_text, ImVec2(-1.0f, ImGui::GetTextLineHeight() * 14.0f),
                                   ImGuiInputTextFlags_ReadOnly);
     }
+    ImGui::EndTabItem();
+    ImGui::EndTabBar();
     ImGui::End();
 }
 
@@ -1040,7 +1068,9 @@ void ExplorerInstruments::drawOverlays(const Scene& scene, const fs::path& obj, 
         // The false-colour picture replaces the shaded one under every overlay.
         if (false_color_.view) drawFalseColorPane(list, i, ui_scale);
         if (any_mesh_overlay && overlays_.mesh) {
-            if (overlays_.wireframe) {
+            // The renderer draws the wireframe itself, depth-tested (rendererWireframe()); only over a
+            // false-colour picture is it drawn here, from the front-facing edges.
+            if (overlays_.wireframe && false_color_.view) {
                 const auto segments = visibleWireframe(*overlays_.mesh, overlays_.edges, s.transform, s.camera.eye, *projector);
                 if (segments.size() <= kMaxOverlaySegments) drawSegments(list, segments, IM_COL32(235, 235, 235, 150), 1.0f);
             }

@@ -109,6 +109,10 @@ public:
     // The view every scene pane shows instead of the shaded picture (nullopt: the shaded picture),
     // and its light (0-based). A display mode: never part of the Scene or a preset.
     std::optional<FalseColorView> falseColorView() const { return false_color_.view; }
+    // Whether the panes' renderers draw the wireframe (RenderOptions::wireframe, depth-tested). Off
+    // under a false-colour view, whose picture covers the drawn scene: drawOverlays then draws the
+    // wireframe over it instead (without a depth buffer).
+    bool rendererWireframe() const { return overlays_.wireframe && !false_color_.view; }
     int falseColorLight() const { return false_color_.light; }
 
     // ---- each frame ----------------------------------------------------------------------------
@@ -202,6 +206,11 @@ private:
         std::vector<std::string> last_changed;
         std::string viewed_file;
         std::string viewed_text;
+        // The active program exactly as compiled (Renderer::activeShaderSources), refreshed when the
+        // variant changes: 0 vertex, 1 fragment stage.
+        int compiled_stage = 1;
+        std::string compiled_variant;
+        std::string compiled_text;
     };
 
     void setLayout(ViewLayout layout);
