@@ -5,7 +5,8 @@
 #   tests/window/make_doc_screenshots.sh BUILD_DIR
 #
 # Writes docs/screenshots/explorer-{probe,compare-heat-map,flat-gouraud-phong,lobe-plot,lecture-step,
-# live-shader-error}.png, each the whole 1280x720 window as `shadelab --screenshot` writes it.
+# false-color-{n-dot-l,attenuation,spot,normal},live-shader-compiled,live-shader-error}.png, each the
+# whole 1280x720 window as `shadelab --screenshot` writes it.
 set -euo pipefail
 
 build=$(realpath "${1:?build directory with app/shadelab}")
@@ -38,6 +39,11 @@ shot explorer-compare-heat-map "$examples/gold-sphere.json" --open compare,diffe
 shot explorer-flat-gouraud-phong "$data/coarse_highlight.json" --open shading,wireframe
 shot explorer-lobe-plot "$examples/gold-sphere.json" --open plots --plots-tab 0
 shot explorer-lecture-step --open lecture --lecture-step 4
+shot explorer-false-color-n-dot-l "$examples/gold-sphere.json" --view n-dot-l --view-light 1
+shot explorer-false-color-attenuation "$examples/attenuation-falloff.json" --view attenuation --view-light 2
+shot explorer-false-color-spot "$examples/spot-on-plane.json" --view spot
+shot explorer-false-color-normal "$examples/coarse-sphere-phong.json" --open shading --view normal
+shot explorer-live-shader-compiled "$examples/gold-sphere.json" --open shaders
 
 # A compile error in a watched copy of shaders/, shown while the last good program keeps drawing: the
 # explorer starts on the intact copy, then the file breaks and the watch picks it up.
