@@ -154,6 +154,17 @@ public:
         return s;
     }
 
+    // Puts an already generated scene under a random convention (a third each: lecture, classic
+    // OpenGL with the local viewer on or, a quarter of the time, off, LearnOpenGL), and gives half its
+    // lights a per-light ambient intensity (used by OpenGL only). Drawn from this generator alone, so a
+    // separate generator leaves the scene's own random stream as it was.
+    void applyConvention(Scene& s) {
+        s.options.convention = static_cast<Convention>(integer(0, 2));
+        s.options.local_viewer = integer(0, 3) != 0;
+        for (Light& l : s.lights)
+            if (coin()) l.ambient = colour(1.0) * intensityScale();
+    }
+
     // A small built-in mesh (tens to a few hundred triangles), so a render costs little.
     MeshDesc smallMesh() {
         switch (integer(0, 4)) {

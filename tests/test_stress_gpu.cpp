@@ -65,6 +65,8 @@ constexpr int kImageSize = 24;                 // small renders: the volume matt
 constexpr int kScenesPerRun = 360;             // x 6 renders (3 pipelines x 2 models) = 2160 renders
 constexpr int kSpecialisedEvery = 7;           // see run(); coprime with the 16 cases, so each gets some
 constexpr int kScenesPerRenderer = 20;         // see run()
+// Seeds the per-scene convention draw (run()), apart from the scene's own random stream.
+constexpr std::uint64_t kConventionStream = 0xC0117E5710117E57ull;
 constexpr double kAbsoluteTolerance = 1e-4;    // issue 2's bound, per channel, relative above 1
 constexpr double kPowErrorPerShininess = 1e-6; // float pow: measured ~ s * 3.6e-7 (test_float_vs_double)
 constexpr double kPerturbation = 1e-6;         // relative move of the inputs for the sensitivity check
@@ -664,8 +666,14 @@ protected:
                 result.failures.push_back(std::string(c.name) + ": building the case threw: " + e.what());
                 continue;
             }
+            // Every scene under a random convention (issue 6's switch), drawn from a generator of its
+            // own so that the case's scene is the same as it was before conventions existed.
+            stress::SceneGenerator conventions(stress::sceneSeed(seed ^ kConventionStream, static_cast<std::uint64_t>(i)));
+            conventions.applyConvention(scene);
             scene.name = std::string("stress ") + c.name;
-            const std::string name = std::string(c.name) + " (seed " + std::to_string(seed) + ", scene " + std::to_string(i) + ")";
+            const std::string name = std::string(c.name) + " (seed " + std::to_string(seed) + ", scene " + std::to_string(i) +
+                                     ", " + toString(scene.options.convention) +
+                                     (scene.options.convention == Convention::OpenGL && !scene.options.local_viewer ? " infinite viewer" : "") + ")";
             Tally& tally = result.by_case[c.name];
             renderAndCheck(*renderer, scene, name, tally, result.failures);
         }
