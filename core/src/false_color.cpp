@@ -24,20 +24,6 @@
 namespace shadelab {
 namespace {
 
-// The reference's unit direction (reference.cpp directionOf): hypot keeps tiny and huge vectors
-// representable, and a zero or non-finite length has no direction.
-struct Direction {
-    Vec3 unit{0.0};
-    double length = 0.0;
-    bool defined = false;
-};
-
-Direction directionOf(const Vec3& v) {
-    const double length = std::hypot(v.x, v.y, v.z);
-    if (!(length > 0.0) || !std::isfinite(length)) return {};
-    return {v / length, length, true};
-}
-
 std::string sizeText(const Image& image) { return std::to_string(image.width) + "x" + std::to_string(image.height); }
 
 void checkPixelCount(const Image& image, const char* name) {

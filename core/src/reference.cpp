@@ -19,22 +19,6 @@ namespace {
 
 bool isFinite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
-// A unit direction together with the length it came from. `defined` is false for a zero or
-// non-finite vector, where no direction exists.
-struct Direction {
-    Vec3 unit{0.0};
-    double length = 0.0;
-    bool defined = false;
-};
-
-Direction directionOf(const Vec3& v) {
-    // hypot instead of sqrt(dot(v, v)): the squares underflow for components below ~1e-154 and
-    // overflow above ~1e154, while the length itself is representable.
-    const double length = std::hypot(v.x, v.y, v.z);
-    if (!(length > 0.0) || !std::isfinite(length)) return {};
-    return {v / length, length, true};
-}
-
 // x^e for x >= 0 and e >= 0, with x^0 = 1 for every x (including 0^0, which std::pow also gives, but
 // the GLSL spec leaves undefined; stating it here makes the reference's choice explicit).
 double powNonNegative(double x, double e) { return e == 0.0 ? 1.0 : std::pow(x, e); }
@@ -158,6 +142,14 @@ Vec3 ambientTerm(const Scene& scene) {
 }
 
 }  // namespace
+
+Direction directionOf(const Vec3& v) {
+    // hypot instead of sqrt(dot(v, v)): the squares underflow for components below ~1e-154 and
+    // overflow above ~1e154, while the length itself is representable.
+    const double length = std::hypot(v.x, v.y, v.z);
+    if (!(length > 0.0) || !std::isfinite(length)) return {};
+    return {v / length, length, true};
+}
 
 double attenuationAt(const Attenuation& a, double d) { return a.constant + a.linear * d + a.quadratic * d * d; }
 

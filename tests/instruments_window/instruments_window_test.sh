@@ -57,6 +57,26 @@ export DISPLAY=":$display"
 
 size=1300x820
 shot() { local out=$1; shift; "$demo" "$@" --size "$size" --frames 4 --screenshot "$work/$out" >"$work/$out.log" 2>&1 || fail "$out: demo failed ($(cat "$work/$out.log"))"; }
+# Starts the demo in the background with --report REPORT (app_pid), waits until the report names the
+# button BUTTON (a Python expression over the report `r` giving [x, y, w, h]) and clicks its centre.
+click_in_demo() {  # what report button args...
+    local what=$1 report=$2 button=$3
+    shift 3
+    "$demo" "$@" --size "$size" --report "$report" >"$report.log" 2>&1 &
+    app_pid=$!
+    local probe_button="import json,sys; r=json.load(open(sys.argv[1])); b=$button; sys.exit(0 if b[2] > 0 else 1)"
+    for _ in $(seq 100); do
+        [[ -s "$report" ]] && python3 -c "$probe_button" "$report" 2>/dev/null && break
+        sleep 0.1
+    done
+    local centre window
+    centre=$(python3 -c "import json,sys; r=json.load(open(sys.argv[1])); b=$button; print(int(b[0] + b[2] / 2), int(b[1] + b[3] / 2))" "$report" 2>/dev/null || true)
+    [[ -n "$centre" ]] || fail "$what: the report never named the button ($(cat "$report.log"))"
+    read -r bx by <<<"$centre"  # global: the callers name the point in their messages
+    window=$(xdotool search --name "shadelab instruments" 2>/dev/null | head -n1 || true)
+    [[ -n "$window" ]] || fail "$what: the interactive demo window did not appear"
+    xdotool mousemove --window "$window" "$bx" "$by" click 1
+}
 # The viewport is the left 45% of the window (585 px); the instruments sit right of it.
 right="600 0 1300 820"
 
@@ -86,17 +106,8 @@ check "alpha-beta: the matched Blinn-Phong curves (green)" count "$work/alphabet
 echo "attenuation table"
 # Clicking a row's "Use" in the running window gives the selected light that row's triple.
 report="$work/attenuation.json"
-"$demo" "$examples/attenuation-falloff.json" --show plots --plots-tab 3 --light 0 --size "$size" --report "$report" \
-    >"$work/attenuation.log" 2>&1 &
-app_pid=$!
-for _ in $(seq 100); do
-    [[ -s "$report" ]] && python3 -c 'import json,sys; sys.exit(0 if len(json.load(open(sys.argv[1]))["plots"]["use_buttons"]) >= 5 else 1)' "$report" 2>/dev/null && break
-    sleep 0.1
-done
-read -r bx by <<<"$(python3 -c 'import json,sys; b=json.load(open(sys.argv[1]))["plots"]["use_buttons"][4]; print(int(b[0] + b[2] / 2), int(b[1] + b[3] / 2))' "$report")"
-window=$(xdotool search --name "shadelab instruments" 2>/dev/null | head -n1 || true)
-[[ -n "$window" ]] || fail "attenuation: the interactive demo window did not appear"
-xdotool mousemove --window "$window" "$bx" "$by" click 1
+click_in_demo attenuation "$report" 'r["plots"]["use_buttons"][4]' "$examples/attenuation-falloff.json" \
+    --show plots --plots-tab 3 --light 0
 applied=""
 for _ in $(seq 50); do
     applied=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["lights"][0]["attenuation"])' "$report" 2>/dev/null || true)
@@ -171,17 +182,8 @@ check "export: the code text" count "$work/export.png" $right 255 255 255 40 500
 # demo reads the clipboard back through GLFW (--report). The text holds the preset's values.
 for tab in 0 1 2; do
     report="$work/export-$tab.json"
-    "$demo" "$examples/gold-sphere.json" --show export --export-tab "$tab" --size "$size" --report "$report" \
-        >"$work/export-$tab.log" 2>&1 &
-    app_pid=$!
-    for _ in $(seq 100); do
-        [[ -s "$report" ]] && python3 -c 'import json,sys; b=json.load(open(sys.argv[1]))["export"]["copy_button"]; sys.exit(0 if b[2] > 0 else 1)' "$report" 2>/dev/null && break
-        sleep 0.1
-    done
-    read -r bx by <<<"$(python3 -c 'import json,sys; b=json.load(open(sys.argv[1]))["export"]["copy_button"]; print(int(b[0] + b[2] / 2), int(b[1] + b[3] / 2))' "$report")"
-    window=$(xdotool search --name "shadelab instruments" 2>/dev/null | head -n1 || true)
-    [[ -n "$window" ]] || fail "export: the interactive demo window did not appear"
-    xdotool mousemove --window "$window" "$bx" "$by" click 1
+    click_in_demo "export tab $tab" "$report" 'r["export"]["copy_button"]' "$examples/gold-sphere.json" \
+        --show export --export-tab "$tab"
     copied=""
     for _ in $(seq 50); do
         copied=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["export"]["last_copied"])' "$report" 2>/dev/null || true)

@@ -104,6 +104,17 @@ double energyNormalization(LightingModel model, double shininess);
 // A(d) = a + b d + c d^2.
 double attenuationAt(const Attenuation& a, double d);
 
+// A unit direction together with the length it came from, as the reference makes every unit vector:
+// the length is std::hypot (the squares of components below ~1e-154 or above ~1e154 would under- or
+// overflow while the length is representable); `defined` is false for a zero or non-finite vector,
+// where no direction exists (unit and length are then 0).
+struct Direction {
+    Vec3 unit{0.0};
+    double length = 0.0;
+    bool defined = false;
+};
+Direction directionOf(const Vec3& v);
+
 // Below this width in cosine (cos_inner - cos_outer) the LearnOpenGL cone is a hard edge: the ramp's
 // division would be ill-conditioned in float (float resolves cosines near 1 to about 6e-8), and the
 // shaders make the same choice from the same double-precision decision made at upload.

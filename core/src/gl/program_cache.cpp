@@ -36,12 +36,21 @@ Program buildSurfaceProgram(const ShaderLibrary& library, const VariantKey& key,
     return program;
 }
 
+namespace {
+
+// A program of one vertex and one fragment file without variants (the marker, the wireframe).
+Program buildPlainProgram(const ShaderLibrary& library, const char* vertex_file, const char* fragment_file,
+                          const std::string& label) {
+    const Shader vertex = Shader::compile(ShaderStage::Vertex, assembleStage(library, vertex_file, "", label));
+    const Shader fragment = Shader::compile(ShaderStage::Fragment, assembleStage(library, fragment_file, "", label));
+    return Program::link(vertex, fragment, {}, label);
+}
+
+}  // namespace
+
 MarkerProgram buildMarkerProgram(const ShaderLibrary& library) {
-    const std::string label = "light marker";
-    const Shader vertex = Shader::compile(ShaderStage::Vertex, assembleStage(library, "marker.vert", "", label));
-    const Shader fragment = Shader::compile(ShaderStage::Fragment, assembleStage(library, "marker.frag", "", label));
     MarkerProgram marker;
-    marker.program = Program::link(vertex, fragment, {}, label);
+    marker.program = buildPlainProgram(library, "marker.vert", "marker.frag", "light marker");
     marker.clip_from_relative = marker.program.uniformLocation("u_clip_from_relative");
     marker.point_size = marker.program.uniformLocation("u_point_size");
     marker.color = marker.program.uniformLocation("u_color");
@@ -49,11 +58,8 @@ MarkerProgram buildMarkerProgram(const ShaderLibrary& library) {
 }
 
 WireframeProgram buildWireframeProgram(const ShaderLibrary& library) {
-    const std::string label = "wireframe";
-    const Shader vertex = Shader::compile(ShaderStage::Vertex, assembleStage(library, "wireframe.vert", "", label));
-    const Shader fragment = Shader::compile(ShaderStage::Fragment, assembleStage(library, "wireframe.frag", "", label));
     WireframeProgram wireframe;
-    wireframe.program = Program::link(vertex, fragment, {}, label);
+    wireframe.program = buildPlainProgram(library, "wireframe.vert", "wireframe.frag", "wireframe");
     wireframe.clip_from_relative = wireframe.program.uniformLocation("u_clip_from_relative");
     wireframe.relative_from_object = wireframe.program.uniformLocation("u_relative_from_object");
     wireframe.color = wireframe.program.uniformLocation("u_color");
