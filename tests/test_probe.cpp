@@ -221,6 +221,44 @@ TEST(Probe, FormulaTextHoldsTheNumbers) {
     EXPECT_TRUE(contains(text, "max " + formatProbeNumber(p.max_difference))) << text;
 }
 
+// Under the classic OpenGL convention each light adds k_a∘a_i/A·spot: the probe reports it per light,
+// splits the ambient total into I_a∘k_a and the per-light part, and the formula text shows both.
+TEST(Probe, OpenGlPerLightAmbientIsReportedPerLightAndInTheTotal) {
+    Scene s = handScene(LightingModel::BlinnPhong);
+    s.options.convention = Convention::OpenGL;
+    s.lights[0].ambient = {0.4, 0.2, 0.0};
+    const ProbeReport p = probeAt(s, kOrigin, kUp, Vec3{0.0});
+    ASSERT_EQ(p.lights.size(), 1u);
+    const ProbeLight& light = p.lights[0];
+    // By hand: k_a = (0.1, 0.2, 0.3), a_1 = (0.4, 0.2, 0), A(3) = 1 + 0.27 + 0.288 = 1.558, no spot.
+    expectVecNear(light.ambient, Vec3{0.04, 0.04, 0.0} / 1.558, kTight, "per-light ambient");
+    expectVecNear(p.global_ambient, Vec3{0.05, 0.1, 0.15}, kTight, "I_a k_a");
+    expectVecNear(p.ambient, p.global_ambient + light.ambient, kTight, "ambient total");
+    expectVecNear(p.reference, p.ambient + light.diffuse + light.specular, kTight, "reference");
+    EXPECT_EQ(p.convention, Convention::OpenGL);
+    const std::string text = formatProbe(p);
+    EXPECT_TRUE(contains(text, "convention: classic OpenGL")) << text;
+    EXPECT_TRUE(contains(text, "ambient = I_a∘k_a + Σ k_a∘a_i/A·spot = ")) << text;
+    EXPECT_TRUE(contains(text, "  ambient  = k_a∘a_i/A·spot = (0.100, 0.200, 0.300)∘(0.400, 0.200, 0.000) / 1.558 · 1.000 = "
+                               "(0.026, 0.026, 0.000)")) << text;
+    // Lecture: no per-light ambient even when the light has one; the total is I_a k_a alone.
+    s.options.convention = Convention::Lecture;
+    const ProbeReport lecture = probeAt(s, kOrigin, kUp, Vec3{0.0});
+    EXPECT_EQ(lecture.lights[0].ambient, Vec3{0.0});
+    EXPECT_EQ(lecture.ambient, lecture.global_ambient);
+    EXPECT_FALSE(contains(formatProbe(lecture), "a_i")) << formatProbe(lecture);
+}
+
+// Lights are numbered from 1 in the text, as in the lights panel and the viewport's labels.
+TEST(Probe, FormulaTextNumbersLightsFromOne) {
+    Scene s = handScene(LightingModel::Phong);
+    s.lights.push_back(s.lights[0]);
+    const std::string text = formatProbe(probeAt(s, kOrigin, kUp, Vec3{0.0}));
+    EXPECT_TRUE(contains(text, "\nlight 1 (point)")) << text;
+    EXPECT_TRUE(contains(text, "\nlight 2 (point)")) << text;
+    EXPECT_FALSE(contains(text, "light 0")) << text;
+}
+
 TEST(Probe, FormulaTextNamesTheModelOptionsAndToggles) {
     Scene s = handScene(LightingModel::BlinnPhong);
     s.options.energy_normalized = true;

@@ -250,7 +250,9 @@ void ProbeTool::drawWindow(const Scene& scene, Renderer& renderer, const std::fi
             ImGui::TableNextColumn();
             colourCell(id, c);
         };
-        row("ambient I_a∘k_a", "##a", report.ambient);
+        row("ambient I_a∘k_a", "##a", report.global_ambient);
+        // Classic OpenGL: each light's own ambient k_a∘a_i/A·spot (in the formula text, per light).
+        if (report.convention == Convention::OpenGL) row("Σ per-light ambient", "##pa", report.ambient - report.global_ambient);
         row("Σ diffuse", "##sd", report.diffuse);
         row("Σ specular", "##ss", report.specular);
         row("reference (sum)", "##ref", report.reference);

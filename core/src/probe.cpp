@@ -142,6 +142,9 @@ ProbeReport probeAt(const Scene& scene, const Vec3& world_position, const Vec3& 
     report.material = scene.material;
     report.ambient_light = scene.ambient_light;
     report.terms = scene.options.terms;
+    report.convention = scene.options.convention;
+    report.local_viewer = scene.options.local_viewer;
+    report.global_ambient = shaded.global_ambient;
     report.ambient = shaded.ambient;
     report.diffuse = shaded.diffuse;
     report.specular = shaded.specular;
@@ -185,6 +188,8 @@ ProbeReport probeAt(const Scene& scene, const Vec3& world_position, const Vec3& 
         p.arriving = t.contributes ? light.color * (t.spot / t.attenuation) : Vec3{0.0};
         p.diffuse = t.diffuse;
         p.specular = t.specular;
+        p.ambient = t.ambient;
+        p.light_ambient = light.ambient;
         p.sum = t.diffuse + t.specular;
         p.note = explainLight(light, p, report);
         report.lights.push_back(p);
@@ -206,15 +211,28 @@ std::string formatProbe(const ProbeReport& report) {
     line(std::string(report.model == LightingModel::Phong ? "Phong: k_s (r·v)^α" : "Blinn-Phong: k_s (n·h)^β") + ", " +
          s + " = " + formatProbeNumber(report.material.shininess) + "; " + toString(report.shading) + " shading");
     if (!report.note.empty()) line("note: " + report.note);
-    if (report.terms.ambient)
+    const bool per_light_ambient = report.convention == Convention::OpenGL;
+    if (per_light_ambient)
+        line(std::string("convention: classic OpenGL (per-light ambient, spec gated by n·l only, ") +
+             (report.local_viewer ? "local viewer)" : "infinite viewer: v is the constant direction to the eye)"));
+    else if (report.convention == Convention::LearnOpenGL)
+        line("convention: LearnOpenGL (no gate on the specular lobe, linear inner/outer spot ramp)");
+    if (!report.terms.ambient)
+        line("ambient = off");
+    else if (per_light_ambient)
+        line("ambient = I_a∘k_a + Σ k_a∘a_i/A·spot = " + vec(report.ambient_light) + "∘" + vec(report.material.ambient) +
+             " + " + vec(report.ambient - report.global_ambient) + " = " + vec(report.ambient));
+    else
         line("ambient = I_a∘k_a = " + vec(report.ambient_light) + "∘" + vec(report.material.ambient) + " = " +
              vec(report.ambient));
-    else
-        line("ambient = off");
 
     for (const ProbeLight& p : report.lights) {
-        line("light " + std::to_string(p.index) + " (" + toString(p.type) + ")" + (p.note.empty() ? "" : ": " + p.note));
+        // Numbered from 1, as the lights panel and the viewport's labels number them.
+        line("light " + std::to_string(p.index + 1) + " (" + toString(p.type) + ")" + (p.note.empty() ? "" : ": " + p.note));
         if (!p.enabled) continue;
+        if (per_light_ambient && report.terms.ambient)
+            line("  ambient  = k_a∘a_i/A·spot = " + vec(report.material.ambient) + "∘" + vec(p.light_ambient) + " / " +
+                 formatProbeNumber(p.attenuation) + " · " + formatProbeNumber(p.spot) + " = " + vec(p.ambient));
         line("  " + attenuationLine(p));
         // A spot light outside its cone still gets its spot line: "outside the cone" needs its numbers.
         if (p.type == LightType::Spot && !isZero(p.l)) line("  " + spotLine(p));

@@ -56,6 +56,10 @@ struct ProbeLight {
     Vec3 arriving{0.0};   // I_p / A(d) · spot, the light reaching the point (0 when it does not contribute)
     Vec3 diffuse{0.0};    // I_p/A · spot · k_d · max(n·l, 0)
     Vec3 specular{0.0};   // I_p/A · spot · k_s · spec
+    // Classic OpenGL convention only: the light's own ambient term k_a · a_i / A(d) · spot (0 under the
+    // other conventions; LightTerms::ambient). Part of ProbeReport::ambient, not of `sum`.
+    Vec3 ambient{0.0};
+    Vec3 light_ambient{0.0};  // a_i, the light's ambient intensity (Light::ambient)
     Vec3 sum{0.0};        // diffuse + specular
     std::string note;     // why the light adds nothing or only part ("disabled", "outside the cone",
                           // "faces away: n·l ≤ 0", ...); empty when it adds both terms
@@ -75,7 +79,11 @@ struct ProbeReport {
     Material material;
     Vec3 ambient_light{0.0};  // I_a
     Terms terms;              // which terms are switched on
-    Vec3 ambient{0.0};        // I_a k_a (0 when the ambient term is off)
+    Convention convention = Convention::Lecture;
+    bool local_viewer = true;  // OpenGL only: false when v is the constant viewer direction
+    Vec3 global_ambient{0.0};  // I_a k_a (0 when the ambient term is off)
+    // Every ambient term: I_a k_a, plus under the OpenGL convention each light's k_a a_i / A · spot.
+    Vec3 ambient{0.0};
     Vec3 diffuse{0.0};        // Σ per-light diffuse
     Vec3 specular{0.0};       // Σ per-light specular
     Vec3 reference{0.0};      // ambient + diffuse + specular: the reference colour, unclamped
