@@ -13,6 +13,7 @@
 #include <limits>
 #include <numbers>
 #include <random>
+#include <vector>
 
 namespace shadelab {
 namespace {
@@ -193,6 +194,41 @@ TEST(ReferenceByHand, SpotFactorDirectly) {
     // Exponent 0: a flat 1 everywhere inside the cone, including the cone's widest legal angle.
     const Light flat = spot({0.0, 0.0, 0.0}, {0.0, 0.0, -1.0}, 90.0, 0.0, 0.0);
     EXPECT_EQ(spotFactor(flat, {std::sin(80 * deg), 0.0, -std::cos(80 * deg)}), 1.0);
+}
+
+// The cone form (the light's part computed once, for many points) is the same function: equal bit for
+// bit to the three-argument form for random directions, every convention, soft edges, the invalid
+// parameters that switch a light off, and non-spot lights.
+TEST(ReferenceByHand, SpotConeFormIsTheSameFunction) {
+    std::mt19937_64 random(20261213);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0), cutoff(0.5, 90.0), fraction(0.0, 1.0), exponent(0.0, 64.0);
+    std::vector<Light> lights;
+    for (int i = 0; i < 40; ++i) {
+        const double c = cutoff(random);
+        lights.push_back(spot({0.0, 0.0, 0.0}, {unit(random), unit(random), unit(random)}, c, exponent(random),
+                              i % 3 == 0 ? 0.0 : fraction(random) * c));
+    }
+    lights.push_back(spot({0, 0, 0}, {0.0, 0.0, 0.0}, 30.0, 2.0, 0.0));   // no axis
+    lights.push_back(spot({0, 0, 0}, {0.0, 0.0, -1.0}, 95.0, 2.0, 0.0));  // cutoff out of range
+    lights.push_back(spot({0, 0, 0}, {0.0, 0.0, -1.0}, 30.0, -1.0, 0.0)); // negative exponent
+    lights.push_back(spot({0, 0, 0}, {0.0, 0.0, -1.0}, 30.0, 2.0, 40.0)); // soft edge wider than the cone
+    lights.push_back(point({0, 0, 0}));
+    int compared = 0, lit = 0;
+    for (const Convention convention : {Convention::Lecture, Convention::OpenGL, Convention::LearnOpenGL})
+        for (const Light& light : lights) {
+            const SpotCone cone = spotConeOf(light, convention);
+            for (int k = 0; k < 200; ++k) {
+                // Half the directions near the axis, so the inside of narrow cones is reached too.
+                Vec3 d{unit(random), unit(random), unit(random)};
+                if (k % 2 == 0) d = light.direction + 0.3 * d;
+                const double expected = spotFactor(light, glm::normalize(d), convention);
+                ASSERT_EQ(spotFactor(cone, glm::normalize(d)), expected) << "light " << compared;
+                lit += expected > 0.0 && expected < 1.0;
+                ++compared;
+            }
+            EXPECT_EQ(spotFactor(cone, Vec3{0.0}), spotFactor(light, Vec3{0.0}, convention));  // no direction
+        }
+    EXPECT_GT(lit, 1000) << "too few points inside the cones' ramps";
 }
 
 TEST(ReferenceByHand, TwoLightsAdd) {

@@ -162,9 +162,10 @@ FalseColorField computeFalseColor(const Scene& scene, FalseColorView view, int l
             field.message = light_name + " is switched off: it adds nothing (shown as if it were on)";
         }
     }
-    // A directional light's l is the same at every point.
+    // A directional light's l is the same at every point, and a spot light's cone too.
     const Direction directional_l =
         light && light->type == LightType::Directional ? directionOf(-light->direction) : Direction{};
+    const SpotCone cone = light ? spotConeOf(*light, scene.options.convention) : SpotCone{};
 
     // Each pixel is independent: the picture is cut into bands evaluated on their own threads (a
     // spot factor costs a few cosines and a pow per pixel), each with its own statistics, merged after.
@@ -213,7 +214,7 @@ FalseColorField computeFalseColor(const Scene& scene, FalseColorView view, int l
             }
             case FalseColorView::Spot:
                 if (!l.defined) continue;  // the light on the point: no direction to compare with the axis
-                value = spotFactor(*light, -l.unit, scene.options.convention);
+                value = spotFactor(cone, -l.unit);  // the reference's spotFactor, its cone computed once
                 break;
             case FalseColorView::Normal: break;
             }

@@ -176,25 +176,38 @@ double energyNormalization(LightingModel model, double shininess) {
     return (shininess + 8.0) / (8.0 * std::numbers::pi);
 }
 
-double spotFactor(const Light& light, const Vec3& to_point_unit, Convention convention) {
-    if (light.type != LightType::Spot) return 1.0;
+SpotCone spotConeOf(const Light& light, Convention convention) {
+    SpotCone cone;
+    cone.convention = convention;
+    if (light.type != LightType::Spot) return cone;
+    cone.spot = true;
     const Direction axis = directionOf(light.direction);
-    const Direction to_point = directionOf(to_point_unit);
-    if (!axis.defined || !to_point.defined) return 0.0;
     // Parameters outside scene.h's ranges (the preset loader refuses them) switch the light off.
     const bool valid_cutoff = light.cutoff_deg > 0.0 && light.cutoff_deg <= 90.0;
     const bool valid_exponent = light.exponent >= 0.0 && std::isfinite(light.exponent);
     const bool valid_soft_edge = light.soft_edge_deg >= 0.0 && light.soft_edge_deg <= light.cutoff_deg;
-    if (!valid_cutoff || !valid_exponent || !valid_soft_edge) return 0.0;
+    cone.lit = axis.defined && valid_cutoff && valid_exponent && valid_soft_edge;
+    if (!cone.lit) return cone;
+    cone.axis = axis.unit;
+    cone.exponent = light.exponent;
+    cone.cos_cutoff = std::cos(radians(light.cutoff_deg));
+    cone.cos_inner = std::cos(radians(light.cutoff_deg - light.soft_edge_deg));
+    cone.soft_edge = light.soft_edge_deg > 0.0;
+    return cone;
+}
+
+double spotFactor(const SpotCone& cone, const Vec3& to_point_unit) {
+    if (!cone.spot) return 1.0;
+    const Direction to_point = directionOf(to_point_unit);
+    if (!cone.lit || !to_point.defined) return 0.0;
 
     // Compare cosines, not angles: acos is ill-conditioned near the axis and undefined past |x| > 1.
-    const double cos_angle = glm::dot(to_point.unit, axis.unit);
-    const double cos_cutoff = std::cos(radians(light.cutoff_deg));
+    const double cos_angle = glm::dot(to_point.unit, cone.axis);
+    const double cos_cutoff = cone.cos_cutoff;
 
-    if (convention == Convention::LearnOpenGL) {
+    if (cone.convention == Convention::LearnOpenGL) {
         // intensity = clamp((theta - outerCutOff) / epsilon, 0, 1), theta = cos_angle, no exponent.
-        const double cos_inner = std::cos(radians(light.cutoff_deg - light.soft_edge_deg));
-        const double width = cos_inner - cos_cutoff;
+        const double width = cone.cos_inner - cos_cutoff;
         if (width > kMinSpotConeWidth) return std::clamp((cos_angle - cos_cutoff) / width, 0.0, 1.0);
         // The ramp's limit as the edge narrows: 0 at and outside the outer cone, 1 inside it.
         return cos_angle > cos_cutoff ? 1.0 : 0.0;
@@ -202,19 +215,22 @@ double spotFactor(const Light& light, const Vec3& to_point_unit, Convention conv
 
     if (!(cos_angle >= cos_cutoff)) return 0.0;  // classic OpenGL: outside the cone
     // GL's spot has no soft edge: (max(-l.s, 0))^exponent inside the cutoff.
-    if (convention == Convention::OpenGL) return powNonNegative(std::max(cos_angle, 0.0), light.exponent);
+    if (cone.convention == Convention::OpenGL) return powNonNegative(std::max(cos_angle, 0.0), cone.exponent);
 
-    double factor = powNonNegative(std::max(cos_angle, 0.0), light.exponent);
-    if (light.soft_edge_deg > 0.0) {
-        const double cos_inner = std::cos(radians(light.cutoff_deg - light.soft_edge_deg));
+    double factor = powNonNegative(std::max(cos_angle, 0.0), cone.exponent);
+    if (cone.soft_edge) {
         // An edge narrower than double resolution (cos_inner == cos_cutoff) is a hard edge; this also
         // keeps smoothstep away from its undefined edge0 >= edge1 case.
-        if (cos_inner > cos_cutoff) {
-            const double t = std::clamp((cos_angle - cos_cutoff) / (cos_inner - cos_cutoff), 0.0, 1.0);
+        if (cone.cos_inner > cos_cutoff) {
+            const double t = std::clamp((cos_angle - cos_cutoff) / (cone.cos_inner - cos_cutoff), 0.0, 1.0);
             factor *= t * t * (3.0 - 2.0 * t);  // smoothstep(cos_cutoff, cos_inner, cos_angle)
         }
     }
     return factor;
+}
+
+double spotFactor(const Light& light, const Vec3& to_point_unit, Convention convention) {
+    return spotFactor(spotConeOf(light, convention), to_point_unit);
 }
 
 Vec3 viewVector(const Scene& scene, const Vec3& position, const Vec3& eye) {

@@ -125,6 +125,23 @@ inline constexpr double kMinSpotConeWidth = 1e-6;
 // and for an invalid spot light; 1 for non-spot lights.
 double spotFactor(const Light& light, const Vec3& to_point_unit, Convention convention = Convention::Lecture);
 
+// The same spot factor with the light's part computed once (its unit axis, the cosines of the cutoff
+// and of the inner edge, the validity checks): for evaluating one light at many points, e.g. every
+// pixel of a false-colour view. spotFactor(spotConeOf(light, c), t) == spotFactor(light, t, c),
+// bit for bit: it is how the three-argument form is computed.
+struct SpotCone {
+    bool spot = false;   // false: not a spot light (factor 1)
+    bool lit = false;    // a spot light with a defined axis and parameters in scene.h's ranges
+    Convention convention = Convention::Lecture;
+    Vec3 axis{0.0};      // unit direction the light travels
+    double exponent = 0.0;
+    double cos_cutoff = 1.0;
+    double cos_inner = 1.0;  // cos(cutoff_deg - soft_edge_deg)
+    bool soft_edge = false;  // soft_edge_deg > 0
+};
+SpotCone spotConeOf(const Light& light, Convention convention = Convention::Lecture);
+double spotFactor(const SpotCone& cone, const Vec3& to_point_unit);
+
 // The unit view vector at `position` under scene.options (see shadeReference); {0,0,0} where it is
 // undefined (eye at the point, or eye == target for the OpenGL non-local viewer).
 Vec3 viewVector(const Scene& scene, const Vec3& position, const Vec3& eye);
