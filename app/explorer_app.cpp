@@ -584,8 +584,8 @@ Image ExplorerApp::renderSplitScreenshot(int width, int height) {
             pasteTile(shot, renderer.renderImage(scenes[i], tile.width, tile.height, resolvedObj()), tile);
             continue;
         }
-        // The |A - B| pane: the heat map of A and B rendered at this tile's size, scaled to its
-        // largest difference (the window's pane may use a fixed scale).
+        // The |A - B| pane: the heat map of A and B rendered at this tile's size, on the scale the
+        // window's pane uses (its largest difference, or the Compare window's fixed value).
         if (scenes.size() < 2) continue;
         const DifferenceMap map = differenceOf(renderer_.renderImage(scenes[0], tile.width, tile.height, resolvedObj()),
                                                instruments_.paneRenderer(1, renderer_)
@@ -595,7 +595,8 @@ Image ExplorerApp::renderSplitScreenshot(int width, int height) {
         heat.height = tile.height;
         heat.pixels.reserve(map.values.size());
         for (float value : map.values) {
-            glm::vec3 c = heatColour(map.max > 0.0 ? value / map.max : 0.0);
+            const double scale = instruments_.differenceScaleFor(map);
+            glm::vec3 c = heatColour(scale > 0.0 ? value / scale : 0.0);
             if (scene_.srgb_output) c = {linearFromSrgb(c.x), linearFromSrgb(c.y), linearFromSrgb(c.z)};
             heat.pixels.emplace_back(c, 1.0f);
         }

@@ -113,6 +113,11 @@ public:
     // under a false-colour view, whose picture covers the drawn scene: drawOverlays then draws the
     // wireframe over it instead (without a depth buffer).
     bool rendererWireframe() const { return overlays_.wireframe && !false_color_.view; }
+    // The top of the |A - B| heat map's scale for `map`: its largest difference, or the fixed value the
+    // Compare window sets (so a screenshot of the pane uses the scale the window shows).
+    double differenceScaleFor(const DifferenceMap& map) const {
+        return difference_.auto_scale ? map.max : difference_.fixed_scale;
+    }
     int falseColorLight() const { return false_color_.light; }
 
     // ---- each frame ----------------------------------------------------------------------------
