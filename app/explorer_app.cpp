@@ -744,6 +744,8 @@ void ExplorerApp::drawScene(int fb_width, int fb_height) {
     for (std::size_t i = 0; i < panes.size() && i < scenes.size(); ++i) {
         const PanePixels& p = instruments_.panePixels(static_cast<int>(i));
         if (p.width <= 0 || p.height <= 0) continue;
+        // A false-colour picture covers the pane: drawing the shaded scene under it would be wasted.
+        if (instruments_.falseColorCovers(i)) continue;
         Renderer& renderer = instruments_.paneRenderer(static_cast<int>(i), renderer_);
         renderer.options().draw_light_markers = view_.light_markers;
         renderer.options().wireframe = instruments_.rendererWireframe();

@@ -113,6 +113,16 @@ public:
     // under a false-colour view, whose picture covers the drawn scene: drawOverlays then draws the
     // wireframe over it instead (without a depth buffer).
     bool rendererWireframe() const { return overlays_.wireframe && !false_color_.view; }
+    // True when pane `pane` shows a false-colour picture this frame (a view is on, and its texture has
+    // the pane's size, without an error): the picture covers the whole pane, so the explorer need not
+    // draw the shaded scene under it. False otherwise, also when the view failed: the shaded scene
+    // stays visible behind the error message.
+    bool falseColorCovers(std::size_t pane) const {
+        if (!false_color_.view || pane >= false_color_.panes.size() || pane >= pane_pixels_.size()) return false;
+        const FalseColorPane& p = false_color_.panes[pane];
+        return p.error.empty() && p.texture.valid() && p.texture.width() == p.width && p.texture.height() == p.height &&
+               p.width == pane_pixels_[pane].width && p.height == pane_pixels_[pane].height;
+    }
     // The top of the |A - B| heat map's scale for `map`: its largest difference, or the fixed value the
     // Compare window sets (so a screenshot of the pane uses the scale the window shows).
     double differenceScaleFor(const DifferenceMap& map) const {
