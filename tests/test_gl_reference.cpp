@@ -22,6 +22,7 @@
 #include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -300,20 +301,25 @@ protected:
         EXPECT_EQ(error, static_cast<GLenum>(GL_NO_ERROR)) << gl::glErrorName(error) << " after " << after;
     }
 
-    // Renders the debug targets and compares every covered pixel against the reference. Returns the
-    // number of covered pixels.
-    static std::size_t comparePixels(Renderer& renderer, const Scene& scene, const char* lights, int size,
-                                     ErrorRecord& record, std::map<double, double>* by_shininess = nullptr) {
+    // Renders the debug targets and compares every covered pixel against the reference (the points
+    // within 1e-4 of a jump are counted in record.skipped instead); `on_compared` sees the reference
+    // at every compared pixel.
+    struct PixelComparison {
+        std::size_t covered = 0;  // pixels the object covers
+        double largest = 0.0;     // the largest channel error over the compared pixels
+    };
+    static PixelComparison renderAndCompare(Renderer& renderer, const Scene& scene, const std::string& what, int size,
+                                            ErrorRecord& record,
+                                            const std::function<void(const ShadeResult&)>& on_compared = {}) {
         const DebugImages images = renderer.renderDebug(scene, size, size);
-        expectNoGlError(describe(scene, lights));
-        std::size_t covered = 0;
-        double scene_error = 0.0;
+        expectNoGlError(what);
+        PixelComparison result;
         for (int y = 0; y < size; ++y)
             for (int x = 0; x < size; ++x) {
                 // The exact float position the GPU lit, made world-space in double.
                 const glm::vec4& p = images.relative_position.at(x, y);
                 if (p.w == 0.0f) continue;
-                ++covered;
+                ++result.covered;
                 const Vec3 position = Vec3(p.x, p.y, p.z) + scene.camera.eye;
                 const glm::vec4& n = images.normal.at(x, y);
                 const glm::vec4& c = images.color.at(x, y);
@@ -322,10 +328,18 @@ protected:
                     ++record.skipped;
                     continue;
                 }
+                if (on_compared) on_compared(ref);
                 const double e = channelError(Vec3(c.x, c.y, c.z), ref.color);
-                scene_error = std::max(scene_error, e);
-                record.add(e, describe(scene, lights) + " pixel (" + std::to_string(x) + "," + std::to_string(y) + ")");
+                result.largest = std::max(result.largest, e);
+                record.add(e, what + " pixel (" + std::to_string(x) + "," + std::to_string(y) + ")");
             }
+        return result;
+    }
+
+    // renderAndCompare for the lecture scenes, against toleranceFor. Returns the number of covered pixels.
+    static std::size_t comparePixels(Renderer& renderer, const Scene& scene, const char* lights, int size,
+                                     ErrorRecord& record, std::map<double, double>* by_shininess = nullptr) {
+        const auto [covered, scene_error] = renderAndCompare(renderer, scene, describe(scene, lights), size, record);
         EXPECT_LE(scene_error, toleranceFor(scene)) << describe(scene, lights);
         if (by_shininess) (*by_shininess)[scene.material.shininess] = std::max((*by_shininess)[scene.material.shininess], scene_error);
         return covered;
@@ -640,33 +654,12 @@ TEST_F(GlReference, PhongPipelineMatchesTheReferenceUnderEachConvention) {
                     Scene scene = conventionScene(c);
                     scene.model = model;
                     scene.material.shininess = shininess;
-                    const int size = 96;
-                    const DebugImages images = renderer.renderDebug(scene, size, size);
                     const std::string what = describe(scene, c.name) + (specialize ? "" : " generic");
-                    expectNoGlError(what);
+                    ConventionCoverage& covers = coverage[c.name];
+                    const auto [covered, scene_error] = renderAndCompare(
+                        renderer, scene, what, 96, records[c.name], [&](const ShadeResult& ref) { covers.add(scene, ref); });
                     EXPECT_EQ(renderer.stats().variant.find("generic") != std::string::npos, !specialize)
                         << renderer.stats().variant;
-                    ErrorRecord& record = records[c.name];
-                    double scene_error = 0.0;
-                    std::size_t covered = 0;
-                    for (int y = 0; y < size; ++y)
-                        for (int x = 0; x < size; ++x) {
-                            const glm::vec4& p = images.relative_position.at(x, y);
-                            if (p.w == 0.0f) continue;
-                            ++covered;
-                            const Vec3 position = Vec3(p.x, p.y, p.z) + scene.camera.eye;
-                            const glm::vec4& n = images.normal.at(x, y);
-                            const glm::vec4& colour = images.color.at(x, y);
-                            const ShadeResult ref = shadeReference(scene, position, Vec3(n.x, n.y, n.z), scene.camera.eye);
-                            if (nearADiscontinuity(scene, position, ref)) {
-                                ++record.skipped;
-                                continue;
-                            }
-                            coverage[c.name].add(scene, ref);
-                            const double e = channelError(Vec3(colour.x, colour.y, colour.z), ref.color);
-                            scene_error = std::max(scene_error, e);
-                            record.add(e, what + " pixel (" + std::to_string(x) + "," + std::to_string(y) + ")");
-                        }
                     EXPECT_GT(covered, 3000u) << what;
                     EXPECT_LE(scene_error, conventionTolerance(scene)) << what;
                     double& by_shininess = largest_by_shininess[std::string(c.name) + ", shininess " +
