@@ -336,6 +336,25 @@ protected:
         return result;
     }
 
+    // Compares each captured vertex (captureVertexLighting) against the reference at its own position
+    // and normal, as renderAndCompare does for pixels. Returns the largest channel error.
+    static double compareVertices(const Scene& scene, const std::vector<VertexLighting>& vertices,
+                                  const std::string& what, ErrorRecord& record) {
+        double largest = 0.0;
+        for (std::size_t i = 0; i < vertices.size(); ++i) {
+            const VertexLighting& v = vertices[i];
+            const ShadeResult ref = shadeReference(scene, v.position, v.normal, scene.camera.eye);
+            if (nearADiscontinuity(scene, v.position, ref)) {
+                ++record.skipped;
+                continue;
+            }
+            const double e = channelError(v.color, ref.color);
+            largest = std::max(largest, e);
+            record.add(e, what + " vertex " + std::to_string(i));
+        }
+        return largest;
+    }
+
     // renderAndCompare for the lecture scenes, against toleranceFor. Returns the number of covered pixels.
     static std::size_t comparePixels(Renderer& renderer, const Scene& scene, const char* lights, int size,
                                      ErrorRecord& record, std::map<double, double>* by_shininess = nullptr) {
@@ -432,18 +451,7 @@ TEST_F(GlReference, GouraudVerticesMatchTheReference) {
                     const std::vector<VertexLighting> vertices = renderer.captureVertexLighting(scene);
                     expectNoGlError("capture " + describe(scene, set.name));
                     ASSERT_EQ(vertices.size(), buildMesh(mesh).vertices.size());
-                    double scene_error = 0.0;
-                    for (std::size_t i = 0; i < vertices.size(); ++i) {
-                        const VertexLighting& v = vertices[i];
-                        const ShadeResult ref = shadeReference(scene, v.position, v.normal, scene.camera.eye);
-                        if (nearADiscontinuity(scene, v.position, ref)) {
-                            ++record.skipped;
-                            continue;
-                        }
-                        const double e = channelError(v.color, ref.color);
-                        scene_error = std::max(scene_error, e);
-                        record.add(e, describe(scene, set.name) + " vertex " + std::to_string(i));
-                    }
+                    const double scene_error = compareVertices(scene, vertices, describe(scene, set.name), record);
                     EXPECT_LE(scene_error, kTolerance) << describe(scene, set.name);
                 }
     report("gouraud", record);
@@ -709,18 +717,7 @@ TEST_F(GlReference, GouraudAndFlatVerticesMatchTheReferenceUnderEachConvention) 
                             expectNoGlError("capture " + what);
                             ASSERT_FALSE(vertices.empty()) << what;
                             ErrorRecord& record = records[std::string(toString(shading)) + " " + c.name];
-                            double scene_error = 0.0;
-                            for (std::size_t i = 0; i < vertices.size(); ++i) {
-                                const VertexLighting& v = vertices[i];
-                                const ShadeResult ref = shadeReference(scene, v.position, v.normal, scene.camera.eye);
-                                if (nearADiscontinuity(scene, v.position, ref)) {
-                                    ++record.skipped;
-                                    continue;
-                                }
-                                const double e = channelError(v.color, ref.color);
-                                scene_error = std::max(scene_error, e);
-                                record.add(e, what + " vertex " + std::to_string(i));
-                            }
+                            const double scene_error = compareVertices(scene, vertices, what, record);
                             EXPECT_LE(scene_error, conventionTolerance(scene)) << what;
                         }
         }
