@@ -40,9 +40,7 @@ std::optional<double> ScreenProjector::depth(const Vec3& world) const {
 }
 
 WireframeEdges wireframeEdges(const MeshData& mesh) {
-    WireframeEdges out;
-    for (const MeshEdge& e : polygonEdges(mesh)) out.edges.push_back({e.a, e.b, e.triangle0, e.triangle1});
-    return out;
+    return {polygonEdges(mesh)};
 }
 
 std::vector<ScreenSegment> visibleWireframe(const MeshData& mesh, const WireframeEdges& edges, const Transform& transform,

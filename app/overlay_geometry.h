@@ -40,15 +40,10 @@ private:
     PaneRect pane_;
 };
 
-// The edges of a mesh for a wireframe: every polygon boundary edge (the diagonal splitting a quad into
-// two triangles is left out, as flat shading shows polygons, not triangles), with the one or two
-// triangles on either side.
+// The edges of a mesh for a wireframe: the core's polygonEdges (mesh.h), every polygon boundary edge
+// with the one or two triangles on either side.
 struct WireframeEdges {
-    struct Edge {
-        std::uint32_t a = 0, b = 0;        // vertex indices
-        std::uint32_t triangle0 = 0;       // a triangle with this edge
-        std::int64_t triangle1 = -1;       // the triangle on the other side, -1 at an open border or seam
-    };
+    using Edge = MeshEdge;
     std::vector<Edge> edges;
 };
 WireframeEdges wireframeEdges(const MeshData& mesh);

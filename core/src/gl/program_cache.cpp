@@ -90,25 +90,20 @@ const Program& ProgramCache::get(const VariantKey& key) {
         .first->second.program;
 }
 
-const MarkerProgram& ProgramCache::marker() {
-    if (!marker_) {
+template <class P, class Build>
+const P& ProgramCache::buildOnce(std::optional<P>& slot, Build build) {
+    if (!slot) {
         const auto start = Clock::now();
-        marker_ = buildMarkerProgram(library_);
+        slot = build(library_);
         stats_.last_compile_ms = millisecondsSince(start);
         ++stats_.compiles;
     }
-    return *marker_;
+    return *slot;
 }
 
-const WireframeProgram& ProgramCache::wireframe() {
-    if (!wireframe_) {
-        const auto start = Clock::now();
-        wireframe_ = buildWireframeProgram(library_);
-        stats_.last_compile_ms = millisecondsSince(start);
-        ++stats_.compiles;
-    }
-    return *wireframe_;
-}
+const MarkerProgram& ProgramCache::marker() { return buildOnce(marker_, buildMarkerProgram); }
+
+const WireframeProgram& ProgramCache::wireframe() { return buildOnce(wireframe_, buildWireframeProgram); }
 
 bool ProgramCache::reload(ShaderLibrary library, const VariantKey& probe, std::string& error) {
     // Build everything first; nothing is replaced until every program has compiled.

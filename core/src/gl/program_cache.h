@@ -89,6 +89,11 @@ private:
     std::optional<MarkerProgram> marker_;
     std::optional<WireframeProgram> wireframe_;
     ProgramCacheStats stats_;
+
+    // Builds a variant-free program into `slot` on first use (counted and timed like a surface
+    // compile) and returns it.
+    template <class P, class Build>
+    const P& buildOnce(std::optional<P>& slot, Build build);
 };
 
 }  // namespace shadelab::gl
