@@ -3,8 +3,10 @@
 #   shadelab        — the explorer (GLFW + Dear ImGui, glvnd libOpenGL)
 #   shadelab-bench  — run time against error (OSMesa, Google Benchmark)
 
+add_subdirectory(cli)  # shadelab_cli: --version, exit codes
+
 add_executable(shadelab-render render_main.cpp)
-target_link_libraries(shadelab-render PRIVATE shadelab_gl shadelab_osmesa CLI11::CLI11 shadelab_warnings)
+target_link_libraries(shadelab-render PRIVATE shadelab_gl shadelab_osmesa shadelab_cli shadelab_warnings)
 
 if(SHADELAB_BUILD_APP)
     # Dear ImGui's GLFW and OpenGL3 backends are compiled from the sources that libimgui-dev ships.
@@ -58,7 +60,7 @@ if(SHADELAB_BUILD_APP)
         imgui_texture.cpp
     )
     target_link_libraries(shadelab PRIVATE shadelab_app_logic shadelab_instruments shadelab_gl shadelab_imgui_backends
-                                           glfw OpenGL::OpenGL CLI11::CLI11 shadelab_warnings)
+                                           glfw OpenGL::OpenGL shadelab_cli shadelab_warnings)
     # The default folder of "watch shaders" (live editing): the source tree's shaders/.
     target_compile_definitions(shadelab PRIVATE SHADELAB_SHADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/shaders")
     # The headless fallback runs the sibling shadelab-render, so build it with the explorer.
@@ -76,7 +78,7 @@ if(SHADELAB_BUILD_BENCH)
         bench/targets.cpp
         bench/reference_bench.cpp)
     target_include_directories(shadelab-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-    target_link_libraries(shadelab-bench PRIVATE shadelab_gl shadelab_osmesa CLI11::CLI11 benchmark::benchmark
+    target_link_libraries(shadelab-bench PRIVATE shadelab_gl shadelab_osmesa shadelab_cli benchmark::benchmark
                                                  shadelab_warnings)
     # --- end bench (perf) ---
 endif()

@@ -15,7 +15,8 @@
 #include "shadelab/preset.h"
 #include "shadelab/scene.h"
 
-#include <CLI/CLI.hpp>
+#include "cli/cli.h"
+#include "shadelab/file_writer.h"
 
 #include <cstdlib>
 #include <iostream>
@@ -94,8 +95,10 @@ int main(int argc, char** argv) {
     CLI::App cli{"shadelab: explore the Phong and Blinn-Phong lighting models with flat, Gouraud and Phong "
                  "shading. Opens a window with the scene and a control panel (press H in the window for the "
                  "shortcuts). Without a display it renders the preset headlessly with shadelab-render."};
+    shadelab::cli::addConventions(cli, "shadelab");
     std::string preset;
     std::string screenshot;
+    std::string headless_output;
     int frames = 0;
     std::string size_text;
     std::string screenshot_dir;
@@ -104,6 +107,9 @@ int main(int argc, char** argv) {
         ->check(CLI::ExistingFile);
     cli.add_option("--screenshot", screenshot,
                    "Draw --frames frames (default 5), write the whole window (panel included) to this PNG, exit");
+    cli.add_option("-o,--output", headless_output,
+                   "Without a display: the image the headless render writes (default: the next free shadelab-NNN.png "
+                   "in the current folder, never over an existing file)");
     cli.add_option("--frames", frames, "Draw this many frames, then exit (prints the median frame time)")
         ->check(CLI::Range(1, 1000000));
     cli.add_option("--size", size_text, "Window size in screen coordinates, WxH (default 1280x720)");
@@ -137,7 +143,7 @@ int main(int argc, char** argv) {
                    "Show a false-colour term view from the start: n-dot-l, attenuation, spot or normal (keys 8 9 0 -)");
     auto* view_light_option =
         cli.add_option("--view-light", view_light, "With --view: the light it shows, numbered from 1 as in the panel");
-    CLI11_PARSE(cli, argc, argv);
+    if (const auto exit_code = shadelab::cli::parse(cli, argc, argv)) return *exit_code;
 
     WindowSize size;
     if (!size_text.empty()) {
@@ -160,7 +166,7 @@ int main(int argc, char** argv) {
             scene = loaded.scene;
         } catch (const std::exception& e) {
             std::cerr << "shadelab: " << e.what() << "\n";
-            return 2;
+            return shadelab::cli::kExitFailure;
         }
     }
 
@@ -189,9 +195,24 @@ int main(int argc, char** argv) {
                   << std::endl;
         app::HeadlessRequest request;
         request.preset = preset;
-        request.output = screenshot.empty() ? fs::path("shadelab.png") : fs::path(screenshot);
+        const bool numbered = headless_output.empty() && screenshot.empty();
+        if (!numbered) {
+            request.output = fs::path(!headless_output.empty() ? headless_output : screenshot);
+        } else {
+            // Never over anything already there: the next free shadelab-NNN.png here.
+            try {
+                request.output = claimNumberedFile(".", "shadelab", ".png");
+            } catch (const std::exception& e) {
+                std::cerr << "shadelab: " << e.what() << "\n";
+                return shadelab::cli::kExitFailure;
+            }
+        }
         if (!size_text.empty()) request.size = size_text;
-        return app::renderHeadless(request);
+        const int status = app::renderHeadless(request);
+        std::error_code ignored;
+        // The claimed name stays empty when the render failed: give it back.
+        if (numbered && status != 0 && fs::file_size(request.output, ignored) == 0) fs::remove(request.output, ignored);
+        return status;
     };
 
     const char* display = std::getenv("DISPLAY");

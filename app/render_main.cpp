@@ -2,7 +2,9 @@
 // linear float image as PFM). With --sweep it renders every combination of the swept preset fields into
 // one labelled contact sheet instead; with --view it writes a false-colour term view (n·l, 1/A(d), the
 // spot factor or the normals) with its labelled scale. See `shadelab-render --help` and docs/headless.md.
+#include "cli/cli.h"
 #include "shadelab/contact_sheet.h"
+#include "shadelab/file_writer.h"
 #include "shadelab/false_color.h"
 #include "shadelab/image.h"
 #include "shadelab/mesh.h"
@@ -11,8 +13,6 @@
 #include "shadelab/renderer.h"
 #include "shadelab/scene.h"
 #include "shadelab/text_raster.h"
-
-#include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -108,17 +108,46 @@ std::optional<std::string> overrideConflict(const Overrides& overrides, const st
     return std::nullopt;
 }
 
-void writeOutputs(const shadelab::Image& image, const std::string& output_path, const std::string& raw_path, bool srgb) {
-    shadelab::writePng(image, output_path, srgb);
-    std::cout << "wrote " << std::filesystem::absolute(output_path).string() << "\n";
-    if (!raw_path.empty()) {
-        shadelab::writePfm(image, raw_path);
-        std::cout << "wrote " << std::filesystem::absolute(raw_path).string() << "\n";
+// Milliseconds as the timing lines print them: three decimals.
+std::string formatMs(double ms) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3f", ms);
+    return text;
+}
+
+// Where the outputs go and how they are encoded, settled (and checked writable) before any work.
+struct Outputs {
+    std::string image_path;
+    std::string raw_path;  // empty: none
+    shadelab::ImageFormat image_format = shadelab::ImageFormat::Png;
+    shadelab::ImageFormat raw_format = shadelab::ImageFormat::Pfm;
+    int jpeg_quality = 90;
+};
+
+// "wrote ..." goes to standard output, unless the image itself does.
+std::ostream& messages(const Outputs& outputs) {
+    return shadelab::isStdoutPath(outputs.image_path) || shadelab::isStdoutPath(outputs.raw_path) ? std::cerr
+                                                                                                 : std::cout;
+}
+
+void reportWritten(const Outputs& outputs, const std::string& path) {
+    if (shadelab::isStdoutPath(path)) return;
+    messages(outputs) << "wrote " << std::filesystem::absolute(path).string() << "\n";
+}
+
+void writeOutputs(const shadelab::Image& image, const Outputs& outputs, bool srgb) {
+    shadelab::ImageWriteOptions options;
+    options.srgb = srgb;
+    options.jpeg_quality = outputs.jpeg_quality;
+    shadelab::writeImage(image, outputs.image_path, options, outputs.image_format);
+    reportWritten(outputs, outputs.image_path);
+    if (!outputs.raw_path.empty()) {
+        shadelab::writeImage(image, outputs.raw_path, {}, outputs.raw_format);
+        reportWritten(outputs, outputs.raw_path);
     }
 }
 
-int renderSingle(const BaseScene& base, const Size& size, bool timing, const std::string& output_path,
-                 const std::string& raw_path) {
+int renderSingle(const BaseScene& base, const Size& size, bool timing, const Outputs& outputs) {
     auto context = shadelab::OsMesaContext::create();
     shadelab::Renderer renderer;
     shadelab::Image image = renderer.renderImage(base.scene, size.width, size.height, base.resolved_obj);
@@ -133,10 +162,10 @@ int renderSingle(const BaseScene& base, const Size& size, bool timing, const std
             ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
         }
         std::sort(ms.begin(), ms.end());
-        std::printf("median %.3f ms per frame (%dx%d, %s, includes float read-back)\n", ms[ms.size() / 2],
-                    size.width, size.height, renderer.stats().variant.c_str());
+        messages(outputs) << "median " << formatMs(ms[ms.size() / 2]) << " ms per frame (" << size.width << "x"
+                          << size.height << ", " << renderer.stats().variant << ", includes float read-back)\n";
     }
-    writeOutputs(image, output_path, raw_path, base.scene.srgb_output);
+    writeOutputs(image, outputs, base.scene.srgb_output);
     return 0;
 }
 
@@ -153,7 +182,7 @@ double medianOf(std::vector<double> ms) {
 
 // The GPU renders the surface (renderDebug); the view's values come from the reference in double.
 int renderView(const BaseScene& base, const Size& size, const ViewRequest& request, bool timing,
-               const std::string& output_path) {
+               const Outputs& outputs) {
     const shadelab::Font font = shadelab::Font::loadDefault();
     auto context = shadelab::OsMesaContext::create();
     shadelab::Renderer renderer;
@@ -177,22 +206,20 @@ int renderView(const BaseScene& base, const Size& size, const ViewRequest& reque
             if (rgba.empty() && !field.states.empty()) return 1;  // (keeps the call from being optimised away)
             cpu_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
         }
-        std::printf("median %.3f ms renderDebug (GPU and read-back), %.3f ms computing the %s view and its colours on "
-                    "the CPU (%dx%d)\n",
-                    medianOf(gpu_ms), medianOf(cpu_ms), shadelab::toString(request.view), size.width, size.height);
+        messages(outputs) << "median " << formatMs(medianOf(gpu_ms)) << " ms renderDebug (GPU and read-back), "
+                          << formatMs(medianOf(cpu_ms)) << " ms computing the " << shadelab::toString(request.view)
+                          << " view and its colours on the CPU (" << size.width << "x" << size.height << ")\n";
     }
     const shadelab::FalseColorLegend legend = shadelab::falseColorLegend(base.scene, field);
     // The map's colours are display values: never through the sRGB curve.
-    shadelab::writePng(shadelab::falseColorPicture(field, legend, font), output_path, false);
-    std::cout << "wrote " << std::filesystem::absolute(output_path).string() << "\n";
-    std::cout << legend.title << "\n";
-    for (const std::string& line : legend.lines) std::cout << "  " << line << "\n";
+    writeOutputs(shadelab::falseColorPicture(field, legend, font), outputs, false);
+    messages(outputs) << legend.title << "\n";
+    for (const std::string& line : legend.lines) messages(outputs) << "  " << line << "\n";
     return 0;
 }
 
 int renderSheet(const BaseScene& base, const std::vector<std::string>& sweep_args, const Size& cell_size,
-                const std::string& font_path, bool timing, const std::string& output_path, const std::string& raw_path,
-                const Overrides& overrides) {
+                const std::string& font_path, bool timing, const Outputs& outputs, const Overrides& overrides) {
     std::vector<shadelab::Sweep> sweeps;
     for (const std::string& argument : sweep_args) sweeps.push_back(shadelab::parseSweep(argument));
     if (const auto conflict = overrideConflict(overrides, sweeps)) {
@@ -220,30 +247,84 @@ int renderSheet(const BaseScene& base, const std::vector<std::string>& sweep_arg
         style);
     if (timing) {
         const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-        std::printf("contact sheet: %zu cells in %.1f ms (%.2f ms per cell at %dx%d, including compiles and labels)\n",
-                    plan.cells.size(), ms, ms / static_cast<double>(plan.cells.size()), cell_size.width,
-                    cell_size.height);
+        messages(outputs) << "contact sheet: " << plan.cells.size() << " cells in " << formatMs(ms) << " ms ("
+                          << formatMs(ms / static_cast<double>(plan.cells.size())) << " ms per cell at "
+                          << cell_size.width << "x" << cell_size.height << ", including compiles and labels)\n";
     }
-    std::cout << "contact sheet: " << plan.rows << " row(s) x " << plan.columns << " column(s), cells of "
+    messages(outputs) << "contact sheet: " << plan.rows << " row(s) x " << plan.columns << " column(s), cells of "
               << cell_size.width << "x" << cell_size.height << ", sheet " << sheet.width << "x" << sheet.height
               << "\n";
-    writeOutputs(sheet, output_path, raw_path, base.scene.srgb_output);
+    writeOutputs(sheet, outputs, base.scene.srgb_output);
     return 0;
+}
+
+// Picks each output's format and refuses, before any rendering, what cannot work: an unknown
+// extension or --format, a float format for --raw that is not one, two outputs on standard output.
+// Prints why and returns nullopt (a usage error).
+std::optional<Outputs> settleOutputs(const std::string& image_path, const std::string& raw_path,
+                                     const std::string& format_name, int jpeg_quality) {
+    Outputs outputs;
+    outputs.image_path = image_path;
+    outputs.raw_path = raw_path;
+    outputs.jpeg_quality = jpeg_quality;
+    const std::string supported(shadelab::supportedImageExtensions());
+    try {
+        if (!format_name.empty()) {
+            const auto format = shadelab::parseImageFormat(format_name);
+            if (!format) {
+                std::cerr << "shadelab-render: --format: expected one of " << supported << ", got \"" << format_name
+                          << "\"\n";
+                return std::nullopt;
+            }
+            outputs.image_format = *format;
+        } else if (shadelab::isStdoutPath(image_path)) {
+            std::cerr << "shadelab-render: -o -: standard output has no extension; name the format with --format ("
+                      << supported << ")\n";
+            return std::nullopt;
+        } else if (shadelab::isStreamPath(image_path) && std::filesystem::path(image_path).extension().empty()) {
+            outputs.image_format = shadelab::ImageFormat::Png;  // a FIFO or device such as /dev/null: PNG unless told
+        } else {
+            outputs.image_format = shadelab::imageFormatForPath(image_path);
+        }
+        if (jpeg_quality < 1 || jpeg_quality > 100) {
+            std::cerr << "shadelab-render: --quality: expected 1..100, got " << jpeg_quality << "\n";
+            return std::nullopt;
+        }
+        if (!raw_path.empty()) {
+            if (shadelab::isStdoutPath(raw_path)) {
+                std::cerr << "shadelab-render: --raw -: only -o can write to standard output\n";
+                return std::nullopt;
+            }
+            outputs.raw_format = shadelab::imageFormatForPath(raw_path);
+            if (!shadelab::isFloatFormat(outputs.raw_format)) {
+                std::cerr << "shadelab-render: --raw " << raw_path
+                          << ": the raw image is float, so its extension must be .pfm or .hdr\n";
+                return std::nullopt;
+            }
+        }
+    } catch (const std::exception& e) {
+        std::cerr << "shadelab-render: " << e.what() << "\n";
+        return std::nullopt;
+    }
+    return outputs;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-    CLI::App cli{"shadelab-render: render a shadelab preset headlessly (OSMesa) to a PNG.\n"
-                 "PNG rows are written top row first (as PNG requires). The --raw PFM holds the linear,\n"
-                 "unclamped RGB float image BOTTOM row first, as the PFM format specifies (scale -1:\n"
-                 "little-endian).\n"
+    CLI::App cli{"shadelab-render: render a shadelab preset headlessly (OSMesa) to an image.\n"
+                 "The output's extension picks its format: .png, .jpg/.jpeg (--quality), .bmp, .tga, or the\n"
+                 "float formats .pfm and .hdr (Radiance), which hold the linear values unclamped. `-o -`\n"
+                 "writes to standard output, in the format --format names. A FIFO or device is written in\n"
+                 "place; a symlink's target is replaced and the link kept. PNG rows are written top row\n"
+                 "first (as PNG requires). The --raw PFM holds the linear, unclamped RGB float image BOTTOM\n"
+                 "row first, as the PFM format specifies (scale -1: little-endian).\n"
                  "With one or more --sweep FIELD=V1,V2,... it renders every combination into one labelled\n"
                  "contact sheet: the last --sweep varies along the columns, the others along the rows.\n"
                  "Example: --sweep material.shininess=5,10,50,150 --sweep model=phong,blinn-phong\n"
                  "With --view n-dot-l|attenuation|spot|normal [--view-light N] it writes that false-colour term\n"
                  "view instead: the values come from the CPU reference at each pixel's rendered position and\n"
-                 "normal, and a labelled scale is drawn below the picture (PNG only, no sRGB curve).",
+                 "normal, and a labelled scale is drawn below the picture (no sRGB curve).",
                  "shadelab-render"};
     std::string preset_path;
     std::string output_path;
@@ -254,14 +335,22 @@ int main(int argc, char** argv) {
     Overrides overrides;
     bool timing = false;
     cli.add_option("preset", preset_path, "Preset JSON file (omit to render the built-in default scene)");
-    cli.add_option("-o,--output", output_path, "Output PNG path")->required();
+    shadelab::cli::addConventions(cli, "shadelab-render");
+    std::string format_name;
+    int jpeg_quality = 90;
+    cli.add_option("-o,--output", output_path, "Output image; its extension picks the format, - is standard output")
+        ->required();
+    cli.add_option("--format", format_name,
+                   "The output's format, whatever its name: " + std::string(shadelab::supportedImageExtensions()) +
+                       " (required with -o -)");
+    cli.add_option("--quality", jpeg_quality, "JPEG quality, 1..100")->capture_default_str();
     auto* size_option = cli.add_option("--size", size_text,
                                        "Image size WxH in pixels (with --sweep: the size of each cell, default 320x240)")
                             ->capture_default_str();
     cli.add_option("--shading", overrides.shading, "Override the shading model: flat|gouraud|phong");
     cli.add_option("--model", overrides.model, "Override the lighting model: phong|blinn-phong");
     cli.add_option("--specular", overrides.specular, "Override the specular evaluation: pow|schlick|spherical-gaussian");
-    cli.add_option("--raw", raw_path, "Also write the linear float image as PFM (bottom row first)");
+    cli.add_option("--raw", raw_path, "Also write the linear float image as .pfm (bottom row first) or .hdr");
     cli.add_flag("--srgb", overrides.srgb, "Encode the PNG with the sRGB curve (default: linear, unless the preset asks)");
     cli.add_flag("--time", timing, "Print the median time per frame over 20 frames after warm-up "
                                    "(with --sweep: the time of the whole sheet; with --view: renderDebug and the view's CPU "
@@ -283,7 +372,7 @@ int main(int argc, char** argv) {
     cli.add_option("--font", font_path,
                    std::string("TrueType font for contact-sheet labels (default ") + shadelab::kDefaultFontPath +
                        ", from the Debian package " + shadelab::kDefaultFontPackage + ")");
-    CLI11_PARSE(cli, argc, argv);
+    if (const auto exit_code = shadelab::cli::parse(cli, argc, argv)) return *exit_code;
 
     const bool sheet = !sweep_args.empty();
     std::optional<ViewRequest> view_request;
@@ -322,8 +411,13 @@ int main(int argc, char** argv) {
         std::cerr << "shadelab-render: --size: expected WxH with sides in 1..16384, got \"" << size_text << "\"\n";
         return 2;
     }
+    const auto outputs = settleOutputs(output_path, raw_path, format_name, jpeg_quality);
+    if (!outputs) return 2;
 
     try {
+        // A path that cannot be written fails now, not after the render (a runtime failure, exit 1).
+        shadelab::checkWritable(outputs->image_path);
+        if (!outputs->raw_path.empty()) shadelab::checkWritable(outputs->raw_path);
         BaseScene base;
         base.scene = shadelab::defaultScene();
         base.source_name = "built-in default scene";
@@ -344,10 +438,10 @@ int main(int argc, char** argv) {
                           << " light(s), numbered from 1\n";
                 return 2;
             }
-            return renderView(base, *size, *view_request, timing, output_path);
+            return renderView(base, *size, *view_request, timing, *outputs);
         }
-        if (sheet) return renderSheet(base, sweep_args, *size, font_path, timing, output_path, raw_path, overrides);
-        return renderSingle(base, *size, timing, output_path, raw_path);
+        if (sheet) return renderSheet(base, sweep_args, *size, font_path, timing, *outputs, overrides);
+        return renderSingle(base, *size, timing, *outputs);
     } catch (const shadelab::ContactSheetError& e) {
         // A --sweep that cannot be applied is a usage error, like a bad --size.
         std::cerr << "shadelab-render: " << e.what() << "\n";

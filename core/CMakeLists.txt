@@ -18,6 +18,7 @@ add_library(shadelab_cpu STATIC
     # --- presets + images ---
     src/preset.cpp
     src/image.cpp
+    src/file_writer.cpp
     # --- meshes ---
     src/mesh.cpp
     src/obj_loader.cpp

@@ -13,6 +13,7 @@ add_executable(shadelab_cpu_tests
     # --- presets + images ---
     test_preset.cpp
     test_image.cpp
+    test_file_writer.cpp
     # --- meshes ---
     test_mesh.cpp
     # --- false-colour term views (falsecolor) ---
@@ -217,3 +218,25 @@ if(TARGET shadelab_screenshot_check)
                          ENVIRONMENT "SHADELAB_FALSE_COLOR_CHECK=$<TARGET_FILE:shadelab_false_color_check>")
 endif()
 # --- end false-colour term views (falsecolor) ---
+
+# Command-line conventions of every binary and shadelab-render's outputs (stdout, FIFO, /dev/full,
+# formats by extension, checks before the work); gl tier, since it renders.
+find_program(SHADELAB_CONVERT convert)
+if(SHADELAB_CONVERT)
+    set(_cli_explorer -)
+    set(_cli_bench -)
+    set(_cli_demo -)
+    if(TARGET shadelab)
+        set(_cli_explorer $<TARGET_FILE:shadelab>)
+    endif()
+    if(TARGET shadelab-bench)
+        set(_cli_bench $<TARGET_FILE:shadelab-bench>)
+    endif()
+    if(TARGET shadelab-instruments-demo)
+        set(_cli_demo $<TARGET_FILE:shadelab-instruments-demo>)
+    endif()
+    add_test(NAME cli.conventions
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_conventions_test.sh $<TARGET_FILE:shadelab-render>
+                     ${_cli_explorer} ${_cli_bench} ${_cli_demo} ${PROJECT_SOURCE_DIR}/examples)
+    set_tests_properties(cli.conventions PROPERTIES LABELS gl TIMEOUT 300)
+endif()

@@ -1,6 +1,8 @@
 // test_image.cpp — PNG and PFM writers/readers: round trips, row order, sRGB, atomic writes, errors.
 #include "shadelab/image.h"
 
+#include "shadelab/file_writer.h"
+
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -233,18 +235,28 @@ TEST_F(ImageFiles, ReadPngRefusesFilesThatAreNotImages) {
     EXPECT_NE(imageErrorOf([&] { readPng(dir_ / "none.png"); }).find("none.png: file not found"), std::string::npos);
 }
 
-TEST_F(ImageFiles, UnwritablePathsThrowImageErrorNamingThePath) {
+std::string writeErrorOf(const std::function<void()>& action) {
+    try {
+        action();
+    } catch (const WriteError& e) {
+        return e.what();
+    }
+    ADD_FAILURE() << "no WriteError thrown";
+    return {};
+}
+
+TEST_F(ImageFiles, UnwritablePathsThrowWriteErrorNamingThePath) {
     const Image image = makeImage(2, 2);
     const fs::path missing_folder = dir_ / "no" / "such" / "folder" / "out.png";
-    const std::string message = imageErrorOf([&] { writePng(image, missing_folder); });
+    const std::string message = writeErrorOf([&] { writePng(image, missing_folder); });
     EXPECT_NE(message.find(missing_folder.string()), std::string::npos) << message;
     EXPECT_NE(message.find("does not exist"), std::string::npos) << message;
     // A "folder" that is really a file.
     const fs::path file = dir_ / "plain_file";
     std::ofstream(file) << "x";
-    EXPECT_NE(imageErrorOf([&] { writePfm(image, file / "out.pfm"); }).find("does not exist"), std::string::npos);
+    EXPECT_NE(writeErrorOf([&] { writePfm(image, file / "out.pfm"); }).find("is not a folder"), std::string::npos);
     // The target itself is a folder.
-    EXPECT_NE(imageErrorOf([&] { writePng(image, dir_); }).find("it is a folder"), std::string::npos);
+    EXPECT_NE(writeErrorOf([&] { writePng(image, dir_); }).find("Is a directory"), std::string::npos);
 }
 
 TEST_F(ImageFiles, RefusesInconsistentImages) {
@@ -299,6 +311,71 @@ TEST(ImageFilesAlpha, PngIsOpaqueByDefaultAndKeepsAlphaOnRequest) {
     writePng(image, dir / "keep.png", false, PngAlpha::Keep);
     EXPECT_EQ(readPng(dir / "keep.png").at(0, 0).a, 0.0f);
     std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace shadelab
+
+namespace shadelab {
+namespace {
+
+// The extension picks the format; each one decodes back (stb_image reads PNG, JPEG, BMP, TGA and HDR).
+TEST(ImageFormats, ExtensionPicksTheFormatCaseInsensitively) {
+    EXPECT_EQ(imageFormatForPath("a.png"), ImageFormat::Png);
+    EXPECT_EQ(imageFormatForPath("a.JPG"), ImageFormat::Jpeg);
+    EXPECT_EQ(imageFormatForPath("dir.x/a.jpeg"), ImageFormat::Jpeg);
+    EXPECT_EQ(imageFormatForPath("a.bmp"), ImageFormat::Bmp);
+    EXPECT_EQ(imageFormatForPath("a.tga"), ImageFormat::Tga);
+    EXPECT_EQ(imageFormatForPath("a.pfm"), ImageFormat::Pfm);
+    EXPECT_EQ(imageFormatForPath("a.Hdr"), ImageFormat::Hdr);
+    EXPECT_EQ(parseImageFormat("jpg"), ImageFormat::Jpeg);
+    EXPECT_EQ(parseImageFormat("gif"), std::nullopt);
+    EXPECT_TRUE(isFloatFormat(ImageFormat::Hdr));
+    EXPECT_FALSE(isFloatFormat(ImageFormat::Tga));
+}
+
+TEST(ImageFormats, UnknownOrMissingExtensionIsRefusedListingTheSupportedOnes) {
+    const std::string gif = imageErrorOf([] { imageFormatForPath("out.gif"); });
+    EXPECT_NE(gif.find("unsupported extension \".gif\""), std::string::npos) << gif;
+    EXPECT_NE(gif.find("png, jpg, jpeg, bmp, tga, pfm, hdr"), std::string::npos) << gif;
+    const std::string none = imageErrorOf([] { imageFormatForPath("out"); });
+    EXPECT_NE(none.find("no extension"), std::string::npos) << none;
+    const std::string dash = imageErrorOf([] { writeImage(makeImage(1, 1), "-"); });
+    EXPECT_NE(dash.find("standard output"), std::string::npos) << dash;
+}
+
+TEST(ImageFormats, EachFormatWritesWhatItsExtensionSays) {
+    const fs::path dir = fs::temp_directory_path() / ("shadelab-image-formats-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    Image image = makeImage(16, 8);
+    for (int y = 0; y < 8; ++y)
+        for (int x = 0; x < 16; ++x) image.at(x, y) = glm::vec4(x / 15.0f, y / 7.0f, 0.5f, 1.0f);
+    struct Case {
+        const char* name;
+        std::string magic;
+        float tolerance;  // of the red channel read back
+    } cases[] = {{"a.png", "\x89PNG", 0.5f / 255.0f}, {"a.jpg", "\xff\xd8\xff", 12.0f / 255.0f},
+                 {"a.bmp", "BM", 0.5f / 255.0f},       {"a.tga", "", 0.5f / 255.0f},
+                 {"a.hdr", "#?RADIANCE", 0.02f}};
+    for (const Case& c : cases) {
+        const fs::path path = dir / c.name;
+        writeImage(image, path, ImageWriteOptions{.jpeg_quality = 95});
+        std::ifstream in(path, std::ios::binary);
+        const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+        EXPECT_EQ(bytes.substr(0, c.magic.size()), c.magic) << c.name;
+        const Image read = readPng(path);  // stb_image decodes every one of them
+        ASSERT_EQ(read.width, 16) << c.name;
+        EXPECT_NEAR(read.at(15, 3).r, 1.0f, c.tolerance) << c.name;
+        EXPECT_NEAR(read.at(0, 3).r, 0.0f, c.tolerance) << c.name;
+    }
+    // A float image as the main output: PFM round-trips exactly, values over 1 included.
+    image.at(3, 2) = glm::vec4(7.5f, 0.0f, 0.0f, 1.0f);
+    writeImage(image, dir / "a.pfm");
+    EXPECT_EQ(readPfm(dir / "a.pfm").at(3, 2).r, 7.5f);
+    EXPECT_NE(imageErrorOf([&] { encodeImage(image, ImageFormat::Jpeg, ImageWriteOptions{.jpeg_quality = 0}); })
+                  .find("1..100"),
+              std::string::npos);
+    fs::remove_all(dir);
 }
 
 }  // namespace

@@ -811,7 +811,7 @@ TEST(PresetSave, FailureToCreateTheTemporaryFileKeepsTheOldFileByteIdentical) {
         savePreset(defaultScene(), path);
         FAIL() << "the save succeeded";
     } catch (const PresetError& error) {
-        EXPECT_TRUE(contains(error.what(), "cannot save preset " + path.string() + ": cannot create the temporary file"))
+        EXPECT_TRUE(contains(error.what(), "cannot save preset " + path.string() + ": cannot create a file in"))
             << error.what();
         EXPECT_TRUE(contains(error.what(), "File name too long")) << error.what();
     }

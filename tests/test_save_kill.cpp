@@ -1,13 +1,17 @@
-// Killing the process during a save (issue 5): a forked child saves two large presets in turn, over
-// and over, into one file, and is SIGKILLed at a random moment — many times. After every kill the
-// file must be one of the two complete versions, byte for byte, and load back to that scene: the
-// atomic save (temporary file + fsync + rename, preset.h) never lets a partial file replace it.
-// Temporary files a kill leaves behind ("<name>.tmp-XXXX") are allowed, but only those.
+// Killing the process during a write: a forked child writes two large versions of one file in turn,
+// over and over, and is SIGKILLed at a random moment — many times. After every kill the file must be
+// one of the two complete versions, byte for byte, and read back to that content: the file writer
+// (temporary file + fsync + rename, file_writer.h) never lets a partial file replace it. Temporary
+// files a kill leaves behind ("<name>.tmp-XXXX") are allowed, but only those. Run for a preset save
+// and for a PNG write.
+#include "shadelab/image.h"
 #include "shadelab/preset.h"
 
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdint>
+#include <functional>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -64,19 +68,26 @@ protected:
     fs::path dir_;
 };
 
-TEST_F(SaveKill, KilledMidSaveLeavesThePreviousFileIntact) {
-    const Scene version_a = largeScene('a', 256u << 10);
-    const Scene version_b = largeScene('b', 256u << 10);
-    const std::string text_a = presetToJson(version_a);
-    const std::string text_b = presetToJson(version_b);
+// Two versions of one file, and how a child writes each.
+struct Versions {
+    std::string name;                     // the file's name in the test folder
+    std::string bytes_a, bytes_b;         // what each version's file holds
+    std::function<void(bool a)> write;    // writes version A (true) or B (false) to the file
+    std::function<void(bool a)> check;    // reads the file back as version A or B and checks it
+};
+
+void killWhileWriting(const fs::path& dir_, const Versions& versions) {
+    const std::string& text_a = versions.bytes_a;
+    const std::string& text_b = versions.bytes_b;
     ASSERT_NE(text_a, text_b);
-    const fs::path path = dir_ / "scene.json";
-    savePreset(version_a, path);
+    const fs::path path = dir_ / versions.name;
+    const std::string temporary_prefix = versions.name + ".tmp-";
+    versions.write(true);
 
     // How long one save takes here, to spread the kills over whole save cycles.
     const auto start = std::chrono::steady_clock::now();
-    savePreset(version_b, path);
-    savePreset(version_a, path);
+    versions.write(false);
+    versions.write(true);
     const double save_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count() / 2.0;
 
     std::mt19937_64 random(20261213);
@@ -93,8 +104,8 @@ TEST_F(SaveKill, KilledMidSaveLeavesThePreviousFileIntact) {
             const bool b_first = (kill / 2) % 2 == 0;
             try {
                 for (;;) {
-                    savePreset(b_first ? version_b : version_a, path);
-                    savePreset(b_first ? version_a : version_b, path);
+                    versions.write(!b_first);
+                    versions.write(b_first);
                 }
             } catch (...) {
                 ::_exit(3);
@@ -117,7 +128,7 @@ TEST_F(SaveKill, KilledMidSaveLeavesThePreviousFileIntact) {
             while (!writing && std::chrono::steady_clock::now() < give_up) {
                 std::error_code error;
                 for (const fs::directory_entry& entry : fs::directory_iterator(dir_, error))
-                    writing |= entry.path().filename().string().rfind("scene.json.tmp-", 0) == 0;
+                    writing |= entry.path().filename().string().rfind(temporary_prefix, 0) == 0;
                 if (!writing) std::this_thread::sleep_for(std::chrono::microseconds(200));
             }
             EXPECT_TRUE(writing) << "kill " << kill << ": no temporary file appeared within 60 s";
@@ -132,31 +143,72 @@ TEST_F(SaveKill, KilledMidSaveLeavesThePreviousFileIntact) {
         // The file is one complete version, byte for byte, and loads back to it.
         const std::string text = readAll(path);
         const bool is_a = text == text_a, is_b = text == text_b;
-        ASSERT_TRUE(is_a || is_b) << "kill " << kill << ": the preset file is neither version (" << text.size()
-                                  << " bytes, the versions have " << text_a.size() << ")";
+        ASSERT_TRUE(is_a || is_b) << "kill " << kill << ": " << versions.name << " is neither version ("
+                                  << text.size() << " bytes, the versions have " << text_a.size() << ")";
         saw_a += is_a;
         saw_b += is_b;
-        const LoadedPreset loaded = loadPreset(path);
-        EXPECT_TRUE(loaded.scene == (is_a ? version_a : version_b)) << "kill " << kill;
+        versions.check(is_a);
 
         // Nothing else in the folder but temporary files of interrupted saves; remove them so the
         // next kill's count is its own.
         for (const fs::directory_entry& entry : fs::directory_iterator(dir_)) {
             if (entry.path() == path) continue;
             const std::string name = entry.path().filename().string();
-            ASSERT_EQ(name.rfind("scene.json.tmp-", 0), 0u) << "unexpected file " << name;
+            ASSERT_EQ(name.rfind(temporary_prefix, 0), 0u) << "unexpected file " << name;
             ++left_temporary;
             fs::remove(entry.path());
         }
     }
-    std::printf("[stress] save-kill: %d kills (one save of %zu bytes takes %.1f ms); %d left a temporary file "
-                "(killed mid-save); the file was version A %d times, B %d times\n",
-                kKills, text_a.size(), save_us / 1000.0, left_temporary, saw_a, saw_b);
+    std::printf("[stress] kill mid-write, %s: %d kills (one write of %zu bytes takes %.1f ms); %d left a "
+                "temporary file (killed mid-write); the file was version A %d times, B %d times\n",
+                versions.name.c_str(), kKills, text_a.size(), save_us / 1000.0, left_temporary, saw_a, saw_b);
     // The kills really landed inside saves (at least the ones aimed at the write), and both versions
     // were seen (the child did save).
     EXPECT_GE(left_temporary, kKills / 4);
     EXPECT_GT(saw_a, 0);
     EXPECT_GT(saw_b, 0);
+}
+
+TEST_F(SaveKill, KilledMidSaveLeavesThePreviousPresetIntact) {
+    const Scene version_a = largeScene('a', 256u << 10);
+    const Scene version_b = largeScene('b', 256u << 10);
+    const fs::path path = dir_ / "scene.json";
+    Versions versions;
+    versions.name = "scene.json";
+    versions.bytes_a = presetToJson(version_a);
+    versions.bytes_b = presetToJson(version_b);
+    versions.write = [&](bool a) { savePreset(a ? version_a : version_b, path); };
+    versions.check = [&](bool a) { EXPECT_TRUE(loadPreset(path).scene == (a ? version_a : version_b)); };
+    killWhileWriting(dir_, versions);
+}
+
+// Noise, so that the PNG is large (about 3 MB) and the two versions differ everywhere.
+Image noiseImage(std::uint64_t seed) {
+    Image image;
+    image.width = 1024;
+    image.height = 768;
+    std::mt19937_64 random(seed);
+    std::uniform_real_distribution<float> value(0.0f, 1.0f);
+    image.pixels.resize(static_cast<std::size_t>(image.width) * image.height);
+    for (glm::vec4& p : image.pixels) p = {value(random), value(random), value(random), 1.0f};
+    return image;
+}
+
+TEST_F(SaveKill, KilledMidPngWriteLeavesThePreviousImageIntact) {
+    const Image image_a = noiseImage(1), image_b = noiseImage(2);
+    const fs::path path = dir_ / "render.png";
+    Versions versions;
+    versions.name = "render.png";
+    versions.bytes_a = encodeImage(image_a, ImageFormat::Png);
+    versions.bytes_b = encodeImage(image_b, ImageFormat::Png);
+    versions.write = [&](bool a) { writePng(a ? image_a : image_b, path); };
+    versions.check = [&](bool a) {
+        const Image read = readPng(path);
+        const Image& expected = a ? image_a : image_b;
+        ASSERT_EQ(read.pixels.size(), expected.pixels.size());
+        EXPECT_NEAR(read.pixels[12345].g, expected.pixels[12345].g, 0.5f / 255.0f + 1e-6f);
+    };
+    killWhileWriting(dir_, versions);
 }
 
 }  // namespace

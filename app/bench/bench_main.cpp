@@ -1,8 +1,8 @@
-// shadelab-bench — run time against error (issue 4). docs/performance.md has the figures and how to
+// shadelab-bench — run time against error. docs/performance.md has the figures and how to
 // reproduce them.
 //
 //   shadelab-bench grid [--quick|--full] [--size WxH] [--passes N] [--csv FILE]   time and error of a grid
-//   shadelab-bench targets [--size WxH] [--repeat N]                  issue 4's ratio targets
+//   shadelab-bench targets [--size WxH] [--repeat N]                  the ratio targets (docs/performance.md)
 //   shadelab-bench images -o FILE.png [configuration flags]           GL | truth | error, to check by eye
 //   shadelab-bench reference [Google Benchmark flags]                 CPU reference evaluations per second
 //
@@ -12,8 +12,8 @@
 #include "bench/grid_run.h"
 #include "bench/reference_bench.h"
 #include "bench/targets.h"
-
-#include <CLI/CLI.hpp>
+#include "cli/cli.h"
+#include "shadelab/file_writer.h"
 
 #include <cstdio>
 #include <exception>
@@ -46,6 +46,7 @@ int main(int argc, char** argv) {
     if (argc >= 2 && std::string(argv[1]) == "reference") return runReferenceBenchmarks(argc - 1, argv + 1);
 
     CLI::App cli{"shadelab-bench: run time against error, headless (OSMesa/llvmpipe). See docs/performance.md."};
+    shadelab::cli::addConventions(cli, "shadelab-bench");
     cli.require_subcommand(1);
 
     auto* grid = cli.add_subcommand("grid", "Time and error against the analytic truth for a grid of configurations");
@@ -63,7 +64,7 @@ int main(int argc, char** argv) {
         if (quick && full) throw CLI::ValidationError("--quick and --full", "choose one");
     });
 
-    auto* targets = cli.add_subcommand("targets", "Measure issue 4's ratio targets (exit code 3 if one is missed)");
+    auto* targets = cli.add_subcommand("targets", "Measure the ratio targets of docs/performance.md (exit code 3 if one is missed)");
     std::string target_size = "512x512";
     int repeats = 3;
     targets->add_option("--size", target_size, "Image size WxH for targets 1, 2 and 4 (target 3 is 800x600)")
@@ -76,7 +77,7 @@ int main(int argc, char** argv) {
     GridConfig image_config;
     std::string image_size = "512x512", image_path;
     double gain = 10.0;
-    images->add_option("-o,--output", image_path, "PNG to write")->required();
+    images->add_option("-o,--output", image_path, "Image to write; its extension picks the format")->required();
     images->add_option("--size", image_size, "Size of each panel WxH")->capture_default_str();
     images->add_option("--shading", image_config.shading, "flat | gouraud | phong")
         ->transform(CLI::CheckedTransformer(namesOf({ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong})))
@@ -99,7 +100,7 @@ int main(int argc, char** argv) {
         ->capture_default_str();
 
     cli.add_subcommand("reference", "Google Benchmark microbenchmarks of the CPU reference (takes its flags)");
-    CLI11_PARSE(cli, argc, argv);
+    if (const auto exit_code = shadelab::cli::parse(cli, argc, argv)) return *exit_code;
 
     auto size = [](const std::string& text, int& width, int& height) {
         if (parseSize(text, width, height)) return true;
@@ -108,6 +109,17 @@ int main(int argc, char** argv) {
     };
     int width = 0, height = 0;
     try {
+        // An output that cannot be written fails now, not after minutes of measuring.
+        if (grid->parsed() && !csv.empty()) checkWritable(csv);
+        if (images->parsed()) {
+            try {
+                imageFormatForPath(image_path);
+            } catch (const ImageError& e) {
+                std::cerr << "shadelab-bench: -o: " << e.what() << "\n";
+                return 2;
+            }
+            checkWritable(image_path);
+        }
         if (grid->parsed()) {
             if (!size(grid_size, width, height)) return 2;
             const char* name = quick ? "quick" : full ? "full" : "sampled";

@@ -1,6 +1,7 @@
 // grid_run.cpp — the grid run, its Pareto front, summary tables, CSV and comparison image.
 #include "bench/grid_run.h"
 
+#include "shadelab/file_writer.h"
 #include "shadelab/image.h"
 #include "shadelab/osmesa_context.h"
 #include "shadelab/renderer.h"
@@ -12,7 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
+#include <sstream>
 #include <functional>
 #include <map>
 #include <optional>
@@ -149,9 +150,9 @@ void printSummaries(const std::vector<GridResult>& results) {
             }
 }
 
-bool writeCsv(const std::vector<GridResult>& results, const std::string& path) {
-    std::ofstream csv(path);
-    if (!csv) return false;
+// Throws WriteError naming the path and the reason.
+void writeCsv(const std::vector<GridResult>& results, const std::string& path) {
+    std::ostringstream csv;
     csv << "shading,detail,model,lights,program,culling,specular,ms_per_frame,ms_p25,ms_p75,first_frame_ms,frames,"
            "max_abs,rmse,psnr_db,p999_abs,differ_8bit,coverage_mismatch,covered,lights_drawn,pareto,name,variant\n";
     for (const GridResult& r : results) {
@@ -164,7 +165,7 @@ bool writeCsv(const std::vector<GridResult>& results, const std::string& path) {
             << r.error.coverage_mismatch << ',' << r.error.covered << ',' << r.lights_drawn << ','
             << (r.pareto ? 1 : 0) << ",\"" << c.name() << "\",\"" << r.variant << "\"\n";
     }
-    return static_cast<bool>(csv.flush());
+    writeFile(path, csv.str());
 }
 
 }  // namespace
@@ -244,10 +245,7 @@ int runGrid(const std::vector<GridConfig>& grid, const std::string& grid_name, i
     printSummaries(results);
 
     if (!csv_path.empty()) {
-        if (!writeCsv(results, csv_path)) {
-            std::fprintf(stderr, "shadelab-bench: cannot write %s\n", csv_path.c_str());
-            return 1;
-        }
+        writeCsv(results, csv_path);
         std::printf("\nwrote %s (plot: .ci/bench-plot.sh %s PLOT.png)\n", csv_path.c_str(), csv_path.c_str());
     }
     std::printf("grid run took %.1f s\n", std::chrono::duration<double>(Clock::now() - start).count());
@@ -280,7 +278,7 @@ int writeComparisonImage(const GridConfig& config, int width, int height, double
                 difference = glm::vec4(glm::abs(glm::vec3(a) - glm::vec3(b)) * static_cast<float>(error_gain), 1.0f);
             strip.at(2 * width + x, y) = difference;
         }
-    writePng(strip, png_path);
+    writeImage(strip, png_path);  // the format follows the extension
     std::printf("%s: GL | truth | |GL - truth| x %g (magenta: covered in one only)\n  rmse %.6f, max_abs %.5f, "
                 "coverage mismatch %zu px\nwrote %s\n",
                 config.name().c_str(), error_gain, m.rmse, m.max_abs, m.coverage_mismatch, png_path.c_str());

@@ -23,5 +23,5 @@ target_compile_definitions(shadelab_instruments PRIVATE SHADELAB_EXAMPLES_DIR="$
 # before the explorer hooks them into its menus.
 add_executable(shadelab-instruments-demo instruments_demo.cpp)
 target_link_libraries(shadelab-instruments-demo PRIVATE shadelab_instruments shadelab_imgui_backends glfw
-                                                        OpenGL::OpenGL CLI11::CLI11 nlohmann_json::nlohmann_json
+                                                        OpenGL::OpenGL shadelab_cli nlohmann_json::nlohmann_json
                                                         shadelab_warnings)

@@ -22,7 +22,8 @@
 #include "shadelab/preset.h"
 #include "shadelab/renderer.h"
 
-#include <CLI/CLI.hpp>
+#include "cli/cli.h"
+#include "shadelab/file_writer.h"
 #include <GLFW/glfw3.h>
 #include <nlohmann/json.hpp>
 #include <imgui.h>
@@ -33,7 +34,6 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <optional>
 #include <set>
@@ -71,24 +71,17 @@ Image readBackBuffer(int width, int height) {
 
 // What the window tests read back (--report): the challenge's score as the window shows it, where
 // the Export window's Copy button is, and what the last Copy put on the clipboard (read back through
-// GLFW, i.e. from the X selection the backend set). Written atomically (temporary file + rename)
+// GLFW, i.e. from the X selection the backend set). Written through the file writer (atomically)
 // whenever it changes, so a test polling it never reads half a file.
 void writeReport(const fs::path& path, const nlohmann::json& report, std::string& last_written) {
     const std::string text = report.dump(2) + "\n";
     if (text == last_written) return;
-    const fs::path temporary = path.string() + ".tmp";
-    {
-        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-        out << text;
-        if (!out) {
-            std::cerr << "--report: cannot write " << temporary.string() << "\n";
-            return;
-        }
+    try {
+        writeFile(path, text);
+        last_written = text;
+    } catch (const WriteError& e) {
+        std::cerr << "--report: " << e.what() << "\n";
     }
-    std::error_code error;
-    fs::rename(temporary, path, error);
-    if (error) std::cerr << "--report: cannot replace " << path.string() << ": " << error.message() << "\n";
-    else last_written = text;
 }
 
 struct Demo {
@@ -111,6 +104,7 @@ struct Demo {
 
 int main(int argc, char** argv) {
     CLI::App cli{"The shadelab teaching instruments in a window of their own (see docs/instruments.md)."};
+    shadelab::cli::addConventions(cli, "shadelab-instruments-demo");
     std::string preset_path;
     std::string show = "probe,plots";
     std::string probe_at;
@@ -141,7 +135,7 @@ int main(int argc, char** argv) {
     cli.add_option("--report", report_path,
                    "Keep this JSON file up to date with the challenge score, the Export window's Copy button "
                    "and the text the last Copy put on the clipboard (for the window tests)");
-    CLI11_PARSE(cli, argc, argv);
+    if (const auto exit_code = shadelab::cli::parse(cli, argc, argv)) return *exit_code;
     std::optional<LoadedPreset> attempt;
     if (!attempt_path.empty()) {
         try {
@@ -355,7 +349,7 @@ int main(int argc, char** argv) {
                 try {
                     writePng(readBackBuffer(fb_w, fb_h), screenshot);
                     std::cout << "wrote " << screenshot << "\n";
-                } catch (const ImageError& e) {
+                } catch (const std::exception& e) {
                     std::cerr << e.what() << "\n";
                     status = 1;
                 }

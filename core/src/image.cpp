@@ -5,6 +5,8 @@
 // would duplicate those symbols.
 #include "shadelab/image.h"
 
+#include "shadelab/file_writer.h"
+
 #include <stb_image.h>
 #include <stb_image_write.h>
 
@@ -14,9 +16,9 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <cctype>
 #include <fstream>
 #include <limits>
-#include <random>
 #include <stdexcept>
 #include <string>
 #include <system_error>
@@ -49,40 +51,6 @@ void requireWellFormed(const Image& image, const std::filesystem::path& path) {
 
 std::string systemReason(int error_number) { return std::generic_category().message(error_number); }
 
-// Writes `bytes` to a temporary file beside `path`, then renames it over `path`: a reader never
-// sees a half-written file, and a failed write leaves the previous file untouched.
-void writeFileAtomically(const std::filesystem::path& path, const std::vector<unsigned char>& bytes) {
-    const std::filesystem::path folder = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
-    std::error_code ec;
-    if (!std::filesystem::is_directory(folder, ec)) {
-        fail(path, "cannot write: the folder " + folder.string() + " does not exist");
-    }
-    if (std::filesystem::is_directory(path, ec)) fail(path, "cannot write: it is a folder");
-    std::random_device entropy;
-    const std::filesystem::path temp =
-        folder / ("." + path.filename().string() + ".tmp-" + std::to_string(entropy()));
-    {
-        std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-        if (!out) {
-            const int error_number = errno;
-            fail(path, "cannot write into " + folder.string() + " (" + systemReason(error_number) + ")");
-        }
-        out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-        out.close();
-        if (!out) {
-            const int error_number = errno;
-            std::filesystem::remove(temp, ec);
-            fail(path, "writing failed (" + systemReason(error_number) + ")");
-        }
-    }
-    std::filesystem::rename(temp, path, ec);
-    if (ec) {
-        std::error_code ignored;
-        std::filesystem::remove(temp, ignored);
-        fail(path, "cannot replace the file (" + ec.message() + ")");
-    }
-}
-
 std::vector<unsigned char> readFile(const std::filesystem::path& path) {
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) fail(path, "file not found");
@@ -112,12 +80,6 @@ unsigned char toByte(float value, bool srgb) {
     return static_cast<unsigned char>(std::floor(v * 255.0 + 0.5));
 }
 
-void appendStbBytes(void* context, void* data, int size) {
-    auto* out = static_cast<std::vector<unsigned char>*>(context);
-    const auto* bytes = static_cast<const unsigned char*>(data);
-    out->insert(out->end(), bytes, bytes + size);
-}
-
 // PFM floats are little-endian here (scale < 0); convert on a big-endian host.
 std::uint32_t toLittleEndian(std::uint32_t bits) {
     if constexpr (std::endian::native == std::endian::big) {
@@ -130,47 +92,159 @@ std::uint32_t byteSwap(std::uint32_t bits) {
     return (bits >> 24) | ((bits >> 8) & 0xff00u) | ((bits << 8) & 0xff0000u) | (bits << 24);
 }
 
-bool isPfmSpace(unsigned char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
-
-}  // namespace
-
-void writePng(const Image& image, const std::filesystem::path& path, bool srgb, PngAlpha alpha) {
-    requireWellFormed(image, path);
-    std::vector<unsigned char> rgba(image.pixels.size() * 4);
-    for (std::size_t i = 0; i < image.pixels.size(); ++i) {
-        const glm::vec4& p = image.pixels[i];
-        rgba[4 * i + 0] = toByte(p.r, srgb);
-        rgba[4 * i + 1] = toByte(p.g, srgb);
-        rgba[4 * i + 2] = toByte(p.b, srgb);
-        // Alpha is coverage, never sRGB-encoded.
-        rgba[4 * i + 3] = alpha == PngAlpha::Keep ? toByte(p.a, false) : static_cast<unsigned char>(255);
-    }
-    std::vector<unsigned char> png;
-    // Row 0 is the top in both Image and PNG, so no flip is needed.
-    if (stbi_write_png_to_func(appendStbBytes, &png, image.width, image.height, 4, rgba.data(),
-                               image.width * 4) == 0) {
-        fail(path, "PNG encoding failed");
-    }
-    writeFileAtomically(path, png);
+void appendStbBytes(void* context, void* data, int size) {
+    static_cast<std::string*>(context)->append(static_cast<const char*>(data), static_cast<std::size_t>(size));
 }
 
-void writePfm(const Image& image, const std::filesystem::path& path) {
-    requireWellFormed(image, path);
-    const std::string header = "PF\n" + std::to_string(image.width) + " " + std::to_string(image.height) + "\n-1.0\n";
-    std::vector<unsigned char> bytes(header.begin(), header.end());
-    bytes.reserve(header.size() + image.pixels.size() * 12);
+// 8-bit RGBA (or RGB for the formats without alpha), top row first as every stb writer expects.
+std::vector<unsigned char> toBytes(const Image& image, const ImageWriteOptions& options, int channels) {
+    std::vector<unsigned char> out(image.pixels.size() * static_cast<std::size_t>(channels));
+    for (std::size_t i = 0; i < image.pixels.size(); ++i) {
+        const glm::vec4& p = image.pixels[i];
+        unsigned char* px = out.data() + i * static_cast<std::size_t>(channels);
+        px[0] = toByte(p.r, options.srgb);
+        px[1] = toByte(p.g, options.srgb);
+        px[2] = toByte(p.b, options.srgb);
+        // Alpha is coverage, never sRGB-encoded.
+        if (channels == 4) px[3] = options.alpha == PngAlpha::Keep ? toByte(p.a, false) : static_cast<unsigned char>(255);
+    }
+    return out;
+}
+
+std::string encodePfm(const Image& image) {
+    std::string bytes = "PF\n" + std::to_string(image.width) + " " + std::to_string(image.height) + "\n-1.0\n";
+    bytes.reserve(bytes.size() + image.pixels.size() * 12);
     for (int row = image.height - 1; row >= 0; --row) {  // PFM stores the bottom row first
         for (int x = 0; x < image.width; ++x) {
             const glm::vec4& p = image.at(x, row);
             for (const float channel : {p.r, p.g, p.b}) {
                 const std::uint32_t bits = toLittleEndian(std::bit_cast<std::uint32_t>(channel));
-                unsigned char raw[4];
+                char raw[4];
                 std::memcpy(raw, &bits, 4);
-                bytes.insert(bytes.end(), raw, raw + 4);
+                bytes.append(raw, 4);
             }
         }
     }
-    writeFileAtomically(path, bytes);
+    return bytes;
+}
+
+std::string lowercase(std::string_view text) {
+    std::string out(text);
+    for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return out;
+}
+
+struct FormatName {
+    const char* name;
+    ImageFormat format;
+};
+// Every accepted extension and --format name; the first spelling of a format is its name.
+constexpr FormatName kFormatNames[] = {{"png", ImageFormat::Png},  {"jpeg", ImageFormat::Jpeg}, {"jpg", ImageFormat::Jpeg},
+                                       {"bmp", ImageFormat::Bmp},  {"tga", ImageFormat::Tga},   {"pfm", ImageFormat::Pfm},
+                                       {"hdr", ImageFormat::Hdr}};
+
+bool isPfmSpace(unsigned char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+
+}  // namespace
+
+std::string_view supportedImageExtensions() { return "png, jpg, jpeg, bmp, tga, pfm, hdr"; }
+
+const char* toString(ImageFormat format) {
+    for (const FormatName& entry : kFormatNames) {
+        if (entry.format == format) return entry.name;
+    }
+    return "?";
+}
+
+std::optional<ImageFormat> parseImageFormat(std::string_view name) {
+    const std::string wanted = lowercase(name);
+    for (const FormatName& entry : kFormatNames) {
+        if (wanted == entry.name) return entry.format;
+    }
+    return std::nullopt;
+}
+
+ImageFormat imageFormatForPath(const std::filesystem::path& path) {
+    const std::string extension = path.extension().string();
+    if (const auto format = extension.size() > 1 ? parseImageFormat(extension.substr(1)) : std::nullopt) return *format;
+    fail(path, (extension.empty() ? std::string("the file name has no extension") : "unsupported extension \"" + extension + "\"") +
+                   "; supported: " + std::string(supportedImageExtensions()));
+}
+
+bool isFloatFormat(ImageFormat format) { return format == ImageFormat::Pfm || format == ImageFormat::Hdr; }
+
+std::string encodeImage(const Image& image, ImageFormat format, const ImageWriteOptions& options) {
+    const std::string what = std::string(toString(format)) + " image";
+    requireWellFormed(image, what);
+    if (format == ImageFormat::Pfm) return encodePfm(image);
+    std::string out;
+    int ok = 0;
+    // Row 0 is the top in Image and in every stb writer, so no flip is needed.
+    switch (format) {
+        case ImageFormat::Png: {
+            const std::vector<unsigned char> rgba = toBytes(image, options, 4);
+            ok = stbi_write_png_to_func(appendStbBytes, &out, image.width, image.height, 4, rgba.data(), image.width * 4);
+            break;
+        }
+        case ImageFormat::Tga: {
+            const std::vector<unsigned char> rgba = toBytes(image, options, 4);
+            ok = stbi_write_tga_to_func(appendStbBytes, &out, image.width, image.height, 4, rgba.data());
+            break;
+        }
+        case ImageFormat::Bmp: {
+            const std::vector<unsigned char> rgb = toBytes(image, options, 3);
+            ok = stbi_write_bmp_to_func(appendStbBytes, &out, image.width, image.height, 3, rgb.data());
+            break;
+        }
+        case ImageFormat::Jpeg: {
+            if (options.jpeg_quality < 1 || options.jpeg_quality > 100) {
+                fail(what, "JPEG quality must be in 1..100, got " + std::to_string(options.jpeg_quality));
+            }
+            const std::vector<unsigned char> rgb = toBytes(image, options, 3);
+            ok = stbi_write_jpg_to_func(appendStbBytes, &out, image.width, image.height, 3, rgb.data(), options.jpeg_quality);
+            break;
+        }
+        case ImageFormat::Hdr: {
+            std::vector<float> rgb(image.pixels.size() * 3);
+            for (std::size_t i = 0; i < image.pixels.size(); ++i) {
+                for (int c = 0; c < 3; ++c) {
+                    // RGBE cannot hold a negative or non-finite value; 0 is what stb would make of them anyway.
+                    const float v = image.pixels[i][c];
+                    rgb[3 * i + static_cast<std::size_t>(c)] = std::isfinite(v) && v > 0.0f ? v : 0.0f;
+                }
+            }
+            ok = stbi_write_hdr_to_func(appendStbBytes, &out, image.width, image.height, 3, rgb.data());
+            break;
+        }
+        case ImageFormat::Pfm:
+            break;
+    }
+    if (ok == 0) fail(what, "encoding failed");
+    return out;
+}
+
+void writeImage(const Image& image, const std::filesystem::path& path, const ImageWriteOptions& options,
+                std::optional<ImageFormat> format) {
+    if (!format && isStdoutPath(path)) {
+        fail(describePath(path), "standard output has no extension: name the format (" +
+                                     std::string(supportedImageExtensions()) + ")");
+    }
+    const ImageFormat chosen = format ? *format : imageFormatForPath(path);
+    std::string bytes;
+    try {
+        bytes = encodeImage(image, chosen, options);
+    } catch (const ImageError& error) {
+        fail(describePath(path), error.what());
+    }
+    writeFile(path, bytes);
+}
+
+void writePng(const Image& image, const std::filesystem::path& path, bool srgb, PngAlpha alpha) {
+    writeImage(image, path, ImageWriteOptions{.srgb = srgb, .alpha = alpha}, ImageFormat::Png);
+}
+
+void writePfm(const Image& image, const std::filesystem::path& path) {
+    writeImage(image, path, {}, ImageFormat::Pfm);
 }
 
 Image readPfm(const std::filesystem::path& path) {

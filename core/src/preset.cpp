@@ -5,6 +5,8 @@
 // keys left over in an object are reported as warnings (with a "did you mean" for near misses).
 #include "shadelab/preset.h"
 
+#include "shadelab/file_writer.h"
+
 #include "shadelab/mesh.h"
 
 #include <nlohmann/json.hpp>
@@ -15,7 +17,6 @@
 #include <array>
 #include <cerrno>
 #include <charconv>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <initializer_list>
@@ -27,9 +28,6 @@
 #include <system_error>
 #include <utility>
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 namespace shadelab {
 namespace {
@@ -813,74 +811,7 @@ void writePretty(const Json& j, int indent, std::string& out) {
     }
 }
 
-// ---------------------------------------------------------------------------------------------------
-// Atomic save.
-
 std::string osError(int error_number) { return std::generic_category().message(error_number); }
-
-[[noreturn]] void failSave(const fs::path& path, const std::string& step, int error_number) {
-    throw PresetError("cannot save preset " + path.string() + ": " + step + ": " + osError(error_number));
-}
-
-// Owns the temporary file until it has been renamed into place; on any failure it is removed.
-class TemporaryFile {
-public:
-    explicit TemporaryFile(const fs::path& target) : target_(target) {
-        // A name nobody else uses: "<target>.tmp-XXXXXX", created with O_EXCL (so an existing file is
-        // never opened) and mode 0666 minus the umask, like any new file.
-        std::uint64_t seed = static_cast<std::uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count()) ^
-                             (static_cast<std::uint64_t>(::getpid()) << 32);
-        for (int attempt = 0; attempt < 100; ++attempt) {
-            seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;  // LCG step per attempt
-            std::array<char, 8> suffix{};
-            std::snprintf(suffix.data(), suffix.size(), "%06x", static_cast<unsigned>(seed >> 40) & 0xFFFFFFu);
-            path_ = target.string() + ".tmp-" + suffix.data();
-            fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-            if (fd_ >= 0) return;
-            if (errno != EEXIST) failSave(target_, "cannot create the temporary file " + path_.string(), errno);
-        }
-        failSave(target_, "cannot find a free temporary file name next to it", EEXIST);
-    }
-    TemporaryFile(const TemporaryFile&) = delete;
-    TemporaryFile& operator=(const TemporaryFile&) = delete;
-    ~TemporaryFile() {
-        if (fd_ >= 0) ::close(fd_);
-        if (!committed_) ::unlink(path_.c_str());
-    }
-
-    void write(const std::string& text) {
-        std::size_t written = 0;
-        while (written < text.size()) {
-            const ssize_t n = ::write(fd_, text.data() + written, text.size() - written);
-            if (n < 0) {
-                if (errno == EINTR) continue;
-                failSave(target_, "cannot write " + path_.string(), errno);
-            }
-            written += static_cast<std::size_t>(n);
-        }
-    }
-    void copyModeFrom(const struct stat& original) {
-        if (::fchmod(fd_, original.st_mode & 07777) != 0) failSave(target_, "cannot set the file mode", errno);
-    }
-    // fsync before rename: otherwise a crash could leave the new name pointing at an empty file.
-    void syncAndClose() {
-        if (::fsync(fd_) != 0) failSave(target_, "cannot flush " + path_.string() + " to disk", errno);
-        const int fd = std::exchange(fd_, -1);
-        if (::close(fd) != 0) failSave(target_, "cannot close " + path_.string(), errno);
-    }
-    void renameOverTarget() {
-        if (::rename(path_.c_str(), target_.c_str()) != 0) {
-            failSave(target_, "cannot rename " + path_.string() + " over it", errno);
-        }
-        committed_ = true;
-    }
-
-private:
-    fs::path target_;
-    fs::path path_;
-    int fd_ = -1;
-    bool committed_ = false;
-};
 
 }  // namespace
 
@@ -973,29 +904,11 @@ void savePreset(const Scene& scene, const std::filesystem::path& path) {
         throw PresetError("cannot save preset " + path.string() + ": the scene is invalid: " + error.what());
     }
 
-    // Replace a symlink's target, not the link itself.
-    fs::path target = path;
-    std::error_code error;
-    if (fs::is_symlink(fs::symlink_status(path, error))) {
-        const fs::path resolved = fs::weakly_canonical(path, error);
-        if (!error) target = resolved;
-    }
-
-    TemporaryFile temporary(target);
-    temporary.write(text);
-    struct stat original {};
-    if (::stat(target.c_str(), &original) == 0 && S_ISREG(original.st_mode)) temporary.copyModeFrom(original);
-    temporary.syncAndClose();
-    temporary.renameOverTarget();
-
-    // Make the rename itself durable. Failure here is not reported: the new file is already in place
-    // and readable, and some file systems do not support syncing a directory.
-    fs::path folder = target.parent_path();
-    if (folder.empty()) folder = ".";
-    const int directory = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-    if (directory >= 0) {
-        ::fsync(directory);
-        ::close(directory);
+    // The one writer: atomic for a file (through a symlink to its target), in place for a FIFO.
+    try {
+        writeFile(path, text);
+    } catch (const WriteError& error) {
+        throw PresetError("cannot save preset " + path.string() + ": " + error.reason());
     }
 }
 

@@ -8,7 +8,10 @@
 #include <glm/vec4.hpp>
 
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
+#include <string>
+#include <string_view>
 #include <vector>
 
 namespace shadelab {
@@ -26,10 +29,10 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-// Every function throws ImageError naming the path and the reason (missing or unwritable folder,
-// malformed file, an Image whose pixel count does not match width x height, ...). Writers are atomic:
-// the bytes go to a temporary file in the same folder, which is then renamed over `path`, so a failed
-// write leaves an existing file untouched.
+// Every function throws ImageError naming the path and the reason (malformed file, an Image whose
+// pixel count does not match width x height, an unsupported extension, ...). Writers go through the
+// one file writer (file_writer.h), which throws WriteError naming the path and the OS's reason: a
+// regular file is replaced atomically, a FIFO or device is written in place, "-" is standard output.
 
 // What writePng does with the alpha channel. Renders carry coverage in alpha (0 for background
 // pixels, see Renderer::renderImage), which would make a picture's background transparent, so PNGs are
@@ -46,6 +49,34 @@ void writePng(const Image& image, const std::filesystem::path& path, bool srgb =
               PngAlpha alpha = PngAlpha::Opaque);
 // RGB float PFM (alpha dropped), bottom row first as the format requires.
 void writePfm(const Image& image, const std::filesystem::path& path);
+
+// The file formats an image can be written as. The 8-bit ones (PNG, JPEG, BMP, TGA) clamp and round
+// as writePng does and honour `srgb`; the float ones (PFM, Radiance HDR) hold the linear values
+// unclamped (alpha dropped) and ignore `srgb` and `alpha`.
+enum class ImageFormat { Png, Jpeg, Bmp, Tga, Pfm, Hdr };
+
+struct ImageWriteOptions {
+    bool srgb = false;                 // 8-bit formats: the sRGB curve on RGB
+    PngAlpha alpha = PngAlpha::Opaque;  // PNG, TGA: keep alpha or write it opaque (JPEG, BMP: no alpha)
+    int jpeg_quality = 90;             // 1..100
+};
+
+// "png, jpg, jpeg, bmp, tga, pfm, hdr": for messages and --help.
+std::string_view supportedImageExtensions();
+const char* toString(ImageFormat format);  // "png", "jpeg", "bmp", "tga", "pfm", "hdr"
+// A format name as --format takes it ("png", "jpg" or "jpeg", ...), case-insensitive.
+std::optional<ImageFormat> parseImageFormat(std::string_view name);
+// The format a path's extension names (case-insensitive). Throws ImageError listing the supported
+// extensions for any other extension, or none.
+ImageFormat imageFormatForPath(const std::filesystem::path& path);
+bool isFloatFormat(ImageFormat format);
+
+// The file's bytes. Throws ImageError for a malformed image or a JPEG quality outside 1..100.
+std::string encodeImage(const Image& image, ImageFormat format, const ImageWriteOptions& options = {});
+// Writes `image` to `path` in `format`, or in the format its extension names when none is given
+// (required for "-", standard output, which has no extension).
+void writeImage(const Image& image, const std::filesystem::path& path, const ImageWriteOptions& options = {},
+                std::optional<ImageFormat> format = std::nullopt);
 // Reads "PF" (RGB) or "Pf" (grey) in either byte order; alpha is set to 1.
 Image readPfm(const std::filesystem::path& path);
 Image readPng(const std::filesystem::path& path);  // 8-bit PNG to float [0,1] (no curve applied)

@@ -4,8 +4,9 @@
 //  * loadPreset validates everything. A bad file throws PresetError whose message names the field path
 //    and its value, e.g. "lights[1].attenuation: a + b·d + c·d² must stay > 0 for d ≥ 0, got [0, 0, 0]".
 //    It never crashes and never clamps silently. Unknown keys are reported in `warnings`.
-//  * savePreset is atomic: it writes "<path>.tmp-XXXX" in the same folder, flushes it, then renames it
-//    over `path`. A failed save leaves the previous file untouched and throws PresetError.
+//  * savePreset writes through the one file writer (file_writer.h): a file is replaced atomically (a
+//    symlink's target, keeping the link), a FIFO is written in place. A failed save leaves the previous
+//    file untouched and throws PresetError naming the path and the OS's reason.
 //  * save(load(x)) reproduces every value exactly (doubles are written with round-trip precision), and
 //    load(save(scene)) == scene for every scene that passes validation.
 //  * Messages have the form "<source>: <field path>: <what is wrong>, got <value>"; warnings carry the
