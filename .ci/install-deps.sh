@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
     cmake ninja-build g++ clang pkg-config
-    libglm-dev nlohmann-json3-dev libtinyobjloader-dev libstb-dev libcli11-dev
+    libglm-dev nlohmann-json3-dev libtinyobjloader-dev libstb-dev libcli11-dev libgif-dev
     libosmesa6-dev libgl-dev libopengl-dev libglfw3-dev libimgui-dev
     libgtest-dev libgmock-dev libbenchmark-dev
     libclang-rt-14-dev              # sanitizer and libFuzzer runtimes for clang

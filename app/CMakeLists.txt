@@ -5,7 +5,7 @@
 
 add_subdirectory(cli)  # shadelab_cli: --version, exit codes
 
-add_executable(shadelab-render render_main.cpp)
+add_executable(shadelab-render render_main.cpp render_animation.cpp progress_line.cpp)
 target_link_libraries(shadelab-render PRIVATE shadelab_gl shadelab_osmesa shadelab_cli shadelab_warnings)
 
 if(SHADELAB_BUILD_APP)

@@ -3,6 +3,9 @@
 // one labelled contact sheet instead; with --view it writes a false-colour term view (n·l, 1/A(d), the
 // spot factor or the normals) with its labelled scale. See `shadelab-render --help` and docs/headless.md.
 #include "cli/cli.h"
+#include "progress_line.h"
+#include "render_animation.h"
+#include "shadelab/animation.h"
 #include "shadelab/contact_sheet.h"
 #include "shadelab/file_writer.h"
 #include "shadelab/false_color.h"
@@ -240,9 +243,12 @@ int renderSheet(const BaseScene& base, const std::vector<std::string>& sweep_arg
     auto context = shadelab::OsMesaContext::create();
     shadelab::Renderer renderer;
     const auto t0 = std::chrono::steady_clock::now();
+    shadelab::app::ProgressLine progress("cell", static_cast<int>(plan.cells.size()));
     const shadelab::Image sheet = shadelab::renderContactSheet(
         plan, layout, font, [&](const shadelab::ContactSheetCell& cell, int width, int height) {
-            return renderer.renderImage(cell.scene, width, height, cell.resolved_obj);
+            shadelab::Image image = renderer.renderImage(cell.scene, width, height, cell.resolved_obj);
+            progress.step();
+            return image;
         },
         style);
     if (timing) {
@@ -256,6 +262,40 @@ int renderSheet(const BaseScene& base, const std::vector<std::string>& sweep_arg
               << "\n";
     writeOutputs(sheet, outputs, base.scene.srgb_output);
     return 0;
+}
+
+// The preset (or the built-in default scene), its warnings printed.
+BaseScene loadBase(const std::string& preset_path) {
+    BaseScene base;
+    base.scene = shadelab::defaultScene();
+    base.source_name = "built-in default scene";
+    if (!preset_path.empty()) {
+        shadelab::LoadedPreset loaded = shadelab::loadPreset(preset_path);
+        for (const auto& warning : loaded.warnings) std::cerr << "shadelab-render: warning: " << warning << "\n";
+        base.scene = std::move(loaded.scene);
+        base.resolved_obj = loaded.resolved_obj;
+        base.base_dir = std::filesystem::absolute(preset_path).parent_path();
+        base.source_name = preset_path;
+    }
+    return base;
+}
+
+int renderAnimationMain(const std::string& preset_path, const Overrides& overrides,
+                        const shadelab::app::AnimationRequest& animation) {
+    try {
+        BaseScene base = loadBase(preset_path);
+        if (!applyOverrides(overrides, base.scene)) return 2;
+        auto context = shadelab::OsMesaContext::create();
+        shadelab::app::renderAnimation(base.scene, base.base_dir, base.source_name, animation, base.scene.srgb_output,
+                                       std::cout);
+        return 0;
+    } catch (const shadelab::AnimationError& e) {
+        std::cerr << "shadelab-render: " << e.what() << "\n";
+        return 2;
+    } catch (const std::exception& e) {
+        std::cerr << "shadelab-render: " << e.what() << "\n";
+        return 1;
+    }
 }
 
 // Picks each output's format and refuses, before any rendering, what cannot work: an unknown
@@ -360,6 +400,17 @@ int main(int argc, char** argv) {
                    "(material.shininess, model, lights[0].color); values are JSON (5, [1,0,0]) or bare words "
                    "(phong). Repeat for more dimensions; at most 256 cells")
         ->allow_extra_args(false);
+    shadelab::app::AnimationRequest animation;
+    auto* animate_option = cli.add_option(
+        "--animate", animation.argument,
+        "FIELD=FROM:TO Render an animation instead: FIELD moves from FROM to TO over --frames frames. FIELD is a "
+        "numeric preset field (material.shininess=5:500, lights[0].color=[1,0,0]:[0,0,1]), lights[N].orbit=0:360 "
+        "(light N circles the camera's target, in degrees) or camera.orbit=0:360. -o names a .gif or numbered "
+        "images (frame-%03d.png)");
+    auto* frames_option = cli.add_option("--frames", animation.frames, "With --animate: the number of frames")
+                              ->capture_default_str();
+    auto* fps_option =
+        cli.add_option("--fps", animation.fps, "With --animate and a .gif: frames per second")->capture_default_str();
     std::string view_name;
     int view_light = 0;
     cli.add_option("--view", view_name,
@@ -375,6 +426,15 @@ int main(int argc, char** argv) {
     if (const auto exit_code = shadelab::cli::parse(cli, argc, argv)) return *exit_code;
 
     const bool sheet = !sweep_args.empty();
+    if (animate_option->count() == 0 && (frames_option->count() > 0 || fps_option->count() > 0)) {
+        std::cerr << "shadelab-render: --frames and --fps need --animate\n";
+        return 2;
+    }
+    if (animate_option->count() > 0 && (sheet || !view_name.empty() || !raw_path.empty() || timing)) {
+        std::cerr << "shadelab-render: --animate renders frames of its own; it cannot be combined with "
+                  << (sheet ? "--sweep" : !view_name.empty() ? "--view" : !raw_path.empty() ? "--raw" : "--time") << "\n";
+        return 2;
+    }
     std::optional<ViewRequest> view_request;
     if (!view_name.empty()) {
         ViewRequest request;
@@ -411,6 +471,15 @@ int main(int argc, char** argv) {
         std::cerr << "shadelab-render: --size: expected WxH with sides in 1..16384, got \"" << size_text << "\"\n";
         return 2;
     }
+    if (animate_option->count() > 0) {
+        if (const auto error = shadelab::app::checkAnimationOutput(output_path, animation.output)) {
+            std::cerr << "shadelab-render: " << *error << "\n";
+            return 2;
+        }
+        animation.width = size->width;
+        animation.height = size->height;
+        return renderAnimationMain(preset_path, overrides, animation);
+    }
     const auto outputs = settleOutputs(output_path, raw_path, format_name, jpeg_quality);
     if (!outputs) return 2;
 
@@ -418,17 +487,7 @@ int main(int argc, char** argv) {
         // A path that cannot be written fails now, not after the render (a runtime failure, exit 1).
         shadelab::checkWritable(outputs->image_path);
         if (!outputs->raw_path.empty()) shadelab::checkWritable(outputs->raw_path);
-        BaseScene base;
-        base.scene = shadelab::defaultScene();
-        base.source_name = "built-in default scene";
-        if (!preset_path.empty()) {
-            shadelab::LoadedPreset loaded = shadelab::loadPreset(preset_path);
-            for (const auto& warning : loaded.warnings) std::cerr << "shadelab-render: warning: " << warning << "\n";
-            base.scene = std::move(loaded.scene);
-            base.resolved_obj = loaded.resolved_obj;
-            base.base_dir = std::filesystem::absolute(preset_path).parent_path();
-            base.source_name = preset_path;
-        }
+        BaseScene base = loadBase(preset_path);
         if (!applyOverrides(overrides, base.scene)) return 2;
 
         if (view_request) {

@@ -19,11 +19,13 @@ add_library(shadelab_cpu STATIC
     src/preset.cpp
     src/image.cpp
     src/file_writer.cpp
+    src/gif_writer.cpp
     # --- meshes ---
     src/mesh.cpp
     src/obj_loader.cpp
     # --- contact sheets (sheet) ---
     src/contact_sheet.cpp
+    src/animation.cpp
     src/text_raster.cpp
     # --- instruments (instr) ---
     src/probe.cpp
@@ -37,7 +39,7 @@ add_library(shadelab_cpu STATIC
 target_include_directories(shadelab_cpu PUBLIC include)
 target_link_libraries(shadelab_cpu
     PUBLIC glm::glm
-    PRIVATE shadelab_warnings nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader shadelab::stb)
+    PRIVATE shadelab_warnings nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader shadelab::stb GIF::GIF)
 target_compile_definitions(shadelab_cpu PUBLIC GLM_FORCE_CXX17 GLM_ENABLE_EXPERIMENTAL)
 
 add_library(shadelab_gl STATIC

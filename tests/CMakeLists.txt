@@ -14,6 +14,7 @@ add_executable(shadelab_cpu_tests
     test_preset.cpp
     test_image.cpp
     test_file_writer.cpp
+    test_animation.cpp
     # --- meshes ---
     test_mesh.cpp
     # --- false-colour term views (falsecolor) ---

@@ -1,4 +1,4 @@
-// targets.cpp — the ratio targets of issue 4 (targets.h), with the scenes they use.
+// targets.cpp — the ratio targets (targets.h, docs/performance.md), with the scenes they use.
 #include "bench/targets.h"
 
 #include "bench/bench_grid.h"
@@ -78,7 +78,37 @@ struct Measured {
     // not a target: back faces culled / drawn, for Phong 32x64 and Gouraud 128x256 (4 lights)
     double faces_culled_ms[2] = {0, 0}, faces_drawn_ms[2] = {0, 0}, faces_ratio[2] = {0, 0};
     int precompiled = 0;
+    // target 5: renderImage (into a reused Image) against renderOffscreen, 800x600
+    double image_ms = 0, offscreen_ms = 0, ratio5 = 0;
 };
+
+// Target 5: what returning the picture costs on top of the render. renderImage into one reused Image
+// and renderOffscreen (which ends with glFinish, no read-back) are timed in turn, frame by frame.
+void measureReadBack(Renderer& renderer, const Scene& scene, const TimingPlan& plan, Measured& m) {
+    Image reused;
+    FrameTiming with_image, offscreen;
+    for (int i = 0; i < plan.warmup; ++i) {
+        renderer.renderImage(scene, 800, 600, reused);
+        renderer.renderOffscreen(scene, 800, 600);
+    }
+    const auto start = Clock::now();
+    for (int round = 0; round < plan.max_frames; ++round) {
+        if (round >= plan.min_frames && msSince(start) >= plan.min_seconds * 1000.0) break;
+        auto t0 = Clock::now();
+        renderer.renderImage(scene, 800, 600, reused);
+        with_image.frame_ms.push_back(msSince(t0));
+        t0 = Clock::now();
+        renderer.renderOffscreen(scene, 800, 600);
+        offscreen.frame_ms.push_back(msSince(t0));
+    }
+    const auto median = [](std::vector<double> v) {
+        std::sort(v.begin(), v.end());
+        return v[v.size() / 2];
+    };
+    m.image_ms = median(with_image.frame_ms);
+    m.offscreen_ms = median(offscreen.frame_ms);
+    m.ratio5 = pairedRatio(with_image, offscreen);
+}
 
 Measured measureOnce(int width, int height, int run) {
     Measured m;
@@ -115,6 +145,8 @@ Measured measureOnce(int width, int height, int run) {
         m.lit_ms = v[0].median_ms;
         m.constant_ms = v[1].median_ms;
         m.ratio3 = pairedRatio(v[0], v[1]);
+        renderer.options() = specialised();
+        measureReadBack(renderer, lit, plan, m);
 
         // Not a target: what skipping back faces saves (face_culling.h), on the grid's 4-light scene.
         for (int i = 0; i < 2; ++i) {
@@ -211,6 +243,9 @@ void printRun(const Measured& m, int run, int width, int height) {
                 m.first_frame_ms, m.compile_ms, m.steady_ms, m.hit_frames, static_cast<unsigned long long>(m.hit_compiles),
                 m.first_draw_cold_ms, m.precompiled, m.precompile_call_ms, m.first_after_precompile_ms,
                 m.first_draw_after_precompile_ms, m.steady_draw_ms);
+    std::printf("  5. 800x600, the scene of 3: renderImage into a reused Image %.3f ms, renderOffscreen %.3f ms "
+                "-> %.3fx\n",
+                m.image_ms, m.offscreen_ms, m.ratio5);
     std::printf("     (not a target) back faces culled vs drawn, 4 lights: Phong 32x64 %.3f vs %.3f ms (%.2fx), "
                 "Gouraud 128x256 %.3f vs %.3f ms (%.2fx)\n",
                 m.faces_culled_ms[0], m.faces_drawn_ms[0], m.faces_ratio[0], m.faces_culled_ms[1], m.faces_drawn_ms[1],
@@ -262,6 +297,7 @@ int runTargets(int width, int height, int repeats) {
         {"3. Phong 1 light / constant colour (800x600)", collect(&Measured::ratio3), 2.0, false},
         {"4. programs compiled during cache hits", {double(hit_compiles), double(hit_compiles), double(hit_compiles)}, 0.0,
          false},
+        {"5. renderImage / renderOffscreen (800x600)", collect(&Measured::ratio5), 1.15, false},
     };
     std::printf("\n%-52s %8s %18s %10s %s\n", "target", "median", "range", "target", "");
     bool all = true;

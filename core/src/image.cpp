@@ -96,21 +96,6 @@ void appendStbBytes(void* context, void* data, int size) {
     static_cast<std::string*>(context)->append(static_cast<const char*>(data), static_cast<std::size_t>(size));
 }
 
-// 8-bit RGBA (or RGB for the formats without alpha), top row first as every stb writer expects.
-std::vector<unsigned char> toBytes(const Image& image, const ImageWriteOptions& options, int channels) {
-    std::vector<unsigned char> out(image.pixels.size() * static_cast<std::size_t>(channels));
-    for (std::size_t i = 0; i < image.pixels.size(); ++i) {
-        const glm::vec4& p = image.pixels[i];
-        unsigned char* px = out.data() + i * static_cast<std::size_t>(channels);
-        px[0] = toByte(p.r, options.srgb);
-        px[1] = toByte(p.g, options.srgb);
-        px[2] = toByte(p.b, options.srgb);
-        // Alpha is coverage, never sRGB-encoded.
-        if (channels == 4) px[3] = options.alpha == PngAlpha::Keep ? toByte(p.a, false) : static_cast<unsigned char>(255);
-    }
-    return out;
-}
-
 std::string encodePfm(const Image& image) {
     std::string bytes = "PF\n" + std::to_string(image.width) + " " + std::to_string(image.height) + "\n-1.0\n";
     bytes.reserve(bytes.size() + image.pixels.size() * 12);
@@ -147,6 +132,20 @@ bool isPfmSpace(unsigned char c) { return c == ' ' || c == '\t' || c == '\n' || 
 
 }  // namespace
 
+std::vector<unsigned char> imageToBytes(const Image& image, const ImageWriteOptions& options, int channels) {
+    std::vector<unsigned char> out(image.pixels.size() * static_cast<std::size_t>(channels));
+    for (std::size_t i = 0; i < image.pixels.size(); ++i) {
+        const glm::vec4& p = image.pixels[i];
+        unsigned char* px = out.data() + i * static_cast<std::size_t>(channels);
+        px[0] = toByte(p.r, options.srgb);
+        px[1] = toByte(p.g, options.srgb);
+        px[2] = toByte(p.b, options.srgb);
+        // Alpha is coverage, never sRGB-encoded.
+        if (channels == 4) px[3] = options.alpha == PngAlpha::Keep ? toByte(p.a, false) : static_cast<unsigned char>(255);
+    }
+    return out;
+}
+
 std::string_view supportedImageExtensions() { return "png, jpg, jpeg, bmp, tga, pfm, hdr"; }
 
 const char* toString(ImageFormat format) {
@@ -182,17 +181,17 @@ std::string encodeImage(const Image& image, ImageFormat format, const ImageWrite
     // Row 0 is the top in Image and in every stb writer, so no flip is needed.
     switch (format) {
         case ImageFormat::Png: {
-            const std::vector<unsigned char> rgba = toBytes(image, options, 4);
+            const std::vector<unsigned char> rgba = imageToBytes(image, options, 4);
             ok = stbi_write_png_to_func(appendStbBytes, &out, image.width, image.height, 4, rgba.data(), image.width * 4);
             break;
         }
         case ImageFormat::Tga: {
-            const std::vector<unsigned char> rgba = toBytes(image, options, 4);
+            const std::vector<unsigned char> rgba = imageToBytes(image, options, 4);
             ok = stbi_write_tga_to_func(appendStbBytes, &out, image.width, image.height, 4, rgba.data());
             break;
         }
         case ImageFormat::Bmp: {
-            const std::vector<unsigned char> rgb = toBytes(image, options, 3);
+            const std::vector<unsigned char> rgb = imageToBytes(image, options, 3);
             ok = stbi_write_bmp_to_func(appendStbBytes, &out, image.width, image.height, 3, rgb.data());
             break;
         }
@@ -200,7 +199,7 @@ std::string encodeImage(const Image& image, ImageFormat format, const ImageWrite
             if (options.jpeg_quality < 1 || options.jpeg_quality > 100) {
                 fail(what, "JPEG quality must be in 1..100, got " + std::to_string(options.jpeg_quality));
             }
-            const std::vector<unsigned char> rgb = toBytes(image, options, 3);
+            const std::vector<unsigned char> rgb = imageToBytes(image, options, 3);
             ok = stbi_write_jpg_to_func(appendStbBytes, &out, image.width, image.height, 3, rgb.data(), options.jpeg_quality);
             break;
         }

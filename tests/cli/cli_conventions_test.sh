@@ -115,6 +115,20 @@ expect 0 "-o link.png (a symlink)" -- "$render" "$preset" "${small[@]}" -o link.
 [[ -L link.png ]] && pass "  link.png is still a link" || fail "  link.png was replaced by a file"
 magic_is real.png 89504e47
 
+# --- animations ---
+expect 0 "--animate shininess into a GIF" -- "$render" "$preset" "${small[@]}" --animate material.shininess=5:500 --frames 4 -o anim.gif
+magic_is anim.gif 474946383961
+frames=$(identify anim.gif 2>/dev/null | wc -l)
+[[ $frames == 4 ]] && pass "  anim.gif has 4 frames" || fail "  anim.gif has $frames frames"
+grep -q "largest difference from the 8-bit frames" "$work/out" && pass "  the palette's error is stated" || fail "  no palette error in: $(cat "$work/out")"
+expect 0 "--animate lights[0].orbit into numbered PNGs" -- "$render" "$preset" "${small[@]}" --animate 'lights[0].orbit=0:360' --frames 3 -o 'orbit-%03d.png'
+[[ -s orbit-001.png && -s orbit-003.png && ! -e orbit-004.png ]] && pass "  orbit-001..003.png" || fail "  numbered frames: $(ls orbit-* 2>&1)"
+expect 2 "--animate into a single .png" -- "$render" "$preset" "${small[@]}" --animate material.shininess=5:500 -o one.png
+stderr_has "%d"
+expect 2 "--animate with --sweep" -- "$render" "$preset" "${small[@]}" --animate material.shininess=5:500 --sweep model=phong -o a.gif
+expect 2 "--frames without --animate" -- "$render" "$preset" "${small[@]}" --frames 3 -o a.png
+expect 2 "--animate of a field that is no number" -- "$render" "$preset" "${small[@]}" --animate model=phong:blinn -o a.gif
+
 # --- the explorer's headless fallback never overwrites ---
 if [[ $explorer != - ]]; then
     mkdir fallback && cd fallback || exit 1

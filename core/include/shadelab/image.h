@@ -61,6 +61,10 @@ struct ImageWriteOptions {
     int jpeg_quality = 90;             // 1..100
 };
 
+// The 8-bit levels the 8-bit formats store: 3 (RGB) or 4 (RGBA, alpha opaque unless kept) bytes per
+// pixel, top row first, clamped and rounded as writePng describes, the sRGB curve on RGB when asked.
+std::vector<unsigned char> imageToBytes(const Image& image, const ImageWriteOptions& options, int channels);
+
 // "png, jpg, jpeg, bmp, tga, pfm, hdr": for messages and --help.
 std::string_view supportedImageExtensions();
 const char* toString(ImageFormat format);  // "png", "jpeg", "bmp", "tga", "pfm", "hdr"

@@ -130,6 +130,10 @@ public:
     // colour is unclamped linear RGB; alpha is coverage: 1 where the surface covers the pixel, 0 for
     // background pixels (whose RGB is scene.background). writePng writes opaque PNGs by default.
     Image renderImage(const Scene& scene, int width, int height, const std::filesystem::path& resolved_obj = {});
+    // The same into `into`, whose pixel buffer is reused: nothing is allocated when its capacity already
+    // holds width x height (the frames of an animation or a sweep). Throws as renderImage.
+    void renderImage(const Scene& scene, int width, int height, Image& into,
+                     const std::filesystem::path& resolved_obj = {});
     // The same render as renderImage without the read-back, ending with glFinish: the frame is complete
     // when it returns. For timing (shadelab-bench); the result stays in the renderer's offscreen target.
     // Throws as renderImage.

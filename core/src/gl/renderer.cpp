@@ -152,21 +152,27 @@ void ensureTarget(std::optional<RenderTarget>& target, int width, int height, in
     target = std::move(t);
 }
 
-// Reads one colour attachment of the bound framebuffer, flipping GL's bottom-up rows to Image's
-// top-row-first order.
-Image readAttachment(int index, int width, int height) {
-    std::vector<glm::vec4> rows(static_cast<std::size_t>(width) * height);
-    glReadBuffer(GL_COLOR_ATTACHMENT0 + index);
-    glPixelStorei(GL_PACK_ALIGNMENT, 4);
-    glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, rows.data());
-    Image image;
+// Reads one colour attachment of the bound framebuffer into `image`, flipping GL's bottom-up rows to
+// Image's top-row-first order. The pixels go straight into the image's own buffer, which is only
+// reallocated when it grows, and the flip swaps rows in place: a frame of an animation or a sweep
+// costs the read itself and nothing more.
+void readAttachment(int index, int width, int height, Image& image) {
     image.width = width;
     image.height = height;
-    image.pixels.resize(rows.size());
-    for (int y = 0; y < height; ++y) {
-        const auto* source = rows.data() + static_cast<std::size_t>(height - 1 - y) * width;
-        std::copy(source, source + width, image.pixels.begin() + static_cast<std::ptrdiff_t>(y) * width);
+    image.pixels.resize(static_cast<std::size_t>(width) * height);
+    glReadBuffer(GL_COLOR_ATTACHMENT0 + index);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, image.pixels.data());
+    for (int y = 0; y < height / 2; ++y) {
+        const auto top = image.pixels.begin() + static_cast<std::ptrdiff_t>(y) * width;
+        const auto bottom = image.pixels.begin() + static_cast<std::ptrdiff_t>(height - 1 - y) * width;
+        std::swap_ranges(top, top + width, bottom);
     }
+}
+
+Image readAttachment(int index, int width, int height) {
+    Image image;
+    readAttachment(index, width, height, image);
     return image;
 }
 
@@ -652,11 +658,18 @@ void Renderer::draw(const Scene& scene, const Viewport& viewport, const std::fil
 }
 
 Image Renderer::renderImage(const Scene& scene, int width, int height, const std::filesystem::path& resolved_obj) {
+    Image image;
+    renderImage(scene, width, height, image, resolved_obj);
+    return image;
+}
+
+void Renderer::renderImage(const Scene& scene, int width, int height, Image& into,
+                           const std::filesystem::path& resolved_obj) {
     requireSize(width, height);
     const SavedState saved;
     const SavedFramebuffer saved_framebuffer;
     impl_->renderInto(impl_->image_target, 1, scene, width, height, resolved_obj, false);
-    return readAttachment(0, width, height);
+    readAttachment(0, width, height, into);
 }
 
 void Renderer::renderOffscreen(const Scene& scene, int width, int height, const std::filesystem::path& resolved_obj) {
