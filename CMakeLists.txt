@@ -11,6 +11,10 @@ option(SHADELAB_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SHADELAB_BUILD_BENCH "Build shadelab-bench (Google Benchmark)" ON)
 option(SHADELAB_BUILD_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 option(SHADELAB_WERROR "Treat warnings as errors" OFF)
+# Headless GL backends (docs/architecture.md). Each is built where its library is found; OFF leaves it
+# out even then. At least one must be available.
+option(SHADELAB_WITH_EGL "Build the EGL headless backend (libegl-dev) where EGL is found" ON)
+option(SHADELAB_WITH_OSMESA "Build the OSMesa headless backend (libosmesa6-dev) where libOSMesa is found" ON)
 
 # Warnings for our own targets only (the Dear ImGui backends from the Debian package are built with
 # their own, quieter flags in app/).

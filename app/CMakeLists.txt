@@ -1,10 +1,11 @@
 # Executables.
-#   shadelab-render — headless renderer (OSMesa)
-#   shadelab        — the explorer (GLFW + Dear ImGui, glvnd libOpenGL)
-#   shadelab-bench  — run time against error (OSMesa, Google Benchmark)
+#   shadelab-render — headless renderer (EGL or OSMesa, shadelab_headless)
+#   shadelab        — the explorer (GLFW + Dear ImGui; ImGui's backend calls glvnd's libOpenGL, the core
+#                     its loaded table)
+#   shadelab-bench  — run time against error (EGL or OSMesa, Google Benchmark)
 
 add_executable(shadelab-render render_main.cpp)
-target_link_libraries(shadelab-render PRIVATE shadelab_gl shadelab_osmesa CLI11::CLI11 shadelab_warnings)
+target_link_libraries(shadelab-render PRIVATE shadelab_gl shadelab_headless CLI11::CLI11 shadelab_warnings)
 
 if(SHADELAB_BUILD_APP)
     # Dear ImGui's GLFW and OpenGL3 backends are compiled from the sources that libimgui-dev ships.
@@ -15,7 +16,8 @@ if(SHADELAB_BUILD_APP)
     target_include_directories(shadelab_imgui_backends PUBLIC /usr/include/imgui/backends)
     target_link_libraries(shadelab_imgui_backends PUBLIC shadelab::imgui glfw OpenGL::OpenGL)
     # GL through libOpenGL's exported prototypes, not the backend's embedded loader, which overflows
-    # its function table in 1.86 (imgui_backend_gl.h).
+    # its function table in 1.86 (imgui_backend_gl.h). The core's own calls go through its loaded
+    # table (glad's glad_gl* pointers), so the two never share a symbol.
     target_compile_definitions(shadelab_imgui_backends PRIVATE IMGUI_IMPL_OPENGL_LOADER_CUSTOM)
     target_compile_options(shadelab_imgui_backends PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/imgui_backend_gl.h)
 
@@ -76,7 +78,7 @@ if(SHADELAB_BUILD_BENCH)
         bench/targets.cpp
         bench/reference_bench.cpp)
     target_include_directories(shadelab-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-    target_link_libraries(shadelab-bench PRIVATE shadelab_gl shadelab_osmesa CLI11::CLI11 benchmark::benchmark
+    target_link_libraries(shadelab-bench PRIVATE shadelab_gl shadelab_headless CLI11::CLI11 benchmark::benchmark
                                                  shadelab_warnings)
     # --- end bench (perf) ---
 endif()

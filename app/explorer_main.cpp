@@ -12,6 +12,7 @@
 #include "headless_fallback.h"
 
 #include "shadelab/false_color.h"
+#include "shadelab/headless_context.h"
 #include "shadelab/preset.h"
 #include "shadelab/scene.h"
 
@@ -137,7 +138,13 @@ int main(int argc, char** argv) {
                    "Show a false-colour term view from the start: n-dot-l, attenuation, spot or normal (keys 8 9 0 -)");
     auto* view_light_option =
         cli.add_option("--view-light", view_light, "With --view: the light it shows, numbered from 1 as in the panel");
+    std::string backend;
+    cli.add_option("--backend", backend, "Without a display: the backend shadelab-render renders with (egl, osmesa or auto)");
     CLI11_PARSE(cli, argc, argv);
+    if (!backend.empty() && !parseGlBackend(backend)) {
+        std::cerr << "shadelab: " << badGlBackendMessage("--backend", backend) << "\n";
+        return 2;
+    }
 
     WindowSize size;
     if (!size_text.empty()) {
@@ -191,6 +198,7 @@ int main(int argc, char** argv) {
         request.preset = preset;
         request.output = screenshot.empty() ? fs::path("shadelab.png") : fs::path(screenshot);
         if (!size_text.empty()) request.size = size_text;
+        if (!backend.empty()) request.backend = backend;
         return app::renderHeadless(request);
     };
 

@@ -1,5 +1,7 @@
 #include "glfw_window.h"
 
+#include "shadelab/gl_loader.h"
+
 // GLFW brings in <GL/gl.h> (GL 1.x declarations): enough for the few calls the platform layer makes.
 #include <GLFW/glfw3.h>
 
@@ -41,7 +43,7 @@ GlfwWindow::GlfwWindow(int width, int height, const std::string& title) {
     if (window_ == nullptr) {
         throw std::runtime_error("cannot open a window with an OpenGL 4.1 core context: " + lastGlfwError());
     }
-    glfwMakeContextCurrent(window_);
+    makeCurrent();
 }
 
 GlfwWindow::~GlfwWindow() {
@@ -51,6 +53,8 @@ GlfwWindow::~GlfwWindow() {
 void GlfwWindow::makeCurrent() {
     glfwMakeContextCurrent(window_);
     if (glfwGetCurrentContext() != window_) throw std::runtime_error("cannot make the window's GL context current: " + lastGlfwError());
+    // The core's GL calls go through its table, filled from this context's provider (GLX via glvnd).
+    loadGlFunctions(glfwGetProcAddress);
 }
 
 std::string GlfwWindow::description() const {

@@ -80,6 +80,10 @@ int renderHeadless(const HeadlessRequest& request) {
         args.push_back("--size");
         args.push_back(*request.size);
     }
+    if (request.backend) {
+        args.push_back("--backend");
+        args.push_back(*request.backend);
+    }
     // shadelab-render itself prints where the PNG went (or why it could not write it).
     return runAndWait(args);
 }

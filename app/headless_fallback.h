@@ -1,5 +1,5 @@
 // headless_fallback.h — what `shadelab` does where no window can be opened: it says so in one line and
-// renders the preset with the sibling `shadelab-render` executable (OSMesa) instead.
+// renders the preset with the sibling `shadelab-render` executable (EGL or OSMesa) instead.
 #pragma once
 
 #include <filesystem>
@@ -12,6 +12,7 @@ struct HeadlessRequest {
     std::filesystem::path preset;      // empty: render the built-in default scene
     std::filesystem::path output;      // the PNG to write
     std::optional<std::string> size;   // "WxH", passed on to shadelab-render
+    std::optional<std::string> backend;  // egl|osmesa|auto, passed on as --backend
 };
 
 // `shadelab-render` in the folder of the running executable (/proc/self/exe).

@@ -1,4 +1,4 @@
-// shadelab-render — renders one preset headlessly through OSMesa and writes a PNG (and optionally the
+// shadelab-render — renders one preset headlessly (EGL or OSMesa, --backend) and writes a PNG (and optionally the
 // linear float image as PFM). With --sweep it renders every combination of the swept preset fields into
 // one labelled contact sheet instead; with --view it writes a false-colour term view (n·l, 1/A(d), the
 // spot factor or the normals) with its labelled scale. See `shadelab-render --help` and docs/headless.md.
@@ -6,7 +6,8 @@
 #include "shadelab/false_color.h"
 #include "shadelab/image.h"
 #include "shadelab/mesh.h"
-#include "shadelab/osmesa_context.h"
+#include "shadelab/gl_loader.h"
+#include "shadelab/headless_context.h"
 #include "shadelab/preset.h"
 #include "shadelab/renderer.h"
 #include "shadelab/scene.h"
@@ -118,8 +119,8 @@ void writeOutputs(const shadelab::Image& image, const std::string& output_path, 
 }
 
 int renderSingle(const BaseScene& base, const Size& size, bool timing, const std::string& output_path,
-                 const std::string& raw_path) {
-    auto context = shadelab::OsMesaContext::create();
+                 const std::string& raw_path, shadelab::GlBackend backend) {
+    const auto context = shadelab::createHeadlessContext(backend);
     shadelab::Renderer renderer;
     shadelab::Image image = renderer.renderImage(base.scene, size.width, size.height, base.resolved_obj);
 
@@ -153,9 +154,9 @@ double medianOf(std::vector<double> ms) {
 
 // The GPU renders the surface (renderDebug); the view's values come from the reference in double.
 int renderView(const BaseScene& base, const Size& size, const ViewRequest& request, bool timing,
-               const std::string& output_path) {
+               const std::string& output_path, shadelab::GlBackend backend) {
     const shadelab::Font font = shadelab::Font::loadDefault();
-    auto context = shadelab::OsMesaContext::create();
+    const auto context = shadelab::createHeadlessContext(backend);
     shadelab::Renderer renderer;
     shadelab::DebugImages images = renderer.renderDebug(base.scene, size.width, size.height, base.resolved_obj);
     const auto compute = [&] {
@@ -192,7 +193,7 @@ int renderView(const BaseScene& base, const Size& size, const ViewRequest& reque
 
 int renderSheet(const BaseScene& base, const std::vector<std::string>& sweep_args, const Size& cell_size,
                 const std::string& font_path, bool timing, const std::string& output_path, const std::string& raw_path,
-                const Overrides& overrides) {
+                const Overrides& overrides, shadelab::GlBackend backend) {
     std::vector<shadelab::Sweep> sweeps;
     for (const std::string& argument : sweep_args) sweeps.push_back(shadelab::parseSweep(argument));
     if (const auto conflict = overrideConflict(overrides, sweeps)) {
@@ -210,7 +211,7 @@ int renderSheet(const BaseScene& base, const std::vector<std::string>& sweep_arg
         shadelab::layoutContactSheet(plan, cell_size.width, cell_size.height, font, style);
 
     // One context and one renderer for every cell: programs and meshes are cached across cells.
-    auto context = shadelab::OsMesaContext::create();
+    const auto context = shadelab::createHeadlessContext(backend);
     shadelab::Renderer renderer;
     const auto t0 = std::chrono::steady_clock::now();
     const shadelab::Image sheet = shadelab::renderContactSheet(
@@ -231,10 +232,20 @@ int renderSheet(const BaseScene& base, const std::vector<std::string>& sweep_arg
     return 0;
 }
 
+// --info: which backend started and what GL it gives, without rendering.
+int printInfo(shadelab::GlBackend requested) {
+    const auto context = shadelab::createHeadlessContext(requested);
+    const auto backend = shadelab::backendOf(*context);
+    std::cout << "backend:     " << (backend ? shadelab::toString(*backend) : "?") << " (" << context->description()
+              << ")\nGL_RENDERER: " << shadelab::currentGlRenderer() << "\nGL_VERSION:  " << shadelab::currentGlVersion()
+              << "\n";
+    return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-    CLI::App cli{"shadelab-render: render a shadelab preset headlessly (OSMesa) to a PNG.\n"
+    CLI::App cli{"shadelab-render: render a shadelab preset headlessly (EGL or OSMesa) to a PNG.\n"
                  "PNG rows are written top row first (as PNG requires). The --raw PFM holds the linear,\n"
                  "unclamped RGB float image BOTTOM row first, as the PFM format specifies (scale -1:\n"
                  "little-endian).\n"
@@ -254,7 +265,15 @@ int main(int argc, char** argv) {
     Overrides overrides;
     bool timing = false;
     cli.add_option("preset", preset_path, "Preset JSON file (omit to render the built-in default scene)");
-    cli.add_option("-o,--output", output_path, "Output PNG path")->required();
+    // Required unless --info (checked after parsing, with CLI11's own message and exit code).
+    cli.add_option("-o,--output", output_path, "Output PNG path (required unless --info)");
+    std::string backend_name = "auto";
+    cli.add_option("--backend", backend_name,
+                   "Headless GL backend: egl (surfaceless, or a GPU through the device platform), osmesa, or auto "
+                   "(EGL, then OSMesa)")
+        ->capture_default_str();
+    bool info = false;
+    cli.add_flag("--info", info, "Print the backend, GL_RENDERER and GL_VERSION and exit without rendering");
     auto* size_option = cli.add_option("--size", size_text,
                                        "Image size WxH in pixels (with --sweep: the size of each cell, default 320x240)")
                             ->capture_default_str();
@@ -284,6 +303,21 @@ int main(int argc, char** argv) {
                    std::string("TrueType font for contact-sheet labels (default ") + shadelab::kDefaultFontPath +
                        ", from the Debian package " + shadelab::kDefaultFontPackage + ")");
     CLI11_PARSE(cli, argc, argv);
+
+    const auto backend = shadelab::parseGlBackend(backend_name);
+    if (!backend) {
+        std::cerr << "shadelab-render: " << shadelab::badGlBackendMessage("--backend", backend_name) << "\n";
+        return 2;
+    }
+    if (info) {
+        try {
+            return printInfo(*backend);
+        } catch (const std::exception& e) {
+            std::cerr << "shadelab-render: " << e.what() << "\n";
+            return 1;
+        }
+    }
+    if (output_path.empty()) return cli.exit(CLI::RequiredError("--output"));
 
     const bool sheet = !sweep_args.empty();
     std::optional<ViewRequest> view_request;
@@ -344,10 +378,11 @@ int main(int argc, char** argv) {
                           << " light(s), numbered from 1\n";
                 return 2;
             }
-            return renderView(base, *size, *view_request, timing, output_path);
+            return renderView(base, *size, *view_request, timing, output_path, *backend);
         }
-        if (sheet) return renderSheet(base, sweep_args, *size, font_path, timing, output_path, raw_path, overrides);
-        return renderSingle(base, *size, timing, output_path, raw_path);
+        if (sheet)
+            return renderSheet(base, sweep_args, *size, font_path, timing, output_path, raw_path, overrides, *backend);
+        return renderSingle(base, *size, timing, output_path, raw_path, *backend);
     } catch (const shadelab::ContactSheetError& e) {
         // A --sweep that cannot be applied is a usage error, like a bad --size.
         std::cerr << "shadelab-render: " << e.what() << "\n";

@@ -5,6 +5,7 @@
 //   shadelab-bench targets [--size WxH] [--repeat N]                  issue 4's ratio targets
 //   shadelab-bench images -o FILE.png [configuration flags]           GL | truth | error, to check by eye
 //   shadelab-bench reference [Google Benchmark flags]                 CPU reference evaluations per second
+// grid, targets and images take --backend egl|osmesa|auto (headless_context.h; default auto).
 //
 // Timing (frame_timing.h): every frame is timed on its own to glFinish, without read-back; warm-up
 // frames (the first pays the compile and llvmpipe's JIT) are excluded; medians are reported.
@@ -12,6 +13,7 @@
 #include "bench/grid_run.h"
 #include "bench/reference_bench.h"
 #include "bench/targets.h"
+#include "shadelab/headless_context.h"
 
 #include <CLI/CLI.hpp>
 
@@ -45,7 +47,7 @@ int main(int argc, char** argv) {
     // Google Benchmark parses its own flags; CLI11 would refuse them.
     if (argc >= 2 && std::string(argv[1]) == "reference") return runReferenceBenchmarks(argc - 1, argv + 1);
 
-    CLI::App cli{"shadelab-bench: run time against error, headless (OSMesa/llvmpipe). See docs/performance.md."};
+    CLI::App cli{"shadelab-bench: run time against error, headless (EGL or OSMesa). See docs/performance.md."};
     cli.require_subcommand(1);
 
     auto* grid = cli.add_subcommand("grid", "Time and error against the analytic truth for a grid of configurations");
@@ -98,6 +100,11 @@ int main(int argc, char** argv) {
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
 
+    std::string backend_name = "auto";
+    for (CLI::App* rendering : {grid, targets, images})
+        rendering->add_option("--backend", backend_name, "Headless GL backend: egl, osmesa or auto (EGL, then OSMesa)")
+            ->capture_default_str();
+
     cli.add_subcommand("reference", "Google Benchmark microbenchmarks of the CPU reference (takes its flags)");
     CLI11_PARSE(cli, argc, argv);
 
@@ -106,8 +113,14 @@ int main(int argc, char** argv) {
         std::cerr << "shadelab-bench: --size: expected WxH with sides in 1..8192, got \"" << text << "\"\n";
         return false;
     };
+    const auto backend = parseGlBackend(backend_name);
+    if (!backend) {
+        std::cerr << "shadelab-bench: " << badGlBackendMessage("--backend", backend_name) << "\n";
+        return 2;
+    }
     int width = 0, height = 0;
     try {
+        const auto context = createHeadlessContext(*backend);
         if (grid->parsed()) {
             if (!size(grid_size, width, height)) return 2;
             const char* name = quick ? "quick" : full ? "full" : "sampled";

@@ -2,7 +2,6 @@
 #include "bench/grid_run.h"
 
 #include "shadelab/image.h"
-#include "shadelab/osmesa_context.h"
 #include "shadelab/renderer.h"
 #include "shadelab/truth_image.h"
 
@@ -183,7 +182,6 @@ void markParetoFront(std::vector<GridResult>& results) {
 int runGrid(const std::vector<GridConfig>& grid, const std::string& grid_name, int width, int height, int passes,
             const std::string& csv_path) {
     const auto start = Clock::now();
-    auto context = OsMesaContext::create();
     Renderer renderer;
     std::printf("shadelab-bench grid (%s, %zu configurations, %dx%d, best of %d pass%s) on %s, %s\n", grid_name.c_str(),
                 grid.size(), width, height, passes, passes == 1 ? "" : "es", Renderer::glRendererString().c_str(),
@@ -256,7 +254,6 @@ int runGrid(const std::vector<GridConfig>& grid, const std::string& grid_name, i
 
 int writeComparisonImage(const GridConfig& config, int width, int height, double error_gain,
                          const std::string& png_path) {
-    auto context = OsMesaContext::create();
     Renderer renderer;
     renderer.options() = optionsFor(config);
     const Scene scene = gridScene(config);

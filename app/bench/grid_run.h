@@ -27,7 +27,8 @@ void markParetoFront(std::vector<GridResult>& results);
 // Renders every configuration of `grid` at width x height, `passes` times over (the lowest median time
 // of each configuration is kept: load from other processes only adds time), prints one table row per
 // configuration during the last pass, then the Pareto fronts and the summary tables, and writes
-// `csv_path` when given (columns in docs/performance.md). Returns the process exit code.
+// `csv_path` when given (columns in docs/performance.md). Returns the process exit code. Like
+// writeComparisonImage and runTargets, it renders with the GL context current on the calling thread.
 int runGrid(const std::vector<GridConfig>& grid, const std::string& grid_name, int width, int height, int passes,
             const std::string& csv_path);
 

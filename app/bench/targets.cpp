@@ -3,7 +3,7 @@
 
 #include "bench/bench_grid.h"
 #include "bench/frame_timing.h"
-#include "shadelab/osmesa_context.h"
+#include "shadelab/gl_context.h"
 #include "shadelab/renderer.h"
 
 #include <algorithm>
@@ -158,10 +158,10 @@ Measured measureOnce(int width, int height, int run) {
         m.steady_ms = hits.median_ms;
 
         // Compile ahead as the explorer does when idle, then switch to neighbours: the other lighting
-        // model in renderOffscreen, flat shading in draw() into the bound framebuffer (here OSMesa's
-        // default one, in the explorer its window). Before that, a key nobody compiled ahead (Gouraud
+        // model in renderOffscreen, flat shading in draw() into the bound framebuffer (here the headless
+        // context's default one, in the explorer its window). Before that, a key nobody compiled ahead (Gouraud
         // shading) drawn with draw() for comparison.
-        const Viewport window{0, 0, OsMesaContext::kDefaultBufferSize, OsMesaContext::kDefaultBufferSize};
+        const Viewport window{0, 0, GlContext::kDefaultBufferSize, GlContext::kDefaultBufferSize};
         Scene cold = s;
         cold.shading = ShadingModel::Gouraud;
         const auto t1 = Clock::now();
@@ -231,7 +231,6 @@ Range rangeOf(std::vector<double> v) {
 }  // namespace
 
 int runTargets(int width, int height, int repeats) {
-    auto context = OsMesaContext::create();
     const char* cache = std::getenv("MESA_SHADER_CACHE_DISABLE");
     std::printf("shadelab-bench targets (%dx%d; target 3 at 800x600) on %s\n%s; Mesa shader disk cache %s\n"
                 "Each ratio: the two contenders are timed frame by frame in turn (>= 40 frames and 1 s each); the\n"

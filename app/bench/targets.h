@@ -11,7 +11,8 @@
 
 namespace shadelab::bench {
 
-// Returns 0 when every target is met by the median over the repeats, 3 otherwise.
+// Renders with the GL context current on the calling thread. Returns 0 when every target is met by
+// the median over the repeats, 3 otherwise.
 int runTargets(int width, int height, int repeats);
 
 }  // namespace shadelab::bench

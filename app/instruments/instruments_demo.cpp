@@ -18,6 +18,7 @@
 #include "instruments/plots_window.h"
 #include "instruments/probe_window.h"
 
+#include "shadelab/gl_loader.h"
 #include "shadelab/image.h"
 #include "shadelab/preset.h"
 #include "shadelab/renderer.h"
@@ -197,6 +198,7 @@ int main(int argc, char** argv) {
         return 1;
     }
     glfwMakeContextCurrent(window);
+    shadelab::loadGlFunctions(glfwGetProcAddress);  // the core's renderer calls GL through its table
     glfwSwapInterval(1);
 
     int status = 0;

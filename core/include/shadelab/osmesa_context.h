@@ -1,10 +1,12 @@
 // osmesa_context.h — a headless GL context from OSMesa (Mesa's llvmpipe), for tests and shadelab-render.
 //
 // Contract: create() makes an OpenGL 4.5 core-profile context (falling back to 4.1; anything older is
-// refused, the shaders need GLSL 4.10) and makes it current on the calling thread. It owns a small RGBA8
-// default buffer (kDefaultBufferSize square) only because OSMesa needs one to make a context current;
-// the renderer draws into its own framebuffer objects. The context is destroyed with the object.
-// Only the executables that link shadelab_osmesa (libOSMesa provides every GL symbol) may use it.
+// refused, the shaders need GLSL 4.10), makes it current on the calling thread and loads the core's GL
+// function table through OSMesaGetProcAddress (gl_loader.h). It owns a small RGBA8 default buffer
+// (kDefaultBufferSize square) because OSMesa needs one to make a context current; the renderer draws
+// into its own framebuffer objects. The context is destroyed with the object. Built only where
+// libOSMesa is (SHADELAB_HAVE_OSMESA); code that may run on either backend uses
+// createHeadlessContext() (headless_context.h) instead.
 #pragma once
 
 #include "shadelab/gl_context.h"
@@ -17,8 +19,6 @@ namespace shadelab {
 
 class OsMesaContext final : public GlContext {
 public:
-    static constexpr int kDefaultBufferSize = 16;
-
     // Throws std::runtime_error naming the versions tried when no usable context can be made.
     static std::unique_ptr<OsMesaContext> create();
     ~OsMesaContext() override;

@@ -1,11 +1,9 @@
-// gl_api.h — the one include for GL functions and enums inside core/src/gl.
+// gl_api.h — the one include for GL functions and enums inside core/src/gl (and the GL tests).
 //
-// The core calls GL 4.1 core entry points directly (prototypes from Mesa's headers) and links no GL
-// provider; each executable links libOSMesa or glvnd's libOpenGL (docs/architecture.md).
+// The declarations come from the GL 4.1 core loader that glad generates at build time: each gl* name
+// is a macro for a function pointer in one table that loadGlFunctions() (shadelab/gl_loader.h) fills
+// through the current context's getProcAddress. The core links no GL provider (docs/architecture.md).
+// Do not include <GL/gl.h> beside it: glad's header refuses to follow it.
 #pragma once
 
-#ifndef GL_GLEXT_PROTOTYPES
-#define GL_GLEXT_PROTOTYPES 1
-#endif
-#include <GL/gl.h>
-#include <GL/glext.h>
+#include <glad/gl.h>

@@ -1,21 +1,16 @@
 // osmesa_context.cpp — OSMesaCreateContextAttribs with a core profile, newest version first.
 #include "shadelab/osmesa_context.h"
 
-#include <GL/gl.h>
+#include "shadelab/gl_loader.h"
+
+// OSMesa's own header only: the GL calls below go through the core's table (gl_loader.h), so that
+// they reach OSMesa even in a process where another GL library is loaded too.
 #include <GL/osmesa.h>
 
 #include <stdexcept>
 #include <utility>
 
 namespace shadelab {
-namespace {
-
-std::string glString(GLenum name) {
-    const auto* text = reinterpret_cast<const char*>(glGetString(name));
-    return text ? text : "?";
-}
-
-}  // namespace
 
 std::unique_ptr<OsMesaContext> OsMesaContext::create() {
     // 4.5 is what Mesa's llvmpipe offers; 4.1 is all the shaders need. 3.3 is tried only to tell a
@@ -47,7 +42,7 @@ std::unique_ptr<OsMesaContext> OsMesaContext::create() {
     result->buffer_.assign(static_cast<std::size_t>(kDefaultBufferSize) * kDefaultBufferSize * 4, 0);
     result->makeCurrent();
     result->description_ = "OSMesa " + std::to_string(result->major_) + "." + std::to_string(result->minor_) +
-                           " core, " + glString(GL_RENDERER) + " (" + glString(GL_VERSION) + ")";
+                           " core, " + currentGlRenderer() + " (" + currentGlVersion() + ")";
     return result;
 }
 
@@ -59,6 +54,7 @@ void OsMesaContext::makeCurrent() {
     if (!OSMesaMakeCurrent(static_cast<OSMesaContext>(context_), buffer_.data(), GL_UNSIGNED_BYTE,
                            kDefaultBufferSize, kDefaultBufferSize))
         throw std::runtime_error("OSMesa: OSMesaMakeCurrent failed");
+    loadGlFunctions(OSMesaGetProcAddress);
 }
 
 std::string OsMesaContext::description() const { return description_; }
