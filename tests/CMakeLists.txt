@@ -1,6 +1,7 @@
 # Tests in tiers (docs/testing.md):
 #   cpu    — pure CPU: reference, materials, presets, meshes, camera maths, images
-#   gl     — OSMesa: every variant compiles, GPU against the reference, goldens
+#   gl     — headless GL (EGL or OSMesa, SHADELAB_GL_BACKEND): every variant compiles, GPU against the
+#            reference, goldens, the backends against each other
 #   window — the explorer under Xvfb (tests/window/*.sh)
 #   stress — numerical stability (issue 5)
 
@@ -34,13 +35,22 @@ add_executable(shadelab_gl_tests
     # --- false-colour term views (falsecolor) ---
     test_gl_false_color.cpp
 )
-target_link_libraries(shadelab_gl_tests PRIVATE shadelab_gl shadelab_osmesa shadelab_shaders
+target_link_libraries(shadelab_gl_tests PRIVATE shadelab_gl shadelab_headless shadelab_shaders
                                                 GTest::gtest_main shadelab_warnings)
 target_include_directories(shadelab_gl_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 target_compile_definitions(shadelab_gl_tests PRIVATE
     SHADELAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     SHADELAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 gtest_discover_tests(shadelab_gl_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
+
+# The headless backends: names, SHADELAB_GL_BACKEND, each backend's context, EGL's device platform,
+# and every example rendered on EGL and on OSMesa in one process (skipped where a backend is missing).
+add_executable(shadelab_backend_tests test_gl_backends.cpp)
+target_link_libraries(shadelab_backend_tests PRIVATE shadelab_gl shadelab_headless GTest::gtest_main shadelab_warnings)
+target_include_directories(shadelab_backend_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
+target_compile_definitions(shadelab_backend_tests PRIVATE SHADELAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
+                                                          $<$<BOOL:${SHADELAB_HAVE_EGL}>:SHADELAB_TEST_HAVE_EGL=1>)
+gtest_discover_tests(shadelab_backend_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
 
 # --- stress tier (stress) ---
 # CPU: 10^6 reference evaluations, and a child process SIGKILLed while it saves presets.
@@ -57,7 +67,7 @@ add_executable(shadelab_stress_gpu_tests
     test_float_vs_double.cpp
     test_bad_obj_render.cpp
 )
-target_link_libraries(shadelab_stress_gpu_tests PRIVATE shadelab_gl shadelab_osmesa shadelab_shaders
+target_link_libraries(shadelab_stress_gpu_tests PRIVATE shadelab_gl shadelab_headless shadelab_shaders
                                                         GTest::gtest_main shadelab_warnings)
 target_include_directories(shadelab_stress_gpu_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 target_compile_definitions(shadelab_stress_gpu_tests PRIVATE SHADELAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -123,7 +133,7 @@ endif()
 target_sources(shadelab_cpu_tests PRIVATE test_contact_sheet.cpp)
 
 add_executable(shadelab_contact_sheet_gl_tests test_gl_contact_sheet.cpp)
-target_link_libraries(shadelab_contact_sheet_gl_tests PRIVATE shadelab_gl shadelab_osmesa GTest::gtest_main
+target_link_libraries(shadelab_contact_sheet_gl_tests PRIVATE shadelab_gl shadelab_headless GTest::gtest_main
                                                               shadelab_warnings)
 target_compile_definitions(shadelab_contact_sheet_gl_tests PRIVATE
     SHADELAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
@@ -165,10 +175,10 @@ target_include_directories(shadelab_instrument_tests PRIVATE ${CMAKE_CURRENT_SOU
 target_link_libraries(shadelab_instrument_tests PRIVATE shadelab_cpu GTest::gtest_main shadelab_warnings)
 target_compile_definitions(shadelab_instrument_tests PRIVATE SHADELAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 gtest_discover_tests(shadelab_instrument_tests PROPERTIES LABELS cpu DISCOVERY_TIMEOUT 60)
-# gl tier: "copy as GLSL" compiles on OSMesa and its uniform initialisers hold the scene's values; the
+# gl tier: "copy as GLSL" compiles on the headless backend and its uniform initialisers hold the scene's values; the
 # built-in challenges score 100 against their own render and less from the starting scene.
 add_executable(shadelab_instrument_gl_tests test_code_export_gl.cpp test_challenge_gl.cpp)
-target_link_libraries(shadelab_instrument_gl_tests PRIVATE shadelab_gl shadelab_osmesa GTest::gtest_main shadelab_warnings)
+target_link_libraries(shadelab_instrument_gl_tests PRIVATE shadelab_gl shadelab_headless GTest::gtest_main shadelab_warnings)
 target_include_directories(shadelab_instrument_gl_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 target_compile_definitions(shadelab_instrument_gl_tests PRIVATE SHADELAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 gtest_discover_tests(shadelab_instrument_gl_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
@@ -190,7 +200,7 @@ endif()
 add_executable(shadelab_gl_perf_tests
     test_gl_perf_behaviour.cpp
 )
-target_link_libraries(shadelab_gl_perf_tests PRIVATE shadelab_gl shadelab_osmesa shadelab_shaders
+target_link_libraries(shadelab_gl_perf_tests PRIVATE shadelab_gl shadelab_headless shadelab_shaders
                                                      GTest::gtest_main shadelab_warnings)
 target_include_directories(shadelab_gl_perf_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 gtest_discover_tests(shadelab_gl_perf_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)

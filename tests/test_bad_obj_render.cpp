@@ -4,7 +4,7 @@
 // million-triangle OBJ rendered through every pipeline: finite everywhere, and it covers the image.
 // (The loader's own messages are tested in test_mesh.cpp; this is the path a user takes.)
 #include "shadelab/mesh.h"
-#include "shadelab/osmesa_context.h"
+#include "gl_test_context.h"
 #include "shadelab/renderer.h"
 
 #include <gtest/gtest.h>
@@ -29,7 +29,7 @@ const fs::path kObjDir = fs::path(SHADELAB_TEST_DATA_DIR) / "obj";
 
 class BadObjRender : public ::testing::Test {
 protected:
-    static void SetUpTestSuite() { context_ = OsMesaContext::create(); }
+    static void SetUpTestSuite() { context_ = createTestContext(); }
     static void TearDownTestSuite() { context_.reset(); }
     void SetUp() override {
         context_->makeCurrent();
@@ -55,10 +55,10 @@ protected:
         return scene;
     }
 
-    static std::unique_ptr<OsMesaContext> context_;
+    static std::unique_ptr<GlContext> context_;
     fs::path dir_;
 };
-std::unique_ptr<OsMesaContext> BadObjRender::context_;
+std::unique_ptr<GlContext> BadObjRender::context_;
 
 // The message of the MeshError that `f` throws, or a failure if it throws anything else or nothing.
 template <typename F>

@@ -2,7 +2,7 @@
 // itself, the student's starting scene scores lower, and the score rises as the attempt approaches
 // the target (half way there scores between the two).
 #include "shadelab/challenge.h"
-#include "shadelab/osmesa_context.h"
+#include "gl_test_context.h"
 #include "shadelab/renderer.h"
 
 #include <glm/common.hpp>
@@ -19,7 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(ChallengeGl, RenderedTargetsScoreAsDefined) {
-    const auto context = OsMesaContext::create();
+    const auto context = createTestContext();
     Renderer renderer;
     const auto challenges = loadChallenges(fs::path(SHADELAB_EXAMPLES_DIR) / "challenges" / "challenges.json");
     for (const Challenge& c : challenges) {

@@ -1,10 +1,10 @@
-// gl tier: "copy as GLSL" compiles as GLSL 4.10 on OSMesa, and every uniform's initialiser holds the
+// gl tier: "copy as GLSL" compiles as GLSL 4.10 on the headless backend, and every uniform's initialiser holds the
 // scene's value (read back with glGetUniform*, which returns the initial value until the program sets
 // one).
 #include "gl/gl_objects.h"
 
 #include "shadelab/code_export.h"
-#include "shadelab/osmesa_context.h"
+#include "gl_test_context.h"
 #include "shadelab/preset.h"
 
 #include <gtest/gtest.h>
@@ -20,11 +20,11 @@ namespace fs = std::filesystem;
 
 class CodeExportGl : public ::testing::Test {
 protected:
-    static void SetUpTestSuite() { context_ = OsMesaContext::create(); }
+    static void SetUpTestSuite() { context_ = createTestContext(); }
     static void TearDownTestSuite() { context_.reset(); }
-    static std::unique_ptr<OsMesaContext> context_;
+    static std::unique_ptr<GlContext> context_;
 };
-std::unique_ptr<OsMesaContext> CodeExportGl::context_;
+std::unique_ptr<GlContext> CodeExportGl::context_;
 
 // A fragment shader that uses every exported uniform, so none is optimised away.
 std::string fragmentShader(const Scene& scene) {

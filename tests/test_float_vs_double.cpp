@@ -5,7 +5,7 @@
 // float evaluation of the formula (dot products, normalisations, pow). The table is printed in
 // Markdown and copied into docs/accuracy.md ("Float against double"); reproduce it with
 //   ./build/default/tests/shadelab_stress_gpu_tests --gtest_filter='FloatVsDouble.*'
-#include "shadelab/osmesa_context.h"
+#include "gl_test_context.h"
 #include "shadelab/reference.h"
 #include "shadelab/renderer.h"
 
@@ -85,7 +85,7 @@ void accumulate(Renderer& renderer, const Scene& scene, Row& row) {
 }
 
 TEST(FloatVsDouble, WorstRelativeErrorPerShininessDecade) {
-    const auto context = OsMesaContext::create();
+    const auto context = createTestContext();
     context->makeCurrent();
     Renderer renderer;
     // Light directions that put the highlight at several places (and sub-pixel offsets) on the sphere.

@@ -1,9 +1,9 @@
-// Contact sheets on OSMesa (gl tier): every cell of a sheet is compared pixel for pixel with a single
-// render of the same combination, made from a scene the test builds itself (not through the sweep
-// code), both in-process and through the shadelab-render command line.
+// Contact sheets on the headless backend (gl tier): every cell of a sheet is compared pixel for pixel
+// with a single render of the same combination, made from a scene the test builds itself (not through
+// the sweep code), both in-process and through the shadelab-render command line.
 #include "shadelab/contact_sheet.h"
 #include "shadelab/image.h"
-#include "shadelab/osmesa_context.h"
+#include "gl_test_context.h"
 #include "shadelab/preset.h"
 #include "shadelab/renderer.h"
 #include "shadelab/text_raster.h"
@@ -73,7 +73,8 @@ std::string shellQuote(const std::string& text) {
 }
 
 CommandResult runRenderer(const std::vector<std::string>& arguments, const fs::path& work_dir) {
-    std::string command = shellQuote(SHADELAB_RENDER_EXE);
+    // The child renders on the backend this test process was given (SHADELAB_GL_BACKEND).
+    std::string command = shellQuote(SHADELAB_RENDER_EXE) + " --backend " + std::string(toString(testGlBackend()));
     for (const std::string& argument : arguments) command += " " + shellQuote(argument);
     const fs::path log = work_dir / "command-output.txt";
     command += " > " + shellQuote(log.string()) + " 2>&1";
@@ -89,7 +90,7 @@ CommandResult runRenderer(const std::vector<std::string>& arguments, const fs::p
 
 class GlContactSheet : public ::testing::Test {
 protected:
-    static void SetUpTestSuite() { context_ = OsMesaContext::create(); }
+    static void SetUpTestSuite() { context_ = createTestContext(); }
     static void TearDownTestSuite() { context_.reset(); }
 
     void SetUp() override {
@@ -123,10 +124,10 @@ protected:
         });
     }
 
-    static std::unique_ptr<OsMesaContext> context_;
+    static std::unique_ptr<GlContext> context_;
     fs::path work_dir_;
 };
-std::unique_ptr<OsMesaContext> GlContactSheet::context_;
+std::unique_ptr<GlContext> GlContactSheet::context_;
 
 TEST_F(GlContactSheet, EachCellEqualsASingleRenderOfItsCombination) {
     const LoadedPreset gold = loadPreset(examplesDir() / "gold-sphere.json");

@@ -5,7 +5,7 @@
 // reuse them); and shadelab-render --view writes the same picture.
 #include "shadelab/false_color.h"
 #include "shadelab/image.h"
-#include "shadelab/osmesa_context.h"
+#include "gl_test_context.h"
 #include "shadelab/preset.h"
 #include "shadelab/reference.h"
 #include "shadelab/renderer.h"
@@ -70,7 +70,7 @@ Pixel pixelOf(const DebugImages& images, const Vec3& eye, std::size_t i) {
 
 class GlFalseColor : public ::testing::Test {
 protected:
-    static void SetUpTestSuite() { context_ = OsMesaContext::create(); }
+    static void SetUpTestSuite() { context_ = createTestContext(); }
     static void TearDownTestSuite() { context_.reset(); }
     void SetUp() override { context_->makeCurrent(); }
 
@@ -78,9 +78,9 @@ protected:
         return computeFalseColor(scene, view, light, images.relative_position, images.normal, scene.camera.eye);
     }
 
-    static std::unique_ptr<OsMesaContext> context_;
+    static std::unique_ptr<GlContext> context_;
 };
-std::unique_ptr<OsMesaContext> GlFalseColor::context_;
+std::unique_ptr<GlContext> GlFalseColor::context_;
 
 // The pixels the tests look at: a spread over the whole picture, some on the sphere, some not.
 std::vector<std::size_t> samplePixels() {
@@ -300,7 +300,10 @@ struct CommandResult {
 };
 
 CommandResult runRender(const std::string& arguments, const fs::path& log) {
-    const std::string command = std::string("\"") + SHADELAB_RENDER_EXE + "\" " + arguments + " >\"" + log.string() + "\" 2>&1";
+    // The child renders on the backend this test process was given (SHADELAB_GL_BACKEND).
+    const std::string command = std::string("\"") + SHADELAB_RENDER_EXE + "\" --backend " +
+                                std::string(toString(testGlBackend())) + " " + arguments + " >\"" + log.string() +
+                                "\" 2>&1";
     const int status = std::system(command.c_str());
     CommandResult result;
     result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

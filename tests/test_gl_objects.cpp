@@ -1,7 +1,7 @@
 // GL objects: move-only RAII, empty states, compile/link errors that name the file and line.
 #include "gl/gl_objects.h"
 #include "gl/shader_variant.h"
-#include "shadelab/osmesa_context.h"
+#include "gl_test_context.h"
 
 #include <gtest/gtest.h>
 
@@ -54,21 +54,24 @@ TEST(GlObjectsWithoutContext, InfoLogPositionsAreTranslatedToFileNames) {
 
 class GlObjects : public ::testing::Test {
 protected:
-    static void SetUpTestSuite() { context_ = OsMesaContext::create(); }
+    static void SetUpTestSuite() { context_ = createTestContext(); }
     static void TearDownTestSuite() { context_.reset(); }
     void SetUp() override { context_->makeCurrent(); }
     void TearDown() override { EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR)) << glErrorName(glGetError()); }
 
-    static std::unique_ptr<OsMesaContext> context_;
+    static std::unique_ptr<GlContext> context_;
 };
-std::unique_ptr<OsMesaContext> GlObjects::context_;
+std::unique_ptr<GlContext> GlObjects::context_;
 
 TEST_F(GlObjects, ContextIsCoreProfile41OrNewer) {
-    EXPECT_GE(context_->majorVersion() * 10 + context_->minorVersion(), 41);
+    GLint major = 0, minor = 0;
+    glGetIntegerv(GL_MAJOR_VERSION, &major);
+    glGetIntegerv(GL_MINOR_VERSION, &minor);
+    EXPECT_GE(major * 10 + minor, 41);
     GLint profile = 0;
     glGetIntegerv(GL_CONTEXT_PROFILE_MASK, &profile);
     EXPECT_TRUE(profile & GL_CONTEXT_CORE_PROFILE_BIT);
-    EXPECT_NE(context_->description().find("OSMesa"), std::string::npos) << context_->description();
+    EXPECT_TRUE(backendOf(*context_).has_value()) << context_->description();
     std::cout << "[ context  ] " << context_->description() << "\n";
 }
 

@@ -10,7 +10,7 @@
 #include "gl/program_cache.h"
 #include "gl/shader_variant.h"
 #include "shadelab/mesh.h"
-#include "shadelab/osmesa_context.h"
+#include "gl_test_context.h"
 #include "shadelab/reference.h"
 #include "shadelab/renderer.h"
 
@@ -30,16 +30,16 @@ namespace {
 
 class GlPerfBehaviour : public ::testing::Test {
 protected:
-    static void SetUpTestSuite() { context_ = OsMesaContext::create(); }
+    static void SetUpTestSuite() { context_ = createTestContext(); }
     static void TearDownTestSuite() { context_.reset(); }
     void SetUp() override { context_->makeCurrent(); }
     void TearDown() override {
         const GLenum error = glGetError();
         EXPECT_EQ(error, static_cast<GLenum>(GL_NO_ERROR)) << gl::glErrorName(error);
     }
-    static std::unique_ptr<OsMesaContext> context_;
+    static std::unique_ptr<GlContext> context_;
 };
-std::unique_ptr<OsMesaContext> GlPerfBehaviour::context_;
+std::unique_ptr<GlContext> GlPerfBehaviour::context_;
 
 constexpr int kSize = 48;
 
@@ -106,7 +106,7 @@ TEST_F(GlPerfBehaviour, ACacheHitCompilesNothing) {
     const DrawStats first = renderer.stats();
     EXPECT_EQ(first.programs_compiled, 1u);
     for (int i = 0; i < 3; ++i) renderer.renderOffscreen(scene, kSize, kSize);
-    renderer.draw(scene, Viewport{0, 0, OsMesaContext::kDefaultBufferSize, OsMesaContext::kDefaultBufferSize});
+    renderer.draw(scene, Viewport{0, 0, GlContext::kDefaultBufferSize, GlContext::kDefaultBufferSize});
     EXPECT_EQ(renderer.stats().programs_compiled, first.programs_compiled);
     EXPECT_EQ(renderer.stats().cache_hits, first.cache_hits + 4);
     // A value that is a uniform (not in the key) must not compile either.
@@ -634,7 +634,7 @@ TEST_F(GlPerfBehaviour, NeighbourKeysAreOneEditAwayAndDistinct) {
 TEST_F(GlPerfBehaviour, PrecompileBuildsTheNeighboursSoAnEditCompilesNothing) {
     Renderer renderer;
     const Scene scene = litSphere();
-    const Viewport window{0, 0, OsMesaContext::kDefaultBufferSize, OsMesaContext::kDefaultBufferSize};
+    const Viewport window{0, 0, GlContext::kDefaultBufferSize, GlContext::kDefaultBufferSize};
     renderer.draw(scene, window);
     const std::uint64_t after_first_draw = renderer.stats().programs_compiled;
 
@@ -644,7 +644,7 @@ TEST_F(GlPerfBehaviour, PrecompileBuildsTheNeighboursSoAnEditCompilesNothing) {
     EXPECT_EQ(renderer.stats().programs_compiled, after_first_draw + 1);
 
     // The warm-up draws are scissored to nothing: the framebuffer keeps every pixel.
-    std::vector<float> before(4 * OsMesaContext::kDefaultBufferSize * OsMesaContext::kDefaultBufferSize);
+    std::vector<float> before(4 * GlContext::kDefaultBufferSize * GlContext::kDefaultBufferSize);
     std::vector<float> after(before.size());
     glReadPixels(0, 0, window.width, window.height, GL_RGBA, GL_FLOAT, before.data());
     const PrecompileStats rest = renderer.precompile(scene, 1000);

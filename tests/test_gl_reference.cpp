@@ -10,7 +10,7 @@
 #include "gl/gl_objects.h"
 #include "shadelab/camera.h"
 #include "shadelab/mesh.h"
-#include "shadelab/osmesa_context.h"
+#include "gl_test_context.h"
 #include "shadelab/reference.h"
 #include "shadelab/renderer.h"
 
@@ -292,7 +292,7 @@ void reportConventions(const char* pipeline, const std::map<std::string, ErrorRe
 
 class GlReference : public ::testing::Test {
 protected:
-    static void SetUpTestSuite() { context_ = OsMesaContext::create(); }
+    static void SetUpTestSuite() { context_ = createTestContext(); }
     static void TearDownTestSuite() { context_.reset(); }
     void SetUp() override { context_->makeCurrent(); }
 
@@ -364,9 +364,9 @@ protected:
         return covered;
     }
 
-    static std::unique_ptr<OsMesaContext> context_;
+    static std::unique_ptr<GlContext> context_;
 };
-std::unique_ptr<OsMesaContext> GlReference::context_;
+std::unique_ptr<GlContext> GlReference::context_;
 
 TEST_F(GlReference, PhongPipelineMatchesTheReferencePerPixel) {
     Renderer renderer;

@@ -6,7 +6,7 @@
 #include "gl/gl_objects.h"
 #include "shadelab/camera.h"
 #include "shadelab/mesh.h"
-#include "shadelab/osmesa_context.h"
+#include "gl_test_context.h"
 #include "shadelab/renderer.h"
 
 #include <glm/geometric.hpp>
@@ -26,7 +26,7 @@ constexpr int kSize = 200;
 
 class GlWireframe : public ::testing::Test {
 protected:
-    static void SetUpTestSuite() { context_ = OsMesaContext::create(); }
+    static void SetUpTestSuite() { context_ = createTestContext(); }
     static void TearDownTestSuite() { context_.reset(); }
     void SetUp() override {
         context_->makeCurrent();
@@ -54,12 +54,12 @@ protected:
         return green;
     }
 
-    static std::unique_ptr<OsMesaContext> context_;
+    static std::unique_ptr<GlContext> context_;
     gl::Texture2D color_;
     gl::Renderbuffer depth_;
     gl::Framebuffer framebuffer_;
 };
-std::unique_ptr<OsMesaContext> GlWireframe::context_;
+std::unique_ptr<GlContext> GlWireframe::context_;
 
 // A coarse sphere seen from above and to the side (so the projected back edges do not coincide with
 // front ones), lit red with no green at all: a pixel with green 1 is a line pixel.

@@ -25,7 +25,7 @@
 #include "gl/light_culling.h"
 #include "shadelab/camera.h"
 #include "shadelab/mesh.h"
-#include "shadelab/osmesa_context.h"
+#include "gl_test_context.h"
 #include "shadelab/preset.h"
 #include "shadelab/reference.h"
 #include "shadelab/renderer.h"
@@ -534,7 +534,7 @@ private:
 class StressGpu : public ::testing::Test {
 protected:
     static void SetUpTestSuite() {
-        context_ = OsMesaContext::create();
+        context_ = createTestContext();
         objs_ = std::make_unique<AdversarialObjs>();
     }
     static void TearDownTestSuite() {
@@ -689,10 +689,10 @@ protected:
         EXPECT_EQ(result.total.renderer_threw, 0) << "renders that threw (or invalid generated scenes)";
     }
 
-    static std::unique_ptr<OsMesaContext> context_;
+    static std::unique_ptr<GlContext> context_;
     static std::unique_ptr<AdversarialObjs> objs_;
 };
-std::unique_ptr<OsMesaContext> StressGpu::context_;
+std::unique_ptr<GlContext> StressGpu::context_;
 std::unique_ptr<AdversarialObjs> StressGpu::objs_;
 
 // VmHWM from /proc/self/status ("123456 kB"), or "?" where there is none.
