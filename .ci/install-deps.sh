@@ -7,6 +7,7 @@ packages=(
     cmake ninja-build g++ clang pkg-config
     libglm-dev nlohmann-json3-dev libtinyobjloader-dev libstb-dev libcli11-dev
     libosmesa6-dev libgl-dev libopengl-dev libglfw3-dev libimgui-dev
+    libegl-dev libegl-mesa0 python3-glad   # EGL headless backend; glad generates the GL loader
     libgtest-dev libgmock-dev libbenchmark-dev
     libclang-rt-14-dev              # sanitizer and libFuzzer runtimes for clang
     xvfb xauth xdotool x11-utils    # window tests
