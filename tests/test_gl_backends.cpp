@@ -89,7 +89,7 @@ TEST(GlBackends, ABackendLeftOutOfTheBuildSaysSo) {
     if (isBuiltIn(GlBackend::Egl) && isBuiltIn(GlBackend::OsMesa)) GTEST_SKIP() << "both backends are built in";
 }
 
-// Each built-in backend: a current 4.1+ core context that says which backend it is, with a complete
+// Each built-in backend: a current context that says which backend it is, with a complete
 // kDefaultBufferSize-square default framebuffer bound.
 void checkBackend(GlBackend backend) {
     if (!isBuiltIn(backend)) GTEST_SKIP() << toString(backend) << " is not built in";
@@ -97,13 +97,8 @@ void checkBackend(GlBackend backend) {
     EXPECT_EQ(backendOf(*context), backend);
     EXPECT_FALSE(context->description().empty());
     std::cout << toString(backend) << ": " << context->description() << "\n";
-    GLint major = 0, minor = 0;
-    glGetIntegerv(GL_MAJOR_VERSION, &major);
-    glGetIntegerv(GL_MINOR_VERSION, &minor);
-    EXPECT_GE(major * 10 + minor, 41);
-    GLint profile = 0;
-    glGetIntegerv(GL_CONTEXT_PROFILE_MASK, &profile);
-    EXPECT_NE(profile & GL_CONTEXT_CORE_PROFILE_BIT, 0);
+    // The version and profile: loadGlFunctions() refuses anything below 4.1 core, and
+    // GlObjects.ContextIsCoreProfile41OrNewer checks them on the backend it is given.
     GLint viewport[4] = {};
     glGetIntegerv(GL_VIEWPORT, viewport);
     EXPECT_EQ(viewport[2], GlContext::kDefaultBufferSize);
