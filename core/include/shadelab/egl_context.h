@@ -15,7 +15,7 @@
 // framebuffer 0 is incomplete (the renderer draws into its own framebuffer objects either way).
 // Move-only; the context, surface and (with the last context on it) the display are released with the
 // object. Errors throw std::runtime_error naming the EGL call and its error code
-// ("eglInitialize: EGL_NOT_INITIALIZED (0x3001)").
+// ("EGL: eglInitialize (surfaceless platform) failed: EGL_NOT_INITIALIZED (0x3001)").
 #pragma once
 
 #include "shadelab/gl_context.h"
