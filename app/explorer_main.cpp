@@ -12,6 +12,7 @@
 #include "headless_fallback.h"
 
 #include "shadelab/false_color.h"
+#include "shadelab/headless_context.h"
 #include "shadelab/preset.h"
 #include "shadelab/scene.h"
 
@@ -143,7 +144,13 @@ int main(int argc, char** argv) {
                    "Show a false-colour term view from the start: n-dot-l, attenuation, spot or normal (keys 8 9 0 -)");
     auto* view_light_option =
         cli.add_option("--view-light", view_light, "With --view: the light it shows, numbered from 1 as in the panel");
+    std::string backend;
+    cli.add_option("--backend", backend, "Without a display: the backend shadelab-render renders with (egl, osmesa or auto)");
     if (const auto exit_code = shadelab::cli::parse(cli, argc, argv)) return *exit_code;
+    if (!backend.empty() && !parseGlBackend(backend)) {
+        std::cerr << "shadelab: " << badGlBackendMessage("--backend", backend) << "\n";
+        return 2;
+    }
 
     WindowSize size;
     if (!size_text.empty()) {
@@ -208,6 +215,7 @@ int main(int argc, char** argv) {
             }
         }
         if (!size_text.empty()) request.size = size_text;
+        if (!backend.empty()) request.backend = backend;
         const int status = app::renderHeadless(request);
         std::error_code ignored;
         // The claimed name stays empty when the render failed: give it back.

@@ -1,4 +1,4 @@
-// shadelab-render — renders one preset headlessly through OSMesa and writes a PNG (and optionally the
+// shadelab-render — renders one preset headlessly (EGL or OSMesa, --backend) and writes a PNG (and optionally the
 // linear float image as PFM). With --sweep it renders every combination of the swept preset fields into
 // one labelled contact sheet instead; with --view it writes a false-colour term view (n·l, 1/A(d), the
 // spot factor or the normals) with its labelled scale. See `shadelab-render --help` and docs/headless.md.
@@ -11,7 +11,8 @@
 #include "shadelab/false_color.h"
 #include "shadelab/image.h"
 #include "shadelab/mesh.h"
-#include "shadelab/osmesa_context.h"
+#include "shadelab/gl_loader.h"
+#include "shadelab/headless_context.h"
 #include "shadelab/preset.h"
 #include "shadelab/renderer.h"
 #include "shadelab/scene.h"
@@ -150,8 +151,9 @@ void writeOutputs(const shadelab::Image& image, const Outputs& outputs, bool srg
     }
 }
 
-int renderSingle(const BaseScene& base, const Size& size, bool timing, const Outputs& outputs) {
-    auto context = shadelab::OsMesaContext::create();
+int renderSingle(const BaseScene& base, const Size& size, bool timing, const Outputs& outputs,
+                 shadelab::GlBackend backend) {
+    const auto context = shadelab::createHeadlessContext(backend);
     shadelab::Renderer renderer;
     shadelab::Image image = renderer.renderImage(base.scene, size.width, size.height, base.resolved_obj);
 
@@ -185,9 +187,9 @@ double medianOf(std::vector<double> ms) {
 
 // The GPU renders the surface (renderDebug); the view's values come from the reference in double.
 int renderView(const BaseScene& base, const Size& size, const ViewRequest& request, bool timing,
-               const Outputs& outputs) {
+               const Outputs& outputs, shadelab::GlBackend backend) {
     const shadelab::Font font = shadelab::Font::loadDefault();
-    auto context = shadelab::OsMesaContext::create();
+    const auto context = shadelab::createHeadlessContext(backend);
     shadelab::Renderer renderer;
     shadelab::DebugImages images = renderer.renderDebug(base.scene, size.width, size.height, base.resolved_obj);
     const auto compute = [&] {
@@ -222,7 +224,8 @@ int renderView(const BaseScene& base, const Size& size, const ViewRequest& reque
 }
 
 int renderSheet(const BaseScene& base, const std::vector<std::string>& sweep_args, const Size& cell_size,
-                const std::string& font_path, bool timing, const Outputs& outputs, const Overrides& overrides) {
+                const std::string& font_path, bool timing, const Outputs& outputs, const Overrides& overrides,
+                shadelab::GlBackend backend) {
     std::vector<shadelab::Sweep> sweeps;
     for (const std::string& argument : sweep_args) sweeps.push_back(shadelab::parseSweep(argument));
     if (const auto conflict = overrideConflict(overrides, sweeps)) {
@@ -240,7 +243,7 @@ int renderSheet(const BaseScene& base, const std::vector<std::string>& sweep_arg
         shadelab::layoutContactSheet(plan, cell_size.width, cell_size.height, font, style);
 
     // One context and one renderer for every cell: programs and meshes are cached across cells.
-    auto context = shadelab::OsMesaContext::create();
+    const auto context = shadelab::createHeadlessContext(backend);
     shadelab::Renderer renderer;
     const auto t0 = std::chrono::steady_clock::now();
     shadelab::app::ProgressLine progress("cell", static_cast<int>(plan.cells.size()));
@@ -281,11 +284,11 @@ BaseScene loadBase(const std::string& preset_path) {
 }
 
 int renderAnimationMain(const std::string& preset_path, const Overrides& overrides,
-                        const shadelab::app::AnimationRequest& animation) {
+                        const shadelab::app::AnimationRequest& animation, shadelab::GlBackend backend) {
     try {
         BaseScene base = loadBase(preset_path);
         if (!applyOverrides(overrides, base.scene)) return 2;
-        auto context = shadelab::OsMesaContext::create();
+        const auto context = shadelab::createHeadlessContext(backend);
         shadelab::app::renderAnimation(base.scene, base.base_dir, base.source_name, animation, base.scene.srgb_output,
                                        std::cout);
         return 0;
@@ -349,10 +352,20 @@ std::optional<Outputs> settleOutputs(const std::string& image_path, const std::s
     return outputs;
 }
 
+// --info: which backend started and what GL it gives, without rendering.
+int printInfo(shadelab::GlBackend requested) {
+    const auto context = shadelab::createHeadlessContext(requested);
+    const auto backend = shadelab::backendOf(*context);
+    std::cout << "backend:     " << (backend ? shadelab::toString(*backend) : "?") << " (" << context->description()
+              << ")\nGL_RENDERER: " << shadelab::currentGlRenderer() << "\nGL_VERSION:  " << shadelab::currentGlVersion()
+              << "\n";
+    return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-    CLI::App cli{"shadelab-render: render a shadelab preset headlessly (OSMesa) to an image.\n"
+    CLI::App cli{"shadelab-render: render a shadelab preset headlessly (EGL or OSMesa) to an image.\n"
                  "The output's extension picks its format: .png, .jpg/.jpeg (--quality), .bmp, .tga, or the\n"
                  "float formats .pfm and .hdr (Radiance), which hold the linear values unclamped. `-o -`\n"
                  "writes to standard output, in the format --format names. A FIFO or device is written in\n"
@@ -378,12 +391,20 @@ int main(int argc, char** argv) {
     shadelab::cli::addConventions(cli, "shadelab-render");
     std::string format_name;
     int jpeg_quality = 90;
-    cli.add_option("-o,--output", output_path, "Output image; its extension picks the format, - is standard output")
-        ->required();
+    // Required unless --info (checked after parsing).
+    cli.add_option("-o,--output", output_path,
+                   "Output image (required unless --info); its extension picks the format, - is standard output");
     cli.add_option("--format", format_name,
                    "The output's format, whatever its name: " + std::string(shadelab::supportedImageExtensions()) +
                        " (required with -o -)");
     cli.add_option("--quality", jpeg_quality, "JPEG quality, 1..100")->capture_default_str();
+    std::string backend_name = "auto";
+    cli.add_option("--backend", backend_name,
+                   "Headless GL backend: egl (surfaceless, or a GPU through the device platform), osmesa, or auto "
+                   "(EGL, then OSMesa)")
+        ->capture_default_str();
+    bool info = false;
+    cli.add_flag("--info", info, "Print the backend, GL_RENDERER and GL_VERSION and exit without rendering");
     auto* size_option = cli.add_option("--size", size_text,
                                        "Image size WxH in pixels (with --sweep: the size of each cell, default 320x240)")
                             ->capture_default_str();
@@ -424,6 +445,24 @@ int main(int argc, char** argv) {
                    std::string("TrueType font for contact-sheet labels (default ") + shadelab::kDefaultFontPath +
                        ", from the Debian package " + shadelab::kDefaultFontPackage + ")");
     if (const auto exit_code = shadelab::cli::parse(cli, argc, argv)) return *exit_code;
+
+    const auto backend = shadelab::parseGlBackend(backend_name);
+    if (!backend) {
+        std::cerr << "shadelab-render: " << shadelab::badGlBackendMessage("--backend", backend_name) << "\n";
+        return 2;
+    }
+    if (info) {
+        try {
+            return printInfo(*backend);
+        } catch (const std::exception& e) {
+            std::cerr << "shadelab-render: " << e.what() << "\n";
+            return 1;
+        }
+    }
+    if (output_path.empty()) {
+        cli.exit(CLI::RequiredError("--output"));  // CLI11's message and hint; the exit code is ours
+        return shadelab::cli::kExitUsage;
+    }
 
     const bool sheet = !sweep_args.empty();
     if (animate_option->count() == 0 && (frames_option->count() > 0 || fps_option->count() > 0)) {
@@ -478,7 +517,7 @@ int main(int argc, char** argv) {
         }
         animation.width = size->width;
         animation.height = size->height;
-        return renderAnimationMain(preset_path, overrides, animation);
+        return renderAnimationMain(preset_path, overrides, animation, *backend);
     }
     const auto outputs = settleOutputs(output_path, raw_path, format_name, jpeg_quality);
     if (!outputs) return 2;
@@ -497,10 +536,10 @@ int main(int argc, char** argv) {
                           << " light(s), numbered from 1\n";
                 return 2;
             }
-            return renderView(base, *size, *view_request, timing, *outputs);
+            return renderView(base, *size, *view_request, timing, *outputs, *backend);
         }
-        if (sheet) return renderSheet(base, sweep_args, *size, font_path, timing, *outputs, overrides);
-        return renderSingle(base, *size, timing, *outputs);
+        if (sheet) return renderSheet(base, sweep_args, *size, font_path, timing, *outputs, overrides, *backend);
+        return renderSingle(base, *size, timing, *outputs, *backend);
     } catch (const shadelab::ContactSheetError& e) {
         // A --sweep that cannot be applied is a usage error, like a bad --size.
         std::cerr << "shadelab-render: " << e.what() << "\n";

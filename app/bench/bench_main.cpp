@@ -5,6 +5,7 @@
 //   shadelab-bench targets [--size WxH] [--repeat N]                  the ratio targets (docs/performance.md)
 //   shadelab-bench images -o FILE.png [configuration flags]           GL | truth | error, to check by eye
 //   shadelab-bench reference [Google Benchmark flags]                 CPU reference evaluations per second
+// grid, targets and images take --backend egl|osmesa|auto (headless_context.h; default auto).
 //
 // Timing (frame_timing.h): every frame is timed on its own to glFinish, without read-back; warm-up
 // frames (the first pays the compile and llvmpipe's JIT) are excluded; medians are reported.
@@ -14,6 +15,7 @@
 #include "bench/targets.h"
 #include "cli/cli.h"
 #include "shadelab/file_writer.h"
+#include "shadelab/headless_context.h"
 
 #include <cstdio>
 #include <exception>
@@ -45,7 +47,7 @@ int main(int argc, char** argv) {
     // Google Benchmark parses its own flags; CLI11 would refuse them.
     if (argc >= 2 && std::string(argv[1]) == "reference") return runReferenceBenchmarks(argc - 1, argv + 1);
 
-    CLI::App cli{"shadelab-bench: run time against error, headless (OSMesa/llvmpipe). See docs/performance.md."};
+    CLI::App cli{"shadelab-bench: run time against error, headless (EGL or OSMesa). See docs/performance.md."};
     shadelab::cli::addConventions(cli, "shadelab-bench");
     cli.require_subcommand(1);
 
@@ -99,6 +101,11 @@ int main(int argc, char** argv) {
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
 
+    std::string backend_name = "auto";
+    for (CLI::App* rendering : {grid, targets, images})
+        rendering->add_option("--backend", backend_name, "Headless GL backend: egl, osmesa or auto (EGL, then OSMesa)")
+            ->capture_default_str();
+
     cli.add_subcommand("reference", "Google Benchmark microbenchmarks of the CPU reference (takes its flags)");
     if (const auto exit_code = shadelab::cli::parse(cli, argc, argv)) return *exit_code;
 
@@ -107,6 +114,11 @@ int main(int argc, char** argv) {
         std::cerr << "shadelab-bench: --size: expected WxH with sides in 1..8192, got \"" << text << "\"\n";
         return false;
     };
+    const auto backend = parseGlBackend(backend_name);
+    if (!backend) {
+        std::cerr << "shadelab-bench: " << badGlBackendMessage("--backend", backend_name) << "\n";
+        return 2;
+    }
     int width = 0, height = 0;
     try {
         // An output that cannot be written fails now, not after minutes of measuring.
@@ -120,6 +132,7 @@ int main(int argc, char** argv) {
             }
             checkWritable(image_path);
         }
+        const auto context = createHeadlessContext(*backend);
         if (grid->parsed()) {
             if (!size(grid_size, width, height)) return 2;
             const char* name = quick ? "quick" : full ? "full" : "sampled";
