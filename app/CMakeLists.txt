@@ -19,6 +19,16 @@ if(SHADELAB_BUILD_APP)
     target_compile_definitions(shadelab_imgui_backends PRIVATE IMGUI_IMPL_OPENGL_LOADER_CUSTOM)
     target_compile_options(shadelab_imgui_backends PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/imgui_backend_gl.h)
 
+    # Where the binaries find the examples and shaders: the source tree from the build tree, else
+    # PREFIX/share/shadelab next to PREFIX/bin (common/data_dir.h).
+    add_library(shadelab_data_dir STATIC common/data_dir.cpp)
+    target_include_directories(shadelab_data_dir PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(shadelab_data_dir PRIVATE shadelab_warnings)
+    target_compile_definitions(shadelab_data_dir PRIVATE
+        SHADELAB_BUILD_DIR="${PROJECT_BINARY_DIR}"
+        SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+        SHADELAB_INSTALL_PREFIX="${CMAKE_INSTALL_PREFIX}")
+
     add_subdirectory(instruments)  # teaching instruments (instr): library shadelab_instruments
 
     # --- explorer (app) ---
@@ -41,9 +51,8 @@ if(SHADELAB_BUILD_APP)
     )
     target_include_directories(shadelab_app_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
     # glfw only for its key codes (shortcuts.cpp); nothing in this library opens a window.
-    target_link_libraries(shadelab_app_logic PUBLIC shadelab_cpu glfw
+    target_link_libraries(shadelab_app_logic PUBLIC shadelab_cpu shadelab_data_dir glfw
                                              PRIVATE nlohmann_json::nlohmann_json shadelab_warnings)
-    target_compile_definitions(shadelab_app_logic PRIVATE SHADELAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 
     # The platform layer (GLFW window, ImGui backends) and the UI that edits a Scene.
     add_executable(shadelab
@@ -59,8 +68,6 @@ if(SHADELAB_BUILD_APP)
     )
     target_link_libraries(shadelab PRIVATE shadelab_app_logic shadelab_instruments shadelab_gl shadelab_imgui_backends
                                            glfw OpenGL::OpenGL CLI11::CLI11 shadelab_warnings)
-    # The default folder of "watch shaders" (live editing): the source tree's shaders/.
-    target_compile_definitions(shadelab PRIVATE SHADELAB_SHADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/shaders")
     # The headless fallback runs the sibling shadelab-render, so build it with the explorer.
     add_dependencies(shadelab shadelab-render)
     # --- end explorer (app) ---

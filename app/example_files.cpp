@@ -1,5 +1,7 @@
 #include "example_files.h"
 
+#include "common/data_dir.h"
+
 #include <algorithm>
 #include <cctype>
 #include <system_error>
@@ -9,24 +11,10 @@ namespace shadelab::app {
 namespace fs = std::filesystem;
 
 std::vector<fs::path> exampleFolders() {
-    std::vector<fs::path> candidates;
-#ifdef SHADELAB_EXAMPLES_DIR
-    candidates.emplace_back(SHADELAB_EXAMPLES_DIR);
-#endif
     std::error_code ec;
-    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-    if (!ec) {
-        candidates.push_back(exe.parent_path() / "examples");
-        candidates.push_back(exe.parent_path() / ".." / "share" / "shadelab" / "examples");
-    }
-    std::vector<fs::path> folders;
-    for (const fs::path& c : candidates) {
-        if (!fs::is_directory(c, ec)) continue;
-        const fs::path canonical = fs::canonical(c, ec);
-        if (ec) continue;
-        if (std::find(folders.begin(), folders.end(), canonical) == folders.end()) folders.push_back(canonical);
-    }
-    return folders;
+    const fs::path folder = fs::canonical(examplesDir(), ec);
+    if (ec || !fs::is_directory(folder, ec)) return {};
+    return {folder};
 }
 
 namespace {

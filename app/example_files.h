@@ -1,9 +1,7 @@
 // example_files.h — where the explorer finds the example presets and OBJ models it offers.
 //
-// Folders searched, in order (missing ones are skipped, duplicates removed):
-//   1. SHADELAB_EXAMPLES_DIR, the source tree's examples/ (a compile definition, for the build tree);
-//   2. <folder of the executable>/examples;
-//   3. <folder of the executable>/../share/shadelab/examples (an installed layout).
+// The folder searched is examplesDir() (common/data_dir.h): the source tree's examples/ when run from
+// the build tree, PREFIX/share/shadelab/examples when installed in PREFIX.
 #pragma once
 
 #include <filesystem>
@@ -16,7 +14,7 @@ struct ExampleFiles {
     std::vector<std::filesystem::path> objs;     // *.obj inside the folders or their sub-folders, sorted
 };
 
-// The candidate folders above that exist, as absolute canonical paths.
+// The folder above if it exists, as an absolute canonical path (an empty list if it does not).
 std::vector<std::filesystem::path> exampleFolders();
 // Lists the examples in `folders` (never throws: unreadable folders are skipped).
 ExampleFiles findExampleFiles(const std::vector<std::filesystem::path>& folders);

@@ -1,5 +1,6 @@
 #include "explorer_app.h"
 
+#include "common/data_dir.h"
 #include "compare_scenes.h"
 #include "difference_map.h"
 #include "shortcuts.h"
@@ -64,7 +65,7 @@ void writeAtomically(const fs::path& path, const std::string& text) {
 // The folder the renderer reads its shaders from at start-up: only when watching them was asked for.
 fs::path startupShaderFolder(const InstrumentOptions& options) {
     if (!options.watch_shaders) return {};
-    return options.shader_dir.empty() ? fs::path(SHADELAB_SHADER_SOURCE_DIR) : options.shader_dir;
+    return options.shader_dir.empty() ? shaderSourceDir() : options.shader_dir;
 }
 
 std::string documentLabel(const Document& document) {

@@ -1,5 +1,6 @@
 #include "explorer_instruments.h"
 
+#include "common/data_dir.h"
 #include "edit_checks.h"
 #include "probe_overlay.h"
 #include "slider_mappings.h"
@@ -84,7 +85,7 @@ const std::vector<std::string>& instrumentNames() {
 }
 
 ExplorerInstruments::ExplorerInstruments(const InstrumentOptions& options) : startup_probe_(options.probe_fraction) {
-    shaders_.folder_input = options.shader_dir.empty() ? std::string(SHADELAB_SHADER_SOURCE_DIR) : options.shader_dir.string();
+    shaders_.folder_input = options.shader_dir.empty() ? shaderSourceDir().string() : options.shader_dir.string();
     plots_.select_tab = options.plots_tab;
     for (const std::string& name : options.open) {
         if (name == "probe") {

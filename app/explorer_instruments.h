@@ -54,7 +54,7 @@ struct InstrumentOptions {
     std::vector<std::string> open;
     // Probe the point at this fraction of pane A (x right, y down, 0..1) after the first frame.
     std::optional<std::array<double, 2>> probe_fraction;
-    std::filesystem::path shader_dir;  // the folder "watch shaders" reads (default: the source tree's)
+    std::filesystem::path shader_dir;  // the folder "watch shaders" reads (default: shaderSourceDir())
     bool watch_shaders = false;
     int plots_tab = -1;                // 0 lobe, 1 polar, 2 alpha <-> beta, 3 attenuation
     int lecture_step = 1;              // with "lecture": the step to open first (1-based; past the end: the last) table

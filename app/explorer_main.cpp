@@ -3,9 +3,11 @@
 //   shadelab [PRESET.json] [--screenshot OUT.png] [--frames N] [--size WxH] [--screenshot-dir DIR]
 //            [--open INSTRUMENT,...] [--probe FX,FY] [--shader-dir DIR] [--watch-shaders] [--plots-tab N]
 //            [--lecture-step N] [--view n-dot-l|attenuation|spot|normal [--view-light N]]
+//   shadelab --print-data-dir
 //
 // Where no display is available it says so in one line and renders the preset headlessly with the
 // sibling shadelab-render instead.
+#include "common/data_dir.h"
 #include "explorer_app.h"
 #include "explorer_instruments.h"
 #include "glfw_window.h"
@@ -122,7 +124,9 @@ int main(int argc, char** argv) {
                    "plots, export, shaders, lecture, challenge, wireframe, normals");
     cli.add_option("--probe", probe_fraction,
                    "Probe the point at this fraction of the (left) viewport after the first frame, FX,FY in [0, 1]");
-    cli.add_option("--shader-dir", shader_dir, "Shader folder for live editing (default: the source tree's shaders/)")
+    cli.add_option("--shader-dir", shader_dir,
+                   "Shader folder for live editing (default: the installed shaders, PREFIX/share/shadelab/shaders; "
+                   "the source tree's shaders/ when run from the build tree)")
         ->check(CLI::ExistingDirectory);
     cli.add_flag("--watch-shaders", watch_shaders,
                  "Draw with the shader files of --shader-dir and reload them when they change on disk");
@@ -137,7 +141,16 @@ int main(int argc, char** argv) {
                    "Show a false-colour term view from the start: n-dot-l, attenuation, spot or normal (keys 8 9 0 -)");
     auto* view_light_option =
         cli.add_option("--view-light", view_light, "With --view: the light it shows, numbered from 1 as in the panel");
+    bool print_data_dir = false;
+    cli.add_flag("--print-data-dir", print_data_dir,
+                 "Print the folders the examples and the shaders for live editing are read from, then exit");
     CLI11_PARSE(cli, argc, argv);
+    if (print_data_dir) {
+        const app::DataLayout& data = app::dataLayout();
+        std::cout << "examples: " << data.examples.string() << "\nshaders: " << data.shaders.string() << "\n"
+                  << (data.build_tree ? "(the source tree: run from the build tree)\n" : "");
+        return 0;
+    }
 
     WindowSize size;
     if (!size_text.empty()) {

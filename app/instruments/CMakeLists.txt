@@ -15,9 +15,9 @@ add_library(shadelab_instruments STATIC
 target_include_directories(shadelab_instruments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 # shadelab_gl for the Renderer (the probe and the challenge render offscreen); like shadelab_gl itself
 # it links no GL provider: the executable that uses it does.
-target_link_libraries(shadelab_instruments PUBLIC shadelab_gl shadelab::imgui PRIVATE shadelab_warnings)
-# The built-in lecture and challenges are found in the source tree's examples/.
-target_compile_definitions(shadelab_instruments PRIVATE SHADELAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+# The built-in lecture and challenges are found through shadelab_data_dir (common/data_dir.h).
+target_link_libraries(shadelab_instruments PUBLIC shadelab_gl shadelab::imgui
+                                           PRIVATE shadelab_data_dir shadelab_warnings)
 
 # The instruments in a window of their own, for trying them out and for the window tests' screenshots
 # before the explorer hooks them into its menus.

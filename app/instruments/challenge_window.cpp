@@ -1,5 +1,6 @@
 #include "instruments/challenge_window.h"
 
+#include "common/data_dir.h"
 #include "instruments/image_view.h"
 
 #include <imgui.h>
@@ -34,7 +35,7 @@ void updateAttempt(ChallengeWindowState& state, const Scene& scene, Renderer& re
 }  // namespace
 
 std::filesystem::path defaultChallengeIndex() {
-    return std::filesystem::path(SHADELAB_EXAMPLES_DIR) / "challenges" / "challenges.json";
+    return app::examplesDir() / "challenges" / "challenges.json";
 }
 
 bool openChallenges(ChallengeWindowState& state, const std::filesystem::path& index) {

@@ -37,7 +37,7 @@ struct ChallengeWindowState {
     bool revealed = false;
 };
 
-// The built-in challenges, examples/challenges/challenges.json of the source tree.
+// The built-in challenges: challenges/challenges.json in app::examplesDir() (common/data_dir.h).
 std::filesystem::path defaultChallengeIndex();
 
 // Loads an index (replacing the list); on failure sets state.error and returns false.

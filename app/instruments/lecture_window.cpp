@@ -1,5 +1,7 @@
 #include "instruments/lecture_window.h"
 
+#include "common/data_dir.h"
+
 #include <imgui.h>
 
 #include <string>
@@ -16,7 +18,7 @@ bool pressedLetter(char upper) { return ImGui::IsKeyPressed(upper, false); }
 }  // namespace
 
 std::filesystem::path defaultLectureIndex() {
-    return std::filesystem::path(SHADELAB_EXAMPLES_DIR) / "lecture" / "lecture.json";
+    return app::examplesDir() / "lecture" / "lecture.json";
 }
 
 bool openLecture(LectureWindowState& state, const std::filesystem::path& index) {

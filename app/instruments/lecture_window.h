@@ -28,7 +28,7 @@ struct LectureWindowState {
     bool pending_open = false; // the current step has not been handed to the explorer yet
 };
 
-// The built-in lecture, examples/lecture/lecture.json of the source tree.
+// The built-in lecture: lecture/lecture.json in app::examplesDir() (common/data_dir.h).
 std::filesystem::path defaultLectureIndex();
 
 // Loads `index` (replacing any open lecture); on failure keeps the previous one and sets state.error.
