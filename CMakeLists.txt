@@ -17,12 +17,15 @@ option(SHADELAB_WERROR "Treat warnings as errors" OFF)
 add_library(shadelab_warnings INTERFACE)
 target_compile_options(shadelab_warnings INTERFACE -Wall -Wextra $<$<BOOL:${SHADELAB_WERROR}>:-Werror>)
 
+include(GNUInstallDirs)
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/third_party)
 include(shadelab_dependencies)
 
 add_subdirectory(shaders)
 add_subdirectory(core)
 add_subdirectory(app)
+add_subdirectory(packaging)  # cmake --install: the layout is described there
 
 if(SHADELAB_BUILD_TESTS)
     enable_testing()
@@ -32,3 +35,5 @@ if(SHADELAB_BUILD_FUZZ)
     # The whole fuzz build is instrumented for coverage so libFuzzer sees inside the preset loader.
     add_subdirectory(tests/fuzz)
 endif()
+
+include(packaging/cpack.cmake)  # cpack -G DEB
