@@ -14,6 +14,7 @@ packages=(
     fonts-dejavu-core               # contact-sheet labels
     gnuplot-nox                     # .ci/bench-plot.sh
     python3
+    help2man dpkg-dev file desktop-file-utils  # man pages; the .deb and its Depends; .ci/package.sh
 )
 
 missing=()
