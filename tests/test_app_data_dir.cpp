@@ -22,49 +22,49 @@ struct Scratch {
         }
     }
     ~Scratch() { fs::remove_all(root); }
+    // The layout of an executable in `exe_dir` (relative to root) of a binary configured with the
+    // scratch source tree and its build/default.
+    DataLayout resolve(const fs::path& exe_dir, const fs::path& build_dir = "src/build/default") const {
+        return resolveDataLayout(root / exe_dir, root / build_dir, root / "src");
+    }
 };
+
+// `layout` is the installed one of the prefix `prefix` (an existing folder).
+void expectInstalledIn(const DataLayout& layout, const fs::path& prefix) {
+    EXPECT_FALSE(layout.build_tree);
+    EXPECT_EQ(layout.examples, fs::canonical(prefix) / "share/shadelab/examples");
+    EXPECT_EQ(layout.shaders, fs::canonical(prefix) / "share/shadelab/shaders");
+}
 
 TEST(DataDir, BuildTreeUsesTheSourceTree) {
     const Scratch s;
-    const DataLayout layout = resolveDataLayout(s.root / "src/build/default/app", s.root / "src/build/default", s.root / "src");
+    const DataLayout layout = s.resolve("src/build/default/app");
     EXPECT_TRUE(layout.build_tree);
     EXPECT_EQ(layout.examples, fs::canonical(s.root / "src/examples"));
     EXPECT_EQ(layout.shaders, fs::canonical(s.root / "src/shaders"));
     // The build folder itself counts, and a trailing separator or ".." changes nothing.
-    EXPECT_TRUE(resolveDataLayout(s.root / "src/build/default", s.root / "src/build/default/", s.root / "src").build_tree);
-    EXPECT_TRUE(resolveDataLayout(s.root / "src/build/x/../default/app", s.root / "src/build/default", s.root / "src").build_tree);
+    EXPECT_TRUE(s.resolve("src/build/default", "src/build/default/").build_tree);
+    EXPECT_TRUE(s.resolve("src/build/x/../default/app").build_tree);
 }
 
 TEST(DataDir, ASiblingBuildFolderIsNotTheBuildTree) {
     const Scratch s;
     // build/default2 starts with the characters of build/default but is another folder.
-    const DataLayout layout = resolveDataLayout(s.root / "src/build/default2/app", s.root / "src/build/default", s.root / "src");
-    EXPECT_FALSE(layout.build_tree);
-    EXPECT_EQ(layout.examples, fs::canonical(s.root / "src/build/default2") / "share/shadelab/examples");
+    expectInstalledIn(s.resolve("src/build/default2/app"), s.root / "src/build/default2");
 }
 
 TEST(DataDir, InstalledLayoutIsShareNextToBin) {
     const Scratch s;
-    const DataLayout layout = resolveDataLayout(s.root / "usr/bin", s.root / "src/build/default", s.root / "src");
-    EXPECT_FALSE(layout.build_tree);
-    EXPECT_EQ(layout.examples, fs::canonical(s.root / "usr") / "share/shadelab/examples");
-    EXPECT_EQ(layout.shaders, fs::canonical(s.root / "usr") / "share/shadelab/shaders");
-}
-
-TEST(DataDir, InstalledWhileTheBuildTreeIsGone) {
-    const Scratch s;
+    expectInstalledIn(s.resolve("usr/bin"), s.root / "usr");
     // The binary of a package: its build and source folders do not exist on this machine.
-    const DataLayout layout = resolveDataLayout(s.root / "usr/bin", "/nonexistent/shadelab/build", "/nonexistent/shadelab");
-    EXPECT_FALSE(layout.build_tree);
-    EXPECT_EQ(layout.examples, fs::canonical(s.root / "usr") / "share/shadelab/examples");
+    expectInstalledIn(resolveDataLayout(s.root / "usr/bin", "/nonexistent/shadelab/build", "/nonexistent/shadelab"),
+                      s.root / "usr");
 }
 
 TEST(DataDir, RelocatedCopyFindsItsOwnShare) {
     const Scratch s;
     // An installed tree copied to another prefix reads the copy's data, not the original prefix's.
-    const DataLayout layout = resolveDataLayout(s.root / "copy/opt/bin", s.root / "src/build/default", s.root / "src");
-    EXPECT_FALSE(layout.build_tree);
-    EXPECT_EQ(layout.examples, fs::canonical(s.root / "copy/opt") / "share/shadelab/examples");
+    expectInstalledIn(s.resolve("copy/opt/bin"), s.root / "copy/opt");
 }
 
 TEST(DataDir, SymlinkedPrefixesAreResolved) {
@@ -72,10 +72,9 @@ TEST(DataDir, SymlinkedPrefixesAreResolved) {
     fs::create_directory_symlink(s.root / "usr", s.root / "usr-link");
     fs::create_directory_symlink(s.root / "src/build", s.root / "build-link");
     // Reached through a link to the prefix: the data of the real prefix.
-    const DataLayout installed = resolveDataLayout(s.root / "usr-link/bin", s.root / "src/build/default", s.root / "src");
-    EXPECT_EQ(installed.examples, fs::canonical(s.root / "usr") / "share/shadelab/examples");
+    expectInstalledIn(s.resolve("usr-link/bin"), s.root / "usr");
     // Configured through a link to the build folder: the real folder is still the build tree.
-    EXPECT_TRUE(resolveDataLayout(s.root / "src/build/default/app", s.root / "build-link/default", s.root / "src").build_tree);
+    EXPECT_TRUE(s.resolve("src/build/default/app", "build-link/default").build_tree);
 }
 
 TEST(DataDir, ThisTestBinaryRunsFromTheBuildTree) {
