@@ -51,6 +51,7 @@ if(SHADELAB_BUILD_APP)
     add_executable(shadelab
         explorer_main.cpp
         explorer_app.cpp
+        document_actions.cpp
         panel.cpp
         dialogs.cpp
         glfw_window.cpp

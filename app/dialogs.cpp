@@ -51,17 +51,31 @@ void helpWindow(DialogState& state, float ui_scale) {
     ImGui::End();
 }
 
-// The files an Open or Save-as dialog offers to pick from.
+// The files an Open or Save-as dialog offers to pick from, each shown as `label`.
+void pathChoice(const std::string& label, const fs::path& path, std::string& target, bool& activated) {
+    const std::string text = path.string();
+    ImGui::PushID(text.c_str());
+    if (ImGui::Selectable(label.c_str(), target == text, ImGuiSelectableFlags_AllowDoubleClick)) {
+        target = text;
+        if (ImGui::IsMouseDoubleClicked(0)) activated = true;
+    }
+    if (ImGui::IsItemHovered() && label != text) ImGui::SetTooltip("%s", text.c_str());
+    ImGui::PopID();
+}
+
 void pathChoices(const char* title, const std::vector<fs::path>& paths, std::string& target, bool& activated) {
     if (paths.empty()) return;
     ImGui::TextDisabled("%s", title);
-    for (const fs::path& p : paths) {
-        const std::string text = p.string();
-        if (ImGui::Selectable(text.c_str(), target == text, ImGuiSelectableFlags_AllowDoubleClick)) {
-            target = text;
-            if (ImGui::IsMouseDoubleClicked(0)) activated = true;
-        }
-    }
+    for (const fs::path& p : paths) pathChoice(p.string(), p, target, activated);
+}
+
+void pathChoices(const std::string& title, const std::vector<ListedPreset>& presets, std::string& target,
+                 bool& activated) {
+    ImGui::TextDisabled("%s", title.c_str());
+    if (presets.empty()) ImGui::TextDisabled("  (none yet)");
+    ImGui::Indent();
+    for (const ListedPreset& p : presets) pathChoice(p.label, p.path, target, activated);
+    ImGui::Unindent();
 }
 
 void openDialog(DialogState& state, const DialogEnvironment& env, DialogResults& results, float ui_scale) {
@@ -74,11 +88,19 @@ void openDialog(DialogState& state, const DialogEnvironment& env, DialogResults&
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
     bool activated = ImGui::InputText("Path", &state.open_path, ImGuiInputTextFlags_EnterReturnsTrue);
     // The lists scroll inside the dialog so it fits a small window.
-    const float rows = static_cast<float>(env.example_presets.size() + env.recent_presets.size() + 2);
+    const float rows = static_cast<float>(env.example_presets.size() + env.user_presets.size() +
+                                          env.recent_presets.size() + 4);
     const float list_height = std::min(rows * ImGui::GetTextLineHeightWithSpacing(),
                                        ImGui::GetMainViewport()->Size.y * 0.6f);
     ImGui::BeginChild("choices", ImVec2(0.0f, list_height));
-    pathChoices("Examples", env.example_presets, state.open_path, activated);
+    if (!env.user_presets_folder.empty()) {
+        pathChoices("Your presets (" + env.user_presets_folder.string() + ")", env.user_presets, state.open_path,
+                    activated);
+    }
+    if (!env.example_presets.empty()) {
+        pathChoices("Examples (read-only: Save asks where to keep your copy)", env.example_presets, state.open_path,
+                    activated);
+    }
     pathChoices("Recent", env.recent_presets, state.open_path, activated);
     ImGui::EndChild();
     ImGui::Separator();

@@ -1,9 +1,10 @@
 // dialogs.h — the explorer's windows besides the panel: the help window (shortcuts), the Open and
-// Save-as dialogs (a path field plus the examples and recent files: Dear ImGui has no native file
-// dialog), the "unsaved changes" question on quit, and error messages. Call drawDialogs() once per
+// Save-as dialogs (a path field plus the examples with their sub-folders, the user's presets and the
+// recent files: Dear ImGui has no native file dialog), the "unsaved changes" question on quit, and error messages. Call drawDialogs() once per
 // frame between ImGui::NewFrame() and ImGui::Render(), outside any other ImGui window.
 #pragma once
 
+#include "example_files.h"
 #include "widget_rects.h"
 
 #include <filesystem>
@@ -29,8 +30,10 @@ struct DialogState {
 
 struct DialogEnvironment {
     std::string document_label;  // "gold_sphere.json" or "untitled"
-    bool has_path = false;
-    std::vector<std::filesystem::path> example_presets;
+    bool has_path = false;  // a path Save may write to (false for an untitled or read-only document)
+    std::vector<ListedPreset> example_presets;  // read-only; labels relative to the examples folder
+    std::vector<ListedPreset> user_presets;     // in user_presets_folder
+    std::filesystem::path user_presets_folder;
     std::vector<std::filesystem::path> recent_presets;
 };
 

@@ -1,5 +1,7 @@
 #include "document.h"
 
+#include "shadelab/file_writer.h"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -8,7 +10,6 @@
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
-#include <unistd.h>
 
 namespace shadelab::app {
 
@@ -28,12 +29,13 @@ fs::path absoluteNormal(const fs::path& p) {
 
 Document::Document(Scene scene) : saved_(std::move(scene)) {}
 
-void Document::reset(const Scene& scene, const fs::path& path) {
+void Document::reset(const Scene& scene, const fs::path& path, bool read_only) {
     saved_ = scene;
     path_ = absoluteNormal(path);
+    read_only_ = read_only && !path_.empty();
 }
 
-void Document::markSaved(const Scene& scene, const fs::path& path) { reset(scene, path); }
+void Document::markSaved(const Scene& scene, const fs::path& path) { reset(scene, path, false); }
 
 fs::path Document::baseDirectory() const {
     if (hasPath()) return path_.parent_path();
@@ -45,9 +47,51 @@ fs::path Document::baseDirectory() const {
 std::string Document::windowTitle(const Scene& current) const {
     std::string title = current.name.empty() ? std::string("untitled") : current.name;
     if (hasPath()) title += " (" + path_.filename().string() + ")";
+    if (read_only_) title += " \u2014 read-only";
     if (isModified(current)) title += " \u2014 modified";
     title += " \u2014 shadelab";
     return title;
+}
+
+std::string Document::label() const {
+    if (!hasPath()) return "untitled";
+    return path_.filename().string() + (read_only_ ? " (read-only)" : "");
+}
+
+namespace {
+// Canonical as far as the path exists (a file about to be created has no canonical form yet).
+fs::path comparable(const fs::path& p) {
+    std::error_code ec;
+    fs::path c = fs::weakly_canonical(absoluteNormal(p), ec);
+    return ec ? absoluteNormal(p) : c.lexically_normal();
+}
+
+bool inside(const fs::path& path, const fs::path& folder) {
+    const fs::path rel = path.lexically_relative(folder);
+    return !rel.empty() && *rel.begin() != "..";
+}
+}  // namespace
+
+bool isReadOnlyPath(const fs::path& path, const std::vector<fs::path>& folders) {
+    if (path.empty()) return false;
+    const fs::path p = comparable(path);
+    for (const fs::path& folder : folders) {
+        if (!folder.empty() && inside(p, comparable(folder))) return true;
+    }
+    return false;
+}
+
+std::string saveRefusal(const fs::path& target, const std::vector<fs::path>& folders, const fs::path& presets_folder) {
+    if (!isReadOnlyPath(target, folders)) return {};
+    std::string message = absoluteNormal(target).string() + " is inside the examples folder, which is read-only.";
+    if (!presets_folder.empty()) message += " Save your copy in " + presets_folder.string() + " instead.";
+    return message;
+}
+
+fs::path proposedSavePath(const Document& document, const fs::path& presets_folder, const fs::path& fallback_folder) {
+    if (document.hasPath() && !document.isReadOnly()) return document.path();
+    const fs::path name = document.hasPath() ? document.path().filename() : fs::path("untitled.json");
+    return (presets_folder.empty() ? fallback_folder : presets_folder) / name;
 }
 
 fs::path resolveObjPath(const MeshDesc& mesh, const fs::path& base_dir) {
@@ -60,7 +104,8 @@ fs::path resolveObjPath(const MeshDesc& mesh, const fs::path& base_dir) {
 MeshDesc rebaseObjPath(MeshDesc mesh, const fs::path& old_base, const fs::path& new_base) {
     if (mesh.shape != MeshShape::Obj || mesh.obj_path.empty()) return mesh;
     const fs::path obj(mesh.obj_path);
-    if (obj.is_absolute()) return mesh;
+    // Saving back into the same folder writes the reference exactly as it was read ("./a.obj" stays).
+    if (obj.is_absolute() || absoluteNormal(new_base).lexically_relative(absoluteNormal(old_base)) == ".") return mesh;
     const fs::path absolute = absoluteNormal(old_base / obj);
     const fs::path relative = absolute.lexically_relative(absoluteNormal(new_base));
     // lexically_relative is empty when no relative path exists (e.g. different roots); an absolute
@@ -138,23 +183,7 @@ void RecentFiles::save(const fs::path& file) const {
     std::error_code ec;
     fs::create_directories(file.parent_path(), ec);
     if (ec) throw std::runtime_error(file.parent_path().string() + ": cannot create folder: " + ec.message());
-    // Write next to the target and rename over it, so an interrupted write never leaves a torn list.
-    const fs::path temp = file.string() + ".tmp-" + std::to_string(::getpid());
-    {
-        std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-        out << toJson();
-        out.flush();
-        if (!out) {
-            fs::remove(temp, ec);
-            throw std::runtime_error(file.string() + ": cannot write recent files list");
-        }
-    }
-    fs::rename(temp, file, ec);
-    if (ec) {
-        std::error_code ignored;
-        fs::remove(temp, ignored);
-        throw std::runtime_error(file.string() + ": cannot replace recent files list: " + ec.message());
-    }
+    writeFile(file, toJson());  // atomic: an interrupted write never leaves a torn list
 }
 
 // ---- configuration folder ------------------------------------------------------------------------
@@ -173,6 +202,22 @@ fs::path configDirectory(const EnvLookup& getenv) {
 
 fs::path configDirectory() {
     return configDirectory([](const char* name) -> const char* { return std::getenv(name); });
+}
+
+fs::path userPresetsDirectory(const EnvLookup& getenv) {
+    // As for the configuration folder: a relative $XDG_DATA_HOME is invalid and ignored.
+    if (const char* xdg = getenv("XDG_DATA_HOME"); xdg != nullptr && *xdg != '\0') {
+        const fs::path p(xdg);
+        if (p.is_absolute()) return p / "shadelab" / "presets";
+    }
+    if (const char* home = getenv("HOME"); home != nullptr && *home != '\0') {
+        return fs::path(home) / ".local" / "share" / "shadelab" / "presets";
+    }
+    return {};
+}
+
+fs::path userPresetsDirectory() {
+    return userPresetsDirectory([](const char* name) -> const char* { return std::getenv(name); });
 }
 
 }  // namespace shadelab::app

@@ -4,6 +4,7 @@
 #include "difference_map.h"
 #include "shortcuts.h"
 
+#include "shadelab/file_writer.h"
 #include "shadelab/image.h"
 #include "shadelab/mesh.h"
 #include "shadelab/preset.h"
@@ -15,10 +16,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <system_error>
-#include <unistd.h>
 
 namespace shadelab::app {
 
@@ -31,7 +30,6 @@ constexpr const char* kFontCandidates[] = {
     "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
     "/usr/share/fonts/TTF/DejaVuSans.ttf",
 };
-constexpr int kFramesAfterInput = 3;  // ImGui settles hover/active states within a couple of frames
 constexpr std::size_t kTimingWindow = 60;
 
 double msSince(Clock::time_point start) {
@@ -50,25 +48,10 @@ void push(std::deque<double>& window, double value) {
     if (window.size() > kTimingWindow) window.pop_front();
 }
 
-// Writes `text` to `path` through a temporary file, so a reader never sees half a file.
-void writeAtomically(const fs::path& path, const std::string& text) {
-    const fs::path temp = path.string() + ".tmp-" + std::to_string(::getpid());
-    {
-        std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-        out << text;
-    }
-    std::error_code ec;
-    fs::rename(temp, path, ec);
-}
-
 // The folder the renderer reads its shaders from at start-up: only when watching them was asked for.
 fs::path startupShaderFolder(const InstrumentOptions& options) {
     if (!options.watch_shaders) return {};
     return options.shader_dir.empty() ? fs::path(SHADELAB_SHADER_SOURCE_DIR) : options.shader_dir;
-}
-
-std::string documentLabel(const Document& document) {
-    return document.hasPath() ? document.path().filename().string() : std::string("untitled");
 }
 
 }  // namespace
@@ -83,13 +66,16 @@ ExplorerApp::ExplorerApp(GlfwWindow& window, ExplorerOptions options, Scene scen
       document_(scene_),
       instruments_(options_.instruments) {
     instruments_.shaderFolderInUse(startupShaderFolder(options_.instruments));
-    document_.reset(scene_, preset_path);
+    read_only_folders_ = exampleFolders();
+    examples_ = findExampleFiles(read_only_folders_);
+    user_presets_dir_ = userPresetsDirectory();
+    refreshPresetLists();
+    document_.reset(scene_, preset_path, isReadOnlyPath(preset_path, read_only_folders_));
     home_camera_ = scene_.camera;
-    last_good_mesh_ = MeshDesc{};
+    last_good_mesh_ = scene_.mesh;  // an edit the renderer refuses goes back to the preset's own mesh
     panel_.resetFor(scene_);
     view_.screenshot_folder = options_.screenshot_folder.string();
     gl_renderer_ = Renderer::glRendererString();
-    examples_ = findExampleFiles(exampleFolders());
 
     config_dir_ = configDirectory();
     if (!config_dir_.empty()) {
@@ -131,13 +117,9 @@ ExplorerApp::ExplorerApp(GlfwWindow& window, ExplorerOptions options, Scene scen
 
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
-    ImGuiIO& io = ImGui::GetIO();
-    if (!config_dir_.empty()) {
-        ini_path_ = (config_dir_ / "imgui.ini").string();
-        io.IniFilename = ini_path_.c_str();
-    } else {
-        io.IniFilename = nullptr;
-    }
+    ImGui::GetIO().IniFilename = nullptr;  // ImGui writes no file itself: persistIniSettings does
+    if (!config_dir_.empty()) ini_path_ = (config_dir_ / "imgui.ini").string();
+    loadIniSettings();
     ImGui_ImplGlfw_InitForOpenGL(handle, /*install_callbacks=*/false);
     ImGui_ImplOpenGL3_Init("#version 410 core");
     // Latin-1, Greek, general punctuation, arrows and maths operators (the messages use "·", "²", "≥").
@@ -147,9 +129,10 @@ ExplorerApp::ExplorerApp(GlfwWindow& window, ExplorerOptions options, Scene scen
 }
 
 ExplorerApp::~ExplorerApp() {
+    persistIniSettings(/*force=*/true);
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();
-    ImGui::DestroyContext();  // also writes imgui.ini
+    ImGui::DestroyContext();
     glfwSetWindowUserPointer(window_.handle(), nullptr);
 }
 
@@ -386,8 +369,7 @@ void ExplorerApp::runCommand(Command command) {
     case Command::Open: dialogs_.open_requested = true; break;
     case Command::Save: save(); break;
     case Command::SaveAs:
-        dialogs_.save_as_path =
-            (document_.hasPath() ? document_.path() : document_.baseDirectory() / "untitled.json").string();
+        dialogs_.save_as_path = proposedSavePath(document_, user_presets_dir_, document_.baseDirectory()).string();
         dialogs_.save_as_requested = true;
         break;
     case Command::Quit: requestQuit(); break;
@@ -475,89 +457,7 @@ void ExplorerApp::useShaderFolder(const fs::path& folder) {
 
 // ---- documents -----------------------------------------------------------------------------------
 
-fs::path ExplorerApp::resolvedObj() const { return resolveObjPath(scene_.mesh, document_.baseDirectory()); }
-
-void ExplorerApp::openPreset(const fs::path& path, bool discard_changes) {
-    if (!discard_changes && document_.isModified(scene_)) {
-        pending_open_ = path;
-        dialogs_.discard_requested = true;
-        return;
-    }
-    try {
-        const LoadedPreset loaded = loadPreset(path);
-        for (const std::string& warning : loaded.warnings) std::cerr << "shadelab: " << path.string() << ": " << warning << "\n";
-        useScene(loaded.scene, path);
-        status_message_ = "Opened " + path.filename().string();
-        if (!loaded.warnings.empty()) {
-            status_message_ += " (" + std::to_string(loaded.warnings.size()) + " warning(s): " + loaded.warnings.front() + ")";
-        }
-        recent_.add(path);
-        persistRecent();
-    } catch (const std::exception& e) {
-        dialogs_.errors.push_back(std::string("Cannot open the preset.\n\n") + e.what());
-        std::error_code ec;
-        if (!fs::exists(path, ec)) {
-            recent_.remove(path);
-            persistRecent();
-        }
-    }
-}
-
-void ExplorerApp::useScene(const Scene& scene, const fs::path& path) {
-    scene_ = scene;
-    document_.reset(scene_, path);
-    home_camera_ = scene_.camera;
-    panel_.resetFor(scene_);
-    requestFrames(kFramesAfterInput);
-}
-
-bool ExplorerApp::save() {
-    if (!document_.hasPath()) {
-        runCommand(Command::SaveAs);
-        return false;
-    }
-    return saveAs(document_.path());
-}
-
-bool ExplorerApp::saveAs(const fs::path& requested) {
-    std::error_code ec;
-    const fs::path path = fs::absolute(requested, ec).lexically_normal();
-    Scene to_save = scene_;
-    to_save.mesh = rebaseObjPath(scene_.mesh, document_.baseDirectory(), path.parent_path());
-    try {
-        savePreset(to_save, path);
-    } catch (const std::exception& e) {
-        dialogs_.errors.push_back("Cannot save " + path.string() + ".\n\n" + e.what());
-        return false;
-    }
-    scene_ = to_save;
-    document_.markSaved(scene_, path);
-    recent_.add(path);
-    persistRecent();
-    status_message_ = "Saved " + path.string();
-    return true;
-}
-
-void ExplorerApp::persistRecent() {
-    if (config_dir_.empty()) return;
-    try {
-        recent_.save(config_dir_ / "recent.json");
-    } catch (const std::exception& e) {
-        status_message_ = std::string("Recent files not saved: ") + e.what();
-    }
-}
-
 // ---- screenshots ---------------------------------------------------------------------------------
-
-fs::path ExplorerApp::nextScreenshotPath() const {
-    const fs::path folder = view_.screenshot_folder.empty() ? fs::current_path() : fs::path(view_.screenshot_folder);
-    for (int i = 1;; ++i) {
-        char name[64];
-        std::snprintf(name, sizeof name, "shadelab-%03d.png", i);
-        std::error_code ec;
-        if (!fs::exists(folder / name, ec)) return folder / name;
-    }
-}
 
 namespace {
 
@@ -613,16 +513,22 @@ void ExplorerApp::takeViewportScreenshot() {
         status_message_ = "No screenshot: the viewport is empty";
         return;
     }
+    fs::path path;
     try {
-        const fs::path path = nextScreenshotPath();
         const Image image = instruments_.panes().size() > 1 ? renderSplitScreenshot(width, height)
                                                             : renderer_.renderImage(scene_, width, height, resolvedObj());
+        // Claimed with O_EXCL: a name another process (or an earlier screenshot) took is never reused.
+        const fs::path folder = view_.screenshot_folder.empty() ? fs::current_path() : fs::path(view_.screenshot_folder);
+        path = claimNumberedFile(folder, "shadelab", ".png");
         writePng(image, path, scene_.srgb_output);
         last_screenshot_ = path.string();
         status_message_ = "Screenshot " + std::to_string(width) + "x" + std::to_string(height) + " written to " + path.string();
         std::cout << "shadelab: screenshot written to " << path.string() << std::endl;
     } catch (const std::exception& e) {
+        std::error_code ec;
+        if (!path.empty() && fs::file_size(path, ec) == 0) fs::remove(path, ec);  // give the claimed name back
         dialogs_.errors.push_back(std::string("Cannot write the screenshot.\n\n") + e.what());
+        status_message_ = std::string("No screenshot: ") + e.what();
     }
 }
 
@@ -665,9 +571,9 @@ void ExplorerApp::drawMenuBar(PanelRequests& requests, float& menu_height) {
             }
             ImGui::EndMenu();
         }
-        if (ImGui::BeginMenu("Examples", !examples_.presets.empty())) {
-            for (const fs::path& p : examples_.presets) {
-                if (ImGui::MenuItem(p.filename().string().c_str())) requests.open_preset = p;
+        if (ImGui::BeginMenu("Examples (read-only)", !example_presets_.empty())) {
+            for (const ListedPreset& p : example_presets_) {
+                if (ImGui::MenuItem(p.label.c_str())) requests.open_preset = p.path;
             }
             ImGui::EndMenu();
         }
@@ -690,7 +596,7 @@ void ExplorerApp::drawMenuBar(PanelRequests& requests, float& menu_height) {
         ImGui::MenuItem("Shortcuts and mouse", "H / F1", &dialogs_.help_visible);
         ImGui::EndMenu();
     }
-    const std::string label = documentLabel(document_) + (document_.isModified(scene_) ? "  (modified)" : "");
+    const std::string label = document_.label() + (document_.isModified(scene_) ? "  (modified)" : "");
     ImGui::SameLine(ImGui::GetWindowWidth() - ImGui::CalcTextSize(label.c_str()).x - ImGui::GetStyle().ItemSpacing.x * 2.0f);
     if (document_.isModified(scene_)) {
         ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.3f, 1.0f), "%s", label.c_str());
@@ -737,6 +643,10 @@ void ExplorerApp::drawScene(int fb_width, int fb_height) {
     viewport_fb_height_ = whole.height;
     viewport_pixels_ = whole;
     if (panes.empty() || whole.width <= 0 || whole.height <= 0) return;
+    // The document's own model did not load: nothing to draw until the mesh changes (the frame shows
+    // the placeholder instead), and no reload of the same broken file every frame.
+    if (model_error_ && !(model_error_->mesh == scene_.mesh)) model_error_.reset();
+    if (model_error_) return;
 
     // One draw per pane: scene A alone, A and B, or A in the three shadings (explorer_instruments.h).
     const std::vector<Scene> scenes = instruments_.paneScenes(scene_);
@@ -753,12 +663,7 @@ void ExplorerApp::drawScene(int fb_width, int fb_height) {
             renderer.draw(scenes[i], Viewport{p.x, p.y_bottom, p.width, p.height}, resolvedObj());
             if (i == 0) last_good_mesh_ = scene_.mesh;
         } catch (const std::exception& e) {
-            // The renderer kept its previous mesh; put the Scene back to the mesh it is showing so the
-            // panel and a saved preset describe what is on screen.
-            panel_.mesh_error = std::string("Mesh not changed: ") + e.what();
-            status_message_ = panel_.mesh_error;
-            scene_.mesh = last_good_mesh_;
-            requestFrames(kFramesAfterInput);
+            noteMeshRefused(e);  // the preset's own model: placeholder; an edit: reverted
             break;
         }
     }
@@ -786,8 +691,14 @@ void ExplorerApp::writeLayoutFile() {
     std::snprintf(line, sizeof line, "grab_min_size %.1f\n", ImGui::GetStyle().GrabMinSize);
     text += line;
     if (text == last_layout_) return;
-    writeAtomically(*options_.layout_file, text);
-    last_layout_ = text;
+    try {
+        writeFile(*options_.layout_file, text);
+        last_layout_ = text;
+    } catch (const std::exception& e) {
+        if (layout_error_ != e.what()) std::cerr << "shadelab: --layout-file: " << e.what() << "\n";
+        layout_error_ = e.what();
+        status_message_ = std::string("Layout file not written: ") + e.what();
+    }
 }
 
 void ExplorerApp::frame() {
@@ -809,9 +720,9 @@ void ExplorerApp::frame() {
     const ImVec2 area_size(main->Size.x, std::max(1.0f, main->Size.y - menu_height - status_height));
 
     PanelEnvironment env;
-    env.document_label = documentLabel(document_);
+    env.document_label = document_.label();
     env.modified = document_.isModified(scene_);
-    env.example_presets = examples_.presets;
+    env.example_presets = example_presets_;
     env.example_objs = examples_.objs;
     env.recent_presets = recent_.items();
     env.viewport_width = viewport_fb_width_;
@@ -830,12 +741,23 @@ void ExplorerApp::frame() {
     const InstrumentRequests instrument_requests =
         instruments_.drawWindows(scene_, renderer_, resolvedObj(), panel_.selected_light, ui_scale_);
     instruments_.drawOverlays(scene_, resolvedObj(), ui_scale_);
+    if (model_error_) {
+        panel_.widget_rects["model_error.banner"] =
+            drawModelNotLoaded(*model_error_, viewport_rect_, scene_.background, scene_.srgb_output, ui_scale_);
+    }
 
     DialogEnvironment dialog_env;
     dialog_env.document_label = env.document_label;
-    dialog_env.has_path = document_.hasPath();
-    dialog_env.example_presets = examples_.presets;
+    dialog_env.has_path = document_.hasPath() && !document_.isReadOnly();  // else "Save" goes through Save as
+    dialog_env.example_presets = example_presets_;
+    dialog_env.user_presets = user_presets_;
+    dialog_env.user_presets_folder = user_presets_dir_;
     dialog_env.recent_presets = recent_.items();
+    if (dialogs_.open_requested) {
+        refreshPresetLists();  // files saved since (by this explorer or another) show up
+        dialog_env.example_presets = example_presets_;
+        dialog_env.user_presets = user_presets_;
+    }
     const DialogResults results = drawDialogs(dialogs_, dialog_env, ui_scale_);
     ImGui::Render();
 
@@ -865,6 +787,7 @@ void ExplorerApp::frame() {
     forwardDeferredKeyReleases();
     updateWindowTitle();
     writeLayoutFile();
+    persistIniSettings(/*force=*/false);
     if (!(scene_ == before)) requestFrames(2);
     precompile_pending_ = true;  // the scene (and so its neighbours) may have changed
     const double frame_ms = msSince(frame_start);

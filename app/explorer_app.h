@@ -10,6 +10,7 @@
 #include "camera_control.h"
 #include "dialogs.h"
 #include "document.h"
+#include "document_actions.h"
 #include "example_files.h"
 #include "explorer_instruments.h"
 #include "glfw_window.h"
@@ -23,6 +24,7 @@
 #include <array>
 #include <chrono>
 #include <deque>
+#include <exception>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -53,6 +55,8 @@ public:
 
     // Runs until the window closes (or the requested frames are drawn). Returns the exit status.
     int run();
+
+    static constexpr int kFramesAfterInput = 3;  // ImGui settles hover/active states within a couple of frames
 
 private:
     // ---- GLFW callbacks (they forward input to the ImGui GLFW backend themselves) ----
@@ -95,15 +99,27 @@ private:
     // when every neighbour is built.
     void precompileWhileIdle();
 
-    // ---- documents ----
+    // ---- documents (document_actions.cpp) ----
     // Asks first when the scene has unsaved changes, unless `discard_changes`. A preset that does not
-    // load is reported in an error dialog and leaves the current scene as it was.
+    // load is reported in an error dialog and leaves the current scene as it was; a preset that loads
+    // but whose OBJ does not opens with its reference kept (noteMeshRefused).
     void openPreset(const std::filesystem::path& path, bool discard_changes = false);
+    // Makes `scene` the document; a `path` under an example folder opens read-only.
     void useScene(const Scene& scene, const std::filesystem::path& path);
+    // A read-only or untitled document goes through Save As (the dialog proposes the user's presets
+    // folder). Returns whether the file was written.
     bool save();
+    // Refuses an example folder; every failure is shown in an error dialog.
     bool saveAs(const std::filesystem::path& path);
     void requestQuit();
     void persistRecent();
+    // The renderer refused the scene's mesh: the document's own model (placeholder and banner, the
+    // reference kept) or an edit (reverted to last_good_mesh_).
+    void noteMeshRefused(const std::exception& error);
+    void refreshPresetLists();
+    void loadIniSettings();
+    // Writes imgui.ini when ImGui asks for it (or always, with `force`).
+    void persistIniSettings(bool force);
     std::filesystem::path resolvedObj() const;
 
     // ---- screenshots ----
@@ -111,7 +127,6 @@ private:
     // The viewport screenshot of a split layout: every pane at its place, each rendered offscreen at
     // its share of `width` x `height` (the |A - B| pane as its heat map).
     Image renderSplitScreenshot(int width, int height);
-    std::filesystem::path nextScreenshotPath() const;
     bool writeWindowScreenshot(int framebuffer_width, int framebuffer_height);
 
     GlfwWindow& window_;
@@ -119,12 +134,19 @@ private:
     Renderer renderer_;
     Scene scene_;
     Camera home_camera_;           // what "Reset camera" returns to: the camera the preset opened with
-    MeshDesc last_good_mesh_;      // restored when the renderer refuses a mesh
+    MeshDesc last_good_mesh_;      // restored when the renderer refuses an edited mesh
+    std::optional<ModelError> model_error_;  // the document's own model did not load
     Document document_;
     RecentFiles recent_;
     std::filesystem::path config_dir_;
-    std::string ini_path_;         // io.IniFilename points into this
+    std::string ini_path_;         // imgui.ini, written by persistIniSettings (ImGui gets no file name)
+    std::string ini_error_;        // the last imgui.ini failure reported
+    std::string layout_error_;     // the last --layout-file failure reported
     ExampleFiles examples_;
+    std::vector<std::filesystem::path> read_only_folders_;  // exampleFolders()
+    std::filesystem::path user_presets_dir_;                // userPresetsDirectory()
+    std::vector<ListedPreset> example_presets_;             // every preset under read_only_folders_
+    std::vector<ListedPreset> user_presets_;                // every preset under user_presets_dir_
 
     ExplorerInstruments instruments_;
     PanelState panel_;

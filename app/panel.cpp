@@ -255,9 +255,9 @@ void presetSection(Scene& scene, const PanelEnvironment& env, PanelRequests& req
     if (ImGui::Button("Default scene")) requests.new_default_scene = true;
 
     if (ImGui::BeginCombo("Examples", env.example_presets.empty() ? "(none found)" : "choose...")) {
-        for (const fs::path& p : env.example_presets) {
-            if (ImGui::Selectable(displayName(p).c_str())) requests.open_preset = p;
-            if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", p.string().c_str());
+        for (const ListedPreset& p : env.example_presets) {
+            if (ImGui::Selectable(p.label.c_str())) requests.open_preset = p.path;
+            if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", p.path.string().c_str());
         }
         ImGui::EndCombo();
     }

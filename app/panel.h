@@ -6,6 +6,7 @@
 // the explorer to carry out. It holds no lighting maths and makes no GL calls.
 #pragma once
 
+#include "example_files.h"
 #include "widget_rects.h"
 
 #include "shadelab/scene.h"
@@ -49,7 +50,7 @@ struct PanelState {
 struct PanelEnvironment {
     std::string document_label;    // "gold_sphere.json" or "untitled"
     bool modified = false;
-    std::vector<std::filesystem::path> example_presets;
+    std::vector<ListedPreset> example_presets;  // with sub-folders ("lecture/01-ambient-only.json")
     std::vector<std::filesystem::path> example_objs;
     std::vector<std::filesystem::path> recent_presets;
     int viewport_width = 0;        // framebuffer pixels, for "screenshot at window size"

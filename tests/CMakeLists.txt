@@ -219,6 +219,15 @@ if(TARGET shadelab_screenshot_check)
 endif()
 # --- end false-colour term views (falsecolor) ---
 
+# window.explorer-document: what the explorer does with the user's files: a preset with a garbage OBJ
+# and a read-only example, opened and saved from the window (tests/window/document_mode.sh).
+if(TARGET shadelab_screenshot_check)
+    add_test(NAME window.explorer-document
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/run_window_tests.sh document
+                     $<TARGET_FILE:shadelab> $<TARGET_FILE:shadelab_screenshot_check> ${CMAKE_CURRENT_SOURCE_DIR}/window/data)
+    set_tests_properties(window.explorer-document PROPERTIES LABELS window SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()
+
 # Command-line conventions of every binary and shadelab-render's outputs (stdout, FIFO, /dev/full,
 # formats by extension, checks before the work); gl tier, since it renders.
 find_program(SHADELAB_CONVERT convert)

@@ -1,8 +1,10 @@
-// The open preset: modified tracking, OBJ paths across "Save as", recent files, settings folder.
+// The open preset: modified tracking, OBJ paths across "Save as", recent files, settings folder, read-only
+// examples and the user's presets folder.
 #include "document.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <memory>
 #include <map>
@@ -290,6 +292,103 @@ TEST(ConfigDirectory, IgnoresARelativeXdgConfigHomeAsTheSpecRequires) {
 
 TEST(ConfigDirectory, NothingIsPersistedWithoutEitherVariable) {
     EXPECT_TRUE(configDirectory(fakeEnv({})).empty());
+}
+
+// ---- read-only examples and the user's presets folder -------------------------------------------
+
+// examples/ (with lecture/) and mine/ in a temporary folder.
+struct ReadOnlyTree {
+    TempFolder folder;
+    fs::path root = folder.path();
+    ReadOnlyTree() {
+        fs::create_directories(root / "examples" / "lecture");
+        fs::create_directories(root / "mine");
+    }
+};
+
+TEST(ReadOnly, FilesUnderAnExampleFolderAreReadOnly) {
+    const ReadOnlyTree tree;
+    const fs::path& root = tree.root;
+    const std::vector<fs::path> folders{root / "examples"};
+    EXPECT_TRUE(isReadOnlyPath(root / "examples" / "gold.json", folders));
+    EXPECT_TRUE(isReadOnlyPath(root / "examples" / "lecture" / "01.json", folders)) << "sub-folders too";
+    EXPECT_TRUE(isReadOnlyPath(root / "examples" / "not-yet-there.json", folders)) << "a file Save As would create";
+    EXPECT_TRUE(isReadOnlyPath(root / "mine" / ".." / "examples" / "gold.json", folders)) << "any spelling";
+    EXPECT_FALSE(isReadOnlyPath(root / "mine" / "gold.json", folders));
+    EXPECT_FALSE(isReadOnlyPath(root / "examples-copy" / "gold.json", folders)) << "a prefix is not a parent";
+    EXPECT_FALSE(isReadOnlyPath({}, folders));
+    EXPECT_FALSE(isReadOnlyPath(root / "examples" / "gold.json", {}));
+}
+
+TEST(ReadOnly, ALinkIntoTheExamplesIsReadOnlyToo) {
+    const ReadOnlyTree tree;
+    const fs::path& root = tree.root;
+    fs::create_directory_symlink(root / "examples", root / "mine" / "link");
+    EXPECT_TRUE(isReadOnlyPath(root / "mine" / "link" / "gold.json", {root / "examples"}));
+}
+
+TEST(ReadOnly, SaveAsIntoAnExampleFolderIsRefusedNamingTheTargetAndTheAlternative) {
+    const ReadOnlyTree tree;
+    const fs::path& root = tree.root;
+    const std::vector<fs::path> folders{root / "examples"};
+    const std::string refusal = saveRefusal(root / "examples" / "gold.json", folders, "/home/u/presets");
+    EXPECT_NE(refusal.find((root / "examples" / "gold.json").string()), std::string::npos) << refusal;
+    EXPECT_NE(refusal.find("read-only"), std::string::npos) << refusal;
+    EXPECT_NE(refusal.find("/home/u/presets"), std::string::npos) << refusal;
+    EXPECT_EQ(saveRefusal(root / "mine" / "gold.json", folders, "/home/u/presets"), "");
+}
+
+TEST(ReadOnly, AReadOnlyDocumentSaysSoAndSavingACopyMakesItWritable) {
+    const ReadOnlyTree tree;
+    const fs::path& root = tree.root;
+    Document doc;
+    doc.reset(Scene{}, root / "examples" / "gold.json", /*read_only=*/true);
+    EXPECT_TRUE(doc.isReadOnly());
+    EXPECT_NE(doc.windowTitle(Scene{}).find("read-only"), std::string::npos) << doc.windowTitle(Scene{});
+    EXPECT_EQ(doc.label(), "gold.json (read-only)");
+    doc.markSaved(Scene{}, root / "mine" / "gold.json");
+    EXPECT_FALSE(doc.isReadOnly());
+    EXPECT_EQ(doc.windowTitle(Scene{}).find("read-only"), std::string::npos);
+    EXPECT_EQ(doc.label(), "gold.json");
+    Document untitled;
+    untitled.reset(Scene{}, {}, /*read_only=*/true);
+    EXPECT_FALSE(untitled.isReadOnly()) << "an untitled document has no file to protect";
+}
+
+TEST(ReadOnly, SaveAsProposesTheUsersPresetsFolderNeverTheExamples) {
+    const ReadOnlyTree tree;
+    const fs::path& root = tree.root;
+    const fs::path presets = root / "data" / "shadelab" / "presets";
+    Document example;
+    example.reset(Scene{}, root / "examples" / "lecture" / "01.json", /*read_only=*/true);
+    EXPECT_EQ(proposedSavePath(example, presets, root / "examples"), presets / "01.json");
+    Document untitled;
+    EXPECT_EQ(proposedSavePath(untitled, presets, root / "cwd"), presets / "untitled.json");
+    EXPECT_EQ(proposedSavePath(untitled, {}, root / "cwd"), root / "cwd" / "untitled.json");
+    Document mine;
+    mine.reset(Scene{}, root / "mine" / "gold.json");
+    EXPECT_EQ(proposedSavePath(mine, presets, root / "cwd"), root / "mine" / "gold.json") << "a writable file saves in place";
+}
+
+TEST(UserPresetsDirectory, FollowsXdgDataHomeThenHome) {
+    EXPECT_EQ(userPresetsDirectory(fakeEnv({{"XDG_DATA_HOME", "/data"}, {"HOME", "/home/u"}})),
+              fs::path("/data/shadelab/presets"));
+    EXPECT_EQ(userPresetsDirectory(fakeEnv({{"HOME", "/home/u"}})), fs::path("/home/u/.local/share/shadelab/presets"));
+    EXPECT_EQ(userPresetsDirectory(fakeEnv({{"XDG_DATA_HOME", "relative"}, {"HOME", "/home/u"}})),
+              fs::path("/home/u/.local/share/shadelab/presets"))
+        << "the XDG spec says to ignore a relative value";
+    EXPECT_EQ(userPresetsDirectory(fakeEnv({{"XDG_DATA_HOME", ""}, {"HOME", "/home/u"}})),
+              fs::path("/home/u/.local/share/shadelab/presets"));
+    EXPECT_TRUE(userPresetsDirectory(fakeEnv({})).empty());
+}
+
+TEST(ObjReference, SavingIntoTheSameFolderKeepsTheReferenceByteForByte) {
+    MeshDesc mesh;
+    mesh.shape = MeshShape::Obj;
+    for (const std::string ref : {"./models/knot.obj", "models//knot.obj", "../knot.obj", "knot.obj"}) {
+        mesh.obj_path = ref;
+        EXPECT_EQ(rebaseObjPath(mesh, "/p/presets", "/p/presets/").obj_path, ref);
+    }
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # run_window_tests.sh — the explorer in a real window under Xvfb, checked from its screenshots.
 #
-#   run_window_tests.sh startup|controls|instruments|instrument-input|live-shaders|false-color SHADELAB SCREENSHOT_CHECK DATA_DIR
+#   run_window_tests.sh startup|controls|instruments|instrument-input|live-shaders|false-color|document SHADELAB SCREENSHOT_CHECK DATA_DIR
 #
 # startup   Without a display, shadelab says so in one line and falls back to the headless render.
 #           Under Xvfb, `shadelab --screenshot OUT --frames N` writes the whole window; the picture
@@ -32,6 +32,9 @@
 #           attenuation factor is largest nearest the light; a directional light's attenuation and the
 #           background are the no-data grey. Needs SHADELAB_FALSE_COLOR_CHECK (the mean-colour tool,
 #           set by CTest); the keys 8 and 8 again switch the view on and back off in a running explorer.
+# document  What the explorer does with the user's files (document_mode.sh): a preset whose OBJ is
+#           garbage opens with an error banner and saves its reference back unchanged; an example opens
+#           read-only and Save writes a copy into $XDG_DATA_HOME/shadelab/presets.
 #
 # Each run starts its own Xvfb (-displayfd picks a free display, so parallel runs do not collide) and
 # its own settings folder (XDG_CONFIG_HOME). Exit 77 (CTest: skipped) where Xvfb or xdotool is
@@ -148,6 +151,17 @@ shot() {
     wait_for_file "$file" 30 || fail "screenshot $shot_count ($1) did not appear"
     cp "$file" "$work/$1.png"
     echo "screenshot $1"
+}
+
+# Waits up to 10 s for the interactive explorer to exit; it must exit with status 0.
+wait_for_exit() {  # message when it does not
+    for _ in $(seq 100); do
+        kill -0 "$app_pid" 2>/dev/null || break
+        sleep 0.1
+    done
+    if kill -0 "$app_pid" 2>/dev/null; then fail "$1"; fi
+    wait "$app_pid" || fail "the explorer exited with status $?"
+    app_pid=""
 }
 
 keys() {
@@ -290,13 +304,7 @@ run_controls() {
     kill -0 "$app_pid" 2>/dev/null || fail "the explorer quit without asking about unsaved changes"
     grep -q "^quit.discard " "$work/layout.txt" || fail "no 'unsaved changes' question"
     click_widget quit.discard
-    for _ in $(seq 100); do
-        kill -0 "$app_pid" 2>/dev/null || break
-        sleep 0.1
-    done
-    if kill -0 "$app_pid" 2>/dev/null; then fail "'Quit without saving' did not quit"; fi
-    wait "$app_pid" || fail "the explorer exited with status $?"
-    app_pid=""
+    wait_for_exit "'Quit without saving' did not quit"
     cmp -s "$data/red_plastic_coarse.json" "$work/scene.json" || fail "quitting without saving changed the preset"
 
     step "settings persist: ImGui layout and recent files"
@@ -713,6 +721,7 @@ case "$mode" in
     instrument-input) run_instrument_input ;;
     live-shaders) run_live_shaders ;;
     false-color) run_false_color ;;
+    document) source "$(dirname "${BASH_SOURCE[0]}")/document_mode.sh"; run_document ;;
     *) fail "unknown mode $mode" ;;
 esac
 [[ $completed -eq 1 ]] || fail "the test stopped before its end"

@@ -1,0 +1,118 @@
+# document_mode.sh — the "document" mode of run_window_tests.sh (sourced by it; uses its helpers).
+#
+# (a) A preset whose OBJ is garbage opens with a red banner naming the file and the reason in the
+#     words shadelab-render prints for it (and the same line on stderr), a "Model not loaded"
+#     placeholder instead of any object, a title without "modified"; Ctrl+S writes the preset back with
+#     the mesh reference exactly as it was.
+# (b) An example opens read-only (the title says so); Ctrl+S leaves the example byte for byte as it
+#     was and, through Save As, writes the copy into $XDG_DATA_HOME/shadelab/presets; Save As into
+#     the examples folder is refused and changes nothing.
+
+# The "mesh" object of a preset, and its "obj" string, as JSON text (python3 is in every Debian).
+mesh_of() { python3 -c 'import json, sys; print(json.dumps(json.load(open(sys.argv[1]))["mesh"], sort_keys=True))' "$1"; }
+obj_of() { python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["mesh"]["obj"])' "$1"; }
+
+title_of() { xdotool getwindowname "$wid"; }
+
+wait_for_line() {  # pattern file seconds
+    local deadline=$((SECONDS + $3))
+    until grep -qF -- "$1" "$2" 2>/dev/null; do
+        ((SECONDS < deadline)) || return 1
+        sleep 0.2
+    done
+}
+
+quit_explorer() {
+    keys ctrl+q
+    wait_for_exit "Ctrl+Q did not quit an unmodified document"
+}
+
+run_document() {
+    command -v import >/dev/null 2>&1 || { echo "SKIP: imagemagick's import is not installed"; exit 77; }
+    command -v python3 >/dev/null 2>&1 || { echo "SKIP: python3 is not installed"; exit 77; }
+    local render examples mine message title
+    render="$(dirname "$shadelab")/shadelab-render"
+    examples=$(realpath "$data/../../../examples")
+    export XDG_DATA_HOME="$work/data"
+    mine="$work/mine"
+    mkdir -p "$mine/models"
+    start_xvfb
+
+    step "a preset whose OBJ is garbage: banner, placeholder, not modified"
+    printf 'this is not an OBJ file\n\001\002 v v v\nf banana 2 3\n' >"$mine/models/broken.obj"
+    sed 's|"mesh": { "shape": "sphere", "detail": 10 }|"mesh": { "obj": "./models/broken.obj" }|' \
+        "$data/red_plastic_coarse.json" >"$mine/scene.json"
+    grep -q 'broken.obj' "$mine/scene.json" || fail "the test preset has no OBJ reference"
+    cp "$mine/scene.json" "$work/scene.original.json"
+    set +e
+    "$render" "$mine/scene.json" -o "$work/render.png" 2>"$work/render.err"
+    set -e
+    message=$(sed -n 's/^shadelab-render: //p' "$work/render.err" | head -n1)
+    [[ -n "$message" ]] || fail "shadelab-render printed no error for the garbage OBJ: $(cat "$work/render.err")"
+    echo "shadelab-render: $message"
+    start_interactive "$mine/scene.json" --size 1200x720
+    wait_for_widget model_error.banner 30 || fail "no 'model not loaded' banner: $(cat "$work/app.out")"
+    wait_for_line "shadelab: $message" "$work/app.out" 10 ||
+        fail "stderr does not carry shadelab-render's words: $(cat "$work/app.out")"
+    title=$(title_of)
+    echo "title: $title"
+    [[ "$title" != *modified* ]] || fail "the document is marked modified after opening: $title"
+    pointer_to_viewport
+    sleep 0.5
+    capture missing_model
+    # shellcheck disable=SC2046
+    expect "the banner is the error red" colours "$(crop_of "$work/missing_model.png" "$work/layout.txt" model_error.banner)" 110,20,20
+    local vx vy vw vh
+    read -r vx vy vw vh <<<"$(irect viewport)"
+    if "$check" lit "$work/missing_model.png@$vx,$((vy + vh / 3)),$vw,$((vh * 2 / 3 - 4))" >/dev/null 2>&1; then
+        fail "an object is drawn although the model did not load"
+    fi
+
+    step "Ctrl+S writes the preset back with the same mesh reference"
+    keys ctrl+s
+    wait_for_line "shadelab: saved $mine/scene.json" "$work/app.out" 10 || fail "Ctrl+S did not save: $(cat "$work/app.out")"
+    [[ "$(obj_of "$mine/scene.json")" == "$(obj_of "$work/scene.original.json")" ]] ||
+        fail "the saved OBJ reference changed: $(obj_of "$mine/scene.json")"
+    [[ "$(mesh_of "$mine/scene.json")" == "$(mesh_of "$work/scene.original.json")" ]] ||
+        fail "the saved mesh changed: $(mesh_of "$mine/scene.json")"
+    cmp -s "$mine/models/broken.obj" <(printf 'this is not an OBJ file\n\001\002 v v v\nf banana 2 3\n') ||
+        fail "the OBJ file itself changed"
+    [[ "$(title_of)" != *modified* ]] || fail "modified after saving: $(title_of)"
+    quit_explorer
+    rm -f "$work/layout.txt"
+
+    step "an example opens read-only; Save writes a copy into the user's presets folder"
+    local example="$examples/gold-sphere.json" before presets="$XDG_DATA_HOME/shadelab/presets"
+    before=$(sha256sum "$example" | cut -d' ' -f1)
+    [[ ! -e "$presets" ]] || fail "$presets exists before the test"
+    start_interactive "$example" --size 1200x720
+    title=$(title_of)
+    echo "title: $title"
+    [[ "$title" == *read-only* ]] || fail "the title does not say read-only: $title"
+    pointer_to_viewport
+    capture read_only
+    keys ctrl+s
+    sleep 1
+    keys Return
+    wait_for_file "$presets/gold-sphere.json" 10 || fail "Save did not write $presets/gold-sphere.json: $(cat "$work/app.out")"
+    [[ "$(sha256sum "$example" | cut -d' ' -f1)" == "$before" ]] || fail "Save changed the example"
+    title=$(title_of)
+    echo "title after saving: $title"
+    [[ "$title" != *read-only* ]] || fail "the saved copy is still read-only: $title"
+
+    step "Save As into the examples folder is refused"
+    keys ctrl+shift+s
+    sleep 1
+    keys ctrl+a
+    xdotool type --delay 20 "$examples/gold-sphere.json"
+    sleep 0.3
+    keys Return
+    wait_for_line "read-only" "$work/app.out" 10 || fail "no refusal for Save As into the examples: $(cat "$work/app.out")"
+    [[ "$(sha256sum "$example" | cut -d' ' -f1)" == "$before" ]] || fail "Save As changed the example"
+    capture refused
+    keys Return  # closes the error message
+    sleep 0.5
+    quit_explorer
+    [[ "$(sha256sum "$example" | cut -d' ' -f1)" == "$before" ]] || fail "the example changed"
+    completed=1
+}
