@@ -79,7 +79,9 @@ void ExplorerApp::openPreset(const fs::path& path, bool discard_changes) {
         return;
     }
     try {
-        const LoadedPreset loaded = loadPreset(path);
+        // A missing OBJ does not stop the preset from opening: the scene keeps the reference and the
+        // viewport says what is wrong (showModelError), in the words shadelab-render uses.
+        const LoadedPreset loaded = loadPreset(path, ObjFileCheck::Report);
         for (const std::string& warning : loaded.warnings) std::cerr << "shadelab: " << path.string() << ": " << warning << "\n";
         useScene(loaded.scene, path);
         status_message_ = "Opened " + document_.label();
@@ -89,6 +91,7 @@ void ExplorerApp::openPreset(const fs::path& path, bool discard_changes) {
         }
         recent_.add(path);
         persistRecent();
+        if (!loaded.obj_error.empty()) showModelError(loaded.obj_error);
     } catch (const std::exception& e) {
         dialogs_.errors.push_back(std::string("Cannot open the preset.\n\n") + e.what());
         std::error_code ec;
@@ -117,11 +120,8 @@ void ExplorerApp::noteMeshRefused(const std::exception& error) {
         // The model the preset itself names (as opened or last saved): a problem with a file, not with
         // an edit. Keep the reference exactly, so the document stays unmodified and Save writes it
         // back; show the error where the model would be.
-        if (!model_error_ || !(model_error_->mesh == scene_.mesh)) {
-            std::cerr << "shadelab: " << error.what() << "\n";
-        }
-        model_error_ = ModelError{scene_.mesh, resolvedObj(), error.what()};
-        status_message_ = std::string("Model not loaded: ") + error.what();
+        showModelError(error.what());
+        return;
     } else {
         // An edit: a path typed into the panel's OBJ field or a dropped OBJ. Reverting it loses nothing
         // the user owns, and the Scene then describes what the renderer shows (it kept its mesh).
@@ -129,6 +129,16 @@ void ExplorerApp::noteMeshRefused(const std::exception& error) {
         status_message_ = panel_.mesh_error;
         scene_.mesh = last_good_mesh_;
     }
+    requestFrames(kFramesAfterInput);
+}
+
+void ExplorerApp::showModelError(const std::string& message) {
+    if (!model_error_ || !(model_error_->mesh == scene_.mesh) || model_error_->message != message) {
+        std::cerr << "shadelab: " << message << "\n";
+    }
+    model_error_ = ModelError{scene_.mesh, resolvedObj(), message};
+    panel_.mesh_error = "Model not loaded: " + message;
+    status_message_ = panel_.mesh_error;
     requestFrames(kFramesAfterInput);
 }
 

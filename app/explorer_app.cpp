@@ -58,7 +58,8 @@ fs::path startupShaderFolder(const InstrumentOptions& options) {
 
 // ---- construction --------------------------------------------------------------------------------
 
-ExplorerApp::ExplorerApp(GlfwWindow& window, ExplorerOptions options, Scene scene, fs::path preset_path)
+ExplorerApp::ExplorerApp(GlfwWindow& window, ExplorerOptions options, Scene scene, fs::path preset_path,
+                         const std::string& obj_error)
     : window_(window),
       options_(std::move(options)),
       renderer_(startupShaderFolder(options_.instruments)),
@@ -126,6 +127,7 @@ ExplorerApp::ExplorerApp(GlfwWindow& window, ExplorerOptions options, Scene scen
     glyph_ranges_ = {0x0020, 0x00FF, 0x0370, 0x03FF, 0x2010, 0x205E, 0x2190, 0x21FF, 0x2200, 0x22FF, 0, 0, 0};
     buildFonts();
     updateWindowTitle();
+    if (!obj_error.empty()) showModelError(obj_error);
 }
 
 ExplorerApp::~ExplorerApp() {
@@ -645,7 +647,10 @@ void ExplorerApp::drawScene(int fb_width, int fb_height) {
     if (panes.empty() || whole.width <= 0 || whole.height <= 0) return;
     // The document's own model did not load: nothing to draw until the mesh changes (the frame shows
     // the placeholder instead), and no reload of the same broken file every frame.
-    if (model_error_ && !(model_error_->mesh == scene_.mesh)) model_error_.reset();
+    if (model_error_ && !(model_error_->mesh == scene_.mesh)) {
+        model_error_.reset();
+        panel_.mesh_error.clear();
+    }
     if (model_error_) return;
 
     // One draw per pane: scene A alone, A and B, or A in the three shadings (explorer_instruments.h).

@@ -47,8 +47,10 @@ struct ExplorerOptions {
 
 class ExplorerApp {
 public:
-    // `window`'s GL context must be current. `scene` comes from `preset_path` (empty: untitled).
-    ExplorerApp(GlfwWindow& window, ExplorerOptions options, Scene scene, std::filesystem::path preset_path);
+    // `window`'s GL context must be current. `scene` comes from `preset_path` (empty: untitled);
+    // `obj_error` is LoadedPreset::obj_error of that load (ObjFileCheck::Report), shown in the viewport.
+    ExplorerApp(GlfwWindow& window, ExplorerOptions options, Scene scene, std::filesystem::path preset_path,
+                const std::string& obj_error = {});
     ~ExplorerApp();
     ExplorerApp(const ExplorerApp&) = delete;
     ExplorerApp& operator=(const ExplorerApp&) = delete;
@@ -116,6 +118,8 @@ private:
     // The renderer refused the scene's mesh: the document's own model (placeholder and banner, the
     // reference kept) or an edit (reverted to last_good_mesh_).
     void noteMeshRefused(const std::exception& error);
+    // The document's own model cannot be shown: the placeholder and banner with `message`, once on stderr.
+    void showModelError(const std::string& message);
     void refreshPresetLists();
     void loadIniSettings();
     // Writes imgui.ini when ImGui asks for it (or always, with `force`).

@@ -158,12 +158,17 @@ int main(int argc, char** argv) {
 
     // Load the preset before anything else, so a bad file is reported the same way with or without a
     // display, and before a window flashes up.
+    // A missing OBJ file is no reason to refuse the preset in the window: it opens with the reference
+    // kept and the viewport names the problem (the headless fallback still refuses it, as
+    // shadelab-render does).
     Scene scene = defaultScene();
+    std::string obj_error;
     if (!preset.empty()) {
         try {
-            const LoadedPreset loaded = loadPreset(preset);
+            const LoadedPreset loaded = loadPreset(preset, ObjFileCheck::Report);
             for (const std::string& warning : loaded.warnings) std::cerr << "shadelab: " << preset << ": " << warning << "\n";
             scene = loaded.scene;
+            obj_error = loaded.obj_error;
         } catch (const std::exception& e) {
             std::cerr << "shadelab: " << e.what() << "\n";
             return shadelab::cli::kExitFailure;
@@ -265,7 +270,7 @@ int main(int argc, char** argv) {
         return fallBack(e.what());
     }
     try {
-        app::ExplorerApp explorer(*window, options, scene, preset.empty() ? fs::path() : fs::path(preset));
+        app::ExplorerApp explorer(*window, options, scene, preset.empty() ? fs::path() : fs::path(preset), obj_error);
         return explorer.run();
     } catch (const std::exception& e) {
         std::cerr << "shadelab: " << e.what() << "\n";

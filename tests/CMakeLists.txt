@@ -12,6 +12,7 @@ add_executable(shadelab_cpu_tests
     test_camera.cpp
     # --- presets + images ---
     test_preset.cpp
+    test_preset_obj_check.cpp
     test_image.cpp
     test_file_writer.cpp
     # --- meshes ---

@@ -182,6 +182,9 @@ struct ReadContext {
     // false when savePreset validates a scene: the OBJ path is then neither resolved nor checked (a
     // relative path belongs to the folder the preset is saved into, which may be filled later).
     bool check_obj_file = true;
+    // ObjFileCheck::Report: a missing OBJ (or one that is not a file) is kept here instead of thrown.
+    bool report_obj_file = false;
+    std::optional<FieldError> obj_problem;
     std::vector<std::string> warnings;
     fs::path resolved_obj;
 };
@@ -465,12 +468,14 @@ void readMesh(const Json& value, const std::string& path, ReadContext& context, 
         }
         resolved = resolved.lexically_normal();
         const fs::file_status status = fs::status(resolved, error);
+        std::optional<FieldError> problem;
         if (!fs::exists(status)) {
-            fail(object.pathOf("obj"), "file not found: " + resolved.string() + " (from " + describe(*obj) + ")");
+            problem = FieldError{object.pathOf("obj"), "file not found: " + resolved.string() + " (from " + describe(*obj) + ")"};
+        } else if (!fs::is_regular_file(status)) {
+            problem = FieldError{object.pathOf("obj"), "not a regular file: " + resolved.string() + " (from " + describe(*obj) + ")"};
         }
-        if (!fs::is_regular_file(status)) {
-            fail(object.pathOf("obj"), "not a regular file: " + resolved.string() + " (from " + describe(*obj) + ")");
-        }
+        if (problem && !context.report_obj_file) fail(problem->path, problem->detail);
+        context.obj_problem = std::move(problem);
         context.resolved_obj = resolved;
     }
     object.warnAboutUnknownKeys();
@@ -686,6 +691,9 @@ LoadedPreset parseWith(const std::string& json_text, ReadContext context, const 
         loaded.scene = readScene(root, context);
         loaded.warnings = std::move(context.warnings);
         if (loaded.scene.mesh.shape == MeshShape::Obj) loaded.resolved_obj = std::move(context.resolved_obj);
+        if (context.obj_problem) {
+            loaded.obj_error = source_name + ": " + context.obj_problem->path + ": " + context.obj_problem->detail;
+        }
         return loaded;
     } catch (const FieldError& error) {
         throw PresetError(source_name + ": " + error.path + ": " + error.detail);
@@ -846,7 +854,9 @@ LoadedPreset parsePreset(const std::string& json_text, const std::filesystem::pa
     return parseWith(json_text, std::move(context), source_name);
 }
 
-LoadedPreset loadPreset(const std::filesystem::path& path) {
+LoadedPreset loadPreset(const std::filesystem::path& path) { return loadPreset(path, ObjFileCheck::Throw); }
+
+LoadedPreset loadPreset(const std::filesystem::path& path, ObjFileCheck obj_check) {
     const std::string source = path.string();
     std::error_code error;
     const fs::file_status status = fs::status(path, error);
@@ -874,6 +884,7 @@ LoadedPreset loadPreset(const std::filesystem::path& path) {
     if (std::ferror(file.get())) throw PresetError(source + ": cannot read preset: " + osError(errno));
 
     ReadContext context;
+    context.report_obj_file = obj_check == ObjFileCheck::Report;
     context.base_dir = fs::absolute(path, error).parent_path();
     if (error) throw PresetError(source + ": cannot resolve the preset's folder: " + error.message());
     return parseWith(text, std::move(context), source);

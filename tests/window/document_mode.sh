@@ -1,12 +1,18 @@
 # document_mode.sh — the "document" mode of run_window_tests.sh (sourced by it; uses its helpers).
 #
-# (a) A preset whose OBJ is garbage opens with a red banner naming the file and the reason in the
-#     words shadelab-render prints for it (and the same line on stderr), a "Model not loaded"
-#     placeholder instead of any object, a title without "modified"; Ctrl+S writes the preset back with
-#     the mesh reference exactly as it was.
+# (a) A preset whose OBJ is missing (from the command line) or garbage (through File > Open) opens
+#     with a red banner naming the file and the reason in the words shadelab-render prints for it (and
+#     the same line on stderr), a "Model not loaded" placeholder instead of any object, a title without
+#     "modified"; Ctrl+S writes the preset back with the mesh reference exactly as it was.
 # (b) An example opens read-only (the title says so); Ctrl+S leaves the example byte for byte as it
 #     was and, through Save As, writes the copy into $XDG_DATA_HOME/shadelab/presets; Save As into
 #     the examples folder is refused and changes nothing.
+
+# shadelab-render's error for a preset, without its "shadelab-render: " prefix.
+render_error() {  # preset
+    "$render" "$1" -o "$work/render.png" 2>"$work/render.err" && fail "shadelab-render accepted $1"
+    sed -n 's/^shadelab-render: //p' "$work/render.err" | head -n1
+}
 
 # The "mesh" object of a preset, and its "obj" string, as JSON text (python3 is in every Debian).
 mesh_of() { python3 -c 'import json, sys; print(json.dumps(json.load(open(sys.argv[1]))["mesh"], sort_keys=True))' "$1"; }
@@ -30,7 +36,7 @@ quit_explorer() {
 run_document() {
     command -v import >/dev/null 2>&1 || { echo "SKIP: imagemagick's import is not installed"; exit 77; }
     command -v python3 >/dev/null 2>&1 || { echo "SKIP: python3 is not installed"; exit 77; }
-    local render examples mine message title
+    local examples mine message title
     render="$(dirname "$shadelab")/shadelab-render"
     examples=$(realpath "$data/../../../examples")
     export XDG_DATA_HOME="$work/data"
@@ -38,19 +44,32 @@ run_document() {
     mkdir -p "$mine/models"
     start_xvfb
 
-    step "a preset whose OBJ is garbage: banner, placeholder, not modified"
+    step "a preset whose OBJ is missing opens from the command line with the banner"
+    sed 's|"mesh": { "shape": "sphere", "detail": 10 }|"mesh": { "obj": "models/missing.obj" }|' \
+        "$data/red_plastic_coarse.json" >"$mine/missing.json"
+    message=$(render_error "$mine/missing.json")
+    echo "shadelab-render: $message"
+    [[ "$message" == *missing.obj* ]] || fail "shadelab-render's message does not name the OBJ: $message"
+    scripted missing 5 "$mine/missing.json"
+    grep -q "^model_error.banner " "$work/missing.txt" || fail "no banner for the missing OBJ"
+    grep -qxF "shadelab: $message" "$work/missing.out" || fail "stderr differs from shadelab-render: $(cat "$work/missing.out")"
+
+    step "a preset whose OBJ is garbage, through File > Open: banner, placeholder, not modified"
     printf 'this is not an OBJ file\n\001\002 v v v\nf banana 2 3\n' >"$mine/models/broken.obj"
     sed 's|"mesh": { "shape": "sphere", "detail": 10 }|"mesh": { "obj": "./models/broken.obj" }|' \
         "$data/red_plastic_coarse.json" >"$mine/scene.json"
     grep -q 'broken.obj' "$mine/scene.json" || fail "the test preset has no OBJ reference"
     cp "$mine/scene.json" "$work/scene.original.json"
-    set +e
-    "$render" "$mine/scene.json" -o "$work/render.png" 2>"$work/render.err"
-    set -e
-    message=$(sed -n 's/^shadelab-render: //p' "$work/render.err" | head -n1)
+    message=$(render_error "$mine/scene.json")
     [[ -n "$message" ]] || fail "shadelab-render printed no error for the garbage OBJ: $(cat "$work/render.err")"
     echo "shadelab-render: $message"
-    start_interactive "$mine/scene.json" --size 1200x720
+    start_interactive --size 1200x720
+    pointer_to_viewport
+    keys ctrl+o
+    sleep 0.5
+    xdotool type --delay 20 "$mine/scene.json"
+    sleep 0.3
+    keys Return
     wait_for_widget model_error.banner 30 || fail "no 'model not loaded' banner: $(cat "$work/app.out")"
     wait_for_line "shadelab: $message" "$work/app.out" 10 ||
         fail "stderr does not carry shadelab-render's words: $(cat "$work/app.out")"

@@ -38,12 +38,22 @@ struct LoadedPreset {
     Scene scene;
     std::vector<std::string> warnings;   // e.g. "material.glossiness: unknown key (ignored)"
     std::filesystem::path resolved_obj;  // absolute OBJ path when scene.mesh.shape == Obj, else empty
+    // With ObjFileCheck::Report: the message loadPreset would otherwise have thrown for the OBJ file,
+    // word for word (e.g. "a.json: mesh.obj: file not found: /p/a.obj (from \"a.obj\")"); else empty.
+    std::string obj_error;
 };
+
+// What loadPreset does when the mesh names an OBJ file that does not exist or is not a regular file.
+// Throw: the preset is refused (PresetError), as shadelab-render does. Report: the scene loads, its
+// mesh reference untouched, and LoadedPreset::obj_error says what is wrong, so an editor can open the
+// preset, show the problem and save the reference back unchanged. Every other problem throws in both.
+enum class ObjFileCheck { Throw, Report };
 
 // Parses JSON text. `base_dir` resolves a relative "obj" path. `source_name` prefixes messages.
 LoadedPreset parsePreset(const std::string& json_text, const std::filesystem::path& base_dir = {},
                          const std::string& source_name = "preset");
-LoadedPreset loadPreset(const std::filesystem::path& path);
+LoadedPreset loadPreset(const std::filesystem::path& path);  // ObjFileCheck::Throw
+LoadedPreset loadPreset(const std::filesystem::path& path, ObjFileCheck obj_check);
 
 // Serialises every field (defaults included) as schema version 1, pretty-printed, keys in schema order.
 // Fields a light's type does not use (e.g. a point light's cutoff_deg), a built-in shape's obj_path and
