@@ -6,7 +6,7 @@
 #
 # Writes docs/screenshots/explorer-{probe,compare-heat-map,flat-gouraud-phong,lobe-plot,lecture-step,
 # false-color-{n-dot-l,attenuation,spot,normal},live-shader-compiled,live-shader-error}.png, each the
-# whole 1280x720 window as `shadelab --screenshot` writes it.
+# whole 1280x720 window as `shadelab --screenshot` writes it, and explorer-missing-model.png (960x540).
 set -euo pipefail
 
 build=$(realpath "${1:?build directory with app/shadelab}")
@@ -62,3 +62,14 @@ import -window "$wid" "$out/explorer-live-shader-error.png"
 kill "$app" 2>/dev/null || true
 wait "$app" 2>/dev/null || true
 echo "wrote $out/explorer-live-shader-error.png"
+
+# A preset whose model is not an OBJ file (docs/explorer-files.md): the banner and the placeholder,
+# in a smaller window and 96 colours to keep the file small.
+mkdir -p "$work/my-scenes/models"
+cp "$root/tests/data/obj/garbage.obj" "$work/my-scenes/models/bunny.obj"
+sed 's|"mesh": { "obj": "models/trefoil-knot.obj" }|"mesh": { "obj": "models/bunny.obj" }|; s|"name": "[^"]*"|"name": "My bunny"|' \
+    "$examples/obj-nonuniform-scale.json" >"$work/my-scenes/bunny.json"
+rm -rf "$XDG_CONFIG_HOME"
+"$shadelab" "$work/my-scenes/bunny.json" --size 960x540 --screenshot "$work/missing-model.png" --frames 5 >/dev/null 2>&1
+convert "$work/missing-model.png" -strip -colors 96 "PNG8:$out/explorer-missing-model.png"
+echo "wrote $out/explorer-missing-model.png"
