@@ -32,9 +32,7 @@
 #           attenuation factor is largest nearest the light; a directional light's attenuation and the
 #           background are the no-data grey. Needs SHADELAB_FALSE_COLOR_CHECK (the mean-colour tool,
 #           set by CTest); the keys 8 and 8 again switch the view on and back off in a running explorer.
-# document  What the explorer does with the user's files (document_mode.sh): a preset whose OBJ is
-#           garbage opens with an error banner and saves its reference back unchanged; an example opens
-#           read-only and Save writes a copy into $XDG_DATA_HOME/shadelab/presets.
+# document  The user's files: a preset whose OBJ does not load, a read-only example (document_mode.sh).
 #
 # Each run starts its own Xvfb (-displayfd picks a free display, so parallel runs do not collide) and
 # its own settings folder (XDG_CONFIG_HOME). Exit 77 (CTest: skipped) where Xvfb or xdotool is
