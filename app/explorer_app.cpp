@@ -801,6 +801,10 @@ void ExplorerApp::frame() {
 }
 
 void ExplorerApp::precompileWhileIdle() {
+    if (model_error_) {  // each try would read the broken model file again
+        precompile_pending_ = false;
+        return;
+    }
     try {
         const PrecompileStats built = renderer_.precompile(scene_, 1, resolvedObj());
         programs_built_ahead_ += built.compiled;
