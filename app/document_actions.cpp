@@ -122,13 +122,13 @@ void ExplorerApp::noteMeshRefused(const std::exception& error) {
         // back; show the error where the model would be.
         showModelError(error.what());
         return;
-    } else {
-        // An edit: a path typed into the panel's OBJ field or a dropped OBJ. Reverting it loses nothing
-        // the user owns, and the Scene then describes what the renderer shows (it kept its mesh).
-        panel_.mesh_error = std::string("Mesh not changed: ") + error.what();
-        status_message_ = panel_.mesh_error;
-        scene_.mesh = last_good_mesh_;
     }
+    // An edit: a path typed into the panel's OBJ field or a dropped OBJ (or any other refusal of a
+    // changed scene). Reverting it loses nothing the user owns, and the Scene then describes what the
+    // renderer shows (it kept its mesh).
+    panel_.mesh_error = std::string("Mesh not changed: ") + error.what();
+    status_message_ = panel_.mesh_error;
+    scene_.mesh = last_good_mesh_;
     requestFrames(kFramesAfterInput);
 }
 

@@ -4,6 +4,7 @@
 #     with a red banner naming the file and the reason in the words shadelab-render prints for it (and
 #     the same line on stderr), a "Model not loaded" placeholder instead of any object, a title without
 #     "modified"; Ctrl+S writes the preset back with the mesh reference exactly as it was.
+#     A recent list or imgui.ini that cannot be written is reported on stderr.
 # (b) An example opens read-only (the title says so); Ctrl+S leaves the example byte for byte as it
 #     was and, through Save As, writes the copy into $XDG_DATA_HOME/shadelab/presets; Save As into
 #     the examples folder is refused and changes nothing.
@@ -53,6 +54,17 @@ run_document() {
     scripted missing 5 "$mine/missing.json"
     grep -q "^model_error.banner " "$work/missing.txt" || fail "no banner for the missing OBJ"
     grep -qxF "shadelab: $message" "$work/missing.out" || fail "stderr differs from shadelab-render: $(cat "$work/missing.out")"
+
+    step "settings that cannot be written are reported, not ignored"
+    local settings=$XDG_CONFIG_HOME
+    mkdir -p "$work/blocked/shadelab/recent.json" "$work/blocked/shadelab/imgui.ini"  # folders: no file fits
+    export XDG_CONFIG_HOME="$work/blocked"
+    scripted blocked 3 "$mine/missing.json"
+    export XDG_CONFIG_HOME=$settings
+    grep -qF "Recent files not saved: cannot write $work/blocked/shadelab/recent.json" "$work/blocked.out" ||
+        fail "an unwritable recent list was not reported: $(cat "$work/blocked.out")"
+    grep -qF "Window layout not saved: cannot write $work/blocked/shadelab/imgui.ini" "$work/blocked.out" ||
+        fail "an unwritable imgui.ini was not reported: $(cat "$work/blocked.out")"
 
     step "a preset whose OBJ is garbage, through File > Open: banner, placeholder, not modified"
     printf 'this is not an OBJ file\n\001\002 v v v\nf banana 2 3\n' >"$mine/models/broken.obj"
