@@ -73,6 +73,7 @@ add_library(shadelab_gl STATIC
     src/gl/light_culling.cpp
     src/gl/face_culling.cpp
     src/gl/renderer.cpp
+    src/gl/read_back.cpp
 )
 target_include_directories(shadelab_gl PUBLIC include PRIVATE src)
 target_link_libraries(shadelab_gl PUBLIC shadelab_cpu shadelab_gl_loader PRIVATE shadelab_warnings shadelab_shaders)

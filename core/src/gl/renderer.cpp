@@ -10,6 +10,7 @@
 #include "gl/gl_objects.h"
 #include "gl/light_culling.h"
 #include "gl/program_cache.h"
+#include "gl/read_back.h"
 #include "gl/shader_variant.h"
 #include "gl/uniform_blocks.h"
 #include "shadelab/gl_interface.h"
@@ -152,49 +153,6 @@ void ensureTarget(std::optional<RenderTarget>& target, int width, int height, in
     target = std::move(t);
 }
 
-// GL_MESA_pack_invert (every Mesa driver, llvmpipe included): glReadPixels then stores the rows top
-// first itself, in the same pass that copies them.
-constexpr GLenum kPackInvertMesa = 0x8758;
-
-bool hasExtension(const char* name) {
-    GLint count = 0;
-    glGetIntegerv(GL_NUM_EXTENSIONS, &count);
-    for (GLint i = 0; i < count; ++i) {
-        const auto* extension = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, static_cast<GLuint>(i)));
-        if (extension != nullptr && std::strcmp(extension, name) == 0) return true;
-    }
-    return false;
-}
-
-// Reads one colour attachment of the bound framebuffer into `image`, in Image's top-row-first order.
-// The pixels go straight into the image's own buffer, which is only reallocated when it grows. With
-// `pack_invert` the driver writes the rows in that order; otherwise GL's bottom-up rows are swapped in
-// place. Either way a frame of an animation or a sweep costs the read and no second copy.
-void readAttachment(int index, int width, int height, Image& image, bool pack_invert) {
-    image.width = width;
-    image.height = height;
-    image.pixels.resize(static_cast<std::size_t>(width) * height);
-    glReadBuffer(GL_COLOR_ATTACHMENT0 + index);
-    glPixelStorei(GL_PACK_ALIGNMENT, 4);
-    if (pack_invert) glPixelStorei(kPackInvertMesa, GL_TRUE);
-    glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, image.pixels.data());
-    if (pack_invert) {
-        glPixelStorei(kPackInvertMesa, GL_FALSE);
-        return;
-    }
-    for (int y = 0; y < height / 2; ++y) {
-        const auto top = image.pixels.begin() + static_cast<std::ptrdiff_t>(y) * width;
-        const auto bottom = image.pixels.begin() + static_cast<std::ptrdiff_t>(height - 1 - y) * width;
-        std::swap_ranges(top, top + width, bottom);
-    }
-}
-
-Image readAttachment(int index, int width, int height, bool pack_invert) {
-    Image image;
-    readAttachment(index, width, height, image, pack_invert);
-    return image;
-}
-
 bool anyNonZero(const Vec3& v) { return v.x != 0.0 || v.y != 0.0 || v.z != 0.0; }
 
 void requireSize(int width, int height) {
@@ -298,7 +256,7 @@ struct Renderer::Impl {
     std::optional<RenderTarget> image_target, debug_target;
     std::optional<bool> pack_invert;  // GL_MESA_pack_invert, asked once per renderer (one context)
     bool packInvert() {
-        if (!pack_invert) pack_invert = hasExtension("GL_MESA_pack_invert");
+        if (!pack_invert) pack_invert = gl::hasExtension("GL_MESA_pack_invert");
         return *pack_invert;
     }
     gl::Buffer marker_vertices;
@@ -693,7 +651,7 @@ void Renderer::renderImage(const Scene& scene, int width, int height, Image& int
     const SavedState saved;
     const SavedFramebuffer saved_framebuffer;
     impl_->renderInto(impl_->image_target, 1, scene, width, height, resolved_obj, false);
-    readAttachment(0, width, height, into, impl_->packInvert());
+    gl::readAttachment(0, width, height, into, impl_->packInvert());
 }
 
 void Renderer::renderOffscreen(const Scene& scene, int width, int height, const std::filesystem::path& resolved_obj) {
@@ -711,10 +669,10 @@ DebugImages Renderer::renderDebug(const Scene& scene, int width, int height, con
     impl_->renderInto(impl_->debug_target, 4, scene, width, height, resolved_obj, true);
     DebugImages images;
     const bool invert = impl_->packInvert();
-    images.color = readAttachment(0, width, height, invert);
-    images.relative_position = readAttachment(1, width, height, invert);
-    images.normal = readAttachment(2, width, height, invert);
-    images.polygon = readAttachment(3, width, height, invert);
+    images.color = gl::readAttachment(0, width, height, invert);
+    images.relative_position = gl::readAttachment(1, width, height, invert);
+    images.normal = gl::readAttachment(2, width, height, invert);
+    images.polygon = gl::readAttachment(3, width, height, invert);
     // Camera-relative to world, in double: a float sum on the GPU would lose the eye's low bits twice.
     images.position = images.relative_position;
     const Vec3& eye = scene.camera.eye;
