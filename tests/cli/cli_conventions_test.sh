@@ -108,6 +108,22 @@ if [[ $bench != - ]]; then
     grep -q "grid run took" "$work/out" && fail "  the grid ran first" || pass "  nothing was measured"
 fi
 
+# A folder the user may not write into. Root ignores permissions, so as root the render runs as
+# nobody (setpriv, util-linux); the preset is copied where nobody can read it.
+if [[ $(id -u) == 0 ]] && command -v setpriv >/dev/null; then
+    mkdir -p readonly && chmod 755 readonly && echo kept >readonly/out.png
+    cp "$preset" "$work/preset.json" && chmod 644 "$work/preset.json" && chmod 755 "$work"
+    expect 1 "-o into a read-only folder (as nobody)" -- setpriv --reuid=nobody --regid=nogroup --clear-groups \
+        "$render" "$work/preset.json" "${small[@]}" -o readonly/out.png
+    stderr_has "Permission denied"
+    [[ $(cat readonly/out.png) == kept ]] && pass "  the old file is untouched" || fail "  readonly/out.png changed"
+elif [[ $(id -u) != 0 ]]; then
+    mkdir -p readonly && echo kept >readonly/out.png && chmod 555 readonly
+    expect 1 "-o into a read-only folder" -- "$render" "$preset" "${small[@]}" -o readonly/out.png
+    stderr_has "Permission denied"
+    chmod 755 readonly
+fi
+
 # --- symlink: the link stays, its target gets the image ---
 echo old >real.png
 ln -s real.png link.png
