@@ -283,24 +283,6 @@ BaseScene loadBase(const std::string& preset_path) {
     return base;
 }
 
-int renderAnimationMain(const std::string& preset_path, const Overrides& overrides,
-                        const shadelab::app::AnimationRequest& animation, shadelab::GlBackend backend) {
-    try {
-        BaseScene base = loadBase(preset_path);
-        if (!applyOverrides(overrides, base.scene)) return 2;
-        const auto context = shadelab::createHeadlessContext(backend);
-        shadelab::app::renderAnimation(base.scene, base.base_dir, base.source_name, animation, base.scene.srgb_output,
-                                       std::cout);
-        return 0;
-    } catch (const shadelab::AnimationError& e) {
-        std::cerr << "shadelab-render: " << e.what() << "\n";
-        return 2;
-    } catch (const std::exception& e) {
-        std::cerr << "shadelab-render: " << e.what() << "\n";
-        return 1;
-    }
-}
-
 // Picks each output's format and refuses, before any rendering, what cannot work: an unknown
 // extension or --format, a float format for --raw that is not one, two outputs on standard output.
 // Prints why and returns nullopt (a usage error).
@@ -510,24 +492,35 @@ int main(int argc, char** argv) {
         std::cerr << "shadelab-render: --size: expected WxH with sides in 1..16384, got \"" << size_text << "\"\n";
         return 2;
     }
-    if (animate_option->count() > 0) {
+    const bool animating = animate_option->count() > 0;
+    std::optional<Outputs> outputs;
+    if (animating) {
         if (const auto error = shadelab::app::checkAnimationOutput(output_path, animation.output)) {
             std::cerr << "shadelab-render: " << *error << "\n";
             return 2;
         }
         animation.width = size->width;
         animation.height = size->height;
-        return renderAnimationMain(preset_path, overrides, animation, *backend);
+    } else {
+        outputs = settleOutputs(output_path, raw_path, format_name, jpeg_quality);
+        if (!outputs) return 2;
     }
-    const auto outputs = settleOutputs(output_path, raw_path, format_name, jpeg_quality);
-    if (!outputs) return 2;
 
     try {
-        // A path that cannot be written fails now, not after the render (a runtime failure, exit 1).
-        shadelab::checkWritable(outputs->image_path);
-        if (!outputs->raw_path.empty()) shadelab::checkWritable(outputs->raw_path);
+        // A path that cannot be written fails now, not after the render (a runtime failure, exit 1;
+        // renderAnimation checks its own output before its first frame).
+        if (outputs) {
+            shadelab::checkWritable(outputs->image_path);
+            if (!outputs->raw_path.empty()) shadelab::checkWritable(outputs->raw_path);
+        }
         BaseScene base = loadBase(preset_path);
         if (!applyOverrides(overrides, base.scene)) return 2;
+        if (animating) {
+            const auto context = shadelab::createHeadlessContext(*backend);
+            shadelab::app::renderAnimation(base.scene, base.base_dir, base.source_name, animation,
+                                           base.scene.srgb_output, std::cout);
+            return 0;
+        }
 
         if (view_request) {
             const int count = static_cast<int>(base.scene.lights.size());
@@ -542,6 +535,9 @@ int main(int argc, char** argv) {
         return renderSingle(base, *size, timing, *outputs, *backend);
     } catch (const shadelab::ContactSheetError& e) {
         // A --sweep that cannot be applied is a usage error, like a bad --size.
+        std::cerr << "shadelab-render: " << e.what() << "\n";
+        return 2;
+    } catch (const shadelab::AnimationError& e) {
         std::cerr << "shadelab-render: " << e.what() << "\n";
         return 2;
     } catch (const std::exception& e) {

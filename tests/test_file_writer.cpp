@@ -3,6 +3,8 @@
 #include "shadelab/file_writer.h"
 #include "shadelab/image.h"
 
+#include "file_text.h"
+
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
@@ -25,10 +27,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string readAll(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using shadelab::testing::readFileText;
 
 void writeRaw(const fs::path& path, const std::string& text) {
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
@@ -71,10 +70,10 @@ Image smallImage(float red) {
 TEST_F(FileWriterTest, NewFileIsCreatedAndRegularFileReplacedKeepingItsMode) {
     const fs::path path = dir_ / "out.txt";
     writeFile(path, "first");
-    EXPECT_EQ(readAll(path), "first");
+    EXPECT_EQ(readFileText(path), "first");
     ASSERT_EQ(::chmod(path.c_str(), 0640), 0);
     writeFile(path, "second, longer");
-    EXPECT_EQ(readAll(path), "second, longer");
+    EXPECT_EQ(readFileText(path), "second, longer");
     struct stat info {};
     ASSERT_EQ(::stat(path.c_str(), &info), 0);
     EXPECT_EQ(info.st_mode & 07777, 0640u);
@@ -100,7 +99,7 @@ TEST_F(FileWriterTest, ChainedAndDanglingSymlinksWriteTheFinalTarget) {
     fs::create_symlink(dir_ / "sub" / "final.txt", dir_ / "b");  // absolute, dangling
     fs::create_symlink("b", dir_ / "a");
     writeFile(dir_ / "a", "through two links");
-    EXPECT_EQ(readAll(dir_ / "sub" / "final.txt"), "through two links");
+    EXPECT_EQ(readFileText(dir_ / "sub" / "final.txt"), "through two links");
     EXPECT_TRUE(fs::is_symlink(fs::symlink_status(dir_ / "a")));
     EXPECT_TRUE(fs::is_symlink(fs::symlink_status(dir_ / "b")));
 }
@@ -120,7 +119,7 @@ TEST_F(FileWriterTest, FifoIsWrittenInPlaceAndItsReaderDecodesThePng) {
     const fs::path fifo = dir_ / "pipe.png";
     ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
     std::string received;
-    std::thread reader([&] { received = readAll(fifo); });
+    std::thread reader([&] { received = readFileText(fifo); });
     writePng(smallImage(0.5f), fifo);
     reader.join();
     struct stat info {};
@@ -214,7 +213,7 @@ TEST_F(FileWriterTest, ReadOnlyFolderIsRefusedWithTheReason) {
         EXPECT_NE(std::string(e.what()).find("Permission denied"), std::string::npos) << e.what();
     }
     EXPECT_THROW(checkWritable(path), WriteError);
-    EXPECT_EQ(readAll(path), "kept");
+    EXPECT_EQ(readFileText(path), "kept");
 }
 
 // RLIMIT_FSIZE cuts the write short with EFBIG (SIGXFSZ is ignored by the writer). In a child, so
@@ -239,7 +238,7 @@ TEST_F(FileWriterTest, FileSizeLimitFailsWithEfbigAndLeavesTheOldFileAndNoTempor
     ASSERT_EQ(::waitpid(child, &status, 0), child);
     ASSERT_TRUE(WIFEXITED(status)) << "the child died (signal " << (WIFSIGNALED(status) ? WTERMSIG(status) : 0) << ")";
     EXPECT_EQ(WEXITSTATUS(status), 0) << "10: setrlimit failed, 11: the write succeeded, 12: not EFBIG";
-    EXPECT_EQ(readAll(path), "the old contents");
+    EXPECT_EQ(readFileText(path), "the old contents");
     EXPECT_TRUE(strayFiles({"big.bin"}).empty());
 }
 
@@ -252,7 +251,7 @@ TEST_F(FileWriterTest, AbandonedWriterRemovesItsTemporaryAndKeepsTheOldFile) {
         EXPECT_FALSE(writer.isStream());
         EXPECT_EQ(strayFiles({"doc.json"}).size(), 1u);  // the temporary file, while writing
     }
-    EXPECT_EQ(readAll(path), "old");
+    EXPECT_EQ(readFileText(path), "old");
     EXPECT_TRUE(strayFiles({"doc.json"}).empty());
 }
 
@@ -262,7 +261,7 @@ TEST_F(FileWriterTest, ClaimNumberedFileNeverReusesAName) {
     const fs::path second = claimNumberedFile(dir_, "shadelab", ".png");
     EXPECT_EQ(first.filename(), "shadelab-002.png");
     EXPECT_EQ(second.filename(), "shadelab-003.png");
-    EXPECT_EQ(readAll(dir_ / "shadelab-001.png"), "taken");
+    EXPECT_EQ(readFileText(dir_ / "shadelab-001.png"), "taken");
     EXPECT_THROW(claimNumberedFile(dir_ / "missing", "shadelab", ".png"), WriteError);
 }
 

@@ -6,6 +6,8 @@
 // are replayed too: the fuzzer starts from them, and every one of them must load.
 #include "shadelab/preset.h"
 
+#include "file_text.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -20,10 +22,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string readAll(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using shadelab::testing::readFileText;
 
 std::vector<fs::path> filesIn(const fs::path& dir, const std::string& extension = {}) {
     std::vector<fs::path> files;
@@ -64,7 +63,7 @@ TEST(FuzzRegressions, EveryCorpusFileLoadsOrIsRefusedWithAMessage) {
     int loaded = 0, refused = 0;
     for (const fs::path& file : files) {
         SCOPED_TRACE(file.filename().string());
-        (replay(readAll(file), file.filename().string()) == Outcome::Loaded ? loaded : refused)++;
+        (replay(readFileText(file), file.filename().string()) == Outcome::Loaded ? loaded : refused)++;
     }
     std::printf("[fuzz-regressions] %zu inputs: %d loaded, %d refused with a message\n", files.size(), loaded, refused);
     EXPECT_EQ(loaded + refused, static_cast<int>(files.size()));
@@ -75,7 +74,7 @@ TEST(FuzzRegressions, EverySeedExampleLoads) {
     ASSERT_GE(examples.size(), 5u);
     for (const fs::path& example : examples) {
         // The examples' OBJ paths are relative to examples/, so parse them with that base.
-        const std::string text = readAll(example);
+        const std::string text = readFileText(example);
         EXPECT_NO_THROW(parsePreset(text, example.parent_path(), example.filename().string())) << example;
     }
 }

@@ -61,15 +61,19 @@ int srgbByte(double linear) {
     return static_cast<int>(std::lround(encoded * 255.0));
 }
 
-std::string imageErrorOf(const std::function<void()>& action) {
+// The message of the `Error` that `action` throws (a failure when it throws none).
+template <typename Error>
+std::string errorOf(const std::function<void()>& action) {
     try {
         action();
-    } catch (const ImageError& e) {
+    } catch (const Error& e) {
         return e.what();
     }
-    ADD_FAILURE() << "no ImageError thrown";
+    ADD_FAILURE() << "no exception of the expected type was thrown";
     return {};
 }
+std::string imageErrorOf(const std::function<void()>& action) { return errorOf<ImageError>(action); }
+std::string writeErrorOf(const std::function<void()>& action) { return errorOf<WriteError>(action); }
 
 TEST_F(ImageFiles, PngRoundTripsEightBitLevelsExactly) {
     Image image = makeImage(5, 3);
@@ -233,16 +237,6 @@ TEST_F(ImageFiles, ReadPngRefusesFilesThatAreNotImages) {
     const std::string message = imageErrorOf([&] { readPng(path); });
     EXPECT_NE(message.find("text.png: cannot decode the image"), std::string::npos) << message;
     EXPECT_NE(imageErrorOf([&] { readPng(dir_ / "none.png"); }).find("none.png: file not found"), std::string::npos);
-}
-
-std::string writeErrorOf(const std::function<void()>& action) {
-    try {
-        action();
-    } catch (const WriteError& e) {
-        return e.what();
-    }
-    ADD_FAILURE() << "no WriteError thrown";
-    return {};
 }
 
 TEST_F(ImageFiles, UnwritablePathsThrowWriteErrorNamingThePath) {

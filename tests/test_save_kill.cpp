@@ -7,6 +7,8 @@
 #include "shadelab/image.h"
 #include "shadelab/preset.h"
 
+#include "file_text.h"
+
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -49,10 +51,7 @@ Scene largeScene(char tag, std::size_t name_bytes) {
     return scene;
 }
 
-std::string readAll(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using shadelab::testing::readFileText;
 
 class SaveKill : public ::testing::Test {
 protected:
@@ -141,7 +140,7 @@ void killWhileWriting(const fs::path& dir_, const Versions& versions) {
             << "the child ended by itself (status " << status << "): a save failed";
 
         // The file is one complete version, byte for byte, and loads back to it.
-        const std::string text = readAll(path);
+        const std::string text = readFileText(path);
         const bool is_a = text == text_a, is_b = text == text_b;
         ASSERT_TRUE(is_a || is_b) << "kill " << kill << ": " << versions.name << " is neither version ("
                                   << text.size() << " bytes, the versions have " << text_a.size() << ")";
