@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The whole test suite under AddressSanitizer + UndefinedBehaviorSanitizer (issue 5): configures and
+# The whole test suite under AddressSanitizer + UndefinedBehaviorSanitizer: configures and
 # builds the "asan" preset (clang, -fsanitize=address,undefined, UB aborts: -fno-sanitize-recover) and
 # runs every CTest test with it (ctest --preset asan). Prints how long the build and the tests took.
 #

@@ -33,9 +33,9 @@ if(SHADELAB_BUILD_APP)
         SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
         SHADELAB_INSTALL_PREFIX="${CMAKE_INSTALL_PREFIX}")
 
-    add_subdirectory(instruments)  # teaching instruments (instr): library shadelab_instruments
+    add_subdirectory(instruments)  # teaching instruments: library shadelab_instruments
 
-    # --- explorer (app) ---
+    # --- explorer ---
     # The explorer's logic without a UI: slider mappings, documents and recent files, camera gestures,
     # shortcuts, edit checks, example discovery. Unit tested by shadelab_app_tests (tests/test_app_*).
     add_library(shadelab_app_logic STATIC
@@ -45,7 +45,7 @@ if(SHADELAB_BUILD_APP)
         shortcuts.cpp
         edit_checks.cpp
         example_files.cpp
-        # teaching instruments in the explorer (issue 6): comparison scenes and panes, |A-B| heat
+        # teaching instruments in the explorer: comparison scenes and panes, |A-B| heat
         # maps, term views, the shader folder watch, overlay projection and wireframes
         compare_scenes.cpp
         difference_map.cpp
@@ -75,11 +75,11 @@ if(SHADELAB_BUILD_APP)
                                            glfw OpenGL::OpenGL shadelab_cli shadelab_warnings)
     # The headless fallback runs the sibling shadelab-render, so build it with the explorer.
     add_dependencies(shadelab shadelab-render)
-    # --- end explorer (app) ---
+    # --- end explorer ---
 endif()
 
 if(SHADELAB_BUILD_BENCH)
-    # --- bench (perf) ---
+    # --- bench ---
     add_executable(shadelab-bench
         bench/bench_main.cpp
         bench/bench_grid.cpp
@@ -90,5 +90,5 @@ if(SHADELAB_BUILD_BENCH)
     target_include_directories(shadelab-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_link_libraries(shadelab-bench PRIVATE shadelab_gl shadelab_headless shadelab_cli benchmark::benchmark
                                                  shadelab_warnings)
-    # --- end bench (perf) ---
+    # --- end bench ---
 endif()

@@ -1,4 +1,4 @@
-// explorer_instruments.h — the teaching instruments inside the explorer (issue 6): the vector probe,
+// explorer_instruments.h — the teaching instruments inside the explorer: the vector probe,
 // the A/B comparison and its |A − B| heat map, flat/Gouraud/Phong side by side with a tessellation
 // slider and a wireframe overlay, normal glyphs, the live shader folder, the false-colour term views
 // (n·l, 1/A(d), the spot factor and normals as colours; shadelab/false_color.h), and the instruments'

@@ -29,7 +29,7 @@ enum class Command {
     Save,
     SaveAs,
     Quit,
-    // Term views (issue 6): one term alone, or the sum (scene.options.terms).
+    // Term views: one term alone, or the sum (scene.options.terms).
     TermsAmbientOnly,
     TermsDiffuseOnly,
     TermsSpecularOnly,

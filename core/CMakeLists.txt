@@ -10,7 +10,7 @@
 #   shadelab_headless — createHeadlessContext(): the one place that picks a backend
 
 add_library(shadelab_cpu STATIC
-    # --- scene, truth image, metrics (lead) ---
+    # --- scene, truth image, metrics ---
     src/scene.cpp
     src/truth_image.cpp
     src/image_metrics.cpp
@@ -26,17 +26,17 @@ add_library(shadelab_cpu STATIC
     # --- meshes ---
     src/mesh.cpp
     src/obj_loader.cpp
-    # --- contact sheets (sheet) ---
+    # --- contact sheets ---
     src/contact_sheet.cpp
     src/animation.cpp
     src/text_raster.cpp
-    # --- instruments (instr) ---
+    # --- instruments ---
     src/probe.cpp
     src/lobe.cpp
     src/code_export.cpp
     src/lecture.cpp
     src/challenge.cpp
-    # --- false-colour term views (falsecolor) ---
+    # --- false-colour term views ---
     src/false_color.cpp
 )
 target_include_directories(shadelab_cpu PUBLIC include)

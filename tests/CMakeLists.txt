@@ -3,7 +3,7 @@
 #   gl     — headless GL (EGL or OSMesa, SHADELAB_GL_BACKEND): every variant compiles, GPU against the
 #            reference, goldens, the backends against each other
 #   window — the explorer under Xvfb (tests/window/*.sh)
-#   stress — numerical stability (issue 5)
+#   stress — numerical stability
 
 add_executable(shadelab_cpu_tests
     test_scene.cpp
@@ -19,7 +19,7 @@ add_executable(shadelab_cpu_tests
     test_animation.cpp
     # --- meshes ---
     test_mesh.cpp
-    # --- false-colour term views (falsecolor) ---
+    # --- false-colour term views ---
     test_false_color.cpp
 )
 target_link_libraries(shadelab_cpu_tests PRIVATE shadelab_cpu GTest::gtest_main shadelab_warnings)
@@ -35,7 +35,7 @@ add_executable(shadelab_gl_tests
     test_gl_variants.cpp
     test_gl_reference.cpp
     test_gl_wireframe.cpp
-    # --- false-colour term views (falsecolor) ---
+    # --- false-colour term views ---
     test_gl_false_color.cpp
 )
 target_link_libraries(shadelab_gl_tests PRIVATE shadelab_gl shadelab_headless shadelab_shaders
@@ -55,7 +55,7 @@ target_compile_definitions(shadelab_backend_tests PRIVATE SHADELAB_EXAMPLES_DIR=
                                                           $<$<BOOL:${SHADELAB_HAVE_EGL}>:SHADELAB_TEST_HAVE_EGL=1>)
 gtest_discover_tests(shadelab_backend_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
 
-# --- stress tier (stress) ---
+# --- stress tier ---
 # CPU: 10^6 reference evaluations, and a child process SIGKILLed while it saves presets.
 add_executable(shadelab_stress_tests
     test_stress_reference.cpp
@@ -113,8 +113,8 @@ if(TARGET shadelab_app_logic)
     add_executable(shadelab_screenshot_check window/screenshot_check.cpp)
     target_link_libraries(shadelab_screenshot_check PRIVATE shadelab_cpu shadelab_warnings)
 
-    # window.startup, window.controls (issue 3); window.explorer-instruments,
-    # window.explorer-instrument-input, window.explorer-live-shaders (issue 6, the instruments inside
+    # window.startup, window.controls; window.explorer-instruments,
+    # window.explorer-instrument-input, window.explorer-live-shaders (the instruments inside
     # the explorer; window.instruments is the instruments' own demo window, below).
     foreach(window_test IN ITEMS startup controls instruments instrument-input live-shaders)
         set(test_name window.${window_test})
@@ -130,7 +130,7 @@ if(TARGET shadelab_app_logic)
 endif()
 # --- end app (explorer) ---
 
-# --- contact sheets (sheet) ---
+# --- contact sheets ---
 # Sweep parsing, path application, layout and labels run in the cpu tier with the other core tests; the
 # gl tier checks every cell of a sheet against single renders, in-process and through shadelab-render.
 # Both need the label font from fonts-dejavu-core.
@@ -144,10 +144,10 @@ target_compile_definitions(shadelab_contact_sheet_gl_tests PRIVATE
     SHADELAB_RENDER_EXE="$<TARGET_FILE:shadelab-render>")
 add_dependencies(shadelab_contact_sheet_gl_tests shadelab-render)
 gtest_discover_tests(shadelab_contact_sheet_gl_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
-# --- end contact sheets (sheet) ---
+# --- end contact sheets ---
 
-# --- instruments (instr) ---
-# The teaching instruments' core logic (issue 6): probe numbers against the reference, plot samples,
+# --- instruments ---
+# The teaching instruments' core logic: probe numbers against the reference, plot samples,
 # GLSL/C++ export, lecture sequence, challenge score. cpu tier.
 #
 # "Copy as C++" is tested by compiling its output: shadelab_code_export_generator writes exportCpp()
@@ -197,10 +197,10 @@ if(TARGET shadelab-instruments-demo)
                      ${PROJECT_SOURCE_DIR}/examples)
     set_tests_properties(window.instruments PROPERTIES LABELS window SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
-# --- end instruments (instr) ---
+# --- end instruments ---
 
-# --- perf behaviour (perf) ---
-# What the renderer skips (issue 4), checked by behaviour, never by time (gl tier).
+# --- perf behaviour ---
+# What the renderer skips, checked by behaviour, never by time (gl tier).
 add_executable(shadelab_gl_perf_tests
     test_gl_perf_behaviour.cpp
 )
@@ -208,9 +208,9 @@ target_link_libraries(shadelab_gl_perf_tests PRIVATE shadelab_gl shadelab_headle
                                                      GTest::gtest_main shadelab_warnings)
 target_include_directories(shadelab_gl_perf_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 gtest_discover_tests(shadelab_gl_perf_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
-# --- end perf behaviour (perf) ---
+# --- end perf behaviour ---
 
-# --- false-colour term views (falsecolor) ---
+# --- false-colour term views ---
 # test_false_color.cpp (cpu) and test_gl_false_color.cpp (gl) are in the binaries above; the gl tests
 # also run `shadelab-render --view` and compare its PNG with the view computed in-process.
 target_compile_definitions(shadelab_gl_tests PRIVATE SHADELAB_RENDER_EXE="$<TARGET_FILE:shadelab-render>")
@@ -230,7 +230,7 @@ if(TARGET shadelab_screenshot_check)
     set_tests_properties(window.explorer-false-color PROPERTIES LABELS window SKIP_RETURN_CODE 77 TIMEOUT 300
                          ENVIRONMENT "SHADELAB_FALSE_COLOR_CHECK=$<TARGET_FILE:shadelab_false_color_check>")
 endif()
-# --- end false-colour term views (falsecolor) ---
+# --- end false-colour term views ---
 
 # window.explorer-document: what the explorer does with the user's files: a preset with a garbage OBJ
 # and a read-only example, opened and saved from the window (tests/window/document_mode.sh).

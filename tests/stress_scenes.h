@@ -1,4 +1,4 @@
-// stress_scenes.h — random and adversarial scenes for the stress tier (issue 5), shared by the CPU and
+// stress_scenes.h — random and adversarial scenes for the stress tier, shared by the CPU and
 // GPU stress tests, plus the formula's upper bound that every colour must respect.
 //
 // Everything is driven by one seeded generator so a failing seed reproduces. The GPU suite derives one

@@ -1,4 +1,4 @@
-// Bad OBJ files through the Renderer (issue 5): each malformed file must make renderImage,
+// Bad OBJ files through the Renderer: each malformed file must make renderImage,
 // renderDebug and captureVertexLighting throw MeshError with a message naming the file, in every
 // pipeline, and never crash; the renderer keeps its previous mesh and draws on afterwards. Also a
 // million-triangle OBJ rendered through every pipeline: finite everywhere, and it covers the image.

@@ -1,4 +1,4 @@
-// Float against double, per shininess decade (issue 5): the worst relative error of the GPU's float
+// Float against double, per shininess decade: the worst relative error of the GPU's float
 // shader path against the double reference. The Phong pipeline renders a specular-only sphere
 // (k_s = 1, one light of intensity 1, so the colour IS the lobe); each covered pixel's read-back
 // position and normal are relit by the reference, so interpolation is not part of the error, only the

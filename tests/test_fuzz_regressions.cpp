@@ -1,4 +1,4 @@
-// Replays every input in tests/fuzz/corpus_regressions/ through parsePreset (issue 5). Each file is
+// Replays every input in tests/fuzz/corpus_regressions/ through parsePreset. Each file is
 // something the preset fuzzer (tests/fuzz/fuzz_preset.cpp) found or a hand-made hostile input kept
 // beside them; each must either load — and then save and load back to the same scene — or be
 // refused with a PresetError whose message is non-empty and names where the problem is. Anything

@@ -1,4 +1,4 @@
-// What the renderer skips (issue 4), checked by behaviour, never by time: a cache hit compiles
+// What the renderer skips, checked by behaviour, never by time: a cache hit compiles
 // nothing, an unchanged scene uploads nothing, culled lights change no pixel by more than 1/255, the
 // specialised key drops the terms a scene does not need, back-face culling changes no pixel, the
 // constant-colour floor is exactly k_d, precompile() leaves nothing to compile, and renderImage's alpha

@@ -1,4 +1,4 @@
-// The depth-tested wireframe of Renderer::draw (RenderOptions::wireframe, issue 6): every line pixel
+// The depth-tested wireframe of Renderer::draw (RenderOptions::wireframe): every line pixel
 // lies on an edge of a face that faces the eye, the visible edges are drawn along their length, and
 // the edges behind the object are hidden. Rendered with draw() into a float framebuffer of the test's
 // own, as the explorer draws into its window.

@@ -349,7 +349,7 @@ TEST(PresetWarnings, FieldsAnotherLightTypeUsesAreKeptWithoutWarning) {
 }
 
 // ---------------------------------------------------------------------------------------------------
-// The conventions switch (issue 6): options.convention, options.local_viewer, lights[i].ambient.
+// The conventions switch: options.convention, options.local_viewer, lights[i].ambient.
 
 TEST(PresetConventions, NamesRoundTripAndUnknownOnesAreRejected) {
     const std::vector<std::pair<Convention, std::string>> names{

@@ -1,4 +1,4 @@
-// Stress tier, GPU part (issue 5): small renders of random and adversarial scenes through every
+// Stress tier, GPU part: small renders of random and adversarial scenes through every
 // pipeline (flat, Gouraud, Phong) and both lighting models. For every render:
 //   * no NaN or Inf in any pixel of DebugImages::color (the RGBA32F colour before any clamp; llvmpipe's
 //     max/clamp would hide a NaN in a clamped target);
@@ -67,7 +67,7 @@ constexpr int kSpecialisedEvery = 7;           // see run(); coprime with the 16
 constexpr int kScenesPerRenderer = 20;         // see run()
 // Seeds the per-scene convention draw (run()), apart from the scene's own random stream.
 constexpr std::uint64_t kConventionStream = 0xC0117E5710117E57ull;
-constexpr double kAbsoluteTolerance = 1e-4;    // issue 2's bound, per channel, relative above 1
+constexpr double kAbsoluteTolerance = 1e-4;    // the accuracy bound, per channel, relative above 1
 constexpr double kPowErrorPerShininess = 1e-6; // float pow: measured ~ s * 3.6e-7 (test_float_vs_double)
 constexpr double kPerturbation = 1e-6;         // relative move of the inputs for the sensitivity check
 constexpr double kEdgeMargin = 1e-4;           // gates and hard cutoffs closer than this are skipped
@@ -666,7 +666,7 @@ protected:
                 result.failures.push_back(std::string(c.name) + ": building the case threw: " + e.what());
                 continue;
             }
-            // Every scene under a random convention (issue 6's switch), drawn from a generator of its
+            // Every scene under a random convention (the conventions switch), drawn from a generator of its
             // own so that the case's scene is the same as it was before conventions existed.
             stress::SceneGenerator conventions(stress::sceneSeed(seed ^ kConventionStream, static_cast<std::uint64_t>(i)));
             conventions.applyConvention(scene);

@@ -1,4 +1,4 @@
-// targets.h — `shadelab-bench targets`: issue 4's four targets, measured as ratios in one run.
+// targets.h — `shadelab-bench targets`: the ratio targets of docs/performance.md, measured as ratios in one run.
 //
 //   1. one point light, no attenuation, k_s = 0: the specialised program >= 3x faster than the generic
 //   2. 64 point lights of which 4 can reach the object: within 1.2x of the scene holding only those 4

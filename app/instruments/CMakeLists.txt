@@ -1,4 +1,4 @@
-# Teaching instruments (issue 6): Dear ImGui windows the explorer opens with one call each (the
+# Teaching instruments: Dear ImGui windows the explorer opens with one call each (the
 # probe, the plots, lecture mode, challenge mode, export). The numbers behind them live in the core
 # (probe.h, lobe.h, code_export.h, lecture.h, challenge.h) and are unit tested there
 # (shadelab_instrument_tests); this library only draws them. Headers are included as

@@ -1,4 +1,4 @@
-// plots_window.h — the explorer's plots (issue 6): the specular lobe with Phong and Blinn-Phong
+// plots_window.h — the explorer's plots: the specular lobe with Phong and Blinn-Phong
 // overlaid, the polar plot of the reflectance in the plane of incidence, the Phong α ↔ Blinn-Phong β
 // converter, and the attenuation range table as a one-click choice for the selected light.
 //

@@ -1,4 +1,4 @@
-// libFuzzer target for the preset loader (issue 5). Any input must either load or be refused with a
+// libFuzzer target for the preset loader. Any input must either load or be refused with a
 // PresetError whose message names a field; anything else (a crash, another exception type, a sanitizer
 // report, an empty message) is a finding. Found inputs go into tests/fuzz/corpus_regressions/, which
 // the regression test replays on every CI run.

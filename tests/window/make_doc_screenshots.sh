@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # make_doc_screenshots.sh — regenerates the explorer's instrument screenshots in docs/screenshots/
-# (issue 6) under its own Xvfb, with a fresh settings folder so no saved window layout interferes.
+# under its own Xvfb, with a fresh settings folder so no saved window layout interferes.
 #
 #   tests/window/make_doc_screenshots.sh BUILD_DIR
 #

@@ -12,7 +12,7 @@
 #           is the original), more shininess narrows the highlight, flat shading shows facets while
 #           Gouraud and Phong are smooth. Also: an idle window uses (almost) no CPU, quitting with
 #           unsaved changes asks first, the ImGui layout and the recent files persist.
-# instruments  Each teaching instrument (issue 6) opened from the command line (--open, --probe) and
+# instruments  Each teaching instrument opened from the command line (--open, --probe) and
 #           checked in the whole-window screenshot: the probe's legend shows the five vector colours and
 #           the vectors sit at the probed point, whose GPU colour matches the reference; the A | B split's
 #           halves differ and the |A - B| heat map has its dark-to-bright scale; flat | Gouraud | Phong
@@ -311,7 +311,7 @@ run_controls() {
     completed=1
 }
 
-# ---- instruments (issue 6) -----------------------------------------------------------------------
+# ---- instruments -----------------------------------------------------------------------
 
 # "x y w h" of a widget as whole numbers, from the given layout file (default: the interactive one).
 irect() {  # name [layout_file]
@@ -596,7 +596,7 @@ run_live_shaders() {
 # Each run_* ends by setting this, so a run that stops half-way (an expansion error abandons the
 # whole command without tripping set -e) can never be reported as passed.
 completed=0
-# ---- false-colour term views (issue 6) -----------------------------------------------------------
+# ---- false-colour term views -----------------------------------------------------------
 
 # "R G B" mean of a rectangle (FILE@X,Y,W,H), from shadelab_false_color_check.
 mean_of() {

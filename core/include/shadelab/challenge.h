@@ -1,4 +1,4 @@
-// challenge.h — challenge mode: match a target image made with hidden parameters (issue 6).
+// challenge.h — challenge mode: match a target image made with hidden parameters.
 //
 // A challenge is an ordinary preset (the target) plus a task text and the list of fields that are
 // hidden from the student. The student starts from the target with those fields reset to shadelab's

@@ -1,4 +1,4 @@
-// code_export.h — a scene as source code: "copy as GLSL" and "copy as C++" (issue 6, export).
+// code_export.h — a scene as source code: "copy as GLSL" and "copy as C++" (the Export window).
 //
 // Contract:
 //  * Every number is written with round-trip precision: the shortest decimal that reads back as the

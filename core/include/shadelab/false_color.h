@@ -1,4 +1,4 @@
-// false_color.h — the false-colour term views (issue 6): n·l, the attenuation factor 1/A(d) and the
+// false_color.h — the false-colour term views: n·l, the attenuation factor 1/A(d) and the
 // spot factor of one light, and the normal as a colour, per pixel of a rendered picture. No GL.
 //
 // How a view is made:

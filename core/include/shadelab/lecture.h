@@ -1,5 +1,5 @@
 // lecture.h — lecture mode: a sequence of ordinary presets, each with a caption, walked through with
-// next and previous (issue 6). The built-in sequence is examples/lecture/lecture.json; docs/instruments.md
+// next and previous. The built-in sequence is examples/lecture/lecture.json; docs/instruments.md
 // describes how a teacher writes another.
 //
 // The index file (schema "shadelab_lecture": 1):

@@ -71,7 +71,7 @@ struct VertexLighting {
 
 struct RenderOptions {
     bool specialize = true;   // false: use the generic program (all features, uniform loops)
-    bool cull_lights = true;  // leave out lights that cannot reach the object (issue 4)
+    bool cull_lights = true;  // leave out lights that cannot reach the object
     // Skip back faces (GL_CULL_FACE) where that cannot change a pixel: a closed, outward-oriented mesh
     // (sphere, icosphere, cube, torus, a closed OBJ) with the eye and the near plane outside its
     // bounding sphere. Planes, open meshes and views from inside stay two-sided. Flat and Gouraud then
@@ -89,7 +89,7 @@ struct RenderOptions {
     // Benchmark floor: every covered pixel gets the constant colour k_d (material.diffuse) instead of
     // its lighting. Everything else is the scene's lit program: the same mesh, vertex stage (flat and
     // Gouraud still light their vertices), varyings, rasterisation, depth test and target; only the
-    // fragment's lighting is skipped. What drawing those pixels costs at all (issue 4, target 3).
+    // fragment's lighting is skipped. What drawing those pixels costs at all (target 3 of docs/performance.md).
     bool constant_color = false;
 };
 

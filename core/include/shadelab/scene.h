@@ -34,8 +34,8 @@ enum class LightingModel {
     BlinnPhong,  // k_s (n·h)^beta,   h = (l+v)/|l+v|
 };
 
-// How x^s is evaluated for the specular lobe. Pow is exact; the others trade error for speed
-// (issue 4). The reference evaluates each of them in double, so the GPU can be compared per choice.
+// How x^s is evaluated for the specular lobe. Pow is exact; the others trade error for speed. The
+// reference evaluates each of them in double, so the GPU can be compared per choice.
 enum class SpecularApprox {
     Pow,                // x^s
     Schlick,            // x / (s - s*x + x)            (Schlick 1994, Graphics Gems IV)
@@ -44,7 +44,7 @@ enum class SpecularApprox {
 
 enum class LightType { Directional, Point, Spot };
 
-// Which code base's reading of "the Phong model" is evaluated (issue 6, docs/conventions.md). Real code
+// Which code base's reading of "the Phong model" is evaluated (docs/conventions.md). Real code
 // bases disagree in the details; the reference, the shaders and the explorer all follow this choice.
 enum class Convention {
     Lecture,      // shadelab's default: spec gated by n.l > 0 and n.v > 0; classic spot (exponent, hard

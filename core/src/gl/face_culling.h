@@ -1,6 +1,6 @@
 // face_culling.h — when the back faces of a mesh can be skipped without changing a pixel.
 //
-// Issue 4's "skip what a scene doesn't need" for geometry: llvmpipe sets up, bins and rasterises every
+// Skipping what a scene doesn't need, for geometry: llvmpipe sets up, bins and rasterises every
 // triangle on the CPU (about 0.2-0.4 us each), and half of a closed mesh faces away from the eye. For a
 // closed, outward-oriented mesh seen from outside, every ray from the eye that meets the surface meets
 // a front face first (it enters the solid there), so the depth test already hides every back-face

@@ -1,4 +1,4 @@
-// light_culling.h — which lights a program needs to draw (issue 4's CPU light culling).
+// light_culling.h — which lights a program needs to draw (CPU light culling).
 //
 // Lights are left out of the variant key when their largest possible contributions to any colour
 // channel, anywhere on the object, add up to less than kCullThreshold (half an 8-bit step): each
@@ -49,7 +49,7 @@ struct LightCulling {
 // Splits the contributing lights by kind (scene order). With `cull`, also leaves out lights, smallest
 // bound first, while the sum of the bounds left out stays below kCullThreshold. Throws std::invalid_argument when more than kMaxLights lights are left
 // to draw: without `cull`, every contributing light counts; with it, only those that can reach the
-// object, so a scene may hold many lights far away (issue 4's 64-light target). The validity of such a
+// object, so a scene may hold many lights far away (the 64-light target of docs/performance.md). The validity of such a
 // scene then depends on the mesh and transform (never on the camera: the bound ignores the viewer).
 LightCulling selectLights(const Scene& scene, const BoundingSphere& world_sphere, bool cull);
 
