@@ -24,7 +24,14 @@ built=$(date +%s)
 # The test preset sets ASAN_OPTIONS and UBSAN_OPTIONS; LSAN_OPTIONS is ours.
 export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp:print_suppressions=0"
 status=0
-ctest --preset asan -LE window || status=$?
+# Leak detection runs on OSMesa. On EGL, glvnd unloads the Mesa vendor library before LeakSanitizer
+# looks, so what the driver keeps until exit shows as "<unknown module>" stacks that no suppression
+# can name; the GL tiers therefore run a second time on EGL with ASan and UBSan but without leak
+# detection (GlBackends.*, which make EGL contexts on purpose, run only there). shadelab's own code is
+# the same on both backends but for the context.
+SHADELAB_GL_BACKEND=osmesa ctest --preset asan -LE window -E '^GlBackends[.]' || status=$?
+ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1 SHADELAB_GL_BACKEND=egl \
+    ctest --test-dir build/asan -L 'gl|stress' -j2 --output-on-failure || status=$?
 if [[ -z ${SANITIZER_SKIP_WINDOW:-} ]]; then
     # Not through the preset, whose environment would set ASAN_OPTIONS back to detect_leaks=1.
     ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1 \

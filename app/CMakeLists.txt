@@ -45,6 +45,7 @@ if(SHADELAB_BUILD_APP)
         shortcuts.cpp
         edit_checks.cpp
         example_files.cpp
+        edit_history.cpp
         # teaching instruments in the explorer: comparison scenes and panes, |A-B| heat
         # maps, term views, the shader folder watch, overlay projection and wireframes
         compare_scenes.cpp

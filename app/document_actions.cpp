@@ -102,7 +102,7 @@ void ExplorerApp::openPreset(const fs::path& path, bool discard_changes) {
     }
 }
 
-void ExplorerApp::useScene(const Scene& scene, const fs::path& path) {
+void ExplorerApp::useScene(const Scene& scene, const fs::path& path, const std::string& label) {
     scene_ = scene;
     document_.reset(scene_, path, isReadOnlyPath(path, read_only_folders_));
     home_camera_ = scene_.camera;
@@ -111,6 +111,9 @@ void ExplorerApp::useScene(const Scene& scene, const fs::path& path) {
     last_good_mesh_ = scene_.mesh;
     model_error_.reset();
     panel_.resetFor(scene_);
+    // An open or a drop asks nothing, so it can be undone like any edit.
+    history_.record(scene_, !label.empty() ? label
+                            : "open " + (path.empty() ? std::string("default scene") : path.filename().string()));
     requestFrames(kFramesAfterInput);
 }
 

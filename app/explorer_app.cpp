@@ -66,6 +66,7 @@ ExplorerApp::ExplorerApp(GlfwWindow& window, ExplorerOptions options, Scene scen
       renderer_(startupShaderFolder(options_.instruments)),
       scene_(std::move(scene)),
       document_(scene_),
+      history_(scene_),
       instruments_(options_.instruments) {
     instruments_.shaderFolderInUse(startupShaderFolder(options_.instruments));
     read_only_folders_ = exampleFolders();
@@ -376,8 +377,30 @@ void ExplorerApp::runCommand(Command command) {
         dialogs_.save_as_requested = true;
         break;
     case Command::Quit: requestQuit(); break;
+    case Command::Undo:
+        if (history_.canUndo()) showHistoryScene(history_.undo());
+        break;
+    case Command::Redo:
+        if (history_.canRedo()) showHistoryScene(history_.redo());
+        break;
     default: break;
     }
+}
+
+void ExplorerApp::showHistoryScene(const Scene& scene) {
+    const bool mesh_changed = !(scene.mesh == scene_.mesh);
+    scene_ = scene;
+    if (mesh_changed) panel_.obj_path_input = scene_.mesh.shape == MeshShape::Obj ? scene_.mesh.obj_path : std::string();
+    panel_.mesh_error.clear();
+    requestFrames(kFramesAfterInput);
+}
+
+void ExplorerApp::recordHistory() {
+    const bool dragging = glfwGetMouseButton(window_.handle(), GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS ||
+                          glfwGetMouseButton(window_.handle(), GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS ||
+                          glfwGetMouseButton(window_.handle(), GLFW_MOUSE_BUTTON_MIDDLE) == GLFW_PRESS;
+    if (ImGui::IsAnyItemActive() || dragging) return;
+    history_.record(scene_);
 }
 
 void ExplorerApp::requestQuit() {
@@ -439,7 +462,7 @@ void ExplorerApp::carryOut(const InstrumentRequests& requests) {
     }
     if (requests.scene_replaced) {
         const Scene started = scene_;
-        useScene(started, {});
+        useScene(started, {}, "start the challenge");
         status_message_ = "Challenge started: match the target with the panel's controls";
     }
     if (requests.use_shader_folder) useShaderFolder(*requests.use_shader_folder);
@@ -587,6 +610,22 @@ void ExplorerApp::drawMenuBar(PanelRequests& requests, float& menu_height) {
         if (ImGui::MenuItem("Screenshot of the viewport", "S")) requests.screenshot = true;
         ImGui::Separator();
         if (ImGui::MenuItem("Quit", "Ctrl+Q")) requestQuit();
+        ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("Edit")) {
+        if (ImGui::MenuItem(history_.undoLabel().c_str(), "Ctrl+Z", false, history_.canUndo())) runCommand(Command::Undo);
+        if (ImGui::MenuItem(history_.redoLabel().c_str(), "Ctrl+Shift+Z", false, history_.canRedo()))
+            runCommand(Command::Redo);
+        if (ImGui::BeginMenu("History")) {
+            // Newest first; the step shown is ticked, a step equal to the saved file is marked.
+            const auto& steps = history_.steps();
+            for (std::size_t i = steps.size(); i-- > 0;) {
+                const std::string text = steps[i].label + (document_.isModified(steps[i].scene) ? "" : "   (saved)") +
+                                         "##step" + std::to_string(i);
+                if (ImGui::MenuItem(text.c_str(), nullptr, i == history_.current())) showHistoryScene(history_.jumpTo(i));
+            }
+            ImGui::EndMenu();
+        }
         ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("View")) {
@@ -779,6 +818,7 @@ void ExplorerApp::frame() {
     drawScene(fb_width, fb_height);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 
+    recordHistory();
     ++frames_drawn_;
     if (frames_drawn_ == 1) {
         // The start-up probe needs the panes of a drawn frame.

@@ -11,6 +11,7 @@
 #include "dialogs.h"
 #include "document.h"
 #include "document_actions.h"
+#include "edit_history.h"
 #include "example_files.h"
 #include "explorer_instruments.h"
 #include "glfw_window.h"
@@ -89,6 +90,11 @@ private:
     // renderer in use stays and the instruments show why.
     void useShaderFolder(const std::filesystem::path& folder);
     void runCommand(Command command);
+    // Shows a scene from the edit history (undo, redo, the Edit menu's list).
+    void showHistoryScene(const Scene& scene);
+    // After a frame: the scene as a history step, unless a gesture (a widget held, a mouse drag) is
+    // still going on, so one drag is one step.
+    void recordHistory();
     void buildFonts();
     void updateWindowTitle();
     void writeLayoutFile();
@@ -106,8 +112,9 @@ private:
     // load is reported in an error dialog and leaves the current scene as it was; a preset that loads
     // but whose OBJ does not opens with its reference kept (noteMeshRefused).
     void openPreset(const std::filesystem::path& path, bool discard_changes = false);
-    // Makes `scene` the document; a `path` under an example folder opens read-only.
-    void useScene(const Scene& scene, const std::filesystem::path& path);
+    // Makes `scene` the document; a `path` under an example folder opens read-only. It is a step of
+    // the edit history, named `label` (default: "open <file name>").
+    void useScene(const Scene& scene, const std::filesystem::path& path, const std::string& label = {});
     // A read-only or untitled document goes through Save As (the dialog proposes the user's presets
     // folder). Returns whether the file was written.
     bool save();
@@ -141,6 +148,7 @@ private:
     MeshDesc last_good_mesh_;      // restored when the renderer refuses an edited mesh
     std::optional<ModelError> model_error_;  // the document's own model did not load
     Document document_;
+    EditHistory history_;          // undo/redo: a snapshot after each finished edit
     RecentFiles recent_;
     std::filesystem::path config_dir_;
     std::string ini_path_;         // imgui.ini, written by persistIniSettings (ImGui gets no file name)

@@ -380,11 +380,12 @@ int main(int argc, char** argv) {
                    "The output's format, whatever its name: " + std::string(shadelab::supportedImageExtensions()) +
                        " (required with -o -)");
     cli.add_option("--quality", jpeg_quality, "JPEG quality, 1..100")->capture_default_str();
-    std::string backend_name = "auto";
-    cli.add_option("--backend", backend_name,
-                   "Headless GL backend: egl (surfaceless, or a GPU through the device platform), osmesa, or auto "
-                   "(EGL, then OSMesa)")
-        ->capture_default_str();
+    std::string backend_name = shadelab::glBackendFromEnvironment();  // SHADELAB_GL_BACKEND, else auto
+    auto* backend_option =
+        cli.add_option("--backend", backend_name,
+                       "Headless GL backend: egl (surfaceless, or a GPU through the device platform), osmesa, or auto "
+                       "(EGL, then OSMesa); default: $SHADELAB_GL_BACKEND, else auto")
+            ->capture_default_str();
     bool info = false;
     cli.add_flag("--info", info, "Print the backend, GL_RENDERER and GL_VERSION and exit without rendering");
     auto* size_option = cli.add_option("--size", size_text,
@@ -430,7 +431,8 @@ int main(int argc, char** argv) {
 
     const auto backend = shadelab::parseGlBackend(backend_name);
     if (!backend) {
-        std::cerr << "shadelab-render: " << shadelab::badGlBackendMessage("--backend", backend_name) << "\n";
+        const char* source = backend_option->count() > 0 ? "--backend" : shadelab::kGlBackendVariable;
+        std::cerr << "shadelab-render: " << shadelab::badGlBackendMessage(source, backend_name) << "\n";
         return 2;
     }
     if (info) {

@@ -46,6 +46,9 @@ constexpr std::array kShortcuts{
     Shortcut{GLFW_KEY_S, kModControl, "Ctrl+S", Command::Save, "Save the preset"},
     Shortcut{GLFW_KEY_S, kModControl | kModShift, "Ctrl+Shift+S", Command::SaveAs, "Save the preset as..."},
     Shortcut{GLFW_KEY_Q, kModControl, "Ctrl+Q", Command::Quit, "Quit (asks when there are unsaved changes)"},
+    Shortcut{GLFW_KEY_Z, kModControl, "Ctrl+Z", Command::Undo, "Undo the last edit (a whole drag is one step)"},
+    Shortcut{GLFW_KEY_Z, kModControl | kModShift, "Ctrl+Shift+Z", Command::Redo, "Redo"},
+    Shortcut{GLFW_KEY_Y, kModControl, "Ctrl+Y", Command::Redo, "Redo"},
 };
 }  // namespace
 
@@ -108,6 +111,8 @@ bool applySceneCommand(Command command, Scene& scene) {
     case Command::Save:
     case Command::SaveAs:
     case Command::Quit:
+    case Command::Undo:
+    case Command::Redo:
     case Command::ToggleProbeTool:
     case Command::ToggleCompare:
     case Command::ToggleShadingTriptych:

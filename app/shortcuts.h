@@ -29,6 +29,8 @@ enum class Command {
     Save,
     SaveAs,
     Quit,
+    Undo,                 // the last step of the edit history (edit_history.h)
+    Redo,
     // Term views: one term alone, or the sum (scene.options.terms).
     TermsAmbientOnly,
     TermsDiffuseOnly,

@@ -97,6 +97,7 @@ if(TARGET shadelab_app_logic)
         test_app_shortcuts.cpp
         test_app_edit_checks.cpp
         test_app_example_files.cpp
+        test_app_edit_history.cpp
         test_app_data_dir.cpp
         test_app_compare.cpp
         test_app_difference_map.cpp

@@ -15,10 +15,9 @@ namespace shadelab {
 // The backend SHADELAB_GL_BACKEND names; throws std::runtime_error naming the variable for anything
 // that is not a backend.
 inline GlBackend testGlBackend() {
-    const char* value = std::getenv("SHADELAB_GL_BACKEND");
-    if (value == nullptr || *value == '\0') return GlBackend::Auto;
+    const std::string value = glBackendFromEnvironment();
     const auto backend = parseGlBackend(value);
-    if (!backend) throw std::runtime_error(badGlBackendMessage("SHADELAB_GL_BACKEND", value));
+    if (!backend) throw std::runtime_error(badGlBackendMessage(kGlBackendVariable, value));
     return *backend;
 }
 

@@ -101,9 +101,10 @@ int main(int argc, char** argv) {
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
 
-    std::string backend_name = "auto";
+    std::string backend_name = shadelab::glBackendFromEnvironment();  // SHADELAB_GL_BACKEND, else auto
     for (CLI::App* rendering : {grid, targets, images})
-        rendering->add_option("--backend", backend_name, "Headless GL backend: egl, osmesa or auto (EGL, then OSMesa)")
+        rendering->add_option("--backend", backend_name, "Headless GL backend: egl, osmesa or auto (EGL, then OSMesa); "
+                                                           "default: $SHADELAB_GL_BACKEND, else auto")
             ->capture_default_str();
 
     cli.add_subcommand("reference", "Google Benchmark microbenchmarks of the CPU reference (takes its flags)");

@@ -4,7 +4,16 @@
 # work before it renders. Run by CTest (label gl: it renders through the headless GL backend).
 #   cli_conventions_test.sh RENDER EXPLORER|- BENCH|- DEMO|- EXAMPLES_DIR
 set -uo pipefail
-render=$1 explorer=$2 bench=$3 demo=$4 examples=$5
+render=$(realpath "$1") explorer=$2 bench=$3 demo=$4 examples=$(realpath "$5")
+# A build of some targets only (the egl-only preset builds what the gl tier needs) may lack the others.
+for name in explorer bench demo; do
+    if [[ ${!name} != - && ! -x ${!name} ]]; then
+        echo "note: ${!name} is not built here; its cases are left out"
+        printf -v "$name" '%s' -
+    elif [[ ${!name} != - ]]; then
+        printf -v "$name" '%s' "$(realpath "${!name}")"
+    fi
+done
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work" || exit 1
@@ -80,7 +89,7 @@ code=${PIPESTATUS[0]}
 
 # --- FIFO, /dev/null, /dev/full ---
 mkfifo pipe.png
-(convert pipe.png info:- >"$work/fifo-info" 2>&1) &
+(timeout 60 convert pipe.png info:- >"$work/fifo-info" 2>&1) &
 reader=$!
 expect 0 "-o FIFO with a reader" -- "$render" "$preset" "${small[@]}" -o pipe.png
 wait "$reader"

@@ -32,6 +32,12 @@ std::string_view toString(GlBackend backend);
 // "--backend: expected egl, osmesa or auto, got \"x\"".
 std::string badGlBackendMessage(std::string_view source, std::string_view value);
 
+// The variable that picks the backend where no --backend is given (the tests, and every shadelab-render
+// or shadelab-bench they start): its value, or "auto" when it is unset or empty. Not checked here:
+// parse it like a --backend value.
+inline constexpr const char* kGlBackendVariable = "SHADELAB_GL_BACKEND";
+std::string glBackendFromEnvironment();
+
 // Whether this build holds the backend (Auto: always).
 bool isBuiltIn(GlBackend backend);
 

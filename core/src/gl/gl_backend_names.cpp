@@ -3,6 +3,7 @@
 // explorer's libOpenGL).
 #include "shadelab/headless_context.h"
 
+#include <cstdlib>
 #include <string>
 
 namespace shadelab {
@@ -24,6 +25,11 @@ std::string_view toString(GlBackend backend) {
 
 std::string badGlBackendMessage(std::string_view source, std::string_view value) {
     return std::string(source) + ": expected " + std::string(kGlBackendChoices) + ", got \"" + std::string(value) + "\"";
+}
+
+std::string glBackendFromEnvironment() {
+    const char* value = std::getenv(kGlBackendVariable);
+    return value == nullptr || *value == '\0' ? std::string(toString(GlBackend::Auto)) : std::string(value);
 }
 
 }  // namespace shadelab
