@@ -11,7 +11,9 @@
 #           viewport screenshots (S) change as the labels say: Phong vs Blinn-Phong differ (and B twice
 #           is the original), more shininess narrows the highlight, flat shading shows facets while
 #           Gouraud and Phong are smooth. Also: an idle window uses (almost) no CPU, quitting with
-#           unsaved changes asks first, the ImGui layout and the recent files persist.
+#           unsaved changes asks first, the ImGui layout and the recent files persist; Ctrl+Z undoes the
+#           Flat button, a whole slider drag and a whole orbit drag, Ctrl+Shift+Z and Ctrl+Y redo
+#           (undo_steps.sh).
 # instruments  Each teaching instrument opened from the command line (--open, --probe) and
 #           checked in the whole-window screenshot: the probe's legend shows the five vector colours and
 #           the vectors sit at the probed point, whose GPU colour matches the reference; the A | B split's
@@ -295,6 +297,8 @@ run_controls() {
     pointer_to_viewport
     shot blinn_flat
     expect "the Flat button shows facets" faceted "$work/blinn_flat.png"
+
+    run_undo_steps "$x" "$y" "$w" "$h" "$grab"
 
     step "quitting with unsaved changes asks first"
     keys ctrl+q
@@ -714,7 +718,7 @@ run_false_color() {
 
 case "$mode" in
     startup) run_startup ;;
-    controls) run_controls ;;
+    controls) source "$(dirname "${BASH_SOURCE[0]}")/undo_steps.sh"; run_controls ;;
     instruments) run_instruments ;;
     instrument-input) run_instrument_input ;;
     live-shaders) run_live_shaders ;;
