@@ -9,7 +9,7 @@
 #      corpus (.ci/fuzz.sh);
 #   6. the whole suite again under AddressSanitizer + UndefinedBehaviorSanitizer (.ci/sanitizers.sh).
 # Every step runs even when an earlier one fails, so one CI log shows everything; the exit status is
-# non-zero if any failed. About 40 min on 2 cores (docs/testing.md); SHADELAB_QUICK=1 stops after 1-2.
+# non-zero if any failed. About 30 min on 2 cores (docs/testing.md); SHADELAB_QUICK=1 stops after 1-2.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash .ci/install-deps.sh
