@@ -62,7 +62,10 @@ add_executable(shadelab_stress_tests
     test_save_kill.cpp
 )
 target_link_libraries(shadelab_stress_tests PRIVATE shadelab_cpu GTest::gtest_main shadelab_warnings)
-gtest_discover_tests(shadelab_stress_tests PROPERTIES LABELS stress DISCOVERY_TIMEOUT 60)
+# One at a time: each SaveKill test's child keeps a core busy writing, and a second one beside it
+# slows the first enough that fewer of its kills land inside a write than the test asks for.
+gtest_discover_tests(shadelab_stress_tests PROPERTIES LABELS stress RESOURCE_LOCK shadelab_stress_cpu
+                     DISCOVERY_TIMEOUT 60)
 # GPU: >= 10^3 small renders of random and adversarial scenes through every pipeline, the
 # float-vs-double table, bad OBJ files through the Renderer.
 add_executable(shadelab_stress_gpu_tests

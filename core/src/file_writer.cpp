@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <cstring>
 #include <mutex>
+#include <optional>
 #include <system_error>
 #include <utility>
 
@@ -131,21 +132,44 @@ std::string describePath(const fs::path& path) {
     return isStdoutPath(path) ? std::string("standard output") : path.string();
 }
 
+namespace {
+
+// What a write into `path` (not "-") goes into, with everything refused that no write could take:
+// an empty path, a folder, a node that is neither a regular file nor a stream, a missing folder.
+// The check and the writer share it, so they can never disagree about a path.
+struct Target {
+    Resolved resolved;
+    bool stream = false;  // a FIFO, device or socket: written in place
+};
+
+Target classify(const fs::path& path) {
+    if (path.empty()) refuse(path, "the path is empty");
+    Target target{resolve(path)};
+    const Resolved& r = target.resolved;
+    if (r.exists && S_ISDIR(r.info.st_mode)) fail(path, "", EISDIR);
+    if (r.exists && isStreamNode(r.info)) {
+        target.stream = true;
+        return target;
+    }
+    if (r.exists && !S_ISREG(r.info.st_mode)) refuse(path, "it is not a regular file");
+    requireFolder(path, r.destination);
+    return target;
+}
+
+}  // namespace
+
 void checkWritable(const fs::path& path) {
     if (isStdoutPath(path)) return;
-    if (path.empty()) refuse(path, "the path is empty");
-    const Resolved target = resolve(path);
-    if (target.exists && S_ISDIR(target.info.st_mode)) fail(path, "", EISDIR);
-    if (target.exists && isStreamNode(target.info)) {
-        if (::access(target.destination.c_str(), W_OK) != 0) fail(path, "", errno);
+    const Target target = classify(path);
+    const fs::path& destination = target.resolved.destination;
+    if (target.stream) {
+        if (::access(destination.c_str(), W_OK) != 0) fail(path, "", errno);
         return;
     }
-    if (target.exists && !S_ISREG(target.info.st_mode)) refuse(path, "it is not a regular file");
-    requireFolder(path, target.destination);
     // The OS's own answer: create and remove the file the write would create. access() would not do,
     // since it says yes to root on a read-only mount or in /proc.
     fs::path probe;
-    const int fd = createTemporary(path, target.destination, probe);
+    const int fd = createTemporary(path, destination, probe);
     ::close(fd);
     ::unlink(probe.c_str());
 }
@@ -158,8 +182,7 @@ struct FileWriter::State {
     bool owns_fd = true;  // false for stdout
     bool stream = false;
     bool committed = false;
-    mode_t keep_mode = 0;
-    bool has_mode = false;
+    std::optional<mode_t> keep_mode;  // an existing file's permission bits
 
     ~State() {
         if (fd >= 0 && owns_fd) ::close(fd);
@@ -178,24 +201,17 @@ FileWriter::FileWriter(const fs::path& path) : state_(std::make_unique<State>())
         s.stream = true;
         return;
     }
-    if (path.empty()) refuse(path, "the path is empty");
-    const Resolved target = resolve(path);
-    s.destination = target.destination;
-    if (target.exists && S_ISDIR(target.info.st_mode)) fail(path, "", EISDIR);
-    if (target.exists && isStreamNode(target.info)) {
+    const Target target = classify(path);
+    s.destination = target.resolved.destination;
+    if (target.stream) {
         // Like the shell's `>`: into the node itself. A FIFO blocks here until it has a reader.
         s.stream = true;
-        s.fd = ::open(target.destination.c_str(), O_WRONLY | O_CLOEXEC | O_NOCTTY);
+        s.fd = ::open(s.destination.c_str(), O_WRONLY | O_CLOEXEC | O_NOCTTY);
         if (s.fd < 0) fail(path, "", errno);
         return;
     }
-    if (target.exists && !S_ISREG(target.info.st_mode)) refuse(path, "it is not a regular file");
-    if (target.exists) {
-        s.keep_mode = target.info.st_mode & 07777;
-        s.has_mode = true;
-    }
-    requireFolder(path, target.destination);
-    s.fd = createTemporary(path, target.destination, s.temporary);
+    if (target.resolved.exists) s.keep_mode = target.resolved.info.st_mode & 07777;
+    s.fd = createTemporary(path, s.destination, s.temporary);
 }
 
 FileWriter::FileWriter(FileWriter&&) noexcept = default;
@@ -232,7 +248,7 @@ void FileWriter::commit() {
         s.committed = true;
         return;
     }
-    if (s.has_mode && ::fchmod(s.fd, s.keep_mode) != 0) fail(s.path, "cannot keep the file's permissions", errno);
+    if (s.keep_mode && ::fchmod(s.fd, *s.keep_mode) != 0) fail(s.path, "cannot keep the file's permissions", errno);
     // fsync before rename: otherwise a crash could leave the new name pointing at an empty file.
     if (::fsync(s.fd) != 0) fail(s.path, "", errno);
     const int fd = std::exchange(s.fd, -1);
