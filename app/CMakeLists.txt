@@ -7,7 +7,7 @@
 add_subdirectory(cli)  # shadelab_cli: --version, exit codes
 
 add_executable(shadelab-render render_main.cpp render_animation.cpp progress_line.cpp)
-target_link_libraries(shadelab-render PRIVATE shadelab_gl shadelab_headless shadelab_cli shadelab_warnings)
+target_link_libraries(shadelab-render PRIVATE shadelab_gl shadelab_teaching shadelab_headless shadelab_cli shadelab_warnings)
 
 if(SHADELAB_BUILD_APP)
     # Dear ImGui's GLFW and OpenGL3 backends are compiled from the sources that libimgui-dev ships.
@@ -56,7 +56,7 @@ if(SHADELAB_BUILD_APP)
     )
     target_include_directories(shadelab_app_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
     # glfw only for its key codes (shortcuts.cpp); nothing in this library opens a window.
-    target_link_libraries(shadelab_app_logic PUBLIC shadelab_cpu shadelab_data_dir glfw
+    target_link_libraries(shadelab_app_logic PUBLIC shadelab_model shadelab_teaching shadelab_data_dir glfw
                                              PRIVATE nlohmann_json::nlohmann_json shadelab_warnings)
 
     # The platform layer (GLFW window, ImGui backends) and the UI that edits a Scene.
@@ -72,7 +72,8 @@ if(SHADELAB_BUILD_APP)
         probe_overlay.cpp
         imgui_texture.cpp
     )
-    target_link_libraries(shadelab PRIVATE shadelab_app_logic shadelab_instruments shadelab_gl shadelab_imgui_backends
+    target_link_libraries(shadelab PRIVATE shadelab_app_logic shadelab_instruments shadelab_gl shadelab_backend_names
+                                           shadelab_imgui_backends
                                            glfw OpenGL::OpenGL shadelab_cli shadelab_warnings)
     # The headless fallback runs the sibling shadelab-render, so build it with the explorer.
     add_dependencies(shadelab shadelab-render)
@@ -87,7 +88,9 @@ if(SHADELAB_BUILD_BENCH)
         bench/frame_timing.cpp
         bench/grid_run.cpp
         bench/targets.cpp
-        bench/reference_bench.cpp)
+        bench/reference_bench.cpp
+        bench/truth_image.cpp
+        bench/image_metrics.cpp)
     target_include_directories(shadelab-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_link_libraries(shadelab-bench PRIVATE shadelab_gl shadelab_headless shadelab_cli benchmark::benchmark
                                                  shadelab_warnings)

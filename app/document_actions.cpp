@@ -9,6 +9,7 @@
 #include "shadelab/file_writer.h"
 #include "shadelab/mesh.h"
 #include "shadelab/preset.h"
+#include "shadelab/srgb.h"
 
 #include <imgui.h>
 
@@ -27,7 +28,7 @@ namespace {
 float displayValue(double linear, bool srgb) {
     const float c = static_cast<float>(std::clamp(linear, 0.0, 1.0));
     if (!srgb) return c;
-    return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
+    return srgbEncode(c);
 }
 }  // namespace
 

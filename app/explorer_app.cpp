@@ -9,6 +9,7 @@
 #include "shadelab/image.h"
 #include "shadelab/mesh.h"
 #include "shadelab/preset.h"
+#include "shadelab/srgb.h"
 
 #include <GLFW/glfw3.h>
 #include <imgui_impl_glfw.h>
@@ -487,9 +488,9 @@ void ExplorerApp::useShaderFolder(const fs::path& folder) {
 
 namespace {
 
-// The exact sRGB decoding curve: the heat map's colours are display values, and writePng encodes the
-// screenshot to sRGB when the scene asks for it.
-float linearFromSrgb(float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); }
+// The heat map's colours are display values, and writePng encodes the screenshot to sRGB when the
+// scene asks for it, so they are decoded first.
+float linearFromSrgb(float c) { return srgbDecode(c); }
 
 }  // namespace
 

@@ -1,5 +1,5 @@
 // interface.glsl — the constants shared by the shaders and the C++ side, defined once.
-// Mirrored by core/include/shadelab/gl_interface.h; test_gl_variants parses this file and checks that
+// Mirrored by core/gl/include/shadelab/gl_interface.h; test_gl_variants parses this file and checks that
 // every #define below has the same name and value there (and the other way round). Only plain
 // "#define NAME INTEGER" lines belong here.
 
@@ -24,5 +24,5 @@
 // Enabled lights per scene, all kinds together; each per-kind array of the Lights block has this size.
 #define MAX_LIGHTS 16
 
-// Bumped whenever a uniform block's layout changes (core/src/gl/uniform_blocks.h mirrors the blocks).
+// Bumped whenever a uniform block's layout changes (core/gl/src/uniform_blocks.h mirrors the blocks).
 #define INTERFACE_VERSION 2

@@ -1,6 +1,6 @@
 // lights.glsl — the uniform blocks and the light loop shared by every surface variant.
 //
-// The blocks are std140 and mirrored in C++ by core/src/gl/uniform_blocks.h (static_asserts on every
+// The blocks are std140 and mirrored in C++ by core/gl/src/uniform_blocks.h (static_asserts on every
 // size and offset). Lighting happens in world space, camera-relative: every position here is
 // world position - eye, subtracted in double on the CPU, so large coordinates keep their precision.
 // Include after interface.glsl; it includes lighting.glsl itself, after the blocks that chunk reads.

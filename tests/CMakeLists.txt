@@ -16,13 +16,14 @@ add_executable(shadelab_cpu_tests
     test_preset_obj_check.cpp
     test_image.cpp
     test_file_writer.cpp
+    test_srgb.cpp
     test_animation.cpp
     # --- meshes ---
     test_mesh.cpp
     # --- false-colour term views ---
     test_false_color.cpp
 )
-target_link_libraries(shadelab_cpu_tests PRIVATE shadelab_cpu GTest::gtest_main shadelab_warnings)
+target_link_libraries(shadelab_cpu_tests PRIVATE shadelab_model shadelab_teaching GTest::gtest_main shadelab_warnings)
 # --- presets: test_preset.cpp reads JSON itself to check that saving keeps every value ---
 target_link_libraries(shadelab_cpu_tests PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(shadelab_cpu_tests PRIVATE
@@ -38,9 +39,9 @@ add_executable(shadelab_gl_tests
     # --- false-colour term views ---
     test_gl_false_color.cpp
 )
-target_link_libraries(shadelab_gl_tests PRIVATE shadelab_gl shadelab_headless shadelab_shaders
+target_link_libraries(shadelab_gl_tests PRIVATE shadelab_gl shadelab_teaching shadelab_headless shadelab_shaders
                                                 GTest::gtest_main shadelab_warnings)
-target_include_directories(shadelab_gl_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
+target_include_directories(shadelab_gl_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/gl/src)
 target_compile_definitions(shadelab_gl_tests PRIVATE
     SHADELAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     SHADELAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
@@ -49,8 +50,8 @@ gtest_discover_tests(shadelab_gl_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60
 # The headless backends: names, SHADELAB_GL_BACKEND, each backend's context, EGL's device platform,
 # and every example rendered on EGL and on OSMesa in one process (skipped where a backend is missing).
 add_executable(shadelab_backend_tests test_gl_backends.cpp)
-target_link_libraries(shadelab_backend_tests PRIVATE shadelab_gl shadelab_headless GTest::gtest_main shadelab_warnings)
-target_include_directories(shadelab_backend_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
+target_link_libraries(shadelab_backend_tests PRIVATE shadelab_gl shadelab_teaching shadelab_headless GTest::gtest_main shadelab_warnings)
+target_include_directories(shadelab_backend_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/gl/src)
 target_compile_definitions(shadelab_backend_tests PRIVATE SHADELAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
                                                           $<$<BOOL:${SHADELAB_HAVE_EGL}>:SHADELAB_TEST_HAVE_EGL=1>)
 gtest_discover_tests(shadelab_backend_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
@@ -61,7 +62,7 @@ add_executable(shadelab_stress_tests
     test_stress_reference.cpp
     test_save_kill.cpp
 )
-target_link_libraries(shadelab_stress_tests PRIVATE shadelab_cpu GTest::gtest_main shadelab_warnings)
+target_link_libraries(shadelab_stress_tests PRIVATE shadelab_model shadelab_teaching GTest::gtest_main shadelab_warnings)
 # One at a time: each SaveKill test's child keeps a core busy writing, and a second one beside it
 # slows the first enough that fewer of its kills land inside a write than the test asks for.
 gtest_discover_tests(shadelab_stress_tests PROPERTIES LABELS stress RESOURCE_LOCK shadelab_stress_cpu
@@ -73,16 +74,16 @@ add_executable(shadelab_stress_gpu_tests
     test_float_vs_double.cpp
     test_bad_obj_render.cpp
 )
-target_link_libraries(shadelab_stress_gpu_tests PRIVATE shadelab_gl shadelab_headless shadelab_shaders
+target_link_libraries(shadelab_stress_gpu_tests PRIVATE shadelab_gl shadelab_teaching shadelab_headless shadelab_shaders
                                                         GTest::gtest_main shadelab_warnings)
-target_include_directories(shadelab_stress_gpu_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
+target_include_directories(shadelab_stress_gpu_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/gl/src)
 target_compile_definitions(shadelab_stress_gpu_tests PRIVATE SHADELAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     SHADELAB_STRESS_REGRESSIONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/stress_regressions")
 gtest_discover_tests(shadelab_stress_gpu_tests PROPERTIES LABELS stress TIMEOUT 600 DISCOVERY_TIMEOUT 60)
 # Every input the preset fuzzer ever found (tests/fuzz/corpus_regressions/) replayed through
 # parsePreset: the cpu tier, so it runs without clang or libFuzzer.
 add_executable(shadelab_fuzz_regression_tests test_fuzz_regressions.cpp)
-target_link_libraries(shadelab_fuzz_regression_tests PRIVATE shadelab_cpu GTest::gtest_main shadelab_warnings)
+target_link_libraries(shadelab_fuzz_regression_tests PRIVATE shadelab_model shadelab_teaching GTest::gtest_main shadelab_warnings)
 target_compile_definitions(shadelab_fuzz_regression_tests PRIVATE
     SHADELAB_FUZZ_REGRESSIONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus_regressions"
     SHADELAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
@@ -108,14 +109,14 @@ if(TARGET shadelab_app_logic)
         test_app_shader_watch.cpp
         test_app_overlay_geometry.cpp
     )
-    target_link_libraries(shadelab_app_tests PRIVATE shadelab_app_logic shadelab_cpu GTest::gtest_main shadelab_warnings)
+    target_link_libraries(shadelab_app_tests PRIVATE shadelab_app_logic shadelab_model shadelab_teaching GTest::gtest_main shadelab_warnings)
     target_compile_definitions(shadelab_app_tests PRIVATE SHADELAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
     # Named "app.<Suite>.<Test>" (run them with: ctest -R "^app[.]"), in the cpu tier.
     gtest_discover_tests(shadelab_app_tests TEST_PREFIX "app." PROPERTIES LABELS cpu DISCOVERY_TIMEOUT 60)
 
     # Checks the window tests' screenshots (reads PNGs with shadelab::readPng).
     add_executable(shadelab_screenshot_check window/screenshot_check.cpp)
-    target_link_libraries(shadelab_screenshot_check PRIVATE shadelab_cpu shadelab_warnings)
+    target_link_libraries(shadelab_screenshot_check PRIVATE shadelab_model shadelab_teaching shadelab_warnings)
 
     # window.startup, window.controls; window.explorer-instruments,
     # window.explorer-instrument-input, window.explorer-live-shaders (the instruments inside
@@ -141,7 +142,7 @@ endif()
 target_sources(shadelab_cpu_tests PRIVATE test_contact_sheet.cpp)
 
 add_executable(shadelab_contact_sheet_gl_tests test_gl_contact_sheet.cpp)
-target_link_libraries(shadelab_contact_sheet_gl_tests PRIVATE shadelab_gl shadelab_headless GTest::gtest_main
+target_link_libraries(shadelab_contact_sheet_gl_tests PRIVATE shadelab_gl shadelab_teaching shadelab_headless GTest::gtest_main
                                                               shadelab_warnings)
 target_compile_definitions(shadelab_contact_sheet_gl_tests PRIVATE
     SHADELAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
@@ -162,7 +163,7 @@ set(SHADELAB_CODE_EXPORT_PRESETS
 list(TRANSFORM SHADELAB_CODE_EXPORT_PRESETS PREPEND ${PROJECT_SOURCE_DIR}/examples/ OUTPUT_VARIABLE
      SHADELAB_CODE_EXPORT_PRESET_FILES)
 add_executable(shadelab_code_export_generator code_export/generate_exported_scenes.cpp)
-target_link_libraries(shadelab_code_export_generator PRIVATE shadelab_cpu shadelab_warnings)
+target_link_libraries(shadelab_code_export_generator PRIVATE shadelab_model shadelab_teaching shadelab_warnings)
 add_custom_command(
     OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/exported_scenes.cpp
     COMMAND shadelab_code_export_generator ${CMAKE_CURRENT_BINARY_DIR}/exported_scenes.cpp
@@ -180,21 +181,21 @@ add_executable(shadelab_instrument_tests
     test_challenge.cpp
 )
 target_include_directories(shadelab_instrument_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(shadelab_instrument_tests PRIVATE shadelab_cpu GTest::gtest_main shadelab_warnings)
+target_link_libraries(shadelab_instrument_tests PRIVATE shadelab_model shadelab_teaching GTest::gtest_main shadelab_warnings)
 target_compile_definitions(shadelab_instrument_tests PRIVATE SHADELAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 gtest_discover_tests(shadelab_instrument_tests PROPERTIES LABELS cpu DISCOVERY_TIMEOUT 60)
 # gl tier: "copy as GLSL" compiles on the headless backend and its uniform initialisers hold the scene's values; the
 # built-in challenges score 100 against their own render and less from the starting scene.
 add_executable(shadelab_instrument_gl_tests test_code_export_gl.cpp test_challenge_gl.cpp)
-target_link_libraries(shadelab_instrument_gl_tests PRIVATE shadelab_gl shadelab_headless GTest::gtest_main shadelab_warnings)
-target_include_directories(shadelab_instrument_gl_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
+target_link_libraries(shadelab_instrument_gl_tests PRIVATE shadelab_gl shadelab_teaching shadelab_headless GTest::gtest_main shadelab_warnings)
+target_include_directories(shadelab_instrument_gl_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/gl/src)
 target_compile_definitions(shadelab_instrument_gl_tests PRIVATE SHADELAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 gtest_discover_tests(shadelab_instrument_gl_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
 # window tier: every instrument in a real window under Xvfb (shadelab-instruments-demo), checked from
 # its screenshots; skipped (77) where Xvfb, xdotool or ImageMagick is missing.
 if(TARGET shadelab-instruments-demo)
     add_executable(shadelab_instruments_screenshot_probe instruments_window/screenshot_probe.cpp)
-    target_link_libraries(shadelab_instruments_screenshot_probe PRIVATE shadelab_cpu shadelab_warnings)
+    target_link_libraries(shadelab_instruments_screenshot_probe PRIVATE shadelab_model shadelab_teaching shadelab_warnings)
     add_test(NAME window.instruments
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/instruments_window/instruments_window_test.sh
                      $<TARGET_FILE:shadelab-instruments-demo> $<TARGET_FILE:shadelab_instruments_screenshot_probe>
@@ -208,9 +209,9 @@ endif()
 add_executable(shadelab_gl_perf_tests
     test_gl_perf_behaviour.cpp
 )
-target_link_libraries(shadelab_gl_perf_tests PRIVATE shadelab_gl shadelab_headless shadelab_shaders
+target_link_libraries(shadelab_gl_perf_tests PRIVATE shadelab_gl shadelab_teaching shadelab_headless shadelab_shaders
                                                      GTest::gtest_main shadelab_warnings)
-target_include_directories(shadelab_gl_perf_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
+target_include_directories(shadelab_gl_perf_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/gl/src)
 gtest_discover_tests(shadelab_gl_perf_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
 # --- end perf behaviour ---
 
@@ -227,7 +228,7 @@ endif()
 # screenshot by the mean colours of regions of the sphere (shadelab_false_color_check), plus the keys.
 if(TARGET shadelab_screenshot_check)
     add_executable(shadelab_false_color_check window/false_color_check.cpp)
-    target_link_libraries(shadelab_false_color_check PRIVATE shadelab_cpu shadelab_warnings)
+    target_link_libraries(shadelab_false_color_check PRIVATE shadelab_model shadelab_teaching shadelab_warnings)
     add_test(NAME window.explorer-false-color
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/run_window_tests.sh false-color
                      $<TARGET_FILE:shadelab> $<TARGET_FILE:shadelab_screenshot_check> ${CMAKE_CURRENT_SOURCE_DIR}/window/data)

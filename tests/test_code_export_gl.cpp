@@ -1,7 +1,7 @@
 // gl tier: "copy as GLSL" compiles as GLSL 4.10 on the headless backend, and every uniform's initialiser holds the
 // scene's value (read back with glGetUniform*, which returns the initial value until the program sets
 // one).
-#include "gl/gl_objects.h"
+#include "shadelab/gl_objects.h"
 
 #include "shadelab/code_export.h"
 #include "gl_test_context.h"

@@ -1,6 +1,6 @@
 // The headless backends side by side: names and the SHADELAB_GL_BACKEND variable, each built-in
 // backend's context, and the same presets rendered on EGL and on OSMesa in one process agreeing.
-#include "gl/gl_api.h"
+#include "shadelab/gl_api.h"
 #include "gl_test_context.h"
 #include "shadelab/gl_loader.h"
 #include "shadelab/headless_context.h"

@@ -1,6 +1,6 @@
 // GL objects: move-only RAII, empty states, compile/link errors that name the file and line.
-#include "gl/gl_objects.h"
-#include "gl/shader_variant.h"
+#include "shadelab/gl_objects.h"
+#include "shader_variant.h"
 #include "gl_test_context.h"
 
 #include <gtest/gtest.h>

@@ -3,12 +3,12 @@
 // specialised key drops the terms a scene does not need, back-face culling changes no pixel, the
 // constant-colour floor is exactly k_d, precompile() leaves nothing to compile, and renderImage's alpha
 // is coverage. Speed itself is measured by shadelab-bench (docs/performance.md), not here.
-#include "gl/face_culling.h"
-#include "gl/gl_api.h"
-#include "gl/gl_objects.h"
-#include "gl/light_culling.h"
-#include "gl/program_cache.h"
-#include "gl/shader_variant.h"
+#include "face_culling.h"
+#include "shadelab/gl_api.h"
+#include "shadelab/gl_objects.h"
+#include "light_culling.h"
+#include "program_cache.h"
+#include "shader_variant.h"
 #include "shadelab/mesh.h"
 #include "gl_test_context.h"
 #include "shadelab/reference.h"

@@ -6,8 +6,8 @@
 //             polygon's centroid with the polygon's normal;
 // plus a non-uniform scale against the analytic ellipsoid normal. The largest errors are printed
 // ("[ accuracy ]" lines) and recorded as test properties for the closing note.
-#include "gl/gl_api.h"
-#include "gl/gl_objects.h"
+#include "shadelab/gl_api.h"
+#include "shadelab/gl_objects.h"
 #include "shadelab/camera.h"
 #include "shadelab/mesh.h"
 #include "gl_test_context.h"

@@ -1,10 +1,10 @@
 // Shader variants: the interface constants, the key space (every variant compiles and links), the
 // std140 mirrors, the program cache and hot reload, uniform/mesh upload caching, light culling.
-#include "gl/gl_objects.h"
-#include "gl/light_culling.h"
-#include "gl/program_cache.h"
-#include "gl/shader_variant.h"
-#include "gl/uniform_blocks.h"
+#include "shadelab/gl_objects.h"
+#include "light_culling.h"
+#include "program_cache.h"
+#include "shader_variant.h"
+#include "uniform_blocks.h"
 #include "shadelab/embedded_shaders.h"
 #include "shadelab/gl_interface.h"
 #include "shadelab/mesh.h"

@@ -2,8 +2,8 @@
 // lies on an edge of a face that faces the eye, the visible edges are drawn along their length, and
 // the edges behind the object are hidden. Rendered with draw() into a float framebuffer of the test's
 // own, as the explorer draws into its window.
-#include "gl/gl_api.h"
-#include "gl/gl_objects.h"
+#include "shadelab/gl_api.h"
+#include "shadelab/gl_objects.h"
 #include "shadelab/camera.h"
 #include "shadelab/mesh.h"
 #include "gl_test_context.h"

@@ -20,9 +20,9 @@
 // allows; the renderer throwing on one of them is a failure. Run seed and volume: SHADELAB_STRESS_SEED
 // and SHADELAB_STRESS_SCALE (docs/testing.md); a failing scene (its JSON is printed) goes into
 // tests/stress_regressions/, replayed by RegressionScenesStayClean.
-#include "gl/gl_api.h"
-#include "gl/gl_objects.h"
-#include "gl/light_culling.h"
+#include "shadelab/gl_api.h"
+#include "shadelab/gl_objects.h"
+#include "light_culling.h"
 #include "shadelab/camera.h"
 #include "shadelab/mesh.h"
 #include "gl_test_context.h"

@@ -4,7 +4,7 @@
 #include "shadelab/file_writer.h"
 #include "shadelab/image.h"
 #include "shadelab/renderer.h"
-#include "shadelab/truth_image.h"
+#include "bench/truth_image.h"
 
 #include <glm/common.hpp>
 

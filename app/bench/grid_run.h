@@ -3,7 +3,7 @@
 
 #include "bench/bench_grid.h"
 #include "bench/frame_timing.h"
-#include "shadelab/image_metrics.h"
+#include "bench/image_metrics.h"
 
 #include <string>
 #include <vector>

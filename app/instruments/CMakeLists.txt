@@ -16,7 +16,7 @@ target_include_directories(shadelab_instruments PUBLIC ${CMAKE_CURRENT_SOURCE_DI
 # shadelab_gl for the Renderer (the probe and the challenge render offscreen); like shadelab_gl itself
 # it links no GL provider: the executable that uses it does.
 # The built-in lecture and challenges are found through shadelab_data_dir (common/data_dir.h).
-target_link_libraries(shadelab_instruments PUBLIC shadelab_gl shadelab::imgui
+target_link_libraries(shadelab_instruments PUBLIC shadelab_gl shadelab_teaching shadelab::imgui
                                            PRIVATE shadelab_data_dir shadelab_warnings)
 
 # The instruments in a window of their own, for trying them out and for the window tests' screenshots

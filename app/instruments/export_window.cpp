@@ -65,7 +65,7 @@ void drawExportWindow(const Scene& scene, ExportState& state, bool* open) {
         }
         if (ImGui::BeginTabItem("C++", nullptr, flags(1))) {
             ImGui::TextWrapped("A C++20 statement that fills shadelab::Scene with designated initialisers; it compiles "
-                               "against core/include/shadelab/scene.h and reproduces the scene exactly.");
+                               "against core/model/include/shadelab/scene.h and reproduces the scene exactly.");
             codeTab("C++", state.cpp, state);
             ImGui::EndTabItem();
         }

@@ -1,5 +1,7 @@
 #include "instruments/image_view.h"
 
+#include "shadelab/srgb.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -9,7 +11,7 @@ namespace {
 
 int displayLevel(float value, bool srgb) {
     float v = std::isfinite(value) ? std::clamp(value, 0.0f, 1.0f) : 0.0f;
-    if (srgb) v = v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
+    if (srgb) v = srgbEncode(v);
     return static_cast<int>(std::lround(v * 255.0f));
 }
 

@@ -4,4 +4,4 @@
 add_executable(shadelab_fuzz_preset fuzz_preset.cpp)
 target_compile_options(shadelab_fuzz_preset PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_options(shadelab_fuzz_preset PRIVATE -fsanitize=fuzzer,address,undefined)
-target_link_libraries(shadelab_fuzz_preset PRIVATE shadelab_cpu shadelab_warnings)
+target_link_libraries(shadelab_fuzz_preset PRIVATE shadelab_model shadelab_warnings)

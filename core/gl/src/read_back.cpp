@@ -1,7 +1,7 @@
 // read_back.cpp — see read_back.h.
-#include "gl/read_back.h"
+#include "read_back.h"
 
-#include "gl/gl_api.h"
+#include "shadelab/gl_api.h"
 
 #include <algorithm>
 #include <cstring>

@@ -1,5 +1,5 @@
 // light_culling.cpp — the conservative per-light bound of light_culling.h.
-#include "gl/light_culling.h"
+#include "light_culling.h"
 
 #include "shadelab/camera.h"
 #include "shadelab/gl_interface.h"

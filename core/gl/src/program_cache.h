@@ -7,8 +7,8 @@
 // the programs) for every call and for destruction.
 #pragma once
 
-#include "gl/gl_objects.h"
-#include "gl/shader_variant.h"
+#include "shadelab/gl_objects.h"
+#include "shader_variant.h"
 
 #include <cstdint>
 #include <optional>

@@ -1,5 +1,5 @@
 // shader_variant.cpp — variant keys, their #defines, shader libraries and stage assembly.
-#include "gl/shader_variant.h"
+#include "shader_variant.h"
 
 #include "shadelab/embedded_shaders.h"
 #include "shadelab/gl_interface.h"

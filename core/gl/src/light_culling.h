@@ -20,7 +20,7 @@
 // the bound is conservative under every convention. Directional lights have A = 1.
 #pragma once
 
-#include "gl/uniform_blocks.h"
+#include "uniform_blocks.h"
 #include "shadelab/mesh.h"
 #include "shadelab/scene.h"
 

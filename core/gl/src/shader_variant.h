@@ -7,7 +7,7 @@
 // directives so the driver's "string:line" positions map back to file names.
 #pragma once
 
-#include "gl/gl_objects.h"
+#include "shadelab/gl_objects.h"
 #include "shadelab/scene.h"
 
 #include <cstdint>

@@ -1,5 +1,5 @@
 // gl_objects.cpp — the RAII wrappers of gl_objects.h.
-#include "gl/gl_objects.h"
+#include "shadelab/gl_objects.h"
 
 #include <cctype>
 #include <cstdlib>

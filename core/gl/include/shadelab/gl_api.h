@@ -1,4 +1,4 @@
-// gl_api.h — the one include for GL functions and enums inside core/src/gl (and the GL tests).
+// gl_api.h — the one include for GL functions and enums: the GL code, the GL tests, and the explorer
 //
 // The declarations come from the GL 4.1 core loader that glad generates at build time: each gl* name
 // is a macro for a function pointer in one table that loadGlFunctions() (shadelab/gl_loader.h) fills

@@ -5,14 +5,14 @@
 // in Impl, so the Renderer is destroyed with the context current, as renderer.h requires.
 #include "shadelab/renderer.h"
 
-#include "gl/gl_api.h"
-#include "gl/face_culling.h"
-#include "gl/gl_objects.h"
-#include "gl/light_culling.h"
-#include "gl/program_cache.h"
-#include "gl/read_back.h"
-#include "gl/shader_variant.h"
-#include "gl/uniform_blocks.h"
+#include "shadelab/gl_api.h"
+#include "face_culling.h"
+#include "shadelab/gl_objects.h"
+#include "light_culling.h"
+#include "program_cache.h"
+#include "read_back.h"
+#include "shader_variant.h"
+#include "uniform_blocks.h"
 #include "shadelab/gl_interface.h"
 #include "shadelab/mesh.h"
 

@@ -1,5 +1,5 @@
 // face_culling.cpp — the closed-mesh test and the eye test of face_culling.h.
-#include "gl/face_culling.h"
+#include "face_culling.h"
 
 #include <glm/geometric.hpp>
 

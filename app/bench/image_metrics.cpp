@@ -1,4 +1,4 @@
-#include "shadelab/image_metrics.h"
+#include "bench/image_metrics.h"
 
 #include <algorithm>
 #include <cmath>

@@ -9,7 +9,7 @@
 //  * A failed compile or link throws ShaderError and never yields a "valid" object.
 #pragma once
 
-#include "gl/gl_api.h"
+#include "shadelab/gl_api.h"
 
 #include <cstddef>
 #include <span>

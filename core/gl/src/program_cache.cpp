@@ -1,5 +1,5 @@
 // program_cache.cpp — lazy program building (Filament's mCachedPrograms, keyed by VariantKey::bits).
-#include "gl/program_cache.h"
+#include "program_cache.h"
 
 #include "shadelab/gl_interface.h"
 

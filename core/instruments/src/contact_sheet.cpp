@@ -7,6 +7,7 @@
 #include "shadelab/contact_sheet.h"
 
 #include "shadelab/preset.h"
+#include "shadelab/srgb.h"
 
 #include <nlohmann/json.hpp>
 
@@ -220,18 +221,13 @@ LoadedPreset applyAndParse(const Json& base, const std::vector<std::pair<const S
     return loaded;
 }
 
-// The exact piecewise sRGB decoding curve (IEC 61966-2-1).
-float srgbToLinear(float encoded) {
-    return encoded <= 0.04045f ? encoded / 12.92f : std::pow((encoded + 0.055f) / 1.055f, 2.4f);
-}
-
 }  // namespace
 
 ContactSheetStyle contactSheetStyleFor(bool srgb_output) {
     ContactSheetStyle style;
     if (srgb_output) {
         for (glm::vec3* colour : {&style.background, &style.text}) {
-            for (int channel = 0; channel < 3; ++channel) (*colour)[channel] = srgbToLinear((*colour)[channel]);
+            for (int channel = 0; channel < 3; ++channel) (*colour)[channel] = srgbDecode((*colour)[channel]);
         }
     }
     return style;

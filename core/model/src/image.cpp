@@ -6,6 +6,7 @@
 #include "shadelab/image.h"
 
 #include "shadelab/file_writer.h"
+#include "shadelab/srgb.h"
 
 #include <stb_image.h>
 #include <stb_image_write.h>
@@ -68,17 +69,7 @@ std::vector<unsigned char> readFile(const std::filesystem::path& path) {
     return bytes;
 }
 
-// The exact piecewise sRGB encoding (IEC 61966-2-1), not the 2.2 power approximation.
-double linearToSrgb(double linear) {
-    return linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1.0 / 2.4) - 0.055;
-}
-
-unsigned char toByte(float value, bool srgb) {
-    // NaN compares false everywhere, so it is written as 0 like any value below the range.
-    double v = value > 0.0f ? std::min(static_cast<double>(value), 1.0) : 0.0;
-    if (srgb) v = linearToSrgb(v);
-    return static_cast<unsigned char>(std::floor(v * 255.0 + 0.5));
-}
+unsigned char toByte(float value, bool srgb) { return byteFromLinear(static_cast<double>(value), srgb); }
 
 // PFM floats are little-endian here (scale < 0); convert on a big-endian host.
 std::uint32_t toLittleEndian(std::uint32_t bits) {

@@ -1,5 +1,5 @@
 // uniform_blocks.cpp — fills the std140 mirrors from a Scene, in double until the last step.
-#include "gl/uniform_blocks.h"
+#include "uniform_blocks.h"
 
 #include "shadelab/camera.h"
 #include "shadelab/reference.h"

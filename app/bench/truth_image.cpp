@@ -1,4 +1,4 @@
-#include "shadelab/truth_image.h"
+#include "bench/truth_image.h"
 
 #include "shadelab/camera.h"
 #include "shadelab/reference.h"
