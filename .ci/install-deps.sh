@@ -12,7 +12,7 @@ packages=(
     libclang-rt-14-dev              # sanitizer and libFuzzer runtimes for clang
     xvfb xauth xdotool x11-utils    # window tests
     imagemagick                     # window-test screenshots (import) and checks
-    fonts-dejavu-core               # contact-sheet labels
+    fonts-dejavu-core libfontconfig-dev  # the one typeface, found through fontconfig
     gnuplot-nox                     # .ci/bench-plot.sh
     python3
     help2man dpkg-dev file desktop-file-utils  # man pages; the .deb and its Depends; .ci/package.sh

@@ -16,6 +16,7 @@
 #include "shadelab/preset.h"
 #include "shadelab/renderer.h"
 #include "shadelab/scene.h"
+#include "shadelab/font_lookup.h"
 #include "shadelab/text_raster.h"
 
 #include <algorithm>
@@ -425,8 +426,9 @@ int main(int argc, char** argv) {
         cli.add_option("--view-light", view_light, "With --view n-dot-l, attenuation or spot: the light, numbered from 1 "
                                                    "(default 1)");
     cli.add_option("--font", font_path,
-                   std::string("TrueType font for contact-sheet labels (default ") + shadelab::kDefaultFontPath +
-                       ", from the Debian package " + shadelab::kDefaultFontPackage + ")");
+                   std::string("TrueType font for contact-sheet labels (default: ") +
+                       std::string(shadelab::kUiFontFamily) + " as fontconfig finds it, from the Debian package " +
+                       shadelab::kUiFontPackage + ")");
     if (const auto exit_code = shadelab::cli::parse(cli, argc, argv)) return *exit_code;
 
     const auto backend = shadelab::parseGlBackend(backend_name);

@@ -43,9 +43,10 @@ add_library(shadelab_teaching STATIC
     instruments/src/contact_sheet.cpp
     instruments/src/animation.cpp
     instruments/src/text_raster.cpp
+    instruments/src/font_lookup.cpp
 )
 target_include_directories(shadelab_teaching PUBLIC instruments/include)
-target_link_libraries(shadelab_teaching PUBLIC shadelab_model PRIVATE shadelab_warnings shadelab::stb)
+target_link_libraries(shadelab_teaching PUBLIC shadelab_model PRIVATE shadelab_warnings shadelab::stb shadelab::fontconfig)
 
 # glad 2 writes include/glad/gl.h, include/KHR/khrplatform.h and src/gl.c: GL 4.1 core, no
 # extensions (the core uses none), from the specification bundled with python3-glad (--reproducible:

@@ -2,6 +2,7 @@
 // preset, the grid's order and labels, its layout, and the label text raster.
 #include "shadelab/contact_sheet.h"
 #include "shadelab/preset.h"
+#include "shadelab/font_lookup.h"
 #include "shadelab/text_raster.h"
 
 #include <gtest/gtest.h>
@@ -369,18 +370,26 @@ PixelRect changedBox(const Image& image, float background) {
     return PixelRect{x0, y0, x1 - x0 + 1, y1 - y0 + 1};
 }
 
-TEST(TextRaster, TheDefaultFontLoads) {
+TEST(TextRaster, TheDefaultFontIsDejaVuSansFoundByTheLookup) {
     // fonts-dejavu-core is a declared dependency (.ci/install-deps.sh); its absence is a failure.
-    ASSERT_TRUE(fs::exists(kDefaultFontPath)) << "install the Debian package " << kDefaultFontPackage;
+    std::string problem;
+    const fs::path path = uiFontPath(&problem);
+    ASSERT_FALSE(path.empty()) << problem;
+    EXPECT_EQ(path.filename(), "DejaVuSans.ttf");
     const Font font = Font::loadDefault();
-    EXPECT_EQ(font.path(), fs::path(kDefaultFontPath));
+    EXPECT_EQ(font.path(), path);
 }
 
-TEST(TextRaster, AMissingDefaultFontNamesThePackage) {
-    const std::string message =
-        messageOf<TextRasterError>([] { Font::loadDefault(fs::temp_directory_path() / "no-such-font.ttf"); });
-    EXPECT_NE(message.find("no-such-font.ttf not found"), std::string::npos) << message;
-    EXPECT_NE(message.find("fonts-dejavu-core"), std::string::npos) << message;
+TEST(FontLookup, FontconfigFindsTheUiFamily) {
+    const std::optional<FontLocation> found = findFont(kUiFontFamily);
+    ASSERT_TRUE(found.has_value());
+    EXPECT_EQ(found->source, "fontconfig");  // fontconfig knows Debian's font folders
+    EXPECT_TRUE(fs::is_regular_file(found->path)) << found->path;
+}
+
+TEST(FontLookup, AFamilyThatIsNotInstalledIsNotSilentlySubstituted) {
+    // fontconfig answers every query with its best match; a different family must not be accepted.
+    EXPECT_FALSE(findFont("No Such Family Shadelab 7").has_value());
 }
 
 TEST(TextRaster, FilesThatAreNotFontsAreRefused) {
@@ -388,7 +397,7 @@ TEST(TextRaster, FilesThatAreNotFontsAreRefused) {
     fs::create_directories(dir);
     {
         std::ofstream(dir / "text.ttf") << "this is not a font, just some text that is long enough";
-        std::ifstream real(kDefaultFontPath, std::ios::binary);
+        std::ifstream real(uiFontPath(), std::ios::binary);
         std::vector<char> head(2000);
         real.read(head.data(), static_cast<std::streamsize>(head.size()));
         std::ofstream(dir / "truncated.ttf", std::ios::binary).write(head.data(), real.gcount());

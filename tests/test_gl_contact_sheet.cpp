@@ -6,6 +6,7 @@
 #include "gl_test_context.h"
 #include "shadelab/preset.h"
 #include "shadelab/renderer.h"
+#include "shadelab/font_lookup.h"
 #include "shadelab/text_raster.h"
 
 #include <glm/common.hpp>
@@ -275,7 +276,7 @@ TEST_F(GlContactSheet, TheCommandLineRefusesBadSweepsWithoutWritingAnything) {
         {{"--sweep", "material.shininess=" + many, "--sweep", "camera.fov_deg=" + many}, 2, {"over the limit of 256"}},
         {{"--sweep", "model=phong", "--model", "phong"}, 2, {"--sweep model=phong and --model both set"}},
         {{"--sweep", "model=phong", "--font", (work_dir_ / "none.ttf").string()}, 1, {"none.ttf", "file not found"}},
-        {{"--font", kDefaultFontPath}, 2, {"--font only applies to contact sheets"}},
+        {{"--font", uiFontPath().string()}, 2, {"--font only applies to contact sheets"}},
     };
     for (const Case& c : cases) {
         std::vector<std::string> arguments{preset, "-o", out};

@@ -4,6 +4,8 @@
 // file includes only the declarations; defining STB_TRUETYPE_IMPLEMENTATION here would duplicate them.
 #include "shadelab/text_raster.h"
 
+#include "shadelab/font_lookup.h"
+
 #include <stb_truetype.h>
 
 #include <algorithm>
@@ -180,13 +182,10 @@ Font Font::fromFile(const std::filesystem::path& path) {
     return Font(std::move(impl));
 }
 
-Font Font::loadDefault(const std::filesystem::path& path) {
-    std::error_code error;
-    if (!fs::exists(path, error)) {
-        throw TextRasterError("label font " + path.string() + " not found: install the Debian package " +
-                              kDefaultFontPackage + " (apt-get install " + kDefaultFontPackage +
-                              "), or give another TrueType font");
-    }
+Font Font::loadDefault() {
+    std::string problem;
+    const fs::path path = uiFontPath(&problem);
+    if (path.empty()) throw TextRasterError("label font: " + problem + ", or give another TrueType font");
     return fromFile(path);
 }
 

@@ -24,10 +24,6 @@
 
 namespace shadelab {
 
-// The label font the contact sheets use, from the Debian package fonts-dejavu-core.
-inline constexpr const char* kDefaultFontPath = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
-inline constexpr const char* kDefaultFontPackage = "fonts-dejavu-core";
-
 // Font sizes outside (0, kMaxTextPixelHeight] are refused with std::invalid_argument.
 inline constexpr float kMaxTextPixelHeight = 512.0f;
 
@@ -49,9 +45,9 @@ public:
     // Reads a .ttf file (the first face of a .ttc). Throws TextRasterError naming the path when the
     // file is missing, unreadable, larger than 64 MiB, or not a TrueType/OpenType font.
     static Font fromFile(const std::filesystem::path& path);
-    // The label font, kDefaultFontPath unless another path is given. When the file is missing the
+    // The label font: DejaVu Sans as uiFontPath() finds it (font_lookup.h). When it is missing the
     // message names the Debian package to install (fonts-dejavu-core).
-    static Font loadDefault(const std::filesystem::path& path = kDefaultFontPath);
+    static Font loadDefault();
 
     ~Font();
     Font(Font&&) noexcept;
