@@ -25,6 +25,7 @@ add_library(shadelab_model STATIC
     model/src/preset.cpp
     model/src/image.cpp
     model/src/file_writer.cpp
+    model/src/image_size.cpp
     model/src/gif_writer.cpp
 )
 target_include_directories(shadelab_model PUBLIC model/include)

@@ -17,6 +17,7 @@ add_executable(shadelab_cpu_tests
     test_image.cpp
     test_file_writer.cpp
     test_srgb.cpp
+    test_number_text.cpp
     test_animation.cpp
     # --- meshes ---
     test_mesh.cpp

@@ -4,6 +4,8 @@
 // preset messages do ("lights[1].color"), so a value that cannot be written is reported where it is.
 #include "shadelab/code_export.h"
 
+#include "shadelab/number_format.h"
+
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -18,10 +20,7 @@ std::string exportNumber(double value, std::string_view field) {
         throw CodeExportError(std::string(field) + ": " + (std::isnan(value) ? "nan" : value > 0 ? "inf" : "-inf") +
                               " is not a finite number, so it has no literal");
     }
-    std::array<char, 64> buffer{};
-    // Shortest text that reads back as the same double.
-    const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-    std::string text(buffer.data(), result.ptr);
+    std::string text = formatRoundTrip(value);
     // "1" would be an int literal in both languages; GLSL would then refuse `float x = 1` in some
     // contexts and C++ would narrow nothing but read differently to a person. Keep it a float.
     if (text.find_first_of(".e") == std::string::npos) text += ".0";
