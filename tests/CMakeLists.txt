@@ -268,3 +268,19 @@ if(SHADELAB_CONVERT)
                      ${_cli_explorer} ${_cli_bench} ${_cli_demo} ${PROJECT_SOURCE_DIR}/examples)
     set_tests_properties(cli.conventions PROPERTIES LABELS gl TIMEOUT 300)
 endif()
+
+# --- layering: the rooms' one-way dependencies are enforced by the include paths ---
+# Each of these sources includes a header of a higher room from a target that links only the model;
+# the test builds it and passes only when the compiler reports that header as not found.
+foreach(_check gl:renderer instruments:probe)
+    string(REPLACE ":" ";" _parts ${_check})
+    list(GET _parts 0 _room)
+    list(GET _parts 1 _header)
+    add_executable(shadelab_layering_${_room} EXCLUDE_FROM_ALL layering/model_cannot_include_${_room}.cpp)
+    target_link_libraries(shadelab_layering_${_room} PRIVATE shadelab_model)
+    add_test(NAME layering.model_cannot_include_${_room}
+             COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target shadelab_layering_${_room})
+    set_tests_properties(layering.model_cannot_include_${_room} PROPERTIES
+        LABELS cpu
+        PASS_REGULAR_EXPRESSION "shadelab/${_header}\\.h: No such file|'shadelab/${_header}\\.h' file not found")
+endforeach()
