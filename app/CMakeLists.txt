@@ -43,7 +43,6 @@ if(SHADELAB_BUILD_APP)
         document.cpp
         camera_control.cpp
         shortcuts.cpp
-        edit_checks.cpp
         example_files.cpp
         edit_history.cpp
         # teaching instruments in the explorer: comparison scenes and panes, |A-B| heat

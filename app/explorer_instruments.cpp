@@ -1,7 +1,7 @@
 #include "explorer_instruments.h"
 
 #include "common/data_dir.h"
-#include "edit_checks.h"
+#include "shadelab/validity.h"
 #include "probe_overlay.h"
 #include "slider_mappings.h"
 #include "term_views.h"

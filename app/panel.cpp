@@ -1,6 +1,6 @@
 #include "panel.h"
 
-#include "edit_checks.h"
+#include "shadelab/validity.h"
 #include "slider_mappings.h"
 #include "term_views.h"
 

@@ -1,7 +1,7 @@
 // panel.h — the Dear ImGui panel that edits a shadelab::Scene.
 //
 // Contract: drawPanel() must be called between ImGui::NewFrame() and ImGui::Render(). It edits the
-// Scene in place (only ever with values that pass edit_checks.h / validateAttenuation) and reports what
+// Scene in place (only ever with values that pass shadelab/validity.h / validateAttenuation) and reports what
 // it cannot do itself — opening or saving files, screenshots, a camera reset — as PanelRequests for
 // the explorer to carry out. It holds no lighting maths and makes no GL calls.
 #pragma once

@@ -26,6 +26,7 @@ add_library(shadelab_model STATIC
     model/src/image.cpp
     model/src/file_writer.cpp
     model/src/image_size.cpp
+    model/src/validity.cpp
     model/src/gif_writer.cpp
 )
 target_include_directories(shadelab_model PUBLIC model/include)

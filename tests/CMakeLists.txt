@@ -17,6 +17,7 @@ add_executable(shadelab_cpu_tests
     test_image.cpp
     test_file_writer.cpp
     test_srgb.cpp
+    test_validity.cpp
     test_number_text.cpp
     test_animation.cpp
     # --- meshes ---
@@ -100,7 +101,6 @@ if(TARGET shadelab_app_logic)
         test_app_document.cpp
         test_app_camera_control.cpp
         test_app_shortcuts.cpp
-        test_app_edit_checks.cpp
         test_app_example_files.cpp
         test_app_edit_history.cpp
         test_app_data_dir.cpp

@@ -1,4 +1,4 @@
-#include "edit_checks.h"
+#include "shadelab/validity.h"
 
 #include "shadelab/mesh.h"
 
@@ -7,7 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
-namespace shadelab::app {
+namespace shadelab {
 
 namespace {
 std::string number(double v) {
@@ -16,7 +16,7 @@ std::string number(double v) {
     return buf;
 }
 std::string vec(const Vec3& v) { return "[" + number(v.x) + ", " + number(v.y) + ", " + number(v.z) + "]"; }
-bool inRange(double v) { return std::isfinite(v) && std::abs(v) <= kMaxEditMagnitude; }
+bool inRange(double v) { return std::isfinite(v) && std::abs(v) <= kMaxSceneMagnitude; }
 bool inRange(const Vec3& v) { return inRange(v.x) && inRange(v.y) && inRange(v.z); }
 }  // namespace
 
@@ -65,14 +65,14 @@ std::string checkAngles(const Vec3& a) {
 }
 
 std::string checkDirection(const Vec3& d) {
-    if (!inRange(d) || glm::length(d) < kMinEditLength) {
+    if (!inRange(d) || glm::length(d) < kMinVectorLength) {
         return "a direction must be a non-zero vector (length >= 1e-9) within +-1e9, got " + vec(d);
     }
     return {};
 }
 
 std::string checkScale(const Vec3& s) {
-    const auto ok = [](double v) { return inRange(v) && std::abs(v) >= kMinEditLength; };
+    const auto ok = [](double v) { return inRange(v) && std::abs(v) >= kMinVectorLength; };
     if (!ok(s.x) || !ok(s.y) || !ok(s.z)) {
         return "every scale component must be non-zero (1e-9 <= |s| <= 1e9; a zero scale flattens the mesh), got " +
                vec(s);
@@ -97,8 +97,8 @@ std::string checkClipPlanes(double near, double far) {
 std::string checkCameraFrame(const Vec3& eye, const Vec3& target, const Vec3& up) {
     if (!inRange(eye) || !inRange(target) || !inRange(up)) return "camera vectors must be finite and within +-1e9";
     const Vec3 view = target - eye;
-    if (glm::length(view) < kMinEditLength) return "eye and target must differ, both are " + vec(eye);
-    if (glm::length(up) < kMinEditLength) return "up must be a non-zero vector (length >= 1e-9)";
+    if (glm::length(view) < kMinVectorLength) return "eye and target must differ, both are " + vec(eye);
+    if (glm::length(up) < kMinVectorLength) return "up must be a non-zero vector (length >= 1e-9)";
     // |cross of the unit vectors| = sin(angle): lookAt has no stable right vector when it is ~0.
     const double sine = glm::length(glm::cross(glm::normalize(view), glm::normalize(up)));
     if (sine < kMinUpSine) return "up " + vec(up) + " must not be parallel to the view direction " + vec(view);
@@ -115,4 +115,4 @@ std::string checkMeshDetail(MeshShape shape, int detail) {
     return {};
 }
 
-}  // namespace shadelab::app
+}  // namespace shadelab

@@ -1,21 +1,23 @@
-// edit_checks.h — the explorer's checks on values typed or dragged into the panel (no ImGui).
+// validity.h — the one rule for each Scene field that has a range.
 //
-// The panel edits a copy of a value and applies it only when its check returns an empty string;
-// otherwise it shows the message under the widget and leaves the Scene as it was, so the Scene never
-// holds a value the renderer or the preset loader would refuse. Attenuation is checked by the core's
-// own validateAttenuation (preset.h) and mesh detail by detailRange (mesh.h); the other rules are the
-// preset loader's (docs/presets.md): every number finite and within +-1e9 (the GPU works in float),
-// vectors that must be non-zero at least 1e-9 long, up at least 1e-6 (sine) off the view direction.
+// Contract: every function returns an empty string when the value is valid, and otherwise the reason
+// in words ("shininess must be in [0, 1e9], got -1"), which each caller puts in its own context: the
+// preset loader after the field path, the panel under the widget, the shortcuts refuse a
+// step that would leave the range, and the renderer throws std::invalid_argument with it. The loader,
+// the panel, the shortcuts and the renderer therefore agree on every range. Attenuation has its own
+// validateAttenuation (preset.h) and mesh detail detailRange (mesh.h), both used from here too.
+// Every number must be finite and within +-1e9 (the GPU works in float); vectors that must be
+// non-zero are at least 1e-9 long, and up is at least 1e-6 (sine) off the view direction.
 #pragma once
 
 #include "shadelab/scene.h"
 
 #include <string>
 
-namespace shadelab::app {
+namespace shadelab {
 
-inline constexpr double kMaxEditMagnitude = 1e9;
-inline constexpr double kMinEditLength = 1e-9;
+inline constexpr double kMaxSceneMagnitude = 1e9;
+inline constexpr double kMinVectorLength = 1e-9;
 inline constexpr double kMinUpSine = 1e-6;
 
 std::string checkColor(const Vec3& color);                       // every component in [0, 1e9]
@@ -34,4 +36,4 @@ std::string checkCameraFrame(const Vec3& eye, const Vec3& target, const Vec3& up
 // detail within detailRange(shape) (mesh.h); anything for an OBJ file, which has no detail level.
 std::string checkMeshDetail(MeshShape shape, int detail);
 
-}  // namespace shadelab::app
+}  // namespace shadelab

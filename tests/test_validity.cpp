@@ -1,6 +1,6 @@
 // The panel's edit checks: valid values pass, invalid ones are refused with a message naming the
 // value, and the rules agree with the preset loader (a value the panel accepts loads back).
-#include "edit_checks.h"
+#include "shadelab/validity.h"
 
 #include "shadelab/preset.h"
 
@@ -9,7 +9,7 @@
 #include <cmath>
 #include <limits>
 
-namespace shadelab::app {
+namespace shadelab {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -149,4 +149,4 @@ TEST(EditChecks, ValuesTheLoaderRefusesThePanelRefuses) {
 }
 
 }  // namespace
-}  // namespace shadelab::app
+}  // namespace shadelab
