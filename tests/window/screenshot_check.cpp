@@ -5,6 +5,7 @@
 //   differ A B MIN_FRACTION  at least MIN_FRACTION of the pixels differ (by more than 2/255)
 //   same A B                 the two images are identical
 //   close A B MAX_FRACTION   at most MAX_FRACTION of the pixels differ (by more than 2/255)
+//   within A B MAX_LEVELS    same size, and no channel of any pixel differs by more than MAX_LEVELS/255
 //   narrower WIDE NARROW     NARROW's specular highlight covers fewer pixels than WIDE's (both > 0)
 //   faceted IMG              the object is made of flat-coloured polygons
 //   smooth IMG               the object's colours vary smoothly (no flat polygons)
@@ -211,6 +212,33 @@ int checkSame(const Picture& a, const Picture& b) {
     return differing == 0 ? 0 : 1;
 }
 
+int checkWithin(const Picture& a, const Picture& b, int max_levels) {
+    if (a.width != b.width || a.height != b.height) {
+        std::printf("sizes differ (%dx%d vs %dx%d)\n", a.width, a.height, b.width, b.height);
+        return 1;
+    }
+    int worst = 0;
+    long over = 0;
+    long differing = 0;
+    std::size_t worst_at = 0;
+    for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+        const int d = maxChannelDifference(a.pixels[i], b.pixels[i]);
+        if (d > worst) {
+            worst = d;
+            worst_at = i;
+        }
+        differing += d > 0;
+        over += d > max_levels;
+    }
+    const Rgb& pa = a.pixels[worst_at];
+    const Rgb& pb = b.pixels[worst_at];
+    std::printf("%ld of %zu pixels differ, %ld by more than %d/255; the largest difference is %d/255 at (%zu, %zu): "
+                "(%d,%d,%d) vs (%d,%d,%d)\n",
+                differing, a.pixels.size(), over, max_levels, worst, worst_at % a.width, worst_at / a.width, pa.r, pa.g,
+                pa.b, pb.r, pb.g, pb.b);
+    return over == 0 ? 0 : 1;
+}
+
 long highlightArea(const Picture& p) {
     long area = 0;
     for (const auto& [x, y] : objectPixels(p, whole(p))) area += p.at(x, y).g >= 26;  // specular >= 0.1
@@ -368,7 +396,7 @@ std::vector<Rgb> parseColours(int count, char** args) {
 int usage() {
     std::fprintf(stderr,
                  "usage: shadelab_screenshot_check window IMG VX VY VW VH | differ A B MIN_FRACTION |\n"
-                 "                                 close A B MAX_FRACTION | same A B |\n"
+                 "                                 close A B MAX_FRACTION | same A B | within A B MAX_LEVELS |\n"
                  "                                 narrower WIDE NARROW | faceted IMG | smooth IMG |\n"
                  "                                 less-highlight LESS MORE | colours IMG R,G,B... | heat-legend IMG |\n"
                  "                                 reddish IMG N | greyish IMG N | lit IMG | sum A B C SUM\n"
@@ -388,6 +416,7 @@ int main(int argc, char** argv) {
         if (command == "differ" && argc == 5) return checkDiffer(load(argv[2]), load(argv[3]), std::atof(argv[4]));
         if (command == "close" && argc == 5) return checkClose(load(argv[2]), load(argv[3]), std::atof(argv[4]));
         if (command == "same" && argc == 4) return checkSame(load(argv[2]), load(argv[3]));
+        if (command == "within" && argc == 5) return checkWithin(load(argv[2]), load(argv[3]), std::atoi(argv[4]));
         if (command == "narrower" && argc == 4) return checkNarrower(load(argv[2]), load(argv[3]));
         if (command == "faceted" && argc == 3) return checkFaceted(load(argv[2]), true);
         if (command == "smooth" && argc == 3) return checkFaceted(load(argv[2]), false);
