@@ -1,12 +1,12 @@
-# Executables.
-#   shadelab-render — headless renderer (EGL or OSMesa, shadelab_headless)
-#   shadelab        — the explorer (GLFW + Dear ImGui; ImGui's backend calls glvnd's libOpenGL, the core
-#                     its loaded table)
-#   shadelab-bench  — run time against error (EGL or OSMesa, Google Benchmark)
+# Executables, one folder each (the binaries all land in the build tree's app/):
+#   render/   shadelab-render — headless renderer (EGL or OSMesa, shadelab_headless)
+#   explorer/ shadelab        — the explorer (GLFW + Dear ImGui; ImGui's backend calls glvnd's libOpenGL, the core
+#                               its loaded table); its instruments in explorer/instruments/
+#   bench/    shadelab-bench  — run time against error (EGL or OSMesa, Google Benchmark)
 
 add_subdirectory(cli)  # shadelab_cli: --version, exit codes
 
-add_executable(shadelab-render render_main.cpp render_animation.cpp progress_line.cpp)
+add_executable(shadelab-render render/render_main.cpp render/render_animation.cpp render/progress_line.cpp)
 target_link_libraries(shadelab-render PRIVATE shadelab_gl shadelab_teaching shadelab_headless shadelab_cli shadelab_warnings)
 
 if(SHADELAB_BUILD_APP)
@@ -21,7 +21,7 @@ if(SHADELAB_BUILD_APP)
     # its function table in 1.86 (imgui_backend_gl.h). The core's own calls go through its loaded
     # table (glad's glad_gl* pointers), so the two never share a symbol.
     target_compile_definitions(shadelab_imgui_backends PRIVATE IMGUI_IMPL_OPENGL_LOADER_CUSTOM)
-    target_compile_options(shadelab_imgui_backends PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/imgui_backend_gl.h)
+    target_compile_options(shadelab_imgui_backends PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/explorer/imgui_backend_gl.h)
 
     # Where the binaries find the examples and shaders: the source tree from the build tree, else
     # PREFIX/share/shadelab next to PREFIX/bin (common/data_dir.h).
@@ -33,44 +33,68 @@ if(SHADELAB_BUILD_APP)
         SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
         SHADELAB_INSTALL_PREFIX="${CMAKE_INSTALL_PREFIX}")
 
-    add_subdirectory(instruments)  # teaching instruments: library shadelab_instruments
-
     # --- explorer ---
     # The explorer's logic without a UI: slider mappings, documents and recent files, camera gestures,
-    # shortcuts, edit checks, example discovery. Unit tested by shadelab_app_tests (tests/test_app_*).
+    # shortcuts, edit checks, example discovery, and the instruments' numbers (comparison scenes and
+    # panes, |A-B| heat maps, term views, the shader folder watch, overlay projection and wireframes).
+    # Unit tested by shadelab_app_tests (tests/app/).
     add_library(shadelab_app_logic STATIC
-        slider_mappings.cpp
-        document.cpp
-        camera_control.cpp
-        shortcuts.cpp
-        edit_checks.cpp
-        example_files.cpp
-        edit_history.cpp
-        # teaching instruments in the explorer: comparison scenes and panes, |A-B| heat
-        # maps, term views, the shader folder watch, overlay projection and wireframes
-        compare_scenes.cpp
-        difference_map.cpp
-        term_views.cpp
-        shader_watch.cpp
-        overlay_geometry.cpp
+        explorer/slider_mappings.cpp
+        explorer/document.cpp
+        explorer/camera_control.cpp
+        explorer/shortcuts.cpp
+        explorer/edit_checks.cpp
+        explorer/example_files.cpp
+        explorer/edit_history.cpp
+        explorer/instruments/compare_scenes.cpp
+        explorer/instruments/difference_map.cpp
+        explorer/instruments/term_views.cpp
+        explorer/instruments/shader_watch.cpp
+        explorer/instruments/overlay_geometry.cpp
     )
-    target_include_directories(shadelab_app_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+    target_include_directories(shadelab_app_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/explorer
+                                                         ${CMAKE_CURRENT_SOURCE_DIR}/explorer/instruments)
     # glfw only for its key codes (shortcuts.cpp); nothing in this library opens a window.
     target_link_libraries(shadelab_app_logic PUBLIC shadelab_model shadelab_teaching shadelab_data_dir glfw
                                              PRIVATE nlohmann_json::nlohmann_json shadelab_warnings)
 
-    # The platform layer (GLFW window, ImGui backends) and the UI that edits a Scene.
+    # The teaching instruments' Dear ImGui windows and overlays (explorer/instruments/): the probe,
+    # the plots, lecture and challenge mode, export, and the explorer's Instrument objects that host
+    # them. The numbers behind them live in the core (shadelab_teaching) and in shadelab_app_logic.
+    # shadelab_gl for the Renderer (the probe and the challenge render offscreen) and the move-only
+    # texture behind ImGuiTexture; like shadelab_gl itself it links no GL provider: the executable
+    # that uses it does.
+    add_library(shadelab_instruments STATIC
+        explorer/instruments/plot_canvas.cpp
+        explorer/instruments/image_view.cpp
+        explorer/instruments/imgui_texture.cpp
+        explorer/instruments/probe_window.cpp
+        explorer/instruments/probe_overlay.cpp
+        explorer/instruments/plots_window.cpp
+        explorer/instruments/export_window.cpp
+        explorer/instruments/lecture_window.cpp
+        explorer/instruments/challenge_window.cpp
+        explorer/instruments/explorer_instruments.cpp
+    )
+    target_link_libraries(shadelab_instruments PUBLIC shadelab_app_logic shadelab_gl shadelab_teaching shadelab::imgui
+                                               PRIVATE shadelab_data_dir shadelab_warnings)
+
+    # The instruments in a window of their own, for trying them out and for the window tests' screenshots.
+    add_executable(shadelab-instruments-demo explorer/instruments/instruments_demo.cpp)
+    target_link_libraries(shadelab-instruments-demo PRIVATE shadelab_instruments shadelab_imgui_backends glfw
+                                                            OpenGL::OpenGL shadelab_cli nlohmann_json::nlohmann_json
+                                                            shadelab_warnings)
+
+    # The explorer: the platform glue (GLFW window, ImGui backends), the main loop, the documents, the
+    # screenshots and the panel that edits a Scene.
     add_executable(shadelab
-        explorer_main.cpp
-        explorer_app.cpp
-        document_actions.cpp
-        panel.cpp
-        dialogs.cpp
-        glfw_window.cpp
-        headless_fallback.cpp
-        explorer_instruments.cpp
-        probe_overlay.cpp
-        imgui_texture.cpp
+        explorer/explorer_main.cpp
+        explorer/explorer_app.cpp
+        explorer/document_actions.cpp
+        explorer/panel.cpp
+        explorer/dialogs.cpp
+        explorer/glfw_window.cpp
+        explorer/headless_fallback.cpp
     )
     target_link_libraries(shadelab PRIVATE shadelab_app_logic shadelab_instruments shadelab_gl shadelab_backend_names
                                            shadelab_imgui_backends

@@ -95,19 +95,19 @@ gtest_discover_tests(shadelab_fuzz_regression_tests PROPERTIES LABELS cpu DISCOV
 # is missing).
 if(TARGET shadelab_app_logic)
     add_executable(shadelab_app_tests
-        test_app_slider_mappings.cpp
-        test_app_document.cpp
-        test_app_camera_control.cpp
-        test_app_shortcuts.cpp
-        test_app_edit_checks.cpp
-        test_app_example_files.cpp
-        test_app_edit_history.cpp
-        test_app_data_dir.cpp
-        test_app_compare.cpp
-        test_app_difference_map.cpp
-        test_app_term_views.cpp
-        test_app_shader_watch.cpp
-        test_app_overlay_geometry.cpp
+        app/test_app_slider_mappings.cpp
+        app/test_app_document.cpp
+        app/test_app_camera_control.cpp
+        app/test_app_shortcuts.cpp
+        app/test_app_edit_checks.cpp
+        app/test_app_example_files.cpp
+        app/test_app_edit_history.cpp
+        app/test_app_data_dir.cpp
+        app/test_app_compare.cpp
+        app/test_app_difference_map.cpp
+        app/test_app_term_views.cpp
+        app/test_app_shader_watch.cpp
+        app/test_app_overlay_geometry.cpp
     )
     target_link_libraries(shadelab_app_tests PRIVATE shadelab_app_logic shadelab_model shadelab_teaching GTest::gtest_main shadelab_warnings)
     target_compile_definitions(shadelab_app_tests PRIVATE SHADELAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
@@ -222,7 +222,7 @@ target_compile_definitions(shadelab_gl_tests PRIVATE SHADELAB_RENDER_EXE="$<TARG
 add_dependencies(shadelab_gl_tests shadelab-render)
 # The explorer's keys, light choice and light names for the views (cpu tier, with the other app tests).
 if(TARGET shadelab_app_tests)
-    target_sources(shadelab_app_tests PRIVATE test_app_false_color_views.cpp)
+    target_sources(shadelab_app_tests PRIVATE app/test_app_false_color_views.cpp)
 endif()
 # window.explorer-false-color: each view opened with the explorer's --view and checked in the window's
 # screenshot by the mean colours of regions of the sphere (shadelab_false_color_check), plus the keys.

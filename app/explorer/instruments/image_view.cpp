@@ -1,4 +1,4 @@
-#include "instruments/image_view.h"
+#include "image_view.h"
 
 #include "shadelab/srgb.h"
 

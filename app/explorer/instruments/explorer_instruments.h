@@ -20,11 +20,11 @@
 #include "shortcuts.h"
 #include "widget_rects.h"
 
-#include "instruments/challenge_window.h"
-#include "instruments/export_window.h"
-#include "instruments/lecture_window.h"
-#include "instruments/plots_window.h"
-#include "instruments/probe_window.h"
+#include "challenge_window.h"
+#include "export_window.h"
+#include "lecture_window.h"
+#include "plots_window.h"
+#include "probe_window.h"
 
 #include "shadelab/false_color.h"
 #include "shadelab/renderer.h"

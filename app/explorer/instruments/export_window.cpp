@@ -1,4 +1,4 @@
-#include "instruments/export_window.h"
+#include "export_window.h"
 
 #include "shadelab/code_export.h"
 #include "shadelab/preset.h"

@@ -1,7 +1,7 @@
-#include "instruments/challenge_window.h"
+#include "challenge_window.h"
 
 #include "common/data_dir.h"
-#include "instruments/image_view.h"
+#include "image_view.h"
 
 #include <imgui.h>
 

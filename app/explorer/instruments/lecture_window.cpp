@@ -1,4 +1,4 @@
-#include "instruments/lecture_window.h"
+#include "lecture_window.h"
 
 #include "common/data_dir.h"
 

@@ -1,4 +1,4 @@
-#include "instruments/plot_canvas.h"
+#include "plot_canvas.h"
 
 #include <algorithm>
 #include <cmath>

@@ -12,11 +12,11 @@
 // The scene is drawn in the left part of the window (the "viewport"); the instruments float on the
 // right. Clicking the viewport probes the pixel under the cursor. With --frames N it draws N frames
 // and exits, writing the whole window to --screenshot from the last one.
-#include "instruments/challenge_window.h"
-#include "instruments/export_window.h"
-#include "instruments/lecture_window.h"
-#include "instruments/plots_window.h"
-#include "instruments/probe_window.h"
+#include "challenge_window.h"
+#include "export_window.h"
+#include "lecture_window.h"
+#include "plots_window.h"
+#include "probe_window.h"
 
 #include "shadelab/gl_loader.h"
 #include "shadelab/image.h"

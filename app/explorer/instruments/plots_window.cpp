@@ -1,6 +1,6 @@
-#include "instruments/plots_window.h"
+#include "plots_window.h"
 
-#include "instruments/plot_canvas.h"
+#include "plot_canvas.h"
 
 #include "shadelab/lobe.h"
 #include "shadelab/reference.h"

@@ -1,4 +1,4 @@
-#include "instruments/probe_window.h"
+#include "probe_window.h"
 
 #include "shadelab/camera.h"
 
