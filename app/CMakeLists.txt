@@ -74,7 +74,14 @@ if(SHADELAB_BUILD_APP)
         explorer/instruments/export_window.cpp
         explorer/instruments/lecture_window.cpp
         explorer/instruments/challenge_window.cpp
-        explorer/instruments/explorer_instruments.cpp
+        explorer/instruments/pane_split.cpp
+        explorer/instruments/instrument_host.cpp
+        explorer/instruments/compare_instrument.cpp
+        explorer/instruments/probe_instrument.cpp
+        explorer/instruments/false_color_instrument.cpp
+        explorer/instruments/mesh_overlays.cpp
+        explorer/instruments/live_shaders.cpp
+        explorer/widgets.cpp
     )
     target_link_libraries(shadelab_instruments PUBLIC shadelab_app_logic shadelab_gl shadelab_teaching shadelab::imgui
                                                PRIVATE shadelab_data_dir shadelab_warnings)
@@ -90,6 +97,9 @@ if(SHADELAB_BUILD_APP)
     add_executable(shadelab
         explorer/explorer_main.cpp
         explorer/explorer_app.cpp
+        explorer/main_loop.cpp
+        explorer/platform_glue.cpp
+        explorer/screenshots.cpp
         explorer/document_actions.cpp
         explorer/panel.cpp
         explorer/dialogs.cpp

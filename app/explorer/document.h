@@ -81,7 +81,6 @@ public:
     void remove(const std::filesystem::path& path);
     void clear() { items_.clear(); }
     const std::vector<std::filesystem::path>& items() const { return items_; }
-    std::size_t capacity() const { return capacity_; }
 
     // {"shadelab_recent": 1, "files": ["/abs/a.json", ...]}
     std::string toJson() const;

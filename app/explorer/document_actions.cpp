@@ -71,11 +71,11 @@ WidgetRect drawModelNotLoaded(const ModelError& error, const ImVec4& viewport, c
 
 // ---- opening -------------------------------------------------------------------------------------
 
-fs::path ExplorerApp::resolvedObj() const { return resolveObjPath(scene_.mesh, document_.baseDirectory()); }
+fs::path ExplorerApp::resolvedObj() const { return resolveObjPath(scene_.mesh, docs_.document.baseDirectory()); }
 
 void ExplorerApp::openPreset(const fs::path& path, bool discard_changes) {
-    if (!discard_changes && document_.isModified(scene_)) {
-        pending_open_ = path;
+    if (!discard_changes && docs_.document.isModified(scene_)) {
+        docs_.pending_open = path;
         dialogs_.discard_requested = true;
         return;
     }
@@ -85,19 +85,19 @@ void ExplorerApp::openPreset(const fs::path& path, bool discard_changes) {
         const LoadedPreset loaded = loadPreset(path, ObjFileCheck::Report);
         for (const std::string& warning : loaded.warnings) std::cerr << "shadelab: " << path.string() << ": " << warning << "\n";
         useScene(loaded.scene, path);
-        status_message_ = "Opened " + document_.label();
-        if (document_.isReadOnly()) status_message_ += ": an example; Save asks where to keep your copy";
+        status_.message = "Opened " + docs_.document.label();
+        if (docs_.document.isReadOnly()) status_.message += ": an example; Save asks where to keep your copy";
         if (!loaded.warnings.empty()) {
-            status_message_ += " (" + std::to_string(loaded.warnings.size()) + " warning(s): " + loaded.warnings.front() + ")";
+            status_.message += " (" + std::to_string(loaded.warnings.size()) + " warning(s): " + loaded.warnings.front() + ")";
         }
-        recent_.add(path);
+        docs_.recent.add(path);
         persistRecent();
         if (!loaded.obj_error.empty()) showModelError(loaded.obj_error);
     } catch (const std::exception& e) {
         dialogs_.errors.push_back(std::string("Cannot open the preset.\n\n") + e.what());
         std::error_code ec;
         if (!fs::exists(path, ec)) {
-            recent_.remove(path);
+            docs_.recent.remove(path);
             persistRecent();
         }
     }
@@ -105,22 +105,22 @@ void ExplorerApp::openPreset(const fs::path& path, bool discard_changes) {
 
 void ExplorerApp::useScene(const Scene& scene, const fs::path& path, const std::string& label) {
     scene_ = scene;
-    document_.reset(scene_, path, isReadOnlyPath(path, read_only_folders_));
-    home_camera_ = scene_.camera;
+    docs_.document.reset(scene_, path, isReadOnlyPath(path, docs_.read_only_folders));
+    docs_.home_camera = scene_.camera;
     // What an edit that the renderer refuses goes back to: the document's own mesh, even when that
     // one cannot be loaded either (drawScene then shows the placeholder for it).
-    last_good_mesh_ = scene_.mesh;
-    model_error_.reset();
+    docs_.last_good_mesh = scene_.mesh;
+    docs_.model_error.reset();
     panel_.resetFor(scene_);
     // An open or a drop asks nothing, so it can be undone like any edit.
-    history_.record(scene_, !label.empty() ? label
+    docs_.history.record(scene_, !label.empty() ? label
                             : "open " + (path.empty() ? std::string("default scene") : path.filename().string()));
     requestFrames(kFramesAfterInput);
 }
 
 void ExplorerApp::noteMeshRefused(const std::exception& error) {
     const auto* mesh_error = dynamic_cast<const MeshError*>(&error);
-    if (mesh_error != nullptr && scene_.mesh == document_.savedScene().mesh) {
+    if (mesh_error != nullptr && scene_.mesh == docs_.document.savedScene().mesh) {
         // The model the preset itself names (as opened or last saved): a problem with a file, not with
         // an edit. Keep the reference exactly, so the document stays unmodified and Save writes it
         // back; show the error where the model would be.
@@ -131,82 +131,82 @@ void ExplorerApp::noteMeshRefused(const std::exception& error) {
     // changed scene). Reverting it loses nothing the user owns, and the Scene then describes what the
     // renderer shows (it kept its mesh).
     panel_.mesh_error = std::string("Mesh not changed: ") + error.what();
-    status_message_ = panel_.mesh_error;
-    scene_.mesh = last_good_mesh_;
+    status_.message = panel_.mesh_error;
+    scene_.mesh = docs_.last_good_mesh;
     requestFrames(kFramesAfterInput);
 }
 
 void ExplorerApp::showModelError(const std::string& message) {
-    if (!model_error_ || !(model_error_->mesh == scene_.mesh) || model_error_->message != message) {
+    if (!docs_.model_error || !(docs_.model_error->mesh == scene_.mesh) || docs_.model_error->message != message) {
         std::cerr << "shadelab: " << message << "\n";
     }
-    model_error_ = ModelError{scene_.mesh, resolvedObj(), message};
+    docs_.model_error = ModelError{scene_.mesh, resolvedObj(), message};
     panel_.mesh_error = "Model not loaded: " + message;
-    status_message_ = panel_.mesh_error;
+    status_.message = panel_.mesh_error;
     requestFrames(kFramesAfterInput);
 }
 
 void ExplorerApp::refreshPresetLists() {
-    example_presets_ = listPresets(read_only_folders_);
-    user_presets_ = user_presets_dir_.empty() ? std::vector<ListedPreset>{} : listPresets({user_presets_dir_});
+    docs_.example_presets = listPresets(docs_.read_only_folders);
+    docs_.user_presets = docs_.user_presets_dir.empty() ? std::vector<ListedPreset>{} : listPresets({docs_.user_presets_dir});
 }
 
 // ---- saving --------------------------------------------------------------------------------------
 
 bool ExplorerApp::save() {
-    if (!document_.hasPath() || document_.isReadOnly()) {
+    if (!docs_.document.hasPath() || docs_.document.isReadOnly()) {
         runCommand(Command::SaveAs);
-        if (document_.isReadOnly()) status_message_ = document_.path().filename().string() + " is read-only: save a copy";
+        if (docs_.document.isReadOnly()) status_.message = docs_.document.path().filename().string() + " is read-only: save a copy";
         return false;
     }
-    return saveAs(document_.path());
+    return saveAs(docs_.document.path());
 }
 
 bool ExplorerApp::saveAs(const fs::path& requested) {
     std::error_code ec;
     const fs::path path = fs::absolute(requested, ec).lexically_normal();
-    if (const std::string refusal = saveRefusal(path, read_only_folders_, user_presets_dir_); !refusal.empty()) {
+    if (const std::string refusal = saveRefusal(path, docs_.read_only_folders, docs_.user_presets_dir); !refusal.empty()) {
         dialogs_.errors.push_back("Cannot save " + path.string() + ".\n\n" + refusal);
-        status_message_ = "Not saved: " + refusal;
+        status_.message = "Not saved: " + refusal;
         std::cerr << "shadelab: not saved: " << refusal << "\n";
         return false;
     }
-    if (!user_presets_dir_.empty() && path.parent_path() == user_presets_dir_.lexically_normal()) {
-        fs::create_directories(user_presets_dir_, ec);  // the user's presets folder is made on first use
+    if (!docs_.user_presets_dir.empty() && path.parent_path() == docs_.user_presets_dir.lexically_normal()) {
+        fs::create_directories(docs_.user_presets_dir, ec);  // the user's presets folder is made on first use
         if (ec) {
-            dialogs_.errors.push_back("Cannot save " + path.string() + ".\n\ncannot create " + user_presets_dir_.string() +
+            dialogs_.errors.push_back("Cannot save " + path.string() + ".\n\ncannot create " + docs_.user_presets_dir.string() +
                                       ": " + ec.message());
             return false;
         }
     }
     Scene to_save = scene_;
-    to_save.mesh = rebaseObjPath(scene_.mesh, document_.baseDirectory(), path.parent_path());
+    to_save.mesh = rebaseObjPath(scene_.mesh, docs_.document.baseDirectory(), path.parent_path());
     try {
         savePreset(to_save, path);
     } catch (const std::exception& e) {
         dialogs_.errors.push_back("Cannot save " + path.string() + ".\n\n" + e.what());
-        status_message_ = std::string("Not saved: ") + e.what();
+        status_.message = std::string("Not saved: ") + e.what();
         std::cerr << "shadelab: not saved: " << e.what() << "\n";
         return false;
     }
     scene_ = to_save;
-    document_.markSaved(scene_, path);
-    last_good_mesh_ = scene_.mesh;
-    recent_.add(path);
+    docs_.document.markSaved(scene_, path);
+    docs_.last_good_mesh = scene_.mesh;
+    docs_.recent.add(path);
     persistRecent();
     refreshPresetLists();
-    status_message_ = "Saved " + path.string();
+    status_.message = "Saved " + path.string();
     std::cout << "shadelab: saved " << path.string() << std::endl;
     return true;
 }
 
 void ExplorerApp::persistRecent() {
-    if (config_dir_.empty()) return;
+    if (docs_.config_dir.empty()) return;
     try {
-        recent_.save(config_dir_ / "recent.json");
+        docs_.recent.save(docs_.config_dir / "recent.json");
     } catch (const std::exception& e) {
-        status_message_ = std::string("Recent files not saved: ") + e.what();
-        std::cerr << "shadelab: " << status_message_ << "\n";
+        status_.message = std::string("Recent files not saved: ") + e.what();
+        std::cerr << "shadelab: " << status_.message << "\n";
     }
 }
 
@@ -215,25 +215,25 @@ void ExplorerApp::persistRecent() {
 // ImGui is given no file name (io.IniFilename = nullptr), so it never writes one itself: it raises
 // io.WantSaveIniSettings instead, and the settings go through the core writer here.
 void ExplorerApp::loadIniSettings() {
-    if (ini_path_.empty()) return;
+    if (docs_.ini_path.empty()) return;
     std::error_code ec;
-    if (fs::is_regular_file(ini_path_, ec)) ImGui::LoadIniSettingsFromDisk(ini_path_.c_str());
+    if (fs::is_regular_file(docs_.ini_path, ec)) ImGui::LoadIniSettingsFromDisk(docs_.ini_path.c_str());
 }
 
 void ExplorerApp::persistIniSettings(bool force) {
     ImGuiIO& io = ImGui::GetIO();
-    if (ini_path_.empty() || !(force || io.WantSaveIniSettings)) return;
+    if (docs_.ini_path.empty() || !(force || io.WantSaveIniSettings)) return;
     io.WantSaveIniSettings = false;
     std::size_t size = 0;
     const char* text = ImGui::SaveIniSettingsToMemory(&size);
     try {
-        writeFile(ini_path_, std::string_view(text, size));
+        writeFile(docs_.ini_path, std::string_view(text, size));
     } catch (const std::exception& e) {
         // Reported once per kind of failure: the layout is saved again every few seconds while it changes.
         const std::string message = std::string("Window layout not saved: ") + e.what();
-        if (message != ini_error_) std::cerr << "shadelab: " << message << "\n";
-        ini_error_ = message;
-        status_message_ = message;
+        if (message != docs_.ini_error) std::cerr << "shadelab: " << message << "\n";
+        docs_.ini_error = message;
+        status_.message = message;
     }
 }
 

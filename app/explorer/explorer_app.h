@@ -1,5 +1,12 @@
-// explorer_app.h — the explorer's state and main loop: one ExplorerApp holds everything, and the
-// GLFW callbacks reach it through glfwSetWindowUserPointer (no globals).
+// explorer_app.h — the explorer: one ExplorerApp holds the document, the renderer, the panel, the
+// instruments and the platform glue, in rooms of their own:
+//   platform_glue.h     GLFW callbacks, ImGui's backends, input deferral, fonts and style
+//   main_loop.cpp       run(): when to draw, frame timing, idle precompiles (main_loop.h)
+//   explorer_app.cpp    one frame: menu bar, panel, status line, the scene's draw, the requests
+//   document_actions.*  open, save, the recent list, the settings files
+//   screenshots.*       the viewport (S) and whole-window screenshots
+//   panel.*, widgets.*  the panel that edits the Scene and its widget kit
+//   instruments/        the teaching instruments behind one host (instrument_host.h)
 //
 // Each frame: the UI (menu bar, panel, status line, dialogs) edits the Scene, the core's Renderer draws
 // the Scene into the viewport (the window left of the panel), ImGui draws on top, and the buffers are
@@ -13,9 +20,13 @@
 #include "document_actions.h"
 #include "edit_history.h"
 #include "example_files.h"
-#include "explorer_instruments.h"
+#include "instrument_host.h"
 #include "glfw_window.h"
+#include "instrument_host.h"
+#include "main_loop.h"
 #include "panel.h"
+#include "platform_glue.h"
+#include "screenshots.h"
 
 #include "shadelab/renderer.h"
 #include "shadelab/scene.h"
@@ -46,7 +57,48 @@ struct ExplorerOptions {
     InstrumentOptions instruments;                           // instruments to open at start-up
 };
 
-class ExplorerApp {
+// The documents' side of the explorer: what is open, its history, and where presets are found.
+struct DocumentSession {
+    Document document;
+    EditHistory history;                      // undo/redo: a snapshot after each finished edit
+    RecentFiles recent;
+    Camera home_camera;                       // what "Reset camera" returns to: the camera the preset opened with
+    MeshDesc last_good_mesh;                  // restored when the renderer refuses an edited mesh
+    std::optional<ModelError> model_error;    // the document's own model did not load
+    std::optional<std::filesystem::path> pending_open;  // waiting for "discard changes?" (empty: the default scene)
+    std::filesystem::path config_dir;         // empty: settings are not kept
+    std::string ini_path;                     // imgui.ini, written by persistIniSettings (ImGui gets no file name)
+    std::string ini_error;                    // the last imgui.ini failure reported
+    ExampleFiles examples;
+    std::vector<std::filesystem::path> read_only_folders;  // exampleFolders()
+    std::filesystem::path user_presets_dir;                // userPresetsDirectory()
+    std::vector<ListedPreset> example_presets;             // every preset under read_only_folders
+    std::vector<ListedPreset> user_presets;                // every preset under user_presets_dir
+
+    explicit DocumentSession(const Scene& scene) : document(scene), history(scene) {}
+};
+
+// Where the last frame put the viewport.
+struct ViewportLayout {
+    ImVec4 rect{0, 0, 0, 0};  // window coordinates (x, y, w, h)
+    PanePixels pixels{};      // the whole viewport in framebuffer pixels (the panes lie inside it)
+    float fb_scale_x = 1.0f;  // framebuffer pixels per window unit, measured this frame
+    float fb_scale_y = 1.0f;
+    bool contains(double x, double y) const {
+        return x >= rect.x && y >= rect.y && x < rect.x + rect.z && y < rect.y + rect.w;
+    }
+};
+
+// The status line's and the window title's text, and the --layout-file's last contents.
+struct StatusText {
+    std::string message;
+    std::string gl_renderer;
+    std::string last_title;
+    std::string last_layout;
+    std::string layout_error;  // the last --layout-file failure reported
+};
+
+class ExplorerApp final : private PlatformListener {
 public:
     // `window`'s GL context must be current. `scene` comes from `preset_path` (empty: untitled);
     // `obj_error` is LoadedPreset::obj_error of that load (ObjFileCheck::Report), shown in the viewport.
@@ -56,33 +108,28 @@ public:
     ExplorerApp(const ExplorerApp&) = delete;
     ExplorerApp& operator=(const ExplorerApp&) = delete;
 
-    // Runs until the window closes (or the requested frames are drawn). Returns the exit status.
+    // Runs until the window closes (or the requested frames are drawn). Returns the exit status
+    // (main_loop.cpp).
     int run();
 
-    static constexpr int kFramesAfterInput = 3;  // ImGui settles hover/active states within a couple of frames
-
 private:
-    // ---- GLFW callbacks (they forward input to the ImGui GLFW backend themselves) ----
-    static ExplorerApp& from(GLFWwindow* window);
-    static void onMouseButton(GLFWwindow* window, int button, int action, int mods);
-    static void onCursorPos(GLFWwindow* window, double x, double y);
-    static void onScroll(GLFWwindow* window, double dx, double dy);
-    static void onKey(GLFWwindow* window, int key, int scancode, int action, int mods);
-    static void onChar(GLFWwindow* window, unsigned int codepoint);
-    static void onWindowClose(GLFWwindow* window);
-    static void onFramebufferSize(GLFWwindow* window, int width, int height);
-    static void onWindowRefresh(GLFWwindow* window);
-    static void onContentScale(GLFWwindow* window, float xscale, float yscale);
-    static void onFocus(GLFWwindow* window, int focused);
-    static void onCursorEnter(GLFWwindow* window, int entered);
-    static void onDrop(GLFWwindow* window, int count, const char** paths);
+    static constexpr int kFramesAfterInput = PlatformGlue::kFramesAfterInput;
+
+    // ---- input from the platform glue ----
+    void requestFrames(int count) override { loop_.request(count); }
+    void keyPressed(int key, int action, int mods) override;
+    void cursorMoved(double x, double y) override;
+    void dragEnded() override;
+    void closeRequested() override;
+    void filesDropped(const std::vector<std::filesystem::path>& paths) override;
+    // The press and scroll held since the last event batch, now that ImGui says whether it wants them.
+    void startViewportGestures();
 
     // ---- frame ----
-    void requestFrames(int count) { frames_pending_ = std::max(frames_pending_, count); }
     void frame();
     void drawMenuBar(PanelRequests& requests, float& menu_height);
     void drawStatusLine(float height);
-    void drawScene(int framebuffer_width, int framebuffer_height);
+    void drawScene(int framebuffer_height);
     void carryOut(const PanelRequests& requests);
     void carryOut(const DialogResults& results);
     void carryOut(const InstrumentRequests& requests);
@@ -95,16 +142,12 @@ private:
     // After a frame: the scene as a history step, unless a gesture (a widget held, a mouse drag) is
     // still going on, so one drag is one step.
     void recordHistory();
-    void buildFonts();
     void updateWindowTitle();
     void writeLayoutFile();
-    bool insideViewport(double x, double y) const;
-    void startViewportGestures();
-    void forwardDeferredKeyReleases();
     // Idle work: builds one of the programs next to the scene's current variant
     // (Renderer::precompile), so that the next edit (the other lighting model, one more light, ...)
-    // does not stall on a compile. Called only while no frame is pending; clears precompile_pending_
-    // when every neighbour is built.
+    // does not stall on a compile. Called only while no frame is pending; clears
+    // loop_.precompile_pending when every neighbour is built (main_loop.cpp).
     void precompileWhileIdle();
 
     // ---- documents (document_actions.cpp) ----
@@ -123,7 +166,7 @@ private:
     void requestQuit();
     void persistRecent();
     // The renderer refused the scene's mesh: the document's own model (placeholder and banner, the
-    // reference kept) or an edit (reverted to last_good_mesh_).
+    // reference kept) or an edit (reverted to last_good_mesh).
     void noteMeshRefused(const std::exception& error);
     // The document's own model cannot be shown: the placeholder and banner with `message`, once on stderr.
     void showModelError(const std::string& message);
@@ -133,83 +176,25 @@ private:
     void persistIniSettings(bool force);
     std::filesystem::path resolvedObj() const;
 
-    // ---- screenshots ----
+    // ---- screenshots (screenshots.cpp) ----
     void takeViewportScreenshot();
-    // The viewport screenshot of a split layout: every pane at its place, each rendered offscreen at
-    // its share of `width` x `height` (the |A - B| pane as its heat map).
-    Image renderSplitScreenshot(int width, int height);
     bool writeWindowScreenshot(int framebuffer_width, int framebuffer_height);
 
     GlfwWindow& window_;
     ExplorerOptions options_;
     Renderer renderer_;
     Scene scene_;
-    Camera home_camera_;           // what "Reset camera" returns to: the camera the preset opened with
-    MeshDesc last_good_mesh_;      // restored when the renderer refuses an edited mesh
-    std::optional<ModelError> model_error_;  // the document's own model did not load
-    Document document_;
-    EditHistory history_;          // undo/redo: a snapshot after each finished edit
-    RecentFiles recent_;
-    std::filesystem::path config_dir_;
-    std::string ini_path_;         // imgui.ini, written by persistIniSettings (ImGui gets no file name)
-    std::string ini_error_;        // the last imgui.ini failure reported
-    std::string layout_error_;     // the last --layout-file failure reported
-    ExampleFiles examples_;
-    std::vector<std::filesystem::path> read_only_folders_;  // exampleFolders()
-    std::filesystem::path user_presets_dir_;                // userPresetsDirectory()
-    std::vector<ListedPreset> example_presets_;             // every preset under read_only_folders_
-    std::vector<ListedPreset> user_presets_;                // every preset under user_presets_dir_
-
-    ExplorerInstruments instruments_;
+    DocumentSession docs_;
+    InstrumentHost instruments_;
     PanelState panel_;
     ViewSettings view_;
     DialogState dialogs_;
     CameraControl camera_;
-    int drag_button_ = -1;      // the GLFW button of the gesture in progress, -1 when none
-    struct PendingPress {
-        int button = 0;
-        int mods = 0;             // GLFW modifier bits at the press (Ctrl+click probes)
-        double x = 0.0, y = 0.0;  // window coordinates at the press
-        bool released = false;    // released again before the next frame looked at it
-    };
-    std::optional<PendingPress> pending_press_;
-    double pending_scroll_ = 0.0;
-    struct DeferredKey {
-        int key = 0, scancode = 0, mods = 0;
-    };
-    std::vector<int> keys_down_since_frame_;           // pressed since the last frame began
-    std::vector<DeferredKey> deferred_key_releases_;   // released before ImGui saw them pressed
-    std::optional<std::filesystem::path> pending_open_;  // waiting for "discard changes?"
-
-    // Layout of the last frame, window coordinates (x, y, w, h).
-    ImVec4 viewport_rect_{0, 0, 0, 0};
-    int viewport_fb_width_ = 0;
-    int viewport_fb_height_ = 0;
-    PanePixels viewport_pixels_{};  // the whole viewport in framebuffer pixels (the panes lie inside it)
-    float ui_scale_ = 1.0f;   // content scale in window units (1 on a 96 dpi X11 screen)
-    float fb_scale_ = 1.0f;   // framebuffer pixels per window unit (2 on a macOS Retina screen)
-    float fb_scale_x_ = 1.0f; // the same, measured this frame from the framebuffer and ImGui's display size
-    float fb_scale_y_ = 1.0f;
-    bool fonts_built_ = false;
-    bool fonts_dirty_ = false;  // the content scale changed: rebuild the font atlas
-    std::array<ImWchar, 13> glyph_ranges_{};
-
-    int frames_pending_ = 0;
-    int frames_drawn_ = 0;
-    bool precompile_pending_ = false;  // a frame was drawn since the neighbours were last all built
-    int programs_built_ahead_ = 0;     // by precompileWhileIdle, since start-up
-    bool viewport_screenshot_requested_ = false;
-    std::string last_screenshot_;
-    int exit_status_ = 0;
-
-    std::deque<double> recent_frame_ms_;
-    std::deque<double> recent_scene_ms_;
-    std::vector<double> all_frame_ms_;
-    std::vector<double> all_scene_ms_;
-    std::string status_message_;
-    std::string gl_renderer_;
-    std::string last_title_;
-    std::string last_layout_;
+    ViewportLayout layout_;
+    FrameLoop loop_;
+    ScreenshotState shots_;
+    StatusText status_;
+    PlatformGlue glue_;  // last: its callbacks reach every other member, and it goes first
 };
 
 }  // namespace shadelab::app

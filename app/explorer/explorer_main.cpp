@@ -9,7 +9,7 @@
 // sibling shadelab-render instead.
 #include "common/data_dir.h"
 #include "explorer_app.h"
-#include "explorer_instruments.h"
+#include "instrument_host.h"
 #include "glfw_window.h"
 #include "headless_fallback.h"
 

@@ -36,7 +36,7 @@ enum class Command {
     TermsDiffuseOnly,
     TermsSpecularOnly,
     TermsSum,
-    // Teaching instruments (explorer_instruments.h).
+    // Teaching instruments (instrument_host.h).
     ToggleProbeTool,        // left click probes the point under the cursor
     ToggleCompare,          // A | B split
     ToggleShadingTriptych,  // flat | Gouraud | Phong

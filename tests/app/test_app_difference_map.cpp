@@ -1,6 +1,8 @@
 // |A − B| between two renders: the values, the statistics the legend prints, the heat colour map.
 #include "difference_map.h"
 
+#include "shadelab/srgb.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -118,6 +120,32 @@ TEST(HeatColour, TheRgbaMapUsesTheScale) {
     EXPECT_LT(doubled[8] + doubled[9] + doubled[10], rgba[8] + rgba[9] + rgba[10]) << "a larger scale darkens";
     const auto none = heatMapRgba(differenceOf(a, a), 0.0);
     for (std::size_t i = 0; i < none.size(); i += 4) EXPECT_EQ(none[i] + none[i + 1] + none[i + 2], 0);
+}
+
+TEST(HeatColour, TheScreenshotPictureEncodesToTheMapsColours) {
+    Image a = filled(3, 1, {0, 0, 0, 1});
+    Image b = a;
+    b.at(1, 0).g = 0.25f;
+    b.at(2, 0).g = 1.0f;
+    const DifferenceMap map = differenceOf(a, b);
+    const Image linear = heatMapImage(map, map.max, /*srgb_output=*/false);
+    ASSERT_EQ(linear.width, 3);
+    ASSERT_EQ(linear.height, 1);
+    ASSERT_EQ(linear.pixels.size(), 3u);
+    for (int x = 0; x < 3; ++x) {
+        const glm::vec3 expected = heatColour(map.values[static_cast<std::size_t>(x)] / map.max);
+        EXPECT_EQ(glm::vec3(linear.at(x, 0)), expected) << "pixel " << x;
+        EXPECT_EQ(linear.at(x, 0).a, 1.0f);
+    }
+    // Written with sRGB encoding, the file shows the display colours the pane shows.
+    const Image srgb = heatMapImage(map, map.max, /*srgb_output=*/true);
+    for (int x = 0; x < 3; ++x) {
+        const glm::vec3 expected = heatColour(map.values[static_cast<std::size_t>(x)] / map.max);
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(srgbEncode(srgb.at(x, 0)[c]), expected[c], 1e-5f) << x << "," << c;
+    }
+    // No difference: black everywhere (the scale is 0).
+    const Image none = heatMapImage(differenceOf(a, a), 0.0, false);
+    for (const glm::vec4& p : none.pixels) EXPECT_EQ(p, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
 }
 
 TEST(HeatColour, TheLegendSpansTheMap) {

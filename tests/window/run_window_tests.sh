@@ -355,7 +355,7 @@ scripted() {  # name frames args...
     echo "screenshot $name ($*)"
 }
 
-# The vector colours of app/probe_overlay.cpp (probeVectorColour): n, l, v, r, h.
+# The vector colours of app/explorer/instruments/probe_overlay.cpp (probeVectorColour): n, l, v, r, h.
 probe_colours="255,255,255 255,200,40 80,190,255 255,70,70 80,230,100"
 
 run_instruments() {

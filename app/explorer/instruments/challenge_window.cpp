@@ -149,3 +149,17 @@ bool drawChallengeWindow(ChallengeWindowState& state, Scene& scene, Renderer& re
 }
 
 }  // namespace shadelab::instruments
+
+namespace shadelab::app {
+
+void ChallengeInstrument::drawMenuItems(Scene&) { ImGui::MenuItem("Challenge mode", nullptr, &open_); }
+
+void ChallengeInstrument::drawWindow(InstrumentFrame& frame) {
+    if (!open_) return;
+    const PaneRect& viewport = split_.viewport();
+    ImGui::SetNextWindowPos(ImVec2(viewport.x + 8.0f * frame.ui_scale, viewport.y + 8.0f * frame.ui_scale),
+                            ImGuiCond_FirstUseEver);
+    if (instruments::drawChallengeWindow(state_, frame.scene, frame.main, &open_)) frame.requests.scene_replaced = true;
+}
+
+}  // namespace shadelab::app

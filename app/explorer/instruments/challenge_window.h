@@ -10,6 +10,9 @@
 // background, so orbiting the view does not change the score. Render failures are shown, not thrown.
 #pragma once
 
+#include "instrument.h"
+#include "pane_split.h"
+
 #include "shadelab/challenge.h"
 #include "shadelab/image.h"
 #include "shadelab/renderer.h"
@@ -50,3 +53,23 @@ bool startChallenge(ChallengeWindowState& state, std::size_t index, Scene& scene
 bool drawChallengeWindow(ChallengeWindowState& state, Scene& scene, Renderer& renderer, bool* open);
 
 }  // namespace shadelab::instruments
+
+namespace shadelab::app {
+
+// Challenge mode as an explorer instrument: starting a challenge replaces the scene.
+class ChallengeInstrument final : public Instrument {
+public:
+    explicit ChallengeInstrument(const PaneSplit& split) : split_(split) {}
+    const char* name() const override { return "challenge"; }
+    int menuGroup() const override { return 4; }
+    void drawMenuItems(Scene& scene) override;
+    void drawWindow(InstrumentFrame& frame) override;
+    void openWindow() { open_ = true; }
+
+private:
+    const PaneSplit& split_;
+    bool open_ = false;
+    instruments::ChallengeWindowState state_;
+};
+
+}  // namespace shadelab::app

@@ -1,5 +1,7 @@
 #include "compare_scenes.h"
 
+#include "shadelab/materials.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -125,6 +127,18 @@ void pasteTile(Image& target, const Image& tile_image, const ScreenshotTile& til
     for (int y = 0; y < tile.height; ++y)
         std::copy_n(tile_image.pixels.begin() + static_cast<std::ptrdiff_t>(y) * tile.width, tile.width,
                     target.pixels.begin() + static_cast<std::ptrdiff_t>(tile.y + y) * target.width + tile.x);
+}
+
+std::string materialDisplayName(const Material& material) {
+    for (const NamedMaterial& entry : materialLibrary()) {
+        if (entry.material == material) return std::string(entry.name);
+    }
+    return "custom material";
+}
+
+std::string describeScene(const Scene& s) {
+    return std::string(s.model == LightingModel::Phong ? "Phong" : "Blinn-Phong") + ", " + toString(s.shading) +
+           " shading, " + materialDisplayName(s.material);
 }
 
 }  // namespace shadelab::app

@@ -11,6 +11,7 @@
 #include "shadelab/scene.h"
 
 #include <array>
+#include <string>
 #include <optional>
 #include <vector>
 
@@ -33,6 +34,11 @@ SceneOverrides contrastingOverrides(const Scene& a);
 
 // A in flat, Gouraud and Phong shading, in that order (left to right).
 std::array<Scene, 3> shadingTriptych(const Scene& a);
+
+// The name of `material` in the material library (shadelab/materials.h), or "custom material".
+std::string materialDisplayName(const Material& material);
+// One line on what a pane shows: "Phong, Gouraud shading, gold" (the panes' captions, the heat map).
+std::string describeScene(const Scene& scene);
 
 // The camera a pane narrower than it is tall shows a scene with: the vertical field of view widened so
 // that the pane's horizontal view spans what the vertical one spans in a landscape viewport, so a

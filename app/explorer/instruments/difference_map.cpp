@@ -1,5 +1,7 @@
 #include "difference_map.h"
 
+#include "shadelab/srgb.h"
+
 #include <glm/common.hpp>
 
 #include <algorithm>
@@ -86,6 +88,19 @@ std::vector<std::uint8_t> heatMapRgba(const DifferenceMap& map, double scale_max
         rgba[4 * i + 3] = 255;
     }
     return rgba;
+}
+
+Image heatMapImage(const DifferenceMap& map, double scale_max, bool srgb_output) {
+    Image heat;
+    heat.width = map.width;
+    heat.height = map.height;
+    heat.pixels.reserve(map.values.size());
+    for (float value : map.values) {
+        glm::vec3 c = heatColour(scale_max > 0.0 ? value / scale_max : 0.0);
+        if (srgb_output) c = {srgbDecode(c.x), srgbDecode(c.y), srgbDecode(c.z)};
+        heat.pixels.emplace_back(c, 1.0f);
+    }
+    return heat;
 }
 
 std::vector<glm::vec3> heatLegend(int count) {

@@ -38,6 +38,11 @@ glm::vec3 heatColour(double t);
 // images) paints everything black.
 std::vector<std::uint8_t> heatMapRgba(const DifferenceMap& map, double scale_max);
 
+// The map as a linear picture for writePng: heatColour(value / scale_max) per pixel, opaque. The heat
+// colours are display values; with `srgb_output` (writePng then encodes the file to sRGB) they are
+// decoded first (shadelab/srgb.h), so the file shows the colours of the on-screen map.
+Image heatMapImage(const DifferenceMap& map, double scale_max, bool srgb_output);
+
 // `count` colours of the legend bar, evenly from t = 0 to t = 1 (count >= 2).
 std::vector<glm::vec3> heatLegend(int count);
 

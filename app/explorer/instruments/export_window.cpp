@@ -81,3 +81,17 @@ void drawExportWindow(const Scene& scene, ExportState& state, bool* open) {
 }
 
 }  // namespace shadelab::instruments
+
+namespace shadelab::app {
+
+void ExportInstrument::drawMenuItems(Scene&) { ImGui::MenuItem("Export: GLSL, C++, JSON", nullptr, &open_); }
+
+void ExportInstrument::drawWindow(InstrumentFrame& frame) {
+    if (!open_) return;
+    const PaneRect& viewport = split_.viewport();
+    ImGui::SetNextWindowPos(ImVec2(viewport.x + 40.0f * frame.ui_scale, viewport.y + 40.0f * frame.ui_scale),
+                            ImGuiCond_FirstUseEver);
+    instruments::drawExportWindow(frame.scene, state_, &open_);
+}
+
+}  // namespace shadelab::app

@@ -6,6 +6,9 @@
 // value; invalid UTF-8 in a name for JSON) shows the exporter's message instead of the text.
 #pragma once
 
+#include "instrument.h"
+#include "pane_split.h"
+
 #include "shadelab/scene.h"
 
 #include <array>
@@ -30,3 +33,23 @@ struct ExportState {
 void drawExportWindow(const Scene& scene, ExportState& state, bool* open);
 
 }  // namespace shadelab::instruments
+
+namespace shadelab::app {
+
+// The Export window as an explorer instrument: the scene as GLSL, C++ and JSON.
+class ExportInstrument final : public Instrument {
+public:
+    explicit ExportInstrument(const PaneSplit& split) : split_(split) {}
+    const char* name() const override { return "export"; }
+    int menuGroup() const override { return 4; }
+    void drawMenuItems(Scene& scene) override;
+    void drawWindow(InstrumentFrame& frame) override;
+    void openWindow() { open_ = true; }
+
+private:
+    const PaneSplit& split_;
+    bool open_ = false;
+    instruments::ExportState state_;
+};
+
+}  // namespace shadelab::app

@@ -16,6 +16,7 @@
 #include "export_window.h"
 #include "lecture_window.h"
 #include "plots_window.h"
+#include "probe_overlay.h"
 #include "probe_window.h"
 
 #include "shadelab/gl_loader.h"
@@ -100,6 +101,22 @@ struct Demo {
     std::optional<std::array<int, 2>> pending_pick;
     float viewport_fraction = 0.45f;
 };
+
+// The probed point's vectors over the demo's viewport, as the explorer draws them over a pane.
+void drawDemoProbeVectors(const Demo& demo, const app::PaneRect& viewport) {
+    if (!demo.probe.hasPoint() || viewport.w < 1.0f || viewport.h < 1.0f) return;
+    const instruments::ProbePoint& p = *demo.probe.point();
+    const ProbeReport report = probeAt(demo.scene, p.position, p.normal, p.gpu_color);
+    try {
+        const app::ScreenProjector projector(demo.scene.camera, viewport);
+        ImDrawList* list = ImGui::GetBackgroundDrawList();
+        list->PushClipRect(ImVec2(viewport.x, viewport.y), ImVec2(viewport.x + viewport.w, viewport.y + viewport.h), true);
+        app::drawProbeVectors(list, report, projector, app::probeArrowLength(report, demo.scene.camera), 1.0f);
+        list->PopClipRect();
+    } catch (const std::exception&) {
+        // a degenerate camera draws nothing
+    }
+}
 
 }  // namespace
 
@@ -278,7 +295,7 @@ int main(int argc, char** argv) {
             if (demo.shown.count("probe")) {
                 place();
                 demo.probe.drawWindow(demo.scene, demo.renderer, demo.resolved_obj, &demo.probe_open);
-                demo.probe.drawVectors(demo.scene, ImVec2(0, 0), ImVec2(viewport_w / scale, fb_h / scale));
+                drawDemoProbeVectors(demo, app::PaneRect{0.0f, 0.0f, viewport_w / scale, fb_h / scale});
             }
             if (demo.shown.count("plots")) {
                 place();

@@ -4,6 +4,7 @@
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <string>
 
 namespace shadelab::instruments {
@@ -104,3 +105,28 @@ std::optional<std::filesystem::path> drawLectureWindow(LectureWindowState& state
 }
 
 }  // namespace shadelab::instruments
+
+namespace shadelab::app {
+
+void LectureInstrument::drawMenuItems(Scene&) { ImGui::MenuItem("Lecture mode", nullptr, &open_); }
+
+void LectureInstrument::openAt(int step) {
+    open_ = true;
+    if (instruments::openLecture(state_, instruments::defaultLectureIndex()) && step > 1) {
+        const std::size_t index = static_cast<std::size_t>(step) - 1;
+        state_.lecture->goTo(std::min(index, state_.lecture->size() - 1));
+    }
+}
+
+void LectureInstrument::drawWindow(InstrumentFrame& frame) {
+    if (!open_) return;
+    const PaneRect& viewport = split_.viewport();
+    ImGui::SetNextWindowPos(ImVec2(viewport.x + 8.0f * frame.ui_scale, viewport.y + viewport.h - 8.0f * frame.ui_scale),
+                            ImGuiCond_FirstUseEver, ImVec2(0.0f, 1.0f));
+    if (auto step = instruments::drawLectureWindow(state_, &open_)) {
+        frame.requests.open_preset = *step;
+        frame.requests.lecture_step = true;
+    }
+}
+
+}  // namespace shadelab::app

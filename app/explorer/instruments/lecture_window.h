@@ -11,6 +11,9 @@
 // fails to load shows its LectureError message in the window.
 #pragma once
 
+#include "instrument.h"
+#include "pane_split.h"
+
 #include "shadelab/lecture.h"
 
 #include <filesystem>
@@ -40,3 +43,24 @@ bool openLecture(LectureWindowState& state, const std::filesystem::path& index);
 std::optional<std::filesystem::path> drawLectureWindow(LectureWindowState& state, bool* open);
 
 }  // namespace shadelab::instruments
+
+namespace shadelab::app {
+
+// Lecture mode as an explorer instrument: moving to a step opens the step's preset.
+class LectureInstrument final : public Instrument {
+public:
+    explicit LectureInstrument(const PaneSplit& split) : split_(split) {}
+    const char* name() const override { return "lecture"; }
+    int menuGroup() const override { return 4; }
+    void drawMenuItems(Scene& scene) override;
+    void drawWindow(InstrumentFrame& frame) override;
+    // Opens the built-in lecture at `step` (1-based; past the end: the last).
+    void openAt(int step);
+
+private:
+    const PaneSplit& split_;
+    bool open_ = false;
+    instruments::LectureWindowState state_;
+};
+
+}  // namespace shadelab::app

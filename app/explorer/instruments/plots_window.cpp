@@ -1,5 +1,7 @@
 #include "plots_window.h"
 
+#include "widgets.h"
+
 #include "plot_canvas.h"
 
 #include "shadelab/lobe.h"
@@ -313,23 +315,9 @@ bool attenuationTab(Scene& scene, int selected_light, PlotsState& state) {
     }
 
     if (attenuates) {
-        // 1/A(d) of the light as it is now, out to 1.5 times its 1% distance (or 10 units).
-        double reach = distanceForFraction(light->attenuation, 0.01);
-        if (!std::isfinite(reach) || reach <= 0.0) reach = 10.0;
-        const double d_max = 1.5 * reach;
-        std::vector<double> xs, ys;
-        for (int i = 0; i <= 200; ++i) {
-            const double d = d_max * i / 200.0;
-            xs.push_back(d);
-            ys.push_back(1.0 / attenuationAt(light->attenuation, d));
-        }
-        const double y_max = 1.05 / std::min(1.0, light->attenuation.constant);
-        const PlotCanvas canvas("falloff", plotSize(3.0f), 0.0, d_max, 0.0, y_max);
-        canvas.gridX(niceStep(d_max, 6.0), "%g");
-        canvas.gridY(0.25, "%.2f");
-        canvas.curve(xs, ys, IM_COL32(255, 220, 120, 255), 2.0f);
-        canvas.line(reach, 0.0, reach, y_max, IM_COL32(255, 255, 255, 90));
-        canvas.legend({{IM_COL32(255, 220, 120, 255), "1/A(d) of light " + std::to_string(selected_light + 1)}});
+        // 1/A(d) of the light as it is now: the panel's curve (widgets.h), the object's distance marked.
+        // The widgets are sized for the explorer's 15-pixel font.
+        app::attenuationCurve(*light, scene, ImGui::GetFontSize() / 15.0f);
     }
     return changed;
 }
@@ -377,3 +365,25 @@ bool drawPlotsWindow(Scene& scene, int selected_light, PlotsState& state, bool* 
 }
 
 }  // namespace shadelab::instruments
+
+namespace shadelab::app {
+
+void PlotsInstrument::drawMenuItems(Scene&) {
+    ImGui::MenuItem("Plots: lobes, polar, alpha <-> beta, attenuation", "G", &open_);
+}
+
+bool PlotsInstrument::runCommand(Command command) {
+    if (command != Command::TogglePlots) return false;
+    open_ = !open_;
+    return true;
+}
+
+void PlotsInstrument::drawWindow(InstrumentFrame& frame) {
+    if (!open_) return;
+    const PaneRect& viewport = split_.viewport();
+    ImGui::SetNextWindowPos(ImVec2(viewport.x + 8.0f * frame.ui_scale, viewport.y + 8.0f * frame.ui_scale),
+                            ImGuiCond_FirstUseEver);
+    instruments::drawPlotsWindow(frame.scene, frame.selected_light, state_, &open_);
+}
+
+}  // namespace shadelab::app

@@ -10,7 +10,6 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
-#include <numbers>
 
 namespace shadelab::instruments {
 
@@ -29,9 +28,6 @@ ImU32 lightColour(std::size_t index, int alpha = 255) {
     const auto& c = kPalette[index % kPalette.size()];
     return IM_COL32(c[0], c[1], c[2], alpha);
 }
-ImU32 normalColour() { return IM_COL32(255, 255, 255, 255); }
-ImU32 viewColour() { return IM_COL32(170, 170, 170, 255); }
-
 ImVec4 swatch(const Vec3& c) {
     // The swatch shows the colour as an 8-bit display would (clamped); the numbers beside it are not.
     auto unit = [](double x) { return static_cast<float>(std::clamp(std::isfinite(x) ? x : 0.0, 0.0, 1.0)); };
@@ -46,40 +42,6 @@ void colourCell(const char* id, const Vec3& c) {
 }
 
 const char* typeName(LightType type) { return toString(type); }
-
-// Projects world points into window coordinates of the viewport rectangle.
-struct Projector {
-    glm::dmat4 view_projection{1.0};
-    ImVec2 min{0, 0}, size{1, 1};
-
-    // False when the point is behind the eye (w <= 0), where no screen position exists.
-    bool project(const Vec3& world, ImVec2& out) const {
-        const glm::dvec4 clip = view_projection * glm::dvec4(world, 1.0);
-        if (!(clip.w > 1e-9)) return false;
-        const double x = clip.x / clip.w, y = clip.y / clip.w;
-        out = ImVec2(min.x + static_cast<float>((x + 1.0) * 0.5) * size.x,
-                     min.y + static_cast<float>((1.0 - y) * 0.5) * size.y);
-        return std::isfinite(out.x) && std::isfinite(out.y);
-    }
-};
-
-void arrow(ImDrawList* list, const Projector& projector, const Vec3& from, const Vec3& direction, double length,
-           ImU32 colour, float thickness, const char* label) {
-    if (direction == Vec3{0.0}) return;
-    ImVec2 a, b;
-    if (!projector.project(from, a) || !projector.project(from + direction * length, b)) return;
-    list->AddLine(a, b, colour, thickness);
-    // Arrow head: two short strokes back from the tip, in screen space.
-    const float dx = b.x - a.x, dy = b.y - a.y;
-    const float screen_length = std::sqrt(dx * dx + dy * dy);
-    if (screen_length > 4.0f) {
-        const float ux = dx / screen_length, uy = dy / screen_length;
-        const float head = std::min(10.0f, screen_length * 0.3f);
-        list->AddLine(b, ImVec2(b.x - head * (ux - 0.5f * uy), b.y - head * (uy + 0.5f * ux)), colour, thickness);
-        list->AddLine(b, ImVec2(b.x - head * (ux + 0.5f * uy), b.y - head * (uy - 0.5f * ux)), colour, thickness);
-    }
-    list->AddText(ImVec2(b.x + 3.0f, b.y - ImGui::GetFontSize() * 0.5f), colour, label);
-}
 
 }  // namespace
 
@@ -119,14 +81,6 @@ bool ProbeTool::pick(Renderer& renderer, const Scene& scene, const std::filesyst
     probed_scene_ = scene;
     gpu_stale_ = false;
     return point_.has_value();
-}
-
-void ProbeTool::setPoint(const ProbePoint& point, const Scene& scene_it_came_from) {
-    point_ = point;
-    probed_scene_ = scene_it_came_from;
-    gpu_stale_ = false;
-    error_.clear();
-    pixel_lost_.clear();
 }
 
 void ProbeTool::clear() {
@@ -273,47 +227,6 @@ void ProbeTool::drawWindow(const Scene& scene, Renderer& renderer, const std::fi
     }
     if (ImGui::SmallButton("Clear probe")) clear();
     ImGui::End();
-}
-
-void ProbeTool::drawVectors(const Scene& scene, ImVec2 viewport_min, ImVec2 viewport_size) const {
-    if (!point_ || viewport_size.x < 1.0f || viewport_size.y < 1.0f) return;
-    Projector projector;
-    try {
-        projector.view_projection =
-            projectionMatrix(scene.camera, static_cast<double>(viewport_size.x) / viewport_size.y) *
-            viewMatrix(scene.camera);
-    } catch (const std::exception&) {
-        return;  // a degenerate camera draws nothing (the panel reports it)
-    }
-    projector.min = viewport_min;
-    projector.size = viewport_size;
-
-    const ProbeReport report = probeAt(scene, point_->position, point_->normal, point_->gpu_color);
-    // Arrows about a tenth of the view's height long at the point, whatever the zoom.
-    const double distance = glm::length(report.eye - report.position);
-    const double length = 0.35 * distance * std::tan(scene.camera.fov_deg * std::numbers::pi / 360.0);
-
-    ImDrawList* list = ImGui::GetBackgroundDrawList();
-    list->PushClipRect(viewport_min, ImVec2(viewport_min.x + viewport_size.x, viewport_min.y + viewport_size.y), true);
-    ImVec2 at;
-    if (projector.project(report.position, at)) list->AddCircleFilled(at, 4.0f, normalColour());
-    char label[16];
-    for (const ProbeLight& p : report.lights) {
-        if (!p.enabled || p.l == Vec3{0.0}) continue;
-        const ImU32 colour = lightColour(p.index);
-        const ImU32 faint = lightColour(p.index, 150);
-        const bool phong = report.model == LightingModel::Phong;
-        std::snprintf(label, sizeof label, "l%zu", p.index + 1);
-        arrow(list, projector, report.position, p.l, length, colour, 2.5f, label);
-        // The vector the current model uses is drawn bold, the other one faint.
-        std::snprintf(label, sizeof label, "r%zu", p.index + 1);
-        arrow(list, projector, report.position, p.r, length, phong ? colour : faint, phong ? 2.5f : 1.2f, label);
-        std::snprintf(label, sizeof label, "h%zu", p.index + 1);
-        arrow(list, projector, report.position, p.h, length, phong ? faint : colour, phong ? 1.2f : 2.5f, label);
-    }
-    arrow(list, projector, report.position, report.n, length, normalColour(), 3.0f, "n");
-    arrow(list, projector, report.position, report.v, length * 0.8, viewColour(), 2.0f, "v");
-    list->PopClipRect();
 }
 
 }  // namespace shadelab::instruments

@@ -47,19 +47,12 @@ public:
     // keeps no point) when the pixel shows the background; a render failure is kept for the window.
     bool pick(Renderer& renderer, const Scene& scene, const std::filesystem::path& resolved_obj, int x, int y,
               int width, int height);
-    // Uses a point the explorer read itself (e.g. from its own renderDebug call).
-    void setPoint(const ProbePoint& point, const Scene& scene_it_came_from);
     void clear();
     bool hasPoint() const { return point_.has_value(); }
     const std::optional<ProbePoint>& point() const { return point_; }
 
     // The window. Does nothing while *open is false. Re-reads the GPU colour as described above.
     void drawWindow(const Scene& scene, Renderer& renderer, const std::filesystem::path& resolved_obj, bool* open);
-
-    // Draws n, v and each light's l, r, h at the probed point over the viewport rectangle
-    // [viewport_min, viewport_min + viewport_size] (window coordinates), into the background draw
-    // list so ImGui windows stay on top. Call once per frame after the scene is drawn.
-    void drawVectors(const Scene& scene, ImVec2 viewport_min, ImVec2 viewport_size) const;
 
 private:
     void refreshGpuColour(const Scene& scene, Renderer& renderer, const std::filesystem::path& resolved_obj);

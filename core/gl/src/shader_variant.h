@@ -95,7 +95,6 @@ public:
     static ShaderLibrary fromDirectory(const std::filesystem::path& directory);
     // The text of `name`; throws std::runtime_error if the library has no such file.
     const std::string& text(std::string_view name) const;
-    const std::string& origin() const { return origin_; }  // "embedded" or the folder
 
 private:
     std::map<std::string, std::string, std::less<>> files_;

@@ -1,0 +1,61 @@
+// probe_instrument.h — the vector probe in the explorer: a click on a pane (with the probe tool on,
+// V, or with Ctrl held) renders that pane's debug images once and reads the point under the cursor;
+// the probe window (probe_window.h) shows the numbers of the lighting there, and the pane shows the
+// vectors n, l, v, r and h with their legend (probe_overlay.h). Both read one ProbeReport
+// (shadelab/probe.h), the CPU reference at the point the GPU lit.
+#pragma once
+
+#include "instrument.h"
+#include "pane_split.h"
+#include "probe_window.h"
+
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <string>
+
+namespace shadelab::app {
+
+class ProbeInstrument final : public Instrument {
+public:
+    // `startup_fraction`: probe this point of pane A (x right, y down, 0..1) after the first frame.
+    ProbeInstrument(PaneSplit& split, WidgetRects& rects, std::optional<std::array<double, 2>> startup_fraction);
+
+    const char* name() const override { return "probe"; }
+    int menuGroup() const override { return 0; }
+    void drawMenuItems(Scene& scene) override;
+    bool runCommand(Command command) override;
+    void drawWindow(InstrumentFrame& frame) override;
+    void drawPane(const PaneView& pane, PaneLayer layer) override;
+
+    // The probe tool and its window on.
+    void open();
+    // True when a left press with these GLFW modifier bits probes instead of orbiting: with the probe
+    // tool on, or with Ctrl held.
+    bool probesOnClick(int mods) const;
+    // Probes window point (x, y) if it lies on a scene pane. Returns false when it does not (or shows
+    // the background there, which the probe window then says).
+    bool probeAt(double x, double y, const Scene& a, Renderer& main, const std::filesystem::path& obj);
+    // After the first frame: the start-up probe, if one was asked for.
+    void afterFirstFrame(const Scene& a, Renderer& main, const std::filesystem::path& obj);
+    // One line on the probed point for scripted runs and the window tests: the pixel, the reference
+    // colour, the GPU colour and the largest difference. Empty when nothing is probed.
+    std::string summary(const Scene& a) const;
+
+private:
+    // A probed pixel belongs to a pane that changed size with the layout: the point would no longer
+    // be under it, so it is dropped (and a new layout starts on pane A).
+    void followLayout();
+
+    PaneSplit& split_;
+    WidgetRects& rects_;
+    bool tool_ = false;
+    bool window_open_ = false;
+    int pane_ = 0;
+    instruments::ProbeTool probe_;
+    std::optional<std::array<double, 2>> startup_;
+    ViewLayout seen_layout_ = ViewLayout::Single;
+    std::size_t seen_panes_ = 0;
+};
+
+}  // namespace shadelab::app

@@ -1,0 +1,85 @@
+// The explorer's main loop (main_loop.h): when to draw a frame, when to sleep, and what to build
+// while idle.
+#include "explorer_app.h"
+#include "main_loop.h"
+
+#include <GLFW/glfw3.h>
+
+#include <chrono>
+#include <cstdio>
+#include <exception>
+
+namespace shadelab::app {
+
+void FrameTimes::add(double ms) {
+    recent_.push_back(ms);
+    if (recent_.size() > kWindow) recent_.pop_front();
+    all_.push_back(ms);
+}
+
+double FrameTimes::recentMedian() const { return median({recent_.begin(), recent_.end()}); }
+double FrameTimes::overallMedian() const { return median(all_); }
+
+double median(std::vector<double> values) {
+    if (values.empty()) return 0.0;
+    std::sort(values.begin(), values.end());
+    const std::size_t n = values.size();
+    return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+void ExplorerApp::precompileWhileIdle() {
+    if (docs_.model_error) {  // each try would read the broken model file again
+        loop_.precompile_pending = false;
+        return;
+    }
+    try {
+        const PrecompileStats built = renderer_.precompile(scene_, 1, resolvedObj());
+        loop_.programs_built_ahead += built.compiled;
+        loop_.precompile_pending = built.remaining > 0 && built.compiled > 0;
+        if (built.compiled > 0 && !loop_.precompile_pending) requestFrames(1);  // show the count in the status line
+    } catch (const std::exception&) {
+        // An invalid scene: draw() reports it when the frame is drawn; nothing to build ahead.
+        loop_.precompile_pending = false;
+    }
+}
+
+int ExplorerApp::run() {
+    GLFWwindow* handle = window_.handle();
+    const bool scripted = options_.frames > 0;
+    requestFrames(kFramesAfterInput);
+    while (!glfwWindowShouldClose(handle)) {
+        if (scripted || loop_.frames_pending > 0) {
+            glfwPollEvents();
+        } else if (loop_.precompile_pending) {
+            // Idle, with programs still to build ahead: one per turn, then look at the events again,
+            // so input waits at most one compile (~15 ms on llvmpipe). Scripted runs skip this: their
+            // frame times would include the compiles.
+            glfwPollEvents();
+            if (loop_.frames_pending == 0 && !glfwWindowShouldClose(handle)) precompileWhileIdle();
+        } else if (instruments_.watchingShaders()) {
+            // Watching shader files: wake a few times a second to look at them (a stat() per file).
+            glfwWaitEventsTimeout(std::chrono::duration<double>(InstrumentHost::kShaderPollInterval).count());
+        } else if (ImGui::GetIO().WantTextInput) {
+            glfwWaitEventsTimeout(0.5);  // keep the text cursor blinking, at two frames a second
+            requestFrames(1);
+        } else {
+            glfwWaitEvents();  // idle: sleep until the next event
+        }
+        if (glfwWindowShouldClose(handle)) break;
+        if (instruments_.pollShaders(renderer_)) requestFrames(kFramesAfterInput);
+        if (!scripted && loop_.frames_pending == 0) continue;
+        if (loop_.frames_pending > 0) --loop_.frames_pending;
+        frame();
+        if (scripted && loop_.frames_drawn >= options_.frames) break;
+    }
+    if (scripted) {
+        // The first frames compile shader variants; the median is the steady state.
+        std::printf("shadelab: %d frames, median frame %.2f ms, median scene draw %.2f ms (%s)\n", loop_.frames_drawn,
+                    loop_.frame_ms.overallMedian(), loop_.scene_ms.overallMedian(), status_.gl_renderer.c_str());
+        const std::string probe = instruments_.probeSummary(scene_);
+        if (!probe.empty()) std::printf("shadelab: %s\n", probe.c_str());
+    }
+    return loop_.exit_status;
+}
+
+}  // namespace shadelab::app

@@ -1,0 +1,91 @@
+// The explorer's screenshots (screenshots.h). Every file goes through the core's writer
+// (shadelab/file_writer.h via writePng); a failure is shown, never dropped.
+#include "screenshots.h"
+
+#include "explorer_app.h"
+
+#include "shadelab/file_writer.h"
+
+#include <cstdio>
+#include <iostream>
+#include <system_error>
+
+namespace shadelab::app {
+
+namespace fs = std::filesystem;
+
+Image renderSplitScreenshot(InstrumentHost& instruments, Renderer& main, const Scene& a, const PanePixels& viewport,
+                            const fs::path& obj, int width, int height) {
+    const std::vector<Scene> scenes = instruments.paneScenes(a);
+    std::vector<PanePixels> panes;
+    for (std::size_t i = 0; i < instruments.panes().size(); ++i) panes.push_back(instruments.panePixels(static_cast<int>(i)));
+    Image shot;
+    shot.width = width;
+    shot.height = height;
+    const glm::vec4 gap(a.background.x, a.background.y, a.background.z, 1.0f);
+    shot.pixels.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), gap);
+    const std::vector<ScreenshotTile> tiles = screenshotTiles(panes, viewport, width, height);
+    for (std::size_t i = 0; i < tiles.size(); ++i) {
+        const ScreenshotTile& tile = tiles[i];
+        if (i < scenes.size()) {
+            Renderer& renderer = instruments.paneRenderer(static_cast<int>(i), main);
+            pasteTile(shot, renderer.renderImage(scenes[i], tile.width, tile.height, obj), tile);
+            continue;
+        }
+        // The |A - B| pane: the heat map of A and B rendered at this tile's size, on the scale the
+        // window's pane uses (its largest difference, or the Compare window's fixed value).
+        if (scenes.size() < 2) continue;
+        const DifferenceMap map = differenceOf(main.renderImage(scenes[0], tile.width, tile.height, obj),
+                                               instruments.paneRenderer(1, main).renderImage(scenes[1], tile.width, tile.height, obj));
+        pasteTile(shot, heatMapImage(map, instruments.differenceScaleFor(map), a.srgb_output), tile);
+    }
+    return shot;
+}
+
+void ExplorerApp::takeViewportScreenshot() {
+    shots_.requested = false;
+    const int width = view_.screenshot_custom_size ? view_.screenshot_width : layout_.pixels.width;
+    const int height = view_.screenshot_custom_size ? view_.screenshot_height : layout_.pixels.height;
+    if (width <= 0 || height <= 0) {
+        status_.message = "No screenshot: the viewport is empty";
+        return;
+    }
+    fs::path path;
+    try {
+        const Image image = instruments_.panes().size() > 1
+                                ? renderSplitScreenshot(instruments_, renderer_, scene_, layout_.pixels, resolvedObj(), width, height)
+                                : renderer_.renderImage(scene_, width, height, resolvedObj());
+        // Claimed with O_EXCL: a name another process (or an earlier screenshot) took is never reused.
+        const fs::path folder = view_.screenshot_folder.empty() ? fs::current_path() : fs::path(view_.screenshot_folder);
+        path = claimNumberedFile(folder, "shadelab", ".png");
+        writePng(image, path, scene_.srgb_output);
+        shots_.last_path = path.string();
+        status_.message = "Screenshot " + std::to_string(width) + "x" + std::to_string(height) + " written to " + path.string();
+        std::cout << "shadelab: screenshot written to " << path.string() << std::endl;
+    } catch (const std::exception& e) {
+        std::error_code ec;
+        if (!path.empty() && fs::file_size(path, ec) == 0) fs::remove(path, ec);  // give the claimed name back
+        dialogs_.errors.push_back(std::string("Cannot write the screenshot.\n\n") + e.what());
+        status_.message = std::string("No screenshot: ") + e.what();
+    }
+}
+
+bool ExplorerApp::writeWindowScreenshot(int fb_width, int fb_height) {
+    try {
+        const Image image = readBackBuffer(fb_width, fb_height);
+        writePng(image, *options_.window_screenshot, false);  // what the window shows, byte for byte
+        const float s = glue_.fbScale();
+        std::printf("shadelab: window screenshot written to %s\n", options_.window_screenshot->string().c_str());
+        // Machine-readable layout in PNG pixels (top-left origin), for the window tests.
+        std::printf("shadelab: layout viewport=%d,%d,%d,%d framebuffer=%dx%d\n", static_cast<int>(layout_.rect.x * s),
+                    static_cast<int>(layout_.rect.y * s), static_cast<int>(layout_.rect.z * s),
+                    static_cast<int>(layout_.rect.w * s), fb_width, fb_height);
+        std::fflush(stdout);
+        return true;
+    } catch (const std::exception& e) {
+        std::cerr << "shadelab: cannot write the window screenshot: " << e.what() << "\n";
+        return false;
+    }
+}
+
+}  // namespace shadelab::app
