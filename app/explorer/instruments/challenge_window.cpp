@@ -156,9 +156,7 @@ void ChallengeInstrument::drawMenuItems(Scene&) { ImGui::MenuItem("Challenge mod
 
 void ChallengeInstrument::drawWindow(InstrumentFrame& frame) {
     if (!open_) return;
-    const PaneRect& viewport = split_.viewport();
-    ImGui::SetNextWindowPos(ImVec2(viewport.x + 8.0f * frame.ui_scale, viewport.y + 8.0f * frame.ui_scale),
-                            ImGuiCond_FirstUseEver);
+    firstAtTopLeft(frame.ui_scale, 8.0f);
     if (instruments::drawChallengeWindow(state_, frame.scene, frame.main, &open_)) frame.requests.scene_replaced = true;
 }
 

@@ -57,18 +57,14 @@ bool drawChallengeWindow(ChallengeWindowState& state, Scene& scene, Renderer& re
 namespace shadelab::app {
 
 // Challenge mode as an explorer instrument: starting a challenge replaces the scene.
-class ChallengeInstrument final : public Instrument {
+class ChallengeInstrument final : public WindowInstrument {
 public:
-    explicit ChallengeInstrument(const PaneSplit& split) : split_(split) {}
+    explicit ChallengeInstrument(const PaneSplit& split) : WindowInstrument(split) {}
     const char* name() const override { return "challenge"; }
-    int menuGroup() const override { return 4; }
     void drawMenuItems(Scene& scene) override;
     void drawWindow(InstrumentFrame& frame) override;
-    void openWindow() { open_ = true; }
 
 private:
-    const PaneSplit& split_;
-    bool open_ = false;
     instruments::ChallengeWindowState state_;
 };
 

@@ -88,9 +88,7 @@ void ExportInstrument::drawMenuItems(Scene&) { ImGui::MenuItem("Export: GLSL, C+
 
 void ExportInstrument::drawWindow(InstrumentFrame& frame) {
     if (!open_) return;
-    const PaneRect& viewport = split_.viewport();
-    ImGui::SetNextWindowPos(ImVec2(viewport.x + 40.0f * frame.ui_scale, viewport.y + 40.0f * frame.ui_scale),
-                            ImGuiCond_FirstUseEver);
+    firstAtTopLeft(frame.ui_scale, 40.0f);
     instruments::drawExportWindow(frame.scene, state_, &open_);
 }
 

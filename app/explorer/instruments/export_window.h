@@ -37,18 +37,14 @@ void drawExportWindow(const Scene& scene, ExportState& state, bool* open);
 namespace shadelab::app {
 
 // The Export window as an explorer instrument: the scene as GLSL, C++ and JSON.
-class ExportInstrument final : public Instrument {
+class ExportInstrument final : public WindowInstrument {
 public:
-    explicit ExportInstrument(const PaneSplit& split) : split_(split) {}
+    explicit ExportInstrument(const PaneSplit& split) : WindowInstrument(split) {}
     const char* name() const override { return "export"; }
-    int menuGroup() const override { return 4; }
     void drawMenuItems(Scene& scene) override;
     void drawWindow(InstrumentFrame& frame) override;
-    void openWindow() { open_ = true; }
 
 private:
-    const PaneSplit& split_;
-    bool open_ = false;
     instruments::ExportState state_;
 };
 

@@ -13,6 +13,7 @@
 
 #include "compare_scenes.h"
 #include "overlay_geometry.h"
+#include "pane_split.h"
 #include "shortcuts.h"
 #include "widget_rects.h"
 
@@ -89,6 +90,31 @@ public:
     }
     // The scene differs from the one the last frame showed (an edit, an open, undo).
     virtual void sceneChanged(const Scene& scene) { (void)scene; }
+};
+
+// An instrument that is one window, opened and closed from its menu item (the plots, export, lecture
+// and challenge windows). Its first appearance keeps to a corner of the viewport.
+class WindowInstrument : public Instrument {
+public:
+    int menuGroup() const override { return 4; }
+    void openWindow() { open_ = true; }
+
+protected:
+    explicit WindowInstrument(const PaneSplit& split) : split_(split) {}
+    // The next window first appears `inset` window units (times the UI scale) from the viewport's
+    // top-left corner, or 8 units in from its bottom-left corner.
+    void firstAtTopLeft(float ui_scale, float inset) const {
+        const PaneRect& v = split_.viewport();
+        ImGui::SetNextWindowPos(ImVec2(v.x + inset * ui_scale, v.y + inset * ui_scale), ImGuiCond_FirstUseEver);
+    }
+    void firstAtBottomLeft(float ui_scale) const {
+        const PaneRect& v = split_.viewport();
+        ImGui::SetNextWindowPos(ImVec2(v.x + 8.0f * ui_scale, v.y + v.h - 8.0f * ui_scale), ImGuiCond_FirstUseEver,
+                                ImVec2(0.0f, 1.0f));
+    }
+
+    const PaneSplit& split_;
+    bool open_ = false;
 };
 
 }  // namespace shadelab::app

@@ -120,9 +120,7 @@ void LectureInstrument::openAt(int step) {
 
 void LectureInstrument::drawWindow(InstrumentFrame& frame) {
     if (!open_) return;
-    const PaneRect& viewport = split_.viewport();
-    ImGui::SetNextWindowPos(ImVec2(viewport.x + 8.0f * frame.ui_scale, viewport.y + viewport.h - 8.0f * frame.ui_scale),
-                            ImGuiCond_FirstUseEver, ImVec2(0.0f, 1.0f));
+    firstAtBottomLeft(frame.ui_scale);
     if (auto step = instruments::drawLectureWindow(state_, &open_)) {
         frame.requests.open_preset = *step;
         frame.requests.lecture_step = true;

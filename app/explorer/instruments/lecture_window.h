@@ -47,19 +47,16 @@ std::optional<std::filesystem::path> drawLectureWindow(LectureWindowState& state
 namespace shadelab::app {
 
 // Lecture mode as an explorer instrument: moving to a step opens the step's preset.
-class LectureInstrument final : public Instrument {
+class LectureInstrument final : public WindowInstrument {
 public:
-    explicit LectureInstrument(const PaneSplit& split) : split_(split) {}
+    explicit LectureInstrument(const PaneSplit& split) : WindowInstrument(split) {}
     const char* name() const override { return "lecture"; }
-    int menuGroup() const override { return 4; }
     void drawMenuItems(Scene& scene) override;
     void drawWindow(InstrumentFrame& frame) override;
     // Opens the built-in lecture at `step` (1-based; past the end: the last).
     void openAt(int step);
 
 private:
-    const PaneSplit& split_;
-    bool open_ = false;
     instruments::LectureWindowState state_;
 };
 

@@ -380,9 +380,7 @@ bool PlotsInstrument::runCommand(Command command) {
 
 void PlotsInstrument::drawWindow(InstrumentFrame& frame) {
     if (!open_) return;
-    const PaneRect& viewport = split_.viewport();
-    ImGui::SetNextWindowPos(ImVec2(viewport.x + 8.0f * frame.ui_scale, viewport.y + 8.0f * frame.ui_scale),
-                            ImGuiCond_FirstUseEver);
+    firstAtTopLeft(frame.ui_scale, 8.0f);
     instruments::drawPlotsWindow(frame.scene, frame.selected_light, state_, &open_);
 }
 

@@ -51,20 +51,16 @@ bool drawPlotsWindow(Scene& scene, int selected_light, PlotsState& state, bool* 
 namespace shadelab::app {
 
 // The Plots window as an explorer instrument (G): lobes, polar, alpha <-> beta, attenuation.
-class PlotsInstrument final : public Instrument {
+class PlotsInstrument final : public WindowInstrument {
 public:
     // `tab`: the tab to show first (0 lobe, 1 polar, 2 alpha <-> beta, 3 attenuation; -1: ImGui's choice).
-    PlotsInstrument(const PaneSplit& split, int tab) : split_(split) { state_.select_tab = tab; }
+    PlotsInstrument(const PaneSplit& split, int tab) : WindowInstrument(split) { state_.select_tab = tab; }
     const char* name() const override { return "plots"; }
-    int menuGroup() const override { return 4; }
     void drawMenuItems(Scene& scene) override;
     bool runCommand(Command command) override;
     void drawWindow(InstrumentFrame& frame) override;
-    void openWindow() { open_ = true; }
 
 private:
-    const PaneSplit& split_;
-    bool open_ = false;
     instruments::PlotsState state_;
 };
 
