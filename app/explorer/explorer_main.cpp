@@ -14,6 +14,7 @@
 #include "headless_fallback.h"
 
 #include "shadelab/false_color.h"
+#include "shadelab/image_size.h"
 #include "shadelab/headless_context.h"
 #include "shadelab/preset.h"
 #include "shadelab/scene.h"
@@ -32,34 +33,6 @@
 #include <vector>
 
 namespace {
-
-struct WindowSize {
-    int width = 1280;
-    int height = 720;
-};
-
-// "WxH" with both in [64, 16384]; an empty optional (and `error`) otherwise.
-std::optional<WindowSize> parseSize(const std::string& text, std::string& error) {
-    const auto x = text.find('x');
-    if (x == std::string::npos || x == 0 || x + 1 >= text.size()) {
-        error = "--size: expected WxH, e.g. 1280x720, got \"" + text + "\"";
-        return std::nullopt;
-    }
-    try {
-        std::size_t used_w = 0, used_h = 0;
-        const int w = std::stoi(text.substr(0, x), &used_w);
-        const int h = std::stoi(text.substr(x + 1), &used_h);
-        if (used_w != x || used_h != text.size() - x - 1) throw std::invalid_argument("trailing characters");
-        if (w < 64 || h < 64 || w > 16384 || h > 16384) {
-            error = "--size: width and height must be in [64, 16384], got " + text;
-            return std::nullopt;
-        }
-        return WindowSize{w, h};
-    } catch (const std::exception&) {
-        error = "--size: expected WxH with whole numbers, got \"" + text + "\"";
-        return std::nullopt;
-    }
-}
 
 // "a,b,c" -> {"a", "b", "c"}, each a known instrument name; sets `error` otherwise.
 std::optional<std::vector<std::string>> parseInstruments(const std::string& text, std::string& error) {
@@ -165,12 +138,12 @@ int main(int argc, char** argv) {
         return 2;
     }
 
-    WindowSize size;
+    shadelab::ImageSize size{1280, 720};
     if (!size_text.empty()) {
         std::string error;
-        const std::optional<WindowSize> parsed = parseSize(size_text, error);
+        const std::optional<shadelab::ImageSize> parsed = shadelab::parseImageSize(size_text, &error);
         if (!parsed) {
-            std::cerr << "shadelab: " << error << "\n";
+            std::cerr << "shadelab: --size: " << error << "\n";
             return 2;
         }
         size = *parsed;

@@ -1,5 +1,6 @@
 #include "panel.h"
 
+#include "shadelab/image_size.h"
 #include "shadelab/validity.h"
 #include "slider_mappings.h"
 #include "term_views.h"
@@ -468,10 +469,7 @@ void viewSection(Scene& scene, ViewSettings& view, PanelState& state, const Pane
         int size[2] = {view.screenshot_width, view.screenshot_height};
         const ImGuiID id = ImGui::GetID("Size (px)");
         const bool edited = ImGui::InputInt2("Size (px)", size);
-        const bool ok_size = size[0] >= 16 && size[0] <= 8192 && size[1] >= 16 && size[1] <= 8192;
-        const std::string problem = ok_size ? std::string()
-                                            : "width and height must be in [16, 8192], got " + std::to_string(size[0]) +
-                                                  " x " + std::to_string(size[1]);
+        const std::string problem = checkImageSize(size[0], size[1]);
         if (accept(state, id, edited, edited ? problem : std::string())) {
             view.screenshot_width = size[0];
             view.screenshot_height = size[1];

@@ -1,5 +1,7 @@
 #include "platform_glue.h"
 
+#include "shadelab/font_lookup.h"
+
 #include <GLFW/glfw3.h>
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
@@ -13,11 +15,6 @@ namespace shadelab::app {
 namespace fs = std::filesystem;
 
 namespace {
-
-constexpr const char* kFontCandidates[] = {
-    "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
-    "/usr/share/fonts/TTF/DejaVuSans.ttf",
-};
 
 }  // namespace
 
@@ -72,12 +69,10 @@ void PlatformGlue::buildFonts() {
     io.Fonts->Clear();
     const float pixels = 15.0f * ui_scale_ * fb_scale_;
     ImFont* font = nullptr;
-    for (const char* candidate : kFontCandidates) {
-        std::error_code ec;
-        if (fs::is_regular_file(candidate, ec)) {
-            font = io.Fonts->AddFontFromFileTTF(candidate, pixels, nullptr, glyph_ranges_.data());
-            if (font != nullptr) break;
-        }
+    // DejaVu Sans where fontconfig finds it (font_lookup.h); ImGui's own bitmap font otherwise, which
+    // lacks the Greek and maths glyphs the formulas use, so the status line still says so.
+    if (const fs::path path = uiFontPath(); !path.empty()) {
+        font = io.Fonts->AddFontFromFileTTF(path.c_str(), pixels, nullptr, glyph_ranges_.data());
     }
     if (font == nullptr) {
         ImFontConfig config;

@@ -17,6 +17,7 @@
 #include "shadelab/renderer.h"
 #include "shadelab/scene.h"
 #include "shadelab/font_lookup.h"
+#include "shadelab/image_size.h"
 #include "shadelab/text_raster.h"
 
 #include <algorithm>
@@ -32,26 +33,7 @@
 
 namespace {
 
-struct Size {
-    int width = 800;
-    int height = 600;
-};
-
-// "WxH" with both sides in [1, 16384]; returns nullopt on anything else.
-std::optional<Size> parseSize(const std::string& text) {
-    const auto x = text.find_first_of("xX");
-    if (x == std::string::npos) return std::nullopt;
-    try {
-        std::size_t used_w = 0, used_h = 0;
-        const int w = std::stoi(text.substr(0, x), &used_w);
-        const int h = std::stoi(text.substr(x + 1), &used_h);
-        if (used_w != x || used_h != text.size() - x - 1) return std::nullopt;
-        if (w < 1 || h < 1 || w > 16384 || h > 16384) return std::nullopt;
-        return Size{w, h};
-    } catch (const std::exception&) {
-        return std::nullopt;
-    }
-}
+using Size = shadelab::ImageSize;
 
 // The scene a render starts from: the preset (or the built-in default) with the command-line overrides.
 struct BaseScene {
@@ -491,9 +473,10 @@ int main(int argc, char** argv) {
         size_text = std::to_string(shadelab::kDefaultContactSheetCellWidth) + "x" +
                     std::to_string(shadelab::kDefaultContactSheetCellHeight);
     }
-    const auto size = parseSize(size_text);
+    std::string size_error;
+    const auto size = shadelab::parseImageSize(size_text, &size_error);
     if (!size) {
-        std::cerr << "shadelab-render: --size: expected WxH with sides in 1..16384, got \"" << size_text << "\"\n";
+        std::cerr << "shadelab-render: --size: " << size_error << "\n";
         return 2;
     }
     const bool animating = animate_option->count() > 0;

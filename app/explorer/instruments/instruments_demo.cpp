@@ -19,6 +19,7 @@
 #include "probe_overlay.h"
 #include "probe_window.h"
 
+#include "shadelab/font_lookup.h"
 #include "shadelab/gl_loader.h"
 #include "shadelab/image.h"
 #include "shadelab/preset.h"
@@ -52,7 +53,6 @@ namespace {
 // punctuation, arrows and maths operators, which the instruments' formulas use (· ² α β θ Σ − ≤ ∘).
 constexpr std::array<ImWchar, 11> kGlyphRanges{0x0020, 0x00FF, 0x0370, 0x03FF, 0x2010, 0x205E,
                                                0x2190, 0x21FF, 0x2200, 0x22FF, 0};
-constexpr const char* kFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 
 Image readBackBuffer(int width, int height) {
     std::vector<std::uint8_t> rgba(static_cast<std::size_t>(width) * height * 4);
@@ -241,8 +241,11 @@ int main(int argc, char** argv) {
         io.IniFilename = nullptr;
         ImGui_ImplGlfw_InitForOpenGL(window, true);
         ImGui_ImplOpenGL3_Init("#version 410 core");
-        if (fs::is_regular_file(kFont)) io.Fonts->AddFontFromFileTTF(kFont, 15.0f, nullptr, kGlyphRanges.data());
-        else io.Fonts->AddFontDefault();
+        if (const fs::path font = uiFontPath(); !font.empty()) {
+            io.Fonts->AddFontFromFileTTF(font.c_str(), 15.0f, nullptr, kGlyphRanges.data());
+        } else {
+            io.Fonts->AddFontDefault();
+        }
         ImGui::StyleColorsDark();
 
         for (int frame = 0; frames == 0 ? !glfwWindowShouldClose(window) : frame < frames; ++frame) {
