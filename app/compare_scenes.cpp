@@ -11,7 +11,7 @@ Scene deriveSceneB(const Scene& a, const SceneOverrides& overrides) {
     Scene b = a;
     if (overrides.model) b.model = *overrides.model;
     if (overrides.shading) b.shading = *overrides.shading;
-    if (overrides.material) b.material = *overrides.material;
+    if (overrides.material) b.objects[0].material = *overrides.material;
     return b;
 }
 

@@ -71,7 +71,7 @@ WidgetRect drawModelNotLoaded(const ModelError& error, const ImVec4& viewport, c
 
 // ---- opening -------------------------------------------------------------------------------------
 
-fs::path ExplorerApp::resolvedObj() const { return resolveObjPath(scene_.mesh, document_.baseDirectory()); }
+fs::path ExplorerApp::resolvedObj() const { return resolveObjPath(scene_.objects[0].mesh, document_.baseDirectory()); }
 
 void ExplorerApp::openPreset(const fs::path& path, bool discard_changes) {
     if (!discard_changes && document_.isModified(scene_)) {
@@ -109,7 +109,7 @@ void ExplorerApp::useScene(const Scene& scene, const fs::path& path, const std::
     home_camera_ = scene_.camera;
     // What an edit that the renderer refuses goes back to: the document's own mesh, even when that
     // one cannot be loaded either (drawScene then shows the placeholder for it).
-    last_good_mesh_ = scene_.mesh;
+    last_good_mesh_ = scene_.objects[0].mesh;
     model_error_.reset();
     panel_.resetFor(scene_);
     // An open or a drop asks nothing, so it can be undone like any edit.
@@ -120,7 +120,7 @@ void ExplorerApp::useScene(const Scene& scene, const fs::path& path, const std::
 
 void ExplorerApp::noteMeshRefused(const std::exception& error) {
     const auto* mesh_error = dynamic_cast<const MeshError*>(&error);
-    if (mesh_error != nullptr && scene_.mesh == document_.savedScene().mesh) {
+    if (mesh_error != nullptr && scene_.objects[0].mesh == document_.savedScene().objects[0].mesh) {
         // The model the preset itself names (as opened or last saved): a problem with a file, not with
         // an edit. Keep the reference exactly, so the document stays unmodified and Save writes it
         // back; show the error where the model would be.
@@ -132,15 +132,15 @@ void ExplorerApp::noteMeshRefused(const std::exception& error) {
     // renderer shows (it kept its mesh).
     panel_.mesh_error = std::string("Mesh not changed: ") + error.what();
     status_message_ = panel_.mesh_error;
-    scene_.mesh = last_good_mesh_;
+    scene_.objects[0].mesh = last_good_mesh_;
     requestFrames(kFramesAfterInput);
 }
 
 void ExplorerApp::showModelError(const std::string& message) {
-    if (!model_error_ || !(model_error_->mesh == scene_.mesh) || model_error_->message != message) {
+    if (!model_error_ || !(model_error_->mesh == scene_.objects[0].mesh) || model_error_->message != message) {
         std::cerr << "shadelab: " << message << "\n";
     }
-    model_error_ = ModelError{scene_.mesh, resolvedObj(), message};
+    model_error_ = ModelError{scene_.objects[0].mesh, resolvedObj(), message};
     panel_.mesh_error = "Model not loaded: " + message;
     status_message_ = panel_.mesh_error;
     requestFrames(kFramesAfterInput);
@@ -180,7 +180,7 @@ bool ExplorerApp::saveAs(const fs::path& requested) {
         }
     }
     Scene to_save = scene_;
-    to_save.mesh = rebaseObjPath(scene_.mesh, document_.baseDirectory(), path.parent_path());
+    to_save.objects[0].mesh = rebaseObjPath(scene_.objects[0].mesh, document_.baseDirectory(), path.parent_path());
     try {
         savePreset(to_save, path);
     } catch (const std::exception& e) {
@@ -191,7 +191,7 @@ bool ExplorerApp::saveAs(const fs::path& requested) {
     }
     scene_ = to_save;
     document_.markSaved(scene_, path);
-    last_good_mesh_ = scene_.mesh;
+    last_good_mesh_ = scene_.objects[0].mesh;
     recent_.add(path);
     persistRecent();
     refreshPresetLists();

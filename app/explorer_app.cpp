@@ -76,7 +76,7 @@ ExplorerApp::ExplorerApp(GlfwWindow& window, ExplorerOptions options, Scene scen
     refreshPresetLists();
     document_.reset(scene_, preset_path, isReadOnlyPath(preset_path, read_only_folders_));
     home_camera_ = scene_.camera;
-    last_good_mesh_ = scene_.mesh;  // an edit the renderer refuses goes back to the preset's own mesh
+    last_good_mesh_ = scene_.objects[0].mesh;  // an edit the renderer refuses goes back to the preset's own mesh
     panel_.resetFor(scene_);
     view_.screenshot_folder = options_.screenshot_folder.string();
     gl_renderer_ = Renderer::glRendererString();
@@ -351,9 +351,9 @@ void ExplorerApp::onDrop(GLFWwindow* window, int count, const char** paths) {
         if (ext == ".json") {
             app.openPreset(p);
         } else if (ext == ".obj") {
-            app.scene_.mesh.shape = MeshShape::Obj;
-            app.scene_.mesh.obj_path = fs::absolute(p).lexically_normal().string();
-            app.panel_.obj_path_input = app.scene_.mesh.obj_path;
+            app.scene_.objects[0].mesh.shape = MeshShape::Obj;
+            app.scene_.objects[0].mesh.obj_path = fs::absolute(p).lexically_normal().string();
+            app.panel_.obj_path_input = app.scene_.objects[0].mesh.obj_path;
             app.panel_.mesh_error.clear();
         } else {
             app.status_message_ = "Dropped " + p.filename().string() + ": only .json presets and .obj models open here";
@@ -389,9 +389,9 @@ void ExplorerApp::runCommand(Command command) {
 }
 
 void ExplorerApp::showHistoryScene(const Scene& scene) {
-    const bool mesh_changed = !(scene.mesh == scene_.mesh);
+    const bool mesh_changed = !(scene.objects[0].mesh == scene_.objects[0].mesh);
     scene_ = scene;
-    if (mesh_changed) panel_.obj_path_input = scene_.mesh.shape == MeshShape::Obj ? scene_.mesh.obj_path : std::string();
+    if (mesh_changed) panel_.obj_path_input = scene_.objects[0].mesh.shape == MeshShape::Obj ? scene_.objects[0].mesh.obj_path : std::string();
     panel_.mesh_error.clear();
     requestFrames(kFramesAfterInput);
 }
@@ -688,7 +688,7 @@ void ExplorerApp::drawScene(int fb_width, int fb_height) {
     if (panes.empty() || whole.width <= 0 || whole.height <= 0) return;
     // The document's own model did not load: nothing to draw until the mesh changes (the frame shows
     // the placeholder instead), and no reload of the same broken file every frame.
-    if (model_error_ && !(model_error_->mesh == scene_.mesh)) {
+    if (model_error_ && !(model_error_->mesh == scene_.objects[0].mesh)) {
         model_error_.reset();
         panel_.mesh_error.clear();
     }
@@ -707,7 +707,7 @@ void ExplorerApp::drawScene(int fb_width, int fb_height) {
         renderer.options().wireframe = instruments_.rendererWireframe();
         try {
             renderer.draw(scenes[i], Viewport{p.x, p.y_bottom, p.width, p.height}, resolvedObj());
-            if (i == 0) last_good_mesh_ = scene_.mesh;
+            if (i == 0) last_good_mesh_ = scene_.objects[0].mesh;
         } catch (const std::exception& e) {
             noteMeshRefused(e);  // the preset's own model: placeholder; an edit: reverted
             break;

@@ -43,7 +43,7 @@ std::string materialName(const Material& m) {
 
 std::string describe(const Scene& s) {
     return std::string(s.model == LightingModel::Phong ? "Phong" : "Blinn-Phong") + ", " + toString(s.shading) +
-           " shading, " + materialName(s.material);
+           " shading, " + materialName(s.objects[0].material);
 }
 
 const char* shadingTitle(ShadingModel s) {
@@ -429,7 +429,7 @@ void ExplorerInstruments::compareWindow(Scene& scene, float ui_scale) {
         }
         bool own_material = o.material.has_value();
         if (ImGui::Checkbox("its own material", &own_material))
-            o.material = own_material ? std::optional(scene.material) : std::nullopt;
+            o.material = own_material ? std::optional(scene.objects[0].material) : std::nullopt;
         if (o.material) {
             ImGui::Indent();
             const std::string current = materialName(*o.material);
@@ -459,7 +459,7 @@ void ExplorerInstruments::compareWindow(Scene& scene, float ui_scale) {
             SceneOverrides swapped = o;
             if (o.model) swapped.model = scene.model;
             if (o.shading) swapped.shading = scene.shading;
-            if (o.material) swapped.material = scene.material;
+            if (o.material) swapped.material = scene.objects[0].material;
             scene = b;
             o = swapped;
         }
@@ -469,7 +469,7 @@ void ExplorerInstruments::compareWindow(Scene& scene, float ui_scale) {
     } else if (layout_ == ViewLayout::ShadingTriptych) {
         ImGui::TextWrapped("Gouraud lights the vertices only and interpolates the colours: on a coarse mesh a highlight "
                            "that falls between vertices is blurred or missed. Phong lights every pixel and finds it.");
-        MeshDesc& mesh = scene.mesh;
+        MeshDesc& mesh = scene.objects[0].mesh;
         if (mesh.shape == MeshShape::Obj) {
             ImGui::TextDisabled("Tessellation: an OBJ model has a fixed mesh.");
         } else {
@@ -1033,11 +1033,11 @@ float ExplorerInstruments::drawFalseColorLegend(ImDrawList* list, const FalseCol
 
 void ExplorerInstruments::ensureOverlayMesh(const Scene& scene, const fs::path& obj) {
     OverlayState& o = overlays_;
-    if (o.built_for && *o.built_for == scene.mesh && o.built_obj == obj) return;
-    o.built_for = scene.mesh;
+    if (o.built_for && *o.built_for == scene.objects[0].mesh && o.built_obj == obj) return;
+    o.built_for = scene.objects[0].mesh;
     o.built_obj = obj;
     try {
-        o.mesh = buildMesh(scene.mesh, obj);
+        o.mesh = buildMesh(scene.objects[0].mesh, obj);
         o.edges = wireframeEdges(*o.mesh);
         o.error.clear();
     } catch (const std::exception& e) {
@@ -1072,13 +1072,13 @@ void ExplorerInstruments::drawOverlays(const Scene& scene, const fs::path& obj, 
             // The renderer draws the wireframe itself, depth-tested (rendererWireframe()); only over a
             // false-colour picture is it drawn here, from the front-facing edges.
             if (overlays_.wireframe && false_color_.view) {
-                const auto segments = visibleWireframe(*overlays_.mesh, overlays_.edges, s.transform, s.camera.eye, *projector);
+                const auto segments = visibleWireframe(*overlays_.mesh, overlays_.edges, s.objects[0].transform, s.camera.eye, *projector);
                 if (segments.size() <= kMaxOverlaySegments) drawSegments(list, segments, IM_COL32(235, 235, 235, 150), 1.0f);
             }
-            const double glyph = 0.08 * std::max({std::abs(s.transform.scale.x), std::abs(s.transform.scale.y),
-                                                  std::abs(s.transform.scale.z)});
+            const double glyph = 0.08 * std::max({std::abs(s.objects[0].transform.scale.x), std::abs(s.objects[0].transform.scale.y),
+                                                  std::abs(s.objects[0].transform.scale.z)});
             const auto glyphs = [&](GlyphKind kind, double length, ImU32 colour, float thickness) {
-                const auto segments = normalGlyphs(*overlays_.mesh, kind, s.transform, s.camera.eye, length, *projector);
+                const auto segments = normalGlyphs(*overlays_.mesh, kind, s.objects[0].transform, s.camera.eye, length, *projector);
                 if (segments.size() <= kMaxOverlaySegments) drawSegments(list, segments, colour, thickness * ui_scale);
             };
             if (overlays_.normals_per_vertex) glyphs(GlyphKind::PerVertex, glyph, IM_COL32(120, 220, 255, 220), 1.2f);

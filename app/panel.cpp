@@ -24,11 +24,11 @@ namespace shadelab::app {
 namespace fs = std::filesystem;
 
 void PanelState::resetFor(const Scene& scene) {
-    link_ambient_to_diffuse = scene.material.ambient == scene.material.diffuse;
+    link_ambient_to_diffuse = scene.objects[0].material.ambient == scene.objects[0].material.diffuse;
     selected_light = 0;
     mesh_error.clear();
     refused.clear();
-    obj_path_input = scene.mesh.shape == MeshShape::Obj ? scene.mesh.obj_path : std::string();
+    obj_path_input = scene.objects[0].mesh.shape == MeshShape::Obj ? scene.objects[0].mesh.obj_path : std::string();
 }
 
 void PanelRequests::merge(const PanelRequests& other) {
@@ -353,7 +353,7 @@ void shadingSection(Scene& scene, PanelState& state) {
 }
 
 void materialSection(Scene& scene, PanelState& state) {
-    Material& m = scene.material;
+    Material& m = scene.objects[0].material;
     const auto library = materialLibrary();
     const auto current = std::find_if(library.begin(), library.end(),
                                       [&](const NamedMaterial& nm) { return nm.material == m; });
@@ -393,7 +393,7 @@ void materialSection(Scene& scene, PanelState& state) {
 }
 
 void attenuationPlot(const Light& light, const Scene& scene, float ui_scale) {
-    const double distance = glm::length(light.position - scene.transform.translate);
+    const double distance = glm::length(light.position - scene.objects[0].transform.translate);
     const double range = attenuationPlotRange(distance);
     constexpr int kSamples = 160;
     const AttenuationPlot plot = sampleAttenuation(light.attenuation, range, kSamples);
@@ -456,7 +456,7 @@ void lightEditor(Light& light, const Scene& scene, PanelState& state, float ui_s
         checkedVec3("Direction", light.direction, 0.02f, "%.3f", state, checkDirection);
         helpMarker("The way the light travels, from the light into the scene (need not be unit length).");
         if (light.type == LightType::Spot && ImGui::Button("Aim at the object")) {
-            const Vec3 aim = scene.transform.translate - light.position;
+            const Vec3 aim = scene.objects[0].transform.translate - light.position;
             if (checkDirection(aim).empty()) light.direction = aim;
         }
     }
@@ -570,7 +570,7 @@ int defaultDetail(MeshShape shape) {
 }
 
 void objectSection(Scene& scene, PanelState& state, const PanelEnvironment& env) {
-    MeshDesc& mesh = scene.mesh;
+    MeshDesc& mesh = scene.objects[0].mesh;
     const std::array<MeshShape, 6> shapes{MeshShape::Sphere, MeshShape::Icosphere, MeshShape::Cube,
                                           MeshShape::Torus,  MeshShape::Plane,     MeshShape::Obj};
     const ImGuiID shape_id = ImGui::GetID("Mesh");
@@ -638,7 +638,7 @@ void objectSection(Scene& scene, PanelState& state, const PanelEnvironment& env)
     }
 
     ImGui::Separator();
-    Transform& t = scene.transform;
+    Transform& t = scene.objects[0].transform;
     checkedVec3("Translate", t.translate, 0.02f, "%.3f", state, checkPosition);
     checkedVec3("Rotate (deg)", t.rotate_deg, 0.5f, "%.1f", state, checkAngles);
     Vec3 scale = t.scale;

@@ -81,11 +81,11 @@ bool applySceneCommand(Command command, Scene& scene) {
     case Command::ShininessDown: {
         // Steps stay inside the slider's range; a value a preset put outside it is brought to the
         // nearest end by the first step (an explicit user action, so not a silent clamp).
-        const double s = scene.material.shininess;
+        const double s = scene.objects[0].material.shininess;
         const double stepped = command == Command::ShininessUp ? s * 2.0 : s / 2.0;
         const double next = std::clamp(stepped, kShininessSliderMin, kShininessSliderMax);
         if (next == s) return false;
-        scene.material.shininess = next;
+        scene.objects[0].material.shininess = next;
         return true;
     }
     case Command::ToggleEnergyNormalized:

@@ -22,7 +22,11 @@ add_library(shadelab_model STATIC
     model/src/camera.cpp
     model/src/mesh.cpp
     model/src/obj_loader.cpp
-    model/src/preset.cpp
+    model/src/mesh_fit.cpp
+    model/src/framing.cpp
+    model/src/preset_fields.cpp
+    model/src/preset_read.cpp
+    model/src/preset_write.cpp
     model/src/image.cpp
     model/src/file_writer.cpp
     model/src/gif_writer.cpp
@@ -74,6 +78,9 @@ add_library(shadelab_gl STATIC
     gl/src/light_culling.cpp
     gl/src/face_culling.cpp
     gl/src/renderer.cpp
+    gl/src/renderer_draw.cpp
+    gl/src/render_support.cpp
+    gl/src/mesh_cache.cpp
     gl/src/read_back.cpp
 )
 target_include_directories(shadelab_gl PUBLIC gl/include PRIVATE gl/src)

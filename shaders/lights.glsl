@@ -14,8 +14,9 @@ layout(std140) uniform Frame {
                                   //   normalisation 0/1, terms: 1 ambient | 2 diffuse | 4 specular)
     vec4 u_view_direction;        // xyz: normalize(camera.eye - camera.target) (CPU, double), the
                                   //   OpenGL convention's non-local viewer; w: 1 when it is in use
-    ivec4 u_convention;           // GENERIC only: (convention 0 lecture / 1 opengl / 2 learnopengl,
-                                  //   non-local viewer 1/0, 0, 0)
+    ivec4 u_convention;           // GENERIC only: x, y = (convention 0 lecture / 1 opengl / 2
+                                  //   learnopengl, non-local viewer 1/0); every variant: z = the
+                                  //   object's index in the scene (DEBUG_OUTPUTS write it), w = 0
 };
 
 layout(std140) uniform MaterialBlock {

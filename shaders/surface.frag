@@ -5,7 +5,7 @@
 // mirroring scale keeps the outside front-facing). Flat and Gouraud pick the vertex stage's front or
 // back colour. The colour is written unclamped (the float targets keep it; a fixed-point framebuffer
 // clamps on store). DEBUG_OUTPUTS variants also write the position, the normal used for lighting and
-// the polygon (flat) or triangle (others) id + 1 into float targets. CONSTANT_COLOR variants write k_d
+// the polygon (flat) or triangle (others) id + 1 and the object id + 1 into float targets. CONSTANT_COLOR variants write k_d
 // instead of lighting, with the same inputs: the floor the benchmark compares the lit variants with.
 #include "interface.glsl"
 #include "lights.glsl"
@@ -66,6 +66,6 @@ void main() {
 #endif
     o_position = vec4(v_position, 1.0);
     o_normal = vec4(debug_normal, 1.0);
-    o_polygon = vec4(polygon, 0.0, 0.0, 1.0);
+    o_polygon = vec4(polygon, float(u_convention.z) + 1.0, 0.0, 1.0);  // y: object id + 1
 #endif
 }

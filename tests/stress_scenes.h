@@ -141,10 +141,10 @@ public:
         s.options.specular_approx = static_cast<SpecularApprox>(integer(0, 2));
         s.options.energy_normalized = integer(0, 3) == 0;
         s.options.terms = {integer(0, 7) != 0, integer(0, 7) != 0, integer(0, 7) != 0};
-        s.material.ambient = colour(1.0);
-        s.material.diffuse = colour(1.0);
-        s.material.specular = colour(1.0);
-        s.material.shininess = shininess();
+        s.objects[0].material.ambient = colour(1.0);
+        s.objects[0].material.diffuse = colour(1.0);
+        s.objects[0].material.specular = colour(1.0);
+        s.objects[0].material.shininess = shininess();
         s.ambient_light = colour(1.0) * (coin() ? 1.0 : intensityScale());
         const int n = integer(0, max_lights);
         for (int i = 0; i < n; ++i) {
@@ -255,8 +255,8 @@ struct FormulaBound {
 };
 inline FormulaBound formulaBound(const Scene& s, const Vec3& position, double sphere_radius = -1.0) {
     FormulaBound bound;
-    if (s.options.terms.ambient) bound.total = s.ambient_light * s.material.ambient;
-    const double lobe_scale = s.options.energy_normalized ? energyNormalization(s.model, s.material.shininess) : 1.0;
+    if (s.options.terms.ambient) bound.total = s.ambient_light * s.objects[0].material.ambient;
+    const double lobe_scale = s.options.energy_normalized ? energyNormalization(s.model, s.objects[0].material.shininess) : 1.0;
     for (const Light& l : s.lights) {
         if (!l.enabled) continue;
         double a = 1.0;
@@ -266,12 +266,12 @@ inline FormulaBound formulaBound(const Scene& s, const Vec3& position, double sp
             a = attenuationAt(l.attenuation, d);
             if (!(a > 0.0) || !std::isfinite(a)) continue;
         }
-        const Vec3 kd = s.options.terms.diffuse ? s.material.diffuse : Vec3{0.0};
-        const Vec3 ks = s.options.terms.specular ? s.material.specular * lobe_scale : Vec3{0.0};
+        const Vec3 kd = s.options.terms.diffuse ? s.objects[0].material.diffuse : Vec3{0.0};
+        const Vec3 ks = s.options.terms.specular ? s.objects[0].material.specular * lobe_scale : Vec3{0.0};
         bound.total += l.color / a * (kd + ks);
         bound.specular += l.color / a * ks;
         if (s.options.convention == Convention::OpenGL && s.options.terms.ambient)
-            bound.total += l.ambient / a * s.material.ambient;
+            bound.total += l.ambient / a * s.objects[0].material.ambient;
     }
     return bound;
 }

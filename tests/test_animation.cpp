@@ -32,13 +32,13 @@ std::string errorOf(const std::string& argument, int frames) {
 TEST(Animation, NumbersAndArraysGoLinearlyFromFromToTo) {
     const auto frames = planAnimation(defaultScene(), "material.shininess=5:500", 4, {}, "scene");
     ASSERT_EQ(frames.size(), 4u);
-    EXPECT_DOUBLE_EQ(frames[0].scene.material.shininess, 5.0);
-    EXPECT_DOUBLE_EQ(frames[1].scene.material.shininess, 170.0);
-    EXPECT_DOUBLE_EQ(frames[3].scene.material.shininess, 500.0);
+    EXPECT_DOUBLE_EQ(frames[0].scene.objects[0].material.shininess, 5.0);
+    EXPECT_DOUBLE_EQ(frames[1].scene.objects[0].material.shininess, 170.0);
+    EXPECT_DOUBLE_EQ(frames[3].scene.objects[0].material.shininess, 500.0);
     EXPECT_EQ(frames[3].label, "material.shininess = 500");
     const auto colours = planAnimation(defaultScene(), "lights[0].color=[1,0,0]:[0,0,1]", 3, {}, "scene");
     EXPECT_EQ(colours[1].scene.lights[0].color, (Vec3{0.5, 0.0, 0.5}));
-    EXPECT_EQ(planAnimation(defaultScene(), "material.shininess=5:500", 1, {}, "scene")[0].scene.material.shininess, 5.0);
+    EXPECT_EQ(planAnimation(defaultScene(), "material.shininess=5:500", 1, {}, "scene")[0].scene.objects[0].material.shininess, 5.0);
 }
 
 TEST(Animation, AnOrbitTurnsAboutTheTargetKeepingHeightAndRadiusAndAWholeTurnLoops) {

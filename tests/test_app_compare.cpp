@@ -48,8 +48,8 @@ TEST(CompareScenes, EachOverrideChangesOnlyItsField) {
     SceneOverrides material_only;
     material_only.material = namedMaterial("chrome");
     b = deriveSceneB(a, material_only);
-    EXPECT_EQ(b.material, namedMaterial("chrome"));
-    b.material = a.material;
+    EXPECT_EQ(b.objects[0].material, namedMaterial("chrome"));
+    b.objects[0].material = a.objects[0].material;
     EXPECT_EQ(b, a);
 }
 
@@ -79,7 +79,7 @@ TEST(CompareScenes, AFreshComparisonContrastsTheLightingModel) {
 TEST(CompareScenes, TriptychIsFlatGouraudPhongOfTheSameScene) {
     Scene a = defaultScene();
     a.shading = ShadingModel::Gouraud;
-    a.material.shininess = 77.0;
+    a.objects[0].material.shininess = 77.0;
     const auto three = shadingTriptych(a);
     EXPECT_EQ(three[0].shading, ShadingModel::Flat);
     EXPECT_EQ(three[1].shading, ShadingModel::Gouraud);

@@ -57,7 +57,7 @@ TEST(Document, AFreshDocumentIsNotModified) {
 TEST(Document, AnyEditMarksItModified) {
     const Document doc(defaultScene());
     Scene scene = defaultScene();
-    scene.material.shininess += 1.0;
+    scene.objects[0].material.shininess += 1.0;
     EXPECT_TRUE(doc.isModified(scene));
     scene = defaultScene();
     scene.lights[1].enabled = false;
@@ -73,10 +73,10 @@ TEST(Document, AnyEditMarksItModified) {
 TEST(Document, UndoingAnEditByHandClearsTheMarker) {
     const Document doc(defaultScene());
     Scene scene = defaultScene();
-    const double original = scene.material.shininess;
-    scene.material.shininess = 200.0;
+    const double original = scene.objects[0].material.shininess;
+    scene.objects[0].material.shininess = 200.0;
     ASSERT_TRUE(doc.isModified(scene));
-    scene.material.shininess = original;
+    scene.objects[0].material.shininess = original;
     EXPECT_FALSE(doc.isModified(scene));
 }
 
@@ -113,7 +113,7 @@ TEST(Document, WindowTitleNamesTheSceneFileAndModifiedState) {
     EXPECT_NE(clean.find("Gold sphere"), std::string::npos);
     EXPECT_NE(clean.find("gold_sphere.json"), std::string::npos);
     EXPECT_EQ(clean.find("modified"), std::string::npos);
-    scene.material.shininess = 3.0;
+    scene.objects[0].material.shininess = 3.0;
     EXPECT_NE(doc.windowTitle(scene).find("modified"), std::string::npos);
 }
 

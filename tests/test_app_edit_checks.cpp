@@ -92,8 +92,8 @@ Scene sceneWithEveryPanelValueAtItsEdge() {
     spot.direction = {0.0, 1e-9 * 2.0, 0.0};
     spot.color = {0.0, 0.0, 1e9};
     scene.lights.push_back(spot);
-    scene.material.shininess = 0.0;
-    scene.transform.scale = {2e-9, -1e9, 1.0};
+    scene.objects[0].material.shininess = 0.0;
+    scene.objects[0].transform.scale = {2e-9, -1e9, 1.0};
     scene.camera.fov_deg = 179.9;
     return scene;
 }
@@ -105,8 +105,8 @@ TEST(EditChecks, ValuesThePanelAcceptsLoadBack) {
     ASSERT_EQ(checkSoftEdge(spot.soft_edge_deg, spot.cutoff_deg), "");
     ASSERT_EQ(checkDirection(spot.direction), "");
     ASSERT_EQ(checkColor(spot.color), "");
-    ASSERT_EQ(checkShininess(scene.material.shininess), "");
-    ASSERT_EQ(checkScale(scene.transform.scale), "");
+    ASSERT_EQ(checkShininess(scene.objects[0].material.shininess), "");
+    ASSERT_EQ(checkScale(scene.objects[0].transform.scale), "");
     ASSERT_EQ(checkFieldOfView(scene.camera.fov_deg), "");
     const LoadedPreset loaded = parsePreset(presetToJson(scene));
     EXPECT_EQ(loaded.scene, scene);
@@ -122,9 +122,9 @@ TEST(EditChecks, ValuesTheLoaderRefusesThePanelRefuses) {
         }
     };
     Scene zero_scale = defaultScene();
-    zero_scale.transform.scale = {1.0, 0.0, 1.0};
+    zero_scale.objects[0].transform.scale = {1.0, 0.0, 1.0};
     EXPECT_TRUE(refusedByLoader(zero_scale));
-    EXPECT_NE(checkScale(zero_scale.transform.scale), "");
+    EXPECT_NE(checkScale(zero_scale.objects[0].transform.scale), "");
 
     Scene wide_cutoff = defaultScene();
     wide_cutoff.lights[0].type = LightType::Spot;
@@ -143,9 +143,9 @@ TEST(EditChecks, ValuesTheLoaderRefusesThePanelRefuses) {
     EXPECT_NE(checkCameraFrame(parallel_up.camera.eye, parallel_up.camera.target, parallel_up.camera.up), "");
 
     Scene negative_colour = defaultScene();
-    negative_colour.material.diffuse.y = -0.25;
+    negative_colour.objects[0].material.diffuse.y = -0.25;
     EXPECT_TRUE(refusedByLoader(negative_colour));
-    EXPECT_NE(checkColor(negative_colour.material.diffuse), "");
+    EXPECT_NE(checkColor(negative_colour.objects[0].material.diffuse), "");
 }
 
 }  // namespace

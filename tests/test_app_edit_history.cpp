@@ -9,7 +9,7 @@ namespace {
 
 Scene withShininess(double shininess) {
     Scene scene = defaultScene();
-    scene.material.shininess = shininess;
+    scene.objects[0].material.shininess = shininess;
     return scene;
 }
 
@@ -20,9 +20,9 @@ TEST(EditHistory, UndoAndRedoWalkTheRecordedScenes) {
     EXPECT_FALSE(history.record(withShininess(51.2)));  // no change, no step
     EXPECT_TRUE(history.record(withShininess(102.4)));
     EXPECT_EQ(history.undoLabel(), "Undo material.shininess 51.2 → 102.4");
-    EXPECT_EQ(history.undo().material.shininess, 51.2);
+    EXPECT_EQ(history.undo().objects[0].material.shininess, 51.2);
     EXPECT_EQ(history.redoLabel(), "Redo material.shininess 51.2 → 102.4");
-    EXPECT_EQ(history.redo().material.shininess, 102.4);
+    EXPECT_EQ(history.redo().objects[0].material.shininess, 102.4);
     EXPECT_FALSE(history.canRedo());
 }
 
@@ -35,17 +35,17 @@ TEST(EditHistory, ANewEditAfterUndoDropsWhatRedoWouldHaveReached) {
     EXPECT_TRUE(history.record(withShininess(99)));
     EXPECT_FALSE(history.canRedo());
     ASSERT_EQ(history.steps().size(), 2u);
-    EXPECT_EQ(history.jumpTo(0).material.shininess, 10);
-    EXPECT_EQ(history.jumpTo(1).material.shininess, 99);
-    EXPECT_EQ(history.jumpTo(7).material.shininess, 99);  // out of range: stays
+    EXPECT_EQ(history.jumpTo(0).objects[0].material.shininess, 10);
+    EXPECT_EQ(history.jumpTo(1).objects[0].material.shininess, 99);
+    EXPECT_EQ(history.jumpTo(7).objects[0].material.shininess, 99);  // out of range: stays
 }
 
 TEST(EditHistory, HoldsAtMostItsBoundDroppingTheOldest) {
     EditHistory history(withShininess(1), 4);
     for (int i = 2; i <= 10; ++i) history.record(withShininess(i));
     ASSERT_EQ(history.steps().size(), 4u);
-    EXPECT_EQ(history.steps().front().scene.material.shininess, 7);
-    EXPECT_EQ(history.currentScene().material.shininess, 10);
+    EXPECT_EQ(history.steps().front().scene.objects[0].material.shininess, 7);
+    EXPECT_EQ(history.currentScene().objects[0].material.shininess, 10);
     int undone = 0;
     while (history.canUndo()) {
         history.undo();
@@ -75,7 +75,7 @@ TEST(EditHistory, DescribesWhatChangedInFieldPaths) {
     orbit.camera.fov_deg = 30.0;
     EXPECT_EQ(describeChange(base, orbit), "camera (2 values)");
     Scene many = orbit;
-    many.material.shininess = 3.0;
+    many.objects[0].material.shininess = 3.0;
     EXPECT_EQ(describeChange(base, many), "3 changes");
     EXPECT_EQ(describeChange(base, base), "no change");
     Scene model = base;

@@ -69,20 +69,20 @@ TEST(SceneCommands, ShadingKeysSetTheShadingModel) {
 
 TEST(SceneCommands, ShininessStepsDoubleAndHalveWithinTheSlider) {
     Scene scene = defaultScene();
-    scene.material.shininess = 8.0;
+    scene.objects[0].material.shininess = 8.0;
     EXPECT_TRUE(applySceneCommand(Command::ShininessUp, scene));
-    EXPECT_EQ(scene.material.shininess, 16.0);
+    EXPECT_EQ(scene.objects[0].material.shininess, 16.0);
     EXPECT_TRUE(applySceneCommand(Command::ShininessDown, scene));
     EXPECT_TRUE(applySceneCommand(Command::ShininessDown, scene));
-    EXPECT_EQ(scene.material.shininess, 4.0);
+    EXPECT_EQ(scene.objects[0].material.shininess, 4.0);
 
-    scene.material.shininess = 600.0;
+    scene.objects[0].material.shininess = 600.0;
     EXPECT_TRUE(applySceneCommand(Command::ShininessUp, scene));
-    EXPECT_EQ(scene.material.shininess, kShininessSliderMax);
+    EXPECT_EQ(scene.objects[0].material.shininess, kShininessSliderMax);
     EXPECT_FALSE(applySceneCommand(Command::ShininessUp, scene));
-    scene.material.shininess = 1.5;
+    scene.objects[0].material.shininess = 1.5;
     EXPECT_TRUE(applySceneCommand(Command::ShininessDown, scene));
-    EXPECT_EQ(scene.material.shininess, kShininessSliderMin);
+    EXPECT_EQ(scene.objects[0].material.shininess, kShininessSliderMin);
     EXPECT_FALSE(applySceneCommand(Command::ShininessDown, scene));
 }
 

@@ -48,7 +48,7 @@ protected:
 
     static Scene objScene(const fs::path& obj, ShadingModel shading) {
         Scene scene = defaultScene();
-        scene.mesh = {MeshShape::Obj, 32, obj.string()};
+        scene.objects[0].mesh = {MeshShape::Obj, 32, obj.string()};
         scene.shading = shading;
         scene.camera.eye = {0.4, 0.6, 3.0};
         scene.camera.target = {0.5, 0.5, 0.0};
@@ -134,7 +134,7 @@ TEST_F(BadObjRender, MillionTriangleObjRendersFiniteInEveryPipeline) {
     Renderer renderer;
     for (ShadingModel shading : {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong}) {
         Scene scene = defaultScene();
-        scene.mesh = {MeshShape::Obj, 32, path.string()};
+        scene.objects[0].mesh = {MeshShape::Obj, 32, path.string()};
         scene.shading = shading;
         scene.camera.eye = {0.0, -0.5, 2.5};
         const auto start = std::chrono::steady_clock::now();

@@ -124,15 +124,15 @@ Scene target() {
 TEST(ChallengeStart, HiddenFieldsStartAtTheirDefaultsTheRestIsKept) {
     const Scene t = target();
     Scene start = challengeStart(t, {"material"});
-    EXPECT_EQ(start.material, Material{});
+    EXPECT_EQ(start.objects[0].material, Material{});
     EXPECT_EQ(start.name, "Challenge: " + t.name);
-    start.material = t.material;
+    start.objects[0].material = t.objects[0].material;
     start.name = t.name;
     EXPECT_TRUE(start == t);
 
     start = challengeStart(t, {"material.shininess", "model", "lights[0].color", "lights[0].attenuation"});
-    EXPECT_EQ(start.material.shininess, Material{}.shininess);
-    EXPECT_EQ(start.material.diffuse, t.material.diffuse);
+    EXPECT_EQ(start.objects[0].material.shininess, Material{}.shininess);
+    EXPECT_EQ(start.objects[0].material.diffuse, t.objects[0].material.diffuse);
     EXPECT_EQ(start.model, Scene{}.model);
     EXPECT_EQ(start.shading, t.shading);
     EXPECT_EQ(start.lights[0].color, Light{}.color);
@@ -177,16 +177,16 @@ TEST(ChallengeStart, TheScoreSeesTheAttemptFromTheTargetsCamera) {
     const Scene t = target();
     Scene attempt = challengeStart(t, {"material"});
     attempt.camera.eye = {5.0, 1.0, 2.0};
-    attempt.mesh.detail = 8;
-    attempt.transform.scale = {2.0, 2.0, 2.0};
+    attempt.objects[0].mesh.detail = 8;
+    attempt.objects[0].transform.scale = {2.0, 2.0, 2.0};
     attempt.background = {1.0, 0.0, 0.0};
-    attempt.material.shininess = 7.0;
+    attempt.objects[0].material.shininess = 7.0;
     const Scene scored = scoredAttempt(attempt, t);
     EXPECT_EQ(scored.camera, t.camera);
-    EXPECT_EQ(scored.mesh, t.mesh);
-    EXPECT_EQ(scored.transform, t.transform);
+    EXPECT_EQ(scored.objects[0].mesh, t.objects[0].mesh);
+    EXPECT_EQ(scored.objects[0].transform, t.objects[0].transform);
     EXPECT_EQ(scored.background, t.background);
-    EXPECT_EQ(scored.material.shininess, 7.0);
+    EXPECT_EQ(scored.objects[0].material.shininess, 7.0);
 }
 
 // ---------------------------------------------------------------- the built-in challenges

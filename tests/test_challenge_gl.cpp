@@ -36,10 +36,10 @@ TEST(ChallengeGl, RenderedTargetsScoreAsDefined) {
         // Half way from the start to the target in every material colour: a better score.
         if (std::find(c.hidden.begin(), c.hidden.end(), "material") != c.hidden.end()) {
             Scene half = start;
-            half.material.ambient = glm::mix(start.material.ambient, c.target.material.ambient, 0.5);
-            half.material.diffuse = glm::mix(start.material.diffuse, c.target.material.diffuse, 0.5);
-            half.material.specular = glm::mix(start.material.specular, c.target.material.specular, 0.5);
-            half.material.shininess = c.target.material.shininess;
+            half.objects[0].material.ambient = glm::mix(start.objects[0].material.ambient, c.target.objects[0].material.ambient, 0.5);
+            half.objects[0].material.diffuse = glm::mix(start.objects[0].material.diffuse, c.target.objects[0].material.diffuse, 0.5);
+            half.objects[0].material.specular = glm::mix(start.objects[0].material.specular, c.target.objects[0].material.specular, 0.5);
+            half.objects[0].material.shininess = c.target.objects[0].material.shininess;
             const double half_score =
                 challengeScore(target, renderer.renderImage(scoredAttempt(half, c.target), 128, 96, c.resolved_obj));
             EXPECT_GT(half_score, start_score);

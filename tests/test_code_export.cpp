@@ -72,7 +72,7 @@ TEST(CodeExportCpp, CompiledSnippetsReproduceTheirScenes) {
         const Scene original = label == "unusual" ? test::unusualScene() : loadPreset(examplesDir() / label).scene;
         EXPECT_TRUE(compiled == original) << label;
         // == on doubles treats -0.0 and 0.0 alike; the literals must keep even the sign.
-        EXPECT_TRUE(sameBits(compiled.material.specular.x, original.material.specular.x)) << label;
+        EXPECT_TRUE(sameBits(compiled.objects[0].material.specular.x, original.objects[0].material.specular.x)) << label;
         EXPECT_EQ(compiled.name, original.name) << label;
     }
 }
@@ -131,13 +131,13 @@ void expectVec3s(const std::vector<double>& parsed, const std::vector<Vec3>& exp
 void expectGlslHoldsEveryValue(const Scene& s, const std::string& label) {
     const std::string glsl = exportGlsl(s);
     for (unsigned char c : glsl) ASSERT_LT(c, 0x80) << label << ": GLSL source must be ASCII";
-    expectVec3s(declaredNumbers(glsl, "u_ka"), {s.material.ambient}, label + " u_ka");
-    expectVec3s(declaredNumbers(glsl, "u_kd"), {s.material.diffuse}, label + " u_kd");
-    expectVec3s(declaredNumbers(glsl, "u_ks"), {s.material.specular}, label + " u_ks");
+    expectVec3s(declaredNumbers(glsl, "u_ka"), {s.objects[0].material.ambient}, label + " u_ka");
+    expectVec3s(declaredNumbers(glsl, "u_kd"), {s.objects[0].material.diffuse}, label + " u_kd");
+    expectVec3s(declaredNumbers(glsl, "u_ks"), {s.objects[0].material.specular}, label + " u_ks");
     expectVec3s(declaredNumbers(glsl, "u_ambient_light"), {s.ambient_light}, label + " u_ambient_light");
     const auto shininess = declaredNumbers(glsl, "u_shininess");
     ASSERT_EQ(shininess.size(), 1u);
-    EXPECT_TRUE(sameBits(shininess[0], s.material.shininess)) << label;
+    EXPECT_TRUE(sameBits(shininess[0], s.objects[0].material.shininess)) << label;
     EXPECT_EQ(declaredText(glsl, "u_lighting_model"),
               s.model == LightingModel::Phong ? "SHADELAB_PHONG" : "SHADELAB_BLINN_PHONG")
         << label;

@@ -80,11 +80,11 @@ void expectIntUniform(const gl::Program& program, const std::string& name, int e
 
 void expectInitialisersHoldTheScene(const Scene& s) {
     const gl::Program program = compileExport(s);
-    expectVec3Uniform(program, "u_ka", s.material.ambient);
-    expectVec3Uniform(program, "u_kd", s.material.diffuse);
-    expectVec3Uniform(program, "u_ks", s.material.specular);
+    expectVec3Uniform(program, "u_ka", s.objects[0].material.ambient);
+    expectVec3Uniform(program, "u_kd", s.objects[0].material.diffuse);
+    expectVec3Uniform(program, "u_ks", s.objects[0].material.specular);
     expectVec3Uniform(program, "u_ambient_light", s.ambient_light);
-    expectFloatUniform(program, "u_shininess", s.material.shininess);
+    expectFloatUniform(program, "u_shininess", s.objects[0].material.shininess);
     expectIntUniform(program, "u_lighting_model", s.model == LightingModel::Phong ? 0 : 1);
     expectIntUniform(program, "u_energy_normalized", s.options.energy_normalized ? 1 : 0);
     for (std::size_t i = 0; i < s.lights.size(); ++i) {

@@ -168,7 +168,7 @@ TEST(ContactSheetPlan, LastSweepVariesAlongColumnsAndOnlyTheSweptFieldsChange) {
             EXPECT_EQ(cell.column, column);
             EXPECT_EQ(cell.value_indices, (std::vector<std::size_t>{std::size_t(row), std::size_t(column)}));
             Scene expected = base;
-            expected.material.shininess = shininess[row];
+            expected.objects[0].material.shininess = shininess[row];
             expected.model = models[column];
             EXPECT_EQ(cell.scene, expected) << "cell " << row << ", " << column;
         }
@@ -254,7 +254,7 @@ TEST(ContactSheetPlan, AnObjMeshResolvesAgainstTheBaseFolder) {
     ASSERT_FALSE(obj.resolved_obj.empty());
     const ContactSheetPlan plan = planFor(obj.scene, {"transform.scale[0]=0.5,2"});
     EXPECT_EQ(plan.cell(0, 0).resolved_obj, obj.resolved_obj);
-    EXPECT_EQ(plan.cell(0, 1).scene.transform.scale.x, 2.0);
+    EXPECT_EQ(plan.cell(0, 1).scene.objects[0].transform.scale.x, 2.0);
     const std::string message = messageOf<ContactSheetError>([&] {
         planContactSheet(obj.scene, {parseSweep("transform.scale[0]=0.5")}, fs::temp_directory_path() / "no-such-dir",
                          "moved.json");

@@ -383,7 +383,7 @@ TEST(FalseColorGeometry, OnlyMeshTransformCameraAndShadingNeedANewRender) {
     Scene lights = base;
     lights.lights[0].attenuation.quadratic = 0.5;
     lights.lights[0].position.x += 1.0;
-    lights.material.shininess = 3.0;
+    lights.objects[0].material.shininess = 3.0;
     lights.options.convention = Convention::LearnOpenGL;
     lights.background = Vec3(1.0);
     EXPECT_TRUE(sameSurfaceGeometry(base, lights));
@@ -391,10 +391,10 @@ TEST(FalseColorGeometry, OnlyMeshTransformCameraAndShadingNeedANewRender) {
     camera.camera.eye.z += 1.0;
     EXPECT_FALSE(sameSurfaceGeometry(base, camera));
     Scene mesh = base;
-    mesh.mesh.detail = 7;
+    mesh.objects[0].mesh.detail = 7;
     EXPECT_FALSE(sameSurfaceGeometry(base, mesh));
     Scene transform = base;
-    transform.transform.scale.y = 2.0;
+    transform.objects[0].transform.scale.y = 2.0;
     EXPECT_FALSE(sameSurfaceGeometry(base, transform));
     Scene shading = base;
     shading.shading = ShadingModel::Flat;

@@ -43,10 +43,10 @@ Scene lobeScene(LightingModel model, double shininess, const Vec3& light_directi
     Scene scene;
     scene.shading = ShadingModel::Phong;
     scene.model = model;
-    scene.material.ambient = Vec3{0.0};
-    scene.material.diffuse = Vec3{0.0};
-    scene.material.specular = Vec3{1.0};
-    scene.material.shininess = shininess;
+    scene.objects[0].material.ambient = Vec3{0.0};
+    scene.objects[0].material.diffuse = Vec3{0.0};
+    scene.objects[0].material.specular = Vec3{1.0};
+    scene.objects[0].material.shininess = shininess;
     scene.options.terms = {false, false, true};
     scene.ambient_light = Vec3{0.0};
     Light light;
@@ -54,7 +54,7 @@ Scene lobeScene(LightingModel model, double shininess, const Vec3& light_directi
     light.direction = light_direction;
     light.color = Vec3{1.0};
     scene.lights = {light};
-    scene.mesh = {MeshShape::Sphere, 128, {}};
+    scene.objects[0].mesh = {MeshShape::Sphere, 128, {}};
     scene.camera.eye = {0.0, 0.0, 2.8};
     scene.camera.fov_deg = 45.0;
     return scene;

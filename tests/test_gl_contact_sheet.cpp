@@ -143,7 +143,7 @@ TEST_F(GlContactSheet, EachCellEqualsASingleRenderOfItsCombination) {
     for (int row = 0; row < 2; ++row) {
         for (int column = 0; column < 2; ++column) {
             Scene expected = gold.scene;
-            expected.material.shininess = shininess[row];
+            expected.objects[0].material.shininess = shininess[row];
             expected.model = models[column];
             const Image single = singleRender(expected, 96, 72);
             const Image cell = crop(sheet, layout.cells[static_cast<std::size_t>(row * 2 + column)]);
@@ -177,7 +177,7 @@ TEST_F(GlContactSheet, CellsThatChangeProgramsAndMeshesStillMatchSingleRenders) 
         for (int column = 0; column < 2; ++column) {
             Scene expected = coarse.scene;
             expected.shading = shadings[row / 2];
-            expected.mesh.detail = details[row % 2];
+            expected.objects[0].mesh.detail = details[row % 2];
             expected.lights[0].color = colours[column];
             const Image cell = crop(sheet, layout.cells[static_cast<std::size_t>(row * 2 + column)]);
             EXPECT_EQ(maxDifference(cell, singleRender(expected, 64, 48)), 0.0f) << "row " << row << ", column " << column;
@@ -213,7 +213,7 @@ TEST_F(GlContactSheet, TheCommandLineSheetMatchesSingleRendersCellByCell) {
     for (int row = 0; row < 2; ++row) {
         for (int column = 0; column < 2; ++column) {
             Scene expected = gold.scene;
-            expected.material.shininess = shininess[row];
+            expected.objects[0].material.shininess = shininess[row];
             expected.model = models[column];
             const Image single = singleRender(expected, 96, 72);
             const PixelRect& rect = layout.cells[static_cast<std::size_t>(row * 2 + column)];

@@ -37,7 +37,7 @@ constexpr int kHeight = 72;
 // spot light from the upper left aimed at the sphere with a soft edge narrower than the sphere.
 Scene sphereScene() {
     Scene scene = defaultScene();
-    scene.mesh = MeshDesc{MeshShape::Sphere, 48, {}};
+    scene.objects[0].mesh = MeshDesc{MeshShape::Sphere, 48, {}};
     scene.shading = ShadingModel::Phong;
     scene.lights.clear();
     Light point;
@@ -276,7 +276,7 @@ TEST_F(GlFalseColor, LightAndMaterialEditsLeaveTheImagesAsTheyWere) {
     edited.lights[0].attenuation = {1.0, 0.0, 2.0};
     edited.lights[0].position = {-3.0, 0.0, 2.0};
     edited.lights[1].cutoff_deg = 30.0;
-    edited.material.shininess = 5.0;
+    edited.objects[0].material.shininess = 5.0;
     edited.options.convention = Convention::LearnOpenGL;
     ASSERT_TRUE(sameSurfaceGeometry(scene, edited));
     Renderer renderer;

@@ -55,9 +55,9 @@ Light pointLight(const Vec3& position, const Vec3& color, const Attenuation& att
 // A lit sphere with one point light near it and a directional fill light.
 Scene litSphere() {
     Scene s;
-    s.mesh = {MeshShape::Sphere, 12, {}};
+    s.objects[0].mesh = {MeshShape::Sphere, 12, {}};
     s.camera.eye = {0.0, 0.0, 3.5};
-    s.material.shininess = 24.0;
+    s.objects[0].material.shininess = 24.0;
     s.lights = {pointLight({2.0, 2.0, 2.5}, {0.9, 0.8, 0.7}, {1.0, 0.09, 0.032})};
     Light fill;
     fill.type = LightType::Directional;
@@ -112,7 +112,7 @@ TEST_F(GlPerfBehaviour, ACacheHitCompilesNothing) {
     // A value that is a uniform (not in the key) must not compile either.
     Scene brighter = scene;
     brighter.lights[0].color *= 1.5;
-    brighter.material.shininess = 80.0;
+    brighter.objects[0].material.shininess = 80.0;
     renderer.renderImage(brighter, kSize, kSize);
     EXPECT_EQ(renderer.stats().programs_compiled, first.programs_compiled);
 }
@@ -135,7 +135,7 @@ TEST_F(GlPerfBehaviour, AnUnchangedSceneUploadsNoUniformsAndNoMesh) {
     EXPECT_EQ(renderer.stats().uniform_uploads, first.uniform_uploads + 1);
     EXPECT_EQ(renderer.stats().mesh_uploads, first.mesh_uploads);
     // A new mesh detail uploads the mesh once.
-    changed.mesh.detail = 20;
+    changed.objects[0].mesh.detail = 20;
     renderer.renderOffscreen(changed, kSize, kSize);
     renderer.renderOffscreen(changed, kSize, kSize);
     EXPECT_EQ(renderer.stats().mesh_uploads, first.mesh_uploads + 1);
@@ -171,7 +171,7 @@ TEST_F(GlPerfBehaviour, ManyLightsBelowTheThresholdAreCulledOnlyWhileTheirSumSta
         scene.lights.push_back(pointLight({150.0 * std::cos(angle), 2.0, 150.0 * std::sin(angle)}, {1.0, 1.0, 1.0},
                                           {1.0, 0.09, 0.032}));
     }
-    const BoundingSphere sphere = gl::worldBoundingSphere(boundingSphere(buildMesh(scene.mesh)), scene.transform);
+    const BoundingSphere sphere = gl::worldBoundingSphere(boundingSphere(buildMesh(scene.objects[0].mesh)), scene.objects[0].transform);
     double sum_of_far = 0.0;
     for (std::size_t i = 2; i < scene.lights.size(); ++i) {
         const double bound = gl::maxContribution(scene, scene.lights[i], sphere);
@@ -203,12 +203,12 @@ TEST_F(GlPerfBehaviour, AnAmbientOnlyOpenGLLightIsDrawnWhileItReachesTheObject) 
     Light ambient_only = pointLight({0.0, -3.0, 1.0}, {0.0, 0.0, 0.0}, {1.0, 0.0, 0.2});
     ambient_only.ambient = {1.5, 1.5, 1.5};
     scene.lights.push_back(ambient_only);
-    const BoundingSphere sphere = gl::worldBoundingSphere(boundingSphere(buildMesh(scene.mesh)), scene.transform);
+    const BoundingSphere sphere = gl::worldBoundingSphere(boundingSphere(buildMesh(scene.objects[0].mesh)), scene.objects[0].transform);
     EXPECT_EQ(gl::maxContribution(scene, ambient_only, sphere), 0.0) << "the lecture ignores Light::ambient";
     scene.options.convention = Convention::OpenGL;
     const double nearest = glm::length(ambient_only.position - sphere.center) - sphere.radius;
     EXPECT_NEAR(gl::maxContribution(scene, ambient_only, sphere),
-                1.5 * std::max({scene.material.ambient.x, scene.material.ambient.y, scene.material.ambient.z}) /
+                1.5 * std::max({scene.objects[0].material.ambient.x, scene.objects[0].material.ambient.y, scene.objects[0].material.ambient.z}) /
                     attenuationAt(ambient_only.attenuation, nearest),
                 1e-12);
 
@@ -254,7 +254,7 @@ TEST_F(GlPerfBehaviour, ALearnOpenGLSpotIsNotCulledByTheExponentItIgnores) {
     spot.position = {0.0, 5.0, 0.0};
     const double degrees = std::acos(-1.0) / 180.0;
     // Angle to the centre = 15 deg + the sphere's angular radius asin(r / 5).
-    const BoundingSphere sphere = gl::worldBoundingSphere(boundingSphere(buildMesh(scene.mesh)), scene.transform);
+    const BoundingSphere sphere = gl::worldBoundingSphere(boundingSphere(buildMesh(scene.objects[0].mesh)), scene.objects[0].transform);
     const double aim = 15.0 * degrees + std::asin(sphere.radius / glm::length(spot.position - sphere.center));
     spot.direction = {std::sin(aim), -std::cos(aim), 0.0};
     spot.cutoff_deg = 25.0;
@@ -290,7 +290,7 @@ TEST_F(GlPerfBehaviour, TheCullingBoundHoldsUnderEveryConvention) {
     // highlights where n.l < 0; OpenGL's ambient needs no n.l at all), never exceeds the bound.
     Scene scene = litSphere();
     scene.ambient_light = {0.0, 0.0, 0.0};  // only the light's own contribution is bounded
-    scene.material.shininess = 6.0;
+    scene.objects[0].material.shininess = 6.0;
     scene.options.energy_normalized = true;
     Light spot;
     spot.type = LightType::Spot;
@@ -418,7 +418,7 @@ TEST_F(GlPerfBehaviour, TheSpecialisedKeyDropsAttenuationAndZeroTerms) {
     renderer.renderImage(scene, kSize, kSize);
     EXPECT_EQ(renderer.stats().variant, "phong/blinn-phong D1 P1 S0");
 
-    scene.material.specular = {0.0, 0.0, 0.0};  // k_s = 0: no lobe, and the model no longer matters
+    scene.objects[0].material.specular = {0.0, 0.0, 0.0};  // k_s = 0: no lobe, and the model no longer matters
     renderer.renderImage(scene, kSize, kSize);
     EXPECT_EQ(renderer.stats().variant, "phong no-specular D1 P1 S0");
     const std::uint64_t compiles = renderer.stats().programs_compiled;
@@ -426,10 +426,10 @@ TEST_F(GlPerfBehaviour, TheSpecialisedKeyDropsAttenuationAndZeroTerms) {
     renderer.renderImage(scene, kSize, kSize);
     EXPECT_EQ(renderer.stats().programs_compiled, compiles) << "the lobe-free program depends on no model";
 
-    scene.material.ambient = {0.0, 0.0, 0.0};  // k_a = 0
+    scene.objects[0].material.ambient = {0.0, 0.0, 0.0};  // k_a = 0
     renderer.renderImage(scene, kSize, kSize);
     EXPECT_EQ(renderer.stats().variant, "phong no-specular D1 P1 S0 no-ambient");
-    scene.material.ambient = {0.2, 0.2, 0.2};
+    scene.objects[0].material.ambient = {0.2, 0.2, 0.2};
     scene.ambient_light = {0.0, 0.0, 0.0};  // I_a = 0 drops it as well
     renderer.renderImage(scene, kSize, kSize);
     EXPECT_EQ(renderer.stats().variant, "phong no-specular D1 P1 S0 no-ambient");
@@ -463,7 +463,7 @@ TEST_F(GlPerfBehaviour, TheConstantColourVariantWritesKdOverTheSameCoverage) {
     for (ShadingModel shading : {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong}) {
         Scene scene = litSphere();
         scene.shading = shading;
-        scene.material.diffuse = {0.25, 0.5, 0.75};
+        scene.objects[0].material.diffuse = {0.25, 0.5, 0.75};
         Renderer renderer;
         const Image lit = renderer.renderImage(scene, kSize, kSize);
         const std::string lit_variant = renderer.stats().variant;
@@ -562,11 +562,11 @@ TEST_F(GlPerfBehaviour, BackFaceCullingAndTheConvexDepthSkipChangeNoPixel) {
     for (const Case& c : cases)
         for (ShadingModel shading : {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong}) {
             Scene scene = litSphere();
-            scene.mesh = c.mesh;
+            scene.objects[0].mesh = c.mesh;
             scene.shading = shading;
             scene.camera.eye = c.eye;
-            scene.transform.rotate_deg = {10.0, 20.0, 0.0};
-            scene.transform.scale = {1.0, 0.8, -1.2};  // mirrored: the winding flips, the culling must not
+            scene.objects[0].transform.rotate_deg = {10.0, 20.0, 0.0};
+            scene.objects[0].transform.scale = {1.0, 0.8, -1.2};  // mirrored: the winding flips, the culling must not
             Renderer renderer;
             renderer.options().cull_back_faces = false;
             const Image both = renderer.renderImage(scene, kSize, kSize);
@@ -662,7 +662,7 @@ TEST_F(GlPerfBehaviour, PrecompileBuildsTheNeighboursSoAnEditCompilesNothing) {
     edits[2].shading = ShadingModel::Flat;
     edits[3].lights.push_back(pointLight({-2.0, 1.0, 2.0}, {0.3, 0.3, 0.3}));
     edits[4].lights.pop_back();
-    edits[5].material.specular = {0.0, 0.0, 0.0};
+    edits[5].objects[0].material.specular = {0.0, 0.0, 0.0};
     for (const Scene& edit : edits) renderer.draw(edit, window);
     renderer.options().specialize = false;
     renderer.draw(scene, window);

@@ -84,7 +84,7 @@ bool nearADiscontinuity(const Scene& scene, const Vec3& position, const ShadeRes
 // it) by its factor, (s+2)/2pi or (s+8)/8pi; there the bound scales with that factor.
 double toleranceFor(const Scene& scene) {
     if (!scene.options.energy_normalized) return kTolerance;
-    return kTolerance * std::max(1.0, energyNormalization(scene.model, scene.material.shininess));
+    return kTolerance * std::max(1.0, energyNormalization(scene.model, scene.objects[0].material.shininess));
 }
 
 double channelError(const Vec3& gpu, const Vec3& ref) {
@@ -175,13 +175,13 @@ std::vector<LightSet> lightSets() {
 Scene baseScene() {
     Scene scene;
     scene.shading = ShadingModel::Phong;
-    scene.material.ambient = {0.1, 0.08, 0.06};
-    scene.material.diffuse = {0.6, 0.5, 0.4};
-    scene.material.specular = {0.8, 0.8, 0.8};
+    scene.objects[0].material.ambient = {0.1, 0.08, 0.06};
+    scene.objects[0].material.diffuse = {0.6, 0.5, 0.4};
+    scene.objects[0].material.specular = {0.8, 0.8, 0.8};
     scene.ambient_light = {0.2, 0.2, 0.2};
-    scene.mesh = {MeshShape::Sphere, 48, {}};
+    scene.objects[0].mesh = {MeshShape::Sphere, 48, {}};
     scene.camera.eye = {0.0, 0.0, 3.2};
-    scene.transform.rotate_deg = {10.0, 20.0, 0.0};
+    scene.objects[0].transform.rotate_deg = {10.0, 20.0, 0.0};
     return scene;
 }
 
@@ -194,8 +194,8 @@ std::string describe(const Scene& scene, const char* lights) {
                   (o.convention == Convention::OpenGL && !o.local_viewer ? " non-local-viewer" : "");
     return std::string(toString(scene.shading)) + "/" + toString(scene.model) + " " +
            toString(scene.options.specular_approx) + (scene.options.energy_normalized ? " normalized" : "") +
-           convention + " s=" + std::to_string(scene.material.shininess) + " [" + lights + "] " +
-           toString(scene.mesh.shape);
+           convention + " s=" + std::to_string(scene.objects[0].material.shininess) + " [" + lights + "] " +
+           toString(scene.objects[0].mesh.shape);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -272,7 +272,7 @@ struct ConventionCoverage {
 constexpr double kTopShininess = 1000.0;
 constexpr double kTopShininessTolerance = 2e-4;
 double conventionTolerance(const Scene& scene) {
-    return scene.material.shininess >= kTopShininess ? kTopShininessTolerance : toleranceFor(scene);
+    return scene.objects[0].material.shininess >= kTopShininess ? kTopShininessTolerance : toleranceFor(scene);
 }
 
 // The largest error per convention, printed at the end of each convention test.
@@ -360,7 +360,7 @@ protected:
                                      ErrorRecord& record, std::map<double, double>* by_shininess = nullptr) {
         const auto [covered, scene_error] = renderAndCompare(renderer, scene, describe(scene, lights), size, record);
         EXPECT_LE(scene_error, toleranceFor(scene)) << describe(scene, lights);
-        if (by_shininess) (*by_shininess)[scene.material.shininess] = std::max((*by_shininess)[scene.material.shininess], scene_error);
+        if (by_shininess) (*by_shininess)[scene.objects[0].material.shininess] = std::max((*by_shininess)[scene.objects[0].material.shininess], scene_error);
         return covered;
     }
 
@@ -378,7 +378,7 @@ TEST_F(GlReference, PhongPipelineMatchesTheReferencePerPixel) {
                 Scene scene = baseScene();
                 scene.lights = set.lights;
                 scene.model = model;
-                scene.material.shininess = shininess;
+                scene.objects[0].material.shininess = shininess;
                 const std::size_t covered = comparePixels(renderer, scene, set.name, 96, record, &by_shininess);
                 EXPECT_GT(covered, 3000u) << "the sphere should cover a good part of the image";
             }
@@ -399,7 +399,7 @@ TEST_F(GlReference, PhongPipelineMatchesWithApproximationsNormalisationAndTerms)
                 scene.model = model;
                 scene.options.specular_approx = approx;
                 scene.options.energy_normalized = approx != SpecularApprox::Pow;
-                scene.material.shininess = shininess;
+                scene.objects[0].material.shininess = shininess;
                 comparePixels(renderer, scene, all.name, 64, record);
             }
     // Term toggles and a disabled light.
@@ -407,7 +407,7 @@ TEST_F(GlReference, PhongPipelineMatchesWithApproximationsNormalisationAndTerms)
         Scene scene = baseScene();
         scene.lights = all.lights;
         scene.lights[1].enabled = false;
-        scene.material.shininess = 20.0;
+        scene.objects[0].material.shininess = 20.0;
         scene.options.terms = {(mask & 1) != 0, (mask & 2) != 0, (mask & 4) != 0};
         comparePixels(renderer, scene, "terms", 48, record);
     }
@@ -424,11 +424,11 @@ TEST_F(GlReference, CameraRelativeLightingKeepsPrecisionFarFromTheOrigin) {
         Scene scene = baseScene();
         scene.lights = lightSets().back().lights;
         for (Light& light : scene.lights) light.position += offset;
-        scene.transform.translate = offset;
+        scene.objects[0].transform.translate = offset;
         scene.camera.eye += offset;
         scene.camera.target += offset;
         scene.model = model;
-        scene.material.shininess = 50.0;
+        scene.objects[0].material.shininess = 50.0;
         comparePixels(renderer, scene, "far from origin", 64, record);
     }
     report("phong-far", record);
@@ -444,10 +444,10 @@ TEST_F(GlReference, GouraudVerticesMatchTheReference) {
                 for (double shininess : {1.0, 10.0, 100.0, 1000.0}) {
                     Scene scene = baseScene();
                     scene.shading = ShadingModel::Gouraud;
-                    scene.mesh = mesh;
+                    scene.objects[0].mesh = mesh;
                     scene.lights = set.lights;
                     scene.model = model;
-                    scene.material.shininess = shininess;
+                    scene.objects[0].material.shininess = shininess;
                     const std::vector<VertexLighting> vertices = renderer.captureVertexLighting(scene);
                     expectNoGlError("capture " + describe(scene, set.name));
                     ASSERT_EQ(vertices.size(), buildMesh(mesh).vertices.size());
@@ -463,14 +463,14 @@ TEST_F(GlReference, GouraudCapturedPositionsAndNormalsAreTheMeshTransformed) {
     Renderer renderer;
     Scene scene = baseScene();
     scene.shading = ShadingModel::Gouraud;
-    scene.mesh = {MeshShape::Torus, 16, {}};
-    scene.transform = {{0.5, -0.25, 0.1}, {30.0, -15.0, 60.0}, {1.0, 2.0, 0.5}};
+    scene.objects[0].mesh = {MeshShape::Torus, 16, {}};
+    scene.objects[0].transform = {{0.5, -0.25, 0.1}, {30.0, -15.0, 60.0}, {1.0, 2.0, 0.5}};
     scene.lights = {pointLight()};
-    const MeshData mesh = buildMesh(scene.mesh);
+    const MeshData mesh = buildMesh(scene.objects[0].mesh);
     const std::vector<VertexLighting> vertices = renderer.captureVertexLighting(scene);
     expectNoGlError("capture torus");
     ASSERT_EQ(vertices.size(), mesh.vertices.size());
-    const glm::dmat4 model = modelMatrix(scene.transform);
+    const glm::dmat4 model = modelMatrix(scene.objects[0].transform);
     const glm::dmat3 normal = normalMatrix(model);
     double position_error = 0.0, normal_error = 0.0;
     for (std::size_t i = 0; i < vertices.size(); ++i) {
@@ -493,8 +493,8 @@ struct PolygonReference {
 };
 
 std::map<std::uint32_t, PolygonReference> polygonReferences(const Scene& scene) {
-    const FlatMesh flat = expandFlat(buildMesh(scene.mesh));
-    const glm::dmat4 model = modelMatrix(scene.transform);
+    const FlatMesh flat = expandFlat(buildMesh(scene.objects[0].mesh));
+    const glm::dmat4 model = modelMatrix(scene.objects[0].transform);
     const glm::dmat3 normal_matrix = normalMatrix(model);
     std::map<std::uint32_t, PolygonReference> result;
     for (std::size_t i = 0; i < flat.mesh.vertices.size(); i += 3) {
@@ -522,11 +522,11 @@ TEST_F(GlReference, FlatPolygonsHaveOneColourTheReferencesAtTheirCentroid) {
                 for (double shininess : {1.0, 100.0}) {
                     Scene scene = baseScene();
                     scene.shading = ShadingModel::Flat;
-                    scene.mesh = mesh;
+                    scene.objects[0].mesh = mesh;
                     scene.lights = set.lights;
                     scene.model = model;
-                    scene.material.shininess = shininess;
-                    if (mesh.shape == MeshShape::Plane) scene.transform.rotate_deg = {60.0, 0.0, 0.0};
+                    scene.objects[0].material.shininess = shininess;
+                    if (mesh.shape == MeshShape::Plane) scene.objects[0].transform.rotate_deg = {60.0, 0.0, 0.0};
                     const int size = 80;
                     const DebugImages images = renderer.renderDebug(scene, size, size);
                     expectNoGlError(describe(scene, set.name));
@@ -570,8 +570,8 @@ TEST_F(GlReference, NonUniformScaleGivesTheEllipsoidsNormals) {
     // that the test must see as an error.
     Renderer renderer;
     Scene scene = baseScene();
-    scene.mesh = {MeshShape::Sphere, 96, {}};
-    scene.transform = {{0.3, -0.2, 0.0}, {0.0, 0.0, 0.0}, {1.0, 3.0, 1.0}};
+    scene.objects[0].mesh = {MeshShape::Sphere, 96, {}};
+    scene.objects[0].transform = {{0.3, -0.2, 0.0}, {0.0, 0.0, 0.0}, {1.0, 3.0, 1.0}};
     scene.camera.eye = {0.0, 0.0, 9.0};
     scene.lights = {pointLight(), directionalLight()};
     const int size = 128;
@@ -583,7 +583,7 @@ TEST_F(GlReference, NonUniformScaleGivesTheEllipsoidsNormals) {
         const glm::vec4& p = images.position.pixels[i];
         if (p.w == 0.0f) continue;
         ++covered;
-        const Vec3 q = Vec3(p) - scene.transform.translate;
+        const Vec3 q = Vec3(p) - scene.objects[0].transform.translate;
         const Vec3 analytic = glm::normalize(Vec3(q.x, q.y / 9.0, q.z));
         const Vec3 naive = glm::normalize(Vec3(q.x, q.y / 3.0, q.z));
         const Vec3 gpu = glm::normalize(Vec3(glm::vec3(images.normal.pixels[i])));
@@ -603,10 +603,10 @@ TEST_F(GlReference, MirroringScaleStillLightsTheOutside) {
     // mirror (a sphere is symmetric, so the mirrored image equals the plain one).
     Renderer renderer;
     Scene scene = baseScene();
-    scene.transform = {};
+    scene.objects[0].transform = {};
     scene.lights = {pointLight()};
     const Image plain = renderer.renderImage(scene, 48, 48);
-    scene.transform.scale = {-1.0, 1.0, 1.0};
+    scene.objects[0].transform.scale = {-1.0, 1.0, 1.0};
     const DebugImages mirrored = renderer.renderDebug(scene, 48, 48);
     expectNoGlError("mirrored sphere");
     double largest = 0.0;
@@ -623,8 +623,8 @@ TEST_F(GlReference, MirroringScaleStillLightsTheOutside) {
 TEST_F(GlReference, PlaneSeenFromBelowIsLitOnItsUnderside) {
     Renderer renderer;
     Scene scene = baseScene();
-    scene.mesh = {MeshShape::Plane, 4, {}};
-    scene.transform = {};
+    scene.objects[0].mesh = {MeshShape::Plane, 4, {}};
+    scene.objects[0].transform = {};
     scene.camera.eye = {0.3, -3.0, 0.5};  // below the plane, whose normal is +y
     Light below = pointLight();
     below.position = {0.0, -2.0, 0.0};
@@ -661,7 +661,7 @@ TEST_F(GlReference, PhongPipelineMatchesTheReferenceUnderEachConvention) {
                 for (double shininess : {1.0, 10.0, 100.0, 1000.0}) {
                     Scene scene = conventionScene(c);
                     scene.model = model;
-                    scene.material.shininess = shininess;
+                    scene.objects[0].material.shininess = shininess;
                     const std::string what = describe(scene, c.name) + (specialize ? "" : " generic");
                     ConventionCoverage& covers = coverage[c.name];
                     const auto [covered, scene_error] = renderAndCompare(
@@ -708,9 +708,9 @@ TEST_F(GlReference, GouraudAndFlatVerticesMatchTheReferenceUnderEachConvention) 
                         for (double shininess : {1.0, 100.0, 1000.0}) {
                             Scene scene = conventionScene(c);
                             scene.shading = shading;
-                            scene.mesh = mesh;
+                            scene.objects[0].mesh = mesh;
                             scene.model = model;
-                            scene.material.shininess = shininess;
+                            scene.objects[0].material.shininess = shininess;
                             const std::string what =
                                 describe(scene, c.name) + (specialize ? "" : " generic");
                             const std::vector<VertexLighting> vertices = renderer.captureVertexLighting(scene);
@@ -729,11 +729,11 @@ TEST_F(GlReference, GouraudAndFlatVerticesMatchTheReferenceUnderEachConvention) 
 // < 0 everywhere, so no diffuse, while the mirror and half vectors still lean toward the eye.
 Scene unlitSidePlane() {
     Scene scene = baseScene();
-    scene.mesh = {MeshShape::Plane, 4, {}};
-    scene.transform = {};
+    scene.objects[0].mesh = {MeshShape::Plane, 4, {}};
+    scene.objects[0].transform = {};
     scene.camera.eye = {0.0, 2.5, 1.5};
     scene.ambient_light = {0.0, 0.0, 0.0};
-    scene.material.shininess = 2.0;
+    scene.objects[0].material.shininess = 2.0;
     Light grazing = directionalLight();
     grazing.direction = {0.0, 0.2, 1.0};  // l = normalize(0, -0.2, -1): below the plane's horizon
     grazing.color = {1.0, 1.0, 1.0};
@@ -786,7 +786,7 @@ TEST_F(GlReference, OpenGLPerLightAmbientLightsTheUnlitSide) {
     for (bool specialize : {true, false}) {
         renderer.options().specialize = specialize;
         Scene scene = baseScene();
-        scene.transform = {};
+        scene.objects[0].transform = {};
         scene.ambient_light = {0.0, 0.0, 0.0};
         Light side = pointLight();
         side.position = {3.0, 0.0, 0.0};
@@ -826,7 +826,7 @@ TEST_F(GlReference, OpenGLPerLightAmbientLightsTheUnlitSide) {
         EXPECT_EQ(unlit_range[Convention::Lecture].second, 0.0) << "the lecture has no per-light ambient";
         // On the unit sphere n = p, so n.l < 0 means 3x < 1, and d = |light - p| = sqrt(10 - 6x) lies in
         // (sqrt 8, 4]: k_a a / A(d) over that range brackets every unlit pixel, and falls off across it.
-        const double k_a = scene.material.ambient.x, a = side.ambient.x;
+        const double k_a = scene.objects[0].material.ambient.x, a = side.ambient.x;
         EXPECT_GE(unlit_range[Convention::OpenGL].first, k_a * a / attenuationAt(side.attenuation, 4.0) - kTolerance);
         EXPECT_LE(unlit_range[Convention::OpenGL].second,
                   k_a * a / attenuationAt(side.attenuation, std::sqrt(8.0)) + kTolerance);

@@ -255,8 +255,8 @@ TEST(GlVariantKey, TheConventionIsKeptOnlyWhereItChangesTheProgram) {
 Scene cullingScene() {
     Scene scene = defaultScene();
     scene.lights.clear();
-    scene.material.diffuse = {0.8, 0.8, 0.8};
-    scene.material.specular = {0.5, 0.5, 0.5};
+    scene.objects[0].material.diffuse = {0.8, 0.8, 0.8};
+    scene.objects[0].material.specular = {0.5, 0.5, 0.5};
     return scene;
 }
 
@@ -304,7 +304,7 @@ TEST(GlLightCulling, BoundCoversEveryPointOfTheSphere) {
     // Sample points on the sphere with every normal the reference can see: no contribution may exceed
     // the bound.
     Scene scene = cullingScene();
-    scene.material.shininess = 8.0;
+    scene.objects[0].material.shininess = 8.0;
     scene.options.energy_normalized = true;
     scene.ambient_light = {0.0, 0.0, 0.0};  // only the light's own contribution is bounded
     Light spot;
@@ -429,7 +429,7 @@ TEST_F(GlVariants, Std140MirrorsMatchTheDriversLayout) {
 
 Scene smallScene() {
     Scene scene = defaultScene();
-    scene.mesh.detail = 12;
+    scene.objects[0].mesh.detail = 12;
     return scene;
 }
 
@@ -459,8 +459,8 @@ TEST_F(GlVariants, PackedBlocksCarryTheConvention) {
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(frame.view_direction[c], toward[c], 1e-7) << c;
     EXPECT_EQ(frame.view_direction.w, 1.0f);
     const LightsBlock lights = packLights(scene, all);
-    EXPECT_EQ(lights.point[0].ambient, glm::vec4(glm::vec3(scene.material.ambient), 0.0f));
-    EXPECT_EQ(lights.spot[0].ambient, glm::vec4(glm::vec3(spot.ambient * scene.material.ambient), 0.0f));
+    EXPECT_EQ(lights.point[0].ambient, glm::vec4(glm::vec3(scene.objects[0].material.ambient), 0.0f));
+    EXPECT_EQ(lights.spot[0].ambient, glm::vec4(glm::vec3(spot.ambient * scene.objects[0].material.ambient), 0.0f));
     EXPECT_EQ(lights.directional[0].ambient, glm::vec4(0.0f));  // the fill light has none
     scene.options.terms.ambient = false;
     EXPECT_EQ(packLights(scene, all).point[0].ambient, glm::vec4(0.0f)) << "the ambient toggle switches it off";
@@ -540,7 +540,7 @@ TEST_F(GlVariants, SecondDrawOfTheSameKeyCompilesNothingAndUploadsNothing) {
 
     // A new mesh uploads once; a new shading model compiles once and (flat) uploads its expansion.
     Scene finer = brighter;
-    finer.mesh.detail = 16;
+    finer.objects[0].mesh.detail = 16;
     renderer.renderImage(finer, 32, 32);
     EXPECT_EQ(renderer.stats().mesh_uploads, 2u);
     finer.shading = ShadingModel::Flat;
@@ -767,7 +767,7 @@ TEST_F(GlVariants, BadSizesAndTooManyLightsAreRefused) {
     EXPECT_THROW(renderer.renderImage(scene, 8, 8), std::invalid_argument);
     scene.lights.resize(gl_interface::kMaxLights);
     EXPECT_NO_THROW(renderer.renderImage(scene, 8, 8));
-    scene.material.shininess = -1.0;
+    scene.objects[0].material.shininess = -1.0;
     try {
         renderer.renderImage(scene, 8, 8);
         FAIL() << "a negative shininess rendered";

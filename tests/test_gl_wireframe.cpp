@@ -65,13 +65,13 @@ std::unique_ptr<GlContext> GlWireframe::context_;
 // front ones), lit red with no green at all: a pixel with green 1 is a line pixel.
 Scene redSphere() {
     Scene s;
-    s.mesh = {MeshShape::Sphere, 6, {}};
+    s.objects[0].mesh = {MeshShape::Sphere, 6, {}};
     s.camera.eye = {1.3, 1.9, 2.4};
     s.camera.target = {0.0, 0.0, 0.0};
     s.background = {0.0, 0.0, 0.0};
-    s.material.ambient = {0.2, 0.0, 0.0};
-    s.material.diffuse = {0.8, 0.0, 0.0};
-    s.material.specular = {0.0, 0.0, 0.0};
+    s.objects[0].material.ambient = {0.2, 0.0, 0.0};
+    s.objects[0].material.diffuse = {0.8, 0.0, 0.0};
+    s.objects[0].material.specular = {0.0, 0.0, 0.0};
     s.ambient_light = {1.0, 1.0, 1.0};
     Light light;
     light.type = LightType::Directional;
@@ -88,8 +88,8 @@ struct ProjectedEdge {
 // The polygon edges of the scene's mesh with at least one adjacent triangle facing the eye (for a
 // convex mesh exactly the visible ones), projected with the camera's double matrices.
 std::vector<ProjectedEdge> visibleEdges(const Scene& scene, std::vector<ProjectedEdge>* hidden) {
-    const MeshData mesh = buildMesh(scene.mesh);
-    const glm::dmat4 model = modelMatrix(scene.transform);
+    const MeshData mesh = buildMesh(scene.objects[0].mesh);
+    const glm::dmat4 model = modelMatrix(scene.objects[0].transform);
     const glm::dmat4 clip_from_world = projectionMatrix(scene.camera, 1.0) * viewMatrix(scene.camera);
     std::vector<glm::dvec3> world(mesh.vertices.size());
     std::vector<glm::dvec2> pixel(mesh.vertices.size());

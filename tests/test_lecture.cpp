@@ -69,8 +69,8 @@ TEST(Lecture, ComparesPhongWithBlinnPhongAtTheSameAndAtFourTimesTheExponent) {
     EXPECT_EQ(phong.model, LightingModel::Phong);
     EXPECT_EQ(same.model, LightingModel::BlinnPhong);
     EXPECT_EQ(four.model, LightingModel::BlinnPhong);
-    EXPECT_EQ(same.material.shininess, phong.material.shininess);
-    EXPECT_EQ(four.material.shininess, 4.0 * phong.material.shininess);
+    EXPECT_EQ(same.objects[0].material.shininess, phong.objects[0].material.shininess);
+    EXPECT_EQ(four.objects[0].material.shininess, 4.0 * phong.objects[0].material.shininess);
 }
 
 TEST(Lecture, ShowsFlatGouraudAndPhongShadingOnOneMesh) {
@@ -82,7 +82,7 @@ TEST(Lecture, ShowsFlatGouraudAndPhongShadingOnOneMesh) {
     EXPECT_EQ(gouraud.shading, ShadingModel::Gouraud);
     EXPECT_EQ(phong.shading, ShadingModel::Phong);
     // A coarse mesh, where the three differ most; otherwise the same scene.
-    EXPECT_LE(flat.mesh.detail, 12);
+    EXPECT_LE(flat.objects[0].mesh.detail, 12);
     for (Scene* s : {&flat, &gouraud, &phong}) {
         s->shading = ShadingModel::Phong;
         s->name.clear();
@@ -108,8 +108,8 @@ TEST(Lecture, AttenuationStepsDifferOnlyInTheFalloff) {
 // The lecture's rules: metals k_s = k_d with shininess 100-200, plastics grey k_s with 5-10.
 TEST(Lecture, PlasticAndMetalFollowTheLecturesRules) {
     const LectureSequence lecture = LectureSequence::load(lectureIndex());
-    const Material& plastic = stepNamed(lecture, "plastic").scene.material;
-    const Material& metal = stepNamed(lecture, "metal").scene.material;
+    const Material& plastic = stepNamed(lecture, "plastic").scene.objects[0].material;
+    const Material& metal = stepNamed(lecture, "metal").scene.objects[0].material;
     EXPECT_EQ(plastic.specular.x, plastic.specular.y);
     EXPECT_EQ(plastic.specular.y, plastic.specular.z);
     EXPECT_GE(plastic.shininess, kPlasticShininessMin);
@@ -124,9 +124,9 @@ TEST(Lecture, ShininessFiveAgainst150AndNothingElse) {
     const LectureSequence lecture = LectureSequence::load(lectureIndex());
     Scene low = stepNamed(lecture, "shininess-5").scene;
     Scene high = stepNamed(lecture, "shininess-150").scene;
-    EXPECT_EQ(low.material.shininess, 5.0);
-    EXPECT_EQ(high.material.shininess, 150.0);
-    high.material.shininess = low.material.shininess;
+    EXPECT_EQ(low.objects[0].material.shininess, 5.0);
+    EXPECT_EQ(high.objects[0].material.shininess, 150.0);
+    high.objects[0].material.shininess = low.objects[0].material.shininess;
     high.name = low.name;
     EXPECT_TRUE(high == low);
 }

@@ -77,7 +77,7 @@ TEST(Lobe, AgreesWithTheReferenceInThePlaneOfIncidence) {
     for (LightingModel model : {LightingModel::Phong, LightingModel::BlinnPhong}) {
         Scene s;
         s.model = model;
-        s.material.shininess = 20.0;
+        s.objects[0].material.shininess = 20.0;
         Light light;
         light.type = LightType::Directional;
         light.direction = -to_light;
@@ -123,7 +123,7 @@ TEST(Lobe, BadArgumentsAreNamed) {
 Scene polarScene(LightingModel model) {
     Scene s;
     s.model = model;
-    s.material = Material{{0.1, 0.1, 0.1}, {0.6, 0.4, 0.2}, {0.5, 0.5, 0.5}, 10.0};
+    s.objects[0].material = Material{{0.1, 0.1, 0.1}, {0.6, 0.4, 0.2}, {0.5, 0.5, 0.5}, 10.0};
     return s;
 }
 
@@ -134,7 +134,7 @@ TEST(PolarPlot, DiffuseIsAHalfCircleOfRadiusKdCosIncident) {
     EXPECT_EQ(samples.front().outgoing_deg, -90.0);
     EXPECT_EQ(samples.back().outgoing_deg, 90.0);
     for (const PolarSample& p : samples) {
-        for (int c = 0; c < 3; ++c) EXPECT_NEAR(p.diffuse[c], s.material.diffuse[c] * 0.5, kTight);  // cos 60
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(p.diffuse[c], s.objects[0].material.diffuse[c] * 0.5, kTight);  // cos 60
         for (int c = 0; c < 3; ++c) EXPECT_NEAR(p.total[c], p.diffuse[c] + p.specular[c], kTight);
     }
 }

@@ -113,9 +113,9 @@ std::vector<BadPreset> badPresets() {
         {"number-overflow.json", "invalid JSON at line 3, column 21: number overflow parsing '1e999'"},
         {"top-level-array.json", "(top level): expected a JSON object, got [1, 2]"},
         {"version-missing.json", "shadelab: missing; a preset starts with \"shadelab\": 1"},
-        {"version-2.json", "shadelab: unsupported schema version 2 (this build reads version 1)"},
-        {"version-string.json", "shadelab: expected the schema version 1, got \"1\""},
-        {"version-float.json", "shadelab: the schema version must be written as the integer 1, got 1 written as a floating-point number (such as 1.0 or 1e0)"},
+        {"version-3.json", "shadelab: unsupported schema version 3 (this build reads versions 1 and 2)"},
+        {"version-string.json", "shadelab: expected the schema version 1 or 2, got \"1\""},
+        {"version-float.json", "shadelab: the schema version must be written as an integer (1 or 2), got 1 written as a floating-point number (such as 1.0 or 1e0)"},
         {"duplicate-key.json", "material.diffuse: given twice"},
         {"name-number.json", "name: expected a string, got 42"},
         {"shading-smooth.json", "shading: expected \"flat\", \"gouraud\" or \"phong\", got \"smooth\""},
@@ -279,10 +279,10 @@ TEST(PresetDefaults, OmittedMembersKeepTheirDefaultsNextToGivenOnes) {
         "options": {"terms": {"ambient": false}}})");
     const Scene& scene = loaded.scene;
     const Material default_material;
-    EXPECT_EQ(scene.material.shininess, 5.0);
-    EXPECT_EQ(scene.material.ambient, default_material.ambient);
-    EXPECT_EQ(scene.material.diffuse, default_material.diffuse);
-    EXPECT_EQ(scene.material.specular, default_material.specular);
+    EXPECT_EQ(scene.objects[0].material.shininess, 5.0);
+    EXPECT_EQ(scene.objects[0].material.ambient, default_material.ambient);
+    EXPECT_EQ(scene.objects[0].material.diffuse, default_material.diffuse);
+    EXPECT_EQ(scene.objects[0].material.specular, default_material.specular);
 
     ASSERT_EQ(scene.lights.size(), 2u);
     Light expected_point;
@@ -306,9 +306,9 @@ TEST(PresetDefaults, OmittedMembersKeepTheirDefaultsNextToGivenOnes) {
 
 TEST(PresetDefaults, IcosphereWithoutDetailGetsAValidLevel) {
     const Scene scene = parsePreset(R"({"shadelab": 1, "mesh": {"shape": "icosphere"}})").scene;
-    EXPECT_EQ(scene.mesh.shape, MeshShape::Icosphere);
-    EXPECT_EQ(scene.mesh.detail, 4);
-    EXPECT_EQ(parsePreset(R"({"shadelab": 1, "mesh": {"shape": "torus"}})").scene.mesh.detail, MeshDesc{}.detail);
+    EXPECT_EQ(scene.objects[0].mesh.shape, MeshShape::Icosphere);
+    EXPECT_EQ(scene.objects[0].mesh.detail, 4);
+    EXPECT_EQ(parsePreset(R"({"shadelab": 1, "mesh": {"shape": "torus"}})").scene.objects[0].mesh.detail, MeshDesc{}.detail);
 }
 
 TEST(PresetWarnings, UnknownKeysAreReportedWithTheirPathAndIgnored) {
@@ -326,7 +326,7 @@ TEST(PresetWarnings, UnknownKeysAreReportedWithTheirPathAndIgnored) {
         "colour: unknown key (ignored)",
     };
     EXPECT_EQ(loaded.warnings, expected);
-    EXPECT_EQ(loaded.scene.material.shininess, Material{}.shininess);  // the misspelt key did nothing
+    EXPECT_EQ(loaded.scene.objects[0].material.shininess, Material{}.shininess);  // the misspelt key did nothing
 }
 
 TEST(PresetWarnings, AHugeUnknownKeyIsShortenedInItsWarning) {
@@ -433,8 +433,8 @@ TEST(PresetObj, RelativePathResolvesAgainstThePresetsFolder) {
     writeBytes(scratch.path() / "scenes" / "tri.json", R"({"shadelab": 1, "mesh": {"obj": "../models/tri.obj"}})");
 
     const LoadedPreset loaded = loadPreset(scratch.path() / "scenes" / "tri.json");
-    EXPECT_EQ(loaded.scene.mesh.shape, MeshShape::Obj);
-    EXPECT_EQ(loaded.scene.mesh.obj_path, "../models/tri.obj");  // kept as written, so saving keeps it
+    EXPECT_EQ(loaded.scene.objects[0].mesh.shape, MeshShape::Obj);
+    EXPECT_EQ(loaded.scene.objects[0].mesh.obj_path, "../models/tri.obj");  // kept as written, so saving keeps it
     EXPECT_TRUE(loaded.resolved_obj.is_absolute());
     EXPECT_EQ(loaded.resolved_obj, (scratch.path() / "models" / "tri.obj").lexically_normal());
 
@@ -451,13 +451,13 @@ TEST(PresetObj, AbsolutePathIsUsedAsIs) {
     const LoadedPreset loaded =
         parsePreset(nlohmann::json{{"shadelab", 1}, {"mesh", {{"obj", model.string()}}}}.dump(), "/nonexistent");
     EXPECT_EQ(loaded.resolved_obj, model.lexically_normal());
-    EXPECT_EQ(loaded.scene.mesh.obj_path, model.string());
+    EXPECT_EQ(loaded.scene.objects[0].mesh.obj_path, model.string());
 }
 
 TEST(PresetObj, BuiltInShapeKeepsAnObjPathWithoutNeedingTheFile) {
     const LoadedPreset loaded = parsePreset(R"({"shadelab": 1, "mesh": {"shape": "cube", "detail": 2, "obj": "gone.obj"}})");
-    EXPECT_EQ(loaded.scene.mesh.shape, MeshShape::Cube);
-    EXPECT_EQ(loaded.scene.mesh.obj_path, "gone.obj");
+    EXPECT_EQ(loaded.scene.objects[0].mesh.shape, MeshShape::Cube);
+    EXPECT_EQ(loaded.scene.objects[0].mesh.obj_path, "gone.obj");
     EXPECT_TRUE(loaded.resolved_obj.empty());
     EXPECT_TRUE(loaded.warnings.empty());
 }
@@ -539,12 +539,12 @@ TEST(Examples, DefaultSceneFileDescribesTheBuiltInDefaultScene) {
 }
 
 TEST(Examples, ClassicMaterialValuesAreThePublishedOnes) {
-    const Material gold = loadPreset(examplesDir() / "gold-sphere.json").scene.material;
+    const Material gold = loadPreset(examplesDir() / "gold-sphere.json").scene.objects[0].material;
     EXPECT_EQ(gold.ambient, Vec3(0.24725, 0.1995, 0.0745));
     EXPECT_EQ(gold.diffuse, Vec3(0.75164, 0.60648, 0.22648));
     EXPECT_EQ(gold.specular, Vec3(0.628281, 0.555802, 0.366065));
     EXPECT_EQ(gold.shininess, 51.2);
-    const Material red = loadPreset(examplesDir() / "red-plastic.json").scene.material;
+    const Material red = loadPreset(examplesDir() / "red-plastic.json").scene.objects[0].material;
     EXPECT_EQ(red.ambient, Vec3(0.0, 0.0, 0.0));
     EXPECT_EQ(red.diffuse, Vec3(0.5, 0.0, 0.0));
     EXPECT_EQ(red.specular, Vec3(0.7, 0.6, 0.6));
@@ -556,9 +556,9 @@ TEST(Examples, CoarseSpherePairDiffersOnlyInShading) {
     const Scene phong = loadPreset(examplesDir() / "coarse-sphere-phong.json").scene;
     EXPECT_EQ(gouraud.shading, ShadingModel::Gouraud);
     EXPECT_EQ(phong.shading, ShadingModel::Phong);
-    EXPECT_EQ(gouraud.mesh.shape, MeshShape::Sphere);
-    EXPECT_EQ(gouraud.mesh.detail, 8);  // 8 stacks x 16 slices
-    EXPECT_GE(gouraud.material.shininess, 100.0);
+    EXPECT_EQ(gouraud.objects[0].mesh.shape, MeshShape::Sphere);
+    EXPECT_EQ(gouraud.objects[0].mesh.detail, 8);  // 8 stacks x 16 slices
+    EXPECT_GE(gouraud.objects[0].material.shininess, 100.0);
     gouraud.shading = phong.shading;
     gouraud.name = phong.name;
     EXPECT_TRUE(gouraud == phong);
@@ -566,8 +566,8 @@ TEST(Examples, CoarseSpherePairDiffersOnlyInShading) {
 
 TEST(Examples, ObjExampleUsesANonUniformScaleAndAGeneratedModelWithoutNormals) {
     const LoadedPreset loaded = loadPreset(examplesDir() / "obj-nonuniform-scale.json");
-    EXPECT_EQ(loaded.scene.mesh.shape, MeshShape::Obj);
-    const Vec3 s = loaded.scene.transform.scale;
+    EXPECT_EQ(loaded.scene.objects[0].mesh.shape, MeshShape::Obj);
+    const Vec3 s = loaded.scene.objects[0].transform.scale;
     EXPECT_TRUE(s.x != s.y && s.y != s.z && s.x != s.z) << "scale must be non-uniform";
     EXPECT_EQ(loaded.resolved_obj, (examplesDir() / "models" / "trefoil-knot.obj").lexically_normal());
     const std::string obj = readBytes(loaded.resolved_obj);
@@ -627,7 +627,7 @@ Scene randomScene(RandomDoubles& r, int index) {
     scene.name = "random scene " + std::to_string(index) + " \"quoted\" \\ ünïcode";
     scene.shading = static_cast<ShadingModel>(r.bits() % 3);
     scene.model = static_cast<LightingModel>(r.bits() % 2);
-    scene.material = {r.colour(), r.colour(), r.colour(), r.nonNegative()};
+    scene.objects[0].material = {r.colour(), r.colour(), r.colour(), r.nonNegative()};
     scene.ambient_light = r.colour();
     const int light_count = static_cast<int>(r.bits() % 9);
     for (int i = 0; i < light_count; ++i) {
@@ -653,13 +653,13 @@ Scene randomScene(RandomDoubles& r, int index) {
         if (r.coin()) light.ambient = r.colour();  // kept under every convention
         scene.lights.push_back(light);
     }
-    scene.mesh.shape = static_cast<MeshShape>(r.bits() % 5);  // built-in shapes (OBJ: own test)
-    const DetailRange range = detailRange(scene.mesh.shape);
-    scene.mesh.detail = range.min + static_cast<int>(r.bits() % static_cast<std::uint64_t>(range.max - range.min + 1));
-    if (r.coin()) scene.mesh.obj_path = "left/over.obj";
-    scene.transform.translate = r.vec3();
-    scene.transform.rotate_deg = r.vec3();
-    for (int i = 0; i < 3; ++i) scene.transform.scale[i] = (r.coin() ? 1.0 : -1.0) * r.in(1e-3, 1e3);
+    scene.objects[0].mesh.shape = static_cast<MeshShape>(r.bits() % 5);  // built-in shapes (OBJ: own test)
+    const DetailRange range = detailRange(scene.objects[0].mesh.shape);
+    scene.objects[0].mesh.detail = range.min + static_cast<int>(r.bits() % static_cast<std::uint64_t>(range.max - range.min + 1));
+    if (r.coin()) scene.objects[0].mesh.obj_path = "left/over.obj";
+    scene.objects[0].transform.translate = r.vec3();
+    scene.objects[0].transform.rotate_deg = r.vec3();
+    for (int i = 0; i < 3; ++i) scene.objects[0].transform.scale[i] = (r.coin() ? 1.0 : -1.0) * r.in(1e-3, 1e3);
     scene.camera.eye = {r.in(-100, 100), r.in(-100, 100), r.in(-100, 100)};
     scene.camera.target = scene.camera.eye + Vec3(r.in(1, 10), r.in(-10, 10), r.in(-10, 10));
     scene.camera.up = {r.in(-1, 1), r.in(-1, 1), r.in(5, 10)};  // never parallel to the view (x-major)
@@ -729,9 +729,9 @@ TEST(PresetRoundTrip, EveryDoubleComesBackBitForBit) {
 
 TEST(PresetRoundTrip, ObjMeshAndItsDetailRoundTrip) {
     Scene scene;
-    scene.mesh.shape = MeshShape::Obj;
-    scene.mesh.obj_path = "models/trefoil-knot.obj";
-    scene.mesh.detail = 5;  // kept for when the explorer switches back to a built-in shape
+    scene.objects[0].mesh.shape = MeshShape::Obj;
+    scene.objects[0].mesh.obj_path = "models/trefoil-knot.obj";
+    scene.objects[0].mesh.detail = 5;  // kept for when the explorer switches back to a built-in shape
     const LoadedPreset loaded = parsePreset(presetToJson(scene), examplesDir());
     EXPECT_TRUE(loaded.scene == scene);
     EXPECT_EQ(loaded.resolved_obj, (examplesDir() / "models" / "trefoil-knot.obj").lexically_normal());
@@ -739,7 +739,7 @@ TEST(PresetRoundTrip, ObjMeshAndItsDetailRoundTrip) {
 
 TEST(PresetWriter, WritesShortestExactNumbersAndCompactVectors) {
     Scene scene;
-    scene.material.diffuse = {0.1, 1.0 / 3.0, 51.2};
+    scene.objects[0].material.diffuse = {0.1, 1.0 / 3.0, 51.2};
     const std::string text = presetToJson(scene);
     EXPECT_TRUE(contains(text, "\"diffuse\": [0.1, 0.3333333333333333, 51.2]")) << text;
     EXPECT_TRUE(contains(text, "\"shadelab\": 1,")) << text;

@@ -29,8 +29,8 @@ TEST(PresetObjCheck, AMissingOrNonFileObjIsReportedInTheSameWordsAndTheReference
         const fs::path path = badPreset(name);
         const LoadedPreset loaded = loadPreset(path, ObjFileCheck::Report);
         EXPECT_EQ(loaded.obj_error, thrownBy(path)) << name;
-        EXPECT_EQ(loaded.scene.mesh.shape, MeshShape::Obj) << name;
-        EXPECT_FALSE(loaded.scene.mesh.obj_path.empty()) << name;
+        EXPECT_EQ(loaded.scene.objects[0].mesh.shape, MeshShape::Obj) << name;
+        EXPECT_FALSE(loaded.scene.objects[0].mesh.obj_path.empty()) << name;
     }
 }
 

@@ -32,7 +32,7 @@ void expectVecNear(const Vec3& actual, const Vec3& expected, double tolerance, c
 Scene handScene(LightingModel model, const Light& light) {
     Scene s;
     s.model = model;
-    s.material = Material{{0.1, 0.2, 0.3}, {0.8, 0.6, 0.4}, {0.5, 0.5, 0.5}, 2.0};
+    s.objects[0].material = Material{{0.1, 0.2, 0.3}, {0.8, 0.6, 0.4}, {0.5, 0.5, 0.5}, 2.0};
     s.ambient_light = {0.5, 0.5, 0.5};
     s.lights = {light};
     return s;
@@ -326,10 +326,10 @@ TEST_F(ReferenceProperties, BlinnPhongWithFourTimesShininessMatchesPhongNearTheM
         const double view_angle = 30 * deg + theta;  // r is at -30 degrees; v is theta away from it
         const Vec3 eye{-5.0 * std::sin(view_angle), 0.0, 5.0 * std::cos(view_angle)};
         Scene phong = handScene(LightingModel::Phong, directional(-l));
-        phong.material.shininess = alpha;
+        phong.objects[0].material.shininess = alpha;
         Scene blinn = phong;
         blinn.model = LightingModel::BlinnPhong;
-        blinn.material.shininess = 4.0 * alpha;
+        blinn.objects[0].material.shininess = 4.0 * alpha;
         const double p = shadeReference(phong, kOrigin, kUp, eye).lights[0].specular_factor;
         const double b = shadeReference(blinn, kOrigin, kUp, eye).lights[0].specular_factor;
         EXPECT_NEAR(p, std::pow(std::cos(theta), alpha), 1e-12);
@@ -345,7 +345,7 @@ TEST_F(ReferenceProperties, BlinnPhongSymmetricInLightAndEye) {
     for (int i = 0; i < 500; ++i) {
         const RandomConfig c = frontConfig();
         Scene s = handScene(LightingModel::BlinnPhong, point(c.light_position));
-        s.material.shininess = uniform(1.0, 200.0);
+        s.objects[0].material.shininess = uniform(1.0, 200.0);
         const LightTerms forward = shadeReference(s, c.position, c.normal, c.eye).lights[0];
         s.lights[0].position = c.eye;
         const LightTerms swapped = shadeReference(s, c.position, c.normal, c.light_position).lights[0];
@@ -362,7 +362,7 @@ TEST_F(ReferenceProperties, SpecularIsZeroWhenTheLightIsBehindTheSurface) {
     for (LightingModel model : {LightingModel::Phong, LightingModel::BlinnPhong}) {
         for (const Vec3& to_light : {below, grazing}) {
             Scene s = handScene(model, directional(-to_light));
-            s.material.shininess = 0.5;  // a wide lobe, to make any leak visible
+            s.objects[0].material.shininess = 0.5;  // a wide lobe, to make any leak visible
             const ShadeResult r = shadeReference(s, kOrigin, kUp, {-1.0, 0.0, 0.3});
             EXPECT_LE(r.lights[0].n_dot_l, 0.0);
             EXPECT_EQ(r.lights[0].specular_factor, 0.0);
@@ -387,7 +387,7 @@ TEST_F(ReferenceProperties, EnergyNormalizationFactors) {
     // and ambient are untouched.
     for (LightingModel model : {LightingModel::Phong, LightingModel::BlinnPhong}) {
         Scene s = handScene(model, directional({-1.0, 0.0, -1.0}));
-        s.material.shininess = 24.0;
+        s.objects[0].material.shininess = 24.0;
         const ShadeResult plain = shadeReference(s, kOrigin, kUp, {0.3, 0.0, 5.0});
         s.options.energy_normalized = true;
         const ShadeResult normalised = shadeReference(s, kOrigin, kUp, {0.3, 0.0, 5.0});
@@ -441,7 +441,7 @@ TEST(SpecularApproximations, SphericalGaussianErrorAtMost0_035AtShininess8) {
 
 TEST(SpecularApproximations, UsedByTheShade) {
     Scene s = handScene(LightingModel::BlinnPhong, directional({-1.0, 0.0, -1.0}));
-    s.material.shininess = 8.0;
+    s.objects[0].material.shininess = 8.0;
     s.options.specular_approx = SpecularApprox::Schlick;
     const LightTerms t = shadeReference(s, kOrigin, kUp, {0.0, 0.0, 5.0}).lights[0];
     EXPECT_NEAR(t.specular_factor, specularPower(SpecularApprox::Schlick, t.n_dot_h, 8.0), kTight);
@@ -505,7 +505,7 @@ TEST_F(ReferenceProperties, ShadeColorEqualsShadeReferenceBitForBit) {
         s.lights.push_back(spot(c.light_position, c.position - c.light_position + 0.2 * unitVector(), 30.0, 4.0, 5.0));
         s.options.energy_normalized = i % 3 == 0;
         s.options.specular_approx = static_cast<SpecularApprox>(i % 3);
-        s.material.shininess = uniform(0.0, 300.0);
+        s.objects[0].material.shininess = uniform(0.0, 300.0);
         const Vec3 n = c.normal * uniform(0.1, 10.0);  // not unit: the reference normalises
         EXPECT_EQ(shadeColor(s, c.position, n, c.eye), shadeReference(s, c.position, n, c.eye).color);
     }
@@ -543,7 +543,7 @@ TEST_F(ReferenceDegenerate, LightOppositeTheViewHasNoHalfVector) {
     // l = (0,0,1) (a light straight above), v = (0,0,-1) (eye straight below): l + v = 0. Whatever
     // the normal, n.v = -n.l, so one gate fails and spec = 0; the diffuse term is kept where n.l > 0.
     Scene s = handScene(LightingModel::BlinnPhong, directional({0.0, 0.0, -1.0}));
-    s.material.shininess = 0.0;  // even x^0 = 1 must not leak through
+    s.objects[0].material.shininess = 0.0;  // even x^0 = 1 must not leak through
     for (const Vec3& n : {kUp, -kUp, Vec3{1.0, 0.0, 1.0}, Vec3{1.0, 0.0, 0.0}}) {
         const ShadeResult r = shadeReference(s, kOrigin, n, {0.0, 0.0, -5.0});
         expectFinite(r.color);
@@ -576,7 +576,7 @@ TEST_F(ReferenceDegenerate, PowZeroZeroIsOne) {
     EXPECT_EQ(specularPower(SpecularApprox::Schlick, 0.0, 0.0), 1.0);
     EXPECT_EQ(specularPower(SpecularApprox::SphericalGaussian, 0.0, 0.0), 1.0);
     Scene s = handScene(LightingModel::Phong, directional({-1.0, 0.0, -1.0}));  // r = (-1,0,1)/sqrt2
-    s.material.shininess = 0.0;
+    s.objects[0].material.shininess = 0.0;
     const ShadeResult r = shadeReference(s, kOrigin, kUp, {5.0, 0.0, 0.5});
     EXPECT_LT(r.lights[0].r_dot_v, 0.0);
     EXPECT_EQ(r.lights[0].specular_factor, 1.0);
@@ -586,7 +586,7 @@ TEST_F(ReferenceDegenerate, PowZeroZeroIsOne) {
 TEST_F(ReferenceDegenerate, HugeShininessStaysFiniteAndExact) {
     for (LightingModel model : {LightingModel::Phong, LightingModel::BlinnPhong}) {
         Scene s = handScene(model, directional({-1.0, 0.0, -1.0}));
-        s.material.shininess = 1e4;
+        s.objects[0].material.shininess = 1e4;
         s.options.energy_normalized = true;
         // On the mirror direction the lobe is 1 (times the normalisation factor).
         const ShadeResult peak = shadeReference(s, kOrigin, kUp, {-5.0, 0.0, 5.0});
@@ -677,7 +677,7 @@ TEST_F(ReferenceDegenerate, InvalidLightParametersSwitchTheLightOff) {
               kHandAmbient);
     for (double shininess : {-1.0, nan, std::numeric_limits<double>::infinity()}) {
         Scene s = handScene(LightingModel::BlinnPhong, directional({-1.0, 0.0, -1.0}));
-        s.material.shininess = shininess;
+        s.objects[0].material.shininess = shininess;
         s.options.energy_normalized = true;
         const ShadeResult r = shadeReference(s, kOrigin, kUp, {0.0, 0.0, 5.0});
         EXPECT_EQ(r.specular, Vec3{0.0});
@@ -757,7 +757,7 @@ TEST(ReferenceConventions, UndefinedHalfVectorWithoutTheNDotVGate) {
     const Vec3 eye = -5.0 * Vec3{kInvSqrt2, 0.0, kInvSqrt2};
     for (Convention convention : {Convention::OpenGL, Convention::LearnOpenGL}) {
         Scene blinn = underConvention(handScene(LightingModel::BlinnPhong, directional({-1.0, 0.0, -1.0})), convention);
-        blinn.material.shininess = 0.0;
+        blinn.objects[0].material.shininess = 0.0;
         const ShadeResult b = shadeReference(blinn, kOrigin, kUp, eye);
         EXPECT_EQ(b.lights[0].h, Vec3{0.0});
         EXPECT_EQ(b.specular, Vec3{0.0}) << toString(convention);
@@ -969,7 +969,7 @@ TEST_F(ReferenceProperties, ShadeColorEqualsShadeReferenceBitForBitUnderEveryCon
         s.options.local_viewer = (i / 3) % 2 == 0;
         s.camera.eye = c.eye;
         s.options.energy_normalized = i % 5 == 0;
-        s.material.shininess = uniform(0.0, 300.0);
+        s.objects[0].material.shininess = uniform(0.0, 300.0);
         // Unit normals from either side: the conventions without gates light the back too.
         const Vec3 n = (i % 7 == 0 ? -c.normal : c.normal) * uniform(0.1, 10.0);
         const ShadeResult r = shadeReference(s, c.position, n, c.eye);

@@ -38,7 +38,7 @@ TEST(SceneNames, UnknownNameIsRejectedAndLeavesValue) {
 TEST(DefaultScene, HasLightsAndAValidMaterial) {
     const Scene s = defaultScene();
     EXPECT_FALSE(s.lights.empty());
-    EXPECT_GT(s.material.shininess, 0.0);
+    EXPECT_GT(s.objects[0].material.shininess, 0.0);
     EXPECT_EQ(s, defaultScene());
 }
 

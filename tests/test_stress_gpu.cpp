@@ -161,7 +161,7 @@ private:
 // The adversarial cases. Each builds a whole scene from the generator; the OBJ path (if any) is
 // absolute in scene.mesh.obj_path.
 
-MeshData meshOf(const Scene& scene) { return buildMesh(scene.mesh, scene.mesh.obj_path); }
+MeshData meshOf(const Scene& scene) { return buildMesh(scene.objects[0].mesh, scene.objects[0].mesh.obj_path); }
 
 Vec3 worldPoint(const Transform& t, const glm::vec3& p) { return Vec3(modelMatrix(t) * glm::dvec4(Vec3(p), 1.0)); }
 Vec3 worldNormal(const Transform& t, const glm::vec3& n) {
@@ -171,22 +171,22 @@ Vec3 worldNormal(const Transform& t, const glm::vec3& n) {
 }
 
 void frame(stress::SceneGenerator& g, Scene& s) {
-    s.camera = g.framing(stress::worldSphere(meshOf(s), s.transform));
+    s.camera = g.framing(stress::worldSphere(meshOf(s), s.objects[0].transform));
 }
 
 // A random scene of up to four lights on a small built-in mesh, framed by the camera.
 Scene randomScene(stress::SceneGenerator& g) {
     Scene s = g.scene(4);
-    s.mesh = g.smallMesh();
-    s.transform = g.transform();
+    s.objects[0].mesh = g.smallMesh();
+    s.objects[0].transform = g.transform();
     frame(g, s);
     return s;
 }
 
 Scene withObj(stress::SceneGenerator& g, const fs::path& obj) {
     Scene s = g.scene(4);
-    s.mesh = {MeshShape::Obj, 32, obj.string()};
-    s.transform = g.transform();
+    s.objects[0].mesh = {MeshShape::Obj, 32, obj.string()};
+    s.objects[0].transform = g.transform();
     frame(g, s);
     return s;
 }
@@ -194,8 +194,8 @@ Scene withObj(stress::SceneGenerator& g, const fs::path& obj) {
 // The wall seen from the origin through an identity transform (exact camera-relative positions).
 Scene wallFromOrigin(stress::SceneGenerator& g, const AdversarialObjs& objs) {
     Scene s = g.scene(1);
-    s.mesh = {MeshShape::Obj, 32, objs.wall().string()};
-    s.transform = {};
+    s.objects[0].mesh = {MeshShape::Obj, 32, objs.wall().string()};
+    s.objects[0].transform = {};
     s.camera = g.lookingAt(Vec3{0.0}, Vec3{0.0, 0.0, -1.0}, 90.0, 1.0, 2.0);
     return s;
 }
@@ -216,9 +216,9 @@ struct StressCase {
 std::vector<StressCase> stressCases() {
     return {
         {"random", [](auto& g, auto&) { return randomScene(g); }},
-        {"shininess 0", [](auto& g, auto&) { Scene s = randomScene(g); s.material.shininess = 0.0; return s; }},
-        {"shininess 1e-3", [](auto& g, auto&) { Scene s = randomScene(g); s.material.shininess = 1e-3; return s; }},
-        {"shininess 1e4", [](auto& g, auto&) { Scene s = randomScene(g); s.material.shininess = 1e4; return s; }},
+        {"shininess 0", [](auto& g, auto&) { Scene s = randomScene(g); s.objects[0].material.shininess = 0.0; return s; }},
+        {"shininess 1e-3", [](auto& g, auto&) { Scene s = randomScene(g); s.objects[0].material.shininess = 1e-3; return s; }},
+        {"shininess 1e4", [](auto& g, auto&) { Scene s = randomScene(g); s.objects[0].material.shininess = 1e4; return s; }},
         {"degenerate triangles", [](auto& g, auto& objs) { return withObj(g, objs.degenerate()); }},
         {"normals of length 0, 1e-20, 1e20", [](auto& g, auto& objs) { return withObj(g, objs.normals()); }},
         {"light exactly at a surface point",
@@ -245,12 +245,12 @@ std::vector<StressCase> stressCases() {
              const MeshData mesh = meshOf(s);
              for (double depth : {1e-6, 1.0, 1e6}) {
                  const Vertex& v = mesh.vertices[static_cast<std::size_t>(g.integer(0, static_cast<int>(mesh.vertices.size()) - 1))];
-                 s.lights.push_back(pointAt(g, worldPoint(s.transform, v.position) - worldNormal(s.transform, v.normal) * depth));
+                 s.lights.push_back(pointAt(g, worldPoint(s.objects[0].transform, v.position) - worldNormal(s.objects[0].transform, v.normal) * depth));
              }
              Light directional = g.light();
              directional.type = LightType::Directional;
              directional.enabled = true;
-             directional.direction = worldNormal(s.transform, mesh.vertices[0].normal);
+             directional.direction = worldNormal(s.objects[0].transform, mesh.vertices[0].normal);
              s.lights.push_back(directional);
              return s;
          }},
@@ -276,13 +276,13 @@ std::vector<StressCase> stressCases() {
              const MeshData mesh = meshOf(s);
              for (double distance : {1e-6, 1e6}) {
                  const Vertex& v = mesh.vertices[static_cast<std::size_t>(g.integer(0, static_cast<int>(mesh.vertices.size()) - 1))];
-                 Light l = pointAt(g, worldPoint(s.transform, v.position) + worldNormal(s.transform, v.normal) * distance);
+                 Light l = pointAt(g, worldPoint(s.objects[0].transform, v.position) + worldNormal(s.objects[0].transform, v.normal) * distance);
                  if (distance > 1.0) l.color = g.colour(1.0) * g.logUniform(1.0, 1e9);  // bright enough to matter
                  s.lights.push_back(l);
              }
              if (g.coin()) {
                  // The eye 1e6 away, with the field of view narrowed to frame the object.
-                 const BoundingSphere sphere = stress::worldSphere(mesh, s.transform);
+                 const BoundingSphere sphere = stress::worldSphere(mesh, s.objects[0].transform);
                  const Vec3 eye = sphere.center + g.unitVector() * 1e6;
                  s.camera = g.lookingAt(eye, sphere.center, 2.0 * std::atan(sphere.radius / 1e6) * 180.0 / kPi * 1.2,
                                         1e6 - sphere.radius, 1e6 + sphere.radius);
@@ -315,7 +315,7 @@ std::vector<StressCase> stressCases() {
         {"extreme non-uniform scale",
          [](auto& g, auto&) {
              Scene s = randomScene(g);
-             s.transform.scale = g.extremeScale();
+             s.objects[0].transform.scale = g.extremeScale();
              frame(g, s);
              return s;
          }},
@@ -325,7 +325,7 @@ std::vector<StressCase> stressCases() {
              // they are renormalised), and up to 1e6 (framed from a few 1e6 away, inside ±1e9).
              Scene s = randomScene(g);
              static constexpr double kComponents[] = {1e-9, -1e-9, 1e-6, 1.0, 1e6};
-             s.transform.scale = {g.pick(kComponents), g.pick(kComponents), g.pick(kComponents)};
+             s.objects[0].transform.scale = {g.pick(kComponents), g.pick(kComponents), g.pick(kComponents)};
              frame(g, s);
              return s;
          }},
@@ -333,10 +333,10 @@ std::vector<StressCase> stressCases() {
          [](auto& g, auto&) {
              Scene s = g.scene(4);
              static constexpr MeshShape kClosed[] = {MeshShape::Sphere, MeshShape::Icosphere, MeshShape::Cube};
-             s.mesh = {g.pick(kClosed), 0, {}};
-             s.mesh.detail = s.mesh.shape == MeshShape::Icosphere ? g.integer(0, 2) : s.mesh.shape == MeshShape::Cube ? 2 : g.integer(4, 8);
-             s.transform = g.transform();
-             const BoundingSphere sphere = stress::worldSphere(meshOf(s), s.transform);
+             s.objects[0].mesh = {g.pick(kClosed), 0, {}};
+             s.objects[0].mesh.detail = s.objects[0].mesh.shape == MeshShape::Icosphere ? g.integer(0, 2) : s.objects[0].mesh.shape == MeshShape::Cube ? 2 : g.integer(4, 8);
+             s.objects[0].transform = g.transform();
+             const BoundingSphere sphere = stress::worldSphere(meshOf(s), s.objects[0].transform);
              s.camera = g.lookingAt(sphere.center, sphere.center + g.unitVector(), g.uniform(30.0, 120.0), -1.0,
                                     2.0 * sphere.radius);
              s.camera.near = sphere.radius * 1e-3;
@@ -347,7 +347,7 @@ std::vector<StressCase> stressCases() {
              // Object, lights and eye moved 1e6..1e8 away: camera-relative lighting must keep them.
              Scene s = randomScene(g);
              const Vec3 offset = g.unitVector() * g.logUniform(1e6, 1e8);
-             s.transform.translate += offset;
+             s.objects[0].transform.translate += offset;
              s.camera.eye += offset;
              s.camera.target += offset;
              for (Light& l : s.lights) l.position += offset;
@@ -442,7 +442,7 @@ public:
 
     double staticTolerance(const stress::FormulaBound& bound, int c) const {
         return kAbsoluteTolerance * std::max(1.0, bound.total[c]) +
-               kPowErrorPerShininess * scene_.material.shininess * bound.specular[c] + extra_;
+               kPowErrorPerShininess * scene_.objects[0].material.shininess * bound.specular[c] + extra_;
     }
 
     // A colour pixel of any pipeline: finite, and where the object covers it, within the bound over
@@ -570,7 +570,7 @@ protected:
             if (failures.size() < kMaxReportedFailures) failures.push_back(name + ": generated scene is invalid: " + problem);
             return;
         }
-        const fs::path obj = base.mesh.shape == MeshShape::Obj ? fs::path(base.mesh.obj_path) : fs::path{};
+        const fs::path obj = base.objects[0].mesh.shape == MeshShape::Obj ? fs::path(base.objects[0].mesh.obj_path) : fs::path{};
         bool printed_scene = false;
         for (ShadingModel shading : {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong})
             for (LightingModel model : {LightingModel::Phong, LightingModel::BlinnPhong}) {
@@ -591,7 +591,7 @@ protected:
                     // Each culled light may take up to kCullThreshold off a channel (light_culling.h).
                     const double culled = renderer.stats().lights_culled * gl::kCullThreshold;
                     Checker check(scene, where, tally, failures, culled);
-                    const BoundingSphere sphere = stress::worldSphere(meshOf(scene), scene.transform);
+                    const BoundingSphere sphere = stress::worldSphere(meshOf(scene), scene.objects[0].transform);
                     const stress::FormulaBound object_bound = stress::formulaBound(scene, sphere.center, sphere.radius);
                     for (int y = 0; y < kImageSize; ++y)
                         for (int x = 0; x < kImageSize; ++x) {
@@ -812,7 +812,7 @@ TEST_F(StressGpu, RegressionScenesStayClean) {
         std::ifstream in(file, std::ios::binary);
         const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
         LoadedPreset loaded = parsePreset(text, objs_->dir(), file.filename().string());
-        if (loaded.scene.mesh.shape == MeshShape::Obj) loaded.scene.mesh.obj_path = loaded.resolved_obj.string();
+        if (loaded.scene.objects[0].mesh.shape == MeshShape::Obj) loaded.scene.objects[0].mesh.obj_path = loaded.resolved_obj.string();
         for (Renderer& renderer : renderers)
             renderAndCheck(renderer, loaded.scene, file.filename().string(), result.by_case[file.filename().string()],
                            result.failures);

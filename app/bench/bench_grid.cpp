@@ -18,11 +18,11 @@ Scene gridScene(const GridConfig& c) {
     s.shading = c.shading;
     s.model = c.model;
     s.options.specular_approx = c.approx;
-    s.mesh = {MeshShape::Sphere, c.sphere_detail, {}};
-    s.material.ambient = {0.1, 0.1, 0.12};
-    s.material.diffuse = {0.55, 0.5, 0.45};
-    s.material.specular = {0.5, 0.5, 0.5};
-    s.material.shininess = 64.0;
+    s.objects[0].mesh = {MeshShape::Sphere, c.sphere_detail, {}};
+    s.objects[0].material.ambient = {0.1, 0.1, 0.12};
+    s.objects[0].material.diffuse = {0.55, 0.5, 0.45};
+    s.objects[0].material.specular = {0.5, 0.5, 0.5};
+    s.objects[0].material.shininess = 64.0;
     s.ambient_light = {0.2, 0.2, 0.2};
     s.camera.eye = {0.0, 0.0, 3.2};
     s.background = {0.0, 0.0, 0.0};

@@ -30,7 +30,7 @@ Scene singleLightScene(bool attenuate, bool specular) {
     c.lights = 1;
     Scene s = gridScene(c);
     s.lights[0].attenuation = attenuate ? Attenuation{1.0, 0.09, 0.032} : Attenuation{};
-    if (!specular) s.material.specular = {0.0, 0.0, 0.0};
+    if (!specular) s.objects[0].material.specular = {0.0, 0.0, 0.0};
     return s;
 }
 

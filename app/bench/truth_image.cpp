@@ -12,14 +12,14 @@
 namespace shadelab {
 
 bool hasAnalyticTruth(const Scene& scene) {
-    return scene.mesh.shape == MeshShape::Sphere || scene.mesh.shape == MeshShape::Icosphere;
+    return scene.objects[0].mesh.shape == MeshShape::Sphere || scene.objects[0].mesh.shape == MeshShape::Icosphere;
 }
 
 Image renderTruthImage(const Scene& scene, int width, int height) {
     if (!hasAnalyticTruth(scene))
         throw std::invalid_argument(std::string("renderTruthImage: no analytic surface for mesh shape \"") +
-                                    toString(scene.mesh.shape) + "\" (only sphere and icosphere)");
-    const glm::dmat4 model = modelMatrix(scene.transform);
+                                    toString(scene.objects[0].mesh.shape) + "\" (only sphere and icosphere)");
+    const glm::dmat4 model = modelMatrix(scene.objects[0].transform);
     const glm::dmat4 inv_model = glm::inverse(model);
     const glm::dmat3 normal_matrix = normalMatrix(model);
     const glm::dmat4 inv_view_proj =

@@ -48,7 +48,7 @@ ImVec2 plotSize(float aspect) {
 // ---- lobe ----------------------------------------------------------------------------------------
 
 void lobeTab(const Scene& scene, PlotsState& state) {
-    const double s = scene.material.shininess;
+    const double s = scene.objects[0].material.shininess;
     const bool phong_scene = scene.model == LightingModel::Phong;
     ImGui::TextWrapped("The specular lobe against θ_r, the angle between v and the mirror direction r. Blinn-Phong's "
                        "(n·h)^β is plotted in the plane of incidence, where θ_h = θ_r/2: that halving is why the same "
@@ -168,8 +168,8 @@ bool converterTab(Scene& scene, PlotsState& state) {
     bool changed = false;
     const double min_exponent = 0.1, max_exponent = 4096.0;
     if (state.converter_from_scene) {
-        const double from_scene = scene.model == LightingModel::Phong ? scene.material.shininess
-                                                                       : phongExponentFromBlinn(scene.material.shininess);
+        const double from_scene = scene.model == LightingModel::Phong ? scene.objects[0].material.shininess
+                                                                       : phongExponentFromBlinn(scene.objects[0].material.shininess);
         if (from_scene >= min_exponent && from_scene <= max_exponent) {
             state.converter_alpha = from_scene;
             state.converter_problem.clear();
@@ -242,12 +242,12 @@ bool converterTab(Scene& scene, PlotsState& state) {
     if (scene.model == LightingModel::Phong) {
         if (ImGui::Button("Switch the scene to Blinn-Phong, β = 4α")) {
             scene.model = LightingModel::BlinnPhong;
-            scene.material.shininess = blinnExponentFromPhong(scene.material.shininess);
+            scene.objects[0].material.shininess = blinnExponentFromPhong(scene.objects[0].material.shininess);
             changed = true;
         }
     } else if (ImGui::Button("Switch the scene to Phong, α = β/4")) {
         scene.model = LightingModel::Phong;
-        scene.material.shininess = phongExponentFromBlinn(scene.material.shininess);
+        scene.objects[0].material.shininess = phongExponentFromBlinn(scene.objects[0].material.shininess);
         changed = true;
     }
     if (changed) state.converter_from_scene = true;
@@ -346,9 +346,9 @@ bool drawPlotsWindow(Scene& scene, int selected_light, PlotsState& state, bool* 
     bool changed = false;
     // The plot functions refuse an invalid shininess; the panel never sets one, but a scene from
     // elsewhere might, and the window should say so rather than throw through the frame.
-    if (!std::isfinite(scene.material.shininess) || scene.material.shininess < 0.0) {
+    if (!std::isfinite(scene.objects[0].material.shininess) || scene.objects[0].material.shininess < 0.0) {
         ImGui::TextWrapped("The material's shininess (%g) is not a finite number >= 0: nothing to plot.",
-                           scene.material.shininess);
+                           scene.objects[0].material.shininess);
     } else if (ImGui::BeginTabBar("plots")) {
         auto flags = [&state](int tab) {
             return state.select_tab == tab ? ImGuiTabItemFlags_SetSelected : ImGuiTabItemFlags_None;

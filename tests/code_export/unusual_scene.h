@@ -14,7 +14,7 @@ inline Scene unusualScene() {
     s.name = "Quote \" backslash \\ tab\t newline\n bell\a then 7 digits \x01" "234 and UTF-8: αβ·²";
     s.shading = ShadingModel::Gouraud;
     s.model = LightingModel::Phong;
-    s.material = Material{{1.0 / 3.0, 0.1, 2.0 / 3.0}, {0.1 + 0.2, 1e-300, 123456789.125}, {-0.0, 5e-324, 1e9}, 1e-7};
+    s.objects[0].material = Material{{1.0 / 3.0, 0.1, 2.0 / 3.0}, {0.1 + 0.2, 1e-300, 123456789.125}, {-0.0, 5e-324, 1e9}, 1e-7};
     s.ambient_light = {0.30000000000000004, 0.0, 1.0};
     Light directional;
     directional.type = LightType::Directional;
@@ -35,8 +35,8 @@ inline Scene unusualScene() {
     spot.exponent = 8.25;
     spot.soft_edge_deg = 4.0;
     s.lights = {directional, point, spot};
-    s.mesh = MeshDesc{MeshShape::Obj, 17, "models/knot \"quoted\".obj"};
-    s.transform = Transform{{0.1, 0.2, 0.3}, {10.0, -20.0, 370.0}, {2.0, 0.5, -1.0}};
+    s.objects[0].mesh = MeshDesc{MeshShape::Obj, 17, "models/knot \"quoted\".obj"};
+    s.objects[0].transform = Transform{{0.1, 0.2, 0.3}, {10.0, -20.0, 370.0}, {2.0, 0.5, -1.0}};
     s.camera = Camera{{0.0, 4.0, 6.0}, {0.0, 0.1, 0.0}, {0.0, 1.0, 0.0}, 33.3, 0.05, 250.0};
     s.background = {0.05, 0.05, 0.08};
     s.options = Options{true, SpecularApprox::SphericalGaussian, Terms{true, false, true}};

@@ -1,6 +1,8 @@
 // face_culling.cpp — the closed-mesh test and the eye test of face_culling.h.
 #include "face_culling.h"
 
+#include "shadelab/camera.h"
+
 #include <glm/geometric.hpp>
 
 #include <array>
@@ -53,6 +55,25 @@ bool backFacesHidden(const BoundingSphere& world_sphere, const Camera& camera, d
     const double distance = glm::length(camera.eye - world_sphere.center);
     // 1e-9 relative slack against rounding in the sphere's radius.
     return std::isfinite(distance) && distance > world_sphere.radius * (1.0 + 1e-9) + corner;
+}
+
+}  // namespace shadelab::gl
+
+namespace shadelab::gl {
+
+bool sphereInFrustum(const BoundingSphere& world_sphere, const Camera& camera, double aspect) {
+    // The six planes of clip = P V x (Gribb and Hartmann): row 3 plus or minus rows 0, 1, 2.
+    const glm::dmat4 m = projectionMatrix(camera, aspect) * viewMatrix(camera);
+    auto row = [&](int r) { return glm::dvec4(m[0][r], m[1][r], m[2][r], m[3][r]); };
+    const glm::dvec4 w = row(3);
+    const std::array<glm::dvec4, 6> planes{w + row(0), w - row(0), w + row(1), w - row(1), w + row(2), w - row(2)};
+    for (const glm::dvec4& plane : planes) {
+        const double length = glm::length(glm::dvec3(plane));
+        if (!(length > 0.0) || !std::isfinite(length)) continue;
+        const double distance = (glm::dot(glm::dvec3(plane), world_sphere.center) + plane.w) / length;
+        if (distance < -world_sphere.radius) return false;
+    }
+    return true;
 }
 
 }  // namespace shadelab::gl

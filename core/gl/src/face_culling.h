@@ -24,3 +24,12 @@ bool isClosedOutward(const MeshData& mesh);
 bool backFacesHidden(const BoundingSphere& world_sphere, const Camera& camera, double aspect);
 
 }  // namespace shadelab::gl
+
+namespace shadelab::gl {
+
+// False when `world_sphere` lies wholly outside the view frustum of `camera` (for `aspect` = width /
+// height): then no pixel of what it bounds can be drawn, and the object is left out. Conservative: a
+// sphere that only touches the frustum, or any non-finite input, counts as inside.
+bool sphereInFrustum(const BoundingSphere& world_sphere, const Camera& camera, double aspect);
+
+}  // namespace shadelab::gl

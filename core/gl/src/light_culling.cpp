@@ -1,6 +1,8 @@
 // light_culling.cpp — the conservative per-light bound of light_culling.h.
 #include "light_culling.h"
 
+#include "shadelab/mesh_fit.h"
+
 #include "shadelab/camera.h"
 #include "shadelab/gl_interface.h"
 #include "shadelab/reference.h"
@@ -63,17 +65,15 @@ bool lightCanContribute(const Light& light) {
 }
 
 BoundingSphere worldBoundingSphere(const BoundingSphere& object, const Transform& transform) {
-    // Model = T * Rz * Ry * Rx * S: the rotations keep lengths, so the largest stretch is max |scale|.
-    const Vec3& s = transform.scale;
-    const double stretch = std::max({std::abs(s.x), std::abs(s.y), std::abs(s.z)});
-    const glm::dmat4 model = modelMatrix(transform);
-    const glm::dvec4 centre = model * glm::dvec4(object.center, 1.0);
-    return {Vec3(centre), object.radius * stretch};
+    return transformedSphere(object, transform);
 }
 
 double maxContribution(const Scene& scene, const Light& light, const BoundingSphere& sphere) {
+    return maxContribution(scene, firstMaterial(scene), light, sphere);
+}
+
+double maxContribution(const Scene& scene, const Material& m, const Light& light, const BoundingSphere& sphere) {
     const Terms& terms = scene.options.terms;
-    const Material& m = scene.material;
     const double energy = scene.options.energy_normalized ? energyNormalization(scene.model, m.shininess) : 1.0;
     Vec3 response{0.0};
     if (terms.diffuse) response += glm::max(m.diffuse, Vec3{0.0});
@@ -96,6 +96,10 @@ double maxContribution(const Scene& scene, const Light& light, const BoundingSph
 }
 
 LightCulling selectLights(const Scene& scene, const BoundingSphere& world_sphere, bool cull) {
+    return selectLights(scene, firstMaterial(scene), world_sphere, cull);
+}
+
+LightCulling selectLights(const Scene& scene, const Material& material, const BoundingSphere& world_sphere, bool cull) {
     LightCulling result;
     int contributing = 0;
     for (const Light& light : scene.lights) contributing += lightCanContribute(light) ? 1 : 0;
@@ -112,7 +116,7 @@ LightCulling selectLights(const Scene& scene, const BoundingSphere& world_sphere
         std::vector<std::pair<double, std::size_t>> bounds;
         for (std::size_t i = 0; i < scene.lights.size(); ++i)
             if (lightCanContribute(scene.lights[i]))
-                bounds.emplace_back(maxContribution(scene, scene.lights[i], world_sphere), i);
+                bounds.emplace_back(maxContribution(scene, material, scene.lights[i], world_sphere), i);
         std::sort(bounds.begin(), bounds.end());  // by bound, then by index: deterministic
         double budget_used = 0.0;
         for (const auto& [bound, index] : bounds) {

@@ -38,6 +38,9 @@ BoundingSphere worldBoundingSphere(const BoundingSphere& object, const Transform
 
 // The bound above for one light (+infinity when nothing can be bounded, e.g. negative attenuation
 // coefficients or a light inside a spot's sphere test).
+// `material` is the object's (the one-material form uses firstMaterial(scene), reference.h).
+double maxContribution(const Scene& scene, const Material& material, const Light& light,
+                       const BoundingSphere& world_sphere);
 double maxContribution(const Scene& scene, const Light& light, const BoundingSphere& world_sphere);
 
 struct LightCulling {
@@ -51,6 +54,9 @@ struct LightCulling {
 // to draw: without `cull`, every contributing light counts; with it, only those that can reach the
 // object, so a scene may hold many lights far away (the 64-light target of docs/performance.md). The validity of such a
 // scene then depends on the mesh and transform (never on the camera: the bound ignores the viewer).
-LightCulling selectLights(const Scene& scene, const BoundingSphere& world_sphere, bool cull);
+// Per object: `material` and `world_sphere` are the object's, so a light is kept for the objects it can
+// reach and left out for the others.
+LightCulling selectLights(const Scene& scene, const Material& material, const BoundingSphere& world_sphere, bool cull);
+LightCulling selectLights(const Scene& scene, const BoundingSphere& world_sphere, bool cull);  // firstMaterial
 
 }  // namespace shadelab::gl

@@ -34,16 +34,21 @@ bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && 
 // k_a * a_cli, the OpenGL convention's per-light ambient term before attenuation and spot (0 where
 // the convention or the ambient toggle leaves it out, and where the product is not finite, which the
 // reference drops too).
-glm::vec4 lightAmbient4(const Scene& scene, const Light& light) {
+glm::vec4 lightAmbient4(const Scene& scene, const Material& material, const Light& light) {
     if (scene.options.convention != Convention::OpenGL || !scene.options.terms.ambient) return glm::vec4(0.0f);
-    const Vec3 term = light.ambient * scene.material.ambient;
+    const Vec3 term = light.ambient * material.ambient;
     return finite(term) ? vector4(term) : glm::vec4(0.0f);
 }
 
 }  // namespace
 
 FrameBlock packFrame(const Scene& scene, double aspect, const LightSelection& lights) {
-    const glm::dmat4 model = modelMatrix(scene.transform);
+    return packFrame(scene, scene.objects.empty() ? Transform{} : scene.objects.front().transform, 0, aspect, lights);
+}
+
+FrameBlock packFrame(const Scene& scene, const Transform& transform, int object_index, double aspect,
+                     const LightSelection& lights) {
+    const glm::dmat4 model = modelMatrix(transform);
     const glm::dmat4 view = viewMatrix(scene.camera);
     const glm::dmat4 projection = projectionMatrix(scene.camera, aspect);
     const glm::dmat4 from_eye = glm::translate(glm::dmat4(1.0), scene.camera.eye);
@@ -67,12 +72,13 @@ FrameBlock packFrame(const Scene& scene, double aspect, const LightSelection& li
     const Vec3 toward_viewer = unitOrZero(scene.camera.eye - scene.camera.target);
     block.view_direction = {static_cast<float>(toward_viewer.x), static_cast<float>(toward_viewer.y),
                             static_cast<float>(toward_viewer.z), non_local_viewer ? 1.0f : 0.0f};
-    block.convention = {static_cast<int>(scene.options.convention), non_local_viewer ? 1 : 0, 0, 0};
+    block.convention = {static_cast<int>(scene.options.convention), non_local_viewer ? 1 : 0, object_index, 0};
     return block;
 }
 
-MaterialBlock packMaterial(const Scene& scene) {
-    const Material& m = scene.material;
+MaterialBlock packMaterial(const Scene& scene) { return packMaterial(scene, firstMaterial(scene)); }
+
+MaterialBlock packMaterial(const Scene& scene, const Material& m) {
     MaterialBlock block{};
     block.ambient_term = vector4(scene.options.terms.ambient ? scene.ambient_light * m.ambient : Vec3{0.0});
     block.diffuse = vector4(m.diffuse);
@@ -83,20 +89,24 @@ MaterialBlock packMaterial(const Scene& scene) {
 }
 
 LightsBlock packLights(const Scene& scene, const LightSelection& lights) {
+    return packLights(scene, firstMaterial(scene), lights);
+}
+
+LightsBlock packLights(const Scene& scene, const Material& material, const LightSelection& lights) {
     LightsBlock block{};
     const Vec3& eye = scene.camera.eye;
     for (std::size_t i = 0; i < lights.directional.size() && i < block.directional.size(); ++i) {
         const Light& light = scene.lights[lights.directional[i]];
         block.directional[i].to_light = vector4(-unitOrZero(light.direction));
         block.directional[i].color = vector4(light.color);
-        block.directional[i].ambient = lightAmbient4(scene, light);
+        block.directional[i].ambient = lightAmbient4(scene, material, light);
     }
     for (std::size_t i = 0; i < lights.point.size() && i < block.point.size(); ++i) {
         const Light& light = scene.lights[lights.point[i]];
         block.point[i].position = point4(light.position - eye);
         block.point[i].color = vector4(light.color);
         block.point[i].attenuation = attenuation4(light.attenuation);
-        block.point[i].ambient = lightAmbient4(scene, light);
+        block.point[i].ambient = lightAmbient4(scene, material, light);
     }
     for (std::size_t i = 0; i < lights.spot.size() && i < block.spot.size(); ++i) {
         const Light& light = scene.lights[lights.spot[i]];
@@ -119,7 +129,7 @@ LightsBlock packLights(const Scene& scene, const LightSelection& lights) {
                              std::cos(light.cutoff_deg * kRadiansPerDegree);
         const bool ramp = width > kMinSpotConeWidth;
         out.ramp = {cos_cutoff, ramp ? static_cast<float>(width) : 0.0f, ramp ? 1.0f : 0.0f, 0.0f};
-        out.ambient = lightAmbient4(scene, light);
+        out.ambient = lightAmbient4(scene, material, light);
     }
     return block;
 }

@@ -31,7 +31,8 @@ struct FrameBlock {
     // w = 1 when the scene uses it, else 0. Specialised programs read xyz only when LOCAL_VIEWER is 0.
     glm::vec4 view_direction;
     glm::ivec4 convention;            // generic: (Convention 0 lecture / 1 opengl / 2 learnopengl,
-                                      //   non-local viewer 1/0, 0, 0)
+                                      //   non-local viewer 1/0, ...); every variant: z = the object's
+                                      //   index in scene.objects (debug outputs write it), w = 0
 };
 static_assert(sizeof(FrameBlock) == 240);
 static_assert(offsetof(FrameBlock, relative_from_object) == 64);
@@ -104,10 +105,17 @@ struct LightSelection {
 };
 
 // `aspect` = viewport width / height. Matrices are composed in double and rounded to float once.
+// The per-object forms take the object's transform and index (the model and normal matrices, the id
+// of the debug outputs); the short forms use the first object (index 0).
+FrameBlock packFrame(const Scene& scene, const Transform& transform, int object_index, double aspect,
+                     const LightSelection& lights);
 FrameBlock packFrame(const Scene& scene, double aspect, const LightSelection& lights);
+MaterialBlock packMaterial(const Scene& scene, const Material& material);
 MaterialBlock packMaterial(const Scene& scene);
 // Positions are made camera-relative (light - eye) in double before they become floats. The per-light
 // ambient terms follow scene.options.convention (non-zero only under OpenGL with the ambient term on).
+// `material` is the object's: the per-light ambient terms are k_a * a_cli.
+LightsBlock packLights(const Scene& scene, const Material& material, const LightSelection& lights);
 LightsBlock packLights(const Scene& scene, const LightSelection& lights);
 
 // True when the model matrix mirrors (det < 0): the renderer then flips glFrontFace so the outside of

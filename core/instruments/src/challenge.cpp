@@ -3,6 +3,7 @@
 
 #include "shadelab/code_export.h"
 #include "shadelab/preset.h"
+#include "shadelab/reference.h"
 
 #include <nlohmann/json.hpp>
 
@@ -72,13 +73,16 @@ Challenge makeChallenge(const std::string& file, const fs::path& preset, std::st
     try {
         LoadedPreset loaded = loadPreset(preset);
         c.target = std::move(loaded.scene);
-        c.resolved_obj = std::move(loaded.resolved_obj);
+        c.resolved_obj = loaded.resolved_obj;
+        // The explorer resolves a relative OBJ path against its own document, which a challenge does
+        // not have: carry the absolute path instead.
+        for (std::size_t i = 0; i < c.target.objects.size() && i < loaded.resolved_objs.size(); ++i) {
+            MeshDesc& mesh = c.target.objects[i].mesh;
+            if (mesh.shape == MeshShape::Obj && !loaded.resolved_objs[i].empty()) mesh.obj_path = loaded.resolved_objs[i].string();
+        }
     } catch (const PresetError& e) {
         throw ChallengeError(where + "file: " + e.what());
     }
-    // The explorer resolves a relative OBJ path against its own document, which a challenge does not
-    // have: carry the absolute path instead.
-    if (c.target.mesh.shape == MeshShape::Obj && !c.resolved_obj.empty()) c.target.mesh.obj_path = c.resolved_obj.string();
     c.title = c.target.name;
     for (std::size_t i = 0; i < c.hidden.size(); ++i) {
         try {
@@ -156,11 +160,18 @@ Scene challengeStart(const Scene& target, const std::vector<std::string>& hidden
             throw ChallengeError("hidden[" + std::to_string(i) + "]: " + e.what());
         }
         const std::string& f = field.name;
-        if (f == "material") start.material = defaults.material;
-        else if (f == "material.ambient") start.material.ambient = defaults.material.ambient;
-        else if (f == "material.diffuse") start.material.diffuse = defaults.material.diffuse;
-        else if (f == "material.specular") start.material.specular = defaults.material.specular;
-        else if (f == "material.shininess") start.material.shininess = defaults.material.shininess;
+        // A hidden material field is hidden on every object.
+        const Material default_material;
+        if (f.starts_with("material")) {
+            for (Object& object : start.objects) {
+                Material& m = object.material;
+                if (f == "material") m = default_material;
+                else if (f == "material.ambient") m.ambient = default_material.ambient;
+                else if (f == "material.diffuse") m.diffuse = default_material.diffuse;
+                else if (f == "material.specular") m.specular = default_material.specular;
+                else if (f == "material.shininess") m.shininess = default_material.shininess;
+            }
+        }
         else if (f == "model") start.model = defaults.model;
         else if (f == "shading") start.shading = defaults.shading;
         else if (f == "ambient_light") start.ambient_light = defaults.ambient_light;
@@ -175,7 +186,7 @@ Scene challengeStart(const Scene& target, const std::vector<std::string>& hidden
 
 std::vector<std::string> revealHidden(const Scene& target, const std::vector<std::string>& hidden) {
     std::vector<std::string> lines;
-    const Material& m = target.material;
+    const Material& m = firstMaterial(target);
     for (const std::string& entry : hidden) {
         const HiddenField field = parseHidden(entry, target);
         const std::string& f = field.name;
@@ -204,8 +215,11 @@ std::vector<std::string> revealHidden(const Scene& target, const std::vector<std
 Scene scoredAttempt(const Scene& attempt, const Scene& target) {
     Scene scored = attempt;
     scored.camera = target.camera;
-    scored.mesh = target.mesh;
-    scored.transform = target.transform;
+    // The geometry is the target's; the materials are the attempt's, object by object.
+    std::vector<Object> objects = target.objects;
+    for (std::size_t i = 0; i < objects.size() && i < attempt.objects.size(); ++i)
+        objects[i].material = attempt.objects[i].material;
+    scored.objects = std::move(objects);
     scored.background = target.background;
     return scored;
 }

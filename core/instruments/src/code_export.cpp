@@ -4,6 +4,8 @@
 // preset messages do ("lights[1].color"), so a value that cannot be written is reported where it is.
 #include "shadelab/code_export.h"
 
+#include "shadelab/reference.h"
+
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -149,7 +151,7 @@ bool isIdentifier(std::string_view name) {
 std::string exportGlsl(const Scene& scene) {
     std::string out;
     auto line = [&out](const std::string& text) { out += text + "\n"; };
-    const Material& m = scene.material;
+    const Material& m = firstMaterial(scene);  // one shader: the first object's material
     const bool phong = scene.model == LightingModel::Phong;
 
     line("// shadelab scene \"" + asciiComment(scene.name) + "\"");
@@ -216,8 +218,6 @@ std::string exportGlsl(const Scene& scene) {
 std::string exportCpp(const Scene& scene, std::string_view variable) {
     if (!isIdentifier(variable))
         throw CodeExportError("variable: \"" + std::string(variable) + "\" is not a C++ identifier");
-    const Material& m = scene.material;
-    const Transform& t = scene.transform;
     const Camera& c = scene.camera;
     const Options& o = scene.options;
     std::string out;
@@ -229,10 +229,6 @@ std::string exportCpp(const Scene& scene, std::string_view variable) {
     line("    .name = " + cppString(scene.name) + ",");
     line(std::string("    .shading = ") + cppEnum(scene.shading) + ",");
     line(std::string("    .model = ") + cppEnum(scene.model) + ",");
-    line("    .material = {.ambient = " + cppVec3(m.ambient, "material.ambient") + ",");
-    line("                 .diffuse = " + cppVec3(m.diffuse, "material.diffuse") + ",");
-    line("                 .specular = " + cppVec3(m.specular, "material.specular") + ",");
-    line("                 .shininess = " + exportNumber(m.shininess, "material.shininess") + "},");
     line("    .ambient_light = " + cppVec3(scene.ambient_light, "ambient_light") + ",");
     if (scene.lights.empty()) {
         line("    .lights = {},");
@@ -258,11 +254,26 @@ std::string exportCpp(const Scene& scene, std::string_view variable) {
         }
         line("    },");
     }
-    line(std::string("    .mesh = {.shape = ") + cppEnum(scene.mesh.shape) + ", .detail = " +
-         std::to_string(scene.mesh.detail) + ", .obj_path = " + cppString(scene.mesh.obj_path) + "},");
-    line("    .transform = {.translate = " + cppVec3(t.translate, "transform.translate") + ",");
-    line("                  .rotate_deg = " + cppVec3(t.rotate_deg, "transform.rotate_deg") + ",");
-    line("                  .scale = " + cppVec3(t.scale, "transform.scale") + "},");
+    line("    .objects = {");
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const Object& object = scene.objects[i];
+        const Material& m = object.material;
+        const Transform& t = object.transform;
+        auto field = [i](const char* name) { return indexed("objects", i, name); };
+        line("        shadelab::Object{.name = " + cppString(object.name) + ",");
+        line(std::string("                         .mesh = {.shape = ") + cppEnum(object.mesh.shape) +
+             ", .detail = " + std::to_string(object.mesh.detail) + ", .obj_path = " + cppString(object.mesh.obj_path) +
+             ", .fit = " + cppBool(object.mesh.fit) + "},");
+        line("                         .material = {.ambient = " + cppVec3(m.ambient, field("material.ambient")) + ",");
+        line("                                      .diffuse = " + cppVec3(m.diffuse, field("material.diffuse")) + ",");
+        line("                                      .specular = " + cppVec3(m.specular, field("material.specular")) + ",");
+        line("                                      .shininess = " + exportNumber(m.shininess, field("material.shininess")) +
+             "},");
+        line("                         .transform = {.translate = " + cppVec3(t.translate, field("transform.translate")) + ",");
+        line("                                       .rotate_deg = " + cppVec3(t.rotate_deg, field("transform.rotate_deg")) + ",");
+        line("                                       .scale = " + cppVec3(t.scale, field("transform.scale")) + "}},");
+    }
+    line("    },");
     line("    .camera = {.eye = " + cppVec3(c.eye, "camera.eye") + ",");
     line("               .target = " + cppVec3(c.target, "camera.target") + ",");
     line("               .up = " + cppVec3(c.up, "camera.up") + ",");

@@ -262,7 +262,10 @@ FalseColorField computeFalseColor(const Scene& scene, FalseColorView view, int l
 }
 
 bool sameSurfaceGeometry(const Scene& a, const Scene& b) {
-    return a.mesh == b.mesh && a.transform == b.transform && a.camera == b.camera && a.shading == b.shading;
+    if (a.objects.size() != b.objects.size()) return false;
+    for (std::size_t i = 0; i < a.objects.size(); ++i)
+        if (a.objects[i].mesh != b.objects[i].mesh || a.objects[i].transform != b.objects[i].transform) return false;
+    return a.camera == b.camera && a.shading == b.shading;
 }
 
 // ---- colours ------------------------------------------------------------------------------------

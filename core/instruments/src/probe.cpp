@@ -124,10 +124,14 @@ std::string formatProbeNumber(double value) {
     return buffer;
 }
 
-ProbeReport probeAt(const Scene& scene, const Vec3& world_position, const Vec3& world_normal, const Vec3& gpu_color) {
-    const ShadeResult shaded = shadeReference(scene, world_position, world_normal, scene.camera.eye);
+ProbeReport probeAt(const Scene& scene, const Vec3& world_position, const Vec3& world_normal, const Vec3& gpu_color,
+                    std::size_t object) {
+    const Material& material = scene.objects.at(object).material;
+    const ShadeResult shaded = shadeReference(scene, material, world_position, world_normal, scene.camera.eye);
 
     ProbeReport report;
+    report.object = object;
+    report.object_name = scene.objects[object].name;
     report.position = world_position;
     report.eye = scene.camera.eye;
     report.n = shaded.n;
@@ -138,8 +142,8 @@ ProbeReport probeAt(const Scene& scene, const Vec3& world_position, const Vec3& 
     report.specular_approx = scene.options.specular_approx;
     report.energy_normalized = scene.options.energy_normalized;
     report.energy_factor =
-        scene.options.energy_normalized ? energyNormalization(scene.model, scene.material.shininess) : 1.0;
-    report.material = scene.material;
+        scene.options.energy_normalized ? energyNormalization(scene.model, material.shininess) : 1.0;
+    report.material = material;
     report.ambient_light = scene.ambient_light;
     report.terms = scene.options.terms;
     report.convention = scene.options.convention;
@@ -206,6 +210,8 @@ std::string formatProbe(const ProbeReport& report) {
     std::string text;
     auto line = [&text](const std::string& l) { text += l + "\n"; };
 
+    line("object " + std::to_string(report.object) +
+         (report.object_name.empty() ? std::string() : " \"" + report.object_name + "\""));
     line("p = " + vec(report.position) + "  n = " + vec(report.n) + "  v = " + vec(report.v) +
          "  n·v = " + formatProbeNumber(report.n_dot_v));
     line(std::string(report.model == LightingModel::Phong ? "Phong: k_s (r·v)^α" : "Blinn-Phong: k_s (n·h)^β") + ", " +

@@ -55,7 +55,7 @@ bool specularPasses(Convention convention, double n_dot_l, double n_dot_v) {
 
 // Everything one light does at one surface point. The diffuse and specular terms are zero whenever
 // `contributes` ends up false; the OpenGL per-light ambient term survives a missing normal.
-LightTerms evaluateLight(const Scene& scene, const Light& light, const Surface& surface) {
+LightTerms evaluateLight(const Scene& scene, const Material& material, const Light& light, const Surface& surface) {
     LightTerms t;
     if (!light.enabled) return t;
 
@@ -88,7 +88,7 @@ LightTerms evaluateLight(const Scene& scene, const Light& light, const Surface& 
     const double reach = t.spot / t.attenuation;
     if (scene.options.convention == Convention::OpenGL && terms.ambient) {
         // a_cm * a_cli, attenuated and spotted like the other terms of the light (GL 2.1, 2.14.1).
-        t.ambient = light.ambient * reach * scene.material.ambient;
+        t.ambient = light.ambient * reach * material.ambient;
         if (!isFinite(t.ambient)) t.ambient = Vec3{0.0};
     }
     // Without a normal there is no n.l: the point is lit by the ambient terms only.
@@ -113,16 +113,16 @@ LightTerms evaluateLight(const Scene& scene, const Light& light, const Surface& 
         const bool lobe_defined = scene.model == LightingModel::Phong || half.defined;
         if (lobe_defined && specularPasses(scene.options.convention, t.n_dot_l, glm::dot(n, v))) {
             const double base = scene.model == LightingModel::Phong ? t.r_dot_v : t.n_dot_h;
-            specular_factor = specularPower(scene.options.specular_approx, base, scene.material.shininess);
+            specular_factor = specularPower(scene.options.specular_approx, base, material.shininess);
             if (scene.options.energy_normalized)
-                specular_factor *= energyNormalization(scene.model, scene.material.shininess);
+                specular_factor *= energyNormalization(scene.model, material.shininess);
         }
     }
     t.specular_factor = specular_factor;
 
     const Vec3 arriving = light.color * reach;
-    t.diffuse = terms.diffuse ? arriving * scene.material.diffuse * std::max(t.n_dot_l, 0.0) : Vec3{0.0};
-    t.specular = terms.specular ? arriving * scene.material.specular * specular_factor : Vec3{0.0};
+    t.diffuse = terms.diffuse ? arriving * material.diffuse * std::max(t.n_dot_l, 0.0) : Vec3{0.0};
+    t.specular = terms.specular ? arriving * material.specular * specular_factor : Vec3{0.0};
     // Non-finite intensities or materials (an invalid scene) or an overflowing product: drop the light
     // rather than poison the whole colour.
     if (!isFinite(t.diffuse) || !isFinite(t.specular)) {
@@ -135,9 +135,9 @@ LightTerms evaluateLight(const Scene& scene, const Light& light, const Surface& 
     return t;
 }
 
-Vec3 ambientTerm(const Scene& scene) {
+Vec3 ambientTerm(const Scene& scene, const Material& material) {
     if (!scene.options.terms.ambient) return Vec3{0.0};
-    const Vec3 ambient = scene.ambient_light * scene.material.ambient;  // I_a k_a
+    const Vec3 ambient = scene.ambient_light * material.ambient;  // I_a k_a
     return isFinite(ambient) ? ambient : Vec3{0.0};
 }
 
@@ -238,15 +238,29 @@ Vec3 viewVector(const Scene& scene, const Vec3& position, const Vec3& eye) {
 }
 
 ShadeResult shadeReference(const Scene& scene, const Vec3& position, const Vec3& normal, const Vec3& eye) {
+    return shadeReference(scene, firstMaterial(scene), position, normal, eye);
+}
+
+Vec3 shadeColor(const Scene& scene, const Vec3& position, const Vec3& normal, const Vec3& eye) {
+    return shadeColor(scene, firstMaterial(scene), position, normal, eye);
+}
+
+const Material& firstMaterial(const Scene& scene) {
+    static const Material kDefault{};
+    return scene.objects.empty() ? kDefault : scene.objects.front().material;
+}
+
+ShadeResult shadeReference(const Scene& scene, const Material& material, const Vec3& position, const Vec3& normal,
+                           const Vec3& eye) {
     const Surface surface = surfaceAt(scene, position, normal, eye);
     ShadeResult result;
     result.n = surface.n.unit;
     result.v = surface.v.unit;
-    result.global_ambient = ambientTerm(scene);
+    result.global_ambient = ambientTerm(scene, material);
     result.ambient = result.global_ambient;
     result.lights.reserve(scene.lights.size());
     for (const Light& light : scene.lights) {
-        result.lights.push_back(evaluateLight(scene, light, surface));
+        result.lights.push_back(evaluateLight(scene, material, light, surface));
         result.ambient += result.lights.back().ambient;
         result.diffuse += result.lights.back().diffuse;
         result.specular += result.lights.back().specular;
@@ -255,14 +269,15 @@ ShadeResult shadeReference(const Scene& scene, const Vec3& position, const Vec3&
     return result;
 }
 
-Vec3 shadeColor(const Scene& scene, const Vec3& position, const Vec3& normal, const Vec3& eye) {
+Vec3 shadeColor(const Scene& scene, const Material& material, const Vec3& position, const Vec3& normal,
+                const Vec3& eye) {
     // The same operations in the same order as shadeReference, so the two agree bit for bit.
     const Surface surface = surfaceAt(scene, position, normal, eye);
-    Vec3 ambient = ambientTerm(scene);
+    Vec3 ambient = ambientTerm(scene, material);
     Vec3 diffuse{0.0};
     Vec3 specular{0.0};
     for (const Light& light : scene.lights) {
-        const LightTerms terms = evaluateLight(scene, light, surface);
+        const LightTerms terms = evaluateLight(scene, material, light, surface);
         ambient += terms.ambient;
         diffuse += terms.diffuse;
         specular += terms.specular;

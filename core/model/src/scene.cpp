@@ -8,10 +8,10 @@ namespace shadelab {
 Scene defaultScene() {
     Scene scene;
     scene.name = "Default scene";
-    scene.material.ambient = {0.24725, 0.1995, 0.0745};  // classic "gold" (see materials.cpp)
-    scene.material.diffuse = {0.75164, 0.60648, 0.22648};
-    scene.material.specular = {0.628281, 0.555802, 0.366065};
-    scene.material.shininess = 51.2;
+    scene.objects.front().material.ambient = {0.24725, 0.1995, 0.0745};  // classic "gold" (see materials.cpp)
+    scene.objects.front().material.diffuse = {0.75164, 0.60648, 0.22648};
+    scene.objects.front().material.specular = {0.628281, 0.555802, 0.366065};
+    scene.objects.front().material.shininess = 51.2;
     scene.ambient_light = {0.3, 0.3, 0.3};
 
     Light key;

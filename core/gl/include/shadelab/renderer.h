@@ -6,15 +6,21 @@
 //  * draw() renders into the currently bound draw framebuffer, inside `viewport` (pixels, origin at the
 //    bottom-left as glViewport), clearing that rectangle to scene.background. It sets all the GL state
 //    it needs and restores what an ImGui backend relies on (program, VAO, viewport, scissor, depth test).
+//  * Every object of scene.objects is drawn with its own mesh, material, transform and normal matrix;
+//    the lights, camera and options are the scene's. Objects whose bounding sphere lies outside the
+//    view frustum are left out; each object gets only the lights that can reach it (light culling per
+//    object); draws are sorted by program. At most kMaxObjects objects (more throw invalid_argument).
 //  * Programs are compiled the first time their variant key is needed and cached; a cache hit never
-//    recompiles. Meshes are rebuilt only when scene.mesh changes; uniforms are uploaded only when the
-//    scene's lighting values change. precompile() builds the programs the explorer is likely to need
+//    recompiles. Meshes are built once per distinct MeshDesc (and OBJ path) and shared by every object
+//    that uses it (a mesh no object used for a while is released); uniforms are uploaded only when
+//    their bytes change. precompile() builds the programs the explorer is likely to need
 //    next, so an edit does not stall on a compile (docs/performance.md).
 //  * A shader that fails to compile (hot reload, see reloadShadersFromDisk) throws nothing from draw():
 //    the last good program keeps drawing and lastShaderError() holds the message.
 #pragma once
 
 #include "shadelab/image.h"
+#include "shadelab/mesh_fit.h"
 #include "shadelab/scene.h"
 
 #include <cstdint>
@@ -37,10 +43,13 @@ struct DrawStats {
     double last_compile_ms = 0.0;    // compile + link time of the most recent compile
     std::uint64_t mesh_uploads = 0;
     std::uint64_t uniform_uploads = 0;
-    int lights_drawn = 0;            // lights in the key after culling
-    int lights_culled = 0;
-    bool back_faces_culled = false;  // the last surface draw skipped back faces (RenderOptions::cull_back_faces)
-    bool depth_test_skipped = false; // ... and, offscreen, the depth buffer (a convex mesh: see cull_back_faces)
+    int lights_drawn = 0;            // lights in the keys after culling, summed over the objects drawn
+    int lights_culled = 0;           // ... and left out by culling, summed likewise
+    int objects_drawn = 0;
+    int objects_culled = 0;          // outside the view frustum
+    int program_switches = 0;        // glUseProgram calls of the last surface draw (draws sorted by program)
+    bool back_faces_culled = false;  // an object of the last draw skipped back faces (RenderOptions::cull_back_faces)
+    bool depth_test_skipped = false; // the last offscreen render skipped the depth buffer (a single convex object)
 };
 
 // Per-pixel debug outputs, all linear float, top row first (as Image).
@@ -57,7 +66,8 @@ struct DebugImages {
     Image relative_position;
     Image normal;     // world-space unit normal used for lighting (xyz; flipped on back faces); alpha as position
     // x = polygon id + 1 for flat shading (the mesh's triangle_polygon), triangle id + 1 for Gouraud
-    // and Phong; 0 for background. Exact in float up to 2^24 ids.
+    // and Phong, of the object's own mesh; y = object id + 1 (the index in scene.objects); 0 for
+    // background. Exact in float up to 2^24 ids.
     Image polygon;
 };
 
@@ -72,12 +82,13 @@ struct VertexLighting {
 struct RenderOptions {
     bool specialize = true;   // false: use the generic program (all features, uniform loops)
     bool cull_lights = true;  // leave out lights that cannot reach the object
-    // Skip back faces (GL_CULL_FACE) where that cannot change a pixel: a closed, outward-oriented mesh
-    // (sphere, icosphere, cube, torus, a closed OBJ) with the eye and the near plane outside its
-    // bounding sphere. Planes, open meshes and views from inside stay two-sided. Flat and Gouraud then
-    // light one side per vertex instead of two. For a convex mesh (sphere, icosphere, cube) the
-    // offscreen renders (renderImage, renderOffscreen, renderDebug) also skip the depth buffer: front
-    // faces of a convex surface never overlap. draw() keeps it (the light markers are depth-tested).
+    // Skip back faces (GL_CULL_FACE) where that cannot change a pixel: per object, a closed,
+    // outward-oriented mesh (sphere, icosphere, cube, torus, a closed OBJ) with the eye and the near
+    // plane outside its bounding sphere. Planes, open meshes and views from inside stay two-sided. Flat
+    // and Gouraud then light one side per vertex instead of two. When a single convex object (sphere,
+    // icosphere, cube) is drawn, the offscreen renders (renderImage, renderOffscreen, renderDebug) also
+    // skip the depth buffer: front faces of one convex surface never overlap (several objects may).
+    // draw() keeps it (the light markers are depth-tested).
     bool cull_back_faces = true;
     bool draw_light_markers = false;  // draw() only: a small disc at each enabled point/spot light
     // draw() only: the mesh's polygon edges (polygonEdges in mesh.h: quad diagonals left out), one
@@ -122,23 +133,24 @@ public:
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
 
-    // Draws into the bound framebuffer. `resolved_obj` is the absolute OBJ path when the scene's mesh is
-    // an OBJ file. Throws MeshError if the mesh cannot be built (the previous mesh is kept).
-    void draw(const Scene& scene, const Viewport& viewport, const std::filesystem::path& resolved_obj = {});
+    // Draws into the bound framebuffer. `resolved_obj` holds the absolute OBJ paths of the objects whose
+    // mesh is an OBJ file (mesh_fit.h; LoadedPreset::resolved_objs). Throws MeshError if a mesh cannot
+    // be built (the meshes already built are kept).
+    void draw(const Scene& scene, const Viewport& viewport, const ResolvedObjs& resolved_obj = {});
 
     // Renders offscreen into a float target of the given size and reads it back (top row first). The
     // colour is unclamped linear RGB; alpha is coverage: 1 where the surface covers the pixel, 0 for
     // background pixels (whose RGB is scene.background). writePng writes opaque PNGs by default.
-    Image renderImage(const Scene& scene, int width, int height, const std::filesystem::path& resolved_obj = {});
+    Image renderImage(const Scene& scene, int width, int height, const ResolvedObjs& resolved_obj = {});
     // The same into `into`, whose pixel buffer is reused: nothing is allocated when its capacity already
     // holds width x height (the frames of an animation or a sweep). Throws as renderImage.
     void renderImage(const Scene& scene, int width, int height, Image& into,
-                     const std::filesystem::path& resolved_obj = {});
+                     const ResolvedObjs& resolved_obj = {});
     // The same render as renderImage without the read-back, ending with glFinish: the frame is complete
     // when it returns. For timing (shadelab-bench); the result stays in the renderer's offscreen target.
     // Throws as renderImage.
-    void renderOffscreen(const Scene& scene, int width, int height, const std::filesystem::path& resolved_obj = {});
-    DebugImages renderDebug(const Scene& scene, int width, int height, const std::filesystem::path& resolved_obj = {});
+    void renderOffscreen(const Scene& scene, int width, int height, const ResolvedObjs& resolved_obj = {});
+    DebugImages renderDebug(const Scene& scene, int width, int height, const ResolvedObjs& resolved_obj = {});
     // renderImage/renderDebug throw std::invalid_argument for a size outside 1..GL_MAX_RENDERBUFFER_SIZE,
     // more than gl_interface::kMaxLights lights to draw (enabled lights that can contribute; with
     // cull_lights on, only those that can reach the object count, so a scene may hold more far away) or
@@ -147,11 +159,12 @@ public:
     // std::runtime_error (with the file:line message) if a program fails to compile. They never draw
     // light markers, so they match the CPU reference.
 
-    // Runs the flat or Gouraud vertex stage over every vertex of the scene's mesh (flat: of its flat
-    // expansion) with transform feedback and returns what it computed, in vertex order: the
+    // Runs the flat or Gouraud vertex stage over every vertex of scene.objects[object]'s mesh (flat: of
+    // its flat expansion) with transform feedback and returns what it computed, in vertex order: the
     // per-vertex half of the accuracy tests. Throws std::invalid_argument for Phong shading (which has
-    // no per-vertex colour).
-    std::vector<VertexLighting> captureVertexLighting(const Scene& scene, const std::filesystem::path& resolved_obj = {});
+    // no per-vertex colour) and for an object index out of range.
+    std::vector<VertexLighting> captureVertexLighting(const Scene& scene, const ResolvedObjs& resolved_obj = {},
+                                                      std::size_t object = 0);
 
     // Compiles ahead, so that the explorer never stalls on a compile when the user changes one thing:
     // builds the programs of the keys next to the scene's current key (the other lighting model, the
@@ -164,7 +177,7 @@ public:
     // built costs a few microseconds. Respects options().specialize and cull_lights like draw(). Never
     // throws for a program that fails to build (that key is skipped; draw() reports it when it is used);
     // throws as renderImage for an invalid scene.
-    PrecompileStats precompile(const Scene& scene, int max_programs = 1, const std::filesystem::path& resolved_obj = {});
+    PrecompileStats precompile(const Scene& scene, int max_programs = 1, const ResolvedObjs& resolved_obj = {});
 
     RenderOptions& options();
     const DrawStats& stats() const;

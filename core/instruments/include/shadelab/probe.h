@@ -66,6 +66,8 @@ struct ProbeLight {
 };
 
 struct ProbeReport {
+    std::size_t object = 0;   // index of the probed object in scene.objects
+    std::string object_name;  // its name (may be empty)
     Vec3 position{0.0};  // the probed world-space point
     Vec3 eye{0.0};       // scene.camera.eye
     Vec3 n{0.0};         // unit normal used (0 when the given normal had no direction)
@@ -96,7 +98,10 @@ struct ProbeReport {
 
 // Probes `world_position` with `world_normal` (need not be unit length), seen from scene.camera.eye.
 // `gpu_color` is the GPU's colour of the pixel (e.g. DebugImages::color at the clicked pixel).
-ProbeReport probeAt(const Scene& scene, const Vec3& world_position, const Vec3& world_normal, const Vec3& gpu_color);
+// `object` is the index of the object the point lies on (its material is evaluated); an index out of
+// range throws std::out_of_range.
+ProbeReport probeAt(const Scene& scene, const Vec3& world_position, const Vec3& world_normal, const Vec3& gpu_color,
+                    std::size_t object = 0);
 
 // The report as formula text, one formula per line, for a panel or a terminal.
 std::string formatProbe(const ProbeReport& report);

@@ -1,4 +1,8 @@
-// preset.h — reading and writing scenes as JSON presets (schema version 1, docs/presets.md).
+// preset.h — reading and writing scenes as JSON presets (schema versions 1 and 2, docs/presets.md).
+//
+// Version 1 holds one object: "material", "mesh" and "transform" at the top level. Version 2 holds
+// "objects": [{"name", "mesh", "material", "transform"}, ...] (1..kMaxObjects entries) and adds
+// "mesh": {"fit": true}. A version 1 file loads as a scene of one object with an empty name.
 //
 // Contract:
 //  * loadPreset validates everything. A bad file throws PresetError whose message names the field path
@@ -23,8 +27,8 @@
 
 namespace shadelab {
 
-// The schema version this build reads and writes ("shadelab": 1).
-inline constexpr int kPresetSchemaVersion = 1;
+// The newest schema version this build reads and writes ("shadelab": 2); it reads version 1 too.
+inline constexpr int kPresetSchemaVersion = 2;
 
 // Preset files larger than this are refused before they are read.
 inline constexpr std::uintmax_t kMaxPresetFileBytes = 16u * 1024u * 1024u;
@@ -37,7 +41,10 @@ public:
 struct LoadedPreset {
     Scene scene;
     std::vector<std::string> warnings;   // e.g. "material.glossiness: unknown key (ignored)"
-    std::filesystem::path resolved_obj;  // absolute OBJ path when scene.mesh.shape == Obj, else empty
+    // The absolute OBJ path of each object (parallel to scene.objects; empty for a built-in shape),
+    // and the first non-empty one (the one-object form).
+    std::vector<std::filesystem::path> resolved_objs;
+    std::filesystem::path resolved_obj;
     // With ObjFileCheck::Report: the message loadPreset would otherwise have thrown for the OBJ file,
     // word for word (e.g. "a.json: mesh.obj: file not found: /p/a.obj (from \"a.obj\")"); else empty.
     std::string obj_error;
@@ -55,7 +62,10 @@ LoadedPreset parsePreset(const std::string& json_text, const std::filesystem::pa
 LoadedPreset loadPreset(const std::filesystem::path& path);  // ObjFileCheck::Throw
 LoadedPreset loadPreset(const std::filesystem::path& path, ObjFileCheck obj_check);
 
-// Serialises every field (defaults included) as schema version 1, pretty-printed, keys in schema order.
+// Serialises every field (defaults included), pretty-printed, keys in schema order. The version written
+// is 1 when the scene still fits it (one object with an empty name and fit off) and was not read from
+// a version 2 file (scene.origin); else 2. So save(load(x)) of a version 1 file is version 1, byte for
+// byte, and a scene of several objects is version 2.
 // Fields a light's type does not use (e.g. a point light's cutoff_deg), a built-in shape's obj_path and
 // an OBJ mesh's detail are written only when they differ from their defaults, so files stay tidy and
 // the explorer can still switch a light or mesh back without losing values. Likewise a light's

@@ -86,14 +86,24 @@ struct ShadeResult {
     std::vector<LightTerms> lights;  // one entry per scene light, same order as scene.lights
 };
 
-// Lights the surface point `position` with (not necessarily unit) normal `normal`, seen from `eye`.
-// Uses scene.material, scene.ambient_light, scene.lights, scene.model and scene.options; ignores the
-// mesh, transform and shading model, and the camera too except for the OpenGL convention's non-local
-// viewer (v = normalize(camera.eye - camera.target)). Disabled lights contribute nothing.
+// Lights the surface point `position` of an object with `material`, with (not necessarily unit)
+// normal `normal`, seen from `eye`. Uses scene.ambient_light, scene.lights, scene.model and
+// scene.options; ignores the objects, the shading model, and the camera too except for the OpenGL
+// convention's non-local viewer (v = normalize(camera.eye - camera.target)). Disabled lights
+// contribute nothing. Any object is evaluated by passing its material (scene.objects[i].material);
+// position and normal are world space, i.e. after the object's transform.
+ShadeResult shadeReference(const Scene& scene, const Material& material, const Vec3& position, const Vec3& normal,
+                           const Vec3& eye);
+// The same for the first object's material (firstMaterial): the form for one-object scenes.
 ShadeResult shadeReference(const Scene& scene, const Vec3& position, const Vec3& normal, const Vec3& eye);
 
 // Only the colour (no per-light breakdown, no allocation) — for the stress suite and benchmarks.
+Vec3 shadeColor(const Scene& scene, const Material& material, const Vec3& position, const Vec3& normal,
+                const Vec3& eye);
 Vec3 shadeColor(const Scene& scene, const Vec3& position, const Vec3& normal, const Vec3& eye);
+
+// scene.objects.front().material, or a default Material for a scene without objects.
+const Material& firstMaterial(const Scene& scene);
 
 // x^s as the chosen approximation evaluates it, for x in [0,1], s >= 0 (x < 0 is treated as 0).
 double specularPower(SpecularApprox approx, double x, double s);

@@ -14,6 +14,7 @@
 
 #include <glm/vec3.hpp>
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -112,6 +113,10 @@ struct MeshDesc {
     // Valid ranges: detailRange() in mesh.h.
     int detail = 32;
     std::string obj_path;  // MeshShape::Obj only; as written in the preset (relative or absolute)
+    // true: the built mesh is moved and scaled uniformly so that its bounding sphere (boundingSphere in
+    // mesh.h) has centre 0 and radius 1, before the object's transform (fitToUnitSphere in mesh_fit.h).
+    // Meant for OBJ files of any size; a built-in shape already lies in the unit sphere.
+    bool fit = false;
     bool operator==(const MeshDesc&) const = default;
 };
 
@@ -121,6 +126,29 @@ struct Transform {
     Vec3 rotate_deg{0.0, 0.0, 0.0};
     Vec3 scale{1.0, 1.0, 1.0};
     bool operator==(const Transform&) const = default;
+};
+
+// One thing in the scene: its own mesh, material and transform. The lights, the camera, the ambient
+// light, the background, the shading and lighting models and the convention are the scene's and apply
+// to every object alike. Texture maps, when they come, belong to the Material.
+struct Object {
+    std::string name;  // shown in the explorer; may be empty; need not be unique
+    MeshDesc mesh{};
+    Material material{};
+    Transform transform{};
+    bool operator==(const Object&) const = default;
+};
+
+// The most objects a Scene may hold: the preset loader refuses more and the renderer throws for more.
+// Each object is one draw (and a few uniform uploads), so the bound keeps a frame's cost bounded.
+inline constexpr std::size_t kMaxObjects = 256;
+
+// The schema version of the preset a scene was read from (0: built in code). It is bookkeeping, not
+// part of the scene's value: two scenes compare equal whatever it holds. The writer keeps a scene
+// read from version 1 as version 1 while it still fits that schema (preset.h).
+struct PresetOrigin {
+    int version = 0;
+    bool operator==(const PresetOrigin&) const { return true; }
 };
 
 struct Camera {
@@ -151,15 +179,16 @@ struct Scene {
     std::string name = "Default scene";
     ShadingModel shading = ShadingModel::Phong;
     LightingModel model = LightingModel::BlinnPhong;
-    Material material{};
     Vec3 ambient_light{0.2, 0.2, 0.2};  // I_a
     std::vector<Light> lights;
-    MeshDesc mesh{};
-    Transform transform{};
+    // Drawn in this order (the renderer may reorder draws, never the result: depth decides). Index i
+    // is the object id of DebugImages::polygon. At most kMaxObjects. The default holds one object.
+    std::vector<Object> objects{Object{}};
     Camera camera{};
     Vec3 background{0.05, 0.05, 0.08};
     Options options{};
     bool srgb_output = false;  // images are written linear unless a preset asks for sRGB
+    PresetOrigin origin{};
     bool operator==(const Scene&) const = default;
 };
 

@@ -1,329 +1,21 @@
-// preset.cpp — JSON presets (schema version 1): validating reader, canonical writer, atomic save.
-//
-// The reader walks the document with an explicit field path ("lights[1].attenuation") so every
-// message can name the field and its value. Every key a reader asks for is remembered as known; the
-// keys left over in an object are reported as warnings (with a "did you mean" for near misses).
-#include "shadelab/preset.h"
-
-#include "shadelab/file_writer.h"
+// preset_read.cpp — the validating preset reader (schema versions 1 and 2, docs/presets.md).
+#include "preset_fields.h"
 
 #include "shadelab/mesh.h"
-
-#include <nlohmann/json.hpp>
 
 #include <glm/geometric.hpp>
 
 #include <algorithm>
 #include <array>
 #include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <initializer_list>
-#include <limits>
 #include <memory>
-#include <optional>
-#include <set>
-#include <string_view>
-#include <system_error>
 #include <utility>
 
-
 namespace shadelab {
+namespace preset_detail {
 namespace {
-
-namespace fs = std::filesystem;
-// ordered_json keeps the file's key order, so warnings come out in reading order and the writer
-// emits keys in schema order.
-using Json = nlohmann::ordered_json;
-
-// ---------------------------------------------------------------------------------------------------
-// Limits that are part of the schema (docs/presets.md quotes them).
-
-// Every number must stay within ±1e9: the GPU path converts to float, and squared distances or
-// normalisations of larger values would overflow float arithmetic long before double does.
-constexpr double kMaxMagnitude = 1e9;
-// Directions, the camera's view vector and up vector, and scale components must be at least this long
-// (in absolute value); smaller ones vanish or become denormal when the GPU normalises them in float.
-constexpr double kMinLength = 1e-9;
-// |cross(unit view, unit up)| below this means the camera's up vector is parallel to the view.
-constexpr double kMinUpSine = 1e-6;
-// "detail" left out of an icosphere mesh: 4 subdivisions (5120 triangles), a smooth sphere.
-constexpr int kDefaultIcosphereDetail = 4;
-
-// ---------------------------------------------------------------------------------------------------
-// Formatting values for messages.
-
-std::string formatNumber(double value) {
-    std::array<char, 64> buffer{};
-    // Shortest text that reads back as the same double: messages quote exactly what was read.
-    const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-    return std::string(buffer.data(), result.ptr);
-}
-
-std::string formatVec3(const Vec3& v) {
-    return "[" + formatNumber(v.x) + ", " + formatNumber(v.y) + ", " + formatNumber(v.z) + "]";
-}
-
-// The first `max_bytes` of `text`, without a UTF-8 sequence cut in half (the cut one is dropped).
-std::string cutAtUtf8Boundary(std::string_view text, std::size_t max_bytes) {
-    if (text.size() <= max_bytes) return std::string(text);
-    std::size_t end = max_bytes;
-    // Back up over continuation bytes (10xxxxxx) to the lead byte of the sequence that was cut.
-    while (end > 0 && (static_cast<unsigned char>(text[end]) & 0xC0) == 0x80) --end;
-    return std::string(text.substr(0, end));
-}
-
-// Messages quote at most this many characters of a value.
-constexpr std::size_t kMaxQuotedChars = 80;
-
-// Stops early once `out` is long enough, so a huge or deeply nested value costs little (and the
-// recursion depth stays bounded by what fits in kMaxQuotedChars).
-void describeInto(const Json& value, std::string& out) {
-    if (out.size() > kMaxQuotedChars) return;
-    switch (value.type()) {
-        case Json::value_t::array: {
-            out += '[';
-            bool first = true;
-            for (const auto& element : value) {
-                if (out.size() > kMaxQuotedChars) return;
-                if (!first) out += ", ";
-                first = false;
-                describeInto(element, out);
-            }
-            out += ']';
-            return;
-        }
-        case Json::value_t::object: {
-            out += '{';
-            bool first = true;
-            for (const auto& [key, element] : value.items()) {
-                if (out.size() > kMaxQuotedChars) return;
-                if (!first) out += ", ";
-                first = false;
-                out += Json(key).dump();
-                out += ": ";
-                describeInto(element, out);
-            }
-            out += '}';
-            return;
-        }
-        case Json::value_t::number_float: out += formatNumber(value.get<double>()); return;
-        default: out += value.dump(); return;  // integers, strings (quoted, escaped), bools, null
-    }
-}
-
-// A JSON value as a message quotes it: "[1, 0]", "\"smooth\"", "-3". Long values are shortened.
-std::string describe(const Json& value) {
-    std::string out;
-    describeInto(value, out);
-    if (out.size() > kMaxQuotedChars) {
-        out = cutAtUtf8Boundary(out, kMaxQuotedChars) + "…";
-    }
-    return out;
-}
-
-// "a", "b" or "c" — the accepted names of an enum, in the order given.
-template <typename Enum>
-std::string choiceList(std::initializer_list<Enum> values) {
-    std::string out;
-    std::size_t i = 0;
-    for (Enum v : values) {
-        if (i > 0) out += (i + 1 == values.size()) ? " or " : ", ";
-        out += '"';
-        out += toString(v);
-        out += '"';
-        ++i;
-    }
-    return out;
-}
-
-// Keys in messages and warnings are cut after this many bytes (a key may be megabytes long).
-constexpr std::size_t kMaxQuotedKeyChars = 64;
-
-std::string shortenedKey(std::string_view key) {
-    return key.size() <= kMaxQuotedKeyChars ? std::string(key) : cutAtUtf8Boundary(key, kMaxQuotedKeyChars) + "…";
-}
-
-std::string joinPath(const std::string& parent, std::string_view key) {
-    return parent.empty() ? std::string(key) : parent + "." + std::string(key);
-}
-
-std::size_t editDistance(std::string_view a, std::string_view b) {
-    std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-        std::size_t diagonal = row[0];
-        row[0] = i;
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            const std::size_t above = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-            diagonal = above;
-        }
-    }
-    return row[b.size()];
-}
-
-// ---------------------------------------------------------------------------------------------------
-// Reading.
-
-// Thrown inside the reader with the path and the detail; parsePreset adds the source prefix.
-struct FieldError {
-    std::string path;
-    std::string detail;
-};
-
-[[noreturn]] void fail(const std::string& path, std::string detail) {
-    throw FieldError{path, std::move(detail)};
-}
-
-struct ReadContext {
-    fs::path base_dir;
-    // false when savePreset validates a scene: the OBJ path is then neither resolved nor checked (a
-    // relative path belongs to the folder the preset is saved into, which may be filled later).
-    bool check_obj_file = true;
-    // ObjFileCheck::Report: a missing OBJ (or one that is not a file) is kept here instead of thrown.
-    bool report_obj_file = false;
-    std::optional<FieldError> obj_problem;
-    std::vector<std::string> warnings;
-    fs::path resolved_obj;
-};
-
-// One JSON object being read: hands out its members by key and remembers which keys were asked for.
-class ObjectReader {
-public:
-    ObjectReader(const Json& value, std::string path, ReadContext& context)
-        : object_(value), path_(std::move(path)), context_(context) {
-        if (!value.is_object()) fail(path_, "expected an object, got " + describe(value));
-    }
-    ObjectReader(const ObjectReader&) = delete;
-    ObjectReader& operator=(const ObjectReader&) = delete;
-
-    // The member or nullptr; either way `key` becomes a known key of this object.
-    const Json* find(std::string_view key) {
-        known_.emplace(key);
-        const auto it = object_.find(std::string(key));
-        return it == object_.end() ? nullptr : &*it;
-    }
-    const Json& require(std::string_view key, const std::string& why) {
-        const Json* member = find(key);
-        if (member == nullptr) fail(pathOf(key), "missing; " + why);
-        return *member;
-    }
-    std::string pathOf(std::string_view key) const { return joinPath(path_, key); }
-
-    // Call once every known key has been asked for: every other key becomes a warning.
-    void warnAboutUnknownKeys() {
-        for (const auto& [key, value] : object_.items()) {
-            if (known_.count(key) != 0) continue;
-            std::string warning = pathOf(shortenedKey(key)) + ": unknown key (ignored)";
-            const std::string* closest = nullptr;
-            std::size_t best = 3;  // suggest only near misses (typos), not unrelated keys
-            // Typos of known keys are short; a long key is compared with none (keeps the cost linear).
-            for (const auto& candidate : known_) {
-                if (key.size() > kMaxQuotedKeyChars) break;
-                const std::size_t distance = editDistance(key, candidate);
-                if (distance < best) {
-                    best = distance;
-                    closest = &candidate;
-                }
-            }
-            if (closest != nullptr) warning += "; did you mean \"" + *closest + "\"?";
-            context_.warnings.push_back(std::move(warning));
-        }
-    }
-
-private:
-    const Json& object_;
-    std::string path_;
-    ReadContext& context_;
-    std::set<std::string, std::less<>> known_;
-};
-
-double readNumber(const Json& value, const std::string& path) {
-    if (!value.is_number()) fail(path, "expected a number, got " + describe(value));
-    const double number = value.get<double>();
-    if (!std::isfinite(number)) fail(path, "must be finite, got " + describe(value));
-    if (std::abs(number) > kMaxMagnitude) {
-        fail(path, "must be within ±1e9 (the GPU works in float), got " + describe(value));
-    }
-    return number;
-}
-
-// A JSON integer as int64, or nothing when it does not fit (nlohmann stores non-negative integers as
-// uint64, so 2^63 and above would wrap if read as signed).
-std::optional<std::int64_t> integerValue(const Json& value) {
-    if (value.is_number_unsigned()) {
-        const std::uint64_t u = value.get<std::uint64_t>();
-        if (u > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max())) return std::nullopt;
-        return static_cast<std::int64_t>(u);
-    }
-    if (value.is_number_integer()) return value.get<std::int64_t>();
-    return std::nullopt;
-}
-
-bool readBool(const Json& value, const std::string& path) {
-    if (!value.is_boolean()) fail(path, "expected true or false, got " + describe(value));
-    return value.get<bool>();
-}
-
-std::string readString(const Json& value, const std::string& path) {
-    if (!value.is_string()) fail(path, "expected a string, got " + describe(value));
-    return value.get<std::string>();
-}
-
-Vec3 readVec3(const Json& value, const std::string& path) {
-    const bool shape_ok = value.is_array() && value.size() == 3 &&
-                          std::all_of(value.begin(), value.end(), [](const Json& e) { return e.is_number(); });
-    if (!shape_ok) fail(path, "expected an array of 3 numbers, got " + describe(value));
-    Vec3 v{value[0].get<double>(), value[1].get<double>(), value[2].get<double>()};
-    for (int i = 0; i < 3; ++i) {
-        if (!std::isfinite(v[i])) fail(path, "components must be finite, got " + describe(value));
-        if (std::abs(v[i]) > kMaxMagnitude) {
-            fail(path, "components must be within ±1e9 (the GPU works in float), got " + describe(value));
-        }
-    }
-    return v;
-}
-
-Vec3 readColour(const Json& value, const std::string& path) {
-    const Vec3 c = readVec3(value, path);
-    if (c.x < 0.0 || c.y < 0.0 || c.z < 0.0) {
-        fail(path, "colour components must be ≥ 0, got " + describe(value));
-    }
-    return c;
-}
-
-Vec3 readDirection(const Json& value, const std::string& path) {
-    const Vec3 d = readVec3(value, path);
-    if (glm::length(d) < kMinLength) {
-        fail(path, "must be a non-zero vector (length ≥ 1e-9), got " + describe(value));
-    }
-    return d;
-}
-
-template <typename Enum>
-Enum readEnum(const Json& value, const std::string& path, std::initializer_list<Enum> values) {
-    Enum out{};
-    if (!value.is_string() || !parse(value.get<std::string>(), out)) {
-        fail(path, "expected " + choiceList(values) + ", got " + describe(value));
-    }
-    return out;
-}
-
-// Optional members: the field keeps its current (default) value when the key is absent.
-void optionalNumber(ObjectReader& object, std::string_view key, double& field) {
-    if (const Json* v = object.find(key)) field = readNumber(*v, object.pathOf(key));
-}
-void optionalBool(ObjectReader& object, std::string_view key, bool& field) {
-    if (const Json* v = object.find(key)) field = readBool(*v, object.pathOf(key));
-}
-void optionalColour(ObjectReader& object, std::string_view key, Vec3& field) {
-    if (const Json* v = object.find(key)) field = readColour(*v, object.pathOf(key));
-}
-void optionalVec3(ObjectReader& object, std::string_view key, Vec3& field) {
-    if (const Json* v = object.find(key)) field = readVec3(*v, object.pathOf(key));
-}
 
 constexpr std::initializer_list<ShadingModel> kShadingModels{ShadingModel::Flat, ShadingModel::Gouraud,
                                                              ShadingModel::Phong};
@@ -421,8 +113,10 @@ std::string shapeWithArticle(MeshShape shape) {
     return std::string(vowel ? "an " : "a ") + name;
 }
 
-void readMesh(const Json& value, const std::string& path, ReadContext& context, MeshDesc& mesh) {
+// `version` 2 adds "fit"; a version 1 file reports it as an unknown key (and keeps the default false).
+void readMesh(const Json& value, const std::string& path, ReadContext& context, MeshDesc& mesh, int version) {
     ObjectReader object(value, path, context);
+    if (version >= 2) optionalBool(object, "fit", mesh.fit);
     const Json* shape = object.find("shape");
     const Json* obj = object.find("obj");
     const Json* detail = object.find("detail");
@@ -477,6 +171,8 @@ void readMesh(const Json& value, const std::string& path, ReadContext& context, 
         if (problem && !context.report_obj_file) fail(problem->path, problem->detail);
         context.obj_problem = std::move(problem);
         context.resolved_obj = resolved;
+    } else {
+        context.resolved_obj.clear();
     }
     object.warnAboutUnknownKeys();
 }
@@ -496,6 +192,35 @@ void readTransform(const Json& value, const std::string& path, ReadContext& cont
         }
     }
     object.warnAboutUnknownKeys();
+}
+
+// One entry of "objects": each member optional (a default sphere, material and transform).
+Object readObject(const Json& value, const std::string& path, ReadContext& context, fs::path& resolved_obj) {
+    ObjectReader object(value, path, context);
+    Object result;
+    if (const Json* v = object.find("name")) result.name = readString(*v, object.pathOf("name"));
+    if (const Json* v = object.find("mesh")) {
+        readMesh(*v, object.pathOf("mesh"), context, result.mesh, 2);
+        resolved_obj = context.resolved_obj;
+    }
+    if (const Json* v = object.find("material")) readMaterial(*v, object.pathOf("material"), context, result.material);
+    if (const Json* v = object.find("transform")) {
+        readTransform(*v, object.pathOf("transform"), context, result.transform);
+    }
+    object.warnAboutUnknownKeys();
+    return result;
+}
+
+void readObjects(const Json& value, const std::string& path, ReadContext& context, std::vector<Object>& objects) {
+    if (!value.is_array()) fail(path, "expected an array of objects, got " + describe(value));
+    if (value.empty() || value.size() > kMaxObjects) {
+        fail(path, "must hold 1.." + std::to_string(kMaxObjects) + " objects, got " + std::to_string(value.size()));
+    }
+    objects.clear();
+    context.resolved_objs.assign(value.size(), fs::path{});
+    for (std::size_t i = 0; i < value.size(); ++i) {
+        objects.push_back(readObject(value[i], path + "[" + std::to_string(i) + "]", context, context.resolved_objs[i]));
+    }
 }
 
 void readCamera(const Json& value, const std::string& path, ReadContext& context, Camera& camera) {
@@ -564,29 +289,44 @@ Scene readScene(const Json& root, ReadContext& context) {
     if (!root.is_object()) fail("(top level)", "expected a JSON object, got " + describe(root));
     ObjectReader object(root, "", context);
 
-    const Json& version = object.require("shadelab", "a preset starts with \"shadelab\": 1 (the schema version)");
+    const Json& version = object.require("shadelab", "a preset starts with \"shadelab\": 1 or 2 (the schema version)");
     if (version.is_number_float()) {
         // nlohmann keeps 1.0 as a float; describe() prints it as "1", so say what is wrong with it.
-        fail("shadelab", "the schema version must be written as the integer 1, got " + describe(version) +
+        fail("shadelab", "the schema version must be written as an integer (1 or 2), got " + describe(version) +
                              " written as a floating-point number (such as 1.0 or 1e0)");
     }
     if (!version.is_number_integer()) {
-        fail("shadelab", "expected the schema version 1, got " + describe(version));
+        fail("shadelab", "expected the schema version 1 or 2, got " + describe(version));
     }
-    if (integerValue(version) != kPresetSchemaVersion) {
-        fail("shadelab", "unsupported schema version " + describe(version) + " (this build reads version " +
+    const std::optional<std::int64_t> number = integerValue(version);
+    if (number != 1 && number != 2) {
+        fail("shadelab", "unsupported schema version " + describe(version) + " (this build reads versions 1 and " +
                              std::to_string(kPresetSchemaVersion) + ")");
     }
 
     Scene scene;
+    scene.origin.version = static_cast<int>(*number);
+    scene.objects.assign(1, Object{});
+    context.resolved_objs.assign(1, fs::path{});
     if (const Json* v = object.find("name")) scene.name = readString(*v, "name");
     if (const Json* v = object.find("shading")) scene.shading = readEnum(*v, "shading", kShadingModels);
     if (const Json* v = object.find("model")) scene.model = readEnum(*v, "model", kLightingModels);
-    if (const Json* v = object.find("material")) readMaterial(*v, "material", context, scene.material);
-    optionalColour(object, "ambient_light", scene.ambient_light);
-    if (const Json* v = object.find("lights")) readLights(*v, "lights", context, scene.lights);
-    if (const Json* v = object.find("mesh")) readMesh(*v, "mesh", context, scene.mesh);
-    if (const Json* v = object.find("transform")) readTransform(*v, "transform", context, scene.transform);
+    if (scene.origin.version == 1) {
+        // Version 1: one object, whose fields sit at the top level (and whose name is empty).
+        Object& only = scene.objects.front();
+        if (const Json* v = object.find("material")) readMaterial(*v, "material", context, only.material);
+        optionalColour(object, "ambient_light", scene.ambient_light);
+        if (const Json* v = object.find("lights")) readLights(*v, "lights", context, scene.lights);
+        if (const Json* v = object.find("mesh")) {
+            readMesh(*v, "mesh", context, only.mesh, 1);
+            context.resolved_objs.front() = context.resolved_obj;
+        }
+        if (const Json* v = object.find("transform")) readTransform(*v, "transform", context, only.transform);
+    } else {
+        optionalColour(object, "ambient_light", scene.ambient_light);
+        if (const Json* v = object.find("lights")) readLights(*v, "lights", context, scene.lights);
+        readObjects(object.require("objects", "version 2 lists the scene's objects"), "objects", context, scene.objects);
+    }
     if (const Json* v = object.find("camera")) {
         readCamera(*v, "camera", context, scene.camera);
     }
@@ -646,16 +386,6 @@ private:
     std::optional<std::string> duplicate_;
 };
 
-// "[json.exception.parse_error.101] parse error at line 3, column 5: ..." -> "parse error at ...".
-std::string withoutExceptionTag(const char* what) {
-    std::string text = what;
-    if (!text.empty() && text.front() == '[') {
-        const std::size_t close = text.find("] ");
-        if (close != std::string::npos) text.erase(0, close + 2);
-    }
-    return text;
-}
-
 // nlohmann reports a number overflow ("number overflow parsing '1e999'") without a position; find the
 // token in the text so the message can still point at a line and column.
 std::string positionOfToken(const std::string& json_text, const std::string& message) {
@@ -670,6 +400,8 @@ std::string positionOfToken(const std::string& json_text, const std::string& mes
     const std::size_t column = line_start == std::string::npos || at == 0 ? at + 1 : at - line_start;
     return " at line " + std::to_string(line) + ", column " + std::to_string(column);
 }
+
+}  // namespace
 
 LoadedPreset parseWith(const std::string& json_text, ReadContext context, const std::string& source_name) {
     Json root;
@@ -690,7 +422,14 @@ LoadedPreset parseWith(const std::string& json_text, ReadContext context, const 
         LoadedPreset loaded;
         loaded.scene = readScene(root, context);
         loaded.warnings = std::move(context.warnings);
-        if (loaded.scene.mesh.shape == MeshShape::Obj) loaded.resolved_obj = std::move(context.resolved_obj);
+        loaded.resolved_objs = std::move(context.resolved_objs);
+        loaded.resolved_objs.resize(loaded.scene.objects.size());
+        for (std::size_t i = 0; i < loaded.scene.objects.size(); ++i) {
+            if (loaded.scene.objects[i].mesh.shape != MeshShape::Obj) loaded.resolved_objs[i].clear();
+        }
+        for (std::size_t i = 0; i < loaded.scene.objects.size() && loaded.resolved_obj.empty(); ++i) {
+            loaded.resolved_obj = loaded.resolved_objs[i];
+        }
         if (context.obj_problem) {
             loaded.obj_error = source_name + ": " + context.obj_problem->path + ": " + context.obj_problem->detail;
         }
@@ -703,125 +442,10 @@ LoadedPreset parseWith(const std::string& json_text, ReadContext context, const 
     }
 }
 
-// ---------------------------------------------------------------------------------------------------
-// Writing.
 
-Json vec3Json(const Vec3& v) { return Json::array({v.x, v.y, v.z}); }
+}  // namespace preset_detail
 
-// `convention` decides whether the per-light ambient is written at its default (0): only the "opengl"
-// convention uses it, so other presets stay tidy unless a light carries a non-zero value.
-Json lightJson(const Light& light, Convention convention) {
-    const Light defaults;
-    const bool positional = light.type != LightType::Directional;
-    const bool directed = light.type != LightType::Point;
-    const bool spot = light.type == LightType::Spot;
-    Json j = Json::object();
-    j["type"] = toString(light.type);
-    j["enabled"] = light.enabled;
-    // Fields the type does not use are written only when they carry a non-default value (see preset.h).
-    if (positional || light.position != defaults.position) j["position"] = vec3Json(light.position);
-    if (directed || light.direction != defaults.direction) j["direction"] = vec3Json(light.direction);
-    j["color"] = vec3Json(light.color);
-    if (convention == Convention::OpenGL || light.ambient != defaults.ambient) j["ambient"] = vec3Json(light.ambient);
-    if (positional || light.attenuation != defaults.attenuation) {
-        j["attenuation"] = Json::array({light.attenuation.constant, light.attenuation.linear, light.attenuation.quadratic});
-    }
-    if (spot || light.cutoff_deg != defaults.cutoff_deg) j["cutoff_deg"] = light.cutoff_deg;
-    if (spot || light.exponent != defaults.exponent) j["exponent"] = light.exponent;
-    if (spot || light.soft_edge_deg != defaults.soft_edge_deg) j["soft_edge_deg"] = light.soft_edge_deg;
-    return j;
-}
-
-Json sceneJson(const Scene& scene) {
-    Json j = Json::object();
-    j["shadelab"] = kPresetSchemaVersion;
-    j["name"] = scene.name;
-    j["shading"] = toString(scene.shading);
-    j["model"] = toString(scene.model);
-    j["material"] = {{"ambient", vec3Json(scene.material.ambient)},
-                     {"diffuse", vec3Json(scene.material.diffuse)},
-                     {"specular", vec3Json(scene.material.specular)},
-                     {"shininess", scene.material.shininess}};
-    j["ambient_light"] = vec3Json(scene.ambient_light);
-    j["lights"] = Json::array();
-    for (const Light& light : scene.lights) j["lights"].push_back(lightJson(light, scene.options.convention));
-
-    Json mesh = Json::object();
-    if (scene.mesh.shape == MeshShape::Obj) {
-        mesh["obj"] = scene.mesh.obj_path;
-        if (scene.mesh.detail != MeshDesc{}.detail) mesh["detail"] = scene.mesh.detail;
-    } else {
-        mesh["shape"] = toString(scene.mesh.shape);
-        mesh["detail"] = scene.mesh.detail;
-        if (!scene.mesh.obj_path.empty()) mesh["obj"] = scene.mesh.obj_path;
-    }
-    j["mesh"] = std::move(mesh);
-
-    j["transform"] = {{"translate", vec3Json(scene.transform.translate)},
-                      {"rotate_deg", vec3Json(scene.transform.rotate_deg)},
-                      {"scale", vec3Json(scene.transform.scale)}};
-    j["camera"] = {{"eye", vec3Json(scene.camera.eye)},   {"target", vec3Json(scene.camera.target)},
-                   {"up", vec3Json(scene.camera.up)},     {"fov_deg", scene.camera.fov_deg},
-                   {"near", scene.camera.near},           {"far", scene.camera.far}};
-    j["background"] = vec3Json(scene.background);
-    j["options"] = {{"energy_normalized", scene.options.energy_normalized},
-                    {"specular", toString(scene.options.specular_approx)},
-                    {"terms",
-                     {{"ambient", scene.options.terms.ambient},
-                      {"diffuse", scene.options.terms.diffuse},
-                      {"specular", scene.options.terms.specular}}},
-                    {"convention", toString(scene.options.convention)},
-                    {"local_viewer", scene.options.local_viewer}};
-    j["output"] = {{"srgb", scene.srgb_output}};
-    return j;
-}
-
-bool isScalar(const Json& j) { return !j.is_array() && !j.is_object(); }
-
-// Pretty printer: nlohmann's own indent puts every array element on its own line; here arrays of
-// scalars ([r, g, b]) stay on one line. Scalars are dumped by nlohmann, whose floating-point output
-// is the shortest text that reads back to the same double (round-trip exact).
-void writePretty(const Json& j, int indent, std::string& out) {
-    const std::string pad(static_cast<std::size_t>(indent) + 2, ' ');
-    const std::string closing_pad(static_cast<std::size_t>(indent), ' ');
-    if (j.is_object()) {
-        if (j.empty()) {
-            out += "{}";
-            return;
-        }
-        out += "{\n";
-        bool first = true;
-        for (const auto& [key, value] : j.items()) {
-            if (!first) out += ",\n";
-            first = false;
-            out += pad + Json(key).dump() + ": ";
-            writePretty(value, indent + 2, out);
-        }
-        out += "\n" + closing_pad + "}";
-    } else if (j.is_array()) {
-        if (j.empty()) {
-            out += "[]";
-        } else if (std::all_of(j.begin(), j.end(), isScalar)) {
-            out += "[";
-            for (std::size_t i = 0; i < j.size(); ++i) out += (i ? ", " : "") + j[i].dump();
-            out += "]";
-        } else {
-            out += "[\n";
-            for (std::size_t i = 0; i < j.size(); ++i) {
-                if (i) out += ",\n";
-                out += pad;
-                writePretty(j[i], indent + 2, out);
-            }
-            out += "\n" + closing_pad + "]";
-        }
-    } else {
-        out += j.dump();
-    }
-}
-
-std::string osError(int error_number) { return std::generic_category().message(error_number); }
-
-}  // namespace
+using namespace preset_detail;
 
 std::string validateAttenuation(const Attenuation& a) {
     const std::string got =
@@ -888,39 +512,6 @@ LoadedPreset loadPreset(const std::filesystem::path& path, ObjFileCheck obj_chec
     context.base_dir = fs::absolute(path, error).parent_path();
     if (error) throw PresetError(source + ": cannot resolve the preset's folder: " + error.message());
     return parseWith(text, std::move(context), source);
-}
-
-std::string presetToJson(const Scene& scene) {
-    std::string out;
-    try {
-        writePretty(sceneJson(scene), 0, out);
-    } catch (const nlohmann::json::type_error& error) {
-        // The only type error dump() raises is a string that is not valid UTF-8 (name or obj path).
-        throw PresetError("cannot write preset \"" + scene.name + "\": " + withoutExceptionTag(error.what()));
-    }
-    out += '\n';
-    return out;
-}
-
-void savePreset(const Scene& scene, const std::filesystem::path& path) {
-    const std::string text = presetToJson(scene);
-
-    // Refuse to write a file that loadPreset would refuse. The OBJ file is not checked: a relative
-    // path is relative to the preset's folder, which may be created or filled later.
-    try {
-        ReadContext context;
-        context.check_obj_file = false;
-        parseWith(text, std::move(context), "scene");
-    } catch (const PresetError& error) {
-        throw PresetError("cannot save preset " + path.string() + ": the scene is invalid: " + error.what());
-    }
-
-    // The one writer: atomic for a file (through a symlink to its target), in place for a FIFO.
-    try {
-        writeFile(path, text);
-    } catch (const WriteError& error) {
-        throw PresetError("cannot save preset " + path.string() + ": " + error.reason());
-    }
 }
 
 }  // namespace shadelab

@@ -1,0 +1,158 @@
+// preset_fields.h — the pieces the preset reader and writer share (private to core/model).
+//
+// The reader walks the document with an explicit field path ("objects[1].material") so every
+// message can name the field and its value. Every key a reader asks for is remembered as known; the
+// keys left over in an object are reported as warnings (with a "did you mean" for near misses).
+#pragma once
+
+#include "shadelab/preset.h"
+#include "shadelab/scene.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <initializer_list>
+#include <optional>
+#include <set>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace shadelab::preset_detail {
+
+namespace fs = std::filesystem;
+// ordered_json keeps the file's key order, so warnings come out in reading order and the writer
+// emits keys in schema order.
+using Json = nlohmann::ordered_json;
+
+// Limits that are part of the schema (docs/presets.md quotes them).
+// Every number must stay within ±1e9: the GPU path converts to float, and squared distances or
+// normalisations of larger values would overflow float arithmetic long before double does.
+inline constexpr double kMaxMagnitude = 1e9;
+// Directions, the camera's view vector and up vector, and scale components must be at least this long
+// (in absolute value); smaller ones vanish or become denormal when the GPU normalises them in float.
+inline constexpr double kMinLength = 1e-9;
+// |cross(unit view, unit up)| below this means the camera's up vector is parallel to the view.
+inline constexpr double kMinUpSine = 1e-6;
+// "detail" left out of an icosphere mesh: 4 subdivisions (5120 triangles), a smooth sphere.
+inline constexpr int kDefaultIcosphereDetail = 4;
+// Messages quote at most this many characters of a value.
+inline constexpr std::size_t kMaxQuotedChars = 80;
+// Keys in messages and warnings are cut after this many bytes (a key may be megabytes long).
+inline constexpr std::size_t kMaxQuotedKeyChars = 64;
+
+// Formatting values for messages.
+std::string formatNumber(double value);  // shortest text that reads back as the same double
+std::string formatVec3(const Vec3& v);   // "[1, 0, 1]"
+// A JSON value as a message quotes it: "[1, 0]", "\"smooth\"", "-3". Long values are shortened.
+std::string describe(const Json& value);
+std::string shortenedKey(std::string_view key);
+std::string joinPath(const std::string& parent, std::string_view key);
+std::size_t editDistance(std::string_view a, std::string_view b);
+// "[json.exception.parse_error.101] parse error at line 3, column 5: ..." -> "parse error at ...".
+std::string withoutExceptionTag(const char* what);
+std::string osError(int error_number);
+
+// "a", "b" or "c" — the accepted names of an enum, in the order given.
+template <typename Enum>
+std::string choiceList(std::initializer_list<Enum> values) {
+    std::string out;
+    std::size_t i = 0;
+    for (Enum v : values) {
+        if (i > 0) out += (i + 1 == values.size()) ? " or " : ", ";
+        out += '"';
+        out += toString(v);
+        out += '"';
+        ++i;
+    }
+    return out;
+}
+
+// Thrown inside the reader with the path and the detail; parsePreset adds the source prefix.
+struct FieldError {
+    std::string path;
+    std::string detail;
+};
+
+[[noreturn]] inline void fail(const std::string& path, std::string detail) {
+    throw FieldError{path, std::move(detail)};
+}
+
+struct ReadContext {
+    fs::path base_dir;
+    // false when savePreset validates a scene: the OBJ path is then neither resolved nor checked (a
+    // relative path belongs to the folder the preset is saved into, which may be filled later).
+    bool check_obj_file = true;
+    // ObjFileCheck::Report: a missing OBJ (or one that is not a file) is kept here instead of thrown.
+    bool report_obj_file = false;
+    std::optional<FieldError> obj_problem;
+    std::vector<std::string> warnings;
+    fs::path resolved_obj;                // of the mesh read last (empty for a built-in shape)
+    std::vector<fs::path> resolved_objs;  // one per object
+};
+
+// One JSON object being read: hands out its members by key and remembers which keys were asked for.
+class ObjectReader {
+public:
+    ObjectReader(const Json& value, std::string path, ReadContext& context)
+        : object_(value), path_(std::move(path)), context_(context) {
+        if (!value.is_object()) fail(path_, "expected an object, got " + describe(value));
+    }
+    ObjectReader(const ObjectReader&) = delete;
+    ObjectReader& operator=(const ObjectReader&) = delete;
+
+    // The member or nullptr; either way `key` becomes a known key of this object.
+    const Json* find(std::string_view key) {
+        known_.emplace(key);
+        const auto it = object_.find(std::string(key));
+        return it == object_.end() ? nullptr : &*it;
+    }
+    const Json& require(std::string_view key, const std::string& why) {
+        const Json* member = find(key);
+        if (member == nullptr) fail(pathOf(key), "missing; " + why);
+        return *member;
+    }
+    std::string pathOf(std::string_view key) const { return joinPath(path_, key); }
+
+    // Call once every known key has been asked for: every other key becomes a warning.
+    void warnAboutUnknownKeys();
+
+private:
+    const Json& object_;
+    std::string path_;
+    ReadContext& context_;
+    std::set<std::string, std::less<>> known_;
+};
+
+
+double readNumber(const Json& value, const std::string& path);  // finite, within ±1e9
+// A JSON integer as int64, or nothing when it does not fit (nlohmann stores non-negative integers as
+// uint64, so 2^63 and above would wrap if read as signed).
+std::optional<std::int64_t> integerValue(const Json& value);
+bool readBool(const Json& value, const std::string& path);
+std::string readString(const Json& value, const std::string& path);
+Vec3 readVec3(const Json& value, const std::string& path);       // 3 finite numbers within ±1e9
+Vec3 readColour(const Json& value, const std::string& path);     // ... each >= 0
+Vec3 readDirection(const Json& value, const std::string& path);  // ... of length >= kMinLength
+
+template <typename Enum>
+Enum readEnum(const Json& value, const std::string& path, std::initializer_list<Enum> values) {
+    Enum out{};
+    if (!value.is_string() || !parse(value.get<std::string>(), out)) {
+        fail(path, "expected " + choiceList(values) + ", got " + describe(value));
+    }
+    return out;
+}
+
+// Optional members: the field keeps its current (default) value when the key is absent.
+void optionalNumber(ObjectReader& object, std::string_view key, double& field);
+void optionalBool(ObjectReader& object, std::string_view key, bool& field);
+void optionalColour(ObjectReader& object, std::string_view key, Vec3& field);
+void optionalVec3(ObjectReader& object, std::string_view key, Vec3& field);
+
+// Parses and validates a whole document (preset_read.cpp); savePreset checks what it writes with it.
+LoadedPreset parseWith(const std::string& json_text, ReadContext context, const std::string& source_name);
+
+}  // namespace shadelab::preset_detail
