@@ -14,6 +14,7 @@ add_executable(shadelab_cpu_tests
     # --- presets + images ---
     test_preset.cpp
     test_preset_obj_check.cpp
+    test_preset_objects.cpp
     test_image.cpp
     test_file_writer.cpp
     test_srgb.cpp
