@@ -1,5 +1,6 @@
 // GPU against the double-precision reference, per pipeline:
-//   Phong   — every covered pixel: its read-back position and normal, lit by shadeReference in double,
+//   Phong   — every covered pixel: its read-back position, normal and object id, lit by shadeReference
+//             in double with that object's material,
 //             must match the GPU's float colour to 1e-4 per channel;
 //   Gouraud — every vertex, through transform feedback, to the same bound;
 //   flat    — every pixel of a polygon has one colour, and it is the reference's colour at the
@@ -323,7 +324,12 @@ protected:
                 const Vec3 position = Vec3(p.x, p.y, p.z) + scene.camera.eye;
                 const glm::vec4& n = images.normal.at(x, y);
                 const glm::vec4& c = images.color.at(x, y);
-                const ShadeResult ref = shadeReference(scene, position, Vec3(n.x, n.y, n.z), scene.camera.eye);
+                // The object id (polygon.y = index + 1) names whose material lit the pixel.
+                const float id = images.polygon.at(x, y).y;
+                EXPECT_TRUE(id >= 1.0f && id <= static_cast<float>(scene.objects.size())) << what << " object id " << id;
+                const std::size_t object = std::min(static_cast<std::size_t>(std::max(id, 1.0f)) - 1, scene.objects.size() - 1);
+                const ShadeResult ref = shadeReference(scene, scene.objects[object].material, position,
+                                                       Vec3(n.x, n.y, n.z), scene.camera.eye);
                 if (nearADiscontinuity(scene, position, ref)) {
                     ++record.skipped;
                     continue;
