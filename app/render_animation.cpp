@@ -69,7 +69,7 @@ void renderAnimation(const Scene& base, const std::filesystem::path& base_dir, c
     ImageWriteOptions options;
     options.srgb = srgb;
     for (std::size_t i = 0; i < frames.size(); ++i) {
-        renderer.renderImage(frames[i].scene, request.width, request.height, image, frames[i].resolved_obj);
+        renderer.renderImage(frames[i].scene, request.width, request.height, image, frames[i].resolved_objs);
         if (request.output.gif) {
             gif.addFrame(image);
         } else {

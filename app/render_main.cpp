@@ -55,7 +55,7 @@ std::optional<Size> parseSize(const std::string& text) {
 // The scene a render starts from: the preset (or the built-in default) with the command-line overrides.
 struct BaseScene {
     shadelab::Scene scene;
-    std::filesystem::path resolved_obj;
+    shadelab::ResolvedObjs resolved_obj;  // one OBJ path per object (LoadedPreset::resolved_objs)
     std::filesystem::path base_dir;  // where a relative OBJ path resolves: the preset's folder
     std::string source_name;         // prefixes preset messages
 };
@@ -249,7 +249,7 @@ int renderSheet(const BaseScene& base, const std::vector<std::string>& sweep_arg
     shadelab::app::ProgressLine progress("cell", static_cast<int>(plan.cells.size()));
     const shadelab::Image sheet = shadelab::renderContactSheet(
         plan, layout, font, [&](const shadelab::ContactSheetCell& cell, int width, int height) {
-            shadelab::Image image = renderer.renderImage(cell.scene, width, height, cell.resolved_obj);
+            shadelab::Image image = renderer.renderImage(cell.scene, width, height, cell.resolved_objs);
             progress.step();
             return image;
         },
@@ -276,7 +276,7 @@ BaseScene loadBase(const std::string& preset_path) {
         shadelab::LoadedPreset loaded = shadelab::loadPreset(preset_path);
         for (const auto& warning : loaded.warnings) std::cerr << "shadelab-render: warning: " << warning << "\n";
         base.scene = std::move(loaded.scene);
-        base.resolved_obj = loaded.resolved_obj;
+        base.resolved_obj = loaded.resolved_objs;
         base.base_dir = std::filesystem::absolute(preset_path).parent_path();
         base.source_name = preset_path;
     }

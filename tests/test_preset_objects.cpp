@@ -2,6 +2,7 @@
 // "fit", the version kept on save, and version 1 files loading as one object and saving unchanged.
 #include "shadelab/preset.h"
 
+#include "shadelab/materials.h"
 #include "shadelab/mesh.h"
 #include "shadelab/mesh_fit.h"
 
@@ -196,6 +197,35 @@ TEST(PresetObjects, SceneBoundsEncloseEveryObject) {
     Scene empty;
     empty.objects.clear();
     EXPECT_LT(sceneBounds(empty).radius, 0.0) << "no objects, no bounds";
+}
+
+TEST(PresetObjects, TheMaterialChartIsTheMaterialTableOneNamedSphereEach) {
+    const LoadedPreset chart = loadPreset(fs::path(SHADELAB_EXAMPLES_DIR) / "material-chart.json");
+    const auto table = materialLibrary();
+    ASSERT_EQ(chart.scene.objects.size(), table.size());
+    for (std::size_t i = 0; i < table.size(); ++i) {
+        EXPECT_EQ(chart.scene.objects[i].name, table[i].name);
+        EXPECT_EQ(chart.scene.objects[i].material, table[i].material) << table[i].name;
+        EXPECT_EQ(chart.scene.objects[i].mesh.shape, MeshShape::Sphere);
+    }
+    EXPECT_EQ(chart.scene.lights.size(), 1u) << "under one light";
+}
+
+TEST(PresetObjects, TheNewExamplesLoadWithoutWarnings) {
+    for (const char* name : {"material-chart.json", "spot-floor-objects.json", "lab-floor-phong.json",
+                             "lab-floor-blinn-phong.json"}) {
+        const LoadedPreset loaded = loadPreset(fs::path(SHADELAB_EXAMPLES_DIR) / name);
+        EXPECT_TRUE(loaded.warnings.empty()) << name << ": " << loaded.warnings.front();
+        EXPECT_EQ(loaded.scene.origin.version, 2) << name;
+    }
+    // The lecture's lab floor: ambient 0.05, specular 0.3, exponents 8 (Phong) and 32 (Blinn-Phong).
+    const Scene phong = loadPreset(fs::path(SHADELAB_EXAMPLES_DIR) / "lab-floor-phong.json").scene;
+    const Scene blinn = loadPreset(fs::path(SHADELAB_EXAMPLES_DIR) / "lab-floor-blinn-phong.json").scene;
+    EXPECT_EQ(phong.ambient_light, Vec3(0.05));
+    EXPECT_EQ(phong.objects.front().material.specular, Vec3(0.3));
+    EXPECT_EQ(phong.objects.front().material.shininess, 8.0);
+    EXPECT_EQ(blinn.objects.front().material.shininess, 32.0);
+    EXPECT_EQ(blinn.model, LightingModel::BlinnPhong);
 }
 
 }  // namespace

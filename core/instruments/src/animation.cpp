@@ -163,6 +163,7 @@ std::vector<AnimationFrame> planAnimation(const Scene& base, const std::string& 
         AnimationFrame frame;
         frame.scene = std::move(plan.cells[i].scene);
         frame.resolved_obj = std::move(plan.cells[i].resolved_obj);
+        frame.resolved_objs = std::move(plan.cells[i].resolved_objs);
         frame.label = field + " = " + sweep.labels[i];
         out.push_back(std::move(frame));
     }

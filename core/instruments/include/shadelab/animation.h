@@ -40,6 +40,7 @@ public:
 struct AnimationFrame {
     Scene scene;
     std::filesystem::path resolved_obj;  // as LoadedPreset::resolved_obj
+    std::vector<std::filesystem::path> resolved_objs;  // as LoadedPreset::resolved_objs (one per object)
     std::string label;                   // "material.shininess = 27.5", "lights[0].orbit = 90°"
 };
 

@@ -71,6 +71,7 @@ struct ContactSheetCell {
     std::vector<std::size_t> value_indices;  // per sweep, the index of the value this cell uses
     Scene scene;                             // the validated scene of this combination
     std::filesystem::path resolved_obj;      // as LoadedPreset::resolved_obj
+    std::vector<std::filesystem::path> resolved_objs;  // as LoadedPreset::resolved_objs (one per object)
 };
 
 struct ContactSheetPlan {
