@@ -9,6 +9,7 @@ std::string GridConfig::name() const {
     std::string n = std::string(toString(shading)) + " " + std::to_string(sphere_detail) + "x" +
                     std::to_string(2 * sphere_detail) + " " + toString(model) + " L" + std::to_string(lights) +
                     (specialize ? " spec" : " generic") + (cull ? " cull" : " nocull") + " " + toString(approx);
+    if (objects > 1) n += " O" + std::to_string(objects);
     return n;
 }
 
@@ -23,6 +24,14 @@ Scene gridScene(const GridConfig& c) {
     s.objects[0].material.diffuse = {0.55, 0.5, 0.45};
     s.objects[0].material.specular = {0.5, 0.5, 0.5};
     s.objects[0].material.shininess = 64.0;
+    if (c.objects > 1) {
+        const Object sphere = s.objects[0];
+        s.objects.clear();
+        for (const Transform& t : sphereGrid(c.objects)) {
+            s.objects.push_back(sphere);
+            s.objects.back().transform = t;
+        }
+    }
     s.ambient_light = {0.2, 0.2, 0.2};
     s.camera.eye = {0.0, 0.0, 3.2};
     s.background = {0.0, 0.0, 0.0};
@@ -52,6 +61,33 @@ Scene gridScene(const GridConfig& c) {
     return s;
 }
 
+std::vector<Transform> sphereGrid(int count) {
+    const double radius = 1.0 / std::sqrt(double(count));
+    const int columns = static_cast<int>(std::ceil(std::sqrt(double(count))));
+    const int rows = (count + columns - 1) / columns;
+    const double spacing = 2.2 * radius;
+    std::vector<Transform> grid;
+    for (int i = 0; i < count; ++i) {
+        Transform t;
+        const int column = i % columns, row = i / columns;
+        t.translate = {(column - 0.5 * (columns - 1)) * spacing, (0.5 * (rows - 1) - row) * spacing, 0.0};
+        t.scale = Vec3{radius};
+        grid.push_back(t);
+    }
+    return grid;
+}
+
+// The object counts measured: per shading and light count, on the 16x32 sphere.
+void addObjectCounts(std::vector<GridConfig>& grid) {
+    for (ShadingModel shading : {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong})
+        for (int lights : {1, 4, 16})
+            for (int objects : {24, 256}) {
+                GridConfig c{shading, 16, LightingModel::BlinnPhong, lights, true, true, SpecularApprox::Pow};
+                c.objects = objects;
+                grid.push_back(c);
+            }
+}
+
 std::vector<GridConfig> fullGrid() {
     std::vector<GridConfig> grid;
     for (ShadingModel shading : {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong})
@@ -63,6 +99,7 @@ std::vector<GridConfig> fullGrid() {
                             for (SpecularApprox approx :
                                  {SpecularApprox::Pow, SpecularApprox::Schlick, SpecularApprox::SphericalGaussian})
                                 grid.push_back({shading, detail, model, lights, specialize, cull, approx});
+    addObjectCounts(grid);
     return grid;
 }
 
@@ -84,6 +121,7 @@ std::vector<GridConfig> sampledGrid() {
                             if (specialize && cull && approx == SpecularApprox::Pow) continue;  // already above
                             grid.push_back({shading, detail, LightingModel::BlinnPhong, lights, specialize, cull, approx});
                         }
+    addObjectCounts(grid);
     return grid;
 }
 
@@ -96,6 +134,11 @@ std::vector<GridConfig> quickGrid() {
             grid.push_back({ShadingModel::Phong, 32, LightingModel::Phong, 16, specialize, cull, SpecularApprox::Pow});
     for (SpecularApprox approx : {SpecularApprox::Pow, SpecularApprox::Schlick, SpecularApprox::SphericalGaussian})
         grid.push_back({ShadingModel::Phong, 64, LightingModel::BlinnPhong, 1, true, true, approx});
+    for (int objects : {24, 256}) {
+        GridConfig c{ShadingModel::Phong, 16, LightingModel::BlinnPhong, 4, true, true, SpecularApprox::Pow};
+        c.objects = objects;
+        grid.push_back(c);
+    }
     return grid;
 }
 

@@ -16,6 +16,9 @@ struct GridConfig {
     bool specialize = true;
     bool cull = true;
     SpecularApprox approx = SpecularApprox::Pow;
+    // Spheres drawn: 1 is the sphere of radius 1; n > 1 spheres of radius 1/sqrt(n) in a grid, so they
+    // cover about the same pixels as the one (each with sphere_detail, the same material).
+    int objects = 1;
 
     std::string name() const;
 };
@@ -23,12 +26,16 @@ struct GridConfig {
 // The benchmark scene for a configuration: a white-plastic-ish UV sphere of radius 1 at the origin,
 // seen from (0, 0, 3.2), shininess 64, ceil(lights/2) attenuated point lights on a ring near the
 // object and floor(lights/2) attenuated point lights 2000 units away (they cannot reach the object:
-// culling leaves them out of the program).
+// culling leaves them out of the program). With config.objects > 1 the one sphere becomes that many
+// smaller ones (see GridConfig::objects).
 Scene gridScene(const GridConfig& config);
+// The transforms of `count` spheres of radius 1/sqrt(count) in a near-square grid centred at the
+// origin (spacing 2.2 radii), covering about the pixels of one sphere of radius 1.
+std::vector<Transform> sphereGrid(int count);
 
 // The full grid (every combination: 3 shadings x 5 tessellations x 2 models x 3 light counts x
-// specialised/generic x culling on/off x 3 specular approximations = 1080) and the sampled subsets that
-// run by default (222) and with --quick (16, CI). docs/performance.md gives their run times.
+// specialised/generic x culling on/off x 3 specular approximations = 1080, plus 24 and 256 spheres for
+// every shading and light count) and the sampled subsets that run by default and with --quick (CI). docs/performance.md gives their run times.
 std::vector<GridConfig> fullGrid();
 std::vector<GridConfig> sampledGrid();  // the documented default run
 std::vector<GridConfig> quickGrid();    // CI: under a minute

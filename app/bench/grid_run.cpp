@@ -32,7 +32,7 @@ RenderOptions optionsFor(const GridConfig& config) {
 // The truth depends on the lighting model and the lights only: tessellation, shading, program,
 // culling and the specular approximation are what is measured against it (the truth uses exact pow).
 std::string truthKey(const GridConfig& config) {
-    return std::string(toString(config.model)) + "/" + std::to_string(config.lights);
+    return std::string(toString(config.model)) + "/" + std::to_string(config.lights) + "/" + std::to_string(config.objects);
 }
 
 Image truthFor(const GridConfig& config, int width, int height) {
@@ -43,7 +43,9 @@ Image truthFor(const GridConfig& config, int width, int height) {
 
 // Configurations are compared (Pareto front) only when they draw the same lighting: errors of
 // different scenes are not comparable.
-bool sameScene(const GridConfig& a, const GridConfig& b) { return a.model == b.model && a.lights == b.lights; }
+bool sameScene(const GridConfig& a, const GridConfig& b) {
+    return a.model == b.model && a.lights == b.lights && a.objects == b.objects;
+}
 
 const GridResult* find(const std::vector<GridResult>& results, const std::function<bool(const GridConfig&)>& match) {
     for (const GridResult& r : results)
@@ -62,8 +64,39 @@ void printHeader() {
                 "psnr", "p99.9", "8bit%", "drawn");
 }
 
+// The object counts: 1, 24 and 256 spheres of 16x32 covering about the same pixels (Blinn-Phong,
+// specialised, culled, pow), per shading and light count; the overhead per object is
+// (frame(N) - frame(1)) / (N - 1).
+void printObjectCounts(const std::vector<GridResult>& results) {
+    std::printf("\nObject count (16x32 spheres covering about the same pixels): ms/frame for 1 | 24 | 256, overhead"
+                " per object (ms)\n");
+    for (ShadingModel s : {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong})
+        for (int lights : {1, 4, 16}) {
+            const GridResult* by_count[3] = {};
+            const int counts[3] = {1, 24, 256};
+            for (int k = 0; k < 3; ++k)
+                by_count[k] = find(results, [&](const GridConfig& c) {
+                    return c.shading == s && c.sphere_detail == 16 && c.model == LightingModel::BlinnPhong &&
+                           c.lights == lights && c.specialize && c.cull && c.approx == SpecularApprox::Pow &&
+                           c.objects == counts[k];
+                });
+            if (!by_count[0] || (!by_count[1] && !by_count[2])) continue;
+            std::printf("  %-8s L%-3d %9.3f", toString(s), lights, by_count[0]->timing.median_ms);
+            for (int k = 1; k < 3; ++k) {
+                if (!by_count[k]) {
+                    std::printf(" %9s %12s", "-", "");
+                    continue;
+                }
+                const double overhead = (by_count[k]->timing.median_ms - by_count[0]->timing.median_ms) / (counts[k] - 1);
+                std::printf(" %9.3f (%+.4f/obj)", by_count[k]->timing.median_ms, overhead);
+            }
+            std::printf("\n");
+        }
+}
+
 // Summary tables: each holds everything else fixed and varies one choice.
 void printSummaries(const std::vector<GridResult>& results) {
+    printObjectCounts(results);
     std::printf("\nTessellation x shading (Blinn-Phong, 4 lights, specialised, culled, pow): ms/frame | rmse | max_abs\n");
     std::printf("%-8s", "detail");
     for (ShadingModel s : {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong})

@@ -4,6 +4,7 @@
 #include "bench/bench_grid.h"
 #include "bench/frame_timing.h"
 #include "shadelab/gl_context.h"
+#include "shadelab/materials.h"
 #include "shadelab/renderer.h"
 
 #include <algorithm>
@@ -55,6 +56,40 @@ Scene nearAndFarLights(int far_lights) {
     return s;
 }
 
+// `count` spheres of `detail` covering about the pixels of the grid's one sphere (GridConfig::objects),
+// Phong shading, one near light.
+Scene manySpheres(int count, int detail) {
+    GridConfig c;
+    c.lights = 1;
+    c.objects = count;
+    c.sphere_detail = detail;
+    return gridScene(c);
+}
+
+// The material chart of examples/material-chart.json, built from the same table: 28 spheres (32x64)
+// in a 7 x 4 grid under one point light.
+Scene materialChart() {
+    Scene s;
+    s.model = LightingModel::Phong;
+    s.ambient_light = {0.3, 0.3, 0.3};
+    s.camera.eye = {0.0, 0.0, 9.5};
+    s.camera.fov_deg = 30.0;
+    Light light;
+    light.position = {-3.0, 4.0, 8.0};
+    s.lights = {light};
+    s.objects.clear();
+    const auto table = materialLibrary();
+    for (std::size_t i = 0; i < table.size(); ++i) {
+        Object o;
+        o.name = std::string(table[i].name);
+        o.material = table[i].material;
+        o.transform.translate = {double(i % 7) - 3.0, 1.5 - double(i / 7), 0.0};
+        o.transform.scale = Vec3{0.42};
+        s.objects.push_back(o);
+    }
+    return s;
+}
+
 RenderOptions specialised(bool constant_color = false) {
     RenderOptions o;
     o.specialize = true;
@@ -80,6 +115,9 @@ struct Measured {
     int precompiled = 0;
     // target 5: renderImage (into a reused Image) against renderOffscreen, 800x600
     double image_ms = 0, offscreen_ms = 0, ratio5 = 0;
+    // target 6: 256 small spheres against one big one, the same pixels and triangles
+    double one_ms = 0, twenty_four_ms = 0, many_objects_ms = 0, ratio6 = 0;
+    double chart_ms = 0;  // the material chart, 1280x720
 };
 
 // Target 5: what returning the picture costs on top of the render. renderImage into one reused Image
@@ -147,6 +185,19 @@ Measured measureOnce(int width, int height, int run) {
         m.ratio3 = pairedRatio(v[0], v[1]);
         renderer.options() = specialised();
         measureReadBack(renderer, lit, plan, m);
+
+        // 6. 256 spheres of 8x16 (256 triangles each) against one of 128x256 (65536 triangles), the same
+        // pixels and the same triangle count: what remains is the cost of an object. 24 of 26x52 between.
+        const Scene one = manySpheres(1, 128);
+        const Scene twenty_four = manySpheres(24, 26);
+        const Scene many_objects = manySpheres(256, 8);
+        const auto x = timeInterleaved(renderer, {{many_objects, specialised()}, {one, specialised()},
+                                                  {twenty_four, specialised()}}, width, height, plan);
+        m.many_objects_ms = x[0].median_ms;
+        m.one_ms = x[1].median_ms;
+        m.twenty_four_ms = x[2].median_ms;
+        m.ratio6 = pairedRatio(x[0], x[1]);
+        m.chart_ms = timeFrames(renderer, {materialChart(), specialised()}, 1280, 720, plan).median_ms;
 
         // Not a target: what skipping back faces saves (face_culling.h), on the grid's 4-light scene.
         for (int i = 0; i < 2; ++i) {
@@ -246,6 +297,11 @@ void printRun(const Measured& m, int run, int width, int height) {
     std::printf("  5. 800x600, the scene of 3: renderImage into a reused Image %.3f ms, renderOffscreen %.3f ms "
                 "-> %.3fx\n",
                 m.image_ms, m.offscreen_ms, m.ratio5);
+    std::printf("  6. %dx%d, spheres covering the same pixels with the same 65536 triangles: 1 sphere %.3f ms, 24 "
+                "%.3f ms, 256 %.3f ms -> %.2fx; overhead per object %.4f ms (24), %.4f ms (256)\n"
+                "     (not a target) the material chart (28 spheres of 32x64), 1280x720: %.3f ms per frame\n",
+                width, height, m.one_ms, m.twenty_four_ms, m.many_objects_ms, m.ratio6,
+                (m.twenty_four_ms - m.one_ms) / 23.0, (m.many_objects_ms - m.one_ms) / 255.0, m.chart_ms);
     std::printf("     (not a target) back faces culled vs drawn, 4 lights: Phong 32x64 %.3f vs %.3f ms (%.2fx), "
                 "Gouraud 128x256 %.3f vs %.3f ms (%.2fx)\n",
                 m.faces_culled_ms[0], m.faces_drawn_ms[0], m.faces_ratio[0], m.faces_culled_ms[1], m.faces_drawn_ms[1],
@@ -297,6 +353,7 @@ int runTargets(int width, int height, int repeats) {
         {"4. programs compiled during cache hits", {double(hit_compiles), double(hit_compiles), double(hit_compiles)}, 0.0,
          false},
         {"5. renderImage / renderOffscreen (800x600)", collect(&Measured::ratio5), 1.15, false},
+        {"6. 256 small spheres / 1 big sphere (same pixels)", collect(&Measured::ratio6), 2.0, false},
     };
     std::printf("\n%-52s %8s %18s %10s %s\n", "target", "median", "range", "target", "");
     bool all = true;
