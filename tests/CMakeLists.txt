@@ -14,6 +14,7 @@ add_executable(shadelab_cpu_tests
     # --- presets + images ---
     test_preset.cpp
     test_preset_obj_check.cpp
+    test_preset_objects.cpp
     test_image.cpp
     test_file_writer.cpp
     test_srgb.cpp
@@ -38,6 +39,7 @@ add_executable(shadelab_gl_tests
     test_gl_variants.cpp
     test_gl_reference.cpp
     test_gl_wireframe.cpp
+    test_gl_objects.cpp
     # --- false-colour term views ---
     test_gl_false_color.cpp
 )

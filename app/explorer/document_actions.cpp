@@ -71,7 +71,7 @@ WidgetRect drawModelNotLoaded(const ModelError& error, const ImVec4& viewport, c
 
 // ---- opening -------------------------------------------------------------------------------------
 
-fs::path ExplorerApp::resolvedObj() const { return resolveObjPath(scene_.mesh, docs_.document.baseDirectory()); }
+fs::path ExplorerApp::resolvedObj() const { return resolveObjPath(scene_.objects[0].mesh, docs_.document.baseDirectory()); }
 
 void ExplorerApp::openPreset(const fs::path& path, bool discard_changes) {
     if (!discard_changes && docs_.document.isModified(scene_)) {
@@ -109,7 +109,7 @@ void ExplorerApp::useScene(const Scene& scene, const fs::path& path, const std::
     docs_.home_camera = scene_.camera;
     // What an edit that the renderer refuses goes back to: the document's own mesh, even when that
     // one cannot be loaded either (drawScene then shows the placeholder for it).
-    docs_.last_good_mesh = scene_.mesh;
+    docs_.last_good_mesh = scene_.objects[0].mesh;
     docs_.model_error.reset();
     panel_.resetFor(scene_);
     // An open or a drop asks nothing, so it can be undone like any edit.
@@ -120,7 +120,7 @@ void ExplorerApp::useScene(const Scene& scene, const fs::path& path, const std::
 
 void ExplorerApp::noteMeshRefused(const std::exception& error) {
     const auto* mesh_error = dynamic_cast<const MeshError*>(&error);
-    if (mesh_error != nullptr && scene_.mesh == docs_.document.savedScene().mesh) {
+    if (mesh_error != nullptr && scene_.objects[0].mesh == docs_.document.savedScene().objects[0].mesh) {
         // The model the preset itself names (as opened or last saved): a problem with a file, not with
         // an edit. Keep the reference exactly, so the document stays unmodified and Save writes it
         // back; show the error where the model would be.
@@ -132,15 +132,15 @@ void ExplorerApp::noteMeshRefused(const std::exception& error) {
     // renderer shows (it kept its mesh).
     panel_.mesh_error = std::string("Mesh not changed: ") + error.what();
     status_.message = panel_.mesh_error;
-    scene_.mesh = docs_.last_good_mesh;
+    scene_.objects[0].mesh = docs_.last_good_mesh;
     requestFrames(kFramesAfterInput);
 }
 
 void ExplorerApp::showModelError(const std::string& message) {
-    if (!docs_.model_error || !(docs_.model_error->mesh == scene_.mesh) || docs_.model_error->message != message) {
+    if (!docs_.model_error || !(docs_.model_error->mesh == scene_.objects[0].mesh) || docs_.model_error->message != message) {
         std::cerr << "shadelab: " << message << "\n";
     }
-    docs_.model_error = ModelError{scene_.mesh, resolvedObj(), message};
+    docs_.model_error = ModelError{scene_.objects[0].mesh, resolvedObj(), message};
     panel_.mesh_error = "Model not loaded: " + message;
     status_.message = panel_.mesh_error;
     requestFrames(kFramesAfterInput);
@@ -180,7 +180,7 @@ bool ExplorerApp::saveAs(const fs::path& requested) {
         }
     }
     Scene to_save = scene_;
-    to_save.mesh = rebaseObjPath(scene_.mesh, docs_.document.baseDirectory(), path.parent_path());
+    to_save.objects[0].mesh = rebaseObjPath(scene_.objects[0].mesh, docs_.document.baseDirectory(), path.parent_path());
     try {
         savePreset(to_save, path);
     } catch (const std::exception& e) {
@@ -191,7 +191,7 @@ bool ExplorerApp::saveAs(const fs::path& requested) {
     }
     scene_ = to_save;
     docs_.document.markSaved(scene_, path);
-    docs_.last_good_mesh = scene_.mesh;
+    docs_.last_good_mesh = scene_.objects[0].mesh;
     docs_.recent.add(path);
     persistRecent();
     refreshPresetLists();

@@ -52,7 +52,7 @@ ExplorerApp::ExplorerApp(GlfwWindow& window, ExplorerOptions options, Scene scen
     refreshPresetLists();
     docs_.document.reset(scene_, preset_path, isReadOnlyPath(preset_path, docs_.read_only_folders));
     docs_.home_camera = scene_.camera;
-    docs_.last_good_mesh = scene_.mesh;  // an edit the renderer refuses goes back to the preset's own mesh
+    docs_.last_good_mesh = scene_.objects[0].mesh;  // an edit the renderer refuses goes back to the preset's own mesh
     panel_.resetFor(scene_);
     view_.screenshot_folder = options_.screenshot_folder.string();
     status_.gl_renderer = Renderer::glRendererString();
@@ -117,9 +117,9 @@ void ExplorerApp::filesDropped(const std::vector<fs::path>& paths) {
         if (ext == ".json") {
             openPreset(p);
         } else if (ext == ".obj") {
-            scene_.mesh.shape = MeshShape::Obj;
-            scene_.mesh.obj_path = fs::absolute(p).lexically_normal().string();
-            panel_.obj_path_input = scene_.mesh.obj_path;
+            scene_.objects[0].mesh.shape = MeshShape::Obj;
+            scene_.objects[0].mesh.obj_path = fs::absolute(p).lexically_normal().string();
+            panel_.obj_path_input = scene_.objects[0].mesh.obj_path;
             panel_.mesh_error.clear();
         } else {
             status_.message = "Dropped " + p.filename().string() + ": only .json presets and .obj models open here";
@@ -191,9 +191,9 @@ void ExplorerApp::runCommand(Command command) {
 }
 
 void ExplorerApp::showHistoryScene(const Scene& scene) {
-    const bool mesh_changed = !(scene.mesh == scene_.mesh);
+    const bool mesh_changed = !(scene.objects[0].mesh == scene_.objects[0].mesh);
     scene_ = scene;
-    if (mesh_changed) panel_.obj_path_input = scene_.mesh.shape == MeshShape::Obj ? scene_.mesh.obj_path : std::string();
+    if (mesh_changed) panel_.obj_path_input = scene_.objects[0].mesh.shape == MeshShape::Obj ? scene_.objects[0].mesh.obj_path : std::string();
     panel_.mesh_error.clear();
     requestFrames(kFramesAfterInput);
 }
@@ -392,7 +392,7 @@ void ExplorerApp::drawScene(int fb_height) {
     if (panes.empty() || whole.width <= 0 || whole.height <= 0) return;
     // The document's own model did not load: nothing to draw until the mesh changes (the frame shows
     // the placeholder instead), and no reload of the same broken file every frame.
-    if (docs_.model_error && !(docs_.model_error->mesh == scene_.mesh)) {
+    if (docs_.model_error && !(docs_.model_error->mesh == scene_.objects[0].mesh)) {
         docs_.model_error.reset();
         panel_.mesh_error.clear();
     }
@@ -411,7 +411,7 @@ void ExplorerApp::drawScene(int fb_height) {
         renderer.options().wireframe = instruments_.rendererWireframe();
         try {
             renderer.draw(scenes[i], Viewport{p.x, p.y_bottom, p.width, p.height}, resolvedObj());
-            if (i == 0) docs_.last_good_mesh = scene_.mesh;
+            if (i == 0) docs_.last_good_mesh = scene_.objects[0].mesh;
         } catch (const std::exception& e) {
             noteMeshRefused(e);  // the preset's own model: placeholder; an edit: reverted
             break;

@@ -193,7 +193,7 @@ void shininessEditor(Material& material, PanelState& state) {
 // ---- attenuation ---------------------------------------------------------------------------------
 
 void attenuationCurve(const Light& light, const Scene& scene, float ui_scale) {
-    const double distance = glm::length(light.position - scene.transform.translate);
+    const double distance = glm::length(light.position - scene.objects[0].transform.translate);
     const double range = attenuationPlotRange(distance);
     constexpr int kSamples = 160;
     const AttenuationPlot plot = sampleAttenuation(light.attenuation, range, kSamples);

@@ -149,7 +149,7 @@ void CompareInstrument::compareWindow(Scene& scene, float ui_scale) {
         }
         bool own_material = o.material.has_value();
         if (ImGui::Checkbox("its own material", &own_material))
-            o.material = own_material ? std::optional(scene.material) : std::nullopt;
+            o.material = own_material ? std::optional(scene.objects[0].material) : std::nullopt;
         if (o.material) {
             ImGui::Indent();
             const std::string current = materialDisplayName(*o.material);
@@ -172,7 +172,7 @@ void CompareInstrument::compareWindow(Scene& scene, float ui_scale) {
             SceneOverrides swapped = o;
             if (o.model) swapped.model = scene.model;
             if (o.shading) swapped.shading = scene.shading;
-            if (o.material) swapped.material = scene.material;
+            if (o.material) swapped.material = scene.objects[0].material;
             scene = b;
             o = swapped;
         }
@@ -182,7 +182,7 @@ void CompareInstrument::compareWindow(Scene& scene, float ui_scale) {
     } else if (split_.viewLayout() == ViewLayout::ShadingTriptych) {
         ImGui::TextWrapped("Gouraud lights the vertices only and interpolates the colours: on a coarse mesh a highlight "
                            "that falls between vertices is blurred or missed. Phong lights every pixel and finds it.");
-        MeshDesc& mesh = scene.mesh;
+        MeshDesc& mesh = scene.objects[0].mesh;
         if (mesh.shape == MeshShape::Obj) {
             ImGui::TextDisabled("Tessellation: an OBJ model has a fixed mesh.");
         } else {

@@ -13,7 +13,7 @@ Scene deriveSceneB(const Scene& a, const SceneOverrides& overrides) {
     Scene b = a;
     if (overrides.model) b.model = *overrides.model;
     if (overrides.shading) b.shading = *overrides.shading;
-    if (overrides.material) b.material = *overrides.material;
+    if (overrides.material) b.objects[0].material = *overrides.material;
     return b;
 }
 
@@ -138,7 +138,7 @@ std::string materialDisplayName(const Material& material) {
 
 std::string describeScene(const Scene& s) {
     return std::string(s.model == LightingModel::Phong ? "Phong" : "Blinn-Phong") + ", " + toString(s.shading) +
-           " shading, " + materialDisplayName(s.material);
+           " shading, " + materialDisplayName(s.objects[0].material);
 }
 
 }  // namespace shadelab::app

@@ -48,7 +48,7 @@ void MeshOverlays::drawSwitches() {
 
 void MeshOverlays::sceneChanged(const Scene& scene) {
     // Another mesh: the copy is rebuilt when an overlay next needs it, not kept in memory meanwhile.
-    if (built_for_ && !(*built_for_ == scene.mesh)) {
+    if (built_for_ && !(*built_for_ == scene.objects[0].mesh)) {
         built_for_.reset();
         mesh_.reset();
         edges_ = {};
@@ -60,11 +60,11 @@ void MeshOverlays::drawWindow(InstrumentFrame& frame) {
 }
 
 void MeshOverlays::ensureMesh(const Scene& scene, const std::filesystem::path& obj) {
-    if (built_for_ && *built_for_ == scene.mesh && built_obj_ == obj) return;
-    built_for_ = scene.mesh;
+    if (built_for_ && *built_for_ == scene.objects[0].mesh && built_obj_ == obj) return;
+    built_for_ = scene.objects[0].mesh;
     built_obj_ = obj;
     try {
-        mesh_ = buildMesh(scene.mesh, obj);
+        mesh_ = buildMesh(scene.objects[0].mesh, obj);
         edges_ = wireframeEdges(*mesh_);
         error_.clear();
     } catch (const std::exception& e) {
@@ -79,13 +79,13 @@ void MeshOverlays::drawPane(const PaneView& pane, PaneLayer layer) {
     const Scene& s = *pane.scene;
     const ScreenProjector& projector = *pane.projector;
     if (wireframe_ && pane.picture_replaced) {
-        const auto segments = visibleWireframe(*mesh_, edges_, s.transform, s.camera.eye, projector);
+        const auto segments = visibleWireframe(*mesh_, edges_, s.objects[0].transform, s.camera.eye, projector);
         if (segments.size() <= kMaxOverlaySegments) drawSegments(pane.list, segments, IM_COL32(235, 235, 235, 150), 1.0f);
     }
     const double glyph =
-        0.08 * std::max({std::abs(s.transform.scale.x), std::abs(s.transform.scale.y), std::abs(s.transform.scale.z)});
+        0.08 * std::max({std::abs(s.objects[0].transform.scale.x), std::abs(s.objects[0].transform.scale.y), std::abs(s.objects[0].transform.scale.z)});
     const auto glyphs = [&](GlyphKind kind, double length, ImU32 colour, float thickness) {
-        const auto segments = normalGlyphs(*mesh_, kind, s.transform, s.camera.eye, length, projector);
+        const auto segments = normalGlyphs(*mesh_, kind, s.objects[0].transform, s.camera.eye, length, projector);
         if (segments.size() <= kMaxOverlaySegments) drawSegments(pane.list, segments, colour, thickness * pane.ui_scale);
     };
     if (normals_per_vertex_) glyphs(GlyphKind::PerVertex, glyph, IM_COL32(120, 220, 255, 220), 1.2f);
