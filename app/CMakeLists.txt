@@ -43,7 +43,6 @@ if(SHADELAB_BUILD_APP)
         explorer/document.cpp
         explorer/camera_control.cpp
         explorer/shortcuts.cpp
-        explorer/edit_checks.cpp
         explorer/example_files.cpp
         explorer/edit_history.cpp
         explorer/instruments/compare_scenes.cpp

@@ -17,6 +17,8 @@ add_executable(shadelab_cpu_tests
     test_image.cpp
     test_file_writer.cpp
     test_srgb.cpp
+    test_validity.cpp
+    test_number_text.cpp
     test_animation.cpp
     # --- meshes ---
     test_mesh.cpp
@@ -99,7 +101,6 @@ if(TARGET shadelab_app_logic)
         app/test_app_document.cpp
         app/test_app_camera_control.cpp
         app/test_app_shortcuts.cpp
-        app/test_app_edit_checks.cpp
         app/test_app_example_files.cpp
         app/test_app_edit_history.cpp
         app/test_app_data_dir.cpp
@@ -268,3 +269,19 @@ if(SHADELAB_CONVERT)
                      ${_cli_explorer} ${_cli_bench} ${_cli_demo} ${PROJECT_SOURCE_DIR}/examples)
     set_tests_properties(cli.conventions PROPERTIES LABELS gl TIMEOUT 300)
 endif()
+
+# --- layering: the rooms' one-way dependencies are enforced by the include paths ---
+# Each of these sources includes a header of a higher room from a target that links only the model;
+# the test builds it and passes only when the compiler reports that header as not found.
+foreach(_check gl:renderer instruments:probe)
+    string(REPLACE ":" ";" _parts ${_check})
+    list(GET _parts 0 _room)
+    list(GET _parts 1 _header)
+    add_executable(shadelab_layering_${_room} EXCLUDE_FROM_ALL layering/model_cannot_include_${_room}.cpp)
+    target_link_libraries(shadelab_layering_${_room} PRIVATE shadelab_model)
+    add_test(NAME layering.model_cannot_include_${_room}
+             COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target shadelab_layering_${_room})
+    set_tests_properties(layering.model_cannot_include_${_room} PROPERTIES
+        LABELS cpu
+        PASS_REGULAR_EXPRESSION "shadelab/${_header}\\.h: No such file|'shadelab/${_header}\\.h' file not found")
+endforeach()

@@ -1,7 +1,7 @@
 // The panel's widget kit (widgets.h).
 #include "widgets.h"
 
-#include "edit_checks.h"
+#include "shadelab/validity.h"
 #include "slider_mappings.h"
 
 #include "shadelab/materials.h"

@@ -1,5 +1,5 @@
 // widgets.h — the explorer's widget kit: the Dear ImGui pieces the panel and the instruments share,
-// each written once. An edit that fails its check (edit_checks.h) is refused and its message shown
+// each written once. An edit that fails its check (shadelab/validity.h) is refused and its message shown
 // under the widget until a valid value arrives (PanelState::refused); a refused edit changes nothing.
 #pragma once
 

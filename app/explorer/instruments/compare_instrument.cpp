@@ -1,6 +1,6 @@
 #include "compare_instrument.h"
 
-#include "edit_checks.h"
+#include "shadelab/validity.h"
 #include "term_views.h"
 #include "widgets.h"
 
