@@ -173,6 +173,11 @@ void ExplorerApp::runCommand(Command command) {
     case Command::ResetCamera: scene_.camera = docs_.home_camera; break;
     case Command::Screenshot: shots_.requested = true; break;
     case Command::ToggleHelp: dialogs_.help_visible = !dialogs_.help_visible; break;
+    case Command::ToggleFullscreen: glue_.toggleFullscreen(); break;
+    case Command::TogglePresentation: view_.presentation = !view_.presentation; break;
+    case Command::UiScaleUp: glue_.setUserScale(glue_.userScale() * 1.25f); break;
+    case Command::UiScaleDown: glue_.setUserScale(glue_.userScale() / 1.25f); break;
+    case Command::UiScaleReset: glue_.setUserScale(1.0f); break;
     case Command::Open: dialogs_.open_requested = true; break;
     case Command::Save: save(); break;
     case Command::SaveAs:
@@ -339,6 +344,13 @@ void ExplorerApp::drawMenuBar(PanelRequests& requests, float& menu_height) {
     if (ImGui::BeginMenu("View")) {
         ImGui::MenuItem("Light markers", "L", &view_.light_markers);
         if (ImGui::MenuItem("Reset camera", "R")) requests.reset_camera = true;
+        ImGui::Separator();
+        if (ImGui::MenuItem("Fullscreen", "F11", glue_.fullscreen())) runCommand(Command::ToggleFullscreen);
+        ImGui::MenuItem("Presentation: only the scene", "Tab", &view_.presentation);
+        if (ImGui::MenuItem("Larger text", "Ctrl+=")) runCommand(Command::UiScaleUp);
+        if (ImGui::MenuItem("Smaller text", "Ctrl+-")) runCommand(Command::UiScaleDown);
+        if (ImGui::MenuItem("Usual text size", "Ctrl+0")) runCommand(Command::UiScaleReset);
+        if (ImGui::MenuItem("High-contrast light theme", nullptr, &view_.light_theme)) glue_.setLightTheme(view_.light_theme);
         ImGui::EndMenu();
     }
     instruments_.drawMenu(scene_);
@@ -459,8 +471,10 @@ void ExplorerApp::frame() {
 
     PanelRequests requests;
     float menu_height = 0.0f;
-    drawMenuBar(requests, menu_height);
-    const float status_height = ImGui::GetTextLineHeight() + 6.0f * glue_.uiScale();
+    // Presentation mode: the scene alone fills the window (the dialogs still open when asked for).
+    const bool presenting = view_.presentation;
+    if (!presenting) drawMenuBar(requests, menu_height);
+    const float status_height = presenting ? 0.0f : ImGui::GetTextLineHeight() + 6.0f * glue_.uiScale();
     const ImGuiViewport* main = ImGui::GetMainViewport();
     const ImVec2 area_min(main->Pos.x, main->Pos.y + menu_height);
     const ImVec2 area_size(main->Size.x, std::max(1.0f, main->Size.y - menu_height - status_height));
@@ -475,7 +489,7 @@ void ExplorerApp::frame() {
     env.viewport_height = layout_.pixels.height;
     env.last_screenshot = shots_.last_path;
     float panel_left = area_min.x + area_size.x;
-    requests.merge(drawPanel(scene_, panel_, view_, env, area_min, area_size, glue_.uiScale(), panel_left));
+    if (!presenting) requests.merge(drawPanel(scene_, panel_, view_, env, area_min, area_size, glue_.uiScale(), panel_left));
     layout_.rect = ImVec4(area_min.x, area_min.y, std::max(0.0f, panel_left - area_min.x), area_size.y);
     int fb_width = 0, fb_height = 0;
     glfwGetFramebufferSize(window_.handle(), &fb_width, &fb_height);
@@ -483,9 +497,9 @@ void ExplorerApp::frame() {
     layout_.fb_scale_y = static_cast<float>(fb_height) / std::max(1.0f, ImGui::GetIO().DisplaySize.y);
     instruments_.layout(PaneRect{layout_.rect.x, layout_.rect.y, layout_.rect.z, layout_.rect.w}, fb_height,
                         layout_.fb_scale_x, layout_.fb_scale_y);
-    drawStatusLine(status_height);
+    if (!presenting) drawStatusLine(status_height);
     const InstrumentRequests instrument_requests =
-        instruments_.drawWindows(scene_, renderer_, resolvedObj(), panel_.selected_light, glue_.uiScale());
+        instruments_.drawWindows(scene_, renderer_, resolvedObj(), panel_.selected_light, glue_.uiScale(), presenting);
     instruments_.drawOverlays(scene_, glue_.uiScale());
     if (docs_.model_error) {
         panel_.widget_rects["model_error.banner"] =

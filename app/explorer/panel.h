@@ -28,6 +28,8 @@ struct ViewSettings {
     int screenshot_width = 1920;
     int screenshot_height = 1080;
     std::string screenshot_folder;  // empty: the current working directory
+    bool presentation = false;      // Tab: only the scene (no menu bar, panel, status line or instrument window)
+    bool light_theme = false;       // the high-contrast light theme, for bright rooms
 };
 
 // Panel state that outlives a frame but is not part of the Scene.

@@ -66,7 +66,7 @@ void PlatformGlue::buildFonts() {
     // Where window units are already physical pixels (X11, Windows) the content scale enlarges the
     // UI; where the framebuffer is denser than the window (macOS) the fonts are rasterised at the
     // framebuffer's resolution and drawn at 1/fb_scale, so text stays sharp at the same size.
-    ui_scale_ = std::clamp(yscale / fb_scale_, 0.5f, 4.0f);
+    ui_scale_ = std::clamp(yscale / fb_scale_, 0.5f, 4.0f) * user_scale_;
 
     ImGuiIO& io = ImGui::GetIO();
     io.Fonts->Clear();
@@ -87,7 +87,17 @@ void PlatformGlue::buildFonts() {
     io.FontGlobalScale = 1.0f / fb_scale_;
 
     ImGuiStyle style;
-    ImGui::StyleColorsDark(&style);
+    if (light_theme_) {
+        // High contrast for bright rooms: black text on white, dark frames around the widgets.
+        ImGui::StyleColorsLight(&style);
+        style.Colors[ImGuiCol_Text] = ImVec4(0.0f, 0.0f, 0.0f, 1.0f);
+        style.Colors[ImGuiCol_TextDisabled] = ImVec4(0.25f, 0.25f, 0.25f, 1.0f);
+        style.Colors[ImGuiCol_WindowBg] = ImVec4(1.0f, 1.0f, 1.0f, 1.0f);
+        style.Colors[ImGuiCol_Border] = ImVec4(0.0f, 0.0f, 0.0f, 0.6f);
+        style.FrameBorderSize = 1.0f;
+    } else {
+        ImGui::StyleColorsDark(&style);
+    }
     style.WindowRounding = 0.0f;
     style.FrameRounding = 2.0f;
     style.Colors[ImGuiCol_WindowBg].w = 1.0f;
@@ -118,6 +128,51 @@ void PlatformGlue::endFrame() {
         ImGui_ImplGlfw_KeyCallback(window_, k.key, k.scancode, GLFW_RELEASE, k.mods);
     }
     deferred_key_releases_.clear();
+    listener_.requestFrames(kFramesAfterInput);
+}
+
+void PlatformGlue::setUserScale(float scale) {
+    user_scale_ = std::clamp(scale, 0.5f, 3.0f);
+    fonts_dirty_ = true;
+    listener_.requestFrames(kFramesAfterInput);
+}
+
+void PlatformGlue::setLightTheme(bool light) {
+    light_theme_ = light;
+    fonts_dirty_ = true;
+    listener_.requestFrames(kFramesAfterInput);
+}
+
+bool PlatformGlue::fullscreen() const { return glfwGetWindowMonitor(window_) != nullptr; }
+
+void PlatformGlue::toggleFullscreen() {
+    if (fullscreen()) {
+        glfwSetWindowMonitor(window_, nullptr, windowed_.x, windowed_.y, windowed_.width, windowed_.height, GLFW_DONT_CARE);
+        listener_.requestFrames(kFramesAfterInput);
+        return;
+    }
+    glfwGetWindowPos(window_, &windowed_.x, &windowed_.y);
+    glfwGetWindowSize(window_, &windowed_.width, &windowed_.height);
+    // The monitor the window overlaps most.
+    int count = 0;
+    GLFWmonitor** monitors = glfwGetMonitors(&count);
+    GLFWmonitor* best = glfwGetPrimaryMonitor();
+    long best_area = -1;
+    for (int i = 0; i < count; ++i) {
+        const GLFWvidmode* mode = glfwGetVideoMode(monitors[i]);
+        if (mode == nullptr) continue;
+        int mx = 0, my = 0;
+        glfwGetMonitorPos(monitors[i], &mx, &my);
+        const long w = std::max(0, std::min(windowed_.x + windowed_.width, mx + mode->width) - std::max(windowed_.x, mx));
+        const long h = std::max(0, std::min(windowed_.y + windowed_.height, my + mode->height) - std::max(windowed_.y, my));
+        if (w * h > best_area) {
+            best_area = w * h;
+            best = monitors[i];
+        }
+    }
+    const GLFWvidmode* mode = best != nullptr ? glfwGetVideoMode(best) : nullptr;
+    if (mode == nullptr) return;  // no monitor to fill
+    glfwSetWindowMonitor(window_, best, 0, 0, mode->width, mode->height, mode->refreshRate);
     listener_.requestFrames(kFramesAfterInput);
 }
 

@@ -70,7 +70,16 @@ public:
     // The press became a gesture: its release ends it (PlatformListener::dragEnded).
     void startDrag(int button) { drag_button_ = button; }
 
-    float uiScale() const { return ui_scale_; }  // content scale in window units (1 on a 96 dpi X11 screen)
+    float uiScale() const { return ui_scale_; }  // content scale times the user's scale, in window units
+    // The user's scale of fonts and widgets (Ctrl+= / Ctrl+-), kept within [0.5, 3]; applied at the
+    // start of the next frame.
+    float userScale() const { return user_scale_; }
+    void setUserScale(float scale);
+    // The high-contrast light theme instead of the dark one (applied at the start of the next frame).
+    void setLightTheme(bool light);
+    // Fullscreen on the monitor the window overlaps most, or back to the size and position it had.
+    void toggleFullscreen();
+    bool fullscreen() const;
     float fbScale() const { return fb_scale_; }  // framebuffer pixels per window unit (2 on a macOS Retina screen)
 
 private:
@@ -101,6 +110,11 @@ private:
     std::vector<DeferredKey> deferred_key_releases_;  // released before ImGui saw them pressed
     float ui_scale_ = 1.0f;
     float fb_scale_ = 1.0f;
+    float user_scale_ = 1.0f;
+    bool light_theme_ = false;
+    struct Placement {
+        int x = 0, y = 0, width = 0, height = 0;
+    } windowed_;  // where the window was before fullscreen
     bool fonts_built_ = false;
     bool fonts_dirty_ = false;  // the content scale changed: rebuild the font atlas
     std::array<ImWchar, 13> glyph_ranges_{};

@@ -49,6 +49,13 @@ constexpr std::array kShortcuts{
     Shortcut{GLFW_KEY_Z, kModControl, "Ctrl+Z", Command::Undo, "Undo the last edit (a whole drag is one step)"},
     Shortcut{GLFW_KEY_Z, kModControl | kModShift, "Ctrl+Shift+Z", Command::Redo, "Redo"},
     Shortcut{GLFW_KEY_Y, kModControl, "Ctrl+Y", Command::Redo, "Redo"},
+    Shortcut{GLFW_KEY_F11, 0, "F11", Command::ToggleFullscreen, "Fullscreen on this monitor, and back"},
+    Shortcut{GLFW_KEY_TAB, 0, "Tab", Command::TogglePresentation, "Presentation: only the scene (again: everything)"},
+    Shortcut{GLFW_KEY_EQUAL, kModControl, "Ctrl+=", Command::UiScaleUp, "Larger text and widgets"},
+    Shortcut{GLFW_KEY_KP_ADD, kModControl, "Ctrl+Keypad +", Command::UiScaleUp, "Larger text and widgets"},
+    Shortcut{GLFW_KEY_MINUS, kModControl, "Ctrl+-", Command::UiScaleDown, "Smaller text and widgets"},
+    Shortcut{GLFW_KEY_KP_SUBTRACT, kModControl, "Ctrl+Keypad -", Command::UiScaleDown, "Smaller text and widgets"},
+    Shortcut{GLFW_KEY_0, kModControl, "Ctrl+0", Command::UiScaleReset, "Text and widgets at their usual size"},
 };
 }  // namespace
 
@@ -123,6 +130,11 @@ bool applySceneCommand(Command command, Scene& scene) {
     case Command::FalseColorAttenuation:
     case Command::FalseColorSpot:
     case Command::FalseColorNormal:
+    case Command::ToggleFullscreen:
+    case Command::TogglePresentation:
+    case Command::UiScaleUp:
+    case Command::UiScaleDown:
+    case Command::UiScaleReset:
         return false;
     }
     return false;

@@ -49,6 +49,12 @@ enum class Command {
     FalseColorAttenuation,
     FalseColorSpot,
     FalseColorNormal,
+    // Presentation: the window and the UI for a lecture hall.
+    ToggleFullscreen,     // on the monitor the window is on, and back to its size and position
+    TogglePresentation,   // hide the menu bar, the panel, the status line and every instrument window
+    UiScaleUp,            // fonts and widgets x1.25, up to x3
+    UiScaleDown,          // /1.25, down to x0.5
+    UiScaleReset,         // x1
 };
 
 // Modifier bits, the same values as GLFW's GLFW_MOD_* (checked in shortcuts.cpp).

@@ -125,11 +125,24 @@ TEST(SceneCommands, TermViewKeysShowOneTermOrTheSum) {
     EXPECT_EQ(scene, expected) << "only the terms changed, and the sum is the default";
 }
 
+TEST(Shortcuts, ThePresentationKeysAreBound) {
+    EXPECT_EQ(commandForKey(GLFW_KEY_F11, 0), Command::ToggleFullscreen);
+    EXPECT_EQ(commandForKey(GLFW_KEY_TAB, 0), Command::TogglePresentation);
+    EXPECT_EQ(commandForKey(GLFW_KEY_EQUAL, GLFW_MOD_CONTROL), Command::UiScaleUp);
+    EXPECT_EQ(commandForKey(GLFW_KEY_KP_ADD, GLFW_MOD_CONTROL), Command::UiScaleUp);
+    EXPECT_EQ(commandForKey(GLFW_KEY_MINUS, GLFW_MOD_CONTROL), Command::UiScaleDown);
+    EXPECT_EQ(commandForKey(GLFW_KEY_0, GLFW_MOD_CONTROL), Command::UiScaleReset);
+    // Without Ctrl, - and 0 stay the false-colour views.
+    EXPECT_EQ(commandForKey(GLFW_KEY_MINUS, 0), Command::FalseColorNormal);
+    EXPECT_EQ(commandForKey(GLFW_KEY_0, 0), Command::FalseColorSpot);
+}
+
 TEST(SceneCommands, AppCommandsLeaveTheSceneAlone) {
     for (Command c : {Command::Screenshot, Command::ToggleHelp, Command::Open, Command::Save, Command::SaveAs,
                       Command::Quit, Command::ResetCamera, Command::ToggleLightMarkers, Command::ToggleProbeTool,
                       Command::ToggleCompare, Command::ToggleShadingTriptych, Command::ToggleDifference,
-                      Command::ToggleWireframe, Command::TogglePlots}) {
+                      Command::ToggleWireframe, Command::TogglePlots, Command::ToggleFullscreen,
+                      Command::TogglePresentation, Command::UiScaleUp, Command::UiScaleDown, Command::UiScaleReset}) {
         Scene scene = defaultScene();
         EXPECT_FALSE(applySceneCommand(c, scene));
         EXPECT_EQ(scene, defaultScene());

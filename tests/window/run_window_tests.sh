@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # run_window_tests.sh — the explorer in a real window under Xvfb, checked from its screenshots.
 #
-#   run_window_tests.sh startup|controls|instruments|instrument-input|live-shaders|false-color|document SHADELAB SCREENSHOT_CHECK DATA_DIR
+#   run_window_tests.sh startup|controls|instruments|instrument-input|live-shaders|false-color|document|presentation SHADELAB SCREENSHOT_CHECK DATA_DIR
 #
 # startup   Without a display, shadelab says so in one line and falls back to the headless render.
 #           Under Xvfb, `shadelab --screenshot OUT --frames N` writes the whole window; the picture
@@ -35,6 +35,8 @@
 #           background are the no-data grey. Needs SHADELAB_FALSE_COLOR_CHECK (the mean-colour tool,
 #           set by CTest); the keys 8 and 8 again switch the view on and back off in a running explorer.
 # document  The user's files: a preset whose OBJ does not load, a read-only example (document_mode.sh).
+# presentation  Tab leaves only the scene, Ctrl+= / Ctrl+0 scale the UI, F11 fills the screen and back
+#           (presentation_mode.sh).
 #
 # Each run starts its own Xvfb (-displayfd picks a free display, so parallel runs do not collide) and
 # its own settings folder (XDG_CONFIG_HOME). Exit 77 (CTest: skipped) where Xvfb or xdotool is
@@ -724,6 +726,7 @@ case "$mode" in
     live-shaders) run_live_shaders ;;
     false-color) run_false_color ;;
     document) source "$(dirname "${BASH_SOURCE[0]}")/document_mode.sh"; run_document ;;
+    presentation) source "$(dirname "${BASH_SOURCE[0]}")/presentation_mode.sh"; run_presentation ;;
     *) fail "unknown mode $mode" ;;
 esac
 [[ $completed -eq 1 ]] || fail "the test stopped before its end"

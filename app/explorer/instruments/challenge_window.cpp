@@ -155,7 +155,7 @@ namespace shadelab::app {
 void ChallengeInstrument::drawMenuItems(Scene&) { ImGui::MenuItem("Challenge mode", nullptr, &open_); }
 
 void ChallengeInstrument::drawWindow(InstrumentFrame& frame) {
-    if (!open_) return;
+    if (!open_ || frame.windows_hidden) return;
     firstAtTopLeft(frame.ui_scale, 8.0f);
     if (instruments::drawChallengeWindow(state_, frame.scene, frame.main, &open_)) frame.requests.scene_replaced = true;
 }

@@ -72,9 +72,9 @@ bool CompareInstrument::runCommand(Command command) {
 void CompareInstrument::drawWindow(InstrumentFrame& frame) {
     for (const char* transient : {"difference.image", "difference.legend"}) rects_.erase(transient);
     if (split_.viewLayout() == ViewLayout::CompareAB) split_.chooseOverridesFor(frame.scene);
-    if (window_open_) compareWindow(frame.scene, frame.ui_scale);
+    if (window_open_ && !frame.windows_hidden) compareWindow(frame.scene, frame.ui_scale);
     updateHeatMap(frame.scene, frame.main, frame.obj);
-    heatMapWindow(frame.scene, frame.ui_scale);
+    if (!frame.windows_hidden) heatMapWindow(frame.scene, frame.ui_scale);
 }
 
 void CompareInstrument::drawPane(const PaneView& pane, PaneLayer layer) {

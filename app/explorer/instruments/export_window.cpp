@@ -87,7 +87,7 @@ namespace shadelab::app {
 void ExportInstrument::drawMenuItems(Scene&) { ImGui::MenuItem("Export: GLSL, C++, JSON", nullptr, &open_); }
 
 void ExportInstrument::drawWindow(InstrumentFrame& frame) {
-    if (!open_) return;
+    if (!open_ || frame.windows_hidden) return;
     firstAtTopLeft(frame.ui_scale, 40.0f);
     instruments::drawExportWindow(frame.scene, state_, &open_);
 }

@@ -67,7 +67,7 @@ void FalseColorInstrument::drawWindow(InstrumentFrame& frame) {
         rects_.erase("falsecolor.legend." + std::to_string(i));
     }
     update(frame.scene, frame.main, frame.obj);
-    window(frame.scene, frame.ui_scale);
+    if (!frame.windows_hidden) window(frame.scene, frame.ui_scale);
 }
 
 void FalseColorInstrument::drawPane(const PaneView& pane, PaneLayer layer) {

@@ -45,6 +45,7 @@ struct InstrumentFrame {
     int selected_light = 0;             // the panel's selected light (0-based)
     float ui_scale = 1.0f;              // window units per 96-dpi pixel (fonts and widgets)
     InstrumentRequests& requests;       // what the explorer does after the frame
+    bool windows_hidden = false;        // presentation mode: keep the state up to date, draw no window
 };
 
 // The drawing passes over one pane, in this order, all clipped to the pane except Markers.

@@ -104,9 +104,9 @@ void InstrumentHost::drawMenu(Scene& scene) {
 }
 
 InstrumentRequests InstrumentHost::drawWindows(Scene& scene, Renderer& main, const fs::path& obj, int selected_light,
-                                               float ui_scale) {
+                                               float ui_scale, bool windows_hidden) {
     InstrumentRequests requests;
-    InstrumentFrame frame{scene, main, obj, selected_light, ui_scale, requests};
+    InstrumentFrame frame{scene, main, obj, selected_light, ui_scale, requests, windows_hidden};
     for (const std::unique_ptr<Instrument>& instrument : instruments_) instrument->drawWindow(frame);
     return requests;
 }

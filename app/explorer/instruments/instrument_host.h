@@ -94,8 +94,9 @@ public:
     void drawMenu(Scene& scene);
     // The instruments' windows. `selected_light` is the panel's selection (the plots' attenuation
     // table applies to it). May edit `scene` (plots, term views, tessellation, challenge start).
+    // `windows_hidden` (presentation mode): the instruments keep their state up to date and draw no window.
     InstrumentRequests drawWindows(Scene& scene, Renderer& main, const std::filesystem::path& obj, int selected_light,
-                                   float ui_scale);
+                                   float ui_scale, bool windows_hidden = false);
     // The instruments' drawing over the panes (captions, wireframes, glyphs, false colour, the probe),
     // under every window.
     void drawOverlays(const Scene& scene, float ui_scale);

@@ -119,7 +119,7 @@ void LectureInstrument::openAt(int step) {
 }
 
 void LectureInstrument::drawWindow(InstrumentFrame& frame) {
-    if (!open_) return;
+    if (!open_ || frame.windows_hidden) return;
     firstAtBottomLeft(frame.ui_scale);
     if (auto step = instruments::drawLectureWindow(state_, &open_)) {
         frame.requests.open_preset = *step;

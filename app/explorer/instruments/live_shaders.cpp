@@ -59,7 +59,7 @@ const std::vector<std::string>& LiveShaders::filesOf(const fs::path& folder) {
 
 void LiveShaders::drawWindow(InstrumentFrame& frame) {
     rects_.erase("shaders.error");
-    if (!window_open_) return;
+    if (!window_open_ || frame.windows_hidden) return;
     Renderer& main = frame.main;
     const float ui_scale = frame.ui_scale;
     const PaneRect& viewport_ = split_.viewport();

@@ -379,7 +379,7 @@ bool PlotsInstrument::runCommand(Command command) {
 }
 
 void PlotsInstrument::drawWindow(InstrumentFrame& frame) {
-    if (!open_) return;
+    if (!open_ || frame.windows_hidden) return;
     firstAtTopLeft(frame.ui_scale, 8.0f);
     instruments::drawPlotsWindow(frame.scene, frame.selected_light, state_, &open_);
 }

@@ -91,7 +91,7 @@ std::string ProbeInstrument::summary(const Scene& a) const {
 void ProbeInstrument::drawWindow(InstrumentFrame& frame) {
     for (const char* transient : {"probe.legend", "probe.window"}) rects_.erase(transient);
     followLayout();
-    if (!window_open_) return;
+    if (!window_open_ || frame.windows_hidden) return;
     const std::vector<Scene> scenes = split_.paneScenes(frame.scene);
     const PaneRect& viewport = split_.viewport();
     const float ui_scale = frame.ui_scale;
