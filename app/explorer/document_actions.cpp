@@ -200,6 +200,28 @@ bool ExplorerApp::saveAs(const fs::path& requested) {
     return true;
 }
 
+void ExplorerApp::loadDisplaySettings() {
+    if (docs_.config_dir.empty()) return;
+    std::string warning;
+    const DisplaySettings settings = DisplaySettings::load(docs_.config_dir / "display.json", warning);
+    if (!warning.empty()) std::cerr << "shadelab: " << warning << "\n";
+    glue_.setUserScale(static_cast<float>(settings.ui_scale));
+    view_.light_theme = settings.light_theme;
+    glue_.setLightTheme(settings.light_theme);
+}
+
+void ExplorerApp::persistDisplaySettings() {
+    if (docs_.config_dir.empty() || options_.frames > 0) return;
+    DisplaySettings settings;
+    settings.ui_scale = glue_.userScale();
+    settings.light_theme = view_.light_theme;
+    try {
+        writeFile(docs_.config_dir / "display.json", settings.toJson());
+    } catch (const std::exception& e) {
+        std::cerr << "shadelab: display settings not saved: " << e.what() << "\n";
+    }
+}
+
 void ExplorerApp::persistRecent() {
     if (docs_.config_dir.empty()) return;
     try {

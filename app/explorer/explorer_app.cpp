@@ -78,12 +78,16 @@ ExplorerApp::ExplorerApp(GlfwWindow& window, ExplorerOptions options, Scene scen
     }
     if (!docs_.config_dir.empty()) docs_.ini_path = (docs_.config_dir / "imgui.ini").string();
     loadIniSettings();
+    loadDisplaySettings();
     updateWindowTitle();
     instruments_.sceneChanged(scene_);
     if (!obj_error.empty()) showModelError(obj_error);
 }
 
-ExplorerApp::~ExplorerApp() { persistIniSettings(/*force=*/true); }
+ExplorerApp::~ExplorerApp() {
+    persistIniSettings(/*force=*/true);
+    persistDisplaySettings();
+}
 
 // ---- input ---------------------------------------------------------------------------------------
 

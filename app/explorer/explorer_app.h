@@ -172,6 +172,9 @@ private:
     void showModelError(const std::string& message);
     void refreshPresetLists();
     void loadIniSettings();
+    // display.json: the UI scale and the theme (DisplaySettings); scripted runs do not write it.
+    void loadDisplaySettings();
+    void persistDisplaySettings();
     // Writes imgui.ini when ImGui asks for it (or always, with `force`).
     void persistIniSettings(bool force);
     std::filesystem::path resolvedObj() const;

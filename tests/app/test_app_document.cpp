@@ -239,6 +239,45 @@ TEST(RecentFiles, ACorruptFileIsReportedAndIgnored) {
     }
 }
 
+TEST(DisplaySettings, RoundTripsAndDefaultsWithoutAFile) {
+    TempFolder folder;
+    std::string warning = "stale";
+    const DisplaySettings none = DisplaySettings::load(folder.path() / "display.json", warning);
+    EXPECT_EQ(warning, "");
+    EXPECT_EQ(none.ui_scale, 1.0);
+    EXPECT_FALSE(none.light_theme);
+
+    DisplaySettings settings;
+    settings.ui_scale = 1.5625;
+    settings.light_theme = true;
+    writeFile(folder.path() / "display.json", settings.toJson());
+    const DisplaySettings back = DisplaySettings::load(folder.path() / "display.json", warning);
+    EXPECT_EQ(warning, "");
+    EXPECT_EQ(back.ui_scale, 1.5625);
+    EXPECT_TRUE(back.light_theme);
+}
+
+TEST(DisplaySettings, ABadFileIsReportedByFieldAndIgnored) {
+    TempFolder folder;
+    const std::map<std::string, std::string> cases{
+        {"{not json", "not valid JSON"},
+        {R"({"ui_scale": 2})", "\"shadelab_display\": expected 1"},
+        {R"({"shadelab_display": 1, "ui_scale": 9})", "\"ui_scale\": expected a number from 0.5 to 3, got 9"},
+        {R"({"shadelab_display": 1, "ui_scale": "big"})", "\"ui_scale\": expected a number"},
+        {R"({"shadelab_display": 1, "light_theme": 1})", "\"light_theme\": expected true or false, got 1"},
+    };
+    for (const auto& [text, expected] : cases) {
+        const fs::path file = folder.path() / "display.json";
+        writeFile(file, text);
+        std::string warning;
+        const DisplaySettings settings = DisplaySettings::load(file, warning);
+        EXPECT_NE(warning.find(expected), std::string::npos) << "for " << text << " got: " << warning;
+        EXPECT_NE(warning.find(file.string()), std::string::npos) << "the message names the file";
+        EXPECT_EQ(settings.ui_scale, 1.0);
+        EXPECT_FALSE(settings.light_theme);
+    }
+}
+
 TEST(RecentFiles, JsonKeepsCapacityAndDropsDuplicates) {
     RecentFiles recent(2);
     recent.fromJson(R"({"shadelab_recent": 1, "files": ["/a.json", "/a.json", "/b.json", "/c.json"]})");

@@ -1,7 +1,7 @@
 # presentation_mode.sh — sourced by run_window_tests.sh (mode "presentation"): the explorer in front
 # of a room. Tab leaves only the scene (the viewport fills the window, and Tab again brings the panel
 # back), Ctrl+= / Ctrl+0 scale the widgets and back, F11 fills the screen and gives the window back
-# its size.
+# its size, and the UI scale is remembered in the settings folder (display.json) for the next start.
 
 # Waits up to 10 s until the layout file's line `name` differs from `old`; prints the new value.
 layout_changed_from() {  # name old
@@ -62,6 +62,21 @@ run_presentation() {
     sleep 1.5
     [[ "$(window_size)" == "$size" ]] || fail "F11 again should give back $size, got $(window_size)"
 
+    step "the UI scale is remembered: Ctrl+= twice, quit, start again"
+    keys ctrl+equal ctrl+equal
+    scaled=$(layout_changed_from grab_min_size "$grab")
+    keys ctrl+q
+    wait_for_exit "Ctrl+Q did not quit"
+    [[ -s "$XDG_CONFIG_HOME/shadelab/display.json" ]] || fail "no display.json in $XDG_CONFIG_HOME/shadelab"
+    grep -q '"ui_scale": 1.5625' "$XDG_CONFIG_HOME/shadelab/display.json" ||
+        fail "display.json should hold the scale 1.5625: $(cat "$XDG_CONFIG_HOME/shadelab/display.json")"
+    rm -f "$work/layout.txt"
+    start_interactive "$data/red_plastic_coarse.json" --size 1200x700
+    wait_for_widget grab_min_size 10 || fail "no grab_min_size after the restart"
+    sleep 1
+    echo "grab_min_size after the restart: $(rect grab_min_size) (before: $scaled)"
+    [[ "$(rect grab_min_size)" == "$scaled" ]] || fail "the restarted explorer should have the scale of the last run"
+    keys ctrl+0
     keys ctrl+q
     wait_for_exit "Ctrl+Q did not quit"
     completed=1
