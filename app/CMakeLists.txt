@@ -46,6 +46,7 @@ if(SHADELAB_BUILD_APP)
         edit_checks.cpp
         example_files.cpp
         edit_history.cpp
+        scene_objects.cpp
         # teaching instruments in the explorer: comparison scenes and panes, |A-B| heat
         # maps, term views, the shader folder watch, overlay projection and wireframes
         compare_scenes.cpp
@@ -65,6 +66,7 @@ if(SHADELAB_BUILD_APP)
         explorer_app.cpp
         document_actions.cpp
         panel.cpp
+        objects_section.cpp
         dialogs.cpp
         glfw_window.cpp
         headless_fallback.cpp

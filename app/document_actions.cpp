@@ -4,6 +4,7 @@
 #include "document_actions.h"
 
 #include "explorer_app.h"
+#include "scene_objects.h"
 #include "shortcuts.h"
 
 #include "shadelab/file_writer.h"
@@ -72,6 +73,16 @@ WidgetRect drawModelNotLoaded(const ModelError& error, const ImVec4& viewport, c
 // ---- opening -------------------------------------------------------------------------------------
 
 fs::path ExplorerApp::resolvedObj() const { return resolveObjPath(scene_.objects[0].mesh, document_.baseDirectory()); }
+
+ResolvedObjs ExplorerApp::resolvedObjects() const { return resolvedObjs(scene_, document_.baseDirectory()); }
+
+void ExplorerApp::frame(bool selection) {
+    const double aspect = viewport_fb_height_ > 0 ? double(viewport_fb_width_) / viewport_fb_height_ : 1.0;
+    std::string error;
+    scene_.camera = framedCamera(scene_, resolvedObjects(),
+                                 selection ? std::optional<std::size_t>(panel_.selected_object) : std::nullopt, aspect, &error);
+    if (!error.empty()) status_message_ = "Frame: " + error;
+}
 
 void ExplorerApp::openPreset(const fs::path& path, bool discard_changes) {
     if (!discard_changes && document_.isModified(scene_)) {

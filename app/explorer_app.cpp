@@ -351,10 +351,14 @@ void ExplorerApp::onDrop(GLFWwindow* window, int count, const char** paths) {
         if (ext == ".json") {
             app.openPreset(p);
         } else if (ext == ".obj") {
-            app.scene_.objects[0].mesh.shape = MeshShape::Obj;
-            app.scene_.objects[0].mesh.obj_path = fs::absolute(p).lexically_normal().string();
-            app.panel_.obj_path_input = app.scene_.objects[0].mesh.obj_path;
+            // The selected object shows the model, fitted into the unit sphere and framed.
+            MeshDesc& mesh = selectedObject(app.scene_, app.panel_).mesh;
+            mesh.shape = MeshShape::Obj;
+            mesh.obj_path = fs::absolute(p).lexically_normal().string();
+            mesh.fit = true;
+            app.panel_.obj_path_input = mesh.obj_path;
             app.panel_.mesh_error.clear();
+            app.frame(true);
         } else {
             app.status_message_ = "Dropped " + p.filename().string() + ": only .json presets and .obj models open here";
         }
@@ -369,6 +373,7 @@ void ExplorerApp::runCommand(Command command) {
     switch (command) {
     case Command::ToggleLightMarkers: view_.light_markers = !view_.light_markers; break;
     case Command::ResetCamera: scene_.camera = home_camera_; break;
+    case Command::FrameSelection: frame(true); break;
     case Command::Screenshot: viewport_screenshot_requested_ = true; break;
     case Command::ToggleHelp: dialogs_.help_visible = !dialogs_.help_visible; break;
     case Command::Open: dialogs_.open_requested = true; break;
@@ -427,6 +432,8 @@ void ExplorerApp::carryOut(const PanelRequests& requests) {
     }
     if (requests.screenshot) viewport_screenshot_requested_ = true;
     if (requests.reset_camera) scene_.camera = home_camera_;
+    if (requests.frame_selection) frame(true);
+    if (requests.frame_scene) frame(false);
 }
 
 void ExplorerApp::carryOut(const DialogResults& results) {
@@ -508,15 +515,15 @@ Image ExplorerApp::renderSplitScreenshot(int width, int height) {
         const ScreenshotTile& tile = tiles[i];
         if (i < scenes.size()) {
             Renderer& renderer = instruments_.paneRenderer(static_cast<int>(i), renderer_);
-            pasteTile(shot, renderer.renderImage(scenes[i], tile.width, tile.height, resolvedObj()), tile);
+            pasteTile(shot, renderer.renderImage(scenes[i], tile.width, tile.height, resolvedObjects()), tile);
             continue;
         }
         // The |A - B| pane: the heat map of A and B rendered at this tile's size, on the scale the
         // window's pane uses (its largest difference, or the Compare window's fixed value).
         if (scenes.size() < 2) continue;
-        const DifferenceMap map = differenceOf(renderer_.renderImage(scenes[0], tile.width, tile.height, resolvedObj()),
+        const DifferenceMap map = differenceOf(renderer_.renderImage(scenes[0], tile.width, tile.height, resolvedObjects()),
                                                instruments_.paneRenderer(1, renderer_)
-                                                   .renderImage(scenes[1], tile.width, tile.height, resolvedObj()));
+                                                   .renderImage(scenes[1], tile.width, tile.height, resolvedObjects()));
         Image heat;
         heat.width = tile.width;
         heat.height = tile.height;
@@ -543,7 +550,7 @@ void ExplorerApp::takeViewportScreenshot() {
     fs::path path;
     try {
         const Image image = instruments_.panes().size() > 1 ? renderSplitScreenshot(width, height)
-                                                            : renderer_.renderImage(scene_, width, height, resolvedObj());
+                                                            : renderer_.renderImage(scene_, width, height, resolvedObjects());
         // Claimed with O_EXCL: a name another process (or an earlier screenshot) took is never reused.
         const fs::path folder = view_.screenshot_folder.empty() ? fs::current_path() : fs::path(view_.screenshot_folder);
         path = claimNumberedFile(folder, "shadelab", ".png");
@@ -632,6 +639,8 @@ void ExplorerApp::drawMenuBar(PanelRequests& requests, float& menu_height) {
     if (ImGui::BeginMenu("View")) {
         ImGui::MenuItem("Light markers", "L", &view_.light_markers);
         if (ImGui::MenuItem("Reset camera", "R")) requests.reset_camera = true;
+        if (ImGui::MenuItem("Frame selection", "F")) requests.frame_selection = true;
+        if (ImGui::MenuItem("Frame scene")) requests.frame_scene = true;
         ImGui::EndMenu();
     }
     instruments_.drawMenu(scene_);
@@ -706,7 +715,7 @@ void ExplorerApp::drawScene(int fb_width, int fb_height) {
         renderer.options().draw_light_markers = view_.light_markers;
         renderer.options().wireframe = instruments_.rendererWireframe();
         try {
-            renderer.draw(scenes[i], Viewport{p.x, p.y_bottom, p.width, p.height}, resolvedObj());
+            renderer.draw(scenes[i], Viewport{p.x, p.y_bottom, p.width, p.height}, resolvedObjects());
             if (i == 0) last_good_mesh_ = scene_.objects[0].mesh;
         } catch (const std::exception& e) {
             noteMeshRefused(e);  // the preset's own model: placeholder; an edit: reverted
@@ -848,7 +857,7 @@ void ExplorerApp::precompileWhileIdle() {
         return;
     }
     try {
-        const PrecompileStats built = renderer_.precompile(scene_, 1, resolvedObj());
+        const PrecompileStats built = renderer_.precompile(scene_, 1, resolvedObjects());
         programs_built_ahead_ += built.compiled;
         precompile_pending_ = built.remaining > 0 && built.compiled > 0;
         if (built.compiled > 0 && !precompile_pending_) requestFrames(1);  // show the count in the status line

@@ -132,6 +132,9 @@ private:
     // Writes imgui.ini when ImGui asks for it (or always, with `force`).
     void persistIniSettings(bool force);
     std::filesystem::path resolvedObj() const;
+    ResolvedObjs resolvedObjects() const;  // every object's OBJ path (scene_objects.h)
+    // The camera framed on the selected object (or the whole scene), for the viewport's aspect.
+    void frame(bool selection);
 
     // ---- screenshots ----
     void takeViewportScreenshot();

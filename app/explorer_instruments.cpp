@@ -219,7 +219,7 @@ std::string ExplorerInstruments::probeSummary(const Scene& a) const {
     const std::vector<Scene> scenes = paneScenes(a);
     const Scene& s = scenes[static_cast<std::size_t>(std::clamp(probe_pane_, 0, static_cast<int>(scenes.size()) - 1))];
     const instruments::ProbePoint& p = *probe_.point();
-    const ProbeReport report = shadelab::probeAt(s, p.position, p.normal, p.gpu_color);
+    const ProbeReport report = shadelab::probeAt(s, p.position, p.normal, p.gpu_color, instruments::probedObject(s, p));
     char line[320];
     std::snprintf(line, sizeof line,
                   "probe pane=%d pixel=%d,%d reference=%.6f,%.6f,%.6f gpu=%.6f,%.6f,%.6f max_difference=%.3g", probe_pane_,
@@ -1113,7 +1113,7 @@ void ExplorerInstruments::drawOverlays(const Scene& scene, const fs::path& obj, 
 
         if (static_cast<int>(i) == probe_pane_ && probe_.hasPoint()) {
             const instruments::ProbePoint& point = *probe_.point();
-            const ProbeReport report = shadelab::probeAt(s, point.position, point.normal, point.gpu_color);
+            const ProbeReport report = shadelab::probeAt(s, point.position, point.normal, point.gpu_color, instruments::probedObject(s, point));
             drawProbeVectors(list, report, *projector, probeArrowLength(report, s.camera), ui_scale);
             recordRect("probe.legend", drawProbeLegend(list, report, pane, ui_scale));
         }

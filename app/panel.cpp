@@ -1,5 +1,8 @@
 #include "panel.h"
 
+#include "objects_section.h"
+#include "scene_objects.h"
+
 #include "edit_checks.h"
 #include "slider_mappings.h"
 #include "term_views.h"
@@ -24,6 +27,7 @@ namespace shadelab::app {
 namespace fs = std::filesystem;
 
 void PanelState::resetFor(const Scene& scene) {
+    selected_object = 0;
     link_ambient_to_diffuse = scene.objects[0].material.ambient == scene.objects[0].material.diffuse;
     selected_light = 0;
     mesh_error.clear();
@@ -39,6 +43,8 @@ void PanelRequests::merge(const PanelRequests& other) {
     new_default_scene |= other.new_default_scene;
     screenshot |= other.screenshot;
     reset_camera |= other.reset_camera;
+    frame_selection |= other.frame_selection;
+    frame_scene |= other.frame_scene;
 }
 
 namespace {
@@ -353,7 +359,7 @@ void shadingSection(Scene& scene, PanelState& state) {
 }
 
 void materialSection(Scene& scene, PanelState& state) {
-    Material& m = scene.objects[0].material;
+    Material& m = selectedObject(scene, state).material;
     const auto library = materialLibrary();
     const auto current = std::find_if(library.begin(), library.end(),
                                       [&](const NamedMaterial& nm) { return nm.material == m; });
@@ -456,7 +462,7 @@ void lightEditor(Light& light, const Scene& scene, PanelState& state, float ui_s
         checkedVec3("Direction", light.direction, 0.02f, "%.3f", state, checkDirection);
         helpMarker("The way the light travels, from the light into the scene (need not be unit length).");
         if (light.type == LightType::Spot && ImGui::Button("Aim at the object")) {
-            const Vec3 aim = scene.objects[0].transform.translate - light.position;
+            const Vec3 aim = scene.objects[clampSelection(scene, state.selected_object)].transform.translate - light.position;
             if (checkDirection(aim).empty()) light.direction = aim;
         }
     }
@@ -570,7 +576,7 @@ int defaultDetail(MeshShape shape) {
 }
 
 void objectSection(Scene& scene, PanelState& state, const PanelEnvironment& env) {
-    MeshDesc& mesh = scene.objects[0].mesh;
+    MeshDesc& mesh = selectedObject(scene, state).mesh;
     const std::array<MeshShape, 6> shapes{MeshShape::Sphere, MeshShape::Icosphere, MeshShape::Cube,
                                           MeshShape::Torus,  MeshShape::Plane,     MeshShape::Obj};
     const ImGuiID shape_id = ImGui::GetID("Mesh");
@@ -638,7 +644,7 @@ void objectSection(Scene& scene, PanelState& state, const PanelEnvironment& env)
     }
 
     ImGui::Separator();
-    Transform& t = scene.objects[0].transform;
+    Transform& t = selectedObject(scene, state).transform;
     checkedVec3("Translate", t.translate, 0.02f, "%.3f", state, checkPosition);
     checkedVec3("Rotate (deg)", t.rotate_deg, 0.5f, "%.1f", state, checkAngles);
     Vec3 scale = t.scale;
@@ -735,7 +741,9 @@ PanelRequests drawPanel(Scene& scene, PanelState& state, ViewSettings& view, con
 
     if (ImGui::CollapsingHeader("Preset", ImGuiTreeNodeFlags_DefaultOpen)) presetSection(scene, env, requests);
     if (ImGui::CollapsingHeader("Shading and model", ImGuiTreeNodeFlags_DefaultOpen)) shadingSection(scene, state);
+    if (ImGui::CollapsingHeader("Objects", ImGuiTreeNodeFlags_DefaultOpen)) objectsSection(scene, state, requests);
     if (ImGui::CollapsingHeader("Material", ImGuiTreeNodeFlags_DefaultOpen)) materialSection(scene, state);
+    if (state.same_material_for_all) shareMaterial(scene, state.selected_object);
     if (ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen)) lightsSection(scene, state, ui_scale);
     if (ImGui::CollapsingHeader("Object")) objectSection(scene, state, env);
     if (ImGui::CollapsingHeader("Camera")) cameraSection(scene, state, requests);

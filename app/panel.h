@@ -37,6 +37,12 @@ struct PanelState {
     int selected_light = 0;
     std::string obj_path_input;
     std::string mesh_error;  // set by the explorer when the renderer refused a mesh
+    // The object the panel edits (an index into scene.objects, kept in range by selectedObject) and the
+    // Objects section's inputs (objects_section.h).
+    std::size_t selected_object = 0;
+    bool same_material_for_all = false;
+    std::string object_name_input;
+    std::string add_obj_input;
     // Messages for edits that were refused, keyed by the widget's ImGui ID; shown under the widget
     // until it receives a valid value.
     std::map<ImGuiID, std::string> refused;
@@ -67,8 +73,13 @@ struct PanelRequests {
     bool new_default_scene = false;
     bool screenshot = false;
     bool reset_camera = false;
+    bool frame_selection = false;  // View -> Frame selection (F)
+    bool frame_scene = false;      // View -> Frame scene
     void merge(const PanelRequests& other);
 };
+
+// The object the panel edits: scene.objects[state.selected_object], the index brought into range first.
+Object& selectedObject(Scene& scene, PanelState& state);
 
 // Draws the panel as an ImGui window pinned to the right edge of the area
 // [area_min, area_min + area_size] (window coordinates), resizable in width. Returns the requests

@@ -39,6 +39,7 @@ constexpr std::array kShortcuts{
     Shortcut{GLFW_KEY_G, 0, "G", Command::TogglePlots, "Plots: lobes, polar plot, alpha <-> beta, attenuation"},
     Shortcut{GLFW_KEY_L, 0, "L", Command::ToggleLightMarkers, "Light markers on/off"},
     Shortcut{GLFW_KEY_R, 0, "R", Command::ResetCamera, "Reset the camera"},
+    Shortcut{GLFW_KEY_F, 0, "F", Command::FrameSelection, "Frame the selected object"},
     Shortcut{GLFW_KEY_S, 0, "S", Command::Screenshot, "Screenshot of the viewport (PNG)"},
     Shortcut{GLFW_KEY_H, 0, "H", Command::ToggleHelp, "This help window"},
     Shortcut{GLFW_KEY_F1, 0, "F1", Command::ToggleHelp, "This help window"},
@@ -81,7 +82,7 @@ bool applySceneCommand(Command command, Scene& scene) {
     case Command::ShininessDown: {
         // Steps stay inside the slider's range; a value a preset put outside it is brought to the
         // nearest end by the first step (an explicit user action, so not a silent clamp).
-        const double s = scene.objects[0].material.shininess;
+        const double s = scene.objects[0].material.shininess;  // the first object (no selection here)
         const double stepped = command == Command::ShininessUp ? s * 2.0 : s / 2.0;
         const double next = std::clamp(stepped, kShininessSliderMin, kShininessSliderMax);
         if (next == s) return false;
@@ -105,6 +106,7 @@ bool applySceneCommand(Command command, Scene& scene) {
     }
     case Command::ToggleLightMarkers:
     case Command::ResetCamera:
+    case Command::FrameSelection:
     case Command::Screenshot:
     case Command::ToggleHelp:
     case Command::Open:

@@ -23,6 +23,7 @@ enum class Command {
     ToggleEnergyNormalized,
     ToggleLightMarkers,
     ResetCamera,
+    FrameSelection,       // the camera framed on the selected object (scene_objects.h)
     Screenshot,           // the viewport alone, as a PNG
     ToggleHelp,
     Open,

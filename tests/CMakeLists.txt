@@ -110,6 +110,7 @@ if(TARGET shadelab_app_logic)
         test_app_term_views.cpp
         test_app_shader_watch.cpp
         test_app_overlay_geometry.cpp
+        test_app_objects.cpp
     )
     target_link_libraries(shadelab_app_tests PRIVATE shadelab_app_logic shadelab_model shadelab_teaching GTest::gtest_main shadelab_warnings)
     target_compile_definitions(shadelab_app_tests PRIVATE SHADELAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

@@ -102,6 +102,11 @@ std::optional<ProbePoint> probePointAt(const DebugImages& images, const Vec3& ey
     point.position = eye + Vec3(relative.x, relative.y, relative.z);
     point.normal = Vec3(normal.x, normal.y, normal.z);
     point.gpu_color = Vec3(c.r, c.g, c.b);
+    // polygon.y holds the object id + 1 (DebugImages).
+    const float id = images.polygon.width == colour.width && images.polygon.height == colour.height
+                         ? images.polygon.at(x, y).y
+                         : 1.0f;
+    point.object = id >= 1.0f ? static_cast<std::size_t>(id) - 1 : 0;
     return point;
 }
 
@@ -186,7 +191,7 @@ void ProbeTool::drawWindow(const Scene& scene, Renderer& renderer, const std::fi
         return;
     }
 
-    const ProbeReport report = probeAt(scene, point_->position, point_->normal, point_->gpu_color);
+    const ProbeReport report = probeAt(scene, point_->position, point_->normal, point_->gpu_color, probedObject(scene, *point_));
     ImGui::Text("pixel (%d, %d)   p = (%s, %s, %s)", point_->pixel_x, point_->pixel_y,
                 formatProbeNumber(report.position.x).c_str(), formatProbeNumber(report.position.y).c_str(),
                 formatProbeNumber(report.position.z).c_str());
@@ -288,7 +293,7 @@ void ProbeTool::drawVectors(const Scene& scene, ImVec2 viewport_min, ImVec2 view
     projector.min = viewport_min;
     projector.size = viewport_size;
 
-    const ProbeReport report = probeAt(scene, point_->position, point_->normal, point_->gpu_color);
+    const ProbeReport report = probeAt(scene, point_->position, point_->normal, point_->gpu_color, probedObject(scene, *point_));
     // Arrows about a tenth of the view's height long at the point, whatever the zoom.
     const double distance = glm::length(report.eye - report.position);
     const double length = 0.35 * distance * std::tan(scene.camera.fov_deg * std::numbers::pi / 360.0);

@@ -34,12 +34,18 @@ struct ProbePoint {
     Vec3 position{0.0};            // world space (eye + camera-relative position, in double)
     Vec3 normal{0.0};              // world-space unit normal the GPU lit with
     Vec3 gpu_color{0.0};           // the GPU's unclamped linear colour
+    std::size_t object = 0;        // index in scene.objects of the object drawn there (the object-id buffer)
 };
 
 // The probe point at pixel (x, y) of a renderDebug result; nullopt for a background pixel or a pixel
 // outside the image. `eye` is the camera eye the images were rendered with (positions are rebuilt in
 // double as eye + relative_position, see DebugImages).
 std::optional<ProbePoint> probePointAt(const DebugImages& images, const Vec3& eye, int x, int y);
+
+// The point's object, kept inside `scene` (an edit may have removed objects since it was probed).
+inline std::size_t probedObject(const Scene& scene, const ProbePoint& point) {
+    return point.object < scene.objects.size() ? point.object : 0;
+}
 
 class ProbeTool {
 public:
