@@ -741,10 +741,10 @@ PanelRequests drawPanel(Scene& scene, PanelState& state, ViewSettings& view, con
 
     if (ImGui::CollapsingHeader("Preset", ImGuiTreeNodeFlags_DefaultOpen)) presetSection(scene, env, requests);
     if (ImGui::CollapsingHeader("Shading and model", ImGuiTreeNodeFlags_DefaultOpen)) shadingSection(scene, state);
-    if (ImGui::CollapsingHeader("Objects", ImGuiTreeNodeFlags_DefaultOpen)) objectsSection(scene, state, requests);
     if (ImGui::CollapsingHeader("Material", ImGuiTreeNodeFlags_DefaultOpen)) materialSection(scene, state);
     if (state.same_material_for_all) shareMaterial(scene, state.selected_object);
     if (ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen)) lightsSection(scene, state, ui_scale);
+    if (ImGui::CollapsingHeader("Objects")) objectsSection(scene, state, requests);
     if (ImGui::CollapsingHeader("Object")) objectSection(scene, state, env);
     if (ImGui::CollapsingHeader("Camera")) cameraSection(scene, state, requests);
     if (ImGui::CollapsingHeader("View and screenshot")) viewSection(scene, view, state, env, requests);
