@@ -258,6 +258,9 @@ void ExplorerApp::startViewportGestures() {
             status_message_ = "Probe: that pixel shows the background; click the object";
         } else {
             status_message_.clear();
+            // The probed object becomes the selection the panel edits.
+            if (const auto object = instruments_.probedObject(); object && *object < scene_.objects.size())
+                panel_.selected_object = *object;
         }
         return;
     }

@@ -101,6 +101,10 @@ public:
     // Probes window point (x, y) if it lies on a pane. Returns false when it does not (or shows the
     // background there, which the probe window then says).
     bool probeAt(double x, double y, const Scene& a, Renderer& main, const std::filesystem::path& obj);
+    // The object the probe's point lies on (read from the object-id buffer), once a point is probed.
+    std::optional<std::size_t> probedObject() const {
+        return probe_.hasPoint() ? std::optional<std::size_t>(probe_.point()->object) : std::nullopt;
+    }
     // Instrument commands (probe tool, compare, triptych, difference, wireframe, plots, false-colour
     // views). Returns false for commands that are not the instruments'.
     bool runCommand(Command command);
