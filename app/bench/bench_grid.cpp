@@ -82,6 +82,7 @@ void addObjectCounts(std::vector<GridConfig>& grid) {
     for (ShadingModel shading : {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong})
         for (int lights : {1, 4, 16})
             for (int objects : {24, 256}) {
+                // The one-object row of the same configuration is in the grid already (16x32).
                 GridConfig c{shading, 16, LightingModel::BlinnPhong, lights, true, true, SpecularApprox::Pow};
                 c.objects = objects;
                 grid.push_back(c);
@@ -134,7 +135,7 @@ std::vector<GridConfig> quickGrid() {
             grid.push_back({ShadingModel::Phong, 32, LightingModel::Phong, 16, specialize, cull, SpecularApprox::Pow});
     for (SpecularApprox approx : {SpecularApprox::Pow, SpecularApprox::Schlick, SpecularApprox::SphericalGaussian})
         grid.push_back({ShadingModel::Phong, 64, LightingModel::BlinnPhong, 1, true, true, approx});
-    for (int objects : {24, 256}) {
+    for (int objects : {1, 24, 256}) {
         GridConfig c{ShadingModel::Phong, 16, LightingModel::BlinnPhong, 4, true, true, SpecularApprox::Pow};
         c.objects = objects;
         grid.push_back(c);

@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
     auto* grid = cli.add_subcommand("grid", "Time and error against the analytic truth for a grid of configurations");
     bool quick = false, full = false;
     std::string grid_size = "512x512", csv;
-    grid->add_flag("--quick", quick, "The CI subset: 18 configurations, under a minute");
+    grid->add_flag("--quick", quick, "The CI subset: 19 configurations, under a minute");
     grid->add_flag("--full", full, "Every combination: 1098 configurations");
     grid->add_option("--size", grid_size, "Image size WxH")->capture_default_str();
     grid->add_option("--csv", csv, "Also write the results as CSV (plot with .ci/bench-plot.sh CSV PNG)");

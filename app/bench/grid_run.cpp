@@ -109,7 +109,7 @@ void printSummaries(const std::vector<GridResult>& results) {
         std::printf("%-8s", line.c_str());
         for (ShadingModel s : {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong}) {
             const GridResult* r = find(results, [&](const GridConfig& c) {
-                return c.shading == s && c.sphere_detail == detail && c.model == LightingModel::BlinnPhong &&
+                return c.objects == 1 && c.shading == s && c.sphere_detail == detail && c.model == LightingModel::BlinnPhong &&
                        c.lights == 4 && c.specialize && c.cull && c.approx == SpecularApprox::Pow;
             });
             if (r) {
@@ -133,7 +133,7 @@ void printSummaries(const std::vector<GridResult>& results) {
                 int i = 0;
                 for (SpecularApprox a : {SpecularApprox::Pow, SpecularApprox::Schlick, SpecularApprox::SphericalGaussian}) {
                     const GridResult* r = find(results, [&](const GridConfig& c) {
-                        return c.shading == s && c.sphere_detail == detail && c.model == LightingModel::BlinnPhong &&
+                        return c.objects == 1 && c.shading == s && c.sphere_detail == detail && c.model == LightingModel::BlinnPhong &&
                                c.lights == lights && c.specialize && c.cull && c.approx == a;
                     });
                     char cell[96] = "-";
@@ -160,7 +160,7 @@ void printSummaries(const std::vector<GridResult>& results) {
             for (int lights : {1, 4, 16}) {
                 auto get = [&](bool specialize, bool cull) {
                     return find(results, [&](const GridConfig& c) {
-                        return c.shading == s && c.sphere_detail == detail && c.model == LightingModel::BlinnPhong &&
+                        return c.objects == 1 && c.shading == s && c.sphere_detail == detail && c.model == LightingModel::BlinnPhong &&
                                c.lights == lights && c.specialize == specialize && c.cull == cull &&
                                c.approx == SpecularApprox::Pow;
                     });
