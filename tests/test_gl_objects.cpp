@@ -2,6 +2,7 @@
 // read back beside position and normal (1e-4, as for one object), the vertex stages per object, and
 // what the renderer skips: lights per object, objects outside the frustum, program switches, shared
 // meshes, the depth skip; and framing a bounding sphere, measured on the rendered picture.
+#include "shadelab/file_writer.h"
 #include "shadelab/framing.h"
 #include "shadelab/gl_api.h"
 #include "shadelab/mesh_fit.h"
@@ -15,7 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
+#include <sstream>
 #include <iostream>
 #include <memory>
 #include <set>
@@ -283,13 +284,15 @@ Coverage coverageOf(const Image& image) {
 fs::path writeOctahedron(const fs::path& dir, const std::string& name, const Vec3& centre, double size) {
     fs::create_directories(dir);
     const fs::path path = dir / name;
-    std::ofstream out(path);
+    std::ostringstream out;
+    out.precision(17);
     const Vec3 corners[] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
     for (const Vec3& c : corners) {
         const Vec3 p = centre + c * size;
         out << "v " << p.x << " " << p.y << " " << p.z << "\n";
     }
     out << "f 1 3 5\nf 3 2 5\nf 2 4 5\nf 4 1 5\nf 3 1 6\nf 2 3 6\nf 4 2 6\nf 1 4 6\n";
+    writeFile(path, out.str());
     return path;
 }
 

@@ -2,6 +2,7 @@
 // "fit", the version kept on save, and version 1 files loading as one object and saving unchanged.
 #include "shadelab/preset.h"
 
+#include "shadelab/file_writer.h"
 #include "shadelab/materials.h"
 #include "shadelab/mesh.h"
 #include "shadelab/mesh_fit.h"
@@ -167,9 +168,9 @@ TEST(PresetObjects, UnknownKeysAreWarnedWithTheObjectsPath) {
 TEST(PresetObjects, FitIsReadWrittenAndResolvedPerObject) {
     const fs::path dir = fs::temp_directory_path() / "shadelab_preset_objects";
     fs::create_directories(dir);
-    { std::ofstream(dir / "tri.obj") << "v 100 0 0\nv 101 0 0\nv 100 1 0\nf 1 2 3\n"; }
+    writeFile(dir / "tri.obj", "v 100 0 0\nv 101 0 0\nv 100 1 0\nf 1 2 3\n");
     const std::string json = v2With(R"([{"mesh": {"shape": "cube"}}, {"name": "model", "mesh": {"obj": "tri.obj", "fit": true}}])");
-    { std::ofstream(dir / "two.json") << json; }
+    writeFile(dir / "two.json", json);
     const LoadedPreset loaded = loadPreset(dir / "two.json");
     ASSERT_EQ(loaded.resolved_objs.size(), 2u);
     EXPECT_TRUE(loaded.resolved_objs[0].empty()) << "a built-in shape has no file";
