@@ -45,6 +45,7 @@ if(SHADELAB_BUILD_APP)
         explorer/shortcuts.cpp
         explorer/example_files.cpp
         explorer/edit_history.cpp
+        explorer/scene_objects.cpp
         explorer/instruments/compare_scenes.cpp
         explorer/instruments/difference_map.cpp
         explorer/instruments/term_views.cpp
@@ -101,6 +102,7 @@ if(SHADELAB_BUILD_APP)
         explorer/screenshots.cpp
         explorer/document_actions.cpp
         explorer/panel.cpp
+        explorer/objects_section.cpp
         explorer/dialogs.cpp
         explorer/glfw_window.cpp
         explorer/headless_fallback.cpp

@@ -105,6 +105,7 @@ if(TARGET shadelab_app_logic)
         app/test_app_shortcuts.cpp
         app/test_app_example_files.cpp
         app/test_app_edit_history.cpp
+        app/test_app_objects.cpp
         app/test_app_data_dir.cpp
         app/test_app_compare.cpp
         app/test_app_difference_map.cpp

@@ -4,6 +4,7 @@
 #include "document_actions.h"
 
 #include "explorer_app.h"
+#include "scene_objects.h"
 #include "shortcuts.h"
 
 #include "shadelab/file_writer.h"
@@ -72,6 +73,18 @@ WidgetRect drawModelNotLoaded(const ModelError& error, const ImVec4& viewport, c
 // ---- opening -------------------------------------------------------------------------------------
 
 fs::path ExplorerApp::resolvedObj() const { return resolveObjPath(scene_.objects[0].mesh, docs_.document.baseDirectory()); }
+
+ResolvedObjs ExplorerApp::resolvedObjects() const { return resolvedObjs(scene_, docs_.document.baseDirectory()); }
+
+void ExplorerApp::frame(bool selection) {
+    const PanePixels& view = layout_.pixels;
+    const double aspect = view.height > 0 ? static_cast<double>(view.width) / view.height : 1.0;
+    std::string error;
+    scene_.camera = framedCamera(scene_, resolvedObjects(),
+                                 selection ? std::optional<std::size_t>(panel_.selected_object) : std::nullopt, aspect, &error);
+    if (!error.empty()) status_.message = "Frame: " + error;
+    requestFrames(kFramesAfterInput);
+}
 
 void ExplorerApp::openPreset(const fs::path& path, bool discard_changes) {
     if (!discard_changes && docs_.document.isModified(scene_)) {

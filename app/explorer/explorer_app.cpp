@@ -121,10 +121,14 @@ void ExplorerApp::filesDropped(const std::vector<fs::path>& paths) {
         if (ext == ".json") {
             openPreset(p);
         } else if (ext == ".obj") {
-            scene_.objects[0].mesh.shape = MeshShape::Obj;
-            scene_.objects[0].mesh.obj_path = fs::absolute(p).lexically_normal().string();
-            panel_.obj_path_input = scene_.objects[0].mesh.obj_path;
+            // The selected object shows the model, fitted into the unit sphere and framed.
+            MeshDesc& mesh = selectedObject(scene_, panel_).mesh;
+            mesh.shape = MeshShape::Obj;
+            mesh.obj_path = fs::absolute(p).lexically_normal().string();
+            mesh.fit = true;
+            panel_.obj_path_input = mesh.obj_path;
             panel_.mesh_error.clear();
+            frame(true);
         } else {
             status_.message = "Dropped " + p.filename().string() + ": only .json presets and .obj models open here";
         }
@@ -147,10 +151,13 @@ void ExplorerApp::startViewportGestures() {
     if (press.released || imgui_wants_mouse || !layout_.contains(press.x, press.y)) return;
     if (press.button == GLFW_MOUSE_BUTTON_LEFT && instruments_.probesOnClick(press.mods)) {
         // The probe renders the pane's debug images once and reads the pixel under the cursor.
-        if (!instruments_.probeAt(press.x, press.y, scene_, renderer_, resolvedObj())) {
+        if (!instruments_.probeAt(press.x, press.y, scene_, renderer_, resolvedObjects())) {
             status_.message = "Probe: that pixel shows the background; click the object";
         } else {
             status_.message.clear();
+            // The probed object becomes the selection the panel edits.
+            if (const auto object = instruments_.probedObject(); object && *object < scene_.objects.size())
+                panel_.selected_object = *object;
         }
         return;
     }
@@ -175,6 +182,7 @@ void ExplorerApp::runCommand(Command command) {
     switch (command) {
     case Command::ToggleLightMarkers: view_.light_markers = !view_.light_markers; break;
     case Command::ResetCamera: scene_.camera = docs_.home_camera; break;
+    case Command::FrameSelection: frame(true); break;
     case Command::Screenshot: shots_.requested = true; break;
     case Command::ToggleHelp: dialogs_.help_visible = !dialogs_.help_visible; break;
     case Command::ToggleFullscreen: glue_.toggleFullscreen(); break;
@@ -238,6 +246,8 @@ void ExplorerApp::carryOut(const PanelRequests& requests) {
     }
     if (requests.screenshot) shots_.requested = true;
     if (requests.reset_camera) scene_.camera = docs_.home_camera;
+    if (requests.frame_selection) frame(true);
+    if (requests.frame_scene) frame(false);
 }
 
 void ExplorerApp::carryOut(const DialogResults& results) {
@@ -348,6 +358,8 @@ void ExplorerApp::drawMenuBar(PanelRequests& requests, float& menu_height) {
     if (ImGui::BeginMenu("View")) {
         ImGui::MenuItem("Light markers", "L", &view_.light_markers);
         if (ImGui::MenuItem("Reset camera", "R")) requests.reset_camera = true;
+        if (ImGui::MenuItem("Frame selection", "F")) requests.frame_selection = true;
+        if (ImGui::MenuItem("Frame scene")) requests.frame_scene = true;
         ImGui::Separator();
         if (ImGui::MenuItem("Fullscreen", "F11", glue_.fullscreen())) runCommand(Command::ToggleFullscreen);
         ImGui::MenuItem("Presentation: only the scene", "Tab", &view_.presentation);
@@ -426,7 +438,7 @@ void ExplorerApp::drawScene(int fb_height) {
         renderer.options().draw_light_markers = view_.light_markers;
         renderer.options().wireframe = instruments_.rendererWireframe();
         try {
-            renderer.draw(scenes[i], Viewport{p.x, p.y_bottom, p.width, p.height}, resolvedObj());
+            renderer.draw(scenes[i], Viewport{p.x, p.y_bottom, p.width, p.height}, resolvedObjects());
             if (i == 0) docs_.last_good_mesh = scene_.objects[0].mesh;
         } catch (const std::exception& e) {
             noteMeshRefused(e);  // the preset's own model: placeholder; an edit: reverted
@@ -503,7 +515,7 @@ void ExplorerApp::frame() {
                         layout_.fb_scale_x, layout_.fb_scale_y);
     if (!presenting) drawStatusLine(status_height);
     const InstrumentRequests instrument_requests =
-        instruments_.drawWindows(scene_, renderer_, resolvedObj(), panel_.selected_light, glue_.uiScale(), presenting);
+        instruments_.drawWindows(scene_, renderer_, resolvedObjects(), panel_.selected_light, glue_.uiScale(), presenting);
     instruments_.drawOverlays(scene_, glue_.uiScale());
     if (docs_.model_error) {
         panel_.widget_rects["model_error.banner"] =
@@ -541,7 +553,7 @@ void ExplorerApp::frame() {
     ++loop_.frames_drawn;
     if (loop_.frames_drawn == 1) {
         // The start-up probe needs the panes of a drawn frame.
-        instruments_.afterFirstFrame(scene_, renderer_, resolvedObj());
+        instruments_.afterFirstFrame(scene_, renderer_, resolvedObjects());
         requestFrames(kFramesAfterInput);
     }
     if (options_.window_screenshot && options_.frames > 0 && loop_.frames_drawn == options_.frames) {

@@ -33,7 +33,7 @@ void ExplorerApp::precompileWhileIdle() {
         return;
     }
     try {
-        const PrecompileStats built = renderer_.precompile(scene_, 1, resolvedObj());
+        const PrecompileStats built = renderer_.precompile(scene_, 1, resolvedObjects());
         loop_.programs_built_ahead += built.compiled;
         loop_.precompile_pending = built.remaining > 0 && built.compiled > 0;
         if (built.compiled > 0 && !loop_.precompile_pending) requestFrames(1);  // show the count in the status line

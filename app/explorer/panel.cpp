@@ -1,5 +1,7 @@
 #include "panel.h"
 
+#include "objects_section.h"
+#include "scene_objects.h"
 #include "shadelab/image_size.h"
 #include "shadelab/validity.h"
 #include "slider_mappings.h"
@@ -26,6 +28,7 @@ namespace shadelab::app {
 namespace fs = std::filesystem;
 
 void PanelState::resetFor(const Scene& scene) {
+    selected_object = 0;
     link_ambient_to_diffuse = scene.objects[0].material.ambient == scene.objects[0].material.diffuse;
     selected_light = 0;
     mesh_error.clear();
@@ -41,6 +44,8 @@ void PanelRequests::merge(const PanelRequests& other) {
     new_default_scene |= other.new_default_scene;
     screenshot |= other.screenshot;
     reset_camera |= other.reset_camera;
+    frame_selection |= other.frame_selection;
+    frame_scene |= other.frame_scene;
 }
 
 namespace {
@@ -166,7 +171,7 @@ void shadingSection(Scene& scene, PanelState& state) {
 }
 
 void materialSection(Scene& scene, PanelState& state) {
-    Material& m = scene.objects[0].material;
+    Material& m = selectedObject(scene, state).material;
     const auto library = materialLibrary();
     const auto current = std::find_if(library.begin(), library.end(),
                                       [&](const NamedMaterial& nm) { return nm.material == m; });
@@ -228,7 +233,7 @@ void lightEditor(Light& light, const Scene& scene, PanelState& state, float ui_s
         checkedVec3("Direction", light.direction, 0.02f, "%.3f", state, checkDirection);
         helpMarker("The way the light travels, from the light into the scene (need not be unit length).");
         if (light.type == LightType::Spot && ImGui::Button("Aim at the object")) {
-            const Vec3 aim = scene.objects[0].transform.translate - light.position;
+            const Vec3 aim = scene.objects[clampSelection(scene, state.selected_object)].transform.translate - light.position;
             if (checkDirection(aim).empty()) light.direction = aim;
         }
     }
@@ -342,7 +347,7 @@ int defaultDetail(MeshShape shape) {
 }
 
 void objectSection(Scene& scene, PanelState& state, const PanelEnvironment& env) {
-    MeshDesc& mesh = scene.objects[0].mesh;
+    MeshDesc& mesh = selectedObject(scene, state).mesh;
     const std::array<MeshShape, 6> shapes{MeshShape::Sphere, MeshShape::Icosphere, MeshShape::Cube,
                                           MeshShape::Torus,  MeshShape::Plane,     MeshShape::Obj};
     const ImGuiID shape_id = ImGui::GetID("Mesh");
@@ -410,7 +415,7 @@ void objectSection(Scene& scene, PanelState& state, const PanelEnvironment& env)
     }
 
     ImGui::Separator();
-    Transform& t = scene.objects[0].transform;
+    Transform& t = selectedObject(scene, state).transform;
     checkedVec3("Translate", t.translate, 0.02f, "%.3f", state, checkPosition);
     checkedVec3("Rotate (deg)", t.rotate_deg, 0.5f, "%.1f", state, checkAngles);
     Vec3 scale = t.scale;
@@ -505,7 +510,9 @@ PanelRequests drawPanel(Scene& scene, PanelState& state, ViewSettings& view, con
     if (ImGui::CollapsingHeader("Preset", ImGuiTreeNodeFlags_DefaultOpen)) presetSection(scene, env, requests);
     if (ImGui::CollapsingHeader("Shading and model", ImGuiTreeNodeFlags_DefaultOpen)) shadingSection(scene, state);
     if (ImGui::CollapsingHeader("Material", ImGuiTreeNodeFlags_DefaultOpen)) materialSection(scene, state);
+    if (state.same_material_for_all) shareMaterial(scene, state.selected_object);
     if (ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen)) lightsSection(scene, state, ui_scale);
+    if (ImGui::CollapsingHeader("Objects")) objectsSection(scene, state, requests);
     if (ImGui::CollapsingHeader("Object")) objectSection(scene, state, env);
     if (ImGui::CollapsingHeader("Camera")) cameraSection(scene, state, requests);
     if (ImGui::CollapsingHeader("View and screenshot")) viewSection(scene, view, state, env, requests);

@@ -15,7 +15,7 @@ namespace shadelab::app {
 namespace fs = std::filesystem;
 
 Image renderSplitScreenshot(InstrumentHost& instruments, Renderer& main, const Scene& a, const PanePixels& viewport,
-                            const fs::path& obj, int width, int height) {
+                            const ResolvedObjs& obj, int width, int height) {
     const std::vector<Scene> scenes = instruments.paneScenes(a);
     std::vector<PanePixels> panes;
     for (std::size_t i = 0; i < instruments.panes().size(); ++i) panes.push_back(instruments.panePixels(static_cast<int>(i)));
@@ -53,8 +53,8 @@ void ExplorerApp::takeViewportScreenshot() {
     fs::path path;
     try {
         const Image image = instruments_.panes().size() > 1
-                                ? renderSplitScreenshot(instruments_, renderer_, scene_, layout_.pixels, resolvedObj(), width, height)
-                                : renderer_.renderImage(scene_, width, height, resolvedObj());
+                                ? renderSplitScreenshot(instruments_, renderer_, scene_, layout_.pixels, resolvedObjects(), width, height)
+                                : renderer_.renderImage(scene_, width, height, resolvedObjects());
         // Claimed with O_EXCL: a name another process (or an earlier screenshot) took is never reused.
         const fs::path folder = view_.screenshot_folder.empty() ? fs::current_path() : fs::path(view_.screenshot_folder);
         path = claimNumberedFile(folder, "shadelab", ".png");

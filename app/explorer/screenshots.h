@@ -28,6 +28,6 @@ struct ScreenshotState {
 // framebuffer pixels), the |A - B| pane as its heat map on the scale its pane shows. The gaps keep
 // scene A's background colour.
 Image renderSplitScreenshot(InstrumentHost& instruments, Renderer& main, const Scene& a, const PanePixels& viewport,
-                            const std::filesystem::path& obj, int width, int height);
+                            const ResolvedObjs& obj, int width, int height);
 
 }  // namespace shadelab::app

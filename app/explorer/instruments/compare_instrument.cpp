@@ -206,7 +206,7 @@ void CompareInstrument::compareWindow(Scene& scene, float ui_scale) {
 
 bool CompareInstrument::heatMapInPane() const { return split_.viewLayout() == ViewLayout::CompareAB && heat_map_open_; }
 
-void CompareInstrument::updateHeatMap(const Scene& a, Renderer& main, const fs::path& obj) {
+void CompareInstrument::updateHeatMap(const Scene& a, Renderer& main, const ResolvedObjs& obj) {
     const std::vector<PaneRect>& panes = split_.panes();
     if (!heat_map_open_ || panes.empty()) return;
     // The size of the pane the map is shown in (the third pane of A | B | |A - B|, else A's), at most

@@ -40,7 +40,7 @@ public:
 private:
     bool heatMapInPane() const;
     void compareWindow(Scene& scene, float ui_scale);
-    void updateHeatMap(const Scene& a, Renderer& main, const std::filesystem::path& obj);
+    void updateHeatMap(const Scene& a, Renderer& main, const ResolvedObjs& obj);
     void heatMapWindow(const Scene& a, float ui_scale);
     void drawHeatMapPane(const PaneView& pane);
     void drawCaption(const PaneView& pane);

@@ -85,7 +85,7 @@ void FalseColorInstrument::drawPane(const PaneView& pane, PaneLayer layer) {
     }
 }
 
-void FalseColorInstrument::update(const Scene& a, Renderer& main, const fs::path& obj) {
+void FalseColorInstrument::update(const Scene& a, Renderer& main, const ResolvedObjs& obj) {
     if (!view_) {
         // Off: give the images and textures back (a pane's images are five float pictures).
         for (Pane& p : panes_)

@@ -47,7 +47,7 @@ private:
     // (computeFalseColor) again.
     struct Pane {
         std::optional<Scene> images_of;  // the pane's scene when `images` were rendered
-        std::filesystem::path images_obj;
+        ResolvedObjs images_obj;
         int width = 0, height = 0;
         DebugImages images;
         std::optional<Scene> field_of;   // the pane's scene when `field` was computed
@@ -62,7 +62,7 @@ private:
         double last_cpu_ms = 0.0;        // the last computeFalseColor + colour map
     };
 
-    void update(const Scene& a, Renderer& main, const std::filesystem::path& obj);
+    void update(const Scene& a, Renderer& main, const ResolvedObjs& obj);
     void window(const Scene& a, float ui_scale);
     void drawPicture(const PaneView& pane);
     // The legend box (title, bar, numbers, swatches, lines) with its bottom-left corner at

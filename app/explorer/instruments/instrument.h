@@ -41,7 +41,7 @@ struct InstrumentRequests {
 struct InstrumentFrame {
     Scene& scene;                       // scene A, the document: an instrument may edit it
     Renderer& main;                     // the explorer's renderer (it draws pane 0)
-    const std::filesystem::path& obj;   // the scene's OBJ file, resolved against the document's folder
+    const ResolvedObjs& obj;   // each object's OBJ file, resolved against the document's folder
     int selected_light = 0;             // the panel's selected light (0-based)
     float ui_scale = 1.0f;              // window units per 96-dpi pixel (fonts and widgets)
     InstrumentRequests& requests;       // what the explorer does after the frame

@@ -78,8 +78,9 @@ void InstrumentHost::layout(const PaneRect& viewport, int framebuffer_height, fl
 }
 
 bool InstrumentHost::probesOnClick(int mods) const { return probe_->probesOnClick(mods); }
+std::optional<std::size_t> InstrumentHost::probedObject() const { return probe_->probedObject(); }
 
-bool InstrumentHost::probeAt(double x, double y, const Scene& a, Renderer& main, const fs::path& obj) {
+bool InstrumentHost::probeAt(double x, double y, const Scene& a, Renderer& main, const ResolvedObjs& obj) {
     return probe_->probeAt(x, y, a, main, obj);
 }
 
@@ -103,7 +104,7 @@ void InstrumentHost::drawMenu(Scene& scene) {
     ImGui::EndMenu();
 }
 
-InstrumentRequests InstrumentHost::drawWindows(Scene& scene, Renderer& main, const fs::path& obj, int selected_light,
+InstrumentRequests InstrumentHost::drawWindows(Scene& scene, Renderer& main, const ResolvedObjs& obj, int selected_light,
                                                float ui_scale, bool windows_hidden) {
     InstrumentRequests requests;
     InstrumentFrame frame{scene, main, obj, selected_light, ui_scale, requests, windows_hidden};
@@ -158,7 +159,7 @@ void InstrumentHost::sceneChanged(const Scene& scene) {
     for (const std::unique_ptr<Instrument>& instrument : instruments_) instrument->sceneChanged(scene);
 }
 
-void InstrumentHost::afterFirstFrame(const Scene& a, Renderer& main, const fs::path& obj) { probe_->afterFirstFrame(a, main, obj); }
+void InstrumentHost::afterFirstFrame(const Scene& a, Renderer& main, const ResolvedObjs& obj) { probe_->afterFirstFrame(a, main, obj); }
 std::string InstrumentHost::probeSummary(const Scene& a) const { return probe_->summary(a); }
 
 bool InstrumentHost::watchingShaders() const { return shaders_->watching(); }

@@ -76,7 +76,9 @@ public:
     // True when a left press with these GLFW modifier bits probes instead of orbiting.
     bool probesOnClick(int mods) const;
     // Probes window point (x, y) if it lies on a pane (ProbeInstrument::probeAt).
-    bool probeAt(double x, double y, const Scene& a, Renderer& main, const std::filesystem::path& obj);
+    // The object under the probe's point, once a point is probed (the explorer selects it).
+    std::optional<std::size_t> probedObject() const;
+    bool probeAt(double x, double y, const Scene& a, Renderer& main, const ResolvedObjs& obj);
     // The first instrument that answers `command` runs it. Returns false when none does.
     bool runCommand(Command command);
 
@@ -95,7 +97,7 @@ public:
     // The instruments' windows. `selected_light` is the panel's selection (the plots' attenuation
     // table applies to it). May edit `scene` (plots, term views, tessellation, challenge start).
     // `windows_hidden` (presentation mode): the instruments keep their state up to date and draw no window.
-    InstrumentRequests drawWindows(Scene& scene, Renderer& main, const std::filesystem::path& obj, int selected_light,
+    InstrumentRequests drawWindows(Scene& scene, Renderer& main, const ResolvedObjs& obj, int selected_light,
                                    float ui_scale, bool windows_hidden = false);
     // The instruments' drawing over the panes (captions, wireframes, glyphs, false colour, the probe),
     // under every window.
@@ -103,7 +105,7 @@ public:
     // The scene differs from the one the last frame showed.
     void sceneChanged(const Scene& scene);
     // After the first frame: the start-up probe (InstrumentOptions::probe_fraction).
-    void afterFirstFrame(const Scene& a, Renderer& main, const std::filesystem::path& obj);
+    void afterFirstFrame(const Scene& a, Renderer& main, const ResolvedObjs& obj);
     // One line on the probed point for scripted runs and the window tests (empty when nothing is probed).
     std::string probeSummary(const Scene& a) const;
 

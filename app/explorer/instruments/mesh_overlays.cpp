@@ -56,7 +56,7 @@ void MeshOverlays::sceneChanged(const Scene& scene) {
 }
 
 void MeshOverlays::drawWindow(InstrumentFrame& frame) {
-    if (any()) ensureMesh(frame.scene, frame.obj);
+    if (any()) ensureMesh(frame.scene, frame.obj.at(0));
 }
 
 void MeshOverlays::ensureMesh(const Scene& scene, const std::filesystem::path& obj) {

@@ -49,7 +49,7 @@ bool ProbeInstrument::runCommand(Command command) {
 
 bool ProbeInstrument::probesOnClick(int mods) const { return tool_ || (mods & kModControl) != 0; }
 
-bool ProbeInstrument::probeAt(double x, double y, const Scene& a, Renderer& main, const fs::path& obj) {
+bool ProbeInstrument::probeAt(double x, double y, const Scene& a, Renderer& main, const ResolvedObjs& obj) {
     followLayout();
     const std::vector<PaneRect>& panes = split_.panes();
     const std::optional<int> pane = paneAt(panes, x, y);
@@ -65,7 +65,7 @@ bool ProbeInstrument::probeAt(double x, double y, const Scene& a, Renderer& main
     return probe_.pick(split_.paneRenderer(*pane, main), scenes[i], obj, pixel->x, pixel->y, pixels.width, pixels.height);
 }
 
-void ProbeInstrument::afterFirstFrame(const Scene& a, Renderer& main, const fs::path& obj) {
+void ProbeInstrument::afterFirstFrame(const Scene& a, Renderer& main, const ResolvedObjs& obj) {
     if (!startup_ || split_.panes().empty()) return;
     const PaneRect& pane = split_.panes().front();
     const double x = pane.x + std::clamp((*startup_)[0], 0.0, 1.0) * (pane.w - 1.0f);
@@ -79,7 +79,7 @@ std::string ProbeInstrument::summary(const Scene& a) const {
     const std::vector<Scene> scenes = split_.paneScenes(a);
     const Scene& s = scenes[static_cast<std::size_t>(std::clamp(pane_, 0, static_cast<int>(scenes.size()) - 1))];
     const instruments::ProbePoint& p = *probe_.point();
-    const ProbeReport report = shadelab::probeAt(s, p.position, p.normal, p.gpu_color);
+    const ProbeReport report = shadelab::probeAt(s, p.position, p.normal, p.gpu_color, instruments::probedObject(s, p));
     char line[320];
     std::snprintf(line, sizeof line,
                   "probe pane=%d pixel=%d,%d reference=%.6f,%.6f,%.6f gpu=%.6f,%.6f,%.6f max_difference=%.3g", pane_,
@@ -110,7 +110,8 @@ void ProbeInstrument::drawPane(const PaneView& pane, PaneLayer layer) {
     if (layer != PaneLayer::Markers || pane.scene == nullptr) return;
     if (static_cast<int>(pane.index) != pane_ || !probe_.hasPoint()) return;
     const instruments::ProbePoint& point = *probe_.point();
-    const ProbeReport report = shadelab::probeAt(*pane.scene, point.position, point.normal, point.gpu_color);
+    const ProbeReport report =
+        shadelab::probeAt(*pane.scene, point.position, point.normal, point.gpu_color, instruments::probedObject(*pane.scene, point));
     drawProbeVectors(pane.list, report, *pane.projector, probeArrowLength(report, pane.scene->camera), pane.ui_scale);
     const PaneRect legend = drawProbeLegend(pane.list, report, pane.rect, pane.ui_scale);
     rects_["probe.legend"] = WidgetRect{legend.x, legend.y, legend.w, legend.h};

@@ -35,9 +35,13 @@ public:
     bool probesOnClick(int mods) const;
     // Probes window point (x, y) if it lies on a scene pane. Returns false when it does not (or shows
     // the background there, which the probe window then says).
-    bool probeAt(double x, double y, const Scene& a, Renderer& main, const std::filesystem::path& obj);
+    // The object the probe's point lies on (read from the object-id buffer), once a point is probed.
+    std::optional<std::size_t> probedObject() const {
+        return probe_.hasPoint() ? std::optional<std::size_t>(probe_.point()->object) : std::nullopt;
+    }
+    bool probeAt(double x, double y, const Scene& a, Renderer& main, const ResolvedObjs& obj);
     // After the first frame: the start-up probe, if one was asked for.
-    void afterFirstFrame(const Scene& a, Renderer& main, const std::filesystem::path& obj);
+    void afterFirstFrame(const Scene& a, Renderer& main, const ResolvedObjs& obj);
     // One line on the probed point for scripted runs and the window tests: the pixel, the reference
     // colour, the GPU colour and the largest difference. Empty when nothing is probed.
     std::string summary(const Scene& a) const;

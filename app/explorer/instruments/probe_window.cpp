@@ -64,10 +64,15 @@ std::optional<ProbePoint> probePointAt(const DebugImages& images, const Vec3& ey
     point.position = eye + Vec3(relative.x, relative.y, relative.z);
     point.normal = Vec3(normal.x, normal.y, normal.z);
     point.gpu_color = Vec3(c.r, c.g, c.b);
+    // polygon.y holds the object id + 1 (DebugImages).
+    const float id = images.polygon.width == colour.width && images.polygon.height == colour.height
+                         ? images.polygon.at(x, y).y
+                         : 1.0f;
+    point.object = id >= 1.0f ? static_cast<std::size_t>(id) - 1 : 0;
     return point;
 }
 
-bool ProbeTool::pick(Renderer& renderer, const Scene& scene, const std::filesystem::path& resolved_obj, int x, int y,
+bool ProbeTool::pick(Renderer& renderer, const Scene& scene, const ResolvedObjs& resolved_obj, int x, int y,
                      int width, int height) {
     error_.clear();
     pixel_lost_.clear();
@@ -90,7 +95,7 @@ void ProbeTool::clear() {
     gpu_stale_ = false;
 }
 
-void ProbeTool::refreshGpuColour(const Scene& scene, Renderer& renderer, const std::filesystem::path& resolved_obj) {
+void ProbeTool::refreshGpuColour(const Scene& scene, Renderer& renderer, const ResolvedObjs& resolved_obj) {
     if (!point_) return;
     if (scene == probed_scene_) {
         gpu_stale_ = false;
@@ -118,7 +123,7 @@ void ProbeTool::refreshGpuColour(const Scene& scene, Renderer& renderer, const s
     }
 }
 
-void ProbeTool::drawWindow(const Scene& scene, Renderer& renderer, const std::filesystem::path& resolved_obj, bool* open) {
+void ProbeTool::drawWindow(const Scene& scene, Renderer& renderer, const ResolvedObjs& resolved_obj, bool* open) {
     if (open != nullptr && !*open) return;
     refreshGpuColour(scene, renderer, resolved_obj);
 
@@ -140,7 +145,7 @@ void ProbeTool::drawWindow(const Scene& scene, Renderer& renderer, const std::fi
         return;
     }
 
-    const ProbeReport report = probeAt(scene, point_->position, point_->normal, point_->gpu_color);
+    const ProbeReport report = probeAt(scene, point_->position, point_->normal, point_->gpu_color, probedObject(scene, *point_));
     ImGui::Text("pixel (%d, %d)   p = (%s, %s, %s)", point_->pixel_x, point_->pixel_y,
                 formatProbeNumber(report.position.x).c_str(), formatProbeNumber(report.position.y).c_str(),
                 formatProbeNumber(report.position.z).c_str());

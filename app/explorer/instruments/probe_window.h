@@ -34,6 +34,7 @@ struct ProbePoint {
     Vec3 position{0.0};            // world space (eye + camera-relative position, in double)
     Vec3 normal{0.0};              // world-space unit normal the GPU lit with
     Vec3 gpu_color{0.0};           // the GPU's unclamped linear colour
+    std::size_t object = 0;        // index in scene.objects of the object drawn there (the object-id buffer)
 };
 
 // The probe point at pixel (x, y) of a renderDebug result; nullopt for a background pixel or a pixel
@@ -41,21 +42,26 @@ struct ProbePoint {
 // double as eye + relative_position, see DebugImages).
 std::optional<ProbePoint> probePointAt(const DebugImages& images, const Vec3& eye, int x, int y);
 
+// The point's object, kept inside `scene` (an edit may have removed objects since it was probed).
+inline std::size_t probedObject(const Scene& scene, const ProbePoint& point) {
+    return point.object < scene.objects.size() ? point.object : 0;
+}
+
 class ProbeTool {
 public:
     // Renders the scene's debug images at width x height and probes pixel (x, y). Returns false (and
     // keeps no point) when the pixel shows the background; a render failure is kept for the window.
-    bool pick(Renderer& renderer, const Scene& scene, const std::filesystem::path& resolved_obj, int x, int y,
+    bool pick(Renderer& renderer, const Scene& scene, const ResolvedObjs& resolved_obj, int x, int y,
               int width, int height);
     void clear();
     bool hasPoint() const { return point_.has_value(); }
     const std::optional<ProbePoint>& point() const { return point_; }
 
     // The window. Does nothing while *open is false. Re-reads the GPU colour as described above.
-    void drawWindow(const Scene& scene, Renderer& renderer, const std::filesystem::path& resolved_obj, bool* open);
+    void drawWindow(const Scene& scene, Renderer& renderer, const ResolvedObjs& resolved_obj, bool* open);
 
 private:
-    void refreshGpuColour(const Scene& scene, Renderer& renderer, const std::filesystem::path& resolved_obj);
+    void refreshGpuColour(const Scene& scene, Renderer& renderer, const ResolvedObjs& resolved_obj);
 
     std::optional<ProbePoint> point_;
     Scene probed_scene_;         // the scene the GPU colour was read with

@@ -25,6 +25,7 @@ struct ResolvedObjs {
     ResolvedObjs(std::filesystem::path one) : all(std::move(one)) {}  // NOLINT: implicit on purpose
     ResolvedObjs(std::vector<std::filesystem::path> each) : per_object(std::move(each)) {}  // NOLINT
     std::filesystem::path at(std::size_t object) const;
+    bool operator==(const ResolvedObjs&) const = default;
 };
 
 // Moves and scales `mesh` uniformly so that boundingSphere(mesh) has centre 0 and radius 1 (normals are
