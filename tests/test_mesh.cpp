@@ -5,6 +5,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -53,12 +54,32 @@ void expectWindingMatchesNormals(const MeshData& m) {
     }
 }
 
-// A closed, consistently wound surface: every directed edge appears once and its reverse once.
+// Each vertex's index, or that of the first vertex at the same position: seam copies (made for
+// their uv only) count as one point of the surface.
+std::vector<std::uint32_t> weldedByPosition(const MeshData& m) {
+    std::map<std::tuple<float, float, float>, std::uint32_t> first;
+    std::vector<std::uint32_t> welded(m.vertices.size());
+    for (std::size_t i = 0; i < m.vertices.size(); ++i) {
+        const glm::vec3& p = m.vertices[i].position;
+        welded[i] = first.try_emplace({p.x, p.y, p.z}, static_cast<std::uint32_t>(i)).first->second;
+    }
+    return welded;
+}
+
+std::size_t distinctPositions(const MeshData& m) {
+    std::set<std::tuple<float, float, float>> distinct;
+    for (const Vertex& v : m.vertices) distinct.insert({v.position.x, v.position.y, v.position.z});
+    return distinct.size();
+}
+
+// A closed, consistently wound surface: every directed edge (between positions, so across texture
+// seams too) appears once and its reverse once.
 void expectClosedConsistentSurface(const MeshData& m) {
+    const std::vector<std::uint32_t> welded = weldedByPosition(m);
     std::map<std::pair<std::uint32_t, std::uint32_t>, int> directed;
     for (std::size_t t = 0; t < m.triangleCount(); ++t) {
         for (int k = 0; k < 3; ++k) {
-            ++directed[{m.indices[3 * t + k], m.indices[3 * t + (k + 1) % 3]}];
+            ++directed[{welded[m.indices[3 * t + k]], welded[m.indices[3 * t + (k + 1) % 3]]}];
         }
     }
     for (const auto& [edge, count] : directed) {
@@ -117,7 +138,9 @@ TEST(UvSphere, VertexAndTriangleCountsFollowTheTopology) {
     const int stacks = 5, slices = 7;
     const MeshData m = makeUvSphere(stacks, slices);
     expectWellFormed(m);
-    EXPECT_EQ(m.vertices.size(), 2u + (stacks - 1u) * slices);             // one vertex per pole
+    // A pole vertex per pole triangle, and a seam column repeating the first in every ring.
+    EXPECT_EQ(m.vertices.size(), 2u * slices + (stacks - 1u) * (slices + 1u));
+    EXPECT_EQ(distinctPositions(m), 2u + (stacks - 1u) * slices);
     EXPECT_EQ(m.triangleCount(), 2u * slices + 2u * slices * (stacks - 2u)); // fans + quads
 }
 
@@ -171,8 +194,9 @@ TEST(Icosphere, CountsQuadrupleWithEachSubdivision) {
         expectWellFormed(m);
         const std::size_t faces = 20u << (2 * s);
         EXPECT_EQ(m.triangleCount(), faces) << "subdivisions " << s;
-        // Closed genus-0 surface: V - E + F = 2 with E = 3F/2.
-        EXPECT_EQ(m.vertices.size(), 2u + faces / 2u) << "subdivisions " << s;
+        // Closed genus-0 surface: V - E + F = 2 with E = 3F/2, counting seam copies once.
+        EXPECT_EQ(distinctPositions(m), 2u + faces / 2u) << "subdivisions " << s;
+        EXPECT_GT(m.vertices.size(), 2u + faces / 2u) << "the seam's vertices are duplicated";
         EXPECT_EQ(trianglesPerPolygon(m).size(), faces) << "each triangle is its own polygon";
     }
 }
@@ -234,7 +258,8 @@ TEST(Torus, CountsNormalsAndWinding) {
     const double major = 0.7, minor = 0.3;
     const MeshData m = makeTorus(rings, sides, major, minor);
     expectWellFormed(m);
-    EXPECT_EQ(m.vertices.size(), static_cast<std::size_t>(rings * sides));
+    EXPECT_EQ(m.vertices.size(), static_cast<std::size_t>((rings + 1) * (sides + 1)));
+    EXPECT_EQ(distinctPositions(m), static_cast<std::size_t>(rings * sides));
     EXPECT_EQ(m.triangleCount(), 2u * rings * sides);
     EXPECT_EQ(trianglesPerPolygon(m).size(), static_cast<std::size_t>(rings * sides));
     expectUnitNormals(m);
@@ -289,8 +314,8 @@ TEST(BuildMesh, MapsDetailToEachShapesParameters) {
     EXPECT_EQ(buildMesh(shapeDesc(MeshShape::Icosphere, 2)).triangleCount(), makeIcosphere(2).triangleCount());
     EXPECT_EQ(buildMesh(shapeDesc(MeshShape::Cube, 3)).vertices.size(), makeCube(3).vertices.size());
     EXPECT_EQ(buildMesh(shapeDesc(MeshShape::Plane, 5)).triangleCount(), makePlane(5).triangleCount());
-    EXPECT_EQ(buildMesh(shapeDesc(MeshShape::Torus, 10)).vertices.size(), 10u * 5u);  // rings d, sides d/2
-    EXPECT_EQ(buildMesh(shapeDesc(MeshShape::Torus, 3)).vertices.size(), 3u * 3u);    // sides never below 3
+    EXPECT_EQ(buildMesh(shapeDesc(MeshShape::Torus, 10)).vertices.size(), 11u * 6u);  // rings d, sides d/2
+    EXPECT_EQ(buildMesh(shapeDesc(MeshShape::Torus, 3)).vertices.size(), 4u * 4u);    // sides never below 3
 }
 
 TEST(BuildMesh, RangesAreTheDocumentedOnes) {
@@ -658,6 +683,233 @@ TEST_F(ObjLoaderFiles, LoadsAMillionTriangles) {
     // The grid lies in y = 0 and is counter-clockwise seen from +y.
     EXPECT_NEAR(glm::length(nrm(m, 0) - glm::dvec3(0, 1, 0)), 0.0, 1e-6);
     EXPECT_NEAR(glm::length(nrm(m, static_cast<std::uint32_t>(m.vertices.size() / 2)) - glm::dvec3(0, 1, 0)), 0.0, 1e-6);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Texture coordinates
+
+namespace uvcheck {
+
+// Every uv in [0, max_u] x [0, 1]; no triangle interpolates across the wrap (u span <= max_span);
+// every triangle is counter-clockwise in uv as it is in space, so the image is not mirrored seen
+// from outside.
+void expectSeamFreeUnmirroredUvs(const MeshData& m, const std::string& name, float max_u = 1.0f,
+                                 double max_span = 0.5) {
+    ASSERT_TRUE(m.has_uvs) << name;
+    EXPECT_EQ(m.polygons_without_uvs, 0u) << name;
+    for (std::size_t i = 0; i < m.vertices.size(); ++i) {
+        const glm::vec2 uv = m.vertices[i].uv;
+        ASSERT_TRUE(uv.x >= 0.0f && uv.x <= max_u && uv.y >= 0.0f && uv.y <= 1.0f)
+            << name << " vertex " << i << " uv " << uv.x << ", " << uv.y;
+    }
+    for (std::size_t t = 0; t < m.triangleCount(); ++t) {
+        const glm::dvec2 a(m.vertices[m.indices[3 * t]].uv), b(m.vertices[m.indices[3 * t + 1]].uv),
+            c(m.vertices[m.indices[3 * t + 2]].uv);
+        const double span = std::max({a.x, b.x, c.x}) - std::min({a.x, b.x, c.x});
+        ASSERT_LE(span, max_span) << name << " triangle " << t << " wraps around the seam";
+        const double uv_area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+        ASSERT_GT(uv_area, 0.0) << name << " triangle " << t << " is mirrored or degenerate in uv";
+    }
+}
+
+double uOf(const glm::dvec3& p) {
+    double phi = std::atan2(p.x, p.z);
+    if (phi < 0.0) phi += 2.0 * M_PI;
+    return phi / (2.0 * M_PI);
+}
+
+}  // namespace uvcheck
+
+TEST(MeshUv, EveryShapeHasSeamFreeUnmirroredUvsInTheUnitSquare) {
+    uvcheck::expectSeamFreeUnmirroredUvs(makeUvSphere(5, 7), "sphere 5x7");
+    uvcheck::expectSeamFreeUnmirroredUvs(makeUvSphere(32, 64), "sphere 32x64");
+    // The icosphere's triangles across the seam reach past u = 1 (by less than one triangle).
+    for (int s = 0; s <= 4; ++s) {
+        uvcheck::expectSeamFreeUnmirroredUvs(makeIcosphere(s), "icosphere " + std::to_string(s), 1.5f);
+    }
+    // Each cube face is one 0..1 square: a single quad spans the whole of u, and there is no seam.
+    uvcheck::expectSeamFreeUnmirroredUvs(makeCube(1), "cube 1", 1.0f, 1.0);
+    uvcheck::expectSeamFreeUnmirroredUvs(makeCube(3), "cube 3");
+    uvcheck::expectSeamFreeUnmirroredUvs(makeTorus(12, 6), "torus");
+    uvcheck::expectSeamFreeUnmirroredUvs(makePlane(4), "plane");
+}
+
+TEST(MeshUv, UvSphereMapsLongitudeAndLatitudeWithASeamColumn) {
+    const int stacks = 6, slices = 8;
+    const MeshData m = makeUvSphere(stacks, slices);
+    int seam_copies = 0;
+    for (const Vertex& v : m.vertices) {
+        const glm::dvec3 p(v.position);
+        if (std::abs(p.y) == 1.0) {  // a pole: v is 1 (north) or 0 (south), u the middle of a slice
+            EXPECT_EQ(v.uv.y, p.y > 0.0 ? 1.0f : 0.0f);
+            EXPECT_NEAR(std::fmod(v.uv.x * slices, 1.0), 0.5, 1e-6);
+            continue;
+        }
+        EXPECT_NEAR(v.uv.y, 1.0 - std::acos(p.y) / M_PI, 1e-6);
+        if (v.uv.x == 1.0f) {
+            ++seam_copies;
+            EXPECT_NEAR(uvcheck::uOf(p), 0.0, 1e-6) << "the u = 1 column lies on the u = 0 meridian (+z)";
+        } else {
+            EXPECT_NEAR(v.uv.x, uvcheck::uOf(p), 1e-6);
+        }
+    }
+    EXPECT_EQ(seam_copies, stacks - 1);
+    // The copies repeat the u = 0 vertex's position and normal bit for bit.
+    for (std::size_t i = 0; i < m.vertices.size(); ++i) {
+        if (m.vertices[i].uv.x != 1.0f) continue;
+        bool twin = false;
+        for (const Vertex& w : m.vertices) {
+            twin |= w.uv.x == 0.0f && w.position == m.vertices[i].position && w.normal == m.vertices[i].normal;
+        }
+        EXPECT_TRUE(twin) << "seam vertex " << i;
+    }
+}
+
+TEST(MeshUv, IcosphereUvFollowsThePositionExceptOnSeamAndPoles) {
+    const MeshData m = makeIcosphere(3);
+    int shifted = 0;
+    for (const Vertex& v : m.vertices) {
+        const glm::dvec3 p(v.position);
+        EXPECT_NEAR(v.uv.y, 1.0 - std::acos(std::clamp(p.y, -1.0, 1.0)) / M_PI, 1e-6);
+        if (p.x == 0.0 && p.z == 0.0) continue;
+        const double expected = uvcheck::uOf(p);
+        if (std::abs(v.uv.x - expected) > 1e-6) {
+            EXPECT_NEAR(v.uv.x, expected + 1.0, 1e-6) << "only seam copies differ, by exactly 1";
+            ++shifted;
+        }
+    }
+    EXPECT_GT(shifted, 0) << "triangles cross the seam at level 3";
+    // Each pole (a midpoint from level 1 on) has six triangles, each with its own copy of the pole.
+    std::set<std::uint32_t> pole_corners;
+    for (const std::uint32_t i : m.indices) {
+        const glm::vec3& p = m.vertices[i].position;
+        if (p.x == 0.0f && p.z == 0.0f) pole_corners.insert(i);
+    }
+    EXPECT_EQ(pole_corners.size(), 12u);
+}
+
+TEST(MeshUv, CubeFacesAndPlaneSpanTheUnitSquare) {
+    const MeshData cube = makeCube(2);
+    std::map<std::tuple<float, float, float>, std::pair<glm::vec2, glm::vec2>> per_face;
+    for (const Vertex& v : cube.vertices) {
+        auto [it, inserted] = per_face.try_emplace({v.normal.x, v.normal.y, v.normal.z}, std::pair{v.uv, v.uv});
+        it->second.first = glm::min(it->second.first, v.uv);
+        it->second.second = glm::max(it->second.second, v.uv);
+    }
+    ASSERT_EQ(per_face.size(), 6u);
+    for (const auto& [normal, range] : per_face) {
+        EXPECT_EQ(range.first, glm::vec2(0.0f));
+        EXPECT_EQ(range.second, glm::vec2(1.0f));
+    }
+    for (const Vertex& v : makePlane(4).vertices) {
+        EXPECT_FLOAT_EQ(v.uv.x, 0.5f * (v.position.x + 1.0f));
+        EXPECT_FLOAT_EQ(v.uv.y, 0.5f * (1.0f - v.position.z));
+    }
+}
+
+TEST(MeshUv, TorusSeamsRepeatPositionsWithUAndVAtBothEnds) {
+    const int rings = 8, sides = 5;
+    const MeshData m = makeTorus(rings, sides);
+    const auto at = [&](int i, int j) { return m.vertices[static_cast<std::size_t>(i * (sides + 1) + j)]; };
+    for (int j = 0; j <= sides; ++j) {
+        EXPECT_EQ(at(rings, j).position, at(0, j).position);
+        EXPECT_EQ(at(rings, j).normal, at(0, j).normal);
+        EXPECT_EQ(at(0, j).uv.x, 1.0f);
+        EXPECT_EQ(at(rings, j).uv.x, 0.0f);
+    }
+    for (int i = 0; i <= rings; ++i) {
+        EXPECT_EQ(at(i, sides).position, at(i, 0).position);
+        EXPECT_EQ(at(i, 0).uv.y, 0.0f);
+        EXPECT_EQ(at(i, sides).uv.y, 1.0f);
+    }
+}
+
+TEST(MeshUv, FlatExpansionKeepsEachCornersUv) {
+    const MeshData sphere = makeUvSphere(4, 6);
+    const FlatMesh flat = expandFlat(sphere);
+    EXPECT_TRUE(flat.mesh.has_uvs);
+    for (std::size_t i = 0; i < sphere.indices.size(); ++i) {
+        EXPECT_EQ(flat.mesh.vertices[i].uv, sphere.vertices[sphere.indices[i]].uv);
+    }
+}
+
+TEST(MeshUv, SeamCopiesAreOneVertexForTheWireframe) {
+    for (const MeshData& m : {makeUvSphere(4, 6), makeIcosphere(2), makeTorus(6, 4)}) {
+        for (const MeshEdge& e : polygonEdges(m)) {
+            EXPECT_GE(e.triangle1, 0) << "closed surface: edge " << e.a << "-" << e.b << " has two sides";
+        }
+    }
+}
+
+TEST_F(TempDir, ObjTextureCoordinatesComeFromVtLines) {
+    const fs::path path = write("quad.obj",
+                                "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n"
+                                "vt 0 0\nvt 0.25 0\nvt 0.25 0.5 0\nvt -1 2.5\n"
+                                "f 1/1 2/2 3/3 4/4\n");
+    const MeshData m = loadObj(path);
+    ASSERT_TRUE(m.has_uvs);
+    EXPECT_EQ(m.polygons_without_uvs, 0u);
+    ASSERT_EQ(m.vertices.size(), 4u);
+    std::map<std::pair<float, float>, glm::vec2> uv_at;
+    for (const Vertex& v : m.vertices) uv_at[{v.position.x, v.position.y}] = v.uv;
+    EXPECT_EQ(uv_at[std::pair(0.0f, 0.0f)], glm::vec2(0.0f, 0.0f));
+    EXPECT_EQ(uv_at[std::pair(1.0f, 0.0f)], glm::vec2(0.25f, 0.0f));
+    EXPECT_EQ(uv_at[std::pair(1.0f, 1.0f)], glm::vec2(0.25f, 0.5f));  // w ignored
+    EXPECT_EQ(uv_at[std::pair(0.0f, 1.0f)], glm::vec2(-1.0f, 2.5f));  // outside 0..1: the wrap decides
+}
+
+TEST_F(TempDir, ObjSplitsAPositionByUvButKeepsItsComputedNormal) {
+    // Two triangles share the edge 2-3 in space, with different vt on each side (a texture seam).
+    const fs::path path = write("seam.obj",
+                                "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 1\n"
+                                "vt 0 0\nvt 1 0\nvt 0 1\nvt 0.5 0.5\nvt 0.7 0.7\nvt 0.9 0.9\n"
+                                "f 1/1 2/2 3/3\nf 2/4 4/5 3/6\n");
+    const MeshData m = loadObj(path);
+    ASSERT_TRUE(m.has_uvs);
+    EXPECT_EQ(m.vertices.size(), 6u) << "positions 2 and 3 have two uvs each";
+    const MeshData without = loadObj(write("plain.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 1\nf 1 2 3\nf 2 4 3\n"));
+    EXPECT_FALSE(without.has_uvs);
+    ASSERT_EQ(without.vertices.size(), 4u);
+    for (const Vertex& v : m.vertices) {
+        for (const Vertex& w : without.vertices) {
+            if (w.position == v.position) {
+                EXPECT_EQ(v.normal, w.normal) << "same normal as without the split";
+            }
+        }
+    }
+}
+
+TEST_F(TempDir, ObjWhereOnlySomeFacesHaveVtHasNoUvs) {
+    const fs::path path = write("partial.obj",
+                                "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvt 0 0\nvt 1 0\nvt 0 1\n"
+                                "f 1/1 2/2 3/3\nf 2 4 3\nf 3 2 4\n");
+    const MeshData m = loadObj(path);
+    EXPECT_FALSE(m.has_uvs);
+    EXPECT_EQ(m.polygons_without_uvs, 2u);
+    for (const Vertex& v : m.vertices) EXPECT_EQ(v.uv, glm::vec2(0.0f));
+    EXPECT_EQ(m.vertices.size(), 4u) << "without uvs the vt indices do not split vertices";
+}
+
+TEST_F(TempDir, BadVtIndicesAndValuesNameTheLine) {
+    const std::string header = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\n";
+    struct Case {
+        const char* face;
+        const char* expected;
+    };
+    const Case cases[] = {
+        {"f 1/1 2/2 3/3\n", ":6: face texture coordinate index 3 is out of range: the file defines 2"},
+        {"f 1/-3 2/1 3/2\n", ":6: face texture coordinate index -3 is out of range"},
+        {"f 1/0 2/1 3/2\n", ":6: face texture coordinate index 0 is invalid"},
+        {"f 1/x 2/1 3/2\n", ":6: face texture coordinate index 'x' is not an integer"},
+        {"vt 0 abc\nf 1/1 2/2 3/3\n", ":6: texture coordinate component 'abc' is not a number"},
+        {"vt 0 1e999\nf 1/1 2/2 3/3\n", ":6: texture coordinate component '1e999' is not finite"},
+        {"vt\nf 1/1 2/2 3/3\n", ":6: texture coordinate needs 1 to 3 numbers, got 0"},
+    };
+    for (const Case& c : cases) {
+        const fs::path path = write("bad.obj", header + c.face);
+        const std::string message = messageOf([&] { loadObj(path); });
+        EXPECT_NE(message.find(path.string() + c.expected), std::string::npos) << c.face << " gave: " << message;
+    }
 }
 
 }  // namespace

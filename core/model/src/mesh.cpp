@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -42,16 +43,19 @@ void addQuad(MeshData& mesh, std::uint32_t a, std::uint32_t b, std::uint32_t c, 
 }
 
 // A grid of n x n quads spanning origin + s*u + t*v for s, t in [-1, 1], all with normal `normal`.
-// The quads are counter-clockwise seen from the side cross(u, v) points to.
+// The quads are counter-clockwise seen from the side cross(u, v) points to. `uv_of(position, s, t)`
+// gives each vertex's texture coordinates.
+template <typename UvOf>
 void appendGrid(MeshData& mesh, glm::dvec3 origin, glm::dvec3 u, glm::dvec3 v, glm::vec3 normal,
-                int n, std::uint32_t& next_polygon) {
+                int n, std::uint32_t& next_polygon, UvOf uv_of) {
     const std::uint32_t base = toIndex(mesh.vertices.size());
     const auto row = static_cast<std::uint32_t>(n + 1);
     for (int j = 0; j <= n; ++j) {
         const double t = -1.0 + 2.0 * j / n;
         for (int i = 0; i <= n; ++i) {
             const double s = -1.0 + 2.0 * i / n;
-            mesh.vertices.push_back({glm::vec3(origin + s * u + t * v), normal});
+            const glm::vec3 position(origin + s * u + t * v);
+            mesh.vertices.push_back({position, normal, uv_of(position, s, t)});
         }
     }
     for (std::uint32_t j = 0; j < static_cast<std::uint32_t>(n); ++j) {
@@ -99,39 +103,74 @@ MeshData makeUvSphere(int stacks, int slices) {
     requireSegments("makeUvSphere", "stacks", stacks, 2);
     requireSegments("makeUvSphere", "slices", slices, 3);
     MeshData mesh;
-    const auto pole_north = std::uint32_t{0};
-    mesh.vertices.push_back({{0.0f, 1.0f, 0.0f}, {0.0f, 1.0f, 0.0f}});
-    // Rings 1..stacks-1 of `slices` vertices each; theta from the north pole, phi around +y.
-    // The seam is shared (no texture coordinates need a duplicated column).
+    mesh.has_uvs = true;
+    const auto columns = static_cast<std::uint32_t>(slices + 1);
+    // One north-pole vertex per slice: the pole has no single u, so each fan triangle gets the u
+    // at the middle of its slice.
+    for (int j = 0; j < slices; ++j) {
+        mesh.vertices.push_back({{0.0f, 1.0f, 0.0f}, {0.0f, 1.0f, 0.0f},
+                                 {static_cast<float>((j + 0.5) / slices), 1.0f}});
+    }
+    // Rings 1..stacks-1 of slices + 1 vertices each; theta from the north pole, phi around +y. The
+    // last column repeats the first one's position and normal exactly (not sin/cos of 2pi, which
+    // differ in the last bits) and carries u = 1, so the seam's triangles interpolate u up to 1.
     for (int i = 1; i < stacks; ++i) {
         const double theta = std::numbers::pi * i / stacks;
+        const auto v = static_cast<float>(1.0 - static_cast<double>(i) / stacks);
+        const std::size_t first = mesh.vertices.size();
         for (int j = 0; j < slices; ++j) {
             const double phi = 2.0 * std::numbers::pi * j / slices;
             const glm::dvec3 p{std::sin(theta) * std::sin(phi), std::cos(theta),
                                std::sin(theta) * std::cos(phi)};
             // Analytic normal: on the unit sphere the normal is the position itself.
-            mesh.vertices.push_back({glm::vec3(p), unitOrZero(p)});
+            mesh.vertices.push_back({glm::vec3(p), unitOrZero(p), {static_cast<float>(static_cast<double>(j) / slices), v}});
         }
+        Vertex seam = mesh.vertices[first];
+        seam.uv.x = 1.0f;
+        mesh.vertices.push_back(seam);
     }
-    const auto pole_south = toIndex(mesh.vertices.size());
-    mesh.vertices.push_back({{0.0f, -1.0f, 0.0f}, {0.0f, -1.0f, 0.0f}});
+    const auto south_first = toIndex(mesh.vertices.size());
+    for (int j = 0; j < slices; ++j) {
+        mesh.vertices.push_back({{0.0f, -1.0f, 0.0f}, {0.0f, -1.0f, 0.0f},
+                                 {static_cast<float>((j + 0.5) / slices), 0.0f}});
+    }
 
-    const auto ring = [slices](int i, int j) {
-        return static_cast<std::uint32_t>(1 + (i - 1) * slices + (j % slices));
+    const auto ring = [slices, columns](int i, int j) {
+        return static_cast<std::uint32_t>(slices) + static_cast<std::uint32_t>(i - 1) * columns +
+               static_cast<std::uint32_t>(j);
     };
     std::uint32_t polygon = 0;
     // Going down (theta up) then east (phi up) is counter-clockwise seen from outside.
-    for (int j = 0; j < slices; ++j) addTriangle(mesh, pole_north, ring(1, j), ring(1, j + 1), polygon++);
+    for (int j = 0; j < slices; ++j) {
+        addTriangle(mesh, static_cast<std::uint32_t>(j), ring(1, j), ring(1, j + 1), polygon++);
+    }
     for (int i = 1; i + 1 < stacks; ++i) {
         for (int j = 0; j < slices; ++j) {
             addQuad(mesh, ring(i, j), ring(i + 1, j), ring(i + 1, j + 1), ring(i, j + 1), polygon++);
         }
     }
     for (int j = 0; j < slices; ++j) {
-        addTriangle(mesh, ring(stacks - 1, j), pole_south, ring(stacks - 1, j + 1), polygon++);
+        addTriangle(mesh, ring(stacks - 1, j), south_first + static_cast<std::uint32_t>(j), ring(stacks - 1, j + 1),
+                    polygon++);
     }
     return mesh;
 }
+
+namespace {
+
+// u, v of a point on the unit sphere, as on the UV sphere: u = phi / 2pi in [0, 1) with phi
+// = atan2(x, z), v = 1 - theta / pi with theta from +y.
+glm::dvec2 sphereUv(const glm::dvec3& p) {
+    double phi = std::atan2(p.x, p.z);
+    if (phi < 0.0) phi += 2.0 * std::numbers::pi;
+    const double u = phi / (2.0 * std::numbers::pi) + 0.0;  // + 0.0 turns -0 into +0
+    return {u >= 1.0 ? 0.0 : u, 1.0 - std::acos(std::clamp(p.y, -1.0, 1.0)) / std::numbers::pi};
+}
+
+// A point on the y axis, where u is undefined.
+bool onPole(const glm::dvec3& p) { return p.x == 0.0 && p.z == 0.0; }
+
+}  // namespace
 
 MeshData makeIcosphere(int subdivisions) {
     if (!kIcosphereDetailRange.contains(subdivisions)) {
@@ -173,12 +212,51 @@ MeshData makeIcosphere(int subdivisions) {
         faces = std::move(finer);
     }
     MeshData mesh;
+    mesh.has_uvs = true;
     mesh.vertices.reserve(points.size());
-    for (const auto& p : points) mesh.vertices.push_back({glm::vec3(p), glm::vec3(p)});
+    for (const auto& p : points) {
+        mesh.vertices.push_back({glm::vec3(p), glm::vec3(p), glm::vec2(sphereUv(p))});
+    }
     mesh.indices.reserve(faces.size() * 3);
     mesh.triangle_polygon.reserve(faces.size());
+    // Seam vertices: the copy of vertex i with u + 1, made once and shared by the triangles that
+    // need it. Copies keep the position and normal bit for bit, so lighting is unchanged.
+    std::unordered_map<std::uint32_t, std::uint32_t> shifted_copy;
+    const auto copyWithU = [&](std::uint32_t i, float u) {
+        Vertex copy = mesh.vertices[i];
+        copy.uv.x = u;
+        mesh.vertices.push_back(copy);
+        return toIndex(mesh.vertices.size() - 1);
+    };
     std::uint32_t polygon = 0;
-    for (const auto& [a, b, c] : faces) addTriangle(mesh, a, b, c, polygon++);
+    for (const auto& face : faces) {
+        std::array<std::uint32_t, 3> corner = face;
+        std::array<bool, 3> pole{};
+        double low = 2.0, high = -1.0;
+        for (int k = 0; k < 3; ++k) {
+            pole[k] = onPole(points[corner[k]]);
+            if (pole[k]) continue;
+            low = std::min(low, static_cast<double>(mesh.vertices[corner[k]].uv.x));
+            high = std::max(high, static_cast<double>(mesh.vertices[corner[k]].uv.x));
+        }
+        // A triangle whose corners straddle u = 0 = 1 spans more than half the circle the short
+        // way round; its corners on the small-u side move to u + 1.
+        if (high - low > 0.5) {
+            for (int k = 0; k < 3; ++k) {
+                if (pole[k] || mesh.vertices[corner[k]].uv.x >= 0.5f) continue;
+                const auto [it, inserted] = shifted_copy.try_emplace(corner[k], 0u);
+                if (inserted) it->second = copyWithU(corner[k], mesh.vertices[corner[k]].uv.x + 1.0f);
+                corner[k] = it->second;
+            }
+        }
+        for (int k = 0; k < 3; ++k) {
+            if (!pole[k]) continue;
+            const float u1 = mesh.vertices[corner[(k + 1) % 3]].uv.x;
+            const float u2 = mesh.vertices[corner[(k + 2) % 3]].uv.x;
+            corner[k] = copyWithU(corner[k], 0.5f * (u1 + u2));
+        }
+        addTriangle(mesh, corner[0], corner[1], corner[2], polygon++);
+    }
     return mesh;
 }
 
@@ -189,12 +267,16 @@ MeshData makeCube(int subdivisions) {
     const std::array<glm::dvec3, 6> normals = {
         glm::dvec3{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
     MeshData mesh;
+    mesh.has_uvs = true;
     std::uint32_t polygon = 0;
     for (const auto& n : normals) {
         // Any u perpendicular to n; v = n x u makes u x v = n, so the grid faces outward.
         const glm::dvec3 u = std::abs(n.y) > 0.5 ? glm::dvec3{1, 0, 0} : glm::dvec3{0, 1, 0};
         const glm::dvec3 v = glm::cross(n, u);
-        appendGrid(mesh, half * n, half * u, half * v, glm::vec3(n), subdivisions, polygon);
+        appendGrid(mesh, half * n, half * u, half * v, glm::vec3(n), subdivisions, polygon,
+                   [](const glm::vec3&, double s, double t) {
+                       return glm::vec2(static_cast<float>(0.5 * (s + 1.0)), static_cast<float>(0.5 * (t + 1.0)));
+                   });
     }
     return mesh;
 }
@@ -208,21 +290,31 @@ MeshData makeTorus(int rings, int sides, double major_radius, double minor_radiu
                         std::to_string(major_radius) + ", minor " + std::to_string(minor_radius));
     }
     MeshData mesh;
-    mesh.vertices.reserve(static_cast<std::size_t>(rings) * sides);
-    // phi goes around the y axis (ring), theta around the tube (side).
-    for (int i = 0; i < rings; ++i) {
-        const double phi = 2.0 * std::numbers::pi * i / rings;
-        for (int j = 0; j < sides; ++j) {
+    mesh.has_uvs = true;
+    const auto columns = sides + 1;
+    mesh.vertices.reserve(static_cast<std::size_t>(rings + 1) * static_cast<std::size_t>(columns));
+    // phi goes around the y axis (ring), theta around the tube (side). Ring `rings` and side `sides`
+    // repeat ring 0 and side 0 exactly (copied, not recomputed from 2pi) with u = 0 and v = 1: the
+    // seams of the texture. u runs against phi, so the image is not mirrored seen from outside.
+    for (int i = 0; i <= rings; ++i) {
+        const double phi = 2.0 * std::numbers::pi * (i % rings) / rings;
+        const auto u = static_cast<float>(1.0 - static_cast<double>(i) / rings);
+        for (int j = 0; j <= sides; ++j) {
+            const auto v = static_cast<float>(static_cast<double>(j) / sides);
+            if (i == rings || j == sides) {
+                Vertex copy = mesh.vertices[static_cast<std::size_t>((i % rings) * columns + (j % sides))];
+                copy.uv = {u, v};
+                mesh.vertices.push_back(copy);
+                continue;
+            }
             const double theta = 2.0 * std::numbers::pi * j / sides;
             const glm::dvec3 n{std::cos(theta) * std::cos(phi), std::sin(theta),
                                std::cos(theta) * std::sin(phi)};
             const glm::dvec3 centre{major_radius * std::cos(phi), 0.0, major_radius * std::sin(phi)};
-            mesh.vertices.push_back({glm::vec3(centre + minor_radius * n), unitOrZero(n)});
+            mesh.vertices.push_back({glm::vec3(centre + minor_radius * n), unitOrZero(n), {u, v}});
         }
     }
-    const auto at = [rings, sides](int i, int j) {
-        return static_cast<std::uint32_t>((i % rings) * sides + (j % sides));
-    };
+    const auto at = [columns](int i, int j) { return static_cast<std::uint32_t>(i * columns + j); };
     std::uint32_t polygon = 0;
     // d/dtheta x d/dphi points outward, so stepping theta first then phi is counter-clockwise.
     for (int i = 0; i < rings; ++i) {
@@ -238,8 +330,14 @@ MeshData makePlane(int subdivisions) {
     MeshData mesh;
     std::uint32_t polygon = 0;
     // u = +z, v = +x: u x v = +y, so the quads are counter-clockwise seen from +y.
+    mesh.has_uvs = true;
+    // uv from x and z rather than from the grid's axes, so the image is upright seen from above
+    // with -z ahead (the grid's own u axis runs along z).
     appendGrid(mesh, glm::dvec3(0.0), glm::dvec3(0, 0, 1), glm::dvec3(1, 0, 0), glm::vec3(0, 1, 0),
-               subdivisions, polygon);
+               subdivisions, polygon, [](const glm::vec3& p, double, double) {
+                   return glm::vec2(static_cast<float>(0.5 * (static_cast<double>(p.x) + 1.0)),
+                                    static_cast<float>(0.5 * (1.0 - static_cast<double>(p.z))));
+               });
     return mesh;
 }
 
@@ -337,9 +435,12 @@ FlatMesh expandFlat(const MeshData& mesh) {
     flat.mesh.indices.reserve(mesh.indices.size());
     flat.face_centroid.reserve(mesh.indices.size());
     flat.mesh.triangle_polygon = mesh.triangle_polygon;
+    flat.mesh.has_uvs = mesh.has_uvs;
+    flat.mesh.polygons_without_uvs = mesh.polygons_without_uvs;
     for (std::size_t i = 0; i < mesh.indices.size(); ++i) {
         const std::uint32_t slot = slot_of_triangle[i / 3];
-        flat.mesh.vertices.push_back({mesh.vertices[mesh.indices[i]].position, polygon_normal[slot]});
+        const Vertex& source = mesh.vertices[mesh.indices[i]];
+        flat.mesh.vertices.push_back({source.position, polygon_normal[slot], source.uv});
         flat.mesh.indices.push_back(toIndex(i));
         flat.face_centroid.push_back(polygon_centroid[slot]);
     }
@@ -370,12 +471,23 @@ std::vector<MeshEdge> polygonEdges(const MeshData& mesh) {
         std::int64_t second = -1;
         int count = 0;
     };
+    // Seam copies (same position and normal bits, another uv) map to the first vertex like them.
+    std::map<std::array<std::uint32_t, 6>, std::uint32_t> first_like;
+    std::vector<std::uint32_t> canonical(mesh.vertices.size());
+    for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+        const Vertex& v = mesh.vertices[i];
+        const std::array<std::uint32_t, 6> key = {
+            std::bit_cast<std::uint32_t>(v.position.x), std::bit_cast<std::uint32_t>(v.position.y),
+            std::bit_cast<std::uint32_t>(v.position.z), std::bit_cast<std::uint32_t>(v.normal.x),
+            std::bit_cast<std::uint32_t>(v.normal.y),   std::bit_cast<std::uint32_t>(v.normal.z)};
+        canonical[i] = first_like.try_emplace(key, toIndex(i)).first->second;
+    }
     std::map<std::pair<std::uint32_t, std::uint32_t>, Uses> uses;
     const std::size_t triangles = mesh.triangleCount();
     for (std::size_t t = 0; t < triangles; ++t) {
         for (int k = 0; k < 3; ++k) {
-            std::uint32_t a = mesh.indices[3 * t + k];
-            std::uint32_t b = mesh.indices[3 * t + (k + 1) % 3];
+            std::uint32_t a = canonical.at(mesh.indices[3 * t + k]);
+            std::uint32_t b = canonical.at(mesh.indices[3 * t + (k + 1) % 3]);
             if (a == b) continue;
             if (a > b) std::swap(a, b);
             Uses& u = uses[{a, b}];

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdint>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <string>
 #include <string_view>
@@ -321,6 +322,26 @@ void triangulatePolygon(const std::vector<glm::dvec3>& points, std::vector<std::
     fan(ring);
 }
 
+// computeVertexNormals (mesh.h) with the sums taken per file position instead of per vertex:
+// the same area-weighted normal, shared by every copy of a position (copies differ only in uv).
+void computeNormalsPerPosition(MeshData& mesh, const std::vector<std::uint32_t>& position_of_vertex,
+                               std::size_t position_count) {
+    std::vector<glm::dvec3> sums(position_count, glm::dvec3(0.0));
+    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+        const std::uint32_t a = mesh.indices[t], b = mesh.indices[t + 1], c = mesh.indices[t + 2];
+        const glm::dvec3 pa(mesh.vertices[a].position), pb(mesh.vertices[b].position), pc(mesh.vertices[c].position);
+        const glm::dvec3 w = glm::cross(pb - pa, pc - pa);
+        sums[position_of_vertex[a]] += w;
+        sums[position_of_vertex[b]] += w;
+        sums[position_of_vertex[c]] += w;
+    }
+    for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+        const glm::dvec3& sum = sums[position_of_vertex[i]];
+        const double length = glm::length(sum);
+        mesh.vertices[i].normal = length > 1e-300 && std::isfinite(length) ? glm::vec3(sum / length) : glm::vec3(0.0f);
+    }
+}
+
 }  // namespace
 
 MeshData loadObj(const std::filesystem::path& path) { return loadObj(path, kMaxObjFileBytes); }
@@ -340,19 +361,36 @@ MeshData loadObj(const std::filesystem::path& path, std::uintmax_t max_bytes) {
     const tinyobj::attrib_t& attrib = reader.GetAttrib();
     const auto vertex_count = static_cast<long long>(attrib.vertices.size() / 3);
     const auto normal_count = static_cast<long long>(attrib.normals.size() / 3);
-    if (vertex_count != counts.vertices || normal_count != counts.normals) {
-        fail(path, "tinyobjloader read " + std::to_string(vertex_count) + " vertices and " +
-                       std::to_string(normal_count) + " normals, the file has " +
-                       std::to_string(counts.vertices) + " and " + std::to_string(counts.normals));
+    const auto texcoord_count = static_cast<long long>(attrib.texcoords.size() / 2);
+    if (vertex_count != counts.vertices || normal_count != counts.normals || texcoord_count != counts.texcoords) {
+        fail(path, "tinyobjloader read " + std::to_string(vertex_count) + " vertices, " +
+                       std::to_string(normal_count) + " normals and " + std::to_string(texcoord_count) +
+                       " texture coordinates, the file has " + std::to_string(counts.vertices) + ", " +
+                       std::to_string(counts.normals) + " and " + std::to_string(counts.texcoords));
     }
 
     // File normals are used only when every face corner has one; a partly normalled file would
     // otherwise mix two kinds of shading.
     bool all_corners_have_normals = true;
     std::size_t corner_total = 0;
+    // Texture coordinates likewise: a face counts as textured when all its corners have vt.
+    std::size_t faces_without_uvs = 0;
     for (const tinyobj::shape_t& shape : reader.GetShapes()) {
         corner_total += shape.mesh.indices.size();
+        std::size_t offset = 0;
+        for (const unsigned char corners_u8 : shape.mesh.num_face_vertices) {
+            bool textured = true;
+            for (std::size_t i = offset; i < offset + corners_u8 && i < shape.mesh.indices.size(); ++i) {
+                textured = textured && shape.mesh.indices[i].texcoord_index >= 0;
+            }
+            offset += corners_u8;
+            if (!textured && corners_u8 >= 3) ++faces_without_uvs;
+        }
         for (const tinyobj::index_t& index : shape.mesh.indices) {
+            if (index.texcoord_index >= texcoord_count) {
+                fail(path, "face texture coordinate index " + std::to_string(index.texcoord_index + 1) +
+                               " is out of range (" + std::to_string(texcoord_count) + " texture coordinates)");
+            }
             if (index.vertex_index < 0 || index.vertex_index >= vertex_count) {
                 fail(path, "face vertex index " + std::to_string(index.vertex_index + 1) + " is out of range (" +
                                std::to_string(vertex_count) + " vertices)");
@@ -366,18 +404,32 @@ MeshData loadObj(const std::filesystem::path& path, std::uintmax_t max_bytes) {
         }
     }
 
+    const bool has_uvs = faces_without_uvs == 0;
+
     MeshData mesh;
+    mesh.has_uvs = has_uvs;
+    mesh.polygons_without_uvs = faces_without_uvs;
     mesh.vertices.reserve(static_cast<std::size_t>(vertex_count));
     mesh.indices.reserve(corner_total * 3 / 2 + 3);
     mesh.triangle_polygon.reserve(corner_total / 2 + 1);
-    // Shared vertices: one per distinct (position index, normal index) pair of the file.
-    std::vector<std::uint32_t> vertex_of_position;  // used when normals are computed
-    std::unordered_map<std::uint64_t, std::uint32_t> vertex_of_pair;
-    if (all_corners_have_normals) {
-        vertex_of_pair.reserve(static_cast<std::size_t>(vertex_count) * 2);
-    } else {
-        vertex_of_position.assign(static_cast<std::size_t>(vertex_count), std::numeric_limits<std::uint32_t>::max());
-    }
+    // Shared vertices: one per distinct (position, normal, texture coordinate) index triple of the
+    // file; an index the mesh does not use (no file normals, no uvs) counts as -1.
+    struct CornerKey {
+        int position, normal, texcoord;
+        bool operator==(const CornerKey&) const = default;
+    };
+    struct CornerHash {
+        std::size_t operator()(const CornerKey& k) const {
+            const std::uint64_t a = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(k.position)) << 32) |
+                                    static_cast<std::uint32_t>(k.normal);
+            return std::hash<std::uint64_t>{}(a) ^ (std::hash<int>{}(k.texcoord) * 0x9e3779b97f4a7c15ull);
+        }
+    };
+    std::unordered_map<CornerKey, std::uint32_t, CornerHash> vertex_of_corner;
+    vertex_of_corner.reserve(static_cast<std::size_t>(vertex_count) * 2);
+    // The file position of each mesh vertex: computed normals are summed per file position, so a
+    // vertex split only for its uv gets the normal of the whole position.
+    std::vector<std::uint32_t> position_of_vertex;
     const auto positionAt = [&](int i) {
         const auto k = static_cast<std::size_t>(i) * 3;
         return glm::vec3(attrib.vertices[k], attrib.vertices[k + 1], attrib.vertices[k + 2]);
@@ -388,19 +440,20 @@ MeshData loadObj(const std::filesystem::path& path, std::uintmax_t max_bytes) {
         const double length = glm::length(n);
         return length > 1e-300 ? glm::vec3(n / length) : glm::vec3(0.0f);
     };
+    const auto texcoordAt = [&](int i) {
+        const auto k = static_cast<std::size_t>(i) * 2;
+        return glm::vec2(attrib.texcoords[k], attrib.texcoords[k + 1]);
+    };
     const auto vertexFor = [&](const tinyobj::index_t& index) -> std::uint32_t {
-        if (!all_corners_have_normals) {
-            std::uint32_t& slot = vertex_of_position[static_cast<std::size_t>(index.vertex_index)];
-            if (slot == std::numeric_limits<std::uint32_t>::max()) {
-                slot = static_cast<std::uint32_t>(mesh.vertices.size());
-                mesh.vertices.push_back({positionAt(index.vertex_index), glm::vec3(0.0f)});
-            }
-            return slot;
+        const CornerKey key{index.vertex_index, all_corners_have_normals ? index.normal_index : -1,
+                            has_uvs ? index.texcoord_index : -1};
+        const auto [it, inserted] = vertex_of_corner.try_emplace(key, static_cast<std::uint32_t>(mesh.vertices.size()));
+        if (inserted) {
+            mesh.vertices.push_back({positionAt(key.position),
+                                     key.normal >= 0 ? normalAt(key.normal) : glm::vec3(0.0f),
+                                     key.texcoord >= 0 ? texcoordAt(key.texcoord) : glm::vec2(0.0f)});
+            position_of_vertex.push_back(static_cast<std::uint32_t>(key.position));
         }
-        const std::uint64_t key = (static_cast<std::uint64_t>(index.vertex_index) << 32) |
-                                  static_cast<std::uint32_t>(index.normal_index);
-        const auto [it, inserted] = vertex_of_pair.try_emplace(key, static_cast<std::uint32_t>(mesh.vertices.size()));
-        if (inserted) mesh.vertices.push_back({positionAt(index.vertex_index), normalAt(index.normal_index)});
         return it->second;
     };
 
@@ -433,7 +486,7 @@ MeshData loadObj(const std::filesystem::path& path, std::uintmax_t max_bytes) {
     }
     if (mesh.indices.empty()) fail(path, "no faces with 3 or more vertices");
     if (mesh.vertices.size() > std::numeric_limits<std::uint32_t>::max()) fail(path, "too many vertices");
-    if (!all_corners_have_normals) computeVertexNormals(mesh);
+    if (!all_corners_have_normals) computeNormalsPerPosition(mesh, position_of_vertex, static_cast<std::size_t>(vertex_count));
     return mesh;
 }
 
