@@ -26,6 +26,9 @@ add_library(shadelab_model STATIC
     model/src/image.cpp
     model/src/file_writer.cpp
     model/src/gif_writer.cpp
+    model/src/texture.cpp
+    model/src/texture_map.cpp
+    model/src/texture_sampler.cpp
 )
 target_include_directories(shadelab_model PUBLIC model/include)
 target_link_libraries(shadelab_model

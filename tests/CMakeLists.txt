@@ -18,12 +18,15 @@ add_executable(shadelab_cpu_tests
     test_file_writer.cpp
     test_srgb.cpp
     test_animation.cpp
-    # --- meshes ---
+    # --- meshes + textures ---
     test_mesh.cpp
+    test_texture.cpp
     # --- false-colour term views ---
     test_false_color.cpp
 )
 target_link_libraries(shadelab_cpu_tests PRIVATE shadelab_model shadelab_teaching GTest::gtest_main shadelab_warnings)
+# --- textures: test_texture.cpp writes a JPEG with stb_image_write ---
+target_link_libraries(shadelab_cpu_tests PRIVATE shadelab::stb)
 # --- presets: test_preset.cpp reads JSON itself to check that saving keeps every value ---
 target_link_libraries(shadelab_cpu_tests PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(shadelab_cpu_tests PRIVATE

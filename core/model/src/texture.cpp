@@ -1,0 +1,125 @@
+// texture.cpp — texture files through stb_image, decoded to linear texels.
+//
+// libstb-dev ships stb_image compiled in libstb.so: stbi_load_16_from_memory keeps a 16-bit PNG's
+// precision, stbi_load_from_memory gives 8-bit levels for everything else. The image is decoded
+// from levels to linear in double (one sRGB curve, srgb.h) and rounded to float once.
+#include "shadelab/texture.h"
+
+#include "shadelab/srgb.h"
+
+#include <stb_image.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <initializer_list>
+#include <limits>
+#include <system_error>
+
+namespace shadelab {
+namespace {
+
+std::vector<unsigned char> readTextureFile(const std::filesystem::path& path, const std::string& name) {
+    std::error_code ec;
+    const auto status = std::filesystem::status(path, ec);
+    if (ec || !std::filesystem::exists(status)) throw TextureError(name, "file not found");
+    if (!std::filesystem::is_regular_file(status)) throw TextureError(name, "not a regular file");
+    const std::uintmax_t size = std::filesystem::file_size(path, ec);
+    if (ec) throw TextureError(name, "cannot read the file size (" + ec.message() + ")");
+    if (size == 0) throw TextureError(name, "file is empty");
+    if (size > kMaxTextureFileBytes) {
+        throw TextureError(name, "file is " + std::to_string(size) + " bytes, over the limit of " +
+                                     std::to_string(kMaxTextureFileBytes) + " bytes for textures");
+    }
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        const int error_number = errno;
+        throw TextureError(name, "cannot open the file for reading (" +
+                                     std::generic_category().message(error_number) + ")");
+    }
+    std::vector<unsigned char> bytes(static_cast<std::size_t>(size));
+    in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(size));
+    if (static_cast<std::uintmax_t>(in.gcount()) != size) throw TextureError(name, "could not read the whole file");
+    return bytes;
+}
+
+bool startsWith(std::span<const unsigned char> bytes, std::initializer_list<unsigned char> signature) {
+    return bytes.size() >= signature.size() && std::equal(signature.begin(), signature.end(), bytes.begin());
+}
+
+double linearFromLevel(double level_fraction, bool srgb_channel) {
+    return srgb_channel ? srgbDecode(level_fraction) : level_fraction;
+}
+
+// Fills `image` from stb's interleaved RGBA levels (top row first), flipping to bottom row first.
+template <typename Level>
+void fillTexels(TextureImage& image, const Level* levels, double max_level, TextureEncoding encoding) {
+    const bool srgb = encoding == TextureEncoding::Srgb;
+    image.texels.resize(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height));
+    for (int row = 0; row < image.height; ++row) {
+        const Level* source = levels + static_cast<std::size_t>(row) * image.width * 4;
+        const int j = image.height - 1 - row;
+        for (int i = 0; i < image.width; ++i) {
+            const Level* p = source + static_cast<std::size_t>(i) * 4;
+            image.at(i, j) = glm::vec4(static_cast<float>(linearFromLevel(p[0] / max_level, srgb)),
+                                       static_cast<float>(linearFromLevel(p[1] / max_level, srgb)),
+                                       static_cast<float>(linearFromLevel(p[2] / max_level, srgb)),
+                                       static_cast<float>(p[3] / max_level));
+        }
+    }
+}
+
+std::string stbReason() {
+    const char* reason = stbi_failure_reason();
+    return reason != nullptr ? reason : "unknown reason";
+}
+
+}  // namespace
+
+TextureImage decodeTexture(std::span<const unsigned char> bytes, TextureEncoding encoding, const std::string& name) {
+    const bool png = startsWith(bytes, {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'});
+    const bool jpeg = startsWith(bytes, {0xff, 0xd8, 0xff});
+    if (!png && !jpeg) throw TextureError(name, "not a PNG or JPEG file");
+    if (bytes.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
+        throw TextureError(name, "file is too large");
+    }
+    const auto length = static_cast<int>(bytes.size());
+    int width = 0, height = 0, channels = 0;
+    // The header alone first, so a huge image is refused before any memory is spent on its pixels.
+    if (stbi_info_from_memory(bytes.data(), length, &width, &height, &channels) == 0) {
+        throw TextureError(name, "cannot decode the " + std::string(png ? "PNG" : "JPEG") + " image (" + stbReason() + ")");
+    }
+    if (width > kMaxTextureSize || height > kMaxTextureSize) {
+        throw TextureError(name, "image is " + std::to_string(width) + "x" + std::to_string(height) +
+                                     ", over the limit of " + std::to_string(kMaxTextureSize) + " texels a side");
+    }
+    TextureImage image;
+    const bool sixteen = stbi_is_16_bit_from_memory(bytes.data(), length) != 0;
+    if (sixteen) {
+        stbi_us* levels = stbi_load_16_from_memory(bytes.data(), length, &width, &height, &channels, 4);
+        if (levels == nullptr) throw TextureError(name, "cannot decode the image (" + stbReason() + ")");
+        image.width = width;
+        image.height = height;
+        image.file_bits = 16;
+        fillTexels(image, levels, 65535.0, encoding);
+        stbi_image_free(levels);
+    } else {
+        stbi_uc* levels = stbi_load_from_memory(bytes.data(), length, &width, &height, &channels, 4);
+        if (levels == nullptr) throw TextureError(name, "cannot decode the image (" + stbReason() + ")");
+        image.width = width;
+        image.height = height;
+        image.file_bits = 8;
+        fillTexels(image, levels, 255.0, encoding);
+        stbi_image_free(levels);
+    }
+    return image;
+}
+
+TextureImage loadTexture(const std::filesystem::path& path, TextureEncoding encoding, const std::string& shown_name) {
+    const std::string name = shown_name.empty() ? path.string() : shown_name;
+    const std::vector<unsigned char> bytes = readTextureFile(path, name);
+    return decodeTexture(bytes, encoding, name);
+}
+
+}  // namespace shadelab
