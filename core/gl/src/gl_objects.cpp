@@ -1,8 +1,10 @@
 // gl_objects.cpp — the RAII wrappers of gl_objects.h.
 #include "shadelab/gl_objects.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cstdlib>
+#include <string>
 #include <string_view>
 
 namespace shadelab::gl {
@@ -198,6 +200,106 @@ Texture2D Texture2D::create(GLenum internal_format, int width, int height) {
     glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(internal_format), width, height, 0, GL_RGBA, GL_FLOAT, nullptr);
     glBindTexture(GL_TEXTURE_2D, 0);
     return texture;
+}
+
+namespace {
+
+// GL 4.6 core and both extensions use the same values; the 4.1 loader does not name them.
+constexpr GLenum kTextureMaxAnisotropy = 0x84FE;
+constexpr GLenum kMaxTextureMaxAnisotropy = 0x84FF;
+
+GLint glWrap(Wrap wrap) {
+    switch (wrap) {
+        case Wrap::Repeat: return GL_REPEAT;
+        case Wrap::Clamp: return GL_CLAMP_TO_EDGE;
+        case Wrap::Mirror: return GL_MIRRORED_REPEAT;
+    }
+    return GL_REPEAT;
+}
+
+bool hasAnisotropicFiltering() {
+    GLint major = 0, minor = 0;
+    glGetIntegerv(GL_MAJOR_VERSION, &major);
+    glGetIntegerv(GL_MINOR_VERSION, &minor);
+    if (major > 4 || (major == 4 && minor >= 6)) return true;
+    GLint count = 0;
+    glGetIntegerv(GL_NUM_EXTENSIONS, &count);
+    for (GLint i = 0; i < count; ++i) {
+        const auto* name = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, static_cast<GLuint>(i)));
+        if (name == nullptr) continue;
+        const std::string_view extension(name);
+        if (extension == "GL_ARB_texture_filter_anisotropic" || extension == "GL_EXT_texture_filter_anisotropic") {
+            return true;
+        }
+    }
+    return false;
+}
+
+}  // namespace
+
+float maxTextureAnisotropy() {
+    if (!hasAnisotropicFiltering()) return 1.0f;
+    GLfloat maximum = 1.0f;
+    glGetFloatv(kMaxTextureMaxAnisotropy, &maximum);
+    return maximum >= 1.0f ? maximum : 1.0f;
+}
+
+Texture2D Texture2D::upload(const TextureImage& image, const TextureSampling& sampling, TexelStorage storage) {
+    if (image.width < 1 || image.height < 1 ||
+        image.texels.size() != static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height)) {
+        throw std::runtime_error("texture upload: the image is " + std::to_string(image.width) + "x" +
+                                 std::to_string(image.height) + " with " + std::to_string(image.texels.size()) +
+                                 " texels");
+    }
+    GLint max_size = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
+    if (image.width > max_size || image.height > max_size) {
+        throw std::runtime_error("texture upload: " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+                                 " is over this driver's GL_MAX_TEXTURE_SIZE of " + std::to_string(max_size));
+    }
+    GLuint id = 0;
+    glGenTextures(1, &id);
+    Texture2D texture{requireName(id, "texture")};
+    glBindTexture(GL_TEXTURE_2D, texture.id());
+    // Rows of RGBA floats are 16-byte multiples, but the state is set anyway: it is shared.
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    const GLint internal_format = storage == TexelStorage::Float32 ? GL_RGBA32F : GL_RGBA16F;
+    glTexImage2D(GL_TEXTURE_2D, 0, internal_format, image.width, image.height, 0, GL_RGBA, GL_FLOAT,
+                 image.texels.data());
+    const GLenum error = glGetError();
+    glBindTexture(GL_TEXTURE_2D, 0);
+    // `texture` is deleted as the exception leaves: a failed upload leaves no texture behind.
+    if (error != GL_NO_ERROR) throw std::runtime_error(std::string("texture upload failed: ") + glErrorName(error));
+    texture.setSampling(sampling);
+    return texture;
+}
+
+void Texture2D::setSampling(const TextureSampling& sampling) {
+    glBindTexture(GL_TEXTURE_2D, id());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, glWrap(sampling.wrap));
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, glWrap(sampling.wrap));
+    const bool trilinear = sampling.filter == Filter::Trilinear;
+    if (trilinear && !mipmapped_) {
+        // The chain's levels exist only once generated; until then the texture would be incomplete.
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 0);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 1000);
+        glGenerateMipmap(GL_TEXTURE_2D);
+        mipmapped_ = true;
+    }
+    // Nearest and Linear sample level 0 only, whether or not a chain exists.
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, mipmapped_ ? 1000 : 0);
+    const GLint min_filter = sampling.filter == Filter::Nearest ? GL_NEAREST
+                             : trilinear                         ? GL_LINEAR_MIPMAP_LINEAR
+                                                                 : GL_LINEAR;
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, min_filter);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, sampling.filter == Filter::Nearest ? GL_NEAREST : GL_LINEAR);
+    const float maximum = maxTextureAnisotropy();
+    if (maximum > 1.0f) {
+        const float wanted = trilinear ? std::clamp(sampling.max_anisotropy, 1.0f, maximum) : 1.0f;
+        glTexParameterf(GL_TEXTURE_2D, kTextureMaxAnisotropy, wanted);
+    }
+    glBindTexture(GL_TEXTURE_2D, 0);
 }
 
 Renderbuffer Renderbuffer::create(GLenum internal_format, int width, int height) {

@@ -10,6 +10,8 @@
 #pragma once
 
 #include "shadelab/gl_api.h"
+#include "shadelab/texture.h"
+#include "shadelab/texture_map.h"
 
 #include <cstddef>
 #include <span>
@@ -131,12 +133,50 @@ public:
     bool bindUniformBlock(const char* block_name, GLuint binding) const;
 };
 
+// How an uploaded texture is stored on the GPU: both hold the loaded linear values (no sRGB format,
+// so the GPU filters exactly what the CPU sampler filters). Float32 is exact; Float16 keeps each value
+// to half precision (11 significant bits: a relative error under 2^-10, as a driver may truncate
+// rather than round; llvmpipe truncates) for half the memory.
+enum class TexelStorage { Float32, Float16 };  // GL_RGBA32F, GL_RGBA16F
+
+// A texture's sampling state, in the names of texture_map.h.
+//   wrap: GL_REPEAT, GL_CLAMP_TO_EDGE or GL_MIRRORED_REPEAT on both s and t.
+//   filter: Nearest = GL_NEAREST for both, Linear = GL_LINEAR for both (levels above 0 are never
+//     sampled), Trilinear = GL_LINEAR_MIPMAP_LINEAR / GL_LINEAR with the mip chain.
+//   max_anisotropy: with Trilinear, GL_TEXTURE_MAX_ANISOTROPY = min(this, the driver's maximum)
+//     where the driver has anisotropic filtering (maxTextureAnisotropy() > 1); 1 turns it off.
+//     Nearest and Linear always use 1, so they stay comparable with the CPU sampler.
+struct TextureSampling {
+    Wrap wrap = Wrap::Repeat;
+    Filter filter = Filter::Trilinear;
+    float max_anisotropy = 16.0f;
+};
+
 class Texture2D : public UniqueGlName<detail::deleteTexture> {
 public:
     using UniqueGlName::UniqueGlName;
     // Storage of `internal_format` (e.g. GL_RGBA32F), nearest filtering, clamped, one level.
     static Texture2D create(GLenum internal_format, int width, int height);
+    // A texture holding `image` (texel (i, j) at s = (i + 0.5) / width, t = (j + 0.5) / height, row 0
+    // at t = 0, as texture.h orders them) stored as `storage`, with `sampling` applied. Trilinear
+    // builds the mip chain with glGenerateMipmap. Throws std::runtime_error, leaving nothing
+    // behind, for an image with no texels or the wrong number, one over GL_MAX_TEXTURE_SIZE, or a
+    // GL error during the upload (named).
+    static Texture2D upload(const TextureImage& image, const TextureSampling& sampling,
+                            TexelStorage storage = TexelStorage::Float32);
+    // Replaces the sampling state; switching to Trilinear generates the mip chain if the texture has
+    // none yet (mipmapped() says whether it has).
+    void setSampling(const TextureSampling& sampling);
+    bool mipmapped() const { return mipmapped_; }
+
+private:
+    bool mipmapped_ = false;
 };
+
+// The driver's GL_MAX_TEXTURE_MAX_ANISOTROPY where it has anisotropic filtering (GL 4.6,
+// GL_ARB_texture_filter_anisotropic or GL_EXT_texture_filter_anisotropic), else 1. Needs a current
+// context; asked once per call (cheap, but callers keep the answer).
+float maxTextureAnisotropy();
 
 class Renderbuffer : public UniqueGlName<detail::deleteRenderbuffer> {
 public:
