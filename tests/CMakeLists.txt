@@ -271,3 +271,11 @@ if(SHADELAB_CONVERT)
                      ${_cli_explorer} ${_cli_bench} ${_cli_demo} ${PROJECT_SOURCE_DIR}/examples)
     set_tests_properties(cli.conventions PROPERTIES LABELS gl TIMEOUT 300)
 endif()
+
+# The example textures are the output of their script (python3, standard library only).
+find_program(SHADELAB_PYTHON3 python3)
+if(SHADELAB_PYTHON3)
+    add_test(NAME example_textures.reproducible
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_example_textures.sh ${PROJECT_SOURCE_DIR}/examples/textures)
+    set_tests_properties(example_textures.reproducible PROPERTIES LABELS cpu TIMEOUT 120)
+endif()

@@ -366,5 +366,47 @@ TEST_F(TextureFiles, AnUnreadableTextureNamesTheFileAndTheReason) {
     }
 }
 
+
+// ---------------------------------------------------------------------------------------------
+// The example textures (examples/textures, made by make_textures.py)
+
+const fs::path kTextures = fs::path(SHADELAB_EXAMPLES_DIR) / "textures";
+
+glm::dvec4 meanOver(const TextureImage& t, int x0, int y0, int x1, int y1) {
+    glm::dvec4 sum(0.0);
+    for (int j = y0; j < y1; ++j)
+        for (int i = x0; i < x1; ++i) sum += glm::dvec4(t.at(i, j));
+    return sum / static_cast<double>((x1 - x0) * (y1 - y0));
+}
+
+TEST(ExampleTextures, AreSmallTileableSquaresAndTheSpecularMapShinesOnTheFrameOnly) {
+    for (const char* name : {"wood-floor.png", "crate-diffuse.png", "crate-specular.png", "checker.png"}) {
+        const fs::path path = kTextures / name;
+        ASSERT_TRUE(fs::exists(path)) << path;
+        EXPECT_LE(fs::file_size(path), 64u * 1024u) << name;
+        const TextureImage t = loadTexture(path, TextureEncoding::Srgb);
+        EXPECT_EQ(t.width, 256) << name;
+        EXPECT_EQ(t.height, 256) << name;
+    }
+    const TextureImage specular = loadTexture(kTextures / "crate-specular.png", TextureEncoding::Linear);
+    const glm::dvec4 frame = meanOver(specular, 2, 60, 18, 196);   // the left bar of the frame
+    const glm::dvec4 wood = meanOver(specular, 40, 40, 216, 216);  // the boards
+    EXPECT_GT(frame.x, 0.6);
+    EXPECT_LT(wood.x, 0.08);
+    EXPECT_EQ(frame.x, frame.y) << "grey: one value on every channel";
+    // The checker: squares 32 texels wide, light at the top left of the picture, so (8 squares
+    // down, bottom row first) dark at uv (0, 0); the red line at u = 0.
+    const TextureImage checker = loadTexture(kTextures / "checker.png", TextureEncoding::Srgb);
+    EXPECT_GT(checker.at(16, 255 - 16).x, 0.7f);
+    EXPECT_LT(checker.at(16, 16).x, 0.05f);
+    EXPECT_GT(checker.at(48, 16).x, 0.7f);
+    EXPECT_GT(checker.at(0, 100).x, 0.5f);
+    EXPECT_LT(checker.at(0, 100).y, 0.05f);
+    // The wooden floor is brown: red above green above blue on average.
+    const glm::dvec4 wood_floor = meanOver(loadTexture(kTextures / "wood-floor.png", TextureEncoding::Srgb), 0, 0, 256, 256);
+    EXPECT_GT(wood_floor.x, wood_floor.y);
+    EXPECT_GT(wood_floor.y, wood_floor.z);
+}
+
 }  // namespace
 }  // namespace shadelab
