@@ -858,6 +858,13 @@ TEST_F(TempDir, ObjTextureCoordinatesComeFromVtLines) {
     EXPECT_EQ(uv_at[std::pair(0.0f, 1.0f)], glm::vec2(-1.0f, 2.5f));  // outside 0..1: the wrap decides
 }
 
+TEST_F(TempDir, ObjVtWithOneNumberHasVZero) {
+    const MeshData m = loadObj(write("one.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0.5\nvt 0.25\nvt 1\nf 1/1 2/2 3/3\n"));
+    ASSERT_TRUE(m.has_uvs);
+    for (const Vertex& v : m.vertices) EXPECT_EQ(v.uv.y, 0.0f);
+    EXPECT_EQ(m.vertices[0].uv.x, 0.5f);
+}
+
 TEST_F(TempDir, ObjSplitsAPositionByUvButKeepsItsComputedNormal) {
     // Two triangles share the edge 2-3 in space, with different vt on each side (a texture seam).
     const fs::path path = write("seam.obj",
