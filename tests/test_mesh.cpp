@@ -895,6 +895,12 @@ TEST_F(TempDir, ObjWhereOnlySomeFacesHaveVtHasNoUvs) {
     EXPECT_EQ(m.polygons_without_uvs, 2u);
     for (const Vertex& v : m.vertices) EXPECT_EQ(v.uv, glm::vec2(0.0f));
     EXPECT_EQ(m.vertices.size(), 4u) << "without uvs the vt indices do not split vertices";
+    EXPECT_EQ(missingUvReason(m),
+              "the mesh has no texture coordinates: 2 of 3 faces have no vt (uvs are used only when every face has them)");
+    const MeshData none = loadObj(write("none.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"));
+    EXPECT_EQ(none.polygons_without_uvs, 1u);
+    EXPECT_EQ(missingUvReason(none), "the mesh has no texture coordinates (no face has vt)");
+    EXPECT_EQ(missingUvReason(makeCube(1)), "");
 }
 
 TEST_F(TempDir, BadVtIndicesAndValuesNameTheLine) {

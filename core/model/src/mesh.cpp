@@ -365,6 +365,18 @@ MeshData buildMesh(const MeshDesc& desc, const std::filesystem::path& resolved_o
     throw MeshError("mesh.shape: unknown shape " + std::to_string(static_cast<int>(desc.shape)));
 }
 
+std::string missingUvReason(const MeshData& mesh) {
+    if (mesh.has_uvs) return {};
+    // Polygon ids count up from 0 in every mesh that can lack uvs (OBJ files).
+    const std::size_t polygons =
+        mesh.triangle_polygon.empty() ? 0 : std::size_t{*std::max_element(mesh.triangle_polygon.begin(), mesh.triangle_polygon.end())} + 1;
+    if (mesh.polygons_without_uvs == 0 || mesh.polygons_without_uvs >= polygons) {
+        return "the mesh has no texture coordinates (no face has vt)";
+    }
+    return "the mesh has no texture coordinates: " + std::to_string(mesh.polygons_without_uvs) + " of " +
+           std::to_string(polygons) + " faces have no vt (uvs are used only when every face has them)";
+}
+
 void computeVertexNormals(MeshData& mesh) {
     requireValidIndices(mesh, "computeVertexNormals");
     // Summing the unnormalised cross products weights each face by its area; a degenerate face adds 0.

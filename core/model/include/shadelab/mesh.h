@@ -134,6 +134,11 @@ MeshData loadObj(const std::filesystem::path& path, std::uintmax_t max_bytes);
 // naming the shape, the range and the value.
 MeshData buildMesh(const MeshDesc& desc, const std::filesystem::path& resolved_obj = {});
 
+// Why `mesh` cannot carry a texture map, for the message that refuses one: empty when it has uvs,
+// else e.g. "the mesh has no texture coordinates: 3 of 12 faces have no vt (uvs are used only when
+// every face has them)" or "the mesh has no texture coordinates (no face has vt)".
+std::string missingUvReason(const MeshData& mesh);
+
 // Area-weighted vertex normals from the faces (replaces existing normals): the sum of the incident
 // triangles' unnormalised cross products, normalised; (0,0,0) where that sum is zero.
 void computeVertexNormals(MeshData& mesh);
