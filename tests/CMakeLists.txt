@@ -19,12 +19,15 @@ add_executable(shadelab_cpu_tests
     test_file_writer.cpp
     test_srgb.cpp
     test_animation.cpp
-    # --- meshes ---
+    # --- meshes + textures ---
     test_mesh.cpp
+    test_texture.cpp
     # --- false-colour term views ---
     test_false_color.cpp
 )
 target_link_libraries(shadelab_cpu_tests PRIVATE shadelab_model shadelab_teaching GTest::gtest_main shadelab_warnings)
+# --- textures: test_texture.cpp writes a JPEG with stb_image_write ---
+target_link_libraries(shadelab_cpu_tests PRIVATE shadelab::stb)
 # --- presets: test_preset.cpp reads JSON itself to check that saving keeps every value ---
 target_link_libraries(shadelab_cpu_tests PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(shadelab_cpu_tests PRIVATE
@@ -34,6 +37,7 @@ gtest_discover_tests(shadelab_cpu_tests PROPERTIES LABELS cpu DISCOVERY_TIMEOUT 
 
 add_executable(shadelab_gl_tests
     test_gl_objects.cpp
+    test_gl_texture.cpp
     test_gl_variants.cpp
     test_gl_reference.cpp
     test_gl_wireframe.cpp
@@ -268,4 +272,12 @@ if(SHADELAB_CONVERT)
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_conventions_test.sh $<TARGET_FILE:shadelab-render>
                      ${_cli_explorer} ${_cli_bench} ${_cli_demo} ${PROJECT_SOURCE_DIR}/examples)
     set_tests_properties(cli.conventions PROPERTIES LABELS gl TIMEOUT 300)
+endif()
+
+# The example textures are the output of their script (python3, standard library only).
+find_program(SHADELAB_PYTHON3 python3)
+if(SHADELAB_PYTHON3)
+    add_test(NAME example_textures.reproducible
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_example_textures.sh ${PROJECT_SOURCE_DIR}/examples/textures)
+    set_tests_properties(example_textures.reproducible PROPERTIES LABELS cpu TIMEOUT 120)
 endif()
