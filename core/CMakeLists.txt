@@ -27,6 +27,7 @@ add_library(shadelab_model STATIC
     model/src/preset_fields.cpp
     model/src/preset_read.cpp
     model/src/preset_write.cpp
+    model/src/preset_maps.cpp
     model/src/image.cpp
     model/src/file_writer.cpp
     model/src/gif_writer.cpp

@@ -15,6 +15,7 @@ add_executable(shadelab_cpu_tests
     test_preset.cpp
     test_preset_obj_check.cpp
     test_preset_objects.cpp
+    test_preset_maps.cpp
     test_image.cpp
     test_file_writer.cpp
     test_srgb.cpp

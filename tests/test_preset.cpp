@@ -627,7 +627,7 @@ Scene randomScene(RandomDoubles& r, int index) {
     scene.name = "random scene " + std::to_string(index) + " \"quoted\" \\ ünïcode";
     scene.shading = static_cast<ShadingModel>(r.bits() % 3);
     scene.model = static_cast<LightingModel>(r.bits() % 2);
-    scene.objects[0].material = {r.colour(), r.colour(), r.colour(), r.nonNegative()};
+    scene.objects[0].material = {r.colour(), r.colour(), r.colour(), r.nonNegative(), {}, {}};
     scene.ambient_light = r.colour();
     const int light_count = static_cast<int>(r.bits() % 9);
     for (int i = 0; i < light_count; ++i) {

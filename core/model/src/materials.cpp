@@ -22,9 +22,9 @@ namespace {
 constexpr double kTableShininessScale = 128.0;  // the teapots table lists shininess / 128
 
 // Aggregate initialisation keeps each row on one line, in the published column order:
-// ambient, diffuse, specular, shininess.
+// ambient, diffuse, specular, shininess (the table has no texture maps).
 NamedMaterial entry(std::string_view name, Vec3 ambient, Vec3 diffuse, Vec3 specular, double shininess) {
-    return {name, Material{ambient, diffuse, specular, shininess}};
+    return {name, Material{ambient, diffuse, specular, shininess, {}, {}}};
 }
 
 const std::array<NamedMaterial, 28>& table() {

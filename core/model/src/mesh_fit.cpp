@@ -15,6 +15,12 @@ std::filesystem::path ResolvedObjs::at(std::size_t object) const {
     return all;
 }
 
+std::filesystem::path ResolvedObjs::texture(const std::string& map_path) const {
+    const std::filesystem::path path(map_path);
+    if (path.is_absolute() || texture_dir.empty()) return path;
+    return texture_dir / path;
+}
+
 void fitToUnitSphere(MeshData& mesh) {
     const BoundingSphere bounds = boundingSphere(mesh);
     // In double, then rounded once: the fitted positions are as exact as float allows.

@@ -7,6 +7,7 @@
 
 #include "shadelab/preset.h"
 #include "shadelab/scene.h"
+#include "shadelab/texture.h"
 
 #include <nlohmann/json.hpp>
 
@@ -151,6 +152,15 @@ void optionalNumber(ObjectReader& object, std::string_view key, double& field);
 void optionalBool(ObjectReader& object, std::string_view key, bool& field);
 void optionalColour(ObjectReader& object, std::string_view key, Vec3& field);
 void optionalVec3(ObjectReader& object, std::string_view key, Vec3& field);
+
+// Texture maps (preset_maps.cpp). readTextureMap reads {"file", "uv_scale", "uv_offset", "wrap",
+// "filter"} and, when context.check_obj_file, decodes the file (relative to context.base_dir) so that
+// a bad one fails with the map's path. checkMapsHaveUvs refuses a map on a mesh without uvs
+// (missingUvReason in mesh.h), naming `path`.material.diffuse_map or .specular_map.
+TextureMap readTextureMap(const Json& value, const std::string& path, ReadContext& context, TextureEncoding encoding);
+void checkMapsHaveUvs(const Object& object, const std::string& path, const ReadContext& context,
+                      const fs::path& resolved_obj);
+Json textureMapJson(const TextureMap& map);
 
 // Parses and validates a whole document (preset_read.cpp); savePreset checks what it writes with it.
 LoadedPreset parseWith(const std::string& json_text, ReadContext context, const std::string& source_name);

@@ -30,7 +30,8 @@ constexpr std::initializer_list<MeshShape> kMeshShapes{MeshShape::Sphere, MeshSh
                                                       MeshShape::Cube,   MeshShape::Torus,
                                                       MeshShape::Plane,  MeshShape::Obj};
 
-void readMaterial(const Json& value, const std::string& path, ReadContext& context, Material& material) {
+// Version 1 has no texture maps: a map there is refused rather than dropped.
+void readMaterial(const Json& value, const std::string& path, ReadContext& context, Material& material, int version) {
     ObjectReader object(value, path, context);
     optionalColour(object, "ambient", material.ambient);
     optionalColour(object, "diffuse", material.diffuse);
@@ -38,6 +39,15 @@ void readMaterial(const Json& value, const std::string& path, ReadContext& conte
     if (const Json* v = object.find("shininess")) {
         material.shininess = readNumber(*v, object.pathOf("shininess"));
         if (material.shininess < 0.0) fail(object.pathOf("shininess"), "must be ≥ 0, got " + describe(*v));
+    }
+    const std::pair<const char*, std::optional<TextureMap>*> maps[] = {{"diffuse_map", &material.diffuse_map},
+                                                                      {"specular_map", &material.specular_map}};
+    for (const auto& [key, field] : maps) {
+        const Json* v = object.find(key);
+        if (v == nullptr) continue;
+        if (version < 2) fail(object.pathOf(key), "texture maps need version 2 (\"shadelab\": 2)");
+        const bool colour = std::string_view(key) == "diffuse_map";
+        *field = readTextureMap(*v, object.pathOf(key), context, colour ? TextureEncoding::Srgb : TextureEncoding::Linear);
     }
     object.warnAboutUnknownKeys();
 }
@@ -203,11 +213,12 @@ Object readObject(const Json& value, const std::string& path, ReadContext& conte
         readMesh(*v, object.pathOf("mesh"), context, result.mesh, 2);
         resolved_obj = context.resolved_obj;
     }
-    if (const Json* v = object.find("material")) readMaterial(*v, object.pathOf("material"), context, result.material);
+    if (const Json* v = object.find("material")) readMaterial(*v, object.pathOf("material"), context, result.material, 2);
     if (const Json* v = object.find("transform")) {
         readTransform(*v, object.pathOf("transform"), context, result.transform);
     }
     object.warnAboutUnknownKeys();
+    checkMapsHaveUvs(result, path, context, resolved_obj);
     return result;
 }
 
@@ -314,7 +325,7 @@ Scene readScene(const Json& root, ReadContext& context) {
     if (scene.origin.version == 1) {
         // Version 1: one object, whose fields sit at the top level (and whose name is empty).
         Object& only = scene.objects.front();
-        if (const Json* v = object.find("material")) readMaterial(*v, "material", context, only.material);
+        if (const Json* v = object.find("material")) readMaterial(*v, "material", context, only.material, 1);
         optionalColour(object, "ambient_light", scene.ambient_light);
         if (const Json* v = object.find("lights")) readLights(*v, "lights", context, scene.lights);
         if (const Json* v = object.find("mesh")) {
@@ -422,6 +433,7 @@ LoadedPreset parseWith(const std::string& json_text, ReadContext context, const 
         LoadedPreset loaded;
         loaded.scene = readScene(root, context);
         loaded.warnings = std::move(context.warnings);
+        loaded.texture_dir = context.base_dir;
         loaded.resolved_objs = std::move(context.resolved_objs);
         loaded.resolved_objs.resize(loaded.scene.objects.size());
         for (std::size_t i = 0; i < loaded.scene.objects.size(); ++i) {

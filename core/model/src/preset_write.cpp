@@ -37,10 +37,13 @@ Json lightJson(const Light& light, Convention convention) {
 }
 
 Json materialJson(const Material& m) {
-    return {{"ambient", vec3Json(m.ambient)},
-            {"diffuse", vec3Json(m.diffuse)},
-            {"specular", vec3Json(m.specular)},
-            {"shininess", m.shininess}};
+    Json j = {{"ambient", vec3Json(m.ambient)},
+              {"diffuse", vec3Json(m.diffuse)},
+              {"specular", vec3Json(m.specular)},
+              {"shininess", m.shininess}};
+    if (m.diffuse_map) j["diffuse_map"] = textureMapJson(*m.diffuse_map);
+    if (m.specular_map) j["specular_map"] = textureMapJson(*m.specular_map);
+    return j;
 }
 
 Json meshJson(const MeshDesc& desc, int version) {
@@ -63,7 +66,9 @@ Json transformJson(const Transform& t) {
 
 // preset.h: version 1 while the scene fits it and was not read as version 2.
 int versionFor(const Scene& scene) {
-    const bool fits_v1 = scene.objects.size() == 1 && scene.objects.front().name.empty() && !scene.objects.front().mesh.fit;
+    const Object& first = scene.objects.front();
+    const bool fits_v1 = scene.objects.size() == 1 && first.name.empty() && !first.mesh.fit &&
+                         !first.material.diffuse_map && !first.material.specular_map;
     return fits_v1 && scene.origin.version != 2 ? 1 : 2;
 }
 

@@ -21,6 +21,7 @@
 //    a non-numeric value, a light index past the scene's lights, or frames outside 1..kMaxAnimationFrames.
 #pragma once
 
+#include "shadelab/mesh_fit.h"
 #include "shadelab/scene.h"
 
 #include <filesystem>
@@ -40,7 +41,7 @@ public:
 struct AnimationFrame {
     Scene scene;
     std::filesystem::path resolved_obj;  // as LoadedPreset::resolved_obj
-    std::vector<std::filesystem::path> resolved_objs;  // as LoadedPreset::resolved_objs (one per object)
+    ResolvedObjs resolved_objs;  // LoadedPreset::resolved_objs (one per object) and texture_dir
     std::string label;                   // "material.shininess = 27.5", "lights[0].orbit = 90°"
 };
 

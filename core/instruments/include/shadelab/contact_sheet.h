@@ -24,6 +24,7 @@
 #pragma once
 
 #include "shadelab/image.h"
+#include "shadelab/mesh_fit.h"
 #include "shadelab/scene.h"
 #include "shadelab/text_raster.h"
 
@@ -71,7 +72,7 @@ struct ContactSheetCell {
     std::vector<std::size_t> value_indices;  // per sweep, the index of the value this cell uses
     Scene scene;                             // the validated scene of this combination
     std::filesystem::path resolved_obj;      // as LoadedPreset::resolved_obj
-    std::vector<std::filesystem::path> resolved_objs;  // as LoadedPreset::resolved_objs (one per object)
+    ResolvedObjs resolved_objs;  // LoadedPreset::resolved_objs (one per object) and texture_dir
 };
 
 struct ContactSheetPlan {

@@ -21,10 +21,15 @@ namespace shadelab {
 struct ResolvedObjs {
     std::vector<std::filesystem::path> per_object;
     std::filesystem::path all;
+    // The folder relative texture map paths are resolved against (the preset's folder,
+    // LoadedPreset::texture_dir); empty: relative to the working directory.
+    std::filesystem::path texture_dir;
     ResolvedObjs() = default;
     ResolvedObjs(std::filesystem::path one) : all(std::move(one)) {}  // NOLINT: implicit on purpose
     ResolvedObjs(std::vector<std::filesystem::path> each) : per_object(std::move(each)) {}  // NOLINT
     std::filesystem::path at(std::size_t object) const;
+    // A map's file: `map_path` itself when absolute (or texture_dir is empty), else texture_dir / map_path.
+    std::filesystem::path texture(const std::string& map_path) const;
 };
 
 // Moves and scales `mesh` uniformly so that boundingSphere(mesh) has centre 0 and radius 1 (normals are

@@ -45,6 +45,9 @@ struct LoadedPreset {
     // and the first non-empty one (the one-object form).
     std::vector<std::filesystem::path> resolved_objs;
     std::filesystem::path resolved_obj;
+    // The folder a material's relative texture map paths belong to (the preset's; empty for text parsed
+    // without a base folder: the working directory). Give it to the renderer as ResolvedObjs::texture_dir.
+    std::filesystem::path texture_dir;
     // With ObjFileCheck::Report: the message loadPreset would otherwise have thrown for the OBJ file,
     // word for word (e.g. "a.json: mesh.obj: file not found: /p/a.obj (from \"a.obj\")"); else empty.
     std::string obj_error;
@@ -63,7 +66,7 @@ LoadedPreset loadPreset(const std::filesystem::path& path);  // ObjFileCheck::Th
 LoadedPreset loadPreset(const std::filesystem::path& path, ObjFileCheck obj_check);
 
 // Serialises every field (defaults included), pretty-printed, keys in schema order. The version written
-// is 1 when the scene still fits it (one object with an empty name and fit off) and was not read from
+// is 1 when the scene still fits it (one object with an empty name, fit off and no texture maps) and was not read from
 // a version 2 file (scene.origin); else 2. So save(load(x)) of a version 1 file is version 1, byte for
 // byte, and a scene of several objects is version 2.
 // Fields a light's type does not use (e.g. a point light's cutoff_deg), a built-in shape's obj_path and

@@ -12,9 +12,12 @@
 //   * Angles in the Scene are in degrees; the reference and shaders work in radians/cosines.
 #pragma once
 
+#include "shadelab/texture_map.h"
+
 #include <glm/vec3.hpp>
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -63,6 +66,11 @@ struct Material {
     Vec3 diffuse{0.8, 0.8, 0.8};   // k_d
     Vec3 specular{0.5, 0.5, 0.5};  // k_s
     double shininess = 32.0;       // alpha (Phong) or beta (Blinn-Phong); must be >= 0
+    // Texture maps (docs/textures.md), sampled at the mesh's uv; the mesh must have uvs. A colour map D
+    // (sRGB file, decoded to linear) gives k_a' = D * k_a and k_d' = D * k_d; a data map S (linear file)
+    // gives k_s' = S * k_s, channel by channel. Paths are as written; ResolvedObjs::texture resolves them.
+    std::optional<TextureMap> diffuse_map;
+    std::optional<TextureMap> specular_map;
     bool operator==(const Material&) const = default;
 };
 
