@@ -85,6 +85,7 @@ add_library(shadelab_gl STATIC
     gl/src/renderer_draw.cpp
     gl/src/render_support.cpp
     gl/src/mesh_cache.cpp
+    gl/src/texture_cache.cpp
     gl/src/read_back.cpp
 )
 target_include_directories(shadelab_gl PUBLIC gl/include PRIVATE gl/src)

@@ -8,6 +8,7 @@
 #define ATTR_NORMAL 1
 #define ATTR_FACE_CENTROID 2
 #define ATTR_POLYGON_ID 3
+#define ATTR_UV 4
 
 // Uniform block binding points (set with glUniformBlockBinding after linking: GLSL 4.10 has no
 // layout(binding = N) for blocks).
@@ -24,5 +25,9 @@
 // Enabled lights per scene, all kinds together; each per-kind array of the Lights block has this size.
 #define MAX_LIGHTS 16
 
+// Texture units of the material's maps (the renderer sets the samplers once per program).
+#define TEXTURE_UNIT_DIFFUSE 0
+#define TEXTURE_UNIT_SPECULAR 1
+
 // Bumped whenever a uniform block's layout changes (core/gl/src/uniform_blocks.h mirrors the blocks).
-#define INTERFACE_VERSION 2
+#define INTERFACE_VERSION 3

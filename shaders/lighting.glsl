@@ -115,24 +115,36 @@ bool specularPasses(float n_dot_l, vec3 n, vec3 v) {
     return dot(n, n) > 0.0 && dot(v, v) > 0.0;
 }
 
+// The specular lobe (without k_s) for unit n, l, v that specularPasses let through.
+float specularLobe(float n_dot_l, vec3 n, vec3 l, vec3 v) {
+    float base;
+    if (LIGHTING_BLINN_PHONG)
+        base = dot(n, safeNormalize(l + v));     // n.h; the lecture's two gates guarantee |l + v| > 0
+    else
+        base = dot(2.0 * n_dot_l * n - l, v);    // r.v
+    float lobe = specularPower(base, u_lobe.x);
+    if (LIGHTING_ENERGY_NORMALIZED) lobe *= u_lobe.y;
+    // Without the n.v gate (OpenGL, LearnOpenGL) l = -v gets through: the half vector is undefined
+    // and the reference defines the Blinn-Phong lobe as 0 there, shininess 0 included.
+    if (LIGHTING_BLINN_PHONG && !LIGHTING_LECTURE && !(dot(l + v, l + v) > 0.0)) lobe = 0.0;
+    return lobe;
+}
+
 // k_d max(n.l, 0) + k_s spec for unit n, l, v (n may be 0: then nothing but the ambient terms light the
 // point). The light's colour, attenuation and spot factor are applied by the caller.
 vec3 surfaceResponse(vec3 n, vec3 l, vec3 v) {
     float n_dot_l = dot(n, l);
     vec3 response = vec3(0.0);
     if (LIGHTING_HAS_DIFFUSE) response += u_diffuse.rgb * max(n_dot_l, 0.0);
-    if (LIGHTING_HAS_SPECULAR && specularPasses(n_dot_l, n, v)) {
-        float base;
-        if (LIGHTING_BLINN_PHONG)
-            base = dot(n, safeNormalize(l + v));     // n.h; the lecture's two gates guarantee |l + v| > 0
-        else
-            base = dot(2.0 * n_dot_l * n - l, v);    // r.v
-        float lobe = specularPower(base, u_lobe.x);
-        if (LIGHTING_ENERGY_NORMALIZED) lobe *= u_lobe.y;
-        // Without the n.v gate (OpenGL, LearnOpenGL) l = -v gets through: the half vector is undefined
-        // and the reference defines the Blinn-Phong lobe as 0 there, shininess 0 included.
-        if (LIGHTING_BLINN_PHONG && !LIGHTING_LECTURE && !(dot(l + v, l + v) > 0.0)) lobe = 0.0;
-        response += u_specular.rgb * lobe;
-    }
+    if (LIGHTING_HAS_SPECULAR && specularPasses(n_dot_l, n, v)) response += u_specular.rgb * specularLobe(n_dot_l, n, l, v);
+    return response;
+}
+
+// The same split for texturing: returns k_d max(n.l, 0) and adds `arriving` * k_s spec to `specular`.
+vec3 surfaceResponseSplit(vec3 arriving, inout vec3 specular, vec3 n, vec3 l, vec3 v) {
+    float n_dot_l = dot(n, l);
+    vec3 response = vec3(0.0);
+    if (LIGHTING_HAS_DIFFUSE) response += u_diffuse.rgb * max(n_dot_l, 0.0);
+    if (LIGHTING_HAS_SPECULAR && specularPasses(n_dot_l, n, v)) specular += arriving * (u_specular.rgb * specularLobe(n_dot_l, n, l, v));
     return response;
 }

@@ -24,6 +24,8 @@ layout(std140) uniform MaterialBlock {
     vec4 u_diffuse;       // k_d (rgb)
     vec4 u_specular;      // k_s (rgb)
     vec4 u_lobe;          // x: shininess s >= 0, y: energy normalisation factor for s (CPU, double)
+    vec4 u_uv_diffuse;    // the diffuse map's (uv_scale.xy, uv_offset.xy): st = uv * xy + zw
+    vec4 u_uv_specular;   // the same for the specular map
 };
 
 // `ambient` (every kind): the OpenGL convention's per-light ambient k_a * a_cli (rgb, CPU, double),
@@ -107,3 +109,36 @@ vec3 shadeSurface(vec3 p, vec3 n) {
     }
     return color;
 }
+
+#if HAS_DIFFUSE_MAP || HAS_SPECULAR_MAP
+// shadeSurface split by what a texel scales (docs/textures.md): the result holds every ambient and
+// diffuse term (the diffuse map's texel multiplies it), `specular` every specular term (the specular
+// map's texel multiplies it). Untextured variants keep shadeSurface, whose sums round as before.
+vec3 shadeSurfaceSplit(vec3 p, vec3 n, out vec3 specular) {
+    specular = vec3(0.0);
+    vec3 v = LIGHTING_NON_LOCAL_VIEWER ? u_view_direction.xyz : safeNormalize(-p);
+    vec3 color = LIGHTING_HAS_AMBIENT ? u_ambient_term.rgb : vec3(0.0);
+    for (int i = 0; i < LIGHT_COUNT_DIRECTIONAL; ++i) {
+        color += u_directional[i].color.rgb * surfaceResponseSplit(u_directional[i].color.rgb, specular, n, u_directional[i].to_light.xyz, v);
+        if (LIGHTING_HAS_LIGHT_AMBIENT) color += u_directional[i].ambient.rgb;
+    }
+    for (int i = 0; i < LIGHT_COUNT_POINT; ++i) {
+        float d;
+        vec3 l = towardsLight(u_point[i].position.xyz, p, d);
+        float reach = inverseAttenuation(u_point[i].attenuation.xyz, d);
+        vec3 arriving = u_point[i].color.rgb * reach;
+        color += arriving * surfaceResponseSplit(arriving, specular, n, l, v);
+        if (LIGHTING_HAS_LIGHT_AMBIENT && d > 0.0) color += u_point[i].ambient.rgb * reach;
+    }
+    for (int i = 0; i < LIGHT_COUNT_SPOT; ++i) {
+        float d;
+        vec3 l = towardsLight(u_spot[i].position.xyz, p, d);
+        float spot = spotFactor(-l, u_spot[i].axis.xyz, u_spot[i].cone, u_spot[i].ramp);
+        float reach = spot * inverseAttenuation(u_spot[i].attenuation.xyz, d);
+        vec3 arriving = u_spot[i].color.rgb * reach;
+        color += arriving * surfaceResponseSplit(arriving, specular, n, l, v);
+        if (LIGHTING_HAS_LIGHT_AMBIENT && d > 0.0) color += u_spot[i].ambient.rgb * reach;
+    }
+    return color;
+}
+#endif

@@ -7,8 +7,37 @@
 // clamps on store). DEBUG_OUTPUTS variants also write the position, the normal used for lighting and
 // the polygon (flat) or triangle (others) id + 1 and the object id + 1 into float targets. CONSTANT_COLOR variants write k_d
 // instead of lighting, with the same inputs: the floor the benchmark compares the lit variants with.
+// Textured variants multiply the ambient + diffuse part by the diffuse map's texel and the specular
+// part by the specular map's (docs/textures.md); st = uv * uv_scale + uv_offset per map.
 #include "interface.glsl"
 #include "lights.glsl"
+
+#define TEXTURED (HAS_DIFFUSE_MAP || HAS_SPECULAR_MAP)
+#if TEXTURED
+in vec2 v_uv;
+#endif
+#if HAS_DIFFUSE_MAP
+uniform sampler2D u_diffuse_map;   // linear RGB (decoded from sRGB on load), unit TEXTURE_UNIT_DIFFUSE
+#endif
+#if HAS_SPECULAR_MAP
+uniform sampler2D u_specular_map;  // linear RGB, unit TEXTURE_UNIT_SPECULAR
+#endif
+
+vec3 diffuseTexel() {
+#if HAS_DIFFUSE_MAP
+    return texture(u_diffuse_map, v_uv * u_uv_diffuse.xy + u_uv_diffuse.zw).rgb;
+#else
+    return vec3(1.0);
+#endif
+}
+
+vec3 specularTexel() {
+#if HAS_SPECULAR_MAP
+    return texture(u_specular_map, v_uv * u_uv_specular.xy + u_uv_specular.zw).rgb;
+#else
+    return vec3(1.0);
+#endif
+}
 
 in vec3 v_position;
 #if SHADING_PHONG
@@ -18,10 +47,18 @@ flat in vec3 v_normal;
 flat in vec3 v_color_front;
 flat in vec3 v_color_back;
 flat in uint v_polygon_id;
+#if TEXTURED
+flat in vec3 v_specular_front;
+flat in vec3 v_specular_back;
+#endif
 #else
 in vec3 v_normal;
 in vec3 v_color_front;
 in vec3 v_color_back;
+#if TEXTURED
+in vec3 v_specular_front;
+in vec3 v_specular_back;
+#endif
 #endif
 
 layout(location = OUT_COLOR) out vec4 o_color;
@@ -46,7 +83,15 @@ void main() {
 #elif SHADING_PHONG
     vec3 n = safeNormalize(v_normal);
     if (!gl_FrontFacing) n = -n;
+#if TEXTURED
+    vec3 specular;
+    vec3 color = shadeSurfaceSplit(v_position, n, specular) * diffuseTexel() + specular * specularTexel();
+#else
     vec3 color = shadeSurface(v_position, n);
+#endif
+#elif TEXTURED
+    vec3 color = (gl_FrontFacing ? v_color_front : v_color_back) * diffuseTexel() +
+                 (gl_FrontFacing ? v_specular_front : v_specular_back) * specularTexel();
 #else
     vec3 color = gl_FrontFacing ? v_color_front : v_color_back;
 #endif

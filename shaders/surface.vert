@@ -11,6 +11,10 @@
 // Flat and Gouraud light both sides (normal n for front faces, -n for back faces, like OpenGL's
 // two-sided lighting) so an open mesh such as the plane is lit from below too; the fragment stage
 // picks one with gl_FrontFacing. ONE_SIDED variants (back faces culled) light the front side only.
+// Textured variants (HAS_DIFFUSE_MAP, HAS_SPECULAR_MAP) pass the mesh's uv on; flat and Gouraud then
+// output the ambient + diffuse light factor (v_color_*) and the specular colour (v_specular_*)
+// separately, for the fragment stage to multiply the first by the diffuse texel and add the second.
+#define TEXTURED (HAS_DIFFUSE_MAP || HAS_SPECULAR_MAP)
 #include "interface.glsl"
 #include "lights.glsl"
 
@@ -19,6 +23,10 @@ layout(location = ATTR_NORMAL) in vec3 a_normal;      // object space (flat: the
 #if SHADING_FLAT
 layout(location = ATTR_FACE_CENTROID) in vec3 a_face_centroid;  // object space
 layout(location = ATTR_POLYGON_ID) in uint a_polygon_id;
+#endif
+#if TEXTURED
+layout(location = ATTR_UV) in vec2 a_uv;
+out vec2 v_uv;  // the mesh's uv, smooth in every shading model (the texel is looked up per pixel)
 #endif
 
 #if SHADING_FLAT
@@ -34,6 +42,10 @@ out vec3 v_normal;    // world-space unit normal (renormalised per fragment)
 VERTEX_LIT_INTERPOLATION out vec3 v_normal;  // debug output / capture only
 VERTEX_LIT_INTERPOLATION out vec3 v_color_front;
 VERTEX_LIT_INTERPOLATION out vec3 v_color_back;
+#if TEXTURED
+VERTEX_LIT_INTERPOLATION out vec3 v_specular_front;
+VERTEX_LIT_INTERPOLATION out vec3 v_specular_back;
+#endif
 #endif
 #if SHADING_FLAT
 flat out uint v_polygon_id;
@@ -50,6 +62,9 @@ void main() {
     // not); it comes from the CPU, computed in double.
     vec3 n = safeNormalize(u_normal_from_object * a_normal);
     v_normal = n;
+#if TEXTURED
+    v_uv = a_uv;
+#endif
 #if !SHADING_PHONG
 #if SHADING_FLAT
     vec3 lit_position = (u_relative_from_object * vec4(a_face_centroid, 1.0)).xyz;
@@ -57,7 +72,14 @@ void main() {
 #else
     vec3 lit_position = relative.xyz;
 #endif
-#if ONE_SIDED
+#if TEXTURED && ONE_SIDED
+    v_color_front = shadeSurfaceSplit(lit_position, n, v_specular_front);
+    v_color_back = vec3(0.0);
+    v_specular_back = vec3(0.0);
+#elif TEXTURED
+    v_color_front = shadeSurfaceSplit(lit_position, n, v_specular_front);
+    v_color_back = shadeSurfaceSplit(lit_position, -n, v_specular_back);
+#elif ONE_SIDED
     // Back faces are culled (the renderer's face_culling.h): no fragment ever reads the back colour.
     v_color_front = shadeSurface(lit_position, n);
     v_color_back = vec3(0.0);

@@ -18,12 +18,13 @@ struct FlatVertex {
     glm::vec3 normal;
     glm::vec3 face_centroid;
     std::uint32_t polygon_id;
+    glm::vec2 uv;  // per vertex: textures are sampled per pixel in flat shading too
 };
-static_assert(sizeof(FlatVertex) == 40);
+static_assert(sizeof(FlatVertex) == 48);
 
-void enableFloatAttribute(GLuint location, GLsizei stride, std::size_t offset) {
+void enableFloatAttribute(GLuint location, GLsizei stride, std::size_t offset, GLint components = 3) {
     glEnableVertexAttribArray(location);
-    glVertexAttribPointer(location, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offset));
+    glVertexAttribPointer(location, components, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offset));
 }
 
 GpuMesh uploadIndexed(const MeshData& mesh) {
@@ -35,6 +36,7 @@ GpuMesh uploadIndexed(const MeshData& mesh) {
     constexpr auto stride = static_cast<GLsizei>(sizeof(Vertex));
     enableFloatAttribute(gl_interface::kAttribPosition, stride, offsetof(Vertex, position));
     enableFloatAttribute(gl_interface::kAttribNormal, stride, offsetof(Vertex, normal));
+    enableFloatAttribute(gl_interface::kAttribUv, stride, offsetof(Vertex, uv), 2);
     gpu.indices = gl::Buffer::create();
     gpu.indices.setData(GL_ELEMENT_ARRAY_BUFFER, bytesOf(mesh.indices), GL_STATIC_DRAW);  // recorded in the VAO
     glBindVertexArray(0);
@@ -48,7 +50,7 @@ GpuMesh uploadFlat(const MeshData& mesh) {
     std::vector<FlatVertex> vertices(flat.mesh.vertices.size());
     for (std::size_t i = 0; i < vertices.size(); ++i) {
         vertices[i] = {flat.mesh.vertices[i].position, flat.mesh.vertices[i].normal, flat.face_centroid[i],
-                       flat.mesh.triangle_polygon[i / 3]};
+                       flat.mesh.triangle_polygon[i / 3], flat.mesh.vertices[i].uv};
     }
     GpuMesh gpu;
     gpu.vertex_array = gl::VertexArray::create();
@@ -59,6 +61,7 @@ GpuMesh uploadFlat(const MeshData& mesh) {
     enableFloatAttribute(gl_interface::kAttribPosition, stride, offsetof(FlatVertex, position));
     enableFloatAttribute(gl_interface::kAttribNormal, stride, offsetof(FlatVertex, normal));
     enableFloatAttribute(gl_interface::kAttribFaceCentroid, stride, offsetof(FlatVertex, face_centroid));
+    enableFloatAttribute(gl_interface::kAttribUv, stride, offsetof(FlatVertex, uv), 2);
     glEnableVertexAttribArray(gl_interface::kAttribPolygonId);
     glVertexAttribIPointer(gl_interface::kAttribPolygonId, 1, GL_UNSIGNED_INT, stride,
                            reinterpret_cast<const void*>(offsetof(FlatVertex, polygon_id)));

@@ -33,6 +33,14 @@ Program buildSurfaceProgram(const ShaderLibrary& library, const VariantKey& key,
     program.bindUniformBlock("Frame", gl_interface::kFrameBlockBinding);
     program.bindUniformBlock("MaterialBlock", gl_interface::kMaterialBlockBinding);
     program.bindUniformBlock("Lights", gl_interface::kLightsBlockBinding);
+    // The samplers' units, once per program (GLSL 4.10 has no layout(binding = ...) for them either).
+    if (k.diffuse_map || k.specular_map) {
+        glUseProgram(program.id());
+        if (k.diffuse_map) glUniform1i(glGetUniformLocation(program.id(), "u_diffuse_map"), gl_interface::kTextureUnitDiffuse);
+        if (k.specular_map)
+            glUniform1i(glGetUniformLocation(program.id(), "u_specular_map"), gl_interface::kTextureUnitSpecular);
+        glUseProgram(0);
+    }
     return program;
 }
 

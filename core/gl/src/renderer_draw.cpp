@@ -5,6 +5,7 @@
 #include "read_back.h"
 #include "uniform_blocks.h"
 #include "shadelab/gl_interface.h"
+#include "shadelab/texture.h"
 
 #include <algorithm>
 #include <cmath>
@@ -51,6 +52,9 @@ gl::VariantKey Renderer::Impl::keyFor(const Scene& scene, const Material& m, con
     if (scene.options.convention == Convention::OpenGL && terms.ambient)
         for (const auto* kind : {&lights.directional, &lights.point, &lights.spot})
             for (std::size_t i : *kind) key.light_ambient |= anyNonZero(scene.lights[i].ambient * m.ambient);
+    // A map that scales no term of the program costs nothing: it is left out.
+    key.diffuse_map = m.diffuse_map.has_value() && (key.ambient || key.diffuse || key.light_ambient);
+    key.specular_map = m.specular_map.has_value() && key.specular;
     return key;
 }
 
@@ -73,6 +77,14 @@ Renderer::Impl::Item Renderer::Impl::planObject(const Scene& scene, std::size_t 
     item.cull_faces = !capture && options.cull_back_faces && item.mesh->closed &&
                       gl::backFacesHidden(item.world, scene.camera, aspect);
     item.key = keyFor(scene, object.material, item.culling.selection, debug, capture, item.cull_faces);
+    // Loaded once per (file, encoding) and shared; throws TextureError naming the file.
+    const gl::VariantKey drawn = item.key.normalized();
+    if (drawn.diffuse_map)
+        item.diffuse_texture = textures.get(*object.material.diffuse_map, resolved.texture(object.material.diffuse_map->path),
+                                             TextureEncoding::Srgb);
+    if (drawn.specular_map)
+        item.specular_texture = textures.get(*object.material.specular_map,
+                                              resolved.texture(object.material.specular_map->path), TextureEncoding::Linear);
     item.mirrors = gl::modelMirrors(object.transform);
     return item;
 }
@@ -184,6 +196,8 @@ void Renderer::Impl::useItem(const Scene& scene, const Item& item, std::size_t k
     frame_blocks.bind(gl_interface::kFrameBlockBinding, k);
     material_blocks.bind(gl_interface::kMaterialBlockBinding, k);
     lights_blocks.bind(gl_interface::kLightsBlockBinding, k);
+    if (item.diffuse_texture.texture != nullptr) gl::TextureCache::bind(gl_interface::kTextureUnitDiffuse, item.diffuse_texture);
+    if (item.specular_texture.texture != nullptr) gl::TextureCache::bind(gl_interface::kTextureUnitSpecular, item.specular_texture);
     setSurfaceState(item.cull_faces, depth_test, item.mirrors);
 }
 

@@ -16,6 +16,7 @@
 #include "program_cache.h"
 #include "render_support.h"
 #include "shader_variant.h"
+#include "texture_cache.h"
 
 #include <cstdint>
 #include <filesystem>
@@ -37,6 +38,7 @@ struct Renderer::Impl {
     std::string last_shader_error;
     std::optional<gl::VariantKey> last_key;
     gl::MeshCache meshes;
+    gl::TextureCache textures;
     gl::UniformArray frame_blocks, material_blocks, lights_blocks;
     std::optional<gl::RenderTarget> image_target, debug_target;
     std::optional<bool> pack_invert;  // GL_MESA_pack_invert, asked once per renderer (one context)
@@ -55,6 +57,9 @@ struct Renderer::Impl {
         bool cull_faces = false;  // back faces skipped (RenderOptions::cull_back_faces)
         bool mirrors = false;     // det(model) < 0: the winding flips
         GLuint program = 0;       // set by recordStats
+        // The maps the program samples (key.diffuse_map / specular_map), with their sampling.
+        gl::TextureBinding diffuse_texture;
+        gl::TextureBinding specular_texture;
     };
     struct Plan {
         std::vector<Item> items;   // in draw order: sorted by program

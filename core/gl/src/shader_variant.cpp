@@ -19,6 +19,7 @@ VariantKey VariantKey::normalized() const {
     // Phong shading has no per-vertex colours; capture reads both sides.
     if (k.shading == ShadingModel::Phong || k.capture_vertices || k.generic) k.one_sided = false;
     if (k.capture_vertices) k.constant_color = false;
+    if (k.capture_vertices) k.diffuse_map = k.specular_map = false;
     if (k.generic) {
         // Everything below is a uniform in the generic program; only the structure stays in the key.
         const VariantKey structural{.shading = k.shading,
@@ -35,7 +36,9 @@ VariantKey VariantKey::normalized() const {
                                     .generic = true,
                                     .debug_outputs = k.debug_outputs,
                                     .capture_vertices = k.capture_vertices,
-                                    .constant_color = k.constant_color};
+                                    .constant_color = k.constant_color,
+                                    .diffuse_map = k.diffuse_map,
+                                    .specular_map = k.specular_map};
         return structural;
     }
     if (!k.specular) {
@@ -83,6 +86,8 @@ std::uint64_t VariantKey::bits() const {
     b |= static_cast<Bits>(k.convention) << 30;        // bits 30-31
     b |= Bits{k.local_viewer} << 32;
     b |= Bits{k.light_ambient} << 33;
+    b |= Bits{k.diffuse_map} << 34;
+    b |= Bits{k.specular_map} << 35;
     return b;
 }
 
@@ -108,6 +113,8 @@ std::string VariantKey::describe() const {
         if (k.light_ambient) out << " light-ambient";
         if (!k.local_viewer) out << " infinite-viewer";
     }
+    if (k.diffuse_map) out << " diffuse-map";
+    if (k.specular_map) out << " specular-map";
     if (k.constant_color) out << " constant-colour";
     if (k.debug_outputs) out << " debug";
     if (k.capture_vertices) out << " capture";
@@ -142,6 +149,8 @@ std::string variantDefines(const VariantKey& key) {
     define("CONVENTION_LEARNOPENGL", k.convention == Convention::LearnOpenGL);
     define("LOCAL_VIEWER", k.local_viewer);
     define("HAS_LIGHT_AMBIENT", k.light_ambient);
+    define("HAS_DIFFUSE_MAP", k.diffuse_map);
+    define("HAS_SPECULAR_MAP", k.specular_map);
     return out.str();
 }
 

@@ -51,6 +51,11 @@ struct VariantKey {
     // OpenGL only: some light in the key adds a per-light ambient term (ambient toggled on and
     // k_a * Light::ambient != 0), read from each light's `ambient` member of the Lights block.
     bool light_ambient = false;
+    // The material's texture maps (docs/textures.md): the uv attribute, the samplers and the split of
+    // the lighting into an ambient + diffuse part and a specular part. Untextured keys compile exactly
+    // the program they did without maps. Capture keys drop both (the captured colours are unmapped).
+    bool diffuse_map = false;
+    bool specular_map = false;
 
     // The key with every field the program does not depend on reset: a generic key keeps only
     // shading, generic, debug_outputs, capture_vertices and constant_color; a key without specular
@@ -62,7 +67,7 @@ struct VariantKey {
     // light_ambient; elsewhere it is reset to Lecture, so e.g. a diffuse-only point-light program is
     // shared by all three conventions.
     VariantKey normalized() const;
-    // Unique packing of normalized() (34 bits used), the cache's index.
+    // Unique packing of normalized() (36 bits used), the cache's index.
     std::uint64_t bits() const;
     // Human-readable, e.g. "phong/blinn-phong pow D1 P1 S0 att" or "gouraud generic debug". It names
     // what the program computes; one_sided (a consequence of back-face culling, reported as

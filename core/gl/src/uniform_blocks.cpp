@@ -85,6 +85,12 @@ MaterialBlock packMaterial(const Scene& scene, const Material& m) {
     block.specular = vector4(m.specular);
     block.lobe = {static_cast<float>(m.shininess), static_cast<float>(energyNormalization(scene.model, m.shininess)),
                   0.0f, 0.0f};
+    auto uv = [](const std::optional<TextureMap>& map) {
+        if (!map) return glm::vec4(1.0f, 1.0f, 0.0f, 0.0f);
+        return glm::vec4(glm::vec2(map->uv_scale), glm::vec2(map->uv_offset));
+    };
+    block.uv_diffuse = uv(m.diffuse_map);
+    block.uv_specular = uv(m.specular_map);
     return block;
 }
 

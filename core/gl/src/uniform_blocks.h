@@ -47,8 +47,11 @@ struct MaterialBlock {
     glm::vec4 diffuse;       // k_d
     glm::vec4 specular;      // k_s
     glm::vec4 lobe;          // (shininess, energy factor, 0, 0)
+    glm::vec4 uv_diffuse;    // diffuse map: (uv_scale, uv_offset); (1, 1, 0, 0) without one
+    glm::vec4 uv_specular;   // specular map: the same
 };
-static_assert(sizeof(MaterialBlock) == 64);
+static_assert(sizeof(MaterialBlock) == 96);
+static_assert(offsetof(MaterialBlock, uv_specular) == 80);
 static_assert(offsetof(MaterialBlock, lobe) == 48);
 
 // `ambient` in every light: the OpenGL convention's per-light ambient term k_a * a_cli (rgb),

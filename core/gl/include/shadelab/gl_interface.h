@@ -17,6 +17,7 @@ inline constexpr unsigned kAttribPosition = 0;      // vec3, object space
 inline constexpr unsigned kAttribNormal = 1;        // vec3, object space (flat: the polygon normal)
 inline constexpr unsigned kAttribFaceCentroid = 2;  // vec3, object space, flat shading only
 inline constexpr unsigned kAttribPolygonId = 3;     // uint, flat shading only
+inline constexpr unsigned kAttribUv = 4;            // vec2, the mesh's uv (textured variants only)
 
 // Uniform block binding points (glUniformBlockBinding; GLSL 4.10 has no layout(binding = ...)).
 inline constexpr unsigned kFrameBlockBinding = 0;     // block "Frame": matrices, eye, generic counts
@@ -33,19 +34,24 @@ inline constexpr unsigned kOutPolygon = 3;   // x = polygon id + 1 (flat) or tri
 // array of the Lights block holds this many entries, so any split between kinds fits.
 inline constexpr int kMaxLights = 16;
 
+// Texture units of the material's maps (set once per program, bound per draw).
+inline constexpr unsigned kTextureUnitDiffuse = 0;
+inline constexpr unsigned kTextureUnitSpecular = 1;
+
 // Bumped whenever a uniform block's layout changes (uniform_blocks.h mirrors the blocks).
-inline constexpr int kInterfaceVersion = 2;
+inline constexpr int kInterfaceVersion = 3;
 
 struct InterfaceConstant {
     std::string_view name;
     long value;
 };
 
-inline constexpr std::array<InterfaceConstant, 13> kInterfaceConstants{{
+inline constexpr std::array<InterfaceConstant, 16> kInterfaceConstants{{
     {"ATTR_POSITION", kAttribPosition},
     {"ATTR_NORMAL", kAttribNormal},
     {"ATTR_FACE_CENTROID", kAttribFaceCentroid},
     {"ATTR_POLYGON_ID", kAttribPolygonId},
+    {"ATTR_UV", kAttribUv},
     {"FRAME_BLOCK_BINDING", kFrameBlockBinding},
     {"MATERIAL_BLOCK_BINDING", kMaterialBlockBinding},
     {"LIGHTS_BLOCK_BINDING", kLightsBlockBinding},
@@ -54,6 +60,8 @@ inline constexpr std::array<InterfaceConstant, 13> kInterfaceConstants{{
     {"OUT_NORMAL", kOutNormal},
     {"OUT_POLYGON", kOutPolygon},
     {"MAX_LIGHTS", kMaxLights},
+    {"TEXTURE_UNIT_DIFFUSE", kTextureUnitDiffuse},
+    {"TEXTURE_UNIT_SPECULAR", kTextureUnitSpecular},
     {"INTERFACE_VERSION", kInterfaceVersion},
 }};
 
