@@ -21,6 +21,7 @@
 #define OUT_POSITION 1
 #define OUT_NORMAL 2
 #define OUT_POLYGON 3
+#define OUT_UV 4
 
 // Enabled lights per scene, all kinds together; each per-kind array of the Lights block has this size.
 #define MAX_LIGHTS 16

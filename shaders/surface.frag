@@ -66,6 +66,8 @@ layout(location = OUT_COLOR) out vec4 o_color;
 layout(location = OUT_POSITION) out vec4 o_position;
 layout(location = OUT_NORMAL) out vec4 o_normal;
 layout(location = OUT_POLYGON) out vec4 o_polygon;
+// Every debug variant writes it (an output a draw buffer lacks would be undefined): 0 when untextured.
+layout(location = OUT_UV) out vec4 o_uv;
 #endif
 
 void main() {
@@ -112,5 +114,10 @@ void main() {
     o_position = vec4(v_position, 1.0);
     o_normal = vec4(debug_normal, 1.0);
     o_polygon = vec4(polygon, float(u_convention.z) + 1.0, 0.0, 1.0);  // y: object id + 1
+#if TEXTURED
+    o_uv = vec4(v_uv, 0.0, 1.0);
+#else
+    o_uv = vec4(0.0);
+#endif
 #endif
 }

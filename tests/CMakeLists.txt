@@ -39,6 +39,7 @@ gtest_discover_tests(shadelab_cpu_tests PROPERTIES LABELS cpu DISCOVERY_TIMEOUT 
 add_executable(shadelab_gl_tests
     test_gl_objects.cpp
     test_gl_texture.cpp
+    test_gl_texture_reference.cpp
     test_gl_variants.cpp
     test_gl_reference.cpp
     test_gl_wireframe.cpp

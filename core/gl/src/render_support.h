@@ -57,7 +57,7 @@ struct RenderTarget {
     int height = 0;
     int color_count = 0;
     gl::Framebuffer framebuffer;
-    std::array<gl::Texture2D, 4> colors;
+    std::array<gl::Texture2D, 5> colors;  // debug renders: colour, position, normal, polygon, uv
     gl::Renderbuffer depth;
 };
 void ensureTarget(std::optional<RenderTarget>& target, int width, int height, int color_count);

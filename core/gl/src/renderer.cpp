@@ -155,13 +155,14 @@ DebugImages Renderer::renderDebug(const Scene& scene, int width, int height, con
     requireSize(width, height);
     const SavedState saved;
     const SavedFramebuffer saved_framebuffer;
-    impl_->renderInto(impl_->debug_target, 4, scene, width, height, resolved_obj, true);
+    impl_->renderInto(impl_->debug_target, 5, scene, width, height, resolved_obj, true);
     DebugImages images;
     const bool invert = impl_->packInvert();
     images.color = gl::readAttachment(0, width, height, invert);
     images.relative_position = gl::readAttachment(1, width, height, invert);
     images.normal = gl::readAttachment(2, width, height, invert);
     images.polygon = gl::readAttachment(3, width, height, invert);
+    images.uv = gl::readAttachment(4, width, height, invert);
     // Camera-relative to world, in double: a float sum on the GPU would lose the eye's low bits twice.
     images.position = images.relative_position;
     const Vec3& eye = scene.camera.eye;

@@ -280,8 +280,8 @@ void Renderer::Impl::drawWireframe(const Scene& scene, double aspect, const Plan
 
 void Renderer::Impl::bindAndClear(gl::RenderTarget& target, const Scene& scene, bool depth_test) {
     glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer.id());
-    std::array<GLenum, 4> buffers{GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2,
-                                  GL_COLOR_ATTACHMENT3};
+    std::array<GLenum, 5> buffers{GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2,
+                                  GL_COLOR_ATTACHMENT3, GL_COLOR_ATTACHMENT4};
     glDrawBuffers(target.color_count, buffers.data());
     glViewport(0, 0, target.width, target.height);
     glDisable(GL_SCISSOR_TEST);

@@ -29,6 +29,7 @@ inline constexpr unsigned kOutColor = 0;     // shaded colour, unclamped
 inline constexpr unsigned kOutPosition = 1;  // camera-relative position (xyz), alpha 1
 inline constexpr unsigned kOutNormal = 2;    // unit normal used for lighting (xyz), alpha 1
 inline constexpr unsigned kOutPolygon = 3;   // x = polygon id + 1 (flat) or triangle id + 1 (others)
+inline constexpr unsigned kOutUv = 4;        // textured variants: the interpolated mesh uv (xy), alpha 1
 
 // The largest number of enabled lights a scene may have, in total over all kinds. Each per-kind
 // array of the Lights block holds this many entries, so any split between kinds fits.
@@ -46,7 +47,7 @@ struct InterfaceConstant {
     long value;
 };
 
-inline constexpr std::array<InterfaceConstant, 16> kInterfaceConstants{{
+inline constexpr std::array<InterfaceConstant, 17> kInterfaceConstants{{
     {"ATTR_POSITION", kAttribPosition},
     {"ATTR_NORMAL", kAttribNormal},
     {"ATTR_FACE_CENTROID", kAttribFaceCentroid},
@@ -59,6 +60,7 @@ inline constexpr std::array<InterfaceConstant, 16> kInterfaceConstants{{
     {"OUT_POSITION", kOutPosition},
     {"OUT_NORMAL", kOutNormal},
     {"OUT_POLYGON", kOutPolygon},
+    {"OUT_UV", kOutUv},
     {"MAX_LIGHTS", kMaxLights},
     {"TEXTURE_UNIT_DIFFUSE", kTextureUnitDiffuse},
     {"TEXTURE_UNIT_SPECULAR", kTextureUnitSpecular},

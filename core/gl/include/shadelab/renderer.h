@@ -69,6 +69,9 @@ struct DebugImages {
     // and Phong, of the object's own mesh; y = object id + 1 (the index in scene.objects); 0 for
     // background. Exact in float up to 2^24 ids.
     Image polygon;
+    // The interpolated mesh uv (xy, before a map's uv_scale and uv_offset) where a textured object
+    // covers the pixel, alpha 1; 0 elsewhere (background and untextured objects).
+    Image uv;
 };
 
 // One vertex as the flat or Gouraud vertex stage lit it (captureVertexLighting).

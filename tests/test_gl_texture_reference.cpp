@@ -1,0 +1,155 @@
+// Textured objects against the CPU reference, per pixel (gl tier): renderDebug reads back the
+// interpolated uv beside the position and normal, the reference samples the same map in double
+// (texture_reference.h) and lights the point; every convention and light kind, Phong shading, with
+// linear filtering (no mipmaps) and, separately, nearest.
+#include "shadelab/gl_api.h"
+#include "shadelab/reference.h"
+#include "shadelab/renderer.h"
+#include "shadelab/texture_reference.h"
+#include "gl_test_context.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+namespace shadelab {
+namespace {
+
+const std::filesystem::path kTextures = std::filesystem::path(SHADELAB_EXAMPLES_DIR) / "textures";
+constexpr int kWidth = 160;
+constexpr int kHeight = 120;
+
+class GlTextureReference : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() { context_ = createTestContext(); }
+    static void TearDownTestSuite() { context_.reset(); }
+    void SetUp() override { context_->makeCurrent(); }
+
+    struct Result {
+        double max_error = 0.0;
+        std::size_t compared = 0;
+        std::size_t skipped = 0;  // nearest: st within 1e-3 texel of a texel border
+    };
+
+    // A crate-mapped sphere and a wood-mapped floor under a point, a spot and a directional light.
+    static Scene texturedScene(Filter filter, Convention convention) {
+        Scene scene;
+        scene.shading = ShadingModel::Phong;
+        scene.options.convention = convention;
+        scene.ambient_light = {0.2, 0.2, 0.2};
+        Light point;
+        point.position = {1.5, 2.0, 2.5};
+        point.attenuation = {1.0, 0.05, 0.01};
+        point.ambient = {0.1, 0.1, 0.1};
+        Light spot;
+        spot.type = LightType::Spot;
+        spot.position = {-1.0, 2.5, 1.0};
+        spot.direction = {0.4, -1.0, -0.4};
+        spot.cutoff_deg = 40.0;
+        spot.exponent = 4.0;
+        spot.soft_edge_deg = 5.0;
+        Light sun;
+        sun.type = LightType::Directional;
+        sun.direction = {-0.3, -1.0, -0.6};
+        sun.color = {0.4, 0.4, 0.4};
+        scene.lights = {point, spot, sun};
+        Object sphere;
+        sphere.mesh.shape = MeshShape::Sphere;
+        sphere.material.specular = {0.8, 0.8, 0.8};
+        sphere.material.diffuse_map = TextureMap{"crate-diffuse.png", {1.0, 1.0}, {0.0, 0.0}, Wrap::Repeat, filter};
+        sphere.material.specular_map = TextureMap{"crate-specular.png", {2.0, 1.0}, {0.25, 0.0}, Wrap::Mirror, filter};
+        sphere.transform.translate = {0.0, 0.3, 0.0};
+        Object floor;
+        floor.mesh.shape = MeshShape::Plane;
+        floor.mesh.detail = 8;
+        floor.material.diffuse_map = TextureMap{"wood-floor.png", {3.0, 2.0}, {0.1, 0.0}, Wrap::Repeat, filter};
+        floor.transform.translate = {0.0, -0.8, 0.0};
+        floor.transform.scale = {3.0, 1.0, 2.0};
+        scene.objects = {sphere, floor};
+        scene.camera.eye = {0.3, 1.2, 3.6};
+        return scene;
+    }
+
+    static Result compare(const Scene& scene, Filter filter) {
+        ResolvedObjs resolved;
+        resolved.texture_dir = kTextures;
+        Renderer renderer;
+        const DebugImages images = renderer.renderDebug(scene, kWidth, kHeight, resolved);
+        std::vector<MaterialMaps> maps;
+        for (const Object& object : scene.objects) maps.push_back(loadMaterialMaps(object.material, resolved));
+        Result result;
+        for (std::size_t i = 0; i < images.color.pixels.size(); ++i) {
+            const glm::vec4 polygon = images.polygon.pixels[i];
+            if (polygon.y == 0.0f) continue;
+            const std::size_t object = static_cast<std::size_t>(polygon.y) - 1;
+            const Material& material = scene.objects[object].material;
+            EXPECT_EQ(images.uv.pixels[i].w, 1.0f) << "a textured object writes its uv";
+            const glm::dvec2 uv(images.uv.pixels[i].x, images.uv.pixels[i].y);
+            if (filter == Filter::Nearest) {
+                // A point on a texel border may round to either texel: not a filtering difference.
+                bool near_border = false;
+                for (const auto* map : {&material.diffuse_map, &material.specular_map}) {
+                    if (!*map) continue;
+                    const glm::dvec2 st = transformUv(**map, uv) * 256.0;
+                    near_border |= std::abs(st.x - std::round(st.x)) < 1e-3 || std::abs(st.y - std::round(st.y)) < 1e-3;
+                }
+                if (near_border) {
+                    ++result.skipped;
+                    continue;
+                }
+            }
+            const Vec3 relative(images.relative_position.pixels[i]);
+            const Vec3 position = relative + scene.camera.eye;
+            const Vec3 normal(images.normal.pixels[i]);
+            const Vec3 expected =
+                shadeReference(scene, materialAt(material, maps[object], uv), position, normal, scene.camera.eye).color;
+            const Vec3 actual(images.color.pixels[i]);
+            for (int c = 0; c < 3; ++c) result.max_error = std::max(result.max_error, std::abs(actual[c] - expected[c]));
+            ++result.compared;
+        }
+        return result;
+    }
+
+    static std::unique_ptr<GlContext> context_;
+};
+
+std::unique_ptr<GlContext> GlTextureReference::context_;
+
+TEST_F(GlTextureReference, LinearFilteringWithoutMipmapsMatchesPerPixel) {
+    for (Convention convention : {Convention::Lecture, Convention::OpenGL, Convention::LearnOpenGL}) {
+        for (LightingModel model : {LightingModel::Phong, LightingModel::BlinnPhong}) {
+            Scene scene = texturedScene(Filter::Linear, convention);
+            scene.model = model;
+            const Result r = compare(scene, Filter::Linear);
+            std::cout << "[ measured ] linear, " << toString(convention) << ", " << toString(model)
+                      << ": max |GPU - reference| = " << r.max_error << " over " << r.compared << " pixels\n";
+            EXPECT_GT(r.compared, 4000u);
+            EXPECT_LE(r.max_error, 1e-4) << toString(convention) << " " << toString(model);
+        }
+    }
+}
+
+TEST_F(GlTextureReference, NearestFilteringMatchesPerPixel) {
+    for (Convention convention : {Convention::Lecture, Convention::OpenGL, Convention::LearnOpenGL}) {
+        const Scene scene = texturedScene(Filter::Nearest, convention);
+        const Result r = compare(scene, Filter::Nearest);
+        std::cout << "[ measured ] nearest, " << toString(convention) << ": max |GPU - reference| = " << r.max_error
+                  << " over " << r.compared << " pixels (" << r.skipped << " on a texel border skipped)\n";
+        EXPECT_GT(r.compared, 4000u);
+        EXPECT_LE(r.max_error, 1e-4) << toString(convention);
+    }
+}
+
+TEST_F(GlTextureReference, UntexturedObjectsWriteNoUv) {
+    Scene scene;  // the default sphere, no maps
+    Renderer renderer;
+    const DebugImages images = renderer.renderDebug(scene, 64, 48);
+    for (const glm::vec4& uv : images.uv.pixels) ASSERT_EQ(uv, glm::vec4(0.0f));
+}
+
+}  // namespace
+}  // namespace shadelab
