@@ -88,6 +88,7 @@ if(SHADELAB_BUILD_BENCH)
         bench/frame_timing.cpp
         bench/grid_run.cpp
         bench/targets.cpp
+        bench/texture_target.cpp
         bench/reference_bench.cpp
         bench/truth_image.cpp
         bench/image_metrics.cpp)

@@ -3,6 +3,7 @@
 
 #include "bench/bench_grid.h"
 #include "bench/frame_timing.h"
+#include "bench/texture_target.h"
 #include "shadelab/gl_context.h"
 #include "shadelab/renderer.h"
 
@@ -80,6 +81,9 @@ struct Measured {
     int precompiled = 0;
     // target 5: renderImage (into a reused Image) against renderOffscreen, 800x600
     double image_ms = 0, offscreen_ms = 0, ratio5 = 0;
+    // target 6: a textured Phong frame against the untextured one, 800x600
+    TextureTiming texture;
+    double ratio6 = 0;
 };
 
 // Target 5: what returning the picture costs on top of the render. renderImage into one reused Image
@@ -147,6 +151,8 @@ Measured measureOnce(int width, int height, int run) {
         m.ratio3 = pairedRatio(v[0], v[1]);
         renderer.options() = specialised();
         measureReadBack(renderer, lit, plan, m);
+        m.texture = measureTexturedPhong(renderer, plan);
+        m.ratio6 = m.texture.ratio;
 
         // Not a target: what skipping back faces saves (face_culling.h), on the grid's 4-light scene.
         for (int i = 0; i < 2; ++i) {
@@ -246,6 +252,10 @@ void printRun(const Measured& m, int run, int width, int height) {
     std::printf("  5. 800x600, the scene of 3: renderImage into a reused Image %.3f ms, renderOffscreen %.3f ms "
                 "-> %.3fx\n",
                 m.image_ms, m.offscreen_ms, m.ratio5);
+    std::printf("  6. 800x600, Phong, 1 attenuated Blinn-Phong light, diffuse + specular map (256x256, trilinear): "
+                "%.3f ms; untextured %.3f ms -> %.3fx\n"
+                "     (not a target) the same maps linear %.3f ms, nearest %.3f ms\n",
+                m.texture.textured_ms, m.texture.untextured_ms, m.ratio6, m.texture.linear_ms, m.texture.nearest_ms);
     std::printf("     (not a target) back faces culled vs drawn, 4 lights: Phong 32x64 %.3f vs %.3f ms (%.2fx), "
                 "Gouraud 128x256 %.3f vs %.3f ms (%.2fx)\n",
                 m.faces_culled_ms[0], m.faces_drawn_ms[0], m.faces_ratio[0], m.faces_culled_ms[1], m.faces_drawn_ms[1],
@@ -297,6 +307,7 @@ int runTargets(int width, int height, int repeats) {
         {"4. programs compiled during cache hits", {double(hit_compiles), double(hit_compiles), double(hit_compiles)}, 0.0,
          false},
         {"5. renderImage / renderOffscreen (800x600)", collect(&Measured::ratio5), 1.15, false},
+        {"6. textured Phong / untextured (800x600)", collect(&Measured::ratio6), 1.3, false},
     };
     std::printf("\n%-52s %8s %18s %10s %s\n", "target", "median", "range", "target", "");
     bool all = true;

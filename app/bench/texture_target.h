@@ -1,0 +1,23 @@
+// texture_target.h — the texture target of `shadelab-bench targets` (docs/performance.md): a textured
+// Phong frame against the same frame untextured, 800x600, as a ratio measured in one run.
+#pragma once
+
+#include "bench/frame_timing.h"
+#include "shadelab/renderer.h"
+
+namespace shadelab::bench {
+
+struct TextureTiming {
+    double textured_ms = 0.0;    // median frame, diffuse + specular maps, trilinear
+    double untextured_ms = 0.0;  // median frame, the same scene without maps
+    double ratio = 0.0;          // pairedRatio(textured, untextured)
+    // Not the target: the same maps with each other filter, in the same interleaved run.
+    double linear_ms = 0.0;
+    double nearest_ms = 0.0;
+};
+
+// The grid's sphere (Phong shading, one attenuated Blinn-Phong light) with a 256x256 diffuse and
+// specular map, written once to a temporary folder (the bench needs no files of its own).
+TextureTiming measureTexturedPhong(Renderer& renderer, const TimingPlan& plan);
+
+}  // namespace shadelab::bench
