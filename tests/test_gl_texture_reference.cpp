@@ -3,6 +3,8 @@
 // (texture_reference.h) and lights the point; every convention and light kind, Phong shading, with
 // linear filtering (no mipmaps) and, separately, nearest.
 #include "shadelab/gl_api.h"
+#include "shadelab/image.h"
+#include "shadelab/srgb.h"
 #include "shadelab/reference.h"
 #include "shadelab/renderer.h"
 #include "shadelab/texture_reference.h"
@@ -142,6 +144,58 @@ TEST_F(GlTextureReference, NearestFilteringMatchesPerPixel) {
         EXPECT_GT(r.compared, 4000u);
         EXPECT_LE(r.max_error, 1e-4) << toString(convention);
     }
+}
+
+// A file of one grey level everywhere: the texel is that level decoded (sRGB for a colour map).
+std::filesystem::path writeGreyPng(const std::string& name, float linear_level) {
+    const std::filesystem::path file = std::filesystem::temp_directory_path() / name;
+    Image image;
+    image.width = image.height = 8;
+    image.pixels.assign(64, glm::vec4(linear_level, linear_level, linear_level, 1.0f));
+    writePng(image, file);
+    return file;
+}
+
+// Gouraud and flat light per vertex (per polygon) and apply the texel per pixel: with a constant
+// texel d on the diffuse map and no specular, the textured colour is d times the untextured one; with
+// a constant specular texel s and no ambient or diffuse, s times it; with white maps, the same.
+TEST_F(GlTextureReference, GouraudAndFlatScaleTheirTwoPartsByTheTexels) {
+    const float level = 128.0f / 255.0f;
+    const std::filesystem::path grey = writeGreyPng("shadelab-grey-map.png", level);
+    const double srgb_texel = srgbDecode(128.0 / 255.0);
+    const double linear_texel = 128.0 / 255.0;
+    for (ShadingModel shading : {ShadingModel::Gouraud, ShadingModel::Flat}) {
+        for (int part = 0; part < 2; ++part) {
+            Scene plain = texturedScene(Filter::Linear, Convention::Lecture);
+            plain.shading = shading;
+            plain.objects.resize(1);  // the sphere
+            Material& m = plain.objects[0].material;
+            m.diffuse_map.reset();
+            m.specular_map.reset();
+            if (part == 0) m.specular = {0.0, 0.0, 0.0};
+            if (part == 1) m.ambient = m.diffuse = {0.0, 0.0, 0.0};
+            Scene textured = plain;
+            Material& t = textured.objects[0].material;
+            (part == 0 ? t.diffuse_map : t.specular_map) = TextureMap{grey.string(), {1.0, 1.0}, {0.0, 0.0}, Wrap::Repeat, Filter::Linear};
+            const double texel = part == 0 ? srgb_texel : linear_texel;
+            Renderer renderer;
+            const Image a = renderer.renderImage(plain, kWidth, kHeight);
+            const Image b = renderer.renderImage(textured, kWidth, kHeight);
+            double max_error = 0.0;
+            std::size_t covered = 0;
+            for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+                if (a.pixels[i].w == 0.0f) continue;
+                ++covered;
+                for (int c = 0; c < 3; ++c)
+                    max_error = std::max(max_error, std::abs(double(b.pixels[i][c]) - texel * a.pixels[i][c]));
+            }
+            std::cout << "[ measured ] " << toString(shading) << (part == 0 ? ", diffuse map" : ", specular map")
+                      << ": max |textured - texel x untextured| = " << max_error << "\n";
+            EXPECT_GT(covered, 2000u);
+            EXPECT_LE(max_error, 1e-5) << toString(shading) << " part " << part;
+        }
+    }
+    std::filesystem::remove(grey);
 }
 
 TEST_F(GlTextureReference, UntexturedObjectsWriteNoUv) {

@@ -98,6 +98,20 @@ std::string cppString(const std::string& text) {
     return out + "\"";
 }
 
+// A material's map as a C++ expression: std::nullopt, or the TextureMap with every field.
+std::string cppMap(const std::optional<TextureMap>& map, const std::string& field) {
+    if (!map) return "std::nullopt";
+    auto vec2 = [&](const glm::dvec2& v, const char* name) {
+        return "glm::dvec2{" + exportNumber(v.x, field + "." + name + "[0]") + ", " +
+               exportNumber(v.y, field + "." + name + "[1]") + "}";
+    };
+    const char* wrap = map->wrap == Wrap::Repeat ? "Repeat" : map->wrap == Wrap::Clamp ? "Clamp" : "Mirror";
+    const char* filter = map->filter == Filter::Nearest ? "Nearest" : map->filter == Filter::Linear ? "Linear" : "Trilinear";
+    return "shadelab::TextureMap{.path = " + cppString(map->path) + ", .uv_scale = " + vec2(map->uv_scale, "uv_scale") +
+           ", .uv_offset = " + vec2(map->uv_offset, "uv_offset") + ", .wrap = shadelab::Wrap::" + wrap +
+           ", .filter = shadelab::Filter::" + filter + "}";
+}
+
 const char* cppEnum(ShadingModel m) {
     switch (m) {
         case ShadingModel::Flat: return "shadelab::ShadingModel::Flat";
@@ -268,6 +282,9 @@ std::string exportCpp(const Scene& scene, std::string_view variable) {
         line("                                      .diffuse = " + cppVec3(m.diffuse, field("material.diffuse")) + ",");
         line("                                      .specular = " + cppVec3(m.specular, field("material.specular")) + ",");
         line("                                      .shininess = " + exportNumber(m.shininess, field("material.shininess")) +
+             ",");
+        line("                                      .diffuse_map = " + cppMap(m.diffuse_map, field("material.diffuse_map")) + ",");
+        line("                                      .specular_map = " + cppMap(m.specular_map, field("material.specular_map")) +
              "},");
         line("                         .transform = {.translate = " + cppVec3(t.translate, field("transform.translate")) + ",");
         line("                                       .rotate_deg = " + cppVec3(t.rotate_deg, field("transform.rotate_deg")) + ",");
