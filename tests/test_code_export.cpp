@@ -80,7 +80,8 @@ TEST(CodeExportCpp, CompiledSnippetsReproduceTheirScenes) {
 TEST(CodeExportCpp, NamesTheVariableAndRefusesBadOnes) {
     const std::string text = exportCpp(defaultScene(), "gold");
     EXPECT_NE(text.find("shadelab::Scene gold{"), std::string::npos) << text;
-    EXPECT_NE(text.find(".shininess = 51.2},"), std::string::npos) << text;
+    EXPECT_NE(text.find(".shininess = 51.2,"), std::string::npos);
+    EXPECT_NE(text.find(".specular_map = std::nullopt},"), std::string::npos) << text;
     for (const char* bad : {"", "2scenes", "my scene", "a-b"}) EXPECT_THROW(exportCpp(defaultScene(), bad), CodeExportError) << bad;
     Scene broken = defaultScene();
     broken.lights[1].color.y = NAN;
