@@ -87,7 +87,8 @@ if(SHADELAB_BUILD_APP)
                                                PRIVATE shadelab_data_dir shadelab_warnings)
 
     # The instruments in a window of their own, for trying them out and for the window tests' screenshots.
-    add_executable(shadelab-instruments-demo explorer/instruments/instruments_demo.cpp)
+    # glfw_window.cpp for readBackBuffer, the whole-window screenshot the explorer takes too.
+    add_executable(shadelab-instruments-demo explorer/instruments/instruments_demo.cpp explorer/glfw_window.cpp)
     target_link_libraries(shadelab-instruments-demo PRIVATE shadelab_instruments shadelab_imgui_backends glfw
                                                             OpenGL::OpenGL shadelab_cli nlohmann_json::nlohmann_json
                                                             shadelab_warnings)
@@ -123,6 +124,7 @@ if(SHADELAB_BUILD_BENCH)
         bench/frame_timing.cpp
         bench/grid_run.cpp
         bench/targets.cpp
+        bench/texture_target.cpp
         bench/reference_bench.cpp
         bench/truth_image.cpp
         bench/image_metrics.cpp)

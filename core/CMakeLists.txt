@@ -27,11 +27,16 @@ add_library(shadelab_model STATIC
     model/src/preset_fields.cpp
     model/src/preset_read.cpp
     model/src/preset_write.cpp
+    model/src/preset_maps.cpp
     model/src/image.cpp
     model/src/file_writer.cpp
     model/src/image_size.cpp
     model/src/validity.cpp
     model/src/gif_writer.cpp
+    model/src/texture.cpp
+    model/src/texture_map.cpp
+    model/src/texture_reference.cpp
+    model/src/texture_sampler.cpp
 )
 target_include_directories(shadelab_model PUBLIC model/include)
 target_link_libraries(shadelab_model
@@ -84,6 +89,7 @@ add_library(shadelab_gl STATIC
     gl/src/renderer_draw.cpp
     gl/src/render_support.cpp
     gl/src/mesh_cache.cpp
+    gl/src/texture_cache.cpp
     gl/src/read_back.cpp
 )
 target_include_directories(shadelab_gl PUBLIC gl/include PRIVATE gl/src)

@@ -15,18 +15,22 @@ add_executable(shadelab_cpu_tests
     test_preset.cpp
     test_preset_obj_check.cpp
     test_preset_objects.cpp
+    test_preset_maps.cpp
     test_image.cpp
     test_file_writer.cpp
     test_srgb.cpp
     test_validity.cpp
     test_number_text.cpp
     test_animation.cpp
-    # --- meshes ---
+    # --- meshes + textures ---
     test_mesh.cpp
+    test_texture.cpp
     # --- false-colour term views ---
     test_false_color.cpp
 )
 target_link_libraries(shadelab_cpu_tests PRIVATE shadelab_model shadelab_teaching GTest::gtest_main shadelab_warnings)
+# --- textures: test_texture.cpp writes a JPEG with stb_image_write ---
+target_link_libraries(shadelab_cpu_tests PRIVATE shadelab::stb)
 # --- presets: test_preset.cpp reads JSON itself to check that saving keeps every value ---
 target_link_libraries(shadelab_cpu_tests PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(shadelab_cpu_tests PRIVATE
@@ -36,6 +40,8 @@ gtest_discover_tests(shadelab_cpu_tests PROPERTIES LABELS cpu DISCOVERY_TIMEOUT 
 
 add_executable(shadelab_gl_tests
     test_gl_objects.cpp
+    test_gl_texture.cpp
+    test_gl_texture_reference.cpp
     test_gl_variants.cpp
     test_gl_reference.cpp
     test_gl_wireframe.cpp
@@ -127,9 +133,9 @@ if(TARGET shadelab_app_logic)
     # window.explorer-instrument-input, window.explorer-live-shaders (the instruments inside
     # the explorer; window.instruments is the instruments' own demo window, below);
     # window.explorer-presentation (Tab, the UI scale and F11).
-    foreach(window_test IN ITEMS startup controls instruments instrument-input live-shaders presentation)
+    foreach(window_test IN ITEMS startup controls instruments instrument-input live-shaders presentation wysiwyg)
         set(test_name window.${window_test})
-        if(window_test MATCHES "^(instruments|instrument-input|live-shaders|presentation)$")
+        if(window_test MATCHES "^(instruments|instrument-input|live-shaders|presentation|wysiwyg)$")
             set(test_name window.explorer-${window_test})
         endif()
         add_test(NAME ${test_name}
@@ -289,3 +295,11 @@ foreach(_check gl:renderer instruments:probe)
         LABELS cpu
         PASS_REGULAR_EXPRESSION "shadelab/${_header}\\.h: No such file|'shadelab/${_header}\\.h' file not found")
 endforeach()
+
+# The example textures are the output of their script (python3, standard library only).
+find_program(SHADELAB_PYTHON3 python3)
+if(SHADELAB_PYTHON3)
+    add_test(NAME example_textures.reproducible
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_example_textures.sh ${PROJECT_SOURCE_DIR}/examples/textures)
+    set_tests_properties(example_textures.reproducible PROPERTIES LABELS cpu TIMEOUT 120)
+endif()

@@ -3,6 +3,7 @@
 
 #include "bench/bench_grid.h"
 #include "bench/frame_timing.h"
+#include "bench/texture_target.h"
 #include "shadelab/gl_context.h"
 #include "shadelab/materials.h"
 #include "shadelab/renderer.h"
@@ -118,6 +119,9 @@ struct Measured {
     // target 6: 256 small spheres against one big one, the same pixels and triangles
     double one_ms = 0, twenty_four_ms = 0, many_objects_ms = 0, ratio6 = 0;
     double chart_ms = 0;  // the material chart, 1280x720
+    // target 7: a textured Phong frame against the untextured one, 800x600
+    TextureTiming texture;
+    double ratio7 = 0;
 };
 
 // Target 5: what returning the picture costs on top of the render. renderImage into one reused Image
@@ -185,6 +189,8 @@ Measured measureOnce(int width, int height, int run) {
         m.ratio3 = pairedRatio(v[0], v[1]);
         renderer.options() = specialised();
         measureReadBack(renderer, lit, plan, m);
+        m.texture = measureTexturedPhong(renderer, plan);
+        m.ratio7 = m.texture.ratio;
 
         // 6. 256 spheres of 8x16 (256 triangles each) against one of 128x256 (65536 triangles), the same
         // pixels and the same triangle count: what remains is the cost of an object. 24 of 26x52 between.
@@ -302,6 +308,10 @@ void printRun(const Measured& m, int run, int width, int height) {
                 "     (not a target) the material chart (28 spheres of 32x64), 1280x720: %.3f ms per frame\n",
                 width, height, m.one_ms, m.twenty_four_ms, m.many_objects_ms, m.ratio6,
                 (m.twenty_four_ms - m.one_ms) / 23.0, (m.many_objects_ms - m.one_ms) / 255.0, m.chart_ms);
+    std::printf("  7. 800x600, Phong, 1 attenuated Blinn-Phong light, diffuse + specular map (256x256, trilinear): "
+                "%.3f ms; untextured %.3f ms -> %.3fx\n"
+                "     (not a target) the same maps linear %.3f ms, nearest %.3f ms\n",
+                m.texture.textured_ms, m.texture.untextured_ms, m.ratio7, m.texture.linear_ms, m.texture.nearest_ms);
     std::printf("     (not a target) back faces culled vs drawn, 4 lights: Phong 32x64 %.3f vs %.3f ms (%.2fx), "
                 "Gouraud 128x256 %.3f vs %.3f ms (%.2fx)\n",
                 m.faces_culled_ms[0], m.faces_drawn_ms[0], m.faces_ratio[0], m.faces_culled_ms[1], m.faces_drawn_ms[1],
@@ -354,6 +364,7 @@ int runTargets(int width, int height, int repeats) {
          false},
         {"5. renderImage / renderOffscreen (800x600)", collect(&Measured::ratio5), 1.15, false},
         {"6. 256 small spheres / 1 big sphere (same pixels)", collect(&Measured::ratio6), 2.0, false},
+        {"7. textured Phong / untextured (800x600)", collect(&Measured::ratio7), 1.3, false},
     };
     std::printf("\n%-52s %8s %18s %10s %s\n", "target", "median", "range", "target", "");
     bool all = true;

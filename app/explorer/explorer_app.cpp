@@ -397,9 +397,11 @@ void ExplorerApp::drawStatusLine(float height) {
     // Medians: the frame that compiles a new shader variant would dominate a mean for a minute.
     const double frame_ms = loop_.frame_ms.recentMedian();
     const DrawStats& stats = renderer_.stats();
-    ImGui::Text("frame %.2f ms (%.0f fps)  |  scene %.2f ms  |  variant %s  |  %d light(s) drawn, %d culled  |  "
+    // The encoding the viewport shows is the preset's output encoding (what S and shadelab-render save).
+    ImGui::Text("%s  |  frame %.2f ms (%.0f fps)  |  scene %.2f ms  |  variant %s  |  %d light(s) drawn, %d culled  |  "
                 "%d programs (%d built ahead)  |  %s",
-                frame_ms, frame_ms > 0.0 ? 1000.0 / frame_ms : 0.0, loop_.scene_ms.recentMedian(),
+                scene_.srgb_output ? "sRGB display" : "linear display", frame_ms,
+                frame_ms > 0.0 ? 1000.0 / frame_ms : 0.0, loop_.scene_ms.recentMedian(),
                 stats.variant.empty() ? "-" : stats.variant.c_str(), stats.lights_drawn, stats.lights_culled,
                 static_cast<int>(stats.programs_compiled), loop_.programs_built_ahead, status_.gl_renderer.c_str());
     if (!status_.message.empty()) {

@@ -97,7 +97,9 @@ ResolvedObjs resolvedObjs(const Scene& scene, const std::filesystem::path& base_
     std::vector<std::filesystem::path> paths;
     for (const Object& object : scene.objects)
         paths.push_back(object.mesh.shape == MeshShape::Obj ? resolveObjPath(object.mesh, base_dir) : std::filesystem::path{});
-    return ResolvedObjs(std::move(paths));
+    ResolvedObjs resolved(std::move(paths));
+    resolved.texture_dir = base_dir;  // maps resolve against the document's folder, as the loader's do
+    return resolved;
 }
 
 Camera framedCamera(const Scene& scene, const ResolvedObjs& resolved, std::optional<std::size_t> object, double aspect,

@@ -33,7 +33,7 @@ std::size_t moveObject(Scene& scene, std::size_t index, int direction);
 // anything changed.
 bool shareMaterial(Scene& scene, std::size_t index);
 
-// Where each object's OBJ file is, resolved against the document's folder (document.h).
+// Where each object's OBJ file and texture maps are, resolved against the document's folder (document.h).
 ResolvedObjs resolvedObjs(const Scene& scene, const std::filesystem::path& base_dir);
 
 // The camera framed (framing.h) on one object, or on the whole scene when `object` is empty, for a view

@@ -77,9 +77,10 @@ bool ExplorerApp::writeWindowScreenshot(int fb_width, int fb_height) {
         const float s = glue_.fbScale();
         std::printf("shadelab: window screenshot written to %s\n", options_.window_screenshot->string().c_str());
         // Machine-readable layout in PNG pixels (top-left origin), for the window tests.
-        std::printf("shadelab: layout viewport=%d,%d,%d,%d framebuffer=%dx%d\n", static_cast<int>(layout_.rect.x * s),
-                    static_cast<int>(layout_.rect.y * s), static_cast<int>(layout_.rect.z * s),
-                    static_cast<int>(layout_.rect.w * s), fb_width, fb_height);
+        std::printf("shadelab: layout viewport=%d,%d,%d,%d framebuffer=%dx%d display=%s\n",
+                    static_cast<int>(layout_.rect.x * s), static_cast<int>(layout_.rect.y * s),
+                    static_cast<int>(layout_.rect.z * s), static_cast<int>(layout_.rect.w * s), fb_width, fb_height,
+                    scene_.srgb_output ? "srgb" : "linear");
         std::fflush(stdout);
         return true;
     } catch (const std::exception& e) {

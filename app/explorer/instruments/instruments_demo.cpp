@@ -17,6 +17,7 @@
 #include "lecture_window.h"
 #include "plots_window.h"
 #include "probe_overlay.h"
+#include "glfw_window.h"
 #include "probe_window.h"
 
 #include "shadelab/font_lookup.h"
@@ -53,23 +54,6 @@ namespace {
 // punctuation, arrows and maths operators, which the instruments' formulas use (· ² α β θ Σ − ≤ ∘).
 constexpr std::array<ImWchar, 11> kGlyphRanges{0x0020, 0x00FF, 0x0370, 0x03FF, 0x2010, 0x205E,
                                                0x2190, 0x21FF, 0x2200, 0x22FF, 0};
-
-Image readBackBuffer(int width, int height) {
-    std::vector<std::uint8_t> rgba(static_cast<std::size_t>(width) * height * 4);
-    glReadBuffer(GL_BACK);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
-    Image image;
-    image.width = width;
-    image.height = height;
-    image.pixels.resize(static_cast<std::size_t>(width) * height);
-    for (int y = 0; y < height; ++y) {  // GL rows start at the bottom, Image rows at the top
-        const std::uint8_t* row = rgba.data() + static_cast<std::size_t>(height - 1 - y) * width * 4;
-        for (int x = 0; x < width; ++x)
-            image.at(x, y) = {row[4 * x] / 255.0f, row[4 * x + 1] / 255.0f, row[4 * x + 2] / 255.0f, 1.0f};
-    }
-    return image;
-}
 
 // What the window tests read back (--report): the challenge's score as the window shows it, where
 // the Export window's Copy button is, and what the last Copy put on the clipboard (read back through
@@ -369,7 +353,7 @@ int main(int argc, char** argv) {
             }
             if (frames > 0 && frame == frames - 1 && !screenshot.empty()) {
                 try {
-                    writePng(readBackBuffer(fb_w, fb_h), screenshot);
+                    writePng(shadelab::app::readBackBuffer(fb_w, fb_h), screenshot);
                     std::cout << "wrote " << screenshot << "\n";
                 } catch (const std::exception& e) {
                     std::cerr << e.what() << "\n";

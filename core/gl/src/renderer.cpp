@@ -2,6 +2,8 @@
 // frame's plan; renderer_draw.cpp draws it).
 #include "shadelab/renderer.h"
 
+#include "shadelab/srgb.h"
+
 #include "renderer_impl.h"
 #include "read_back.h"
 #include "uniform_blocks.h"
@@ -100,11 +102,19 @@ void Renderer::draw(const Scene& scene, const Viewport& viewport, const Resolved
     glViewport(viewport.x, viewport.y, viewport.width, viewport.height);
     glEnable(GL_SCISSOR_TEST);
     glScissor(viewport.x, viewport.y, viewport.width, viewport.height);
-    glClearColor(static_cast<float>(scene.background.x), static_cast<float>(scene.background.y),
-                 static_cast<float>(scene.background.z), 1.0f);
+    // With sRGB output the window shows encoded values, as the saved image holds them: the background
+    // is encoded here and every surface by its program (VariantKey::encode_srgb).
+    const auto shown = [&](double linear) {
+        return static_cast<float>(scene.srgb_output ? srgbEncode(std::clamp(linear, 0.0, 1.0)) : linear);
+    };
+    glClearColor(shown(scene.background.x), shown(scene.background.y), shown(scene.background.z), 1.0f);
     glDepthMask(GL_TRUE);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     const double aspect = static_cast<double>(viewport.width) / viewport.height;
+    struct DisplayEncoding {  // on for this draw only, also when it throws
+        bool& flag;
+        ~DisplayEncoding() { flag = false; }
+    } const encoding{impl_->display_srgb = true};
     try {
         Impl::Plan frame = impl_->plan(scene, aspect, resolved_obj, false);
         impl_->uploadBlocks(scene, aspect, frame);
@@ -155,13 +165,14 @@ DebugImages Renderer::renderDebug(const Scene& scene, int width, int height, con
     requireSize(width, height);
     const SavedState saved;
     const SavedFramebuffer saved_framebuffer;
-    impl_->renderInto(impl_->debug_target, 4, scene, width, height, resolved_obj, true);
+    impl_->renderInto(impl_->debug_target, 5, scene, width, height, resolved_obj, true);
     DebugImages images;
     const bool invert = impl_->packInvert();
     images.color = gl::readAttachment(0, width, height, invert);
     images.relative_position = gl::readAttachment(1, width, height, invert);
     images.normal = gl::readAttachment(2, width, height, invert);
     images.polygon = gl::readAttachment(3, width, height, invert);
+    images.uv = gl::readAttachment(4, width, height, invert);
     // Camera-relative to world, in double: a float sum on the GPU would lose the eye's low bits twice.
     images.position = images.relative_position;
     const Vec3& eye = scene.camera.eye;

@@ -34,16 +34,6 @@ bool isNameStart(char c) { return std::isalpha(static_cast<unsigned char>(c)) !=
 bool isNameChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_'; }
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
 
-// "[json.exception.parse_error.101] parse error at ..." -> "parse error at ...".
-std::string withoutExceptionTag(const char* what) {
-    std::string text = what;
-    if (!text.empty() && text.front() == '[') {
-        const std::size_t close = text.find("] ");
-        if (close != std::string::npos) text.erase(0, close + 2);
-    }
-    return text;
-}
-
 // Splits the value list at the commas outside brackets, braces and double-quoted strings.
 std::vector<std::string_view> splitValues(std::string_view list, const std::string& argument) {
     std::vector<std::string_view> values;
@@ -385,6 +375,7 @@ ContactSheetPlan planContactSheet(const Scene& base, const std::vector<Sweep>& s
         cell.scene = std::move(loaded.scene);
         cell.resolved_obj = std::move(loaded.resolved_obj);
         cell.resolved_objs = std::move(loaded.resolved_objs);
+        cell.resolved_objs.texture_dir = loaded.texture_dir;
         if (cell.column == 0 && sweeps.size() > 1) {
             std::vector<std::string> lines;
             for (std::size_t s = 0; s + 1 < sweeps.size(); ++s) {

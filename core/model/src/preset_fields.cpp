@@ -104,15 +104,6 @@ std::size_t editDistance(std::string_view a, std::string_view b) {
     return row[b.size()];
 }
 
-// "[json.exception.parse_error.101] parse error at line 3, column 5: ..." -> "parse error at ...".
-std::string withoutExceptionTag(const char* what) {
-    std::string text = what;
-    if (!text.empty() && text.front() == '[') {
-        const std::size_t close = text.find("] ");
-        if (close != std::string::npos) text.erase(0, close + 2);
-    }
-    return text;
-}
 
 
 std::string osError(int error_number) { return std::generic_category().message(error_number); }
@@ -214,3 +205,16 @@ void optionalVec3(ObjectReader& object, std::string_view key, Vec3& field) {
 }
 
 }  // namespace shadelab::preset_detail
+
+namespace shadelab {
+
+std::string withoutExceptionTag(const char* what) {
+    std::string text = what;
+    if (!text.empty() && text.front() == '[') {
+        const std::size_t close = text.find("] ");
+        if (close != std::string::npos) text.erase(0, close + 2);
+    }
+    return text;
+}
+
+}  // namespace shadelab
