@@ -90,10 +90,16 @@ void killWhileWriting(const fs::path& dir_, const Versions& versions) {
     const double save_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count() / 2.0;
 
     std::mt19937_64 random(20261213);
+    // At least kKills kills, and more (up to kMaxKills) until kMinMidWrite of them have landed inside a
+    // write: on a loaded machine a save can finish between the look for its temporary file and the
+    // kill, so a fixed count would sometimes test too few interrupted writes.
     constexpr int kKills = 40;
+    constexpr int kMinMidWrite = 10;
+    constexpr int kMaxKills = 400;
     int left_temporary = 0;  // kills that interrupted a save after its temporary file existed
     int saw_a = 0, saw_b = 0;
-    for (int kill = 0; kill < kKills; ++kill) {
+    int kills = 0;
+    for (int kill = 0; kill < kMaxKills && (kill < kKills || left_temporary < kMinMidWrite); ++kill, ++kills) {
         const pid_t child = ::fork();
         ASSERT_GE(child, 0) << "fork failed";
         if (child == 0) {
@@ -160,10 +166,10 @@ void killWhileWriting(const fs::path& dir_, const Versions& versions) {
     }
     std::printf("[stress] kill mid-write, %s: %d kills (one write of %zu bytes takes %.1f ms); %d left a "
                 "temporary file (killed mid-write); the file was version A %d times, B %d times\n",
-                versions.name.c_str(), kKills, text_a.size(), save_us / 1000.0, left_temporary, saw_a, saw_b);
+                versions.name.c_str(), kills, text_a.size(), save_us / 1000.0, left_temporary, saw_a, saw_b);
     // The kills really landed inside saves (at least the ones aimed at the write), and both versions
     // were seen (the child did save).
-    EXPECT_GE(left_temporary, kKills / 4);
+    EXPECT_GE(left_temporary, kMinMidWrite);
     EXPECT_GT(saw_a, 0);
     EXPECT_GT(saw_b, 0);
 }
