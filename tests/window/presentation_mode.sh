@@ -14,6 +14,22 @@ layout_changed_from() {  # name old
     echo "$2"
 }
 
+# Like layout_changed_from, but for keys pressed in a row: once the line has changed, waits until it
+# has held still for a second, so that a loaded machine which handles the presses one frame apart
+# is not read half-way (up to 10 s more).
+layout_settled_from() {  # name old
+    local now last deadline=$((SECONDS + 10))
+    now=$(layout_changed_from "$1" "$2")
+    while ((SECONDS < deadline)); do
+        last=$now
+        sleep 1
+        now=$(grep -E "^$1 " "$work/layout.txt" 2>/dev/null | cut -d' ' -f2-)
+        [[ -z "$now" ]] && now=$last
+        [[ "$now" == "$last" ]] && break
+    done
+    echo "$now"
+}
+
 window_size() {  # -> "W H" of the explorer's window
     local WIDTH HEIGHT
     eval "$(xdotool getwindowgeometry --shell "$wid" | grep -E '^(WIDTH|HEIGHT)=')"
@@ -42,7 +58,7 @@ run_presentation() {
     local grab scaled reset
     grab=$(rect grab_min_size)
     keys ctrl+equal ctrl+equal ctrl+equal
-    scaled=$(layout_changed_from grab_min_size "$grab")
+    scaled=$(layout_settled_from grab_min_size "$grab")
     echo "grab_min_size: $grab -> $scaled"
     awk -v a="$grab" -v b="$scaled" 'BEGIN { r = b / a; exit !(r > 1.85 && r < 2.05) }' ||
         fail "Ctrl+= x3 should scale the widgets by 1.95, got $grab -> $scaled"
@@ -64,7 +80,7 @@ run_presentation() {
 
     step "the UI scale is remembered: Ctrl+= twice, quit, start again"
     keys ctrl+equal ctrl+equal
-    scaled=$(layout_changed_from grab_min_size "$grab")
+    scaled=$(layout_settled_from grab_min_size "$grab")
     keys ctrl+q
     wait_for_exit "Ctrl+Q did not quit"
     [[ -s "$XDG_CONFIG_HOME/shadelab/display.json" ]] || fail "no display.json in $XDG_CONFIG_HOME/shadelab"
