@@ -35,6 +35,7 @@ add_library(shadelab_model STATIC
     model/src/gif_writer.cpp
     model/src/texture.cpp
     model/src/texture_map.cpp
+    model/src/file_reader.cpp
     model/src/texture_reference.cpp
     model/src/texture_sampler.cpp
 )

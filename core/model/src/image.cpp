@@ -8,17 +8,17 @@
 #include "shadelab/file_writer.h"
 #include "shadelab/srgb.h"
 
+#include "file_reader.h"
+
 #include <stb_image.h>
 #include <stb_image_write.h>
 
 #include <algorithm>
 #include <bit>
-#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <cctype>
-#include <fstream>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -50,23 +50,11 @@ void requireWellFormed(const Image& image, const std::filesystem::path& path) {
     }
 }
 
-std::string systemReason(int error_number) { return std::generic_category().message(error_number); }
-
-std::vector<unsigned char> readFile(const std::filesystem::path& path) {
-    std::error_code ec;
-    if (!std::filesystem::exists(path, ec)) fail(path, "file not found");
-    if (!std::filesystem::is_regular_file(path, ec)) fail(path, "not a regular file");
-    const std::uintmax_t size = std::filesystem::file_size(path, ec);
-    if (ec) fail(path, "cannot read the file size (" + ec.message() + ")");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        const int error_number = errno;
-        fail(path, "cannot open for reading (" + systemReason(error_number) + ")");
-    }
-    std::vector<unsigned char> bytes(static_cast<std::size_t>(size));
-    in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(size));
-    if (static_cast<std::uintmax_t>(in.gcount()) != size) fail(path, "could not read the whole file");
-    return bytes;
+// The file's bytes, or the reader's reason in an ImageError naming the file.
+std::string readFile(const std::filesystem::path& path) {
+    detail::FileBytes file = detail::readWholeFile(path);
+    if (!file.problem.empty()) fail(path, file.problem);
+    return std::move(file.text);
 }
 
 unsigned char toByte(float value, bool srgb) { return byteFromLinear(static_cast<double>(value), srgb); }
@@ -238,7 +226,7 @@ void writePfm(const Image& image, const std::filesystem::path& path) {
 }
 
 Image readPfm(const std::filesystem::path& path) {
-    const std::vector<unsigned char> bytes = readFile(path);
+    const std::string bytes = readFile(path);
     // Header: "PF" (RGB) or "Pf" (grey), width, height, scale; separated by whitespace, with exactly
     // one whitespace byte between the scale and the raster.
     std::size_t pos = 0;
@@ -316,11 +304,11 @@ Image readPfm(const std::filesystem::path& path) {
 }
 
 Image readPng(const std::filesystem::path& path) {
-    const std::vector<unsigned char> bytes = readFile(path);
+    const std::string bytes = readFile(path);
     if (bytes.empty()) fail(path, "file is empty");
     if (bytes.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) fail(path, "file is too large");
     int width = 0, height = 0, channels_in_file = 0;
-    stbi_uc* data = stbi_load_from_memory(bytes.data(), static_cast<int>(bytes.size()), &width, &height,
+    stbi_uc* data = stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()), static_cast<int>(bytes.size()), &width, &height,
                                           &channels_in_file, 4);
     if (data == nullptr) {
         const char* reason = stbi_failure_reason();

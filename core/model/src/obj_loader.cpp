@@ -7,6 +7,8 @@
 // original face keeps one polygon id for flat shading.
 #include "shadelab/mesh.h"
 
+#include "file_reader.h"
+
 #include <tiny_obj_loader.h>
 
 #include <glm/geometric.hpp>
@@ -15,7 +17,6 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
-#include <fstream>
 #include <functional>
 #include <limits>
 #include <string>
@@ -33,27 +34,6 @@ namespace {
 
 [[noreturn]] void failAt(const std::filesystem::path& path, std::size_t line, const std::string& problem) {
     throw MeshError(path.string() + ":" + std::to_string(line) + ": " + problem);
-}
-
-std::string readWholeFile(const std::filesystem::path& path, std::uintmax_t max_bytes) {
-    std::error_code ec;
-    const auto status = std::filesystem::status(path, ec);
-    if (ec || !std::filesystem::exists(status)) fail(path, "file not found");
-    if (!std::filesystem::is_regular_file(status)) fail(path, "not a regular file");
-    // The size is checked before anything is read, so a huge file costs no memory.
-    const std::uintmax_t size = std::filesystem::file_size(path, ec);
-    if (ec) fail(path, "cannot read the file size (" + ec.message() + ")");
-    if (size > max_bytes) {
-        fail(path, "file is " + std::to_string(size) + " bytes, over the limit of " +
-                       std::to_string(max_bytes) + " bytes for OBJ files");
-    }
-    if (size == 0) fail(path, "file is empty");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) fail(path, "cannot open the file for reading");
-    std::string text(static_cast<std::size_t>(size), '\0');
-    in.read(text.data(), static_cast<std::streamsize>(size));
-    if (static_cast<std::uintmax_t>(in.gcount()) != size) fail(path, "could not read the whole file");
-    return text;
 }
 
 bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
@@ -347,7 +327,9 @@ void computeNormalsPerPosition(MeshData& mesh, const std::vector<std::uint32_t>&
 MeshData loadObj(const std::filesystem::path& path) { return loadObj(path, kMaxObjFileBytes); }
 
 MeshData loadObj(const std::filesystem::path& path, std::uintmax_t max_bytes) {
-    const std::string text = readWholeFile(path, max_bytes);
+    detail::FileBytes file = detail::readWholeFile(path, {.max_bytes = max_bytes, .allow_empty = false, .kind = "OBJ files"});
+    if (!file.problem.empty()) fail(path, file.problem);
+    const std::string text = std::move(file.text);
     const ObjCounts counts = scanObjText(path, text);
 
     tinyobj::ObjReaderConfig config;

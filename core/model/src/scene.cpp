@@ -1,7 +1,6 @@
 #include "shadelab/scene.h"
 
-#include <array>
-#include <utility>
+#include "name_table.h"
 
 namespace shadelab {
 
@@ -29,8 +28,9 @@ Scene defaultScene() {
 }
 
 namespace {
-template <typename Enum, std::size_t N>
-using NameTable = std::array<std::pair<Enum, const char*>, N>;
+using detail::NameTable;
+using detail::nameOf;
+using detail::valueOf;
 
 constexpr NameTable<ShadingModel, 3> kShadingNames{{
     {ShadingModel::Flat, "flat"}, {ShadingModel::Gouraud, "gouraud"}, {ShadingModel::Phong, "phong"}}};
@@ -51,21 +51,6 @@ constexpr NameTable<Convention, 3> kConventionNames{{{Convention::Lecture, "lect
                                                     {Convention::OpenGL, "opengl"},
                                                     {Convention::LearnOpenGL, "learnopengl"}}};
 
-template <typename Enum, std::size_t N>
-const char* nameOf(const NameTable<Enum, N>& table, Enum value) {
-    for (const auto& [e, name] : table)
-        if (e == value) return name;
-    return "?";
-}
-template <typename Enum, std::size_t N>
-bool valueOf(const NameTable<Enum, N>& table, const std::string& name, Enum& out) {
-    for (const auto& [e, n] : table)
-        if (name == n) {
-            out = e;
-            return true;
-        }
-    return false;
-}
 }  // namespace
 
 const char* toString(ShadingModel v) { return nameOf(kShadingNames, v); }

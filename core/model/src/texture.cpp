@@ -5,44 +5,20 @@
 // from levels to linear in double (one sRGB curve, srgb.h) and rounded to float once.
 #include "shadelab/texture.h"
 
+#include "file_reader.h"
+
 #include "shadelab/srgb.h"
 
 #include <stb_image.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cstring>
-#include <fstream>
 #include <initializer_list>
 #include <limits>
 #include <system_error>
 
 namespace shadelab {
 namespace {
-
-std::vector<unsigned char> readTextureFile(const std::filesystem::path& path, const std::string& name) {
-    std::error_code ec;
-    const auto status = std::filesystem::status(path, ec);
-    if (ec || !std::filesystem::exists(status)) throw TextureError(name, "file not found");
-    if (!std::filesystem::is_regular_file(status)) throw TextureError(name, "not a regular file");
-    const std::uintmax_t size = std::filesystem::file_size(path, ec);
-    if (ec) throw TextureError(name, "cannot read the file size (" + ec.message() + ")");
-    if (size == 0) throw TextureError(name, "file is empty");
-    if (size > kMaxTextureFileBytes) {
-        throw TextureError(name, "file is " + std::to_string(size) + " bytes, over the limit of " +
-                                     std::to_string(kMaxTextureFileBytes) + " bytes for textures");
-    }
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        const int error_number = errno;
-        throw TextureError(name, "cannot open the file for reading (" +
-                                     std::generic_category().message(error_number) + ")");
-    }
-    std::vector<unsigned char> bytes(static_cast<std::size_t>(size));
-    in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(size));
-    if (static_cast<std::uintmax_t>(in.gcount()) != size) throw TextureError(name, "could not read the whole file");
-    return bytes;
-}
 
 bool startsWith(std::span<const unsigned char> bytes, std::initializer_list<unsigned char> signature) {
     return bytes.size() >= signature.size() && std::equal(signature.begin(), signature.end(), bytes.begin());
@@ -118,8 +94,10 @@ TextureImage decodeTexture(std::span<const unsigned char> bytes, TextureEncoding
 
 TextureImage loadTexture(const std::filesystem::path& path, TextureEncoding encoding, const std::string& shown_name) {
     const std::string name = shown_name.empty() ? path.string() : shown_name;
-    const std::vector<unsigned char> bytes = readTextureFile(path, name);
-    return decodeTexture(bytes, encoding, name);
+    const detail::FileBytes file =
+        detail::readWholeFile(path, {.max_bytes = kMaxTextureFileBytes, .allow_empty = false, .kind = "textures"});
+    if (!file.problem.empty()) throw TextureError(name, file.problem);
+    return decodeTexture(file.bytes(), encoding, name);
 }
 
 }  // namespace shadelab
