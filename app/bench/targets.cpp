@@ -310,8 +310,10 @@ void printRun(const Measured& m, int run, int width, int height) {
                 (m.twenty_four_ms - m.one_ms) / 23.0, (m.many_objects_ms - m.one_ms) / 255.0, m.chart_ms);
     std::printf("  7. 800x600, Phong, 1 attenuated Blinn-Phong light, diffuse + specular map (256x256, trilinear): "
                 "%.3f ms; untextured %.3f ms -> %.3fx\n"
-                "     (not a target) the same maps linear %.3f ms, nearest %.3f ms\n",
-                m.texture.textured_ms, m.texture.untextured_ms, m.ratio7, m.texture.linear_ms, m.texture.nearest_ms);
+                "     (not a target) the same maps linear %.3f ms, nearest %.3f ms; trilinear with anisotropy 4 %.3f ms, "
+                "off %.3f ms\n",
+                m.texture.textured_ms, m.texture.untextured_ms, m.ratio7, m.texture.linear_ms, m.texture.nearest_ms,
+                m.texture.anisotropy4_ms, m.texture.anisotropy1_ms);
     std::printf("     (not a target) back faces culled vs drawn, 4 lights: Phong 32x64 %.3f vs %.3f ms (%.2fx), "
                 "Gouraud 128x256 %.3f vs %.3f ms (%.2fx)\n",
                 m.faces_culled_ms[0], m.faces_drawn_ms[0], m.faces_ratio[0], m.faces_culled_ms[1], m.faces_drawn_ms[1],

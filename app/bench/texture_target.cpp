@@ -47,10 +47,17 @@ TextureTiming measureTexturedPhong(Renderer& renderer, const TimingPlan& plan) {
     Scene nearest = textured;
     nearest.objects[0].material.diffuse_map->filter = nearest.objects[0].material.specular_map->filter = Filter::Nearest;
     RenderOptions options;
-    const auto t = timeInterleaved(renderer, {{textured, options}, {plain, options}, {linear, options}, {nearest, options}},
+    RenderOptions four = options;
+    four.max_anisotropy = 4.0f;
+    RenderOptions off = options;
+    off.max_anisotropy = 1.0f;
+    const auto t = timeInterleaved(renderer,
+                                   {{textured, options}, {plain, options}, {linear, options}, {nearest, options},
+                                    {textured, four}, {textured, off}},
                                    800, 600, plan);
     std::filesystem::remove_all(file.parent_path());
-    return {t[0].median_ms, t[1].median_ms, pairedRatio(t[0], t[1]), t[2].median_ms, t[3].median_ms};
+    return {t[0].median_ms, t[1].median_ms, pairedRatio(t[0], t[1]), t[2].median_ms, t[3].median_ms,
+            t[4].median_ms, t[5].median_ms};
 }
 
 }  // namespace shadelab::bench

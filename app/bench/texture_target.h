@@ -14,6 +14,9 @@ struct TextureTiming {
     // Not the target: the same maps with each other filter, in the same interleaved run.
     double linear_ms = 0.0;
     double nearest_ms = 0.0;
+    // Not the target: trilinear with RenderOptions::max_anisotropy 4 and 1 (anisotropic filtering off).
+    double anisotropy4_ms = 0.0;
+    double anisotropy1_ms = 0.0;
 };
 
 // The grid's sphere (Phong shading, one attenuated Blinn-Phong light) with a 256x256 diffuse and

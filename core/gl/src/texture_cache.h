@@ -33,7 +33,9 @@ struct TextureBinding {
 
 class TextureCache {
 public:
-    TextureBinding get(const TextureMap& map, const std::filesystem::path& file, TextureEncoding encoding);
+    // `max_anisotropy`: RenderOptions::max_anisotropy, applied to trilinear maps only.
+    TextureBinding get(const TextureMap& map, const std::filesystem::path& file, TextureEncoding encoding,
+                       float max_anisotropy);
     // glActiveTexture(unit), sampling applied, texture bound; leaves GL_TEXTURE0 active.
     static void bind(unsigned unit, const TextureBinding& binding);
 

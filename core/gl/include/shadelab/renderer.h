@@ -105,6 +105,10 @@ struct RenderOptions {
     // Gouraud still light their vertices), varyings, rasterisation, depth test and target; only the
     // fragment's lighting is skipped. What drawing those pixels costs at all (target 3 of docs/performance.md).
     bool constant_color = false;
+    // The most samples per lookup for trilinear maps (GL_TEXTURE_MAX_ANISOTROPY, clamped to the driver's
+    // maximum; 1 turns anisotropic filtering off). Nearest and linear maps never use it. It costs
+    // time on llvmpipe, which filters anisotropically in software (docs/performance.md, target 7).
+    float max_anisotropy = 16.0f;
 };
 
 // The GLSL of one surface program, for the explorer's live-shader panel: each stage as it was handed to
