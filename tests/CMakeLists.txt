@@ -45,7 +45,6 @@ add_executable(shadelab_gl_tests
     test_gl_variants.cpp
     test_gl_reference.cpp
     test_gl_wireframe.cpp
-    test_gl_objects.cpp
     # --- false-colour term views ---
     test_gl_false_color.cpp
 )

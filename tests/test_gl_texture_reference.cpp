@@ -3,6 +3,7 @@
 // (texture_reference.h) and lights the point; every convention and light kind, Phong shading, with
 // linear filtering (no mipmaps) and, separately, nearest.
 #include "shadelab/gl_api.h"
+#include "shadelab/gl_objects.h"
 #include "shadelab/image.h"
 #include "shadelab/srgb.h"
 #include "shadelab/reference.h"
@@ -203,6 +204,60 @@ TEST_F(GlTextureReference, UntexturedObjectsWriteNoUv) {
     Renderer renderer;
     const DebugImages images = renderer.renderDebug(scene, 64, 48);
     for (const glm::vec4& uv : images.uv.pixels) ASSERT_EQ(uv, glm::vec4(0.0f));
+}
+
+// RenderOptions::max_anisotropy reaches the trilinear maps and only them: on a floor seen at a grazing
+// angle, 16 and 1 differ where the footprint is long (when the driver filters anisotropically at all),
+// and linear maps give the same pixels whatever the option says.
+TEST_F(GlTextureReference, MaxAnisotropyChangesTrilinearMapsOnly) {
+    const auto grazing = [](Filter filter) {
+        Scene scene = texturedScene(filter, Convention::Lecture);
+        scene.camera.eye = {0.0, -0.55, 3.6};
+        scene.camera.target = {0.0, -0.8, 0.0};
+        return scene;
+    };
+    ResolvedObjs resolved;
+    resolved.texture_dir = kTextures;
+    Renderer renderer;
+    const auto render = [&](const Scene& scene, float anisotropy) {
+        renderer.options().max_anisotropy = anisotropy;
+        return renderer.renderImage(scene, kWidth, kHeight, resolved);
+    };
+    const auto differing = [](const Image& a, const Image& b) {
+        std::size_t count = 0;
+        for (std::size_t i = 0; i < a.pixels.size(); ++i) count += a.pixels[i] != b.pixels[i] ? 1u : 0u;
+        return count;
+    };
+    const Scene linear = grazing(Filter::Linear);
+    EXPECT_EQ(differing(render(linear, 16.0f), render(linear, 1.0f)), 0u);
+    const Scene trilinear = grazing(Filter::Trilinear);
+    const std::size_t changed = differing(render(trilinear, 16.0f), render(trilinear, 1.0f));
+    std::cout << "[ texture  ] anisotropy 16 vs off: " << changed << " of " << kWidth * kHeight << " pixels differ\n";
+    if (gl::maxTextureAnisotropy() > 1.0f) {
+        EXPECT_GT(changed, 0u) << "the grazing floor should look different with anisotropic filtering";
+    } else {
+        EXPECT_EQ(changed, 0u);
+    }
+}
+
+// Two objects sharing one file with different sampling make the cache change the texture's state
+// between their draws, every frame; the other map bound at that moment must stay bound. The sphere's
+// and the floor's diffuse map are the same file (repeat vs mirror), and the sphere's specular map
+// changes its wrap every frame too; each frame must still match the reference.
+TEST_F(GlTextureReference, SharedFileWithDifferentSamplingKeepsEveryMapBound) {
+    Scene scene = texturedScene(Filter::Linear, Convention::Lecture);
+    scene.objects[1].material.diffuse_map->path = "crate-diffuse.png";
+    scene.objects[1].material.diffuse_map->wrap = Wrap::Mirror;
+    Object second_sphere = scene.objects[0];
+    second_sphere.transform.translate = {1.2, 0.1, -0.5};
+    second_sphere.transform.scale = {0.4, 0.4, 0.4};
+    second_sphere.material.specular_map->wrap = Wrap::Clamp;
+    scene.objects.push_back(second_sphere);
+    for (int frame = 0; frame < 3; ++frame) {
+        const Result r = compare(scene, Filter::Linear);
+        EXPECT_GT(r.compared, 1000u);
+        EXPECT_LE(r.max_error, 1e-4) << "frame " << frame;
+    }
 }
 
 }  // namespace

@@ -21,12 +21,15 @@ TextureBinding TextureCache::get(const TextureMap& map, const std::filesystem::p
 void TextureCache::bind(unsigned unit, const TextureBinding& binding) {
     CachedTexture& cached = *binding.texture;
     const TextureSampling& s = binding.sampling;
+    // The unit first: setSampling binds the texture to the active unit and unbinds it after, so with
+    // another unit active it would take away that unit's map (the diffuse map on unit 0 when the
+    // specular map's sampling changes).
+    glActiveTexture(GL_TEXTURE0 + unit);
     if (cached.sampling.wrap != s.wrap || cached.sampling.filter != s.filter ||
         cached.sampling.max_anisotropy != s.max_anisotropy) {
         cached.texture.setSampling(s);
         cached.sampling = s;
     }
-    glActiveTexture(GL_TEXTURE0 + unit);
     glBindTexture(GL_TEXTURE_2D, cached.texture.id());
     glActiveTexture(GL_TEXTURE0);
 }

@@ -165,7 +165,8 @@ public:
     static Texture2D upload(const TextureImage& image, const TextureSampling& sampling,
                             TexelStorage storage = TexelStorage::Float32);
     // Replaces the sampling state; switching to Trilinear generates the mip chain if the texture has
-    // none yet (mipmapped() says whether it has).
+    // none yet (mipmapped() says whether it has). Both upload() and this bind the texture to the
+    // active texture unit and leave that unit with no 2D texture bound: select the unit first.
     void setSampling(const TextureSampling& sampling);
     bool mipmapped() const { return mipmapped_; }
 
