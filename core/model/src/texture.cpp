@@ -71,24 +71,20 @@ TextureImage decodeTexture(std::span<const unsigned char> bytes, TextureEncoding
                                      ", over the limit of " + std::to_string(kMaxTextureSize) + " texels a side");
     }
     TextureImage image;
-    const bool sixteen = stbi_is_16_bit_from_memory(bytes.data(), length) != 0;
-    if (sixteen) {
-        stbi_us* levels = stbi_load_16_from_memory(bytes.data(), length, &width, &height, &channels, 4);
+    // stb gives 16-bit levels for a 16-bit PNG and 8-bit levels for everything else; both are
+    // decoded to linear floats the same way.
+    const auto take = [&](auto* levels, int bits, double full_scale) {
         if (levels == nullptr) throw TextureError(name, "cannot decode the image (" + stbReason() + ")");
         image.width = width;
         image.height = height;
-        image.file_bits = 16;
-        fillTexels(image, levels, 65535.0, encoding);
+        image.file_bits = bits;
+        fillTexels(image, levels, full_scale, encoding);
         stbi_image_free(levels);
-    } else {
-        stbi_uc* levels = stbi_load_from_memory(bytes.data(), length, &width, &height, &channels, 4);
-        if (levels == nullptr) throw TextureError(name, "cannot decode the image (" + stbReason() + ")");
-        image.width = width;
-        image.height = height;
-        image.file_bits = 8;
-        fillTexels(image, levels, 255.0, encoding);
-        stbi_image_free(levels);
-    }
+    };
+    if (stbi_is_16_bit_from_memory(bytes.data(), length) != 0)
+        take(stbi_load_16_from_memory(bytes.data(), length, &width, &height, &channels, 4), 16, 65535.0);
+    else
+        take(stbi_load_from_memory(bytes.data(), length, &width, &height, &channels, 4), 8, 255.0);
     return image;
 }
 
