@@ -469,6 +469,8 @@ void ExplorerApp::writeLayoutFile() {
     }
     std::snprintf(line, sizeof line, "grab_min_size %.1f\n", ImGui::GetStyle().GrabMinSize);
     text += line;
+    std::snprintf(line, sizeof line, "text_height %.1f\n", ImGui::GetTextLineHeight());
+    text += line;
     if (text == status_.last_layout) return;
     try {
         writeFile(*options_.layout_file, text);
