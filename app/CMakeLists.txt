@@ -6,8 +6,15 @@
 
 add_subdirectory(cli)  # shadelab_cli: --version, exit codes
 
+# The frames of an animation rendered and written one at a time: shadelab-render --animate and the
+# explorer's "Animate this field" window (common/animation_job.h).
+add_library(shadelab_animation_job STATIC common/animation_job.cpp)
+target_include_directories(shadelab_animation_job PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(shadelab_animation_job PUBLIC shadelab_gl shadelab_teaching PRIVATE shadelab_warnings)
+
 add_executable(shadelab-render render/render_main.cpp render/render_animation.cpp render/progress_line.cpp)
-target_link_libraries(shadelab-render PRIVATE shadelab_gl shadelab_teaching shadelab_headless shadelab_cli shadelab_warnings)
+target_link_libraries(shadelab-render PRIVATE shadelab_animation_job shadelab_gl shadelab_teaching shadelab_headless shadelab_cli
+                                              shadelab_warnings)
 
 if(SHADELAB_BUILD_APP)
     # Dear ImGui's GLFW and OpenGL3 backends are compiled from the sources that libimgui-dev ships.
@@ -41,6 +48,7 @@ if(SHADELAB_BUILD_APP)
     add_library(shadelab_app_logic STATIC
         explorer/slider_mappings.cpp
         explorer/document.cpp
+        explorer/display_settings.cpp
         explorer/camera_control.cpp
         explorer/shortcuts.cpp
         explorer/example_files.cpp
@@ -56,7 +64,8 @@ if(SHADELAB_BUILD_APP)
                                                          ${CMAKE_CURRENT_SOURCE_DIR}/explorer/instruments)
     # glfw only for its key codes (shortcuts.cpp); nothing in this library opens a window.
     target_link_libraries(shadelab_app_logic PUBLIC shadelab_model shadelab_teaching shadelab_data_dir glfw
-                                             PRIVATE nlohmann_json::nlohmann_json shadelab_warnings)
+                                                    nlohmann_json::nlohmann_json  # display_settings.h keeps unknown fields
+                                             PRIVATE shadelab_warnings)
 
     # The teaching instruments' Dear ImGui windows and overlays (explorer/instruments/): the probe,
     # the plots, lecture and challenge mode, export, and the explorer's Instrument objects that host
@@ -107,8 +116,10 @@ if(SHADELAB_BUILD_APP)
         explorer/dialogs.cpp
         explorer/glfw_window.cpp
         explorer/headless_fallback.cpp
+        explorer/animate_window.cpp
     )
-    target_link_libraries(shadelab PRIVATE shadelab_app_logic shadelab_instruments shadelab_gl shadelab_backend_names
+    target_link_libraries(shadelab PRIVATE shadelab_app_logic shadelab_instruments shadelab_animation_job shadelab_gl
+                                           shadelab_backend_names
                                            shadelab_imgui_backends
                                            glfw OpenGL::OpenGL shadelab_cli shadelab_warnings)
     # The headless fallback runs the sibling shadelab-render, so build it with the explorer.

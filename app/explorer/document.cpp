@@ -186,53 +186,6 @@ void RecentFiles::save(const fs::path& file) const {
     writeFile(file, toJson());  // atomic: an interrupted write never leaves a torn list
 }
 
-// ---- display settings ----------------------------------------------------------------------------
-
-std::string DisplaySettings::toJson() const {
-    return nlohmann::json{{"shadelab_display", 1}, {"ui_scale", ui_scale}, {"light_theme", light_theme}}.dump(2) + "\n";
-}
-
-DisplaySettings DisplaySettings::fromJson(const std::string& text) {
-    const nlohmann::json doc = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
-    if (doc.is_discarded()) throw std::runtime_error("not valid JSON");
-    if (!doc.is_object()) throw std::runtime_error("expected a JSON object");
-    const auto version = doc.find("shadelab_display");
-    if (version == doc.end() || !version->is_number_integer() || version->get<int>() != 1) {
-        throw std::runtime_error("\"shadelab_display\": expected 1");
-    }
-    DisplaySettings settings;
-    if (const auto scale = doc.find("ui_scale"); scale != doc.end()) {
-        if (!scale->is_number() || !(scale->get<double>() >= kMinUiScale && scale->get<double>() <= kMaxUiScale)) {
-            throw std::runtime_error("\"ui_scale\": expected a number from 0.5 to 3, got " + scale->dump());
-        }
-        settings.ui_scale = scale->get<double>();
-    }
-    if (const auto light = doc.find("light_theme"); light != doc.end()) {
-        if (!light->is_boolean()) throw std::runtime_error("\"light_theme\": expected true or false, got " + light->dump());
-        settings.light_theme = light->get<bool>();
-    }
-    return settings;
-}
-
-DisplaySettings DisplaySettings::load(const fs::path& file, std::string& warning) {
-    warning.clear();
-    std::error_code ec;
-    if (!fs::exists(file, ec)) return {};
-    std::ifstream in(file, std::ios::binary);
-    if (!in) {
-        warning = file.string() + ": cannot be read (display settings ignored)";
-        return {};
-    }
-    std::ostringstream text;
-    text << in.rdbuf();
-    try {
-        return fromJson(text.str());
-    } catch (const std::exception& e) {
-        warning = file.string() + ": " + e.what() + " (display settings ignored)";
-        return {};
-    }
-}
-
 // ---- configuration folder ------------------------------------------------------------------------
 
 fs::path configDirectory(const EnvLookup& getenv) {

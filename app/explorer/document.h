@@ -10,6 +10,8 @@
 // acts as Save As and proposes the user's presets folder; Save As into an example folder is refused.
 #pragma once
 
+#include "display_settings.h"
+
 #include "shadelab/scene.h"
 
 #include <cstddef>
@@ -98,22 +100,6 @@ public:
 private:
     std::size_t capacity_;
     std::vector<std::filesystem::path> items_;
-};
-
-// What the explorer remembers of its display between runs (display.json in the configuration folder):
-// {"shadelab_display": 1, "ui_scale": 1.25, "light_theme": false}.
-struct DisplaySettings {
-    static constexpr double kMinUiScale = 0.5, kMaxUiScale = 3.0;
-    double ui_scale = 1.0;     // the user's scale of fonts and widgets (Ctrl+= / Ctrl+-)
-    bool light_theme = false;  // the high-contrast light theme
-
-    std::string toJson() const;
-    // Throws std::runtime_error naming the field for text that is not such an object, or for a
-    // ui_scale outside [kMinUiScale, kMaxUiScale].
-    static DisplaySettings fromJson(const std::string& text);
-    // `file`'s settings; the defaults when it does not exist. A file that cannot be read or parsed
-    // gives the defaults and `warning` names the file and the reason.
-    static DisplaySettings load(const std::filesystem::path& file, std::string& warning);
 };
 
 // Where the explorer keeps recent.json and imgui.ini: $XDG_CONFIG_HOME/shadelab when that variable is

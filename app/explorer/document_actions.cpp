@@ -215,9 +215,9 @@ bool ExplorerApp::saveAs(const fs::path& requested) {
 
 void ExplorerApp::loadDisplaySettings() {
     if (docs_.config_dir.empty()) return;
-    std::string warning;
-    const DisplaySettings settings = DisplaySettings::load(docs_.config_dir / "display.json", warning);
-    if (!warning.empty()) std::cerr << "shadelab: " << warning << "\n";
+    // Read by explorer_main.cpp before the window opened (its size and the instruments come from it).
+    for (const std::string& warning : options_.display.warnings) std::cerr << "shadelab: " << warning << "\n";
+    const DisplaySettings& settings = options_.display.settings;
     glue_.setUserScale(static_cast<float>(settings.ui_scale));
     view_.light_theme = settings.light_theme;
     glue_.setLightTheme(settings.light_theme);
@@ -225,11 +225,13 @@ void ExplorerApp::loadDisplaySettings() {
 
 void ExplorerApp::persistDisplaySettings() {
     if (docs_.config_dir.empty() || options_.frames > 0) return;
-    DisplaySettings settings;
+    DisplaySettings settings = options_.display.settings;  // keeps the fields this version does not know
     settings.ui_scale = glue_.userScale();
     settings.light_theme = view_.light_theme;
+    settings.window = glue_.windowedPlacement();
+    settings.instruments = instruments_.openNames();
     try {
-        writeFile(docs_.config_dir / "display.json", settings.toJson());
+        saveDisplaySettings(docs_.config_dir / "display.json", settings, options_.display);
     } catch (const std::exception& e) {
         std::cerr << "shadelab: display settings not saved: " << e.what() << "\n";
     }

@@ -355,7 +355,9 @@ void ExplorerApp::drawMenuBar(PanelRequests& requests, float& menu_height) {
         }
         ImGui::EndMenu();
     }
-    if (ImGui::BeginMenu("View")) {
+    const bool view_menu = ImGui::BeginMenu("View");
+    slides_.noteMenuTitle();
+    if (view_menu) {
         ImGui::MenuItem("Light markers", "L", &view_.light_markers);
         if (ImGui::MenuItem("Reset camera", "R")) requests.reset_camera = true;
         if (ImGui::MenuItem("Frame selection", "F")) requests.frame_selection = true;
@@ -367,6 +369,8 @@ void ExplorerApp::drawMenuBar(PanelRequests& requests, float& menu_height) {
         if (ImGui::MenuItem("Smaller text", "Ctrl+-")) runCommand(Command::UiScaleDown);
         if (ImGui::MenuItem("Usual text size", "Ctrl+0")) runCommand(Command::UiScaleReset);
         if (ImGui::MenuItem("High-contrast light theme", nullptr, &view_.light_theme)) glue_.setLightTheme(view_.light_theme);
+        ImGui::Separator();
+        slides_.drawMenuItems();
         ImGui::EndMenu();
     }
     instruments_.drawMenu(scene_);
@@ -460,7 +464,7 @@ void ExplorerApp::writeLayoutFile() {
                   layout_.rect.z, layout_.rect.w);
     text += line;
     const std::initializer_list<const WidgetRects*> all_rects{&panel_.widget_rects, &dialogs_.widget_rects,
-                                                              &instruments_.widgetRects()};
+                                                              &instruments_.widgetRects(), &slides_.widgetRects()};
     for (const WidgetRects* rects : all_rects) {
         for (const auto& [name, r] : *rects) {
             std::snprintf(line, sizeof line, "%s %.1f %.1f %.1f %.1f\n", name.c_str(), r.x, r.y, r.w, r.h);
@@ -519,6 +523,11 @@ void ExplorerApp::frame() {
     const InstrumentRequests instrument_requests =
         instruments_.drawWindows(scene_, renderer_, resolvedObjects(), panel_.selected_light, glue_.uiScale(), presenting);
     instruments_.drawOverlays(scene_, glue_.uiScale());
+    if (panel_.animate_request) slides_.openAnimate(*std::exchange(panel_.animate_request, std::nullopt));
+    slides_.setRecordingFolder(view_.screenshot_folder);
+    if (slides_.draw(scene_, docs_.document.baseDirectory(), docs_.document.hasPath() ? docs_.document.path().string() : "untitled",
+                     layout_.pixels.width, layout_.pixels.height, glue_.uiScale(), presenting)) requestFrames(1);
+    if (const auto message = slides_.takeMessage()) status_.message = *message;
     if (docs_.model_error) {
         panel_.widget_rects["model_error.banner"] =
             drawModelNotLoaded(*docs_.model_error, layout_.rect, scene_.background, scene_.srgb_output, glue_.uiScale());
@@ -549,6 +558,7 @@ void ExplorerApp::frame() {
     glClearColor(clear.x, clear.y, clear.z, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     drawScene(fb_height);
+    slides_.afterSceneDrawn(layout_.pixels);  // before ImGui draws over the viewport
     glue_.renderDrawData();
 
     recordHistory();

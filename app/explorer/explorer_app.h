@@ -14,6 +14,7 @@
 // loop otherwise sleeps in glfwWaitEvents, so an idle explorer uses no CPU.
 #pragma once
 
+#include "animate_window.h"
 #include "camera_control.h"
 #include "dialogs.h"
 #include "document.h"
@@ -55,6 +56,9 @@ struct ExplorerOptions {
     std::filesystem::path screenshot_folder;                 // viewport screenshots (S); empty: cwd
     std::optional<std::filesystem::path> layout_file;        // hidden: widget rectangles for the tests
     InstrumentOptions instruments;                           // instruments to open at start-up
+    // display.json as read at start-up (explorer_main.cpp); the explorer applies its scale and theme and
+    // writes it back on quit with the window's place and the open instruments.
+    DisplaySettingsLoad display;
 };
 
 // The documents' side of the explorer: what is open, its history, and where presets are found.
@@ -172,7 +176,8 @@ private:
     void showModelError(const std::string& message);
     void refreshPresetLists();
     void loadIniSettings();
-    // display.json: the UI scale and the theme (DisplaySettings); scripted runs do not write it.
+    // display.json: the UI scale, the theme, the window's place and the open instruments
+    // (DisplaySettings); scripted runs do not write it.
     void loadDisplaySettings();
     void persistDisplaySettings();
     // Writes imgui.ini when ImGui asks for it (or always, with `force`).
@@ -200,6 +205,7 @@ private:
     FrameLoop loop_;
     ScreenshotState shots_;
     StatusText status_;
+    SlideTools slides_;  // "Animate this field..." and "Record viewport" (animate_window.h)
     PlatformGlue glue_;  // last: its callbacks reach every other member, and it goes first
 };
 

@@ -88,7 +88,9 @@ int main(int argc, char** argv) {
                    "in the current folder, never over an existing file)");
     cli.add_option("--frames", frames, "Draw this many frames, then exit (prints the median frame time)")
         ->check(CLI::Range(1, 1000000));
-    cli.add_option("--size", size_text, "Window size in screen coordinates, WxH (default 1280x720)");
+    cli.add_option("--size", size_text,
+                   "Window size in screen coordinates, WxH (default: the size and place it had when last closed, else "
+                   "1280x720)");
     cli.add_option("--screenshot-dir", screenshot_dir,
                    "Folder for viewport screenshots taken with S (default: the current directory)")
         ->check(CLI::ExistingDirectory);
@@ -101,7 +103,8 @@ int main(int argc, char** argv) {
     int plots_tab = -1;
     cli.add_option("--open", open_instruments,
                    "Open these teaching instruments at start-up, comma-separated: probe, compare, shading, difference, "
-                   "plots, export, shaders, lecture, challenge, wireframe, normals");
+                   "plots, export, shaders, lecture, challenge, wireframe, normals (default: those open when the "
+                   "explorer was last closed, but lecture and challenge)");
     cli.add_option("--probe", probe_fraction,
                    "Probe the point at this fraction of the (left) viewport after the first frame, FX,FY in [0, 1]");
     cli.add_option("--shader-dir", shader_dir,
@@ -257,12 +260,34 @@ int main(int argc, char** argv) {
     options.instruments.false_color_light = start_light;
     if (!layout_file.empty()) options.layout_file = fs::path(layout_file);
 
+    // display.json: the remembered window and instruments, unless the command line names its own
+    // (--size, --open). The explorer reports its warnings once it runs.
+    if (const fs::path config = app::configDirectory(); !config.empty()) options.display = app::loadDisplaySettings(config / "display.json");
+    const app::DisplaySettings& remembered = options.display.settings;
+    const bool place_window = size_text.empty() && remembered.window.has_value();
+    if (place_window) {
+        options.width = remembered.window->width;
+        options.height = remembered.window->height;
+    }
+    if (open_instruments.empty()) {
+        const auto& known = app::instrumentNames();
+        for (const std::string& name : remembered.instruments) {
+            if (std::find(known.begin(), known.end(), name) != known.end()) {
+                options.instruments.open.push_back(name);
+            } else {
+                options.display.warnings.push_back(app::configDirectory().string() + "/display.json: \"instruments\": unknown instrument \"" +
+                                                   name + "\" (not opened)");
+            }
+        }
+    }
+
     std::optional<app::GlfwWindow> window;
     try {
         window.emplace(options.width, options.height, "shadelab");
     } catch (const std::exception& e) {
         return fallBack(e.what());
     }
+    if (place_window) window->place(*remembered.window);
     try {
         app::ExplorerApp explorer(*window, options, scene, preset.empty() ? fs::path() : fs::path(preset), obj_error);
         return explorer.run();

@@ -50,6 +50,20 @@ GlfwWindow::~GlfwWindow() {
     if (window_ != nullptr) glfwDestroyWindow(window_);
 }
 
+void GlfwWindow::place(const WindowPlacement& placement) {
+    std::vector<WorkArea> areas;
+    int count = 0;
+    GLFWmonitor** monitors = glfwGetMonitors(&count);
+    for (int i = 0; i < count; ++i) {
+        WorkArea area;
+        glfwGetMonitorWorkarea(monitors[i], &area.x, &area.y, &area.width, &area.height);
+        if (area.width > 0 && area.height > 0) areas.push_back(area);
+    }
+    const WindowPlacement placed = placeOnWorkArea(placement, areas);
+    glfwSetWindowSize(window_, placed.width, placed.height);
+    glfwSetWindowPos(window_, placed.x, placed.y);
+}
+
 void GlfwWindow::makeCurrent() {
     glfwMakeContextCurrent(window_);
     if (glfwGetCurrentContext() != window_) throw std::runtime_error("cannot make the window's GL context current: " + lastGlfwError());
@@ -64,12 +78,14 @@ std::string GlfwWindow::description() const {
            (renderer ? renderer : "?");
 }
 
-Image readBackBuffer(int width, int height) {
+Image readBackBuffer(int width, int height) { return readBackBufferRegion(0, 0, width, height); }
+
+Image readBackBufferRegion(int x0, int y_bottom, int width, int height) {
     if (width <= 0 || height <= 0) throw std::invalid_argument("readBackBuffer: empty framebuffer");
     std::vector<std::uint8_t> rgba(static_cast<std::size_t>(width) * height * 4);
     glReadBuffer(GL_BACK);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    glReadPixels(x0, y_bottom, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
     Image image;
     image.width = width;
     image.height = height;

@@ -3,6 +3,8 @@
 // screenshot. Nothing here knows about scenes or lighting.
 #pragma once
 
+#include "display_settings.h"
+
 #include "shadelab/gl_context.h"
 #include "shadelab/image.h"
 
@@ -43,6 +45,9 @@ public:
     GlfwWindow& operator=(const GlfwWindow&) = delete;
 
     GLFWwindow* handle() const { return window_; }
+    // Moves and sizes the window to a remembered `placement`, brought onto a monitor's work area
+    // first (placeOnWorkArea) so that a place on a monitor that is gone never hides the window.
+    void place(const WindowPlacement& placement);
     void makeCurrent() override;
     std::string description() const override;  // e.g. "GLFW 3.3.8 window, GL 4.5 (Core Profile) Mesa ..."
 
@@ -54,6 +59,9 @@ private:
 // `width` x `height` framebuffer pixels, alpha forced to 1 (the window is opaque on screen).
 // Call it after everything is drawn and before glfwSwapBuffers.
 Image readBackBuffer(int width, int height);
+// The same for the `width` x `height` pixels whose bottom-left corner is (x, y_bottom), GL's window
+// coordinates (the viewport's part of the window).
+Image readBackBufferRegion(int x, int y_bottom, int width, int height);
 
 // The last GLFW error's description, or "unknown GLFW error".
 std::string lastGlfwError();

@@ -11,6 +11,7 @@
 #include "shadelab/gl_interface.h"
 #include "shadelab/materials.h"
 #include "shadelab/mesh.h"
+#include "shadelab/number_format.h"
 #include "shadelab/preset.h"
 #include "shadelab/reference.h"
 
@@ -49,6 +50,11 @@ void PanelRequests::merge(const PanelRequests& other) {
 }
 
 namespace {
+
+// "lights[N].name" for the selected light, as --animate names it.
+std::string lightField(const PanelState& state, const char* name) {
+    return "lights[" + std::to_string(state.selected_light) + "]." + name;
+}
 
 
 // ---- sections ------------------------------------------------------------------------------------
@@ -228,6 +234,8 @@ void lightEditor(Light& light, const Scene& scene, PanelState& state, float ui_s
 
     if (light.type != LightType::Directional) {
         checkedVec3("Position", light.position, 0.05f, "%.3f", state, checkPosition);
+        animateFieldMenu(state, lightField(state, "position"), formatRoundTrip(light.position),
+                         formatRoundTrip(light.position + Vec3(2.0, 0.0, 0.0)), lightField(state, "orbit").c_str());
     }
     if (light.type != LightType::Point) {
         checkedVec3("Direction", light.direction, 0.02f, "%.3f", state, checkDirection);
@@ -257,6 +265,8 @@ void lightEditor(Light& light, const Scene& scene, PanelState& state, float ui_s
     if (light.type == LightType::Spot) {
         checkedDouble("Cutoff (deg)", light.cutoff_deg, 0.1f, 0.1, 90.0, "%.2f", state,
                       [&](double v) { return checkSpotCutoff(v, light.soft_edge_deg); });
+        animateFieldMenu(state, lightField(state, "cutoff_deg"), formatRoundTrip(light.cutoff_deg),
+                         formatRoundTrip(std::min(90.0, light.cutoff_deg * 2.0)));
         checkedDouble("Exponent", light.exponent, 0.1f, 0.0, 1000.0, "%.2f", state, checkSpotExponent);
         checkedDouble("Soft edge (deg)", light.soft_edge_deg, 0.1f, 0.0, 90.0, "%.2f", state,
                       [&](double v) { return checkSoftEdge(v, light.cutoff_deg); });
@@ -441,8 +451,10 @@ void cameraSection(Scene& scene, PanelState& state, PanelRequests& requests) {
     const double fov_min = 5.0, fov_max = 150.0;
     const bool fov_edited = ImGui::SliderScalar("Field of view", ImGuiDataType_Double, &fov, &fov_min, &fov_max, "%.1f deg");
     if (accept(state, fov_id, fov_edited, fov_edited ? checkFieldOfView(fov) : std::string())) c.fov_deg = fov;
+    animateFieldMenu(state, "camera.fov_deg", formatRoundTrip(c.fov_deg), formatRoundTrip(std::min(120.0, c.fov_deg * 2.0)));
     showRefusal(state, fov_id);
     checkedVec3("Eye", c.eye, 0.02f, "%.3f", state, [&](const Vec3& v) { return checkCameraFrame(v, c.target, c.up); });
+    animateFieldMenu(state, "camera.orbit", "0", "360");
     checkedVec3("Target", c.target, 0.02f, "%.3f", state, [&](const Vec3& v) { return checkCameraFrame(c.eye, v, c.up); });
     checkedVec3("Up", c.up, 0.01f, "%.3f", state, [&](const Vec3& v) { return checkCameraFrame(c.eye, c.target, v); });
     checkedDouble("Near", c.near, 0.001f, 1e-4, 1e6, "%.4g", state, [&](double v) { return checkClipPlanes(v, c.far); });

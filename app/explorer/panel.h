@@ -32,6 +32,14 @@ struct ViewSettings {
     bool light_theme = false;       // the high-contrast light theme, for bright rooms
 };
 
+// What a slider's context menu asks for ("Animate this field...", widgets.h's animateFieldMenu): a
+// field path as shadelab-render --animate takes it and the values to start from.
+struct AnimateFieldRequest {
+    std::string field;  // "objects[0].material.shininess", "lights[0].orbit", "camera.orbit"
+    std::string from;   // JSON: "51.2", "[1, 2, 3]"
+    std::string to;
+};
+
 // Panel state that outlives a frame but is not part of the Scene.
 struct PanelState {
     bool link_ambient_to_diffuse = false;
@@ -50,6 +58,8 @@ struct PanelState {
     std::map<ImGuiID, std::string> refused;
     // Where some widgets were drawn this frame (window coordinates), for the window tests.
     WidgetRects widget_rects;
+    // Set by a slider's context menu; the explorer takes it and opens the Animate window.
+    std::optional<AnimateFieldRequest> animate_request;
     // Sets link_ambient_to_diffuse from the scene (call after a preset is opened).
     void resetFor(const Scene& scene);
 };

@@ -140,6 +140,14 @@ void PlatformGlue::setLightTheme(bool light) {
 
 bool PlatformGlue::fullscreen() const { return glfwGetWindowMonitor(window_) != nullptr; }
 
+WindowPlacement PlatformGlue::windowedPlacement() const {
+    if (fullscreen()) return windowed_;
+    WindowPlacement now;
+    glfwGetWindowPos(window_, &now.x, &now.y);
+    glfwGetWindowSize(window_, &now.width, &now.height);
+    return now;
+}
+
 void PlatformGlue::toggleFullscreen() {
     if (fullscreen()) {
         glfwSetWindowMonitor(window_, nullptr, windowed_.x, windowed_.y, windowed_.width, windowed_.height, GLFW_DONT_CARE);

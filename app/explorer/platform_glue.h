@@ -11,6 +11,8 @@
 // after the next ImGui::NewFrame() (takePress, takeScroll).
 #pragma once
 
+#include "display_settings.h"
+
 #include <imgui.h>
 
 #include <array>
@@ -80,6 +82,8 @@ public:
     // Fullscreen on the monitor the window overlaps most, or back to the size and position it had.
     void toggleFullscreen();
     bool fullscreen() const;
+    // Where the window is while not fullscreen: its place now, or the one F11 returns to.
+    WindowPlacement windowedPlacement() const;
     float fbScale() const { return fb_scale_; }  // framebuffer pixels per window unit (2 on a macOS Retina screen)
 
 private:
@@ -112,9 +116,7 @@ private:
     float fb_scale_ = 1.0f;
     float user_scale_ = 1.0f;
     bool light_theme_ = false;
-    struct Placement {
-        int x = 0, y = 0, width = 0, height = 0;
-    } windowed_;  // where the window was before fullscreen
+    WindowPlacement windowed_;  // where the window was before fullscreen
     bool fonts_built_ = false;
     bool fonts_dirty_ = false;  // the content scale changed: rebuild the font atlas
     std::array<ImWchar, 13> glyph_ranges_{};

@@ -5,6 +5,7 @@
 #include "slider_mappings.h"
 
 #include "shadelab/materials.h"
+#include "shadelab/number_format.h"
 #include "shadelab/reference.h"
 
 #include <glm/geometric.hpp>
@@ -167,10 +168,24 @@ void shininessBands(ImVec2 frame_min, float frame_width) {
     ImGui::Dummy(ImVec2(frame_width, bar + 2.0f + (two_rows ? 3.0f : 2.0f) * line));
 }
 
+void animateFieldMenu(PanelState& state, const std::string& field, const std::string& from, const std::string& to,
+                      const char* orbit_field) {
+    // A named popup: a group of widgets (a Vec3 drag) leaves no item ID of its own to hang it on.
+    if (!ImGui::BeginPopupContextItem(("animate." + field).c_str())) return;
+    if (ImGui::MenuItem("Animate this field...")) state.animate_request = AnimateFieldRequest{field, from, to};
+    recordRect(state, "animate.menu_item");
+    if (orbit_field != nullptr && ImGui::MenuItem("Animate a full orbit...")) {
+        state.animate_request = AnimateFieldRequest{orbit_field, "0", "360"};
+    }
+    ImGui::EndPopup();
+}
+
 void shininessEditor(Material& material, PanelState& state) {
     const float width = ImGui::CalcItemWidth();
     ImGui::SetNextItemWidth(width);
     shininessSlider("##shininess", material.shininess);
+    animateFieldMenu(state, "objects[" + std::to_string(state.selected_object) + "].material.shininess",
+                     formatRoundTrip(material.shininess), formatRoundTrip(std::min(1000.0, material.shininess * 8.0)));
     const ImVec2 frame_min = ImGui::GetItemRectMin();
     recordRect(state, "shininess");
     ImGui::SameLine(0.0f, ImGui::GetStyle().ItemInnerSpacing.x);

@@ -72,6 +72,13 @@ bool checkedVec3(const char* label, Vec3& value, float speed, const char* format
 // base colour (swatch with a picker) plus a strength drag up to `max_strength`. Returns whether it changed.
 bool colorStrength(const char* label, Vec3& color, double max_strength, PanelState& state, const char* tooltip);
 
+// ---- animation ----
+// A right-click on the last item opens its context menu: "Animate this field..." asks for the Animate
+// window on `field` (a --animate field path) from `from` to `to` (JSON values); with `orbit_field`
+// ("lights[0].orbit", "camera.orbit") a second entry asks for a full turn of that orbit.
+void animateFieldMenu(PanelState& state, const std::string& field, const std::string& from, const std::string& to,
+                      const char* orbit_field = nullptr);
+
 // ---- shininess ----
 // The logarithmic shininess slider (slider_mappings.h: 1 at the left end, 1000 at the right), its
 // label the shininess itself; the width is the next item's. A shininess off the slider's range

@@ -241,41 +241,138 @@ TEST(RecentFiles, ACorruptFileIsReportedAndIgnored) {
 
 TEST(DisplaySettings, RoundTripsAndDefaultsWithoutAFile) {
     TempFolder folder;
-    std::string warning = "stale";
-    const DisplaySettings none = DisplaySettings::load(folder.path() / "display.json", warning);
-    EXPECT_EQ(warning, "");
-    EXPECT_EQ(none.ui_scale, 1.0);
-    EXPECT_FALSE(none.light_theme);
+    const fs::path file = folder.path() / "display.json";
+    DisplaySettingsLoad none = loadDisplaySettings(file);
+    EXPECT_TRUE(none.warnings.empty());
+    EXPECT_FALSE(none.keep_file);
+    EXPECT_EQ(none.settings.ui_scale, 1.0);
+    EXPECT_FALSE(none.settings.light_theme);
+    EXPECT_FALSE(none.settings.window.has_value());
+    EXPECT_TRUE(none.settings.instruments.empty());
 
     DisplaySettings settings;
     settings.ui_scale = 1.5625;
     settings.light_theme = true;
-    writeFile(folder.path() / "display.json", settings.toJson());
-    const DisplaySettings back = DisplaySettings::load(folder.path() / "display.json", warning);
-    EXPECT_EQ(warning, "");
-    EXPECT_EQ(back.ui_scale, 1.5625);
-    EXPECT_TRUE(back.light_theme);
+    settings.window = WindowPlacement{-30, 45, 1024, 600};
+    settings.instruments = {"probe", "wireframe"};
+    saveDisplaySettings(file, settings, none);
+    const DisplaySettingsLoad back = loadDisplaySettings(file);
+    EXPECT_TRUE(back.warnings.empty()) << back.warnings.front();
+    EXPECT_EQ(back.settings.ui_scale, 1.5625);
+    EXPECT_TRUE(back.settings.light_theme);
+    ASSERT_TRUE(back.settings.window.has_value());
+    EXPECT_EQ(*back.settings.window, (WindowPlacement{-30, 45, 1024, 600}));
+    EXPECT_EQ(back.settings.instruments, (std::vector<std::string>{"probe", "wireframe"}));
+    EXPECT_FALSE(fs::exists(folder.path() / "display.json.bad")) << "a good file is not set aside";
 }
 
-TEST(DisplaySettings, ABadFileIsReportedByFieldAndIgnored) {
+TEST(DisplaySettings, AnOlderFileWithoutTheNewFieldsKeepsItsOwn) {
+    const DisplaySettingsLoad load = parseDisplaySettings(R"({"shadelab_display": 1, "ui_scale": 2, "light_theme": true})", "d.json");
+    EXPECT_TRUE(load.warnings.empty());
+    EXPECT_EQ(load.settings.ui_scale, 2.0);
+    EXPECT_TRUE(load.settings.light_theme);
+    EXPECT_FALSE(load.settings.window.has_value());
+    EXPECT_FALSE(load.set_aside.has_value());
+}
+
+TEST(DisplaySettings, ABadFieldIsNamedAndOnlyItFallsBack) {
+    const std::map<std::string, std::string> cases{
+        {R"({"shadelab_display": 1, "light_theme": true, "ui_scale": 9})", "\"ui_scale\": expected a number from 0.5 to 3, got 9"},
+        {R"({"shadelab_display": 1, "light_theme": true, "ui_scale": "big"})", "\"ui_scale\": expected a number"},
+        {R"({"shadelab_display": 1, "light_theme": true, "window": [1, 2]})", "\"window\": expected an object"},
+        {R"({"shadelab_display": 1, "light_theme": true, "window": {"x": 0, "y": 0, "width": 10, "height": 500}})",
+         "\"window.width\": expected a whole number from 200 to 16384, got 10"},
+        {R"({"shadelab_display": 1, "light_theme": true, "window": {"x": 0, "y": 0, "width": 800}})",
+         "\"window.height\": missing"},
+        {R"({"shadelab_display": 1, "light_theme": true, "instruments": ["probe", 3]})",
+         "\"instruments[1]\": expected an instrument name, got 3"},
+    };
+    for (const auto& [text, expected] : cases) {
+        const DisplaySettingsLoad load = parseDisplaySettings(text, "/cfg/display.json");
+        ASSERT_EQ(load.warnings.size(), 1u) << text;
+        EXPECT_NE(load.warnings[0].find(expected), std::string::npos) << "for " << text << " got: " << load.warnings[0];
+        EXPECT_EQ(load.warnings[0].rfind("/cfg/display.json: ", 0), 0u) << "the message names the file";
+        EXPECT_TRUE(load.settings.light_theme) << "the good fields are still used: " << text;
+        EXPECT_EQ(load.settings.ui_scale, 1.0);
+        EXPECT_FALSE(load.settings.window.has_value());
+        ASSERT_TRUE(load.set_aside.has_value()) << "the text is kept before a rewrite";
+        EXPECT_EQ(*load.set_aside, text);
+        EXPECT_FALSE(load.keep_file);
+    }
+    const DisplaySettingsLoad some = parseDisplaySettings(R"({"shadelab_display": 1, "instruments": ["probe", 3, "plots"]})", "d");
+    EXPECT_EQ(some.settings.instruments, (std::vector<std::string>{"probe", "plots"}));
+}
+
+TEST(DisplaySettings, AFileThatIsNotSettingsGivesDefaultsAndIsSetAsideBeforeTheRewrite) {
     TempFolder folder;
     const std::map<std::string, std::string> cases{
         {"{not json", "not valid JSON"},
+        {"[1, 2]", "expected a JSON object"},
         {R"({"ui_scale": 2})", "\"shadelab_display\": expected 1"},
-        {R"({"shadelab_display": 1, "ui_scale": 9})", "\"ui_scale\": expected a number from 0.5 to 3, got 9"},
-        {R"({"shadelab_display": 1, "ui_scale": "big"})", "\"ui_scale\": expected a number"},
-        {R"({"shadelab_display": 1, "light_theme": 1})", "\"light_theme\": expected true or false, got 1"},
+        {R"({"shadelab_display": "one", "ui_scale": 2})", "\"shadelab_display\": expected 1"},
     };
     for (const auto& [text, expected] : cases) {
         const fs::path file = folder.path() / "display.json";
         writeFile(file, text);
-        std::string warning;
-        const DisplaySettings settings = DisplaySettings::load(file, warning);
-        EXPECT_NE(warning.find(expected), std::string::npos) << "for " << text << " got: " << warning;
-        EXPECT_NE(warning.find(file.string()), std::string::npos) << "the message names the file";
-        EXPECT_EQ(settings.ui_scale, 1.0);
-        EXPECT_FALSE(settings.light_theme);
+        DisplaySettingsLoad load = loadDisplaySettings(file);
+        ASSERT_EQ(load.warnings.size(), 1u) << text;
+        EXPECT_NE(load.warnings[0].find(expected), std::string::npos) << "for " << text << " got: " << load.warnings[0];
+        EXPECT_NE(load.warnings[0].find(file.string()), std::string::npos) << "the message names the file";
+        EXPECT_NE(load.warnings[0].find("display.json.bad"), std::string::npos) << "and where the text goes";
+        EXPECT_EQ(load.settings.ui_scale, 1.0);
+        EXPECT_FALSE(load.settings.light_theme);
+        saveDisplaySettings(file, load.settings, load);
+        std::ifstream bad(folder.path() / "display.json.bad", std::ios::binary);
+        const std::string kept((std::istreambuf_iterator<char>(bad)), std::istreambuf_iterator<char>());
+        EXPECT_EQ(kept, text) << "the user's text survives the rewrite";
+        EXPECT_TRUE(loadDisplaySettings(file).warnings.empty()) << "the rewritten file reads back cleanly";
     }
+}
+
+TEST(DisplaySettings, ANewerVersionIsReadButNeverWrittenOver) {
+    TempFolder folder;
+    const fs::path file = folder.path() / "display.json";
+    const std::string text = R"({"shadelab_display": 2, "ui_scale": 2, "monitor_profile": "hall-a"})";
+    writeFile(file, text);
+    DisplaySettingsLoad load = loadDisplaySettings(file);
+    ASSERT_EQ(load.warnings.size(), 1u);
+    EXPECT_NE(load.warnings[0].find("newer"), std::string::npos) << load.warnings[0];
+    EXPECT_TRUE(load.keep_file);
+    EXPECT_EQ(load.settings.ui_scale, 2.0) << "the fields this version knows are used";
+    DisplaySettings changed = load.settings;
+    changed.ui_scale = 1.0;
+    saveDisplaySettings(file, changed, load);
+    std::ifstream in(file, std::ios::binary);
+    const std::string after((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(after, text) << "the newer file is untouched";
+}
+
+TEST(DisplaySettings, UnknownFieldsAreWrittenBack) {
+    DisplaySettingsLoad load = parseDisplaySettings(R"({"shadelab_display": 1, "ui_scale": 1.25, "future": {"a": [1]}})", "d");
+    EXPECT_TRUE(load.warnings.empty());
+    load.settings.ui_scale = 2.0;
+    const DisplaySettingsLoad again = parseDisplaySettings(load.settings.toJson(), "d");
+    EXPECT_EQ(again.settings.ui_scale, 2.0);
+    EXPECT_EQ(again.settings.unknown, nlohmann::json::parse(R"({"future": {"a": [1]}})"));
+}
+
+TEST(WindowPlacement, AWindowOnAMonitorStaysAndOneOffEveryMonitorIsBroughtBack) {
+    const std::vector<WorkArea> two{{0, 0, 1920, 1050}, {1920, 0, 1280, 1024}};
+    const WindowPlacement on_second{2000, 100, 800, 600};
+    EXPECT_EQ(placeOnWorkArea(on_second, two), on_second);
+    // The second monitor was unplugged: the window comes onto the first, whole.
+    const std::vector<WorkArea> one{{0, 0, 1920, 1050}};
+    EXPECT_EQ(placeOnWorkArea(on_second, one), (WindowPlacement{1120, 100, 800, 600}));
+    // Far off to the top left: onto the first monitor's corner.
+    EXPECT_EQ(placeOnWorkArea(WindowPlacement{-5000, -4000, 800, 600}, one), (WindowPlacement{0, 0, 800, 600}));
+    // Hanging half off the bottom: moved up into the work area (above the panel).
+    EXPECT_EQ(placeOnWorkArea(WindowPlacement{100, 800, 800, 600}, one), (WindowPlacement{100, 450, 800, 600}));
+    // Larger than the monitor: shrunk to its work area.
+    EXPECT_EQ(placeOnWorkArea(WindowPlacement{50, 50, 2560, 1440}, one), (WindowPlacement{0, 0, 1920, 1050}));
+    // Straddling two monitors: into the one it overlaps most.
+    EXPECT_EQ(placeOnWorkArea(WindowPlacement{1800, 100, 800, 600}, two), (WindowPlacement{1920, 100, 800, 600}));
+    // No monitor known: left as it is.
+    EXPECT_EQ(placeOnWorkArea(on_second, {}), on_second);
 }
 
 TEST(RecentFiles, JsonKeepsCapacityAndDropsDuplicates) {

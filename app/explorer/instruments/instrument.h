@@ -99,6 +99,7 @@ class WindowInstrument : public Instrument {
 public:
     int menuGroup() const override { return 4; }
     void openWindow() { open_ = true; }
+    bool windowOpen() const { return open_; }
 
 protected:
     explicit WindowInstrument(const PaneSplit& split) : split_(split) {}

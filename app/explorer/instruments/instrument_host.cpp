@@ -40,6 +40,8 @@ InstrumentHost::InstrumentHost(const InstrumentOptions& options) {
     false_color_ = false_color.get();
     overlays_ = overlays.get();
     shaders_ = shaders.get();
+    plots_ = plots.get();
+    exporter_ = exporter.get();
 
     for (const std::string& name : options.open) {
         if (name == "probe") probe->open();
@@ -72,6 +74,20 @@ InstrumentHost::InstrumentHost(const InstrumentOptions& options) {
 }
 
 InstrumentHost::~InstrumentHost() = default;
+
+std::vector<std::string> InstrumentHost::openNames() const {
+    std::vector<std::string> names;
+    if (probe_->windowOpen()) names.emplace_back("probe");
+    if (split_.viewLayout() == ViewLayout::CompareAB) names.emplace_back("compare");
+    if (split_.viewLayout() == ViewLayout::ShadingTriptych) names.emplace_back("shading");
+    if (compare_->heatMapOpen()) names.emplace_back("difference");
+    if (plots_->windowOpen()) names.emplace_back("plots");
+    if (exporter_->windowOpen()) names.emplace_back("export");
+    if (shaders_->windowOpen()) names.emplace_back("shaders");
+    if (overlays_->wireframeShown()) names.emplace_back("wireframe");
+    if (overlays_->faceNormalsShown()) names.emplace_back("normals");
+    return names;
+}
 
 void InstrumentHost::layout(const PaneRect& viewport, int framebuffer_height, float scale_x, float scale_y) {
     split_.layout(viewport, framebuffer_height, scale_x, scale_y, compare_->heatMapOpen(), rects_);

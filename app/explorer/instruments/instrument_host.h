@@ -59,6 +59,10 @@ public:
     InstrumentHost(const InstrumentHost&) = delete;
     InstrumentHost& operator=(const InstrumentHost&) = delete;
 
+    // The instruments open now, as the names InstrumentOptions::open reopens them with (the explorer
+    // remembers them). Lecture and challenge mode are left out: opening them replaces the scene.
+    std::vector<std::string> openNames() const;
+
     // The instruments, in the order their windows are drawn.
     const std::vector<std::unique_ptr<Instrument>>& instruments() const { return instruments_; }
 
@@ -129,6 +133,8 @@ private:
     FalseColorInstrument* false_color_ = nullptr;
     MeshOverlays* overlays_ = nullptr;
     LiveShaders* shaders_ = nullptr;
+    WindowInstrument* plots_ = nullptr;
+    WindowInstrument* exporter_ = nullptr;
 };
 
 }  // namespace shadelab::app

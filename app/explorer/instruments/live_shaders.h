@@ -27,6 +27,7 @@ public:
     void drawWindow(InstrumentFrame& frame) override;
 
     void openWindow() { window_open_ = true; }
+    bool windowOpen() const { return window_open_; }
     bool watching() const { return watch_.has_value(); }
     // Called by the explorer once it switched its renderer (folder empty: embedded), or failed to.
     void folderInUse(const std::filesystem::path& folder);

@@ -27,6 +27,8 @@ public:
 
     void showWireframe() { wireframe_ = true; }
     void showFaceNormals() { normals_per_face_ = true; }
+    bool wireframeShown() const { return wireframe_; }
+    bool faceNormalsShown() const { return normals_per_face_; }
     // Whether the panes' renderers draw the wireframe: on, and no false-colour picture covers it.
     bool rendererWireframe(bool picture_replaced) const { return wireframe_ && !picture_replaced; }
     // The three switches and the last mesh error (the Compare window shows them).

@@ -30,6 +30,7 @@ public:
 
     // The probe tool and its window on.
     void open();
+    bool windowOpen() const { return window_open_; }
     // True when a left press with these GLFW modifier bits probes instead of orbiting: with the probe
     // tool on, or with Ctrl held.
     bool probesOnClick(int mods) const;
