@@ -4,6 +4,9 @@
 #include "widgets.h"
 
 #include "shadelab/file_writer.h"
+#include "shadelab/preset.h"
+
+#include <nlohmann/json.hpp>
 
 #include <imgui.h>
 #include <imgui_stdlib.h>
@@ -35,10 +38,18 @@ std::optional<std::string> SlideTools::takeMessage() {
 }
 SlideTools::~SlideTools() = default;
 
-void SlideTools::openAnimate(const AnimateFieldRequest& request) {
+void SlideTools::openAnimate(const AnimateFieldRequest& request, const Scene& scene) {
     if (job_) return;  // a render is running: its inputs stay as they were
     open_ = true;
     field_ = request.field;
+    const std::string first_object = "objects[0].";
+    if (field_.rfind(first_object, 0) == 0) {
+        try {
+            if (!nlohmann::json::parse(presetToJson(scene)).contains("objects")) field_ = field_.substr(first_object.size());
+        } catch (const std::exception&) {
+            // A scene the preset writer refuses: planAnimation will say why when Render is pressed.
+        }
+    }
     from_ = request.from;
     to_ = request.to;
     error_.clear();
@@ -78,7 +89,8 @@ bool SlideTools::draw(const Scene& scene, const fs::path& base_dir, const std::s
     }
     if (open_ && !windows_hidden) animateWindow(scene, base_dir, source_name, viewport_w, viewport_h, ui_scale);
     else std::erase_if(rects_, [](const auto& entry) { return entry.first.rfind("animate.", 0) == 0; });
-    return job_ != nullptr || recording_;
+    if (settle_frames_ > 0) --settle_frames_;
+    return job_ != nullptr || recording_ || settle_frames_ > 0;
 }
 
 void SlideTools::animateWindow(const Scene& scene, const fs::path& base_dir, const std::string& source_name,
@@ -87,9 +99,10 @@ void SlideTools::animateWindow(const Scene& scene, const fs::path& base_dir, con
         width_ = std::max(16, viewport_w);
         height_ = std::max(16, viewport_h);
     }
-    ImGui::SetNextWindowSize(ImVec2(440.0f * ui_scale, 0.0f), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowPos(ImVec2(60.0f * ui_scale, 80.0f * ui_scale), ImGuiCond_FirstUseEver);
-    if (!ImGui::Begin("Animate this field", &open_)) {
+    // Sized to its contents: the message under the buttons changes length.
+    ImGui::SetNextWindowSizeConstraints(ImVec2(440.0f * ui_scale, 0.0f), ImVec2(440.0f * ui_scale, 1.0e6f));
+    if (!ImGui::Begin("Animate this field", &open_, ImGuiWindowFlags_AlwaysAutoResize)) {
         ImGui::End();
         return;
     }

@@ -42,8 +42,10 @@ public:
     SlideTools();
     ~SlideTools();
 
-    // Opens the Animate window for `request` (it keeps the output, size and frames last used).
-    void openAnimate(const AnimateFieldRequest& request);
+    // Opens the Animate window for `request` (it keeps the output, size and frames last used). The
+    // field is named as `scene`'s preset names it: a one-object scene is written as a version-1
+    // preset, whose material is "material", not "objects[0].material".
+    void openAnimate(const AnimateFieldRequest& request, const Scene& scene);
     // The View menu's entries (inside BeginMenu/EndMenu), and its title's place (call right after
     // BeginMenu("View"), open or not) for the window tests.
     void drawMenuItems();
@@ -74,6 +76,7 @@ private:
     void say(std::string text) {
         message_ = std::move(text);
         message_new_ = true;
+        settle_frames_ = 3;
     }
 
     // The Animate window's inputs.
@@ -87,6 +90,7 @@ private:
     WidgetRects rects_;
     std::string message_;
     bool message_new_ = false;
+    int settle_frames_ = 0;  // frames still to draw after a message, so the window fits it
     // A render in progress.
     std::unique_ptr<AnimationJob> job_;
     std::unique_ptr<Renderer> renderer_;  // built on the first Render, kept for the next

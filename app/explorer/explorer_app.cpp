@@ -356,7 +356,7 @@ void ExplorerApp::drawMenuBar(PanelRequests& requests, float& menu_height) {
         ImGui::EndMenu();
     }
     const bool view_menu = ImGui::BeginMenu("View");
-    slides_.noteMenuTitle();
+    if (!view_menu) slides_.noteMenuTitle();  // while it is open the last item is its popup
     if (view_menu) {
         ImGui::MenuItem("Light markers", "L", &view_.light_markers);
         if (ImGui::MenuItem("Reset camera", "R")) requests.reset_camera = true;
@@ -523,7 +523,7 @@ void ExplorerApp::frame() {
     const InstrumentRequests instrument_requests =
         instruments_.drawWindows(scene_, renderer_, resolvedObjects(), panel_.selected_light, glue_.uiScale(), presenting);
     instruments_.drawOverlays(scene_, glue_.uiScale());
-    if (panel_.animate_request) slides_.openAnimate(*std::exchange(panel_.animate_request, std::nullopt));
+    if (panel_.animate_request) slides_.openAnimate(*std::exchange(panel_.animate_request, std::nullopt), scene_);
     slides_.setRecordingFolder(view_.screenshot_folder);
     if (slides_.draw(scene_, docs_.document.baseDirectory(), docs_.document.hasPath() ? docs_.document.path().string() : "untitled",
                      layout_.pixels.width, layout_.pixels.height, glue_.uiScale(), presenting)) requestFrames(1);
