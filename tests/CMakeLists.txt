@@ -132,10 +132,11 @@ if(TARGET shadelab_app_logic)
     # window.startup, window.controls; window.explorer-instruments,
     # window.explorer-instrument-input, window.explorer-live-shaders (the instruments inside
     # the explorer; window.instruments is the instruments' own demo window, below);
-    # window.explorer-presentation (Tab, the UI scale and F11).
-    foreach(window_test IN ITEMS startup controls instruments instrument-input live-shaders presentation wysiwyg)
+    # window.explorer-presentation (Tab, the UI scale and F11); window.explorer-hall (the light theme,
+    # animations from the explorer, the remembered window and instruments).
+    foreach(window_test IN ITEMS startup controls instruments instrument-input live-shaders presentation wysiwyg hall)
         set(test_name window.${window_test})
-        if(window_test MATCHES "^(instruments|instrument-input|live-shaders|presentation|wysiwyg)$")
+        if(window_test MATCHES "^(instruments|instrument-input|live-shaders|presentation|wysiwyg|hall)$")
             set(test_name window.explorer-${window_test})
         endif()
         add_test(NAME ${test_name}

@@ -55,7 +55,7 @@ void SlideTools::openAnimate(const AnimateFieldRequest& request, const Scene& sc
     error_.clear();
 }
 
-void SlideTools::noteMenuTitle() { recordItem(rects_, "menu.view"); }
+void SlideTools::noteMenuItem(const char* name) { recordItem(rects_, name); }
 
 void SlideTools::drawMenuItems() {
     if (ImGui::MenuItem(recording_ ? "Stop recording the viewport" : "Record viewport (GIF)", nullptr, recording_)) {

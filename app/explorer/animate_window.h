@@ -46,10 +46,11 @@ public:
     // field is named as `scene`'s preset names it: a one-object scene is written as a version-1
     // preset, whose material is "material", not "objects[0].material".
     void openAnimate(const AnimateFieldRequest& request, const Scene& scene);
-    // The View menu's entries (inside BeginMenu/EndMenu), and its title's place (call right after
-    // BeginMenu("View"), open or not) for the window tests.
+    // The View menu's entries (inside BeginMenu/EndMenu).
     void drawMenuItems();
-    void noteMenuTitle();
+    // Records the last menu item's place as `name` for the window tests (the View menu's title, the
+    // theme's entry): the menu bar is drawn before anything else keeps rectangles.
+    void noteMenuItem(const char* name);
     // The Animate window, its progress and the recorder's notice. `scene` is copied for a render, never
     // edited; `base_dir` resolves relative OBJ paths, `source_name` prefixes the preset's messages;
     // `viewport_w`, `viewport_h` (pixels) propose the size. Returns true while work is going on (the

@@ -356,7 +356,7 @@ void ExplorerApp::drawMenuBar(PanelRequests& requests, float& menu_height) {
         ImGui::EndMenu();
     }
     const bool view_menu = ImGui::BeginMenu("View");
-    if (!view_menu) slides_.noteMenuTitle();  // while it is open the last item is its popup
+    if (!view_menu) slides_.noteMenuItem("menu.view");  // while it is open the last item is its popup
     if (view_menu) {
         ImGui::MenuItem("Light markers", "L", &view_.light_markers);
         if (ImGui::MenuItem("Reset camera", "R")) requests.reset_camera = true;
@@ -369,6 +369,7 @@ void ExplorerApp::drawMenuBar(PanelRequests& requests, float& menu_height) {
         if (ImGui::MenuItem("Smaller text", "Ctrl+-")) runCommand(Command::UiScaleDown);
         if (ImGui::MenuItem("Usual text size", "Ctrl+0")) runCommand(Command::UiScaleReset);
         if (ImGui::MenuItem("High-contrast light theme", nullptr, &view_.light_theme)) glue_.setLightTheme(view_.light_theme);
+        slides_.noteMenuItem("theme.menu_item");
         ImGui::Separator();
         slides_.drawMenuItems();
         ImGui::EndMenu();

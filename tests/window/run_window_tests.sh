@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # run_window_tests.sh — the explorer in a real window under Xvfb, checked from its screenshots.
 #
-#   run_window_tests.sh startup|controls|instruments|instrument-input|live-shaders|false-color|document|presentation|wysiwyg SHADELAB SCREENSHOT_CHECK DATA_DIR
+#   run_window_tests.sh startup|controls|instruments|instrument-input|live-shaders|false-color|document|presentation|wysiwyg|hall SHADELAB SCREENSHOT_CHECK DATA_DIR
 #
 # startup   Without a display, shadelab says so in one line and falls back to the headless render.
 #           Under Xvfb, `shadelab --screenshot OUT --frames N` writes the whole window; the picture
@@ -39,6 +39,9 @@
 #           (presentation_mode.sh).
 # wysiwyg   The viewport of a linear and of an sRGB preset matches shadelab-render's PNG within 1/255
 #           (wysiwyg.sh).
+# hall      The light theme is light and remembered; "Animate this field" and "Record viewport" write
+#           GIFs; the window's size and place and the open instruments come back after a restart, a
+#           place off the screen is brought onto it, a bad or newer display.json is kept (lecture_hall.sh).
 #
 # Each run starts its own Xvfb (-displayfd picks a free display, so parallel runs do not collide) and
 # its own settings folder (XDG_CONFIG_HOME). Exit 77 (CTest: skipped) where Xvfb or xdotool is
@@ -730,6 +733,7 @@ case "$mode" in
     document) source "$(dirname "${BASH_SOURCE[0]}")/document_mode.sh"; run_document ;;
     presentation) source "$(dirname "${BASH_SOURCE[0]}")/presentation_mode.sh"; run_presentation ;;
     wysiwyg) source "$(dirname "${BASH_SOURCE[0]}")/wysiwyg.sh"; run_wysiwyg ;;
+    hall) source "$(dirname "${BASH_SOURCE[0]}")/lecture_hall.sh"; run_hall ;;
     *) fail "unknown mode $mode" ;;
 esac
 [[ $completed -eq 1 ]] || fail "the test stopped before its end"

@@ -16,6 +16,7 @@
 //   lit IMG                  an object clearly brighter than the background covers part of the image
 //   sum A B C SUM            A + B + C = SUM per pixel (within 3/255) on the object: the term views add up
 //   greyish IMG MIN_PIXELS   at least MIN_PIXELS light, unsaturated pixels (a wireframe overlay's lines)
+//   luminance IMG MIN MAX    the mean luminance (Rec. 709 weights of the 8-bit values, 0..1) lies in [MIN, MAX]
 //
 // Any IMG may name a rectangle of a file as FILE@X,Y,W,H (PNG pixels, top-left origin), so a check
 // can look at one pane of a split viewport or at a legend.
@@ -358,6 +359,14 @@ int checkLit(const Picture& p) {
     return coverage > 0.05 && brightest > brightness(background) + 0.3 ? 0 : 1;
 }
 
+int checkLuminance(const Picture& p, double min, double max) {
+    double sum = 0.0;
+    for (const Rgb& c : p.pixels) sum += (0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b) / 255.0;
+    const double mean = p.pixels.empty() ? 0.0 : sum / static_cast<double>(p.pixels.size());
+    std::printf("mean luminance %.3f (expected %.3f to %.3f) over %dx%d pixels\n", mean, min, max, p.width, p.height);
+    return mean >= min && mean <= max ? 0 : 1;
+}
+
 int checkSum(const Picture& a, const Picture& b, const Picture& c, const Picture& sum) {
     for (const Picture* p : {&b, &c, &sum}) {
         if (p->width != a.width || p->height != a.height) {
@@ -426,6 +435,7 @@ int main(int argc, char** argv) {
         if (command == "reddish" && argc == 4) return checkReddish(load(argv[2]), std::atol(argv[3]));
         if (command == "greyish" && argc == 4) return checkGreyish(load(argv[2]), std::atol(argv[3]));
         if (command == "lit" && argc == 3) return checkLit(load(argv[2]));
+        if (command == "luminance" && argc == 5) return checkLuminance(load(argv[2]), std::atof(argv[3]), std::atof(argv[4]));
         if (command == "sum" && argc == 6) return checkSum(load(argv[2]), load(argv[3]), load(argv[4]), load(argv[5]));
     } catch (const std::exception& e) {
         std::fprintf(stderr, "shadelab_screenshot_check: %s\n", e.what());
