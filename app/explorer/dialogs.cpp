@@ -46,6 +46,9 @@ void helpWindow(DialogState& state, float ui_scale) {
         ImGui::BulletText("Wheel: zoom");
         ImGui::BulletText("Ctrl+click (or click with the probe tool, V): probe the point: n, l, v, r, h and the numbers");
         ImGui::Spacing();
+        ImGui::TextWrapped("Right-click a slider of the panel (shininess, field of view, a light's position or cutoff, the "
+                           "eye) for \"Animate this field...\": a GIF or numbered PNGs of it moving. View > Record "
+                           "viewport records what the viewport shows into a GIF.");
         ImGui::TextWrapped("Drop a .json preset or an .obj file on the window to open it.");
     }
     ImGui::End();

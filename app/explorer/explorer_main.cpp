@@ -262,7 +262,8 @@ int main(int argc, char** argv) {
 
     // display.json: the remembered window and instruments, unless the command line names its own
     // (--size, --open). The explorer reports its warnings once it runs.
-    if (const fs::path config = app::configDirectory(); !config.empty()) options.display = app::loadDisplaySettings(config / "display.json");
+    const fs::path display_file = app::configDirectory().empty() ? fs::path() : app::configDirectory() / "display.json";
+    if (!display_file.empty()) options.display = app::loadDisplaySettings(display_file);
     const app::DisplaySettings& remembered = options.display.settings;
     const bool place_window = size_text.empty() && remembered.window.has_value();
     if (place_window) {
@@ -275,8 +276,8 @@ int main(int argc, char** argv) {
             if (std::find(known.begin(), known.end(), name) != known.end()) {
                 options.instruments.open.push_back(name);
             } else {
-                options.display.warnings.push_back(app::configDirectory().string() + "/display.json: \"instruments\": unknown instrument \"" +
-                                                   name + "\" (not opened)");
+                options.display.warnings.push_back(display_file.string() + ": \"instruments\": unknown instrument \"" + name +
+                                                   "\" (not opened)");
             }
         }
     }
