@@ -164,6 +164,13 @@ add_dependencies(shadelab_contact_sheet_gl_tests shadelab-render)
 gtest_discover_tests(shadelab_contact_sheet_gl_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
 # --- end contact sheets ---
 
+# --- animation job: shadelab-render --animate and the explorer's Animate window (gl tier) ---
+add_executable(shadelab_animation_job_gl_tests test_gl_animation_job.cpp)
+target_link_libraries(shadelab_animation_job_gl_tests PRIVATE shadelab_animation_job shadelab_headless GTest::gtest_main
+                                                              shadelab_warnings)
+gtest_discover_tests(shadelab_animation_job_gl_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
+# --- end animation job ---
+
 # --- instruments ---
 # The teaching instruments' core logic: probe numbers against the reference, plot samples,
 # GLSL/C++ export, lecture sequence, challenge score. cpu tier.
