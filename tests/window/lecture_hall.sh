@@ -5,8 +5,8 @@
 #  * "Animate this field..." on the shininess slider's context menu writes an animated GIF of the
 #    current scene without changing it; View > Record viewport records an orbit drag into a GIF.
 #  * The window's size and place and the open instruments are remembered (display.json): moved and
-#    resized with xdotool, quit, started again without --size or --open, the window comes back where
-#    it was with the A | B comparison open. A place off the screen is brought back onto it. A bad
+#    resized with xdotool, quit in fullscreen (F11), started again without --size or --open, the window
+#    comes back where it was before F11 with the A | B comparison open. A place off the screen is brought back onto it. A bad
 #    display.json is named in a warning and kept as display.json.bad; a newer version's is left alone.
 
 gif_size() {  # file -> "W H" from the GIF's logical screen descriptor
@@ -114,6 +114,8 @@ run_hall() {
     xdotool windowsize --sync "$wid" 1100 660
     sleep 1
     echo "window before quitting: $(window_geometry)"
+    keys F11  # quitting in fullscreen keeps the windowed size and place, not the screen's
+    sleep 1.5
     keys ctrl+q
     wait_for_exit "Ctrl+Q did not quit"
     cat "$settings/display.json"
