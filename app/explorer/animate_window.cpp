@@ -1,3 +1,4 @@
+// animate_window.cpp — see animate_window.h.
 #include "animate_window.h"
 
 #include "glfw_window.h"
@@ -25,18 +26,18 @@ namespace {
 constexpr std::chrono::milliseconds kRenderBudget{40};
 // Frames kept at most this often while recording (the GIF plays at 25 frames per second).
 constexpr std::chrono::milliseconds kCaptureInterval{40};
-constexpr int kRecordedDelayCs = 4;
+constexpr int kRecordedDelayCs = 4;  // hundredths of a second per GIF frame: the capture interval
 
 }  // namespace
 
 SlideTools::SlideTools() = default;
+SlideTools::~SlideTools() = default;
 
 std::optional<std::string> SlideTools::takeMessage() {
     if (!message_new_) return std::nullopt;
     message_new_ = false;
     return message_;
 }
-SlideTools::~SlideTools() = default;
 
 void SlideTools::openAnimate(const AnimateFieldRequest& request, const Scene& scene) {
     if (job_) return;  // a render is running: its inputs stay as they were
@@ -145,7 +146,7 @@ void SlideTools::animateWindow(const Scene& scene, const fs::path& base_dir, con
         const std::string label = std::to_string(job_->framesDone()) + " / " + std::to_string(job_->frameCount()) + " frames";
         ImGui::ProgressBar(done, ImVec2(-1.0f, 0.0f), label.c_str());
     } else if (!error_.empty()) {
-        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.95f, 0.35f, 0.3f, 1.0f));
+        ImGui::PushStyleColor(ImGuiCol_Text, errorTextColour());
         ImGui::TextWrapped("%s", error_.c_str());
         ImGui::PopStyleColor();
     } else if (!message_.empty()) {
@@ -189,7 +190,6 @@ void SlideTools::toggleRecording() {
     recorded_bytes_ = 0;
     recorded_w_ = recorded_h_ = 0;
     last_capture_ = {};
-    record_start_ = Clock::now();
     say("Recording the viewport: choose View > Stop recording to write the GIF");
 }
 

@@ -101,7 +101,6 @@ private:
     std::size_t recorded_bytes_ = 0;
     int recorded_w_ = 0, recorded_h_ = 0;
     std::chrono::steady_clock::time_point last_capture_{};
-    std::chrono::steady_clock::time_point record_start_{};
     std::filesystem::path record_folder_;
     std::filesystem::path record_path_;
 };

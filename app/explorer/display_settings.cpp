@@ -1,3 +1,4 @@
+// display_settings.cpp — see display_settings.h.
 #include "display_settings.h"
 
 #include "shadelab/file_writer.h"
