@@ -131,10 +131,11 @@ if(TARGET shadelab_app_logic)
     # window.startup, window.controls; window.explorer-instruments,
     # window.explorer-instrument-input, window.explorer-live-shaders (the instruments inside
     # the explorer; window.instruments is the instruments' own demo window, below);
-    # window.explorer-presentation (Tab, the UI scale and F11).
-    foreach(window_test IN ITEMS startup controls instruments instrument-input live-shaders presentation wysiwyg)
+    # window.explorer-presentation (Tab, the UI scale and F11); window.explorer-hall (the light theme,
+    # animations from the explorer, the remembered window and instruments).
+    foreach(window_test IN ITEMS startup controls instruments instrument-input live-shaders presentation wysiwyg hall)
         set(test_name window.${window_test})
-        if(window_test MATCHES "^(instruments|instrument-input|live-shaders|presentation|wysiwyg)$")
+        if(window_test MATCHES "^(instruments|instrument-input|live-shaders|presentation|wysiwyg|hall)$")
             set(test_name window.explorer-${window_test})
         endif()
         add_test(NAME ${test_name}
@@ -161,6 +162,13 @@ target_compile_definitions(shadelab_contact_sheet_gl_tests PRIVATE
 add_dependencies(shadelab_contact_sheet_gl_tests shadelab-render)
 gtest_discover_tests(shadelab_contact_sheet_gl_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
 # --- end contact sheets ---
+
+# --- animation job: shadelab-render --animate and the explorer's Animate window (gl tier) ---
+add_executable(shadelab_animation_job_gl_tests test_gl_animation_job.cpp)
+target_link_libraries(shadelab_animation_job_gl_tests PRIVATE shadelab_animation_job shadelab_headless GTest::gtest_main
+                                                              shadelab_warnings)
+gtest_discover_tests(shadelab_animation_job_gl_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
+# --- end animation job ---
 
 # --- instruments ---
 # The teaching instruments' core logic: probe numbers against the reference, plot samples,
