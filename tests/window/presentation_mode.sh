@@ -54,14 +54,19 @@ run_presentation() {
     after=$(layout_changed_from viewport "$after")
     [[ "$after" == "$before" ]] || fail "Tab again should bring the panel back ($before), got $after"
 
-    step "Ctrl+= three times scales the widgets (x1.95), Ctrl+0 gives the usual size back"
-    local grab scaled reset
+    step "Ctrl+= three times scales the text and the widgets (x1.95), Ctrl+0 gives the usual size back"
+    local grab scaled reset text text_scaled
     grab=$(rect grab_min_size)
+    text=$(rect text_height)
     keys ctrl+equal ctrl+equal ctrl+equal
     scaled=$(layout_settled_from grab_min_size "$grab")
-    echo "grab_min_size: $grab -> $scaled"
+    text_scaled=$(rect text_height)
+    echo "grab_min_size: $grab -> $scaled; text height: $text -> $text_scaled px"
     awk -v a="$grab" -v b="$scaled" 'BEGIN { r = b / a; exit !(r > 1.85 && r < 2.05) }' ||
         fail "Ctrl+= x3 should scale the widgets by 1.95, got $grab -> $scaled"
+    # The font is rebuilt at the new size, so its pixel height rounds: about double, not exactly.
+    awk -v a="$text" -v b="$text_scaled" 'BEGIN { r = b / a; exit !(r > 1.8 && r < 2.1) }' ||
+        fail "Ctrl+= x3 should about double the text height, got $text -> $text_scaled px"
     keys ctrl+0
     reset=$(layout_changed_from grab_min_size "$scaled")
     [[ "$reset" == "$grab" ]] || fail "Ctrl+0 should give back $grab, got $reset"
