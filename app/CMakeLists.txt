@@ -51,6 +51,7 @@ if(SHADELAB_BUILD_APP)
         explorer/instruments/term_views.cpp
         explorer/instruments/shader_watch.cpp
         explorer/instruments/overlay_geometry.cpp
+        explorer/instruments/object_pick.cpp
     )
     target_include_directories(shadelab_app_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/explorer
                                                          ${CMAKE_CURRENT_SOURCE_DIR}/explorer/instruments)
@@ -80,6 +81,7 @@ if(SHADELAB_BUILD_APP)
         explorer/instruments/probe_instrument.cpp
         explorer/instruments/false_color_instrument.cpp
         explorer/instruments/mesh_overlays.cpp
+        explorer/instruments/selection_outline.cpp
         explorer/instruments/live_shaders.cpp
         explorer/widgets.cpp
     )
@@ -98,6 +100,7 @@ if(SHADELAB_BUILD_APP)
     add_executable(shadelab
         explorer/explorer_main.cpp
         explorer/explorer_app.cpp
+        explorer/viewport_click.cpp
         explorer/main_loop.cpp
         explorer/platform_glue.cpp
         explorer/screenshots.cpp

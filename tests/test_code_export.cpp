@@ -7,6 +7,7 @@
 #include "code_export/unusual_scene.h"
 
 #include "shadelab/code_export.h"
+#include "shadelab/materials.h"
 #include "shadelab/preset.h"
 
 #include <gtest/gtest.h>
@@ -182,6 +183,67 @@ TEST(CodeExportGlsl, TheUsualDeclarationForm) {
     EXPECT_NE(glsl.find("uniform vec3 u_ka = vec3(0.24725, 0.1995, 0.0745);"), std::string::npos) << glsl;
     EXPECT_NE(glsl.find("uniform float u_shininess = 51.2;"), std::string::npos) << glsl;
     EXPECT_NE(glsl.find("uniform vec3 u_light_position[2] = vec3[2](vec3(3.0, 3.0, 4.0), "), std::string::npos) << glsl;
+}
+
+// The numbers after '=' on the line declaring the constant array `name` ("const <type> <name>[N] = ").
+std::vector<double> constantNumbers(const std::string& glsl, const std::string& name) {
+    std::istringstream lines(glsl);
+    const std::regex declaration("^const [a-z0-9]+ " + name + "\\[[0-9]+\\] = ");
+    const std::regex number("(^|[(, ])(-?[0-9][0-9.e+-]*)");
+    for (std::string line; std::getline(lines, line);) {
+        std::smatch m;
+        if (!std::regex_search(line, m, declaration)) continue;
+        std::string rest = line.substr(static_cast<std::size_t>(m.length(0)));
+        rest = rest.substr(0, rest.find(';'));
+        // Skip the array constructor's size ("vec3[24](" holds the 24).
+        rest = rest.substr(rest.find("]("));
+        std::vector<double> values;
+        for (auto it = std::sregex_iterator(rest.begin(), rest.end(), number); it != std::sregex_iterator(); ++it)
+            values.push_back(std::strtod((*it)[2].str().c_str(), nullptr));
+        return values;
+    }
+    ADD_FAILURE() << "no constant " << name << " in\n" << glsl;
+    return {};
+}
+
+TEST(CodeExportGlsl, TheMaterialChartExportsEveryObjectsMaterialNamed) {
+    const Scene chart = loadPreset(examplesDir() / "material-chart.json").scene;
+    ASSERT_EQ(chart.objects.size(), materialLibrary().size()) << "the material chart holds every material of the table";
+    ASSERT_GE(chart.objects.size(), 24u);
+    const std::string glsl = exportGlsl(chart);
+    EXPECT_NE(glsl.find("const int SHADELAB_OBJECT_COUNT = " + std::to_string(chart.objects.size()) + ";"), std::string::npos)
+        << glsl;
+    std::vector<Vec3> ka, kd, ks;
+    std::vector<double> shininess;
+    for (std::size_t i = 0; i < chart.objects.size(); ++i) {
+        const Object& o = chart.objects[i];
+        ka.push_back(o.material.ambient);
+        kd.push_back(o.material.diffuse);
+        ks.push_back(o.material.specular);
+        shininess.push_back(o.material.shininess);
+        // Each entry is named: the object's name and the library material it is.
+        std::string library = "custom";
+        for (const NamedMaterial& entry : materialLibrary())
+            if (entry.material == o.material) library = std::string(entry.name);
+        EXPECT_NE(library, "custom") << o.name << ": the chart's spheres hold the table's materials";
+        const std::string named = "// [" + std::to_string(i) + "] \"" + o.name + "\": " + library + "\n";
+        EXPECT_NE(glsl.find(named), std::string::npos) << named;
+    }
+    expectVec3s(constantNumbers(glsl, "SHADELAB_OBJECT_KA"), ka, "k_a per object");
+    expectVec3s(constantNumbers(glsl, "SHADELAB_OBJECT_KD"), kd, "k_d per object");
+    expectVec3s(constantNumbers(glsl, "SHADELAB_OBJECT_KS"), ks, "k_s per object");
+    const std::vector<double> parsed = constantNumbers(glsl, "SHADELAB_OBJECT_SHININESS");
+    ASSERT_EQ(parsed.size(), shininess.size());
+    for (std::size_t i = 0; i < parsed.size(); ++i) EXPECT_TRUE(sameBits(parsed[i], shininess[i])) << "shininess " << i;
+    // Two different materials at least: the arrays are not one material repeated.
+    EXPECT_NE(chart.objects[0].material, chart.objects[1].material);
+}
+
+TEST(CodeExportGlsl, OneObjectStillGetsItsArrayEntry) {
+    const Scene s = defaultScene();
+    const std::string glsl = exportGlsl(s);
+    EXPECT_NE(glsl.find("const int SHADELAB_OBJECT_COUNT = 1;"), std::string::npos) << glsl;
+    expectVec3s(constantNumbers(glsl, "SHADELAB_OBJECT_KD"), {s.objects[0].material.diffuse}, "k_d");
 }
 
 TEST(CodeExportGlsl, NoLightsLeavesTheArraysOut) {

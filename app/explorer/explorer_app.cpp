@@ -104,8 +104,6 @@ void ExplorerApp::cursorMoved(double x, double y) {
     if (camera_.gesture() != CameraGesture::None) camera_.dragTo(x, y, layout_.rect.w, scene_.camera);
 }
 
-void ExplorerApp::dragEnded() { camera_.endDrag(); }
-
 void ExplorerApp::closeRequested() {
     if (options_.frames > 0) return;  // scripted runs never stop to ask
     if (docs_.document.isModified(scene_)) {
@@ -138,6 +136,7 @@ void ExplorerApp::filesDropped(const std::vector<fs::path>& paths) {
 void ExplorerApp::startViewportGestures() {
     const ImGuiIO& io = ImGui::GetIO();
     const bool imgui_wants_mouse = io.WantCaptureMouse;  // up to date: called after ImGui::NewFrame()
+    if (const auto click = click_.takeClick()) selectAt((*click)[0], (*click)[1]);
     if (const double scroll = glue_.takeScroll(); scroll != 0.0) {
         double x = 0.0, y = 0.0;
         glfwGetCursorPos(window_.handle(), &x, &y);
@@ -148,7 +147,12 @@ void ExplorerApp::startViewportGestures() {
     const PendingPress press = *pending;
     // A gesture starts only on the viewport and only when ImGui does not want the mouse (no window
     // hovered, no popup open); once started it follows the cursor anywhere until the release.
-    if (press.released || imgui_wants_mouse || !layout_.contains(press.x, press.y)) return;
+    if (press.released || imgui_wants_mouse || !layout_.contains(press.x, press.y)) {
+        // Pressed and released before this frame: a click, unless the probe takes it.
+        const bool click = press.released && !imgui_wants_mouse && layout_.contains(press.x, press.y);
+        if (click && press.button == GLFW_MOUSE_BUTTON_LEFT && !instruments_.probesOnClick(press.mods)) selectAt(press.x, press.y);
+        return;
+    }
     if (press.button == GLFW_MOUSE_BUTTON_LEFT && instruments_.probesOnClick(press.mods)) {
         // The probe renders the pane's debug images once and reads the pixel under the cursor.
         if (!instruments_.probeAt(press.x, press.y, scene_, renderer_, resolvedObjects())) {
@@ -166,6 +170,7 @@ void ExplorerApp::startViewportGestures() {
     else if (press.button == GLFW_MOUSE_BUTTON_MIDDLE) which = MouseButton::Middle;
     else if (press.button != GLFW_MOUSE_BUTTON_LEFT) return;
     camera_.beginDrag(which, press.x, press.y, scene_.camera);
+    if (which == MouseButton::Left) click_.pressed(press.x, press.y);  // a click if released where it was pressed
     if (camera_.gesture() == CameraGesture::None) return;
     glue_.startDrag(press.button);
     // Catch up with the motion that arrived between the press and this frame.
@@ -177,7 +182,7 @@ void ExplorerApp::startViewportGestures() {
 // ---- commands ------------------------------------------------------------------------------------
 
 void ExplorerApp::runCommand(Command command) {
-    if (applySceneCommand(command, scene_)) return;
+    if (applySceneCommand(command, scene_, MaterialTarget{panel_.selected_object, panel_.same_material_for_all})) return;
     if (instruments_.runCommand(command)) return;
     switch (command) {
     case Command::ToggleLightMarkers: view_.light_markers = !view_.light_markers; break;
@@ -515,6 +520,7 @@ void ExplorerApp::frame() {
     layout_.fb_scale_y = static_cast<float>(fb_height) / std::max(1.0f, ImGui::GetIO().DisplaySize.y);
     instruments_.layout(PaneRect{layout_.rect.x, layout_.rect.y, layout_.rect.z, layout_.rect.w}, fb_height,
                         layout_.fb_scale_x, layout_.fb_scale_y);
+    instruments_.setSelection(clampSelection(scene_, panel_.selected_object), panel_.same_material_for_all, sceneSettled());
     if (!presenting) drawStatusLine(status_height);
     const InstrumentRequests instrument_requests =
         instruments_.drawWindows(scene_, renderer_, resolvedObjects(), panel_.selected_light, glue_.uiScale(), presenting);

@@ -24,6 +24,7 @@
 #include "glfw_window.h"
 #include "instrument_host.h"
 #include "main_loop.h"
+#include "object_pick.h"
 #include "panel.h"
 #include "platform_glue.h"
 #include "screenshots.h"
@@ -124,6 +125,10 @@ private:
     void filesDropped(const std::vector<std::filesystem::path>& paths) override;
     // The press and scroll held since the last event batch, now that ImGui says whether it wants them.
     void startViewportGestures();
+    // A click at window point (x, y) selects the object under it (viewport_click.cpp).
+    void selectAt(double x, double y);
+    // No widget is held and no mouse button is down: the scene is not in the middle of an edit.
+    bool sceneSettled() const;
 
     // ---- frame ----
     void frame();
@@ -196,6 +201,7 @@ private:
     ViewSettings view_;
     DialogState dialogs_;
     CameraControl camera_;
+    ClickTracker click_;  // a left press that may be a click (select) rather than an orbit
     ViewportLayout layout_;
     FrameLoop loop_;
     ScreenshotState shots_;

@@ -1,5 +1,6 @@
 #include "shortcuts.h"
 
+#include "scene_objects.h"
 #include "slider_mappings.h"
 #include "term_views.h"
 
@@ -70,7 +71,7 @@ std::optional<Command> commandForKey(int key, int mods) {
     return std::nullopt;
 }
 
-bool applySceneCommand(Command command, Scene& scene) {
+bool applySceneCommand(Command command, Scene& scene, MaterialTarget target) {
     switch (command) {
     case Command::ToggleLightingModel:
         scene.model = scene.model == LightingModel::Phong ? LightingModel::BlinnPhong : LightingModel::Phong;
@@ -89,12 +90,16 @@ bool applySceneCommand(Command command, Scene& scene) {
     case Command::ShininessDown: {
         // Steps stay inside the slider's range; a value a preset put outside it is brought to the
         // nearest end by the first step (an explicit user action, so not a silent clamp).
-        const double s = scene.objects[0].material.shininess;  // the first object (no selection here)
+        if (scene.objects.empty()) return false;
+        Material& material = scene.objects[clampSelection(scene, target.selected)].material;
+        const double s = material.shininess;
         const double stepped = command == Command::ShininessUp ? s * 2.0 : s / 2.0;
         const double next = std::clamp(stepped, kShininessSliderMin, kShininessSliderMax);
-        if (next == s) return false;
-        scene.objects[0].material.shininess = next;
-        return true;
+        const bool stepped_selected = next != s;
+        material.shininess = next;
+        // The shared material: every object follows the selected one (even when only they differed).
+        const bool shared = target.all && shareMaterial(scene, clampSelection(scene, target.selected));
+        return stepped_selected || shared;
     }
     case Command::ToggleEnergyNormalized:
         scene.options.energy_normalized = !scene.options.energy_normalized;

@@ -8,6 +8,7 @@
 #include "shadelab/false_color.h"
 #include "shadelab/scene.h"
 
+#include <cstddef>
 #include <optional>
 #include <span>
 
@@ -78,10 +79,18 @@ std::span<const Shortcut> shortcutTable();
 // Super are ignored, so "B" works with Caps Lock on.
 std::optional<Command> commandForKey(int key, int mods);
 
+// Which objects a material command (ShininessUp, ShininessDown) edits: scene.objects[selected] (an
+// index past the end is brought to the last object), and with `all` ("same material for all") every
+// object then gets that object's whole material, as the panel's toggle does.
+struct MaterialTarget {
+    std::size_t selected = 0;
+    bool all = false;
+};
+
 // Applies a command that only edits the scene (model, shading, shininess, energy normalisation, term views).
 // Returns true when `scene` changed; false for commands the explorer itself handles (files, help,
 // screenshot, camera reset, markers) and for no-ops such as ShininessUp at the top of the range.
-bool applySceneCommand(Command command, Scene& scene);
+bool applySceneCommand(Command command, Scene& scene, MaterialTarget target = {});
 
 // The false-colour view a command toggles; nullopt for every other command.
 std::optional<FalseColorView> falseColorViewFor(Command command);

@@ -233,5 +233,31 @@ TEST(SplitScreenshot, PasteTileCopiesRowsIntoPlaceAndRefusesMismatches) {
     EXPECT_THROW(pasteTile(target, tile, ScreenshotTile{0, 0, 3, 2}), std::invalid_argument);  // wrong size
 }
 
+TEST(CompareScenes, BsMaterialGoesToTheSelectedObjectOfAWholeScene) {
+    Scene a = defaultScene();
+    a.objects.push_back(a.objects[0]);
+    a.objects.push_back(a.objects[0]);
+    a.objects[0].name = "left";
+    a.objects[1].name = "middle";
+    a.objects[2].name = "right";
+    a.objects[2].material = namedMaterial("gold");
+    SceneOverrides o;
+    o.material = namedMaterial("chrome");
+    const Scene b = deriveSceneB(a, o, OverrideTarget{1, false});
+    ASSERT_EQ(b.objects.size(), 3u) << "B is the whole scene";
+    EXPECT_EQ(b.objects[1].material, namedMaterial("chrome"));
+    EXPECT_EQ(b.objects[0].material, a.objects[0].material);
+    EXPECT_EQ(b.objects[2].material, namedMaterial("gold"));
+    // Past the end: the last object.
+    EXPECT_EQ(deriveSceneB(a, o, OverrideTarget{9, false}).objects[2].material, namedMaterial("chrome"));
+    EXPECT_EQ(overriddenObject(a, OverrideTarget{9, false}), 2u);
+    // "Same material for all": every object.
+    const Scene all = deriveSceneB(a, o, OverrideTarget{1, true});
+    for (const Object& object : all.objects) EXPECT_EQ(object.material, namedMaterial("chrome"));
+    // The caption names the object when the materials differ.
+    EXPECT_EQ(describeScene(b, 1).find("chrome on middle") != std::string::npos, true) << describeScene(b, 1);
+    EXPECT_EQ(describeScene(all, 0).find(" on "), std::string::npos) << describeScene(all, 0);
+}
+
 }  // namespace
 }  // namespace shadelab::app

@@ -28,7 +28,7 @@ TEST(InstrumentHost, ListsEachInstrumentOnceByName) {
         EXPECT_TRUE(names.insert(instrument->name()).second) << "twice: " << instrument->name();
     }
     const std::set<std::string> expected{"probe", "compare", "false-colour", "overlays", "shaders",
-                                         "plots", "export",  "lecture",      "challenge"};
+                                         "plots", "export",  "lecture",      "challenge", "outline"};
     EXPECT_EQ(names, expected);
 }
 

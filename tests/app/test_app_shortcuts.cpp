@@ -149,5 +149,36 @@ TEST(SceneCommands, AppCommandsLeaveTheSceneAlone) {
     }
 }
 
+TEST(SceneCommands, ShininessStepsTheSelectedObject) {
+    Scene scene = defaultScene();
+    scene.objects.push_back(scene.objects[0]);
+    scene.objects.push_back(scene.objects[0]);
+    for (std::size_t i = 0; i < 3; ++i) scene.objects[i].material.shininess = 8.0 * static_cast<double>(i + 1);
+    EXPECT_TRUE(applySceneCommand(Command::ShininessUp, scene, MaterialTarget{1, false}));
+    EXPECT_EQ(scene.objects[0].material.shininess, 8.0);
+    EXPECT_EQ(scene.objects[1].material.shininess, 32.0);
+    EXPECT_EQ(scene.objects[2].material.shininess, 24.0);
+    // An index past the end means the last object.
+    EXPECT_TRUE(applySceneCommand(Command::ShininessDown, scene, MaterialTarget{7, false}));
+    EXPECT_EQ(scene.objects[2].material.shininess, 12.0);
+    EXPECT_EQ(scene.objects[1].material.shininess, 32.0);
+}
+
+TEST(SceneCommands, ShininessWithTheSharedMaterialEditsEveryObject) {
+    Scene scene = defaultScene();
+    scene.objects.push_back(scene.objects[0]);
+    scene.objects[0].material.diffuse = {0.1, 0.2, 0.3};
+    scene.objects[1].material.shininess = 16.0;
+    EXPECT_TRUE(applySceneCommand(Command::ShininessUp, scene, MaterialTarget{1, true}));
+    EXPECT_EQ(scene.objects[1].material.shininess, 32.0);
+    EXPECT_EQ(scene.objects[0].material, scene.objects[1].material) << "the whole material is shared";
+    // At the top of the range, the step is a no-op, but objects that differ still get the shared material.
+    scene.objects[1].material.shininess = kShininessSliderMax;
+    scene.objects[0].material.shininess = 3.0;
+    EXPECT_TRUE(applySceneCommand(Command::ShininessUp, scene, MaterialTarget{1, true}));
+    EXPECT_EQ(scene.objects[0].material.shininess, kShininessSliderMax);
+    EXPECT_FALSE(applySceneCommand(Command::ShininessUp, scene, MaterialTarget{1, true}));
+}
+
 }  // namespace
 }  // namespace shadelab::app

@@ -86,7 +86,8 @@ void CompareInstrument::drawCaption(const PaneView& pane) {
     // What the pane shows, top-left (only when there is more than one, or a term is switched off).
     const Scene& s = *pane.scene;
     std::string caption;
-    if (split_.viewLayout() == ViewLayout::CompareAB) caption = std::string(pane.index == 0 ? "A: " : "B: ") + describeScene(s);
+    if (split_.viewLayout() == ViewLayout::CompareAB)
+        caption = std::string(pane.index == 0 ? "A: " : "B: ") + describeScene(s, overriddenObject(s, split_.overrideTarget()));
     else if (split_.viewLayout() == ViewLayout::ShadingTriptych) caption = shadingTitle(s.shading);
     // A false-colour view does not depend on the term toggles, so they are not named over it.
     if (const auto view = termViewOf(s.options.terms); !pane.picture_replaced && (!view || *view != TermView::Sum)) {
@@ -149,7 +150,8 @@ void CompareInstrument::compareWindow(Scene& scene, float ui_scale) {
         }
         bool own_material = o.material.has_value();
         if (ImGui::Checkbox("its own material", &own_material))
-            o.material = own_material ? std::optional(scene.objects[0].material) : std::nullopt;
+            o.material = own_material ? std::optional(scene.objects[overriddenObject(scene, split_.overrideTarget())].material)
+                                      : std::nullopt;
         if (o.material) {
             ImGui::Indent();
             const std::string current = materialDisplayName(*o.material);
@@ -164,6 +166,13 @@ void CompareInstrument::compareWindow(Scene& scene, float ui_scale) {
             // The panel's logarithmic shininess slider (widgets.h), 1 to 1000.
             ImGui::SetNextItemWidth(ImGui::GetFontSize() * 12.0f);
             shininessSlider("##shininessB", o.material->shininess);
+            // A scene of several objects: B changes the selected one (or all, with the shared material).
+            if (scene.objects.size() > 1) {
+                if (split_.overrideTarget().all)
+                    ImGui::TextDisabled("on every object (same material for all)");
+                else
+                    ImGui::TextDisabled("on %s (the selection)", scene.objects[overriddenObject(scene, split_.overrideTarget())].name.c_str());
+            }
             ImGui::Unindent();
         }
         if (ImGui::Button("Swap A and B")) {
@@ -172,7 +181,7 @@ void CompareInstrument::compareWindow(Scene& scene, float ui_scale) {
             SceneOverrides swapped = o;
             if (o.model) swapped.model = scene.model;
             if (o.shading) swapped.shading = scene.shading;
-            if (o.material) swapped.material = scene.objects[0].material;
+            if (o.material) swapped.material = scene.objects[overriddenObject(scene, split_.overrideTarget())].material;
             scene = b;
             o = swapped;
         }
@@ -182,7 +191,7 @@ void CompareInstrument::compareWindow(Scene& scene, float ui_scale) {
     } else if (split_.viewLayout() == ViewLayout::ShadingTriptych) {
         ImGui::TextWrapped("Gouraud lights the vertices only and interpolates the colours: on a coarse mesh a highlight "
                            "that falls between vertices is blurred or missed. Phong lights every pixel and finds it.");
-        MeshDesc& mesh = scene.objects[0].mesh;
+        MeshDesc& mesh = scene.objects[overriddenObject(scene, OverrideTarget{split_.overrideTarget().object, false})].mesh;
         if (mesh.shape == MeshShape::Obj) {
             ImGui::TextDisabled("Tessellation: an OBJ model has a fixed mesh.");
         } else {
@@ -307,8 +316,9 @@ void CompareInstrument::heatMapWindow(const Scene& a, float ui_scale) {
         ImGui::End();
         return;
     }
-    ImGui::TextDisabled("A: %s", describeScene(a).c_str());
-    ImGui::TextDisabled("B: %s", describeScene(b).c_str());
+    const std::size_t shown = overriddenObject(a, split_.overrideTarget());
+    ImGui::TextDisabled("A: %s", describeScene(a, shown).c_str());
+    ImGui::TextDisabled("B: %s", describeScene(b, shown).c_str());
     if (!error_.empty()) {
         ImGui::PushStyleColor(ImGuiCol_Text, errorTextColour());
         ImGui::TextWrapped("Cannot render: %s", error_.c_str());

@@ -9,11 +9,22 @@
 
 namespace shadelab::app {
 
-Scene deriveSceneB(const Scene& a, const SceneOverrides& overrides) {
+std::size_t overriddenObject(const Scene& a, OverrideTarget target) {
+    if (a.objects.empty() || target.all) return 0;
+    return std::min(target.object, a.objects.size() - 1);
+}
+
+Scene deriveSceneB(const Scene& a, const SceneOverrides& overrides, OverrideTarget target) {
     Scene b = a;
     if (overrides.model) b.model = *overrides.model;
     if (overrides.shading) b.shading = *overrides.shading;
-    if (overrides.material) b.objects[0].material = *overrides.material;
+    if (overrides.material && !b.objects.empty()) {
+        if (target.all) {
+            for (Object& object : b.objects) object.material = *overrides.material;
+        } else {
+            b.objects[overriddenObject(a, target)].material = *overrides.material;
+        }
+    }
     return b;
 }
 
@@ -136,9 +147,15 @@ std::string materialDisplayName(const Material& material) {
     return "custom material";
 }
 
-std::string describeScene(const Scene& s) {
-    return std::string(s.model == LightingModel::Phong ? "Phong" : "Blinn-Phong") + ", " + toString(s.shading) +
-           " shading, " + materialDisplayName(s.objects[0].material);
+std::string describeScene(const Scene& s, std::size_t object) {
+    std::string text = std::string(s.model == LightingModel::Phong ? "Phong" : "Blinn-Phong") + ", " + toString(s.shading) + " shading";
+    if (s.objects.empty()) return text;
+    const Object& shown = s.objects[std::min(object, s.objects.size() - 1)];
+    text += ", " + materialDisplayName(shown.material);
+    const bool one_material = std::all_of(s.objects.begin(), s.objects.end(),
+                                          [&](const Object& o) { return o.material == shown.material; });
+    if (!one_material) text += " on " + shown.name;
+    return text;
 }
 
 }  // namespace shadelab::app

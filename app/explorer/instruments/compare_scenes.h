@@ -11,6 +11,7 @@
 #include "shadelab/scene.h"
 
 #include <array>
+#include <cstddef>
 #include <string>
 #include <optional>
 #include <vector>
@@ -25,8 +26,19 @@ struct SceneOverrides {
     bool operator==(const SceneOverrides&) const = default;
 };
 
+// Which of A's objects B's material replaces: the explorer's selection (scene.objects[object], an
+// index past the end meaning the last object), or every object with `all` ("same material for all").
+// The other objects keep A's materials, so B shows the whole scene with one object changed.
+struct OverrideTarget {
+    std::size_t object = 0;
+    bool all = false;
+    bool operator==(const OverrideTarget&) const = default;
+};
+
 // A with the overrides applied (everything else is A's).
-Scene deriveSceneB(const Scene& a, const SceneOverrides& overrides);
+Scene deriveSceneB(const Scene& a, const SceneOverrides& overrides, OverrideTarget target = {});
+// The index deriveSceneB gives B's material to (the first, with `all`); 0 for an empty scene.
+std::size_t overriddenObject(const Scene& a, OverrideTarget target);
 
 // The overrides a fresh comparison starts with: the other lighting model (Phong <-> Blinn-Phong), so
 // the two halves differ the moment the split opens; shading and material follow A.
@@ -37,8 +49,10 @@ std::array<Scene, 3> shadingTriptych(const Scene& a);
 
 // The name of `material` in the material library (shadelab/materials.h), or "custom material".
 std::string materialDisplayName(const Material& material);
-// One line on what a pane shows: "Phong, Gouraud shading, gold" (the panes' captions, the heat map).
-std::string describeScene(const Scene& scene);
+// One line on what a pane shows: "Phong, Gouraud shading, gold" (the panes' captions, the heat map),
+// naming the material of scene.objects[object] (past the end: the last); where the objects do not all
+// share one material, the object's name follows: "..., gold on sphere 2".
+std::string describeScene(const Scene& scene, std::size_t object = 0);
 
 // The camera a pane narrower than it is tall shows a scene with: the vertical field of view widened so
 // that the pane's horizontal view spans what the vertical one spans in a landscape viewport, so a

@@ -10,6 +10,7 @@
 #include "mesh_overlays.h"
 #include "plots_window.h"
 #include "probe_instrument.h"
+#include "selection_outline.h"
 
 #include <exception>
 
@@ -35,7 +36,9 @@ InstrumentHost::InstrumentHost(const InstrumentOptions& options) {
     auto exporter = std::make_unique<ExportInstrument>(split_);
     auto lecture = std::make_unique<LectureInstrument>(split_);
     auto challenge = std::make_unique<ChallengeInstrument>(split_);
+    auto outline = std::make_unique<SelectionOutline>(split_, rects_);
     probe_ = probe.get();
+    outline_ = outline.get();
     compare_ = compare.get();
     false_color_ = false_color.get();
     overlays_ = overlays.get();
@@ -56,7 +59,7 @@ InstrumentHost::InstrumentHost(const InstrumentOptions& options) {
     }
     if (options.false_color_view) false_color->setView(options.false_color_view, options.false_color_light);
 
-    menu_ = {probe.get(), compare.get(), overlays.get(), false_color.get(), plots.get(),
+    menu_ = {probe.get(), compare.get(), overlays.get(), outline.get(), false_color.get(), plots.get(),
              exporter.get(), shaders.get(), lecture.get(), challenge.get()};
     // The windows' order: a window drawn later lies on top of one drawn earlier where they first open
     // at the same corner (the probe over Compare, the live shaders over the plots).
@@ -64,6 +67,7 @@ InstrumentHost::InstrumentHost(const InstrumentOptions& options) {
     instruments_.push_back(std::move(probe));
     instruments_.push_back(std::move(false_color));
     instruments_.push_back(std::move(overlays));
+    instruments_.push_back(std::move(outline));
     instruments_.push_back(std::move(plots));
     instruments_.push_back(std::move(exporter));
     instruments_.push_back(std::move(lecture));
@@ -82,6 +86,15 @@ std::optional<std::size_t> InstrumentHost::probedObject() const { return probe_-
 
 bool InstrumentHost::probeAt(double x, double y, const Scene& a, Renderer& main, const ResolvedObjs& obj) {
     return probe_->probeAt(x, y, a, main, obj);
+}
+
+ClickPick InstrumentHost::pickAt(double x, double y, const Scene& a, Renderer& main, const ResolvedObjs& obj) {
+    return outline_->pick(x, y, a, main, obj);
+}
+
+void InstrumentHost::setSelection(std::size_t object, bool same_material_for_all, bool settled) {
+    split_.setOverrideTarget(OverrideTarget{object, same_material_for_all});
+    outline_->setSelection(object, settled);
 }
 
 bool InstrumentHost::runCommand(Command command) {

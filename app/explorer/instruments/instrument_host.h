@@ -13,6 +13,7 @@
 #include "difference_map.h"
 #include "instrument.h"
 #include "pane_split.h"
+#include "selection_outline.h"
 
 #include "shadelab/false_color.h"
 
@@ -31,6 +32,7 @@ class FalseColorInstrument;
 class LiveShaders;
 class MeshOverlays;
 class ProbeInstrument;
+class SelectionOutline;
 
 // Start-up choices (command line; the window tests use them to open an instrument directly).
 struct InstrumentOptions {
@@ -79,6 +81,12 @@ public:
     // The object under the probe's point, once a point is probed (the explorer selects it).
     std::optional<std::size_t> probedObject() const;
     bool probeAt(double x, double y, const Scene& a, Renderer& main, const ResolvedObjs& obj);
+    // The object under window point (x, y) for a click that selects (SelectionOutline::pick).
+    ClickPick pickAt(double x, double y, const Scene& a, Renderer& main, const ResolvedObjs& obj);
+    // The explorer's selection, every frame before the panes are drawn: the object B's material goes
+    // to in A | B (or every object, `same_material_for_all`) and the object outlined. `settled`: no
+    // gesture or held widget is changing the scene (the outline's id image is rendered only then).
+    void setSelection(std::size_t object, bool same_material_for_all, bool settled);
     // The first instrument that answers `command` runs it. Returns false when none does.
     bool runCommand(Command command);
 
@@ -129,6 +137,7 @@ private:
     FalseColorInstrument* false_color_ = nullptr;
     MeshOverlays* overlays_ = nullptr;
     LiveShaders* shaders_ = nullptr;
+    SelectionOutline* outline_ = nullptr;
 };
 
 }  // namespace shadelab::app

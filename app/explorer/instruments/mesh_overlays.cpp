@@ -2,9 +2,12 @@
 
 #include "widgets.h"
 
+#include "shadelab/mesh_fit.h"
+
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <iterator>
 
 namespace shadelab::app {
 
@@ -47,49 +50,69 @@ void MeshOverlays::drawSwitches() {
 }
 
 void MeshOverlays::sceneChanged(const Scene& scene) {
-    // Another mesh: the copy is rebuilt when an overlay next needs it, not kept in memory meanwhile.
-    if (built_for_ && !(*built_for_ == scene.objects[0].mesh)) {
-        built_for_.reset();
-        mesh_.reset();
-        edges_ = {};
-    }
+    // Meshes no object uses any more are not kept in memory; the rest are found again when next needed.
+    std::erase_if(meshes_, [&](const BuiltMesh& built) {
+        return std::none_of(scene.objects.begin(), scene.objects.end(), [&](const Object& o) { return o.mesh == built.desc; });
+    });
+    object_mesh_.clear();
 }
 
 void MeshOverlays::drawWindow(InstrumentFrame& frame) {
-    if (any()) ensureMesh(frame.scene, frame.obj.at(0));
+    if (any()) ensureMeshes(frame.scene, frame.obj);
 }
 
-void MeshOverlays::ensureMesh(const Scene& scene, const std::filesystem::path& obj) {
-    if (built_for_ && *built_for_ == scene.objects[0].mesh && built_obj_ == obj) return;
-    built_for_ = scene.objects[0].mesh;
-    built_obj_ = obj;
-    try {
-        mesh_ = buildMesh(scene.objects[0].mesh, obj);
-        edges_ = wireframeEdges(*mesh_);
-        error_.clear();
-    } catch (const std::exception& e) {
-        mesh_.reset();
-        edges_ = {};
-        error_ = std::string("No wireframe: ") + e.what();
+void MeshOverlays::ensureMeshes(const Scene& scene, const ResolvedObjs& obj) {
+    object_mesh_.assign(scene.objects.size(), 0);
+    error_.clear();
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const Object& object = scene.objects[i];
+        const std::filesystem::path path = object.mesh.shape == MeshShape::Obj ? obj.at(i) : std::filesystem::path{};
+        auto found = std::find_if(meshes_.begin(), meshes_.end(),
+                                  [&](const BuiltMesh& b) { return b.desc == object.mesh && b.obj == path; });
+        if (found == meshes_.end()) {
+            BuiltMesh built{object.mesh, path, std::nullopt, {}};
+            try {
+                built.mesh = buildObjectMesh(object.mesh, path);  // fitted into the unit sphere as drawn
+                built.edges = wireframeEdges(*built.mesh);
+            } catch (const std::exception& e) {
+                built.mesh.reset();
+                if (error_.empty()) error_ = "No wireframe for " + object.name + ": " + e.what();
+            }
+            meshes_.push_back(std::move(built));
+            found = std::prev(meshes_.end());
+        } else if (!found->mesh && error_.empty()) {
+            error_ = "No wireframe for " + object.name + ": its mesh did not build";
+        }
+        object_mesh_[i] = static_cast<std::size_t>(found - meshes_.begin());
     }
 }
 
 void MeshOverlays::drawPane(const PaneView& pane, PaneLayer layer) {
-    if (layer != PaneLayer::Lines || pane.scene == nullptr || !any() || !mesh_) return;
+    if (layer != PaneLayer::Lines || pane.scene == nullptr || !any()) return;
     const Scene& s = *pane.scene;
     const ScreenProjector& projector = *pane.projector;
-    if (wireframe_ && pane.picture_replaced) {
-        const auto segments = visibleWireframe(*mesh_, edges_, s.objects[0].transform, s.camera.eye, projector);
-        if (segments.size() <= kMaxOverlaySegments) drawSegments(pane.list, segments, IM_COL32(235, 235, 235, 150), 1.0f);
-    }
-    const double glyph =
-        0.08 * std::max({std::abs(s.objects[0].transform.scale.x), std::abs(s.objects[0].transform.scale.y), std::abs(s.objects[0].transform.scale.z)});
-    const auto glyphs = [&](GlyphKind kind, double length, ImU32 colour, float thickness) {
-        const auto segments = normalGlyphs(*mesh_, kind, s.objects[0].transform, s.camera.eye, length, projector);
-        if (segments.size() <= kMaxOverlaySegments) drawSegments(pane.list, segments, colour, thickness * pane.ui_scale);
+    // The segment limit holds for the whole pane, so a chart of many objects cannot flood the draw list.
+    std::size_t drawn = 0;
+    const auto draw = [&](const std::vector<ScreenSegment>& segments, ImU32 colour, float thickness) {
+        if (drawn + segments.size() > kMaxOverlaySegments) return;
+        drawn += segments.size();
+        drawSegments(pane.list, segments, colour, thickness);
     };
-    if (normals_per_vertex_) glyphs(GlyphKind::PerVertex, glyph, IM_COL32(120, 220, 255, 220), 1.2f);
-    if (normals_per_face_) glyphs(GlyphKind::PerFace, glyph * 1.5, IM_COL32(255, 170, 80, 230), 1.5f);
+    for (std::size_t i = 0; i < s.objects.size() && i < object_mesh_.size(); ++i) {
+        const BuiltMesh& built = meshes_[object_mesh_[i]];
+        if (!built.mesh) continue;
+        const Transform& t = s.objects[i].transform;
+        if (wireframe_ && pane.picture_replaced)
+            draw(visibleWireframe(*built.mesh, built.edges, t, s.camera.eye, projector), IM_COL32(235, 235, 235, 150), 1.0f);
+        // Glyphs scale with the object, so a small object's normals do not cover it.
+        const double glyph = 0.08 * std::max({std::abs(t.scale.x), std::abs(t.scale.y), std::abs(t.scale.z)});
+        if (normals_per_vertex_)
+            draw(normalGlyphs(*built.mesh, GlyphKind::PerVertex, t, s.camera.eye, glyph, projector), IM_COL32(120, 220, 255, 220),
+                 1.2f * pane.ui_scale);
+        if (normals_per_face_)
+            draw(normalGlyphs(*built.mesh, GlyphKind::PerFace, t, s.camera.eye, glyph * 1.5, projector), IM_COL32(255, 170, 80, 230),
+                 1.5f * pane.ui_scale);
+    }
 }
 
 }  // namespace shadelab::app

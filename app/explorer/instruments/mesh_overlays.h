@@ -1,5 +1,6 @@
 // mesh_overlays.h — the mesh overlays: the wireframe (W) and the normal glyphs, per vertex and per
-// face, drawn over every scene pane from a CPU copy of the scene's mesh (overlay_geometry.h).
+// face, drawn over every scene pane from CPU copies of the scene's meshes (overlay_geometry.h): every
+// object with its own mesh and transform.
 //
 // The renderer draws the wireframe itself, depth-tested (rendererWireframe()); only over a
 // false-colour picture, which covers the drawn scene, is it drawn here from the front-facing edges.
@@ -12,6 +13,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace shadelab::app {
 
@@ -33,17 +35,24 @@ public:
     void drawSwitches();
 
 private:
+    // One CPU mesh, shared by every object with the same description and OBJ file.
+    struct BuiltMesh {
+        MeshDesc desc;
+        std::filesystem::path obj;
+        std::optional<MeshData> mesh;  // empty when it failed to build
+        WireframeEdges edges;
+    };
+
     bool any() const { return wireframe_ || normals_per_vertex_ || normals_per_face_; }
-    void ensureMesh(const Scene& scene, const std::filesystem::path& obj);
+    // Builds the meshes of the scene's objects that are not built yet (object_mesh_[i] then indexes
+    // meshes_ for scene.objects[i]); the first failure is kept in error_, naming the object.
+    void ensureMeshes(const Scene& scene, const ResolvedObjs& obj);
 
     bool wireframe_ = false;
     bool normals_per_vertex_ = false;
     bool normals_per_face_ = false;
-    // The CPU mesh the overlays are drawn from, rebuilt when the scene's mesh changes.
-    std::optional<MeshDesc> built_for_;
-    std::filesystem::path built_obj_;
-    std::optional<MeshData> mesh_;
-    WireframeEdges edges_;
+    std::vector<BuiltMesh> meshes_;
+    std::vector<std::size_t> object_mesh_;
     std::string error_;
 };
 

@@ -29,7 +29,9 @@ void PaneSplit::layout(const PaneRect& viewport, int framebuffer_height, float s
     for (std::size_t i = panes_.size(); i < 3; ++i) rects.erase("pane." + std::to_string(i));
 }
 
-Scene PaneSplit::sceneB(const Scene& a) const { return deriveSceneB(a, overrides_set_ ? overrides_ : contrastingOverrides(a)); }
+Scene PaneSplit::sceneB(const Scene& a) const {
+    return deriveSceneB(a, overrides_set_ ? overrides_ : contrastingOverrides(a), target_);
+}
 
 void PaneSplit::chooseOverridesFor(const Scene& a) {
     if (overrides_set_) return;

@@ -51,6 +51,9 @@ public:
     // B for the scene A (the overrides, or contrasting ones before the Compare window set any).
     Scene sceneB(const Scene& a) const;
     SceneOverrides& overrides() { return overrides_; }
+    // The object B's material goes to (the explorer's selection, or all of them), set every frame.
+    void setOverrideTarget(OverrideTarget target) { target_ = target; }
+    OverrideTarget overrideTarget() const { return target_; }
     // Takes contrastingOverrides(a) the first time the split shows B.
     void chooseOverridesFor(const Scene& a);
 
@@ -71,6 +74,7 @@ private:
     std::array<std::optional<Renderer>, 3> renderers_;  // [0] unused: pane 0 is the explorer's
     std::filesystem::path shader_folder_;               // empty: embedded
     SceneOverrides overrides_;
+    OverrideTarget target_;
     bool overrides_set_ = false;  // taken from contrastingOverrides() the first time the split opens
 };
 

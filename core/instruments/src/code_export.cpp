@@ -4,6 +4,8 @@
 // preset messages do ("lights[1].color"), so a value that cannot be written is reported where it is.
 #include "shadelab/code_export.h"
 
+#include "shadelab/materials.h"
+
 #include "shadelab/number_format.h"
 #include "shadelab/reference.h"
 
@@ -163,7 +165,7 @@ bool isIdentifier(std::string_view name) {
 std::string exportGlsl(const Scene& scene) {
     std::string out;
     auto line = [&out](const std::string& text) { out += text + "\n"; };
-    const Material& m = firstMaterial(scene);  // one shader: the first object's material
+    const Material& m = firstMaterial(scene);  // the uniforms: the first object's; the arrays below: every object's
     const bool phong = scene.model == LightingModel::Phong;
 
     line("// shadelab scene \"" + asciiComment(scene.name) + "\"");
@@ -188,6 +190,36 @@ std::string exportGlsl(const Scene& scene) {
     line("uniform bool u_term_ambient = " + glslBool(scene.options.terms.ambient) + ";");
     line("uniform bool u_term_diffuse = " + glslBool(scene.options.terms.diffuse) + ";");
     line("uniform bool u_term_specular = " + glslBool(scene.options.terms.specular) + ";");
+
+    // Every object's material, for a scene of several objects (the material chart's 24): constant
+    // arrays in scene.objects order, each entry named in a comment, so a shader (or the application,
+    // setting u_ka ... u_shininess from entry i before drawing object i) has all of them.
+    const std::size_t objects = scene.objects.size();
+    if (objects > 0) {
+        const std::string count = std::to_string(objects);
+        line("");
+        line("// Materials of the scene's objects, in order; u_ka ... u_shininess above hold object 0's. To draw");
+        line("// object i, set them from entry i (or index these arrays with a uniform int of your own).");
+        line("const int SHADELAB_OBJECT_COUNT = " + count + ";");
+        for (std::size_t i = 0; i < objects; ++i) {
+            const Object& object = scene.objects[i];
+            std::string library = "custom";
+            for (const NamedMaterial& entry : materialLibrary())
+                if (entry.material == object.material) library = std::string(entry.name);
+            line("// [" + std::to_string(i) + "] \"" + asciiComment(object.name) + "\": " + asciiComment(library));
+        }
+        auto objectArray = [&](const char* type, const char* name, const std::function<std::string(std::size_t)>& value) {
+            std::string text = std::string("const ") + type + " " + name + "[" + count + "] = " + type + "[" + count + "](";
+            for (std::size_t i = 0; i < objects; ++i) text += (i ? ", " : "") + value(i);
+            line(text + ");");
+        };
+        const auto& o = scene.objects;
+        objectArray("vec3", "SHADELAB_OBJECT_KA", [&](std::size_t i) { return glslVec3(o[i].material.ambient, indexed("objects", i, "material.ambient")); });
+        objectArray("vec3", "SHADELAB_OBJECT_KD", [&](std::size_t i) { return glslVec3(o[i].material.diffuse, indexed("objects", i, "material.diffuse")); });
+        objectArray("vec3", "SHADELAB_OBJECT_KS", [&](std::size_t i) { return glslVec3(o[i].material.specular, indexed("objects", i, "material.specular")); });
+        objectArray("float", "SHADELAB_OBJECT_SHININESS",
+                    [&](std::size_t i) { return exportNumber(o[i].material.shininess, indexed("objects", i, "material.shininess")); });
+    }
 
     const std::size_t n = scene.lights.size();
     line("");

@@ -11,6 +11,10 @@
 //    The text is plain ASCII (GLSL's character set), the scene's name included (other characters
 //    become '?'). No lights: the arrays are left out (GLSL has no zero-length arrays) and
 //    SHADELAB_LIGHT_COUNT is 0.
+//    The uniforms u_ka, u_kd, u_ks and u_shininess hold the first object's material; every object's
+//    material follows as constant arrays in scene.objects order (SHADELAB_OBJECT_KA, _KD, _KS,
+//    _SHININESS, SHADELAB_OBJECT_COUNT entries), each entry named in a comment line
+//    `// [i] "<object name>": <material library name, or custom>`.
 //  * exportCpp: one C++20 statement `shadelab::Scene <variable>{...};` with designated initialisers
 //    for every field of scene.h's structs, in declaration order, so it compiles against scene.h
 //    and reproduces the scene exactly (== compares equal). Strings are escaped as C++ literals.

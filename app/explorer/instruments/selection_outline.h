@@ -1,0 +1,75 @@
+// selection_outline.h — click to select, and the selected object outlined in the viewport.
+//
+// A click (object_pick.h: press and release within kClickSlop) on a pane that shows a scene renders
+// that pane's object-id image once (Renderer::renderDebug, DebugImages::polygon) and reads the object
+// under the cursor; the explorer makes it the selection. A click on the background keeps the
+// selection: the panel always edits one object.
+//
+// The outline is an explorer overlay like the probe's arrows: drawn with Dear ImGui's draw list over
+// each scene pane, from that pane's id image, so it follows what shows (an object in front hides part
+// of it). It never reaches the viewport screenshot (S) or shadelab-render, which render the scene
+// alone, and it is hidden in presentation mode (Tab), where the viewport matches the saved PNG. The
+// id image is rendered again only when the pane's scene or size has changed and no edit is in
+// progress (setSelection's `settled`): while a drag orbits the camera or a slider is held, the stale
+// outline is hidden rather than re-rendered every frame.
+#pragma once
+
+#include "instrument.h"
+#include "object_pick.h"
+
+#include "shadelab/image.h"
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace shadelab::app {
+
+// What a click found.
+struct ClickPick {
+    bool on_scene_pane = false;         // false: outside every pane that shows a scene (or it failed to render)
+    std::optional<std::size_t> object;  // the object under the cursor; empty: the background
+    std::string error;                  // why nothing could be picked (a mesh that does not build)
+};
+
+class SelectionOutline final : public Instrument {
+public:
+    SelectionOutline(PaneSplit& split, WidgetRects& rects) : split_(split), rects_(rects) {}
+
+    const char* name() const override { return "outline"; }
+    int menuGroup() const override { return 2; }
+    void drawMenuItems(Scene& scene) override;
+    void drawWindow(InstrumentFrame& frame) override;
+    void drawPane(const PaneView& pane, PaneLayer layer) override;
+
+    // The object under window point (x, y) of scene A's panes (A, B, the shadings of A).
+    ClickPick pick(double x, double y, const Scene& a, Renderer& main, const ResolvedObjs& obj);
+    // The object to outline, every frame; `settled`: no gesture or held widget is changing the scene.
+    void setSelection(std::size_t object, bool settled) {
+        selected_ = object;
+        settled_ = settled;
+    }
+
+private:
+    // One pane's id image and the outline of the selection in it.
+    struct PaneIds {
+        Scene scene;
+        ResolvedObjs obj;
+        Image ids;  // DebugImages::polygon at the pane's pixel size
+        std::optional<std::size_t> outlined;  // the object `runs` outline
+        std::vector<PixelRun> runs;
+    };
+    bool current(const PaneIds& pane, const Scene& scene, const ResolvedObjs& obj, int width, int height) const;
+
+    PaneSplit& split_;
+    WidgetRects& rects_;
+    bool enabled_ = true;
+    bool hidden_ = false;  // presentation mode
+    std::size_t selected_ = 0;
+    bool settled_ = true;
+    std::vector<std::optional<PaneIds>> panes_;  // per pane index; empty: not rendered or stale
+    std::string error_;
+};
+
+}  // namespace shadelab::app

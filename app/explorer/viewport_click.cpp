@@ -1,0 +1,46 @@
+// viewport_click.cpp — a click in the viewport selects the object under the cursor (explorer_app.h,
+// selection_outline.h). Selection is the explorer's state, like the panel's selected light: it is not
+// a scene edit and makes no step in the edit history.
+#include "explorer_app.h"
+
+#include "scene_objects.h"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+namespace shadelab::app {
+
+void ExplorerApp::dragEnded() {
+    camera_.endDrag();
+    double x = 0.0, y = 0.0;
+    glfwGetCursorPos(window_.handle(), &x, &y);
+    click_.released(x, y);  // a left press released where it was pressed: selectAt on the next frame
+}
+
+bool ExplorerApp::sceneSettled() const {
+    const bool button_down = glfwGetMouseButton(window_.handle(), GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS ||
+                             glfwGetMouseButton(window_.handle(), GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS ||
+                             glfwGetMouseButton(window_.handle(), GLFW_MOUSE_BUTTON_MIDDLE) == GLFW_PRESS;
+    return !button_down && !ImGui::IsAnyItemActive();
+}
+
+void ExplorerApp::selectAt(double x, double y) {
+    if (docs_.model_error) return;  // the placeholder shows no object to click
+    const ClickPick pick = instruments_.pickAt(x, y, scene_, renderer_, resolvedObjects());
+    if (!pick.error.empty()) {
+        status_.message = "Select: " + pick.error;
+    } else if (!pick.on_scene_pane) {
+        return;  // the |A - B| pane: nothing to select there
+    } else if (!pick.object || *pick.object >= scene_.objects.size()) {
+        // The background keeps the selection: the panel always edits one object.
+        const std::size_t kept = clampSelection(scene_, panel_.selected_object);
+        status_.message = scene_.objects.empty() ? std::string("Select: the background")
+                                                 : "Select: the background; " + scene_.objects[kept].name + " stays selected";
+    } else {
+        panel_.selected_object = *pick.object;
+        status_.message = "Selected " + scene_.objects[*pick.object].name;
+    }
+    requestFrames(kFramesAfterInput);
+}
+
+}  // namespace shadelab::app
