@@ -3,6 +3,7 @@
 #include "common/data_dir.h"
 #include "compare_scenes.h"
 #include "difference_map.h"
+#include "scene_objects.h"
 #include "shortcuts.h"
 
 #include "shadelab/file_writer.h"

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # run_window_tests.sh — the explorer in a real window under Xvfb, checked from its screenshots.
 #
-#   run_window_tests.sh startup|controls|instruments|instrument-input|live-shaders|false-color|document|presentation|wysiwyg SHADELAB SCREENSHOT_CHECK DATA_DIR
+#   run_window_tests.sh startup|controls|instruments|instrument-input|live-shaders|false-color|document|presentation|wysiwyg|objects SHADELAB SCREENSHOT_CHECK DATA_DIR
 #
 # startup   Without a display, shadelab says so in one line and falls back to the headless render.
 #           Under Xvfb, `shadelab --screenshot OUT --frames N` writes the whole window; the picture
@@ -39,6 +39,9 @@
 #           (presentation_mode.sh).
 # wysiwyg   The viewport of a linear and of an sRGB preset matches shadelab-render's PNG within 1/255
 #           (wysiwyg.sh).
+# objects   Click to select in a scene of two objects: the click selects the object under the cursor
+#           and outlines it; the background and an orbit drag keep the selection; the outline shows in
+#           the window, not in the viewport screenshot (objects_select.sh).
 #
 # Each run starts its own Xvfb (-displayfd picks a free display, so parallel runs do not collide) and
 # its own settings folder (XDG_CONFIG_HOME). Exit 77 (CTest: skipped) where Xvfb or xdotool is
@@ -730,6 +733,7 @@ case "$mode" in
     document) source "$(dirname "${BASH_SOURCE[0]}")/document_mode.sh"; run_document ;;
     presentation) source "$(dirname "${BASH_SOURCE[0]}")/presentation_mode.sh"; run_presentation ;;
     wysiwyg) source "$(dirname "${BASH_SOURCE[0]}")/wysiwyg.sh"; run_wysiwyg ;;
+    objects) source "$(dirname "${BASH_SOURCE[0]}")/objects_select.sh"; run_objects ;;
     *) fail "unknown mode $mode" ;;
 esac
 [[ $completed -eq 1 ]] || fail "the test stopped before its end"

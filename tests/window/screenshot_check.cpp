@@ -11,6 +11,7 @@
 //   smooth IMG               the object's colours vary smoothly (no flat polygons)
 //   less-highlight LESS MORE LESS's highlight area is under half of MORE's, which has one
 //   colours IMG R,G,B ...    every listed colour appears (within 12 per channel) in at least 6 pixels
+//   no-colour IMG R,G,B      the colour appears (within 12 per channel) in fewer than 6 pixels
 //   heat-legend IMG          a colour bar: brightness rises left to right, from near black to near white
 //   reddish IMG MIN_PIXELS   at least MIN_PIXELS pixels of error-message red (the explorer's error text)
 //   lit IMG                  an object clearly brighter than the background covers part of the image
@@ -307,6 +308,14 @@ int checkColours(const Picture& p, const std::vector<Rgb>& wanted) {
     return ok ? 0 : 1;
 }
 
+int checkNoColour(const Picture& p, const Rgb& unwanted) {
+    long count = 0;
+    for (const Rgb& c : p.pixels) count += maxChannelDifference(c, unwanted) <= 12;
+    std::printf("colour (%d, %d, %d): %ld pixel(s)\n", unwanted.r, unwanted.g, unwanted.b, count);
+    if (count >= 6) std::printf("FAIL: the colour is there\n");
+    return count < 6 ? 0 : 1;
+}
+
 int checkHeatLegend(const Picture& p) {
     // The bar's middle row, averaged over a few pixels per sample.
     const int y = p.height / 2;
@@ -422,6 +431,7 @@ int main(int argc, char** argv) {
         if (command == "smooth" && argc == 3) return checkFaceted(load(argv[2]), false);
         if (command == "less-highlight" && argc == 4) return checkLessHighlight(load(argv[2]), load(argv[3]));
         if (command == "colours" && argc >= 4) return checkColours(load(argv[2]), parseColours(argc - 3, argv + 3));
+        if (command == "no-colour" && argc == 4) return checkNoColour(load(argv[2]), parseColours(1, argv + 3).at(0));
         if (command == "heat-legend" && argc == 3) return checkHeatLegend(load(argv[2]));
         if (command == "reddish" && argc == 4) return checkReddish(load(argv[2]), std::atol(argv[3]));
         if (command == "greyish" && argc == 4) return checkGreyish(load(argv[2]), std::atol(argv[3]));

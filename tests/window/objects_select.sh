@@ -1,0 +1,77 @@
+# objects_select.sh — sourced by run_window_tests.sh (mode "objects"): click to select in a scene of
+# two objects. The first object starts selected and outlined; a click on the second selects it (the
+# layout file's "selection.<index>.pane0" line moves to it) and moves the outline; a click on the
+# background and an orbit drag that starts on the first object keep the selection. The outline is an
+# explorer overlay: the window shows it, the viewport screenshot (S) does not.
+
+outline_colour="255,160,40"  # selection_outline.cpp: kOutlineColour
+
+# Waits up to 10 s until the layout file's line `name` exists; fails naming `what` otherwise.
+expect_selection() {  # index what
+    wait_for_widget "selection.$1.pane0" 10 || fail "$2: no outline of object $1 in the layout file ($(grep '^selection' "$work/layout.txt" || echo none))"
+    echo "selected: object $1 ($(rect "selection.$1.pane0"))"
+}
+
+run_objects() {
+    start_xvfb
+    start_interactive "$data/two_objects.json" --size 1200x700
+    pointer_to_viewport
+
+    step "the first object starts selected and outlined"
+    expect_selection 0 "at start"
+    if command -v import >/dev/null 2>&1; then
+        sleep 0.5
+        capture start
+        expect "the outline of the red ball is drawn in the window" colours \
+            "$(crop_of "$work/start.png" "$work/layout.txt" selection.0.pane0)" "$outline_colour"
+    fi
+
+    step "a click on the cube selects it"
+    local cx cy
+    read -r cx cy <<<"$(point_of pane.0 0.74 0.52)"
+    click_at "$cx" "$cy"
+    expect_selection 1 "after clicking the cube"
+    wait_for_widget ! selection.0.pane0 10 || fail "the red ball is still outlined"
+
+    step "the outline is in the window, not in the viewport screenshot (S)"
+    pointer_to_viewport
+    shot selected
+    expect "the viewport screenshot has no outline" no-colour "$work/selected.png" "$outline_colour"
+    if command -v import >/dev/null 2>&1; then
+        sleep 0.5
+        capture selected_window
+        expect "the window shows the cube's outline" colours \
+            "$(crop_of "$work/selected_window.png" "$work/layout.txt" selection.1.pane0)" "$outline_colour"
+    fi
+
+    step "a click on the background keeps the selection"
+    read -r cx cy <<<"$(point_of pane.0 0.5 0.12)"
+    click_at "$cx" "$cy"
+    sleep 1
+    expect_selection 1 "after clicking the background"
+
+    step "an orbit drag that starts on the ball does not select it"
+    local bx by
+    read -r bx by <<<"$(point_of pane.0 0.25 0.5)"
+    xdotool mousemove --window "$wid" "$bx" "$by"
+    sleep 0.3
+    xdotool mousedown 1
+    sleep 0.2
+    xdotool mousemove --window "$wid" "$((bx + 40))" "$by"
+    sleep 0.2
+    xdotool mousemove --window "$wid" "$((bx + 80))" "$((by + 10))"
+    sleep 0.2
+    xdotool mouseup 1
+    sleep 1.5
+    expect_selection 1 "after the orbit drag"
+    grep -qE "^selection\.0\." "$work/layout.txt" && fail "the drag selected the ball"
+
+    step "Ctrl+Z undoes the orbit, not the selection; a click on the ball then selects it"
+    pointer_to_viewport
+    keys ctrl+z
+    sleep 1
+    expect_selection 1 "after Ctrl+Z"
+    click_at "$bx" "$by"
+    expect_selection 0 "after clicking the ball"
+    completed=1
+}
