@@ -42,7 +42,7 @@ WidgetRect drawModelNotLoaded(const ModelError& error, const ImVec4& viewport, c
     draw->AddRectFilled(min, max,
                         ImGui::GetColorU32(ImVec4(displayValue(background.x, srgb), displayValue(background.y, srgb),
                                                   displayValue(background.z, srgb), 1.0f)));
-    const std::string label = "Model not loaded: " + error.file.filename().string();
+    const std::string label = "Model not loaded: " + error.file.filename().string() + " (" + error.object_name + ")";
     const ImVec2 size = ImGui::CalcTextSize(label.c_str());
     const ImVec2 at(min.x + (viewport.z - size.x) * 0.5f, min.y + (viewport.w - size.y) * 0.5f);
     const float pad = 8.0f * ui_scale;
@@ -59,8 +59,8 @@ WidgetRect drawModelNotLoaded(const ModelError& error, const ImVec4& viewport, c
                      ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav | ImGuiWindowFlags_AlwaysAutoResize);
     // Window-local wrap position: the banner grows to the viewport's width and no further.
     ImGui::PushTextWrapPos(std::max(50.0f, viewport.z - 2.0f * margin - ImGui::GetStyle().WindowPadding.x));
-    ImGui::TextUnformatted("The preset's model could not be loaded. The preset keeps its reference to the file, "
-                           "and Save writes it back unchanged:");
+    ImGui::Text("The model of object %zu, \"%s\", could not be loaded. The preset keeps its reference to the file, "
+                "and Save writes it back unchanged:", error.object + 1, error.object_name.c_str());
     ImGui::TextUnformatted(error.message.c_str());
     ImGui::PopTextWrapPos();
     const ImVec2 pos = ImGui::GetWindowPos();
@@ -71,8 +71,6 @@ WidgetRect drawModelNotLoaded(const ModelError& error, const ImVec4& viewport, c
 }
 
 // ---- opening -------------------------------------------------------------------------------------
-
-fs::path ExplorerApp::resolvedObj() const { return resolveObjPath(scene_.objects[0].mesh, docs_.document.baseDirectory()); }
 
 ResolvedObjs ExplorerApp::resolvedObjects() const { return resolvedObjs(scene_, docs_.document.baseDirectory()); }
 
@@ -122,7 +120,7 @@ void ExplorerApp::useScene(const Scene& scene, const fs::path& path, const std::
     docs_.home_camera = scene_.camera;
     // What an edit that the renderer refuses goes back to: the document's own mesh, even when that
     // one cannot be loaded either (drawScene then shows the placeholder for it).
-    docs_.last_good_mesh = scene_.objects[0].mesh;
+    docs_.last_good_meshes = meshesOf(scene_);
     docs_.model_error.reset();
     panel_.resetFor(scene_);
     // An open or a drop asks nothing, so it can be undone like any edit.
@@ -133,28 +131,46 @@ void ExplorerApp::useScene(const Scene& scene, const fs::path& path, const std::
 
 void ExplorerApp::noteMeshRefused(const std::exception& error) {
     const auto* mesh_error = dynamic_cast<const MeshError*>(&error);
-    if (mesh_error != nullptr && scene_.objects[0].mesh == docs_.document.savedScene().objects[0].mesh) {
+    // Which object's mesh the renderer refused: the first that does not build (the renderer's message
+    // names the file, not the object); the selection when none is found.
+    const std::optional<MeshFailure> failure = mesh_error ? firstMeshFailure(scene_, resolvedObjects()) : std::nullopt;
+    const std::size_t i = failure ? failure->object : clampSelection(scene_, panel_.selected_object);
+    const Scene& saved = docs_.document.savedScene();
+    if (mesh_error != nullptr && i < saved.objects.size() && scene_.objects[i].mesh == saved.objects[i].mesh) {
         // The model the preset itself names (as opened or last saved): a problem with a file, not with
         // an edit. Keep the reference exactly, so the document stays unmodified and Save writes it
         // back; show the error where the model would be.
-        showModelError(error.what());
+        showModelError(error.what(), i);
         return;
     }
-    // An edit: a path typed into the panel's OBJ field or a dropped OBJ (or any other refusal of a
-    // changed scene). Reverting it loses nothing the user owns, and the Scene then describes what the
-    // renderer shows (it kept its mesh).
-    panel_.mesh_error = std::string("Mesh not changed: ") + error.what();
+    // An edit: a path typed into the panel's OBJ field, a dropped OBJ or an added object (or any other
+    // refusal of a changed scene). Reverting it loses nothing the user owns, and the Scene then
+    // describes what the renderer shows (it kept its mesh).
+    const std::string name = scene_.objects[i].name;
+    if (i < docs_.last_good_meshes.size()) {
+        panel_.mesh_error = "Mesh of " + name + " not changed: " + error.what();
+        scene_.objects[i].mesh = docs_.last_good_meshes[i];
+    } else {
+        panel_.mesh_error = "Object " + name + " not added: " + error.what();
+        panel_.selected_object = deleteObject(scene_, i);
+    }
     status_.message = panel_.mesh_error;
-    scene_.objects[0].mesh = docs_.last_good_mesh;
     requestFrames(kFramesAfterInput);
 }
 
-void ExplorerApp::showModelError(const std::string& message) {
-    if (!docs_.model_error || !(docs_.model_error->mesh == scene_.objects[0].mesh) || docs_.model_error->message != message) {
+void ExplorerApp::showModelError(const std::string& message, std::optional<std::size_t> object) {
+    if (!object) {
+        const std::optional<MeshFailure> failure = firstMeshFailure(scene_, resolvedObjects());
+        object = failure ? failure->object : 0;
+    }
+    const std::size_t i = std::min(*object, scene_.objects.size() - 1);
+    const Object& failed = scene_.objects[i];
+    if (!docs_.model_error || !docs_.model_error->stillIn(scene_) || docs_.model_error->object != i ||
+        docs_.model_error->message != message) {
         std::cerr << "shadelab: " << message << "\n";
     }
-    docs_.model_error = ModelError{scene_.objects[0].mesh, resolvedObj(), message};
-    panel_.mesh_error = "Model not loaded: " + message;
+    docs_.model_error = ModelError{failed.mesh, resolvedObjects().at(i), message, i, failed.name};
+    panel_.mesh_error = "Model of " + failed.name + " not loaded: " + message;
     status_.message = panel_.mesh_error;
     requestFrames(kFramesAfterInput);
 }
@@ -193,7 +209,8 @@ bool ExplorerApp::saveAs(const fs::path& requested) {
         }
     }
     Scene to_save = scene_;
-    to_save.objects[0].mesh = rebaseObjPath(scene_.objects[0].mesh, docs_.document.baseDirectory(), path.parent_path());
+    for (Object& object : to_save.objects)  // relative OBJ paths stay relative to the preset's new folder
+        object.mesh = rebaseObjPath(object.mesh, docs_.document.baseDirectory(), path.parent_path());
     try {
         savePreset(to_save, path);
     } catch (const std::exception& e) {
@@ -204,7 +221,7 @@ bool ExplorerApp::saveAs(const fs::path& requested) {
     }
     scene_ = to_save;
     docs_.document.markSaved(scene_, path);
-    docs_.last_good_mesh = scene_.objects[0].mesh;
+    docs_.last_good_meshes = meshesOf(scene_);
     docs_.recent.add(path);
     persistRecent();
     refreshPresetLists();

@@ -25,6 +25,10 @@ struct ModelError {
     MeshDesc mesh;                // the mesh reference that failed, exactly as the document holds it
     std::filesystem::path file;   // the OBJ it resolved to
     std::string message;          // the core's MeshError text, naming the file and the reason
+    std::size_t object = 0;       // the index in scene.objects of the object whose mesh it is
+    std::string object_name;      // that object's name, for the banner
+    // Whether `scene` still holds that mesh at that object (an edit of it ends the error).
+    bool stillIn(const Scene& scene) const { return object < scene.objects.size() && scene.objects[object].mesh == mesh; }
 };
 
 // Draws the placeholder into `viewport` (window coordinates x, y, w, h) on ImGui's background draw

@@ -53,7 +53,7 @@ ExplorerApp::ExplorerApp(GlfwWindow& window, ExplorerOptions options, Scene scen
     refreshPresetLists();
     docs_.document.reset(scene_, preset_path, isReadOnlyPath(preset_path, docs_.read_only_folders));
     docs_.home_camera = scene_.camera;
-    docs_.last_good_mesh = scene_.objects[0].mesh;  // an edit the renderer refuses goes back to the preset's own mesh
+    docs_.last_good_meshes = meshesOf(scene_);  // an edit the renderer refuses goes back to the preset's own mesh
     panel_.resetFor(scene_);
     view_.screenshot_folder = options_.screenshot_folder.string();
     status_.gl_renderer = Renderer::glRendererString();
@@ -214,9 +214,10 @@ void ExplorerApp::runCommand(Command command) {
 }
 
 void ExplorerApp::showHistoryScene(const Scene& scene) {
-    const bool mesh_changed = !(scene.objects[0].mesh == scene_.objects[0].mesh);
+    const std::size_t i = clampSelection(scene, panel_.selected_object);  // the object the panel's OBJ field shows
+    const bool mesh_changed = i >= scene_.objects.size() || !(scene.objects[i].mesh == scene_.objects[i].mesh);
     scene_ = scene;
-    if (mesh_changed) panel_.obj_path_input = scene_.objects[0].mesh.shape == MeshShape::Obj ? scene_.objects[0].mesh.obj_path : std::string();
+    if (mesh_changed) panel_.obj_path_input = scene_.objects[i].mesh.shape == MeshShape::Obj ? scene_.objects[i].mesh.obj_path : std::string();
     panel_.mesh_error.clear();
     requestFrames(kFramesAfterInput);
 }
@@ -428,7 +429,7 @@ void ExplorerApp::drawScene(int fb_height) {
     if (panes.empty() || whole.width <= 0 || whole.height <= 0) return;
     // The document's own model did not load: nothing to draw until the mesh changes (the frame shows
     // the placeholder instead), and no reload of the same broken file every frame.
-    if (docs_.model_error && !(docs_.model_error->mesh == scene_.objects[0].mesh)) {
+    if (docs_.model_error && !docs_.model_error->stillIn(scene_)) {
         docs_.model_error.reset();
         panel_.mesh_error.clear();
     }
@@ -447,7 +448,7 @@ void ExplorerApp::drawScene(int fb_height) {
         renderer.options().wireframe = instruments_.rendererWireframe();
         try {
             renderer.draw(scenes[i], Viewport{p.x, p.y_bottom, p.width, p.height}, resolvedObjects());
-            if (i == 0) docs_.last_good_mesh = scene_.objects[0].mesh;
+            if (i == 0) docs_.last_good_meshes = meshesOf(scene_);
         } catch (const std::exception& e) {
             noteMeshRefused(e);  // the preset's own model: placeholder; an edit: reverted
             break;
@@ -525,6 +526,7 @@ void ExplorerApp::frame() {
     if (!presenting) drawStatusLine(status_height);
     const InstrumentRequests instrument_requests =
         instruments_.drawWindows(scene_, renderer_, resolvedObjects(), panel_.selected_light, glue_.uiScale(), presenting);
+    if (options_.frames > 0 && !docs_.model_error) instruments_.refreshOutline(scene_, renderer_, resolvedObjects());  // no idle turns
     instruments_.drawOverlays(scene_, glue_.uiScale());
     if (docs_.model_error) {
         panel_.widget_rects["model_error.banner"] =

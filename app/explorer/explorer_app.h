@@ -64,7 +64,7 @@ struct DocumentSession {
     EditHistory history;                      // undo/redo: a snapshot after each finished edit
     RecentFiles recent;
     Camera home_camera;                       // what "Reset camera" returns to: the camera the preset opened with
-    MeshDesc last_good_mesh;                  // restored when the renderer refuses an edited mesh
+    std::vector<MeshDesc> last_good_meshes;   // each object's mesh, restored when the renderer refuses an edit of it
     std::optional<ModelError> model_error;    // the document's own model did not load
     std::optional<std::filesystem::path> pending_open;  // waiting for "discard changes?" (empty: the default scene)
     std::filesystem::path config_dir;         // empty: settings are not kept
@@ -171,10 +171,12 @@ private:
     void requestQuit();
     void persistRecent();
     // The renderer refused the scene's mesh: the document's own model (placeholder and banner, the
-    // reference kept) or an edit (reverted to last_good_mesh).
+    // reference kept) or an edit (that object's mesh reverted to last_good_meshes, a new object removed).
     void noteMeshRefused(const std::exception& error);
-    // The document's own model cannot be shown: the placeholder and banner with `message`, once on stderr.
-    void showModelError(const std::string& message);
+    // The document's own model of scene_.objects[object] cannot be shown: the placeholder and banner
+    // with `message` naming the object, once on stderr. Without `object`, the first object whose mesh
+    // does not build (scene_objects.h: firstMeshFailure).
+    void showModelError(const std::string& message, std::optional<std::size_t> object = std::nullopt);
     void refreshPresetLists();
     void loadIniSettings();
     // display.json: the UI scale and the theme (DisplaySettings); scripted runs do not write it.
@@ -182,7 +184,6 @@ private:
     void persistDisplaySettings();
     // Writes imgui.ini when ImGui asks for it (or always, with `force`).
     void persistIniSettings(bool force);
-    std::filesystem::path resolvedObj() const;
     ResolvedObjs resolvedObjects() const;  // every object's OBJ path (scene_objects.h)
     // The camera framed on the selected object (or the whole scene), for the viewport's aspect.
     void frame(bool selection);

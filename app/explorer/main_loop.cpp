@@ -50,6 +50,13 @@ int ExplorerApp::run() {
     while (!glfwWindowShouldClose(handle)) {
         if (scripted || loop_.frames_pending > 0) {
             glfwPollEvents();
+        } else if (!docs_.model_error && instruments_.outlinePending(scene_, resolvedObjects())) {
+            // Idle with the selection's outline out of date: its id image is rendered now, after the
+            // frames input asked for, so a key pressed meanwhile waits for one render, not a frame.
+            glfwPollEvents();
+            if (loop_.frames_pending == 0 && !glfwWindowShouldClose(handle) &&
+                instruments_.refreshOutline(scene_, renderer_, resolvedObjects()))
+                requestFrames(1);
         } else if (loop_.precompile_pending) {
             // Idle, with programs still to build ahead: one per turn, then look at the events again,
             // so input waits at most one compile (~15 ms on llvmpipe). Scripted runs skip this: their

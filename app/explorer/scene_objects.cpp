@@ -5,6 +5,7 @@
 #include "shadelab/framing.h"
 
 #include <algorithm>
+#include <exception>
 #include <utility>
 
 namespace shadelab::app {
@@ -91,6 +92,29 @@ bool shareMaterial(Scene& scene, std::size_t index) {
         changed = true;
     }
     return changed;
+}
+
+std::optional<MeshFailure> firstMeshFailure(const Scene& scene, const ResolvedObjs& resolved) {
+    std::vector<std::pair<MeshDesc, std::filesystem::path>> built;  // descriptions already found good
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const MeshDesc& desc = scene.objects[i].mesh;
+        const std::filesystem::path path = desc.shape == MeshShape::Obj ? resolved.at(i) : std::filesystem::path{};
+        if (std::find(built.begin(), built.end(), std::pair{desc, path}) != built.end()) continue;
+        try {
+            if (buildObjectMesh(desc, path).triangleCount() == 0) return MeshFailure{i, "mesh has no triangles"};
+        } catch (const std::exception& e) {
+            return MeshFailure{i, e.what()};
+        }
+        built.emplace_back(desc, path);
+    }
+    return std::nullopt;
+}
+
+std::vector<MeshDesc> meshesOf(const Scene& scene) {
+    std::vector<MeshDesc> meshes;
+    meshes.reserve(scene.objects.size());
+    for (const Object& object : scene.objects) meshes.push_back(object.mesh);
+    return meshes;
 }
 
 ResolvedObjs resolvedObjs(const Scene& scene, const std::filesystem::path& base_dir) {

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace shadelab::app {
 
@@ -35,6 +36,18 @@ bool shareMaterial(Scene& scene, std::size_t index);
 
 // Where each object's OBJ file and texture maps are, resolved against the document's folder (document.h).
 ResolvedObjs resolvedObjs(const Scene& scene, const std::filesystem::path& base_dir);
+
+// The first object whose mesh cannot be built (buildObjectMesh: an OBJ file that is missing or does
+// not parse, a mesh without triangles), with the reason; nullopt when every mesh builds. Builds each
+// distinct mesh description once, so call it when a draw has failed, not every frame.
+struct MeshFailure {
+    std::size_t object = 0;
+    std::string message;
+};
+std::optional<MeshFailure> firstMeshFailure(const Scene& scene, const ResolvedObjs& resolved);
+
+// Each object's mesh description, in order (what the explorer goes back to when an edit is refused).
+std::vector<MeshDesc> meshesOf(const Scene& scene);
 
 // The camera framed (framing.h) on one object, or on the whole scene when `object` is empty, for a view
 // of `aspect` = width / height. Keeps the camera when a mesh cannot be built (and says why in `error`).

@@ -78,5 +78,30 @@ TEST(SceneObjects, FramingTargetsTheSelectionOrTheScene) {
     EXPECT_FALSE(error.empty());
 }
 
+TEST(SceneObjects, TheFirstMeshThatFailsIsNamedByItsObject) {
+    Scene scene;
+    addShape(scene, MeshShape::Sphere, 0);
+    addShape(scene, MeshShape::Cube, 1);
+    EXPECT_EQ(firstMeshFailure(scene, resolvedObjs(scene, {})), std::nullopt) << "built-in shapes all build";
+    scene.objects[2].mesh = {MeshShape::Obj, 32, "/no/such/model.obj"};
+    scene.objects[2].name = "statue";
+    const auto failure = firstMeshFailure(scene, resolvedObjs(scene, {}));
+    ASSERT_TRUE(failure.has_value());
+    EXPECT_EQ(failure->object, 2u);
+    EXPECT_NE(failure->message.find("model.obj"), std::string::npos) << failure->message;
+    // The first of two: the earlier object.
+    scene.objects[1].mesh = {MeshShape::Obj, 32, "/no/such/other.obj"};
+    EXPECT_EQ(firstMeshFailure(scene, resolvedObjs(scene, {}))->object, 1u);
+}
+
+TEST(SceneObjects, MeshesOfListsEachObjectsMesh) {
+    Scene scene;
+    addShape(scene, MeshShape::Torus, 0);
+    const std::vector<MeshDesc> meshes = meshesOf(scene);
+    ASSERT_EQ(meshes.size(), scene.objects.size());
+    EXPECT_EQ(meshes[1], scene.objects[1].mesh);
+    EXPECT_EQ(meshes[1].shape, MeshShape::Torus);
+}
+
 }  // namespace
 }  // namespace shadelab::app

@@ -97,6 +97,9 @@ void InstrumentHost::setSelection(std::size_t object, bool same_material_for_all
     outline_->setSelection(object, settled);
 }
 
+bool InstrumentHost::outlinePending(const Scene& a, const ResolvedObjs& obj) const { return outline_->pending(a, obj); }
+bool InstrumentHost::refreshOutline(const Scene& a, Renderer& main, const ResolvedObjs& obj) { return outline_->refresh(a, main, obj); }
+
 bool InstrumentHost::runCommand(Command command) {
     for (const std::unique_ptr<Instrument>& instrument : instruments_) {
         if (instrument->runCommand(command)) return true;

@@ -87,6 +87,10 @@ public:
     // to in A | B (or every object, `same_material_for_all`) and the object outlined. `settled`: no
     // gesture or held widget is changing the scene (the outline's id image is rendered only then).
     void setSelection(std::size_t object, bool same_material_for_all, bool settled);
+    // The selection's outline: whether its id images are out of date, and rendering them (when idle;
+    // SelectionOutline::refresh). refreshOutline returns whether a frame is needed to show it.
+    bool outlinePending(const Scene& a, const ResolvedObjs& obj) const;
+    bool refreshOutline(const Scene& a, Renderer& main, const ResolvedObjs& obj);
     // The first instrument that answers `command` runs it. Returns false when none does.
     bool runCommand(Command command);
 

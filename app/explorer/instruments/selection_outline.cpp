@@ -18,7 +18,22 @@ void SelectionOutline::drawMenuItems(Scene&) {
 }
 
 bool SelectionOutline::current(const PaneIds& pane, const Scene& scene, const ResolvedObjs& obj, int width, int height) const {
-    return pane.ids.width == width && pane.ids.height == height && pane.obj == obj && pane.scene == scene;
+    return pane.width == width && pane.height == height && pane.obj == obj && pane.scene == scene;
+}
+
+bool SelectionOutline::renderIds(std::size_t pane, const Scene& scene, Renderer& main, const ResolvedObjs& obj) {
+    const PanePixels& pixels = split_.pixels()[pane];
+    if (panes_.size() <= pane) panes_.resize(pane + 1);
+    PaneIds ids{scene, obj, pixels.width, pixels.height, {}, std::nullopt, {}, false};
+    try {
+        ids.ids = split_.paneRenderer(static_cast<int>(pane), main).renderDebug(scene, pixels.width, pixels.height, obj).polygon;
+        error_.clear();
+    } catch (const std::exception& e) {
+        ids.failed = true;  // not tried again until the scene changes; the explorer's own draw reports it
+        error_ = e.what();
+    }
+    panes_[pane] = std::move(ids);
+    return !panes_[pane]->failed;
 }
 
 ClickPick SelectionOutline::pick(double x, double y, const Scene& a, Renderer& main, const ResolvedObjs& obj) {
@@ -32,67 +47,65 @@ ClickPick SelectionOutline::pick(double x, double y, const Scene& a, Renderer& m
     const PanePixels& pixels = split_.pixels()[i];
     const std::optional<PanePixel> pixel = pixelInPane(panes[i], pixels, x, y);
     if (!pixel) return result;
-    if (panes_.size() < panes.size()) panes_.resize(panes.size());
-    std::optional<PaneIds>& cached = panes_[i];
-    if (!cached || !current(*cached, scenes[i], obj, pixels.width, pixels.height)) {
-        try {
-            DebugImages images = split_.paneRenderer(*pane, main).renderDebug(scenes[i], pixels.width, pixels.height, obj);
-            cached = PaneIds{scenes[i], obj, std::move(images.polygon), std::nullopt, {}};
-        } catch (const std::exception& e) {
-            cached.reset();
-            result.error = e.what();
-            return result;
-        }
+    const bool cached = i < panes_.size() && panes_[i] && current(*panes_[i], scenes[i], obj, pixels.width, pixels.height);
+    if ((!cached || panes_[i]->failed) && !renderIds(i, scenes[i], main, obj)) {
+        result.error = error_;
+        return result;
     }
     result.on_scene_pane = true;
-    result.object = objectAtPixel(cached->ids, pixel->x, pixel->y);
+    result.object = objectAtPixel(panes_[i]->ids, pixel->x, pixel->y);
     return result;
+}
+
+bool SelectionOutline::pending(const Scene& a, const ResolvedObjs& obj) const {
+    if (!enabled_ || hidden_ || !settled_) return false;
+    const std::vector<Scene> scenes = split_.paneScenes(a);
+    const std::size_t count = std::min(scenes.size(), split_.pixels().size());
+    for (std::size_t i = 0; i < count; ++i) {
+        const PanePixels& pixels = split_.pixels()[i];
+        if (pixels.width <= 0 || pixels.height <= 0) continue;
+        if (i >= panes_.size() || !panes_[i] || !current(*panes_[i], scenes[i], obj, pixels.width, pixels.height)) return true;
+    }
+    return false;
+}
+
+bool SelectionOutline::refresh(const Scene& a, Renderer& main, const ResolvedObjs& obj) {
+    if (!pending(a, obj)) return false;
+    const std::vector<Scene> scenes = split_.paneScenes(a);
+    const std::size_t count = std::min(scenes.size(), split_.pixels().size());
+    bool rendered = false;
+    for (std::size_t i = 0; i < count; ++i) {
+        const PanePixels& pixels = split_.pixels()[i];
+        if (pixels.width <= 0 || pixels.height <= 0) continue;
+        if (i < panes_.size() && panes_[i] && current(*panes_[i], scenes[i], obj, pixels.width, pixels.height)) continue;
+        rendered |= renderIds(i, scenes[i], main, obj);
+        updateRuns(*panes_[i]);
+    }
+    return rendered;
+}
+
+void SelectionOutline::updateRuns(PaneIds& pane) const {
+    if (pane.outlined == selected_) return;
+    pane.runs = pane.failed ? std::vector<PixelRun>{} : outlineRuns(pane.ids, selected_, kOutlineWidth);
+    pane.outlined = selected_;
 }
 
 void SelectionOutline::drawWindow(InstrumentFrame& frame) {
     for (auto it = rects_.begin(); it != rects_.end();) it = it->first.rfind("selection.", 0) == 0 ? rects_.erase(it) : std::next(it);
     hidden_ = frame.windows_hidden;
     if (!enabled_ || hidden_) return;
-    const std::vector<Scene> scenes = split_.paneScenes(frame.scene);
-    const std::size_t count = std::min(scenes.size(), split_.pixels().size());
-    panes_.resize(std::max(panes_.size(), count));
-    for (std::size_t i = 0; i < count; ++i) {
-        const PanePixels& pixels = split_.pixels()[i];
-        std::optional<PaneIds>& cached = panes_[i];
-        if (pixels.width <= 0 || pixels.height <= 0) {
-            cached.reset();
-            continue;
-        }
-        if (!cached || !current(*cached, scenes[i], frame.obj, pixels.width, pixels.height)) {
-            // Stale: hidden until the scene holds still, then rendered once.
-            if (!settled_) {
-                cached.reset();
-                continue;
-            }
-            try {
-                DebugImages images =
-                    split_.paneRenderer(static_cast<int>(i), frame.main).renderDebug(scenes[i], pixels.width, pixels.height, frame.obj);
-                cached = PaneIds{scenes[i], frame.obj, std::move(images.polygon), std::nullopt, {}};
-                error_.clear();
-            } catch (const std::exception& e) {
-                cached.reset();  // the explorer's own draw reports a mesh it cannot build
-                error_ = e.what();
-                continue;
-            }
-        }
-        if (cached->outlined != selected_) {
-            cached->runs = outlineRuns(cached->ids, selected_, kOutlineWidth);
-            cached->outlined = selected_;
-        }
-    }
-    for (std::size_t i = count; i < panes_.size(); ++i) panes_[i].reset();
+    // The id images are rendered by refresh(), when the explorer is idle; here only the selection's
+    // outline is brought up to date in the images there are (a change of selection costs no render).
+    for (std::optional<PaneIds>& pane : panes_)
+        if (pane) updateRuns(*pane);
 }
 
 void SelectionOutline::drawPane(const PaneView& pane, PaneLayer layer) {
     if (layer != PaneLayer::Lines || pane.scene == nullptr || !enabled_ || hidden_) return;
     if (pane.index >= panes_.size() || !panes_[pane.index] || pane.index >= split_.pixels().size()) return;
     const PaneIds& ids = *panes_[pane.index];
-    if (ids.outlined != selected_ || ids.runs.empty() || !(ids.scene == *pane.scene)) return;
+    // A stale image (the scene has changed since) draws nothing rather than an outline in the wrong place.
+    if (ids.failed || ids.outlined != selected_ || ids.runs.empty() || !(ids.scene == *pane.scene)) return;
     // Id pixels to window units: the pane's rectangle spans its pixels (pane_split.h).
     const float sx = pane.rect.w / static_cast<float>(ids.ids.width);
     const float sy = pane.rect.h / static_cast<float>(ids.ids.height);

@@ -9,9 +9,10 @@
 // each scene pane, from that pane's id image, so it follows what shows (an object in front hides part
 // of it). It never reaches the viewport screenshot (S) or shadelab-render, which render the scene
 // alone, and it is hidden in presentation mode (Tab), where the viewport matches the saved PNG. The
-// id image is rendered again only when the pane's scene or size has changed and no edit is in
-// progress (setSelection's `settled`): while a drag orbits the camera or a slider is held, the stale
-// outline is hidden rather than re-rendered every frame.
+// id images are rendered by refresh(), which the explorer calls when it is idle (no frame pending,
+// so input is handled first) and only once the scene holds still (setSelection's `settled`): while a
+// drag orbits the camera or a slider is held, the stale outline is hidden rather than rendered again
+// every frame. A change of selection alone costs no render.
 #pragma once
 
 #include "instrument.h"
@@ -45,6 +46,12 @@ public:
 
     // The object under window point (x, y) of scene A's panes (A, B, the shadings of A).
     ClickPick pick(double x, double y, const Scene& a, Renderer& main, const ResolvedObjs& obj);
+    // Whether refresh() has an id image to render for scene A's panes now.
+    bool pending(const Scene& a, const ResolvedObjs& obj) const;
+    // Renders the id images that are out of date (each pane's scene at its pixel size). Returns whether
+    // one was rendered (the explorer then draws a frame to show the outline). A render that fails is
+    // not tried again until the scene changes.
+    bool refresh(const Scene& a, Renderer& main, const ResolvedObjs& obj);
     // The object to outline, every frame; `settled`: no gesture or held widget is changing the scene.
     void setSelection(std::size_t object, bool settled) {
         selected_ = object;
@@ -56,11 +63,16 @@ private:
     struct PaneIds {
         Scene scene;
         ResolvedObjs obj;
-        Image ids;  // DebugImages::polygon at the pane's pixel size
+        int width = 0, height = 0;            // the pane's pixels it was rendered for
+        Image ids;                            // DebugImages::polygon at that size
         std::optional<std::size_t> outlined;  // the object `runs` outline
         std::vector<PixelRun> runs;
+        bool failed = false;                  // the render threw (ids empty)
     };
     bool current(const PaneIds& pane, const Scene& scene, const ResolvedObjs& obj, int width, int height) const;
+    // Renders pane `pane`'s id image into panes_[pane]; false when the render failed (error_ says why).
+    bool renderIds(std::size_t pane, const Scene& scene, Renderer& main, const ResolvedObjs& obj);
+    void updateRuns(PaneIds& pane) const;
 
     PaneSplit& split_;
     WidgetRects& rects_;
