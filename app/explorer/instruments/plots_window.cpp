@@ -49,8 +49,13 @@ ImVec2 plotSize(float aspect) {
 
 // ---- lobe ----------------------------------------------------------------------------------------
 
+// The material of the object the plots read (PlotsState::object).
+const Material& plottedMaterial(const Scene& scene, const PlotsState& state) {
+    return scene.objects[std::min(state.object, scene.objects.size() - 1)].material;
+}
+
 void lobeTab(const Scene& scene, PlotsState& state) {
-    const double s = scene.objects[0].material.shininess;
+    const double s = plottedMaterial(scene, state).shininess;
     const bool phong_scene = scene.model == LightingModel::Phong;
     ImGui::TextWrapped("The specular lobe against θ_r, the angle between v and the mirror direction r. Blinn-Phong's "
                        "(n·h)^β is plotted in the plane of incidence, where θ_h = θ_r/2: that halving is why the same "
@@ -113,7 +118,10 @@ void polarTab(const Scene& scene, PlotsState& state) {
     float incident = static_cast<float>(state.incident_deg);
     if (ImGui::SliderFloat("angle of incidence θ_i (°)", &incident, 0.0f, 89.0f, "%.0f")) state.incident_deg = incident;
 
-    const auto samples = samplePlaneOfIncidence(scene, state.incident_deg, kPolarSamples);
+    // The plotted object's material alone (samplePlaneOfIncidence reads the first object's).
+    Scene plotted = scene;
+    plotted.objects = {scene.objects[std::min(state.object, scene.objects.size() - 1)]};
+    const auto samples = samplePlaneOfIncidence(plotted, state.incident_deg, kPolarSamples);
     double radius = 1e-6;
     for (const PolarSample& p : samples) radius = std::max({radius, p.total.x, p.total.y, p.total.z});
     radius *= 1.1;
@@ -170,8 +178,8 @@ bool converterTab(Scene& scene, PlotsState& state) {
     bool changed = false;
     const double min_exponent = 0.1, max_exponent = 4096.0;
     if (state.converter_from_scene) {
-        const double from_scene = scene.model == LightingModel::Phong ? scene.objects[0].material.shininess
-                                                                       : phongExponentFromBlinn(scene.objects[0].material.shininess);
+        const double shininess = plottedMaterial(scene, state).shininess;
+        const double from_scene = scene.model == LightingModel::Phong ? shininess : phongExponentFromBlinn(shininess);
         if (from_scene >= min_exponent && from_scene <= max_exponent) {
             state.converter_alpha = from_scene;
             state.converter_problem.clear();
@@ -244,12 +252,13 @@ bool converterTab(Scene& scene, PlotsState& state) {
     if (scene.model == LightingModel::Phong) {
         if (ImGui::Button("Switch the scene to Blinn-Phong, β = 4α")) {
             scene.model = LightingModel::BlinnPhong;
-            scene.objects[0].material.shininess = blinnExponentFromPhong(scene.objects[0].material.shininess);
+            // The model is the scene's: every object's exponent is converted, not only the plotted one.
+            for (Object& object : scene.objects) object.material.shininess = blinnExponentFromPhong(object.material.shininess);
             changed = true;
         }
     } else if (ImGui::Button("Switch the scene to Phong, α = β/4")) {
         scene.model = LightingModel::Phong;
-        scene.objects[0].material.shininess = phongExponentFromBlinn(scene.objects[0].material.shininess);
+        for (Object& object : scene.objects) object.material.shininess = phongExponentFromBlinn(object.material.shininess);
         changed = true;
     }
     if (changed) state.converter_from_scene = true;
@@ -334,9 +343,9 @@ bool drawPlotsWindow(Scene& scene, int selected_light, PlotsState& state, bool* 
     bool changed = false;
     // The plot functions refuse an invalid shininess; the panel never sets one, but a scene from
     // elsewhere might, and the window should say so rather than throw through the frame.
-    if (!std::isfinite(scene.objects[0].material.shininess) || scene.objects[0].material.shininess < 0.0) {
-        ImGui::TextWrapped("The material's shininess (%g) is not a finite number >= 0: nothing to plot.",
-                           scene.objects[0].material.shininess);
+    const double shininess = scene.objects.empty() ? 0.0 : plottedMaterial(scene, state).shininess;
+    if (scene.objects.empty() || !std::isfinite(shininess) || shininess < 0.0) {
+        ImGui::TextWrapped("The material's shininess (%g) is not a finite number >= 0: nothing to plot.", shininess);
     } else if (ImGui::BeginTabBar("plots")) {
         auto flags = [&state](int tab) {
             return state.select_tab == tab ? ImGuiTabItemFlags_SetSelected : ImGuiTabItemFlags_None;
@@ -381,6 +390,7 @@ bool PlotsInstrument::runCommand(Command command) {
 void PlotsInstrument::drawWindow(InstrumentFrame& frame) {
     if (!open_ || frame.windows_hidden) return;
     firstAtTopLeft(frame.ui_scale, 8.0f);
+    state_.object = split_.overrideTarget().object;  // the explorer's selection
     instruments::drawPlotsWindow(frame.scene, frame.selected_light, state_, &open_);
 }
 

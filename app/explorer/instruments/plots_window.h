@@ -25,6 +25,9 @@ struct PlotsState {
     // One-shot request to bring a tab to the front (0 lobe, 1 polar, 2 α ↔ β, 3 attenuation), e.g.
     // from a menu or a test; drawPlotsWindow resets it to -1.
     int select_tab = -1;
+    // The object whose material the lobe, polar and converter tabs read: the explorer's selection
+    // (an index past the end means the last object).
+    std::size_t object = 0;
     double lobe_max_angle_deg = 90.0;  // x range of the lobe plot
     bool show_matched = true;          // overlay the other model with the converted exponent
     double incident_deg = 45.0;        // polar plot: angle of incidence

@@ -58,7 +58,7 @@ ClickPick SelectionOutline::pick(double x, double y, const Scene& a, Renderer& m
 }
 
 bool SelectionOutline::pending(const Scene& a, const ResolvedObjs& obj) const {
-    if (!enabled_ || hidden_ || !settled_) return false;
+    if (!enabled_ || hidden_ || !settled_ || a.objects.size() < 2) return false;
     const std::vector<Scene> scenes = split_.paneScenes(a);
     const std::size_t count = std::min(scenes.size(), split_.pixels().size());
     for (std::size_t i = 0; i < count; ++i) {
@@ -101,7 +101,8 @@ void SelectionOutline::drawWindow(InstrumentFrame& frame) {
 }
 
 void SelectionOutline::drawPane(const PaneView& pane, PaneLayer layer) {
-    if (layer != PaneLayer::Lines || pane.scene == nullptr || !enabled_ || hidden_) return;
+    // One object is the selection by itself: no outline over the lone object of a teaching picture.
+    if (layer != PaneLayer::Lines || pane.scene == nullptr || !enabled_ || hidden_ || pane.scene->objects.size() < 2) return;
     if (pane.index >= panes_.size() || !panes_[pane.index] || pane.index >= split_.pixels().size()) return;
     const PaneIds& ids = *panes_[pane.index];
     // A stale image (the scene has changed since) draws nothing rather than an outline in the wrong place.

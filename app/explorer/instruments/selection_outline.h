@@ -5,6 +5,9 @@
 // under the cursor; the explorer makes it the selection. A click on the background keeps the
 // selection: the panel always edits one object.
 //
+// A scene of one object is not outlined: the lone object is the selection by itself, and its picture
+// (the shading comparison, the term views) stays free of lines.
+//
 // The outline is an explorer overlay like the probe's arrows: drawn with Dear ImGui's draw list over
 // each scene pane, from that pane's id image, so it follows what shows (an object in front hides part
 // of it). It never reaches the viewport screenshot (S) or shadelab-render, which render the scene
