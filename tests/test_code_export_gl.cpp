@@ -42,6 +42,10 @@ std::string fragmentShader(const Scene& scene) {
             "                    float(u_light_type[i]) + float(u_light_enabled[i]));\n"
             "    }\n";
     }
+    // Every object's material: the constant arrays compile and are indexable.
+    main +=
+        "    for (int i = 0; i < SHADELAB_OBJECT_COUNT; ++i)\n"
+        "        sum += SHADELAB_OBJECT_KA[i] + SHADELAB_OBJECT_KD[i] + SHADELAB_OBJECT_KS[i] + vec3(SHADELAB_OBJECT_SHININESS[i]);\n";
     main += "    colour = vec4(sum, 1.0);\n}\n";
     return "#version 410 core\n" + exportGlsl(scene) + main;
 }
@@ -105,7 +109,8 @@ void expectInitialisersHoldTheScene(const Scene& s) {
 }
 
 TEST_F(CodeExportGl, ExamplesCompileAndTheInitialisersHoldTheirValues) {
-    for (const char* name : {"gold-sphere.json", "spot-on-plane.json", "attenuation-falloff.json", "chrome-torus.json"}) {
+    for (const char* name :
+         {"gold-sphere.json", "spot-on-plane.json", "attenuation-falloff.json", "chrome-torus.json", "material-chart.json"}) {
         SCOPED_TRACE(name);
         expectInitialisersHoldTheScene(loadPreset(fs::path(SHADELAB_EXAMPLES_DIR) / name).scene);
     }
