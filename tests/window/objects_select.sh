@@ -1,5 +1,5 @@
-# objects_select.sh — sourced by run_window_tests.sh (mode "objects"): click to select in a scene of
-# two objects. The first object starts selected and outlined; a click on the second selects it (the
+# objects_select.sh — sourced by run_window_tests.sh (mode "objects"): a scene of two objects. The
+# normal glyphs are drawn on both. The first object starts selected and outlined; a click on the second selects it (the
 # layout file's "selection.<index>.pane0" line moves to it) and moves the outline; a click on the
 # background and an orbit drag that starts on the first object keep the selection. The outline is an
 # explorer overlay: the window shows it, the viewport screenshot (S) does not.
@@ -14,6 +14,15 @@ expect_selection() {  # index what
 
 run_objects() {
     start_xvfb
+
+    step "the normal glyphs are drawn on every object, each with its own transform"
+    scripted normals 6 "$data/two_objects.json" --open normals
+    local px py pw ph
+    read -r px py pw ph <<<"$(irect pane.0 "$work/normals.txt")"
+    # The per-face glyphs' colour (mesh_overlays.cpp), in the left half (the ball) and the right (the cube).
+    expect "face normals on the ball" colours "$work/normals.png@$px,$py,$((pw / 2)),$ph" 255,170,80
+    expect "face normals on the cube" colours "$work/normals.png@$((px + pw / 2)),$py,$((pw / 2)),$ph" 255,170,80
+
     start_interactive "$data/two_objects.json" --size 1200x700
     pointer_to_viewport
 

@@ -39,7 +39,7 @@
 #           (presentation_mode.sh).
 # wysiwyg   The viewport of a linear and of an sRGB preset matches shadelab-render's PNG within 1/255
 #           (wysiwyg.sh).
-# objects   Click to select in a scene of two objects: the click selects the object under the cursor
+# objects   A scene of two objects: the normal glyphs cover both; a click selects the object under the cursor
 #           and outlines it; the background and an orbit drag keep the selection; the outline shows in
 #           the window, not in the viewport screenshot (objects_select.sh).
 #
