@@ -257,6 +257,9 @@ TEST(CompareScenes, BsMaterialGoesToTheSelectedObjectOfAWholeScene) {
     // The caption names the object when the materials differ.
     EXPECT_EQ(describeScene(b, 1).find("chrome on middle") != std::string::npos, true) << describeScene(b, 1);
     EXPECT_EQ(describeScene(all, 0).find(" on "), std::string::npos) << describeScene(all, 0);
+    Scene chart = b;
+    chart.objects[1].name = "chrome";
+    EXPECT_EQ(describeScene(chart, 1).find(" on "), std::string::npos) << "named once: " << describeScene(chart, 1);
 }
 
 }  // namespace

@@ -151,10 +151,12 @@ std::string describeScene(const Scene& s, std::size_t object) {
     std::string text = std::string(s.model == LightingModel::Phong ? "Phong" : "Blinn-Phong") + ", " + toString(s.shading) + " shading";
     if (s.objects.empty()) return text;
     const Object& shown = s.objects[std::min(object, s.objects.size() - 1)];
-    text += ", " + materialDisplayName(shown.material);
+    const std::string material = materialDisplayName(shown.material);
+    text += ", " + material;
     const bool one_material = std::all_of(s.objects.begin(), s.objects.end(),
                                           [&](const Object& o) { return o.material == shown.material; });
-    if (!one_material) text += " on " + shown.name;
+    // An object named after its material (the material chart's spheres) is named once.
+    if (!one_material && shown.name != material) text += " on " + shown.name;
     return text;
 }
 

@@ -51,7 +51,8 @@ std::array<Scene, 3> shadingTriptych(const Scene& a);
 std::string materialDisplayName(const Material& material);
 // One line on what a pane shows: "Phong, Gouraud shading, gold" (the panes' captions, the heat map),
 // naming the material of scene.objects[object] (past the end: the last); where the objects do not all
-// share one material, the object's name follows: "..., gold on sphere 2".
+// share one material, the object's name follows: "..., gold on sphere 2" (unless it is the material's
+// name, as on the material chart).
 std::string describeScene(const Scene& scene, std::size_t object = 0);
 
 // The camera a pane narrower than it is tall shows a scene with: the vertical field of view widened so
