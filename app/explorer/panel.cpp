@@ -252,7 +252,7 @@ void lightEditor(Light& light, const Scene& scene, PanelState& state, float ui_s
             });
             light.attenuation = candidate;
         }
-        attenuationCurve(light, scene, ui_scale);
+        attenuationCurve(light, scene, ui_scale, state.selected_object);
     }
     if (light.type == LightType::Spot) {
         checkedDouble("Cutoff (deg)", light.cutoff_deg, 0.1f, 0.1, 90.0, "%.2f", state,

@@ -192,8 +192,9 @@ void shininessEditor(Material& material, PanelState& state) {
 
 // ---- attenuation ---------------------------------------------------------------------------------
 
-void attenuationCurve(const Light& light, const Scene& scene, float ui_scale) {
-    const double distance = glm::length(light.position - scene.objects[0].transform.translate);
+void attenuationCurve(const Light& light, const Scene& scene, float ui_scale, std::size_t object) {
+    const Vec3 at = scene.objects.empty() ? Vec3(0.0) : scene.objects[std::min(object, scene.objects.size() - 1)].transform.translate;
+    const double distance = glm::length(light.position - at);
     const double range = attenuationPlotRange(distance);
     constexpr int kSamples = 160;
     const AttenuationPlot plot = sampleAttenuation(light.attenuation, range, kSamples);

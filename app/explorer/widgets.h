@@ -13,6 +13,7 @@
 
 #include <glm/vec3.hpp>
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -86,8 +87,9 @@ void shininessEditor(Material& material, PanelState& state);
 // ---- attenuation ----
 // The curve 1/A(d) of `light` from d = 0 to attenuationPlotRange(the light's distance to the object)
 // (slider_mappings.h: at least 10 scene units and twice the object's distance), the object's
-// distance marked; a tooltip reads the curve under the mouse.
-void attenuationCurve(const Light& light, const Scene& scene, float ui_scale);
+// distance marked; a tooltip reads the curve under the mouse. The object is scene.objects[object]
+// (the selection; past the end: the last).
+void attenuationCurve(const Light& light, const Scene& scene, float ui_scale, std::size_t object = 0);
 
 // ---- draw-list pieces ----
 // A horizontal colour bar at `min`, `width` x `height`: `colours` evenly spaced from its left edge to

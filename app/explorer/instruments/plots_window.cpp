@@ -326,7 +326,7 @@ bool attenuationTab(Scene& scene, int selected_light, PlotsState& state) {
     if (attenuates) {
         // 1/A(d) of the light as it is now: the panel's curve (widgets.h), the object's distance marked.
         // The widgets are sized for the explorer's 15-pixel font.
-        app::attenuationCurve(*light, scene, ImGui::GetFontSize() / 15.0f);
+        app::attenuationCurve(*light, scene, ImGui::GetFontSize() / 15.0f, state.object);
     }
     return changed;
 }
