@@ -3,6 +3,7 @@
 #include "common/data_dir.h"
 #include "compare_scenes.h"
 #include "difference_map.h"
+#include "scene_objects.h"
 #include "shortcuts.h"
 
 #include "shadelab/file_writer.h"
@@ -52,7 +53,7 @@ ExplorerApp::ExplorerApp(GlfwWindow& window, ExplorerOptions options, Scene scen
     refreshPresetLists();
     docs_.document.reset(scene_, preset_path, isReadOnlyPath(preset_path, docs_.read_only_folders));
     docs_.home_camera = scene_.camera;
-    docs_.last_good_mesh = scene_.objects[0].mesh;  // an edit the renderer refuses goes back to the preset's own mesh
+    docs_.last_good_meshes = meshesOf(scene_);  // an edit the renderer refuses goes back to the preset's own mesh
     panel_.resetFor(scene_);
     view_.screenshot_folder = options_.screenshot_folder.string();
     status_.gl_renderer = Renderer::glRendererString();
@@ -104,8 +105,6 @@ void ExplorerApp::cursorMoved(double x, double y) {
     if (camera_.gesture() != CameraGesture::None) camera_.dragTo(x, y, layout_.rect.w, scene_.camera);
 }
 
-void ExplorerApp::dragEnded() { camera_.endDrag(); }
-
 void ExplorerApp::closeRequested() {
     if (options_.frames > 0) return;  // scripted runs never stop to ask
     if (docs_.document.isModified(scene_)) {
@@ -138,6 +137,7 @@ void ExplorerApp::filesDropped(const std::vector<fs::path>& paths) {
 void ExplorerApp::startViewportGestures() {
     const ImGuiIO& io = ImGui::GetIO();
     const bool imgui_wants_mouse = io.WantCaptureMouse;  // up to date: called after ImGui::NewFrame()
+    if (const auto click = click_.takeClick()) selectAt((*click)[0], (*click)[1]);
     if (const double scroll = glue_.takeScroll(); scroll != 0.0) {
         double x = 0.0, y = 0.0;
         glfwGetCursorPos(window_.handle(), &x, &y);
@@ -148,7 +148,12 @@ void ExplorerApp::startViewportGestures() {
     const PendingPress press = *pending;
     // A gesture starts only on the viewport and only when ImGui does not want the mouse (no window
     // hovered, no popup open); once started it follows the cursor anywhere until the release.
-    if (press.released || imgui_wants_mouse || !layout_.contains(press.x, press.y)) return;
+    if (press.released || imgui_wants_mouse || !layout_.contains(press.x, press.y)) {
+        // Pressed and released before this frame: a click, unless the probe takes it.
+        const bool click = press.released && !imgui_wants_mouse && layout_.contains(press.x, press.y);
+        if (click && press.button == GLFW_MOUSE_BUTTON_LEFT && !instruments_.probesOnClick(press.mods)) selectAt(press.x, press.y);
+        return;
+    }
     if (press.button == GLFW_MOUSE_BUTTON_LEFT && instruments_.probesOnClick(press.mods)) {
         // The probe renders the pane's debug images once and reads the pixel under the cursor.
         if (!instruments_.probeAt(press.x, press.y, scene_, renderer_, resolvedObjects())) {
@@ -166,6 +171,7 @@ void ExplorerApp::startViewportGestures() {
     else if (press.button == GLFW_MOUSE_BUTTON_MIDDLE) which = MouseButton::Middle;
     else if (press.button != GLFW_MOUSE_BUTTON_LEFT) return;
     camera_.beginDrag(which, press.x, press.y, scene_.camera);
+    if (which == MouseButton::Left) click_.pressed(press.x, press.y);  // a click if released where it was pressed
     if (camera_.gesture() == CameraGesture::None) return;
     glue_.startDrag(press.button);
     // Catch up with the motion that arrived between the press and this frame.
@@ -177,7 +183,7 @@ void ExplorerApp::startViewportGestures() {
 // ---- commands ------------------------------------------------------------------------------------
 
 void ExplorerApp::runCommand(Command command) {
-    if (applySceneCommand(command, scene_)) return;
+    if (applySceneCommand(command, scene_, MaterialTarget{panel_.selected_object, panel_.same_material_for_all})) return;
     if (instruments_.runCommand(command)) return;
     switch (command) {
     case Command::ToggleLightMarkers: view_.light_markers = !view_.light_markers; break;
@@ -208,9 +214,10 @@ void ExplorerApp::runCommand(Command command) {
 }
 
 void ExplorerApp::showHistoryScene(const Scene& scene) {
-    const bool mesh_changed = !(scene.objects[0].mesh == scene_.objects[0].mesh);
+    const std::size_t i = clampSelection(scene, panel_.selected_object);  // the object the panel's OBJ field shows
+    const bool mesh_changed = i >= scene_.objects.size() || !(scene.objects[i].mesh == scene_.objects[i].mesh);
     scene_ = scene;
-    if (mesh_changed) panel_.obj_path_input = scene_.objects[0].mesh.shape == MeshShape::Obj ? scene_.objects[0].mesh.obj_path : std::string();
+    if (mesh_changed) panel_.obj_path_input = scene_.objects[i].mesh.shape == MeshShape::Obj ? scene_.objects[i].mesh.obj_path : std::string();
     panel_.mesh_error.clear();
     requestFrames(kFramesAfterInput);
 }
@@ -427,7 +434,7 @@ void ExplorerApp::drawScene(int fb_height) {
     if (panes.empty() || whole.width <= 0 || whole.height <= 0) return;
     // The document's own model did not load: nothing to draw until the mesh changes (the frame shows
     // the placeholder instead), and no reload of the same broken file every frame.
-    if (docs_.model_error && !(docs_.model_error->mesh == scene_.objects[0].mesh)) {
+    if (docs_.model_error && !docs_.model_error->stillIn(scene_)) {
         docs_.model_error.reset();
         panel_.mesh_error.clear();
     }
@@ -446,7 +453,7 @@ void ExplorerApp::drawScene(int fb_height) {
         renderer.options().wireframe = instruments_.rendererWireframe();
         try {
             renderer.draw(scenes[i], Viewport{p.x, p.y_bottom, p.width, p.height}, resolvedObjects());
-            if (i == 0) docs_.last_good_mesh = scene_.objects[0].mesh;
+            if (i == 0) docs_.last_good_meshes = meshesOf(scene_);
         } catch (const std::exception& e) {
             noteMeshRefused(e);  // the preset's own model: placeholder; an edit: reverted
             break;
@@ -522,9 +529,11 @@ void ExplorerApp::frame() {
     layout_.fb_scale_y = static_cast<float>(fb_height) / std::max(1.0f, ImGui::GetIO().DisplaySize.y);
     instruments_.layout(PaneRect{layout_.rect.x, layout_.rect.y, layout_.rect.z, layout_.rect.w}, fb_height,
                         layout_.fb_scale_x, layout_.fb_scale_y);
+    instruments_.setSelection(clampSelection(scene_, panel_.selected_object), panel_.same_material_for_all, sceneSettled());
     if (!presenting) drawStatusLine(status_height);
     const InstrumentRequests instrument_requests =
         instruments_.drawWindows(scene_, renderer_, resolvedObjects(), panel_.selected_light, glue_.uiScale(), presenting);
+    if (options_.frames > 0 && !docs_.model_error) instruments_.refreshOutline(scene_, renderer_, resolvedObjects());  // no idle turns
     instruments_.drawOverlays(scene_, glue_.uiScale());
     if (panel_.animate_request) slides_.openAnimate(*std::exchange(panel_.animate_request, std::nullopt), scene_);
     slides_.setRecordingFolder(view_.screenshot_folder);

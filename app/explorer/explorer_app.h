@@ -25,6 +25,7 @@
 #include "glfw_window.h"
 #include "instrument_host.h"
 #include "main_loop.h"
+#include "object_pick.h"
 #include "panel.h"
 #include "platform_glue.h"
 #include "screenshots.h"
@@ -67,7 +68,7 @@ struct DocumentSession {
     EditHistory history;                      // undo/redo: a snapshot after each finished edit
     RecentFiles recent;
     Camera home_camera;                       // what "Reset camera" returns to: the camera the preset opened with
-    MeshDesc last_good_mesh;                  // restored when the renderer refuses an edited mesh
+    std::vector<MeshDesc> last_good_meshes;   // each object's mesh, restored when the renderer refuses an edit of it
     std::optional<ModelError> model_error;    // the document's own model did not load
     std::optional<std::filesystem::path> pending_open;  // waiting for "discard changes?" (empty: the default scene)
     std::filesystem::path config_dir;         // empty: settings are not kept
@@ -128,6 +129,10 @@ private:
     void filesDropped(const std::vector<std::filesystem::path>& paths) override;
     // The press and scroll held since the last event batch, now that ImGui says whether it wants them.
     void startViewportGestures();
+    // A click at window point (x, y) selects the object under it (viewport_click.cpp).
+    void selectAt(double x, double y);
+    // No widget is held and no mouse button is down: the scene is not in the middle of an edit.
+    bool sceneSettled() const;
 
     // ---- frame ----
     void frame();
@@ -170,10 +175,12 @@ private:
     void requestQuit();
     void persistRecent();
     // The renderer refused the scene's mesh: the document's own model (placeholder and banner, the
-    // reference kept) or an edit (reverted to last_good_mesh).
+    // reference kept) or an edit (that object's mesh reverted to last_good_meshes, a new object removed).
     void noteMeshRefused(const std::exception& error);
-    // The document's own model cannot be shown: the placeholder and banner with `message`, once on stderr.
-    void showModelError(const std::string& message);
+    // The document's own model of scene_.objects[object] cannot be shown: the placeholder and banner
+    // with `message` naming the object, once on stderr. Without `object`, the first object whose mesh
+    // does not build (scene_objects.h: firstMeshFailure).
+    void showModelError(const std::string& message, std::optional<std::size_t> object = std::nullopt);
     void refreshPresetLists();
     void loadIniSettings();
     // display.json: the UI scale, the theme, the window's place and the open instruments
@@ -182,7 +189,6 @@ private:
     void persistDisplaySettings();
     // Writes imgui.ini when ImGui asks for it (or always, with `force`).
     void persistIniSettings(bool force);
-    std::filesystem::path resolvedObj() const;
     ResolvedObjs resolvedObjects() const;  // every object's OBJ path (scene_objects.h)
     // The camera framed on the selected object (or the whole scene), for the viewport's aspect.
     void frame(bool selection);
@@ -201,6 +207,7 @@ private:
     ViewSettings view_;
     DialogState dialogs_;
     CameraControl camera_;
+    ClickTracker click_;  // a left press that may be a click (select) rather than an orbit
     ViewportLayout layout_;
     FrameLoop loop_;
     ScreenshotState shots_;

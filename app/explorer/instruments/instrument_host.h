@@ -13,6 +13,7 @@
 #include "difference_map.h"
 #include "instrument.h"
 #include "pane_split.h"
+#include "selection_outline.h"
 
 #include "shadelab/false_color.h"
 
@@ -31,6 +32,7 @@ class FalseColorInstrument;
 class LiveShaders;
 class MeshOverlays;
 class ProbeInstrument;
+class SelectionOutline;
 
 // Start-up choices (command line; the window tests use them to open an instrument directly).
 struct InstrumentOptions {
@@ -83,6 +85,16 @@ public:
     // The object under the probe's point, once a point is probed (the explorer selects it).
     std::optional<std::size_t> probedObject() const;
     bool probeAt(double x, double y, const Scene& a, Renderer& main, const ResolvedObjs& obj);
+    // The object under window point (x, y) for a click that selects (SelectionOutline::pick).
+    ClickPick pickAt(double x, double y, const Scene& a, Renderer& main, const ResolvedObjs& obj);
+    // The explorer's selection, every frame before the panes are drawn: the object B's material goes
+    // to in A | B (or every object, `same_material_for_all`) and the object outlined. `settled`: no
+    // gesture or held widget is changing the scene (the outline's id image is rendered only then).
+    void setSelection(std::size_t object, bool same_material_for_all, bool settled);
+    // The selection's outline: whether its id images are out of date, and rendering them (when idle;
+    // SelectionOutline::refresh). refreshOutline returns whether a frame is needed to show it.
+    bool outlinePending(const Scene& a, const ResolvedObjs& obj) const;
+    bool refreshOutline(const Scene& a, Renderer& main, const ResolvedObjs& obj);
     // The first instrument that answers `command` runs it. Returns false when none does.
     bool runCommand(Command command);
 
@@ -135,6 +147,7 @@ private:
     LiveShaders* shaders_ = nullptr;
     WindowInstrument* plots_ = nullptr;
     WindowInstrument* exporter_ = nullptr;
+    SelectionOutline* outline_ = nullptr;
 };
 
 }  // namespace shadelab::app
