@@ -109,6 +109,7 @@ if(SHADELAB_BUILD_APP)
     add_executable(shadelab
         explorer/explorer_main.cpp
         explorer/explorer_app.cpp
+        explorer/menu_bar.cpp
         explorer/viewport_click.cpp
         explorer/main_loop.cpp
         explorer/platform_glue.cpp
