@@ -108,6 +108,15 @@ void PlatformGlue::buildFonts() {
 }
 
 void PlatformGlue::beginFrame() {
+    // Before NewFrame(): io.WantTextInput still describes the last frame, the one after the key (header).
+    for (auto it = presses_during_text_.begin(); it != presses_during_text_.end();) {
+        if (--it->frames_left > 0) {
+            ++it;
+            continue;
+        }
+        if (!ImGui::GetIO().WantTextInput) listener_.keyPressed(it->key, it->action, it->mods);
+        it = presses_during_text_.erase(it);
+    }
     if (fonts_dirty_) buildFonts();
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
@@ -235,7 +244,11 @@ void PlatformGlue::onKey(GLFWwindow* window, int key, int scancode, int action, 
         return;
     }
     ImGui_ImplGlfw_KeyCallback(window, key, scancode, action, mods);
-    if (action == GLFW_RELEASE || ImGui::GetIO().WantTextInput) return;
+    if (action == GLFW_RELEASE) return;
+    if (ImGui::GetIO().WantTextInput) {
+        glue.presses_during_text_.push_back({key, action, mods});
+        return;
+    }
     glue.listener_.keyPressed(key, action, mods);
 }
 

@@ -8,7 +8,12 @@
 // its release arriving in one batch of events, as from a fast typist or xdotool, would never be seen,
 // so Enter would not commit a text field. Such a release is held back and handed on after the next
 // frame (endFrame). Mouse presses and scrolls are held too: whether ImGui wants them is only known
-// after the next ImGui::NewFrame() (takePress, takeScroll).
+// after the next ImGui::NewFrame() (takePress, takeScroll). A shortcut key pressed while
+// io.WantTextInput is set is held as well: that flag describes the frame before, so a key typed just
+// after Enter closed a text field would otherwise be lost. It goes to the listener at the start of the
+// third frame after it, if the flag is clear by then, that is, if no text field was active in the frame
+// that handled the key (InputText asks for text input again whenever it is active, so a key a field
+// took never doubles as a shortcut).
 #pragma once
 
 #include "display_settings.h"
@@ -112,6 +117,11 @@ private:
     };
     std::vector<int> keys_down_since_frame_;          // pressed since the last frame began
     std::vector<DeferredKey> deferred_key_releases_;  // released before ImGui saw them pressed
+    struct HeldPress {
+        int key = 0, action = 0, mods = 0;
+        int frames_left = 3;  // beginFrame() calls until the check
+    };
+    std::vector<HeldPress> presses_during_text_;  // pressed while io.WantTextInput was set
     float ui_scale_ = 1.0f;
     float fb_scale_ = 1.0f;
     float user_scale_ = 1.0f;
