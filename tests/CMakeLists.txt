@@ -186,6 +186,7 @@ add_custom_command(
 
 add_executable(shadelab_instrument_tests
     test_probe.cpp
+    test_probe_texture.cpp
     test_lobe.cpp
     test_code_export.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/exported_scenes.cpp

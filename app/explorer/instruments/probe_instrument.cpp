@@ -79,13 +79,24 @@ std::string ProbeInstrument::summary(const Scene& a) const {
     const std::vector<Scene> scenes = split_.paneScenes(a);
     const Scene& s = scenes[static_cast<std::size_t>(std::clamp(pane_, 0, static_cast<int>(scenes.size()) - 1))];
     const instruments::ProbePoint& p = *probe_.point();
-    const ProbeReport report = shadelab::probeAt(s, p.position, p.normal, p.gpu_color, instruments::probedObject(s, p));
+    const ProbeReport report = probe_.report(s);
     char line[320];
     std::snprintf(line, sizeof line,
                   "probe pane=%d pixel=%d,%d reference=%.6f,%.6f,%.6f gpu=%.6f,%.6f,%.6f max_difference=%.3g", pane_,
                   p.pixel_x, p.pixel_y, report.reference.x, report.reference.y, report.reference.z, report.gpu.x,
                   report.gpu.y, report.gpu.z, report.max_difference);
-    return line;
+    std::string text = line;
+    // A textured point: its uv and the diffuse texel (linear), after the fields above.
+    if (report.uv) {
+        std::snprintf(line, sizeof line, " uv=%.6f,%.6f", report.uv->x, report.uv->y);
+        text += line;
+        if (report.diffuse_map) {
+            const Vec3& d = report.diffuse_map->texel;
+            std::snprintf(line, sizeof line, " diffuse_texel=%.6f,%.6f,%.6f", d.x, d.y, d.z);
+            text += line;
+        }
+    }
+    return text;
 }
 
 void ProbeInstrument::drawWindow(InstrumentFrame& frame) {
@@ -109,9 +120,7 @@ void ProbeInstrument::drawWindow(InstrumentFrame& frame) {
 void ProbeInstrument::drawPane(const PaneView& pane, PaneLayer layer) {
     if (layer != PaneLayer::Markers || pane.scene == nullptr) return;
     if (static_cast<int>(pane.index) != pane_ || !probe_.hasPoint()) return;
-    const instruments::ProbePoint& point = *probe_.point();
-    const ProbeReport report =
-        shadelab::probeAt(*pane.scene, point.position, point.normal, point.gpu_color, instruments::probedObject(*pane.scene, point));
+    const ProbeReport report = probe_.report(*pane.scene);
     drawProbeVectors(pane.list, report, *pane.projector, probeArrowLength(report, pane.scene->camera), pane.ui_scale);
     const PaneRect legend = drawProbeLegend(pane.list, report, pane.rect, pane.ui_scale);
     rects_["probe.legend"] = WidgetRect{legend.x, legend.y, legend.w, legend.h};

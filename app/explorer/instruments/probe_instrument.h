@@ -43,7 +43,8 @@ public:
     // After the first frame: the start-up probe, if one was asked for.
     void afterFirstFrame(const Scene& a, Renderer& main, const ResolvedObjs& obj);
     // One line on the probed point for scripted runs and the window tests: the pixel, the reference
-    // colour, the GPU colour and the largest difference. Empty when nothing is probed.
+    // colour, the GPU colour and the largest difference, then for a textured point its uv and diffuse
+    // texel. Empty when nothing is probed.
     std::string summary(const Scene& a) const;
 
 private:

@@ -69,13 +69,86 @@ std::optional<ProbePoint> probePointAt(const DebugImages& images, const Vec3& ey
                          ? images.polygon.at(x, y).y
                          : 1.0f;
     point.object = id >= 1.0f ? static_cast<std::size_t>(id) - 1 : 0;
+    if (images.uv.width == colour.width && images.uv.height == colour.height && images.uv.at(x, y).a > 0.5f) {
+        const auto uvAt = [&](int px, int py) { return glm::dvec2(images.uv.at(px, py).x, images.uv.at(px, py).y); };
+        // A neighbour counts when it shows the same object with a uv.
+        const auto same = [&](int px, int py) {
+            return px >= 0 && py >= 0 && px < colour.width && py < colour.height && images.uv.at(px, py).a > 0.5f &&
+                   images.polygon.at(px, py).y == id;
+        };
+        const auto derivative = [&](int dx, int dy) {
+            const bool ahead = same(x + dx, y + dy), behind = same(x - dx, y - dy);
+            if (ahead && behind) return (uvAt(x + dx, y + dy) - uvAt(x - dx, y - dy)) * 0.5;
+            if (ahead) return uvAt(x + dx, y + dy) - uvAt(x, y);
+            if (behind) return uvAt(x, y) - uvAt(x - dx, y - dy);
+            return glm::dvec2(0.0);
+        };
+        point.uv = uvAt(x, y);
+        point.uv_derivatives.d_dx = derivative(1, 0);
+        point.uv_derivatives.d_dy = derivative(0, 1);
+    }
     return point;
 }
+
+namespace {
+
+// The uv, each map's texel, and each term without and with the maps: the texel's part in the sum.
+void textureRows(const ProbeReport& report) {
+    const auto uv = [](const glm::dvec2& v) { return "(" + formatProbeNumber(v.x) + ", " + formatProbeNumber(v.y) + ")"; };
+    ImGui::Text("uv = %s", uv(*report.uv).c_str());
+    if (!ImGui::BeginTable("texels", 4, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_RowBg)) return;
+    const auto mapRow = [&](const char* name, const char* id, const std::optional<ProbeMapSample>& m) {
+        if (!m) return;
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(name);
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(m->map.path.c_str());
+        ImGui::TableNextColumn();
+        ImGui::Text("st = %s", uv(m->st).c_str());
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("st = uv·(%s) + (%s), %s, %s", uv(m->map.uv_scale).c_str(), uv(m->map.uv_offset).c_str(),
+                              toString(m->map.filter), toString(m->map.wrap));
+        ImGui::TableNextColumn();
+        colourCell(id, m->texel);
+    };
+    mapRow("D (diffuse texel)", "##D", report.diffuse_map);
+    mapRow("S (specular texel)", "##S", report.specular_map);
+    ImGui::EndTable();
+    const Material& k = report.base_material;
+    const Material& t = report.material;
+    if (report.diffuse_map)
+        ImGui::Text("k_a = D·%s = %s   k_d = D·%s = %s", formatProbeNumber(k.ambient.x).c_str(),
+                    formatProbeNumber(t.ambient.x).c_str(), formatProbeNumber(k.diffuse.x).c_str(),
+                    formatProbeNumber(t.diffuse.x).c_str());
+    if (report.specular_map)
+        ImGui::Text("k_s = S·%s = %s", formatProbeNumber(k.specular.x).c_str(), formatProbeNumber(t.specular.x).c_str());
+    if (report.diffuse_map || report.specular_map) ImGui::TextDisabled("(red channel shown; the formula has all three)");
+    if (!ImGui::BeginTable("texel part", 3, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_Borders)) return;
+    for (const char* heading : {"term", "without maps", "with maps"}) ImGui::TableSetupColumn(heading);
+    ImGui::TableHeadersRow();
+    const auto row = [](const char* term, const char* id, const Vec3& without, const Vec3& with) {
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(term);
+        ImGui::TableNextColumn();
+        colourCell((std::string(id) + "0").c_str(), without);
+        ImGui::TableNextColumn();
+        colourCell((std::string(id) + "1").c_str(), with);
+    };
+    row("ambient", "##ta", report.untextured_ambient, report.ambient);
+    row("Σ diffuse", "##td", report.untextured_diffuse, report.diffuse);
+    row("Σ specular", "##ts", report.untextured_specular, report.specular);
+    ImGui::EndTable();
+}
+
+}  // namespace
 
 bool ProbeTool::pick(Renderer& renderer, const Scene& scene, const ResolvedObjs& resolved_obj, int x, int y,
                      int width, int height) {
     error_.clear();
     pixel_lost_.clear();
+    resolved_ = resolved_obj;
     try {
         const DebugImages images = renderer.renderDebug(scene, width, height, resolved_obj);
         point_ = probePointAt(images, scene.camera.eye, x, y);
@@ -86,6 +159,28 @@ bool ProbeTool::pick(Renderer& renderer, const Scene& scene, const ResolvedObjs&
     probed_scene_ = scene;
     gpu_stale_ = false;
     return point_.has_value();
+}
+
+ProbeReport ProbeTool::report(const Scene& scene) const {
+    const ProbePoint& p = *point_;
+    const std::size_t object = probedObject(scene, p);
+    const Material& material = scene.objects[object].material;
+    if (!p.uv || (!material.diffuse_map && !material.specular_map))
+        return probeAt(scene, p.position, p.normal, p.gpu_color, object);
+    if (!maps_of_ || maps_of_->first.diffuse_map != material.diffuse_map ||
+        maps_of_->first.specular_map != material.specular_map || maps_of_->second != resolved_.texture_dir) {
+        maps_of_ = std::pair{material, resolved_.texture_dir};
+        maps_error_.clear();
+        try {
+            maps_ = loadMaterialMaps(material, resolved_);
+        } catch (const std::exception& e) {
+            maps_ = MaterialMaps{};
+            maps_error_ = e.what();
+        }
+    }
+    ProbeReport report = probeAt(scene, p.position, p.normal, p.gpu_color, object, ProbeUv{*p.uv, &maps_, p.uv_derivatives});
+    if (!maps_error_.empty()) report.note = "the maps could not be read (" + maps_error_ + "): lit without them";
+    return report;
 }
 
 void ProbeTool::clear() {
@@ -125,6 +220,7 @@ void ProbeTool::refreshGpuColour(const Scene& scene, Renderer& renderer, const R
 
 void ProbeTool::drawWindow(const Scene& scene, Renderer& renderer, const ResolvedObjs& resolved_obj, bool* open) {
     if (open != nullptr && !*open) return;
+    resolved_ = resolved_obj;
     refreshGpuColour(scene, renderer, resolved_obj);
 
     ImGui::SetNextWindowSize(ImVec2(640, 480), ImGuiCond_FirstUseEver);
@@ -145,7 +241,7 @@ void ProbeTool::drawWindow(const Scene& scene, Renderer& renderer, const Resolve
         return;
     }
 
-    const ProbeReport report = probeAt(scene, point_->position, point_->normal, point_->gpu_color, probedObject(scene, *point_));
+    const ProbeReport report = this->report(scene);
     ImGui::Text("pixel (%d, %d)   p = (%s, %s, %s)", point_->pixel_x, point_->pixel_y,
                 formatProbeNumber(report.position.x).c_str(), formatProbeNumber(report.position.y).c_str(),
                 formatProbeNumber(report.position.z).c_str());
@@ -154,6 +250,7 @@ void ProbeTool::drawWindow(const Scene& scene, Renderer& renderer, const Resolve
                 formatProbeNumber(report.n_dot_v).c_str());
     if (!report.note.empty()) ImGui::TextWrapped("Note: %s", report.note.c_str());
     if (!pixel_lost_.empty()) ImGui::TextWrapped("%s", pixel_lost_.c_str());
+    if (report.uv) textureRows(report);
 
     // Per light: the dot products, the falloff and the terms.
     const ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit |

@@ -18,12 +18,14 @@
 #include "shadelab/probe.h"
 #include "shadelab/renderer.h"
 #include "shadelab/scene.h"
+#include "shadelab/texture_reference.h"
 
 #include <imgui.h>
 
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 
 namespace shadelab::instruments {
 
@@ -35,6 +37,10 @@ struct ProbePoint {
     Vec3 normal{0.0};              // world-space unit normal the GPU lit with
     Vec3 gpu_color{0.0};           // the GPU's unclamped linear colour
     std::size_t object = 0;        // index in scene.objects of the object drawn there (the object-id buffer)
+    // The mesh uv the GPU interpolated there (DebugImages::uv), for an object with texture maps, and its
+    // change to the neighbouring pixels of the same object (for trilinear maps).
+    std::optional<glm::dvec2> uv;
+    UvDerivatives uv_derivatives;
 };
 
 // The probe point at pixel (x, y) of a renderDebug result; nullopt for a background pixel or a pixel
@@ -60,6 +66,11 @@ public:
     // The window. Does nothing while *open is false. Re-reads the GPU colour as described above.
     void drawWindow(const Scene& scene, Renderer& renderer, const ResolvedObjs& resolved_obj, bool* open);
 
+    // The probe's report on its point in `scene`: with the point's uv and the material's maps (loaded
+    // against the ResolvedObjs of the last pick or window, and kept while the maps stay the same).
+    // Requires hasPoint(). A map that cannot be read leaves the maps out; the report's note says why.
+    ProbeReport report(const Scene& scene) const;
+
 private:
     void refreshGpuColour(const Scene& scene, Renderer& renderer, const ResolvedObjs& resolved_obj);
 
@@ -68,6 +79,11 @@ private:
     bool gpu_stale_ = false;     // the scene changed since probed_scene_
     std::string error_;          // the last render failure, shown in the window
     std::string pixel_lost_;     // the probed pixel no longer shows the object (camera or mesh moved)
+    ResolvedObjs resolved_;      // of the last pick or window: where map files are found
+    // The probed object's loaded maps, for the maps and folder they were loaded from.
+    mutable std::optional<std::pair<Material, std::filesystem::path>> maps_of_;
+    mutable MaterialMaps maps_;
+    mutable std::string maps_error_;
 };
 
 }  // namespace shadelab::instruments

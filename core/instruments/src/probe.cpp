@@ -6,6 +6,7 @@
 #include "shadelab/probe.h"
 
 #include "shadelab/reference.h"
+#include "shadelab/texture_sampler.h"
 
 #include <glm/geometric.hpp>
 
@@ -111,6 +112,38 @@ std::string attenuationLine(const ProbeLight& p) {
            formatProbeNumber(p.attenuation);
 }
 
+std::string uvText(const glm::dvec2& uv) { return "(" + formatProbeNumber(uv.x) + ", " + formatProbeNumber(uv.y) + ")"; }
+
+std::string mapLine(const char* role, const char* symbol, const ProbeMapSample& m) {
+    return std::string(role) + " \"" + m.map.path + "\": st = uv∘" + uvText(m.map.uv_scale) + " + " +
+           uvText(m.map.uv_offset) + " = " + uvText(m.st) + ", " + toString(m.map.filter) + ", " + toString(m.map.wrap) +
+           "  →  " + symbol + " = " + vec(m.texel) + " (linear)";
+}
+
+// The uv, each map's texel, the material colours it scaled, and each term with and without the maps.
+std::vector<std::string> textureLines(const ProbeReport& report) {
+    std::vector<std::string> lines;
+    if (!report.uv) return lines;
+    const Material& k = report.base_material;
+    const Material& t = report.material;
+    lines.push_back("uv = " + uvText(*report.uv));
+    if (report.diffuse_map) {
+        const std::string d = vec(report.diffuse_map->texel);
+        lines.push_back(mapLine("diffuse map", "D", *report.diffuse_map));
+        lines.push_back("  k_a = D∘k_a = " + d + "∘" + vec(k.ambient) + " = " + vec(t.ambient));
+        lines.push_back("  k_d = D∘k_d = " + d + "∘" + vec(k.diffuse) + " = " + vec(t.diffuse));
+    }
+    if (report.specular_map) {
+        lines.push_back(mapLine("specular map", "S", *report.specular_map));
+        lines.push_back("  k_s = S∘k_s = " + vec(report.specular_map->texel) + "∘" + vec(k.specular) + " = " +
+                        vec(t.specular));
+    }
+    lines.push_back("texel's part: ambient " + vec(report.untextured_ambient) + " → " + vec(report.ambient) +
+                    ", diffuse " + vec(report.untextured_diffuse) + " → " + vec(report.diffuse) + ", specular " +
+                    vec(report.untextured_specular) + " → " + vec(report.specular) + " (without → with the maps)");
+    return lines;
+}
+
 }  // namespace
 
 std::string formatProbeNumber(double value) {
@@ -124,9 +157,27 @@ std::string formatProbeNumber(double value) {
     return buffer;
 }
 
-ProbeReport probeAt(const Scene& scene, const Vec3& world_position, const Vec3& world_normal, const Vec3& gpu_color,
-                    std::size_t object) {
-    const Material& material = scene.objects.at(object).material;
+namespace {
+
+bool hasMaps(const Material& m) { return m.diffuse_map.has_value() || m.specular_map.has_value(); }
+
+// One map at the point, sampled as materialAt samples it (sampleMap), so the texel shown is the one the
+// reference lit with.
+std::optional<ProbeMapSample> sampleAt(const std::optional<TextureMap>& map, const std::optional<MipChain>& chain,
+                                       const ProbeUv& uv) {
+    if (!map || !chain) return std::nullopt;
+    ProbeMapSample sample;
+    sample.map = *map;
+    sample.st = transformUv(*map, uv.uv);
+    sample.texel = Vec3(sampleMap(*map, *chain, uv.uv, uv.derivatives));
+    return sample;
+}
+
+ProbeReport probeWith(const Scene& scene, const Vec3& world_position, const Vec3& world_normal, const Vec3& gpu_color,
+                      std::size_t object, const ProbeUv* uv) {
+    const Material& base = scene.objects.at(object).material;
+    const bool textured = uv != nullptr && uv->maps != nullptr && hasMaps(base);
+    const Material material = textured ? materialAt(base, *uv->maps, uv->uv, uv->derivatives) : base;
     const ShadeResult shaded = shadeReference(scene, material, world_position, world_normal, scene.camera.eye);
 
     ProbeReport report;
@@ -144,6 +195,16 @@ ProbeReport probeAt(const Scene& scene, const Vec3& world_position, const Vec3& 
     report.energy_factor =
         scene.options.energy_normalized ? energyNormalization(scene.model, material.shininess) : 1.0;
     report.material = material;
+    report.base_material = base;
+    if (textured) {
+        report.uv = uv->uv;
+        report.diffuse_map = sampleAt(base.diffuse_map, uv->maps->diffuse, *uv);
+        report.specular_map = sampleAt(base.specular_map, uv->maps->specular, *uv);
+        const ShadeResult plain = shadeReference(scene, base, world_position, world_normal, scene.camera.eye);
+        report.untextured_ambient = plain.ambient;
+        report.untextured_diffuse = plain.diffuse;
+        report.untextured_specular = plain.specular;
+    }
     report.ambient_light = scene.ambient_light;
     report.terms = scene.options.terms;
     report.convention = scene.options.convention;
@@ -157,6 +218,8 @@ ProbeReport probeAt(const Scene& scene, const Vec3& world_position, const Vec3& 
         report.note = "the normal has no direction here: the point gets the ambient term only";
     else if (isZero(shaded.v))
         report.note = "the eye sits on the point: v has no direction, so no specular";
+    else if (hasMaps(base) && !textured)
+        report.note = "the material has texture maps, but the point has no uv: lit without them";
 
     report.lights.reserve(scene.lights.size());
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
@@ -205,6 +268,18 @@ ProbeReport probeAt(const Scene& scene, const Vec3& world_position, const Vec3& 
     return report;
 }
 
+}  // namespace
+
+ProbeReport probeAt(const Scene& scene, const Vec3& world_position, const Vec3& world_normal, const Vec3& gpu_color,
+                    std::size_t object) {
+    return probeWith(scene, world_position, world_normal, gpu_color, object, nullptr);
+}
+
+ProbeReport probeAt(const Scene& scene, const Vec3& world_position, const Vec3& world_normal, const Vec3& gpu_color,
+                    std::size_t object, const ProbeUv& uv) {
+    return probeWith(scene, world_position, world_normal, gpu_color, object, &uv);
+}
+
 std::string formatProbe(const ProbeReport& report) {
     const char* s = shininessSymbol(report.model);
     std::string text;
@@ -217,6 +292,7 @@ std::string formatProbe(const ProbeReport& report) {
     line(std::string(report.model == LightingModel::Phong ? "Phong: k_s (r·v)^α" : "Blinn-Phong: k_s (n·h)^β") + ", " +
          s + " = " + formatProbeNumber(report.material.shininess) + "; " + toString(report.shading) + " shading");
     if (!report.note.empty()) line("note: " + report.note);
+    for (const std::string& l : textureLines(report)) line(l);
     const bool per_light_ambient = report.convention == Convention::OpenGL;
     if (per_light_ambient)
         line(std::string("convention: classic OpenGL (per-light ambient, spec gated by n·l only, ") +

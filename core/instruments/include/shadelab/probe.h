@@ -13,13 +13,23 @@
 //  * formatProbe renders a report as the plain text a panel prints: one line per formula with the
 //    numbers put in ("A(d) = 1 + 0.09·3.000 + 0.032·9.000 = 1.558"). UTF-8; the characters used
 //    (· ² α β Σ − ≤ ∘) are in the explorer's font ranges.
+//  * Texture maps: given the point's mesh uv and the material's loaded maps (ProbeUv), the probe
+//    samples each map with the reference's own sampler (sampleMap, as materialAt does), keeps the uv,
+//    each map's st and its linear texel, lights the point with the textured material (k_a' = D∘k_a,
+//    k_d' = D∘k_d, k_s' = S∘k_s, docs/textures.md) and also lights it once without the maps, so the
+//    report can say how much of each term the texel makes. Without a ProbeUv a material's maps are
+//    not sampled and `note` says so.
 //  * Degenerate points (zero normal, eye on the point, a light on the point) are reported, never
 //    thrown: `note` says what happened, and the numbers are shadeReference's defined results.
 #pragma once
 
 #include "shadelab/scene.h"
+#include "shadelab/texture_reference.h"
+
+#include <glm/vec2.hpp>
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -65,6 +75,20 @@ struct ProbeLight {
                           // "faces away: n·l ≤ 0", ...); empty when it adds both terms
 };
 
+// The texture coordinate at the probed point, for a material with maps.
+struct ProbeUv {
+    glm::dvec2 uv{0.0};                  // the mesh uv, before a map's uv_scale and uv_offset (DebugImages::uv)
+    const MaterialMaps* maps = nullptr;  // the material's maps (loadMaterialMaps); read during probeAt only
+    UvDerivatives derivatives;           // of the mesh uv per screen pixel, for trilinear maps
+};
+
+// One map sampled at the probed point.
+struct ProbeMapSample {
+    TextureMap map;        // the material's map (file as written, uv transform, wrap, filter)
+    glm::dvec2 st{0.0};    // uv ⊙ uv_scale + uv_offset, the coordinate sampled
+    Vec3 texel{0.0};       // the filtered texel, linear RGB (a diffuse map decoded from sRGB on load)
+};
+
 struct ProbeReport {
     std::size_t object = 0;   // index of the probed object in scene.objects
     std::string object_name;  // its name (may be empty)
@@ -78,7 +102,16 @@ struct ProbeReport {
     SpecularApprox specular_approx = SpecularApprox::Pow;
     bool energy_normalized = false;
     double energy_factor = 1.0;  // (α+2)/2π or (β+8)/8π when energy_normalized, else 1
-    Material material;
+    Material material;       // the material the point is lit with (the maps applied at the uv)
+    Material base_material;  // the material as the scene holds it (k_a, k_d, k_s before the maps)
+    // Texture maps: the uv and each sampled map (both unset without a ProbeUv or without maps).
+    std::optional<glm::dvec2> uv;
+    std::optional<ProbeMapSample> diffuse_map;   // D scales k_a and k_d
+    std::optional<ProbeMapSample> specular_map;  // S scales k_s
+    // The terms lit with base_material, when a map was applied: what the texels changed.
+    Vec3 untextured_ambient{0.0};
+    Vec3 untextured_diffuse{0.0};
+    Vec3 untextured_specular{0.0};
     Vec3 ambient_light{0.0};  // I_a
     Terms terms;              // which terms are switched on
     Convention convention = Convention::Lecture;
@@ -102,6 +135,11 @@ struct ProbeReport {
 // range throws std::out_of_range.
 ProbeReport probeAt(const Scene& scene, const Vec3& world_position, const Vec3& world_normal, const Vec3& gpu_color,
                     std::size_t object = 0);
+// The same with the point's uv and the material's maps: the maps are sampled and applied (see above).
+// `uv.maps` must have been loaded for this object's material; a map it lacks is left out, as
+// materialAt does.
+ProbeReport probeAt(const Scene& scene, const Vec3& world_position, const Vec3& world_normal, const Vec3& gpu_color,
+                    std::size_t object, const ProbeUv& uv);
 
 // The report as formula text, one formula per line, for a panel or a terminal.
 std::string formatProbe(const ProbeReport& report);
