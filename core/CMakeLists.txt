@@ -48,6 +48,7 @@ add_library(shadelab_teaching STATIC
     instruments/src/probe.cpp
     instruments/src/lobe.cpp
     instruments/src/false_color.cpp
+    instruments/src/false_color_maps.cpp
     instruments/src/challenge.cpp
     instruments/src/lecture.cpp
     instruments/src/code_export.cpp

@@ -27,6 +27,7 @@ add_executable(shadelab_cpu_tests
     test_texture.cpp
     # --- false-colour term views ---
     test_false_color.cpp
+    test_false_color_maps.cpp
 )
 target_link_libraries(shadelab_cpu_tests PRIVATE shadelab_model shadelab_teaching GTest::gtest_main shadelab_warnings)
 # --- textures: test_texture.cpp writes a JPEG with stb_image_write ---

@@ -360,7 +360,7 @@ TEST_F(GlFalseColorRender, RefusesABadViewOrLightWithAClearMessage) {
     const std::string out = " -o \"" + (work_ / "x.png").string() + "\"";
     CommandResult run = runRender(preset + " --view ndotl" + out, work_ / "a.txt");
     EXPECT_EQ(run.exit_code, 2);
-    EXPECT_NE(run.output.find("--view: expected n-dot-l, attenuation, spot or normal"), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("--view: expected n-dot-l, attenuation, spot, normal, uv or texture"), std::string::npos) << run.output;
     run = runRender(preset + " --view spot --view-light 3" + out, work_ / "b.txt");
     EXPECT_EQ(run.exit_code, 2);
     EXPECT_NE(run.output.find("--view-light 3: the scene has 2 light(s)"), std::string::npos) << run.output;

@@ -118,7 +118,8 @@ int main(int argc, char** argv) {
     std::string view_name;
     int view_light = 0;
     cli.add_option("--view", view_name,
-                   "Show a false-colour term view from the start: n-dot-l, attenuation, spot or normal (keys 8 9 0 -)");
+                   "Show a false-colour term view from the start: n-dot-l, attenuation, spot or normal (keys 8 9 0 -), uv or "
+                   "texture");
     auto* view_light_option =
         cli.add_option("--view-light", view_light, "With --view: the light it shows, numbered from 1 as in the panel");
     std::string backend;
@@ -174,7 +175,8 @@ int main(int argc, char** argv) {
     if (!view_name.empty()) {
         FalseColorView view = FalseColorView::NDotL;
         if (!parse(view_name, view)) {
-            std::cerr << "shadelab: --view: expected n-dot-l, attenuation, spot or normal, got \"" << view_name << "\"\n";
+            std::cerr << "shadelab: --view: expected n-dot-l, attenuation, spot, normal, uv or texture, got \"" << view_name
+                      << "\"\n";
             return 2;
         }
         start_view = view;

@@ -175,7 +175,15 @@ int renderView(const BaseScene& base, const Size& size, const ViewRequest& reque
     const auto context = shadelab::createHeadlessContext(backend);
     shadelab::Renderer renderer;
     shadelab::DebugImages images = renderer.renderDebug(base.scene, size.width, size.height, base.resolved_obj);
+    // The uv and texture views sample each object's maps (loaded once, resolved as the renderer resolves them).
+    std::vector<shadelab::MaterialMaps> maps;
+    if (shadelab::usesMaps(request.view))
+        for (const shadelab::Object& object : base.scene.objects)
+            maps.push_back(shadelab::loadMaterialMaps(object.material, base.resolved_obj));
     const auto compute = [&] {
+        if (shadelab::usesMaps(request.view))
+            return shadelab::computeMapFalseColor(base.scene, request.view, images.relative_position, images.uv,
+                                                  images.polygon, maps);
         return shadelab::computeFalseColor(base.scene, request.view, request.light, images.relative_position,
                                            images.normal, base.scene.camera.eye);
     };
@@ -341,7 +349,7 @@ int main(int argc, char** argv) {
                  "With one or more --sweep FIELD=V1,V2,... it renders every combination into one labelled\n"
                  "contact sheet: the last --sweep varies along the columns, the others along the rows.\n"
                  "Example: --sweep material.shininess=5,10,50,150 --sweep model=phong,blinn-phong\n"
-                 "With --view n-dot-l|attenuation|spot|normal [--view-light N] it writes that false-colour term\n"
+                 "With --view n-dot-l|attenuation|spot|normal|uv|texture [--view-light N] it writes that false-colour term\n"
                  "view instead: the values come from the CPU reference at each pixel's rendered position and\n"
                  "normal, and a labelled scale is drawn below the picture (no sRGB curve).",
                  "shadelab-render"};
@@ -403,7 +411,8 @@ int main(int argc, char** argv) {
     int view_light = 0;
     cli.add_option("--view", view_name,
                    "Write a false-colour term view instead of the shaded picture: n-dot-l (n·l, -1..1), attenuation "
-                   "(1/A(d)), spot (the spot factor) or normal (n*0.5+0.5). The picture is --size, with its "
+                   "(1/A(d)), spot (the spot factor), normal (n*0.5+0.5), uv (the mesh uv as fract(u), fract(v)) or texture (the "
+                   "diffuse map's texel, unlit). The picture is --size, with its "
                    "labelled scale in a strip below it");
     auto* view_light_option =
         cli.add_option("--view-light", view_light, "With --view n-dot-l, attenuation or spot: the light, numbered from 1 "
@@ -447,8 +456,8 @@ int main(int argc, char** argv) {
     if (!view_name.empty()) {
         ViewRequest request;
         if (!shadelab::parse(view_name, request.view)) {
-            std::cerr << "shadelab-render: --view: expected n-dot-l, attenuation, spot or normal, got \"" << view_name
-                      << "\"\n";
+            std::cerr << "shadelab-render: --view: expected n-dot-l, attenuation, spot, normal, uv or texture, got \""
+                      << view_name << "\"\n";
             return 2;
         }
         if (sheet || !raw_path.empty()) {

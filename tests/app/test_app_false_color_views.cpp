@@ -27,7 +27,9 @@ TEST(FalseColorViews, KeysEightNineZeroMinusToggleTheFourViews) {
     EXPECT_EQ(commandForKey(GLFW_KEY_MINUS, 0), Command::FalseColorNormal);
     std::set<std::string> keys;
     for (FalseColorView view : kFalseColorViews) {
-        keys.insert(falseColorKey(view));
+        // The uv and texture views have no key (menu, window and --view only).
+        if (usesMaps(view)) EXPECT_STREQ(falseColorKey(view), "");
+        else keys.insert(falseColorKey(view));
         EXPECT_NE(std::string(falseColorDescription(view)), "");
     }
     EXPECT_EQ(keys, (std::set<std::string>{"8", "9", "0", "-"}));

@@ -687,11 +687,28 @@ run_false_color() {
         "$(sphere_box "$work/sun_attenuation.png" "$work/sun_attenuation.txt" 0 0 0.3)" \
         "r > 80 && r < 100 && g > 80 && g < 100 && b > 80 && b < 100"
 
+    step "uv and texture views of a checker-mapped sphere (nearest, 8x8 squares, u = 0 at +z)"
+    local textured="$data/false_color_textured.json"
+    # Right of the centre u is small (0.06), left of it large (0.94); 0.3 up, v is 0.6.
+    scripted uv 6 "$textured" --view uv
+    expect_mean "uv right of the centre: little red, v = 0.6 in green" "$(sphere_box "$work/uv.png" "$work/uv.txt" 0.35 -0.3)" \
+        "r < 40 && g > 130 && g < 175 && b < 10"
+    expect_mean "uv left of the centre: u near 1 in red" "$(sphere_box "$work/uv.png" "$work/uv.txt" -0.35 -0.3)" \
+        "r > 215 && g > 130 && g < 175 && b < 10"
+    expect_mean "uv: the background is the no-data grey" "$(sphere_box "$work/uv.png" "$work/uv.txt" -1.35 -1.3 0.15)" \
+        "r > 80 && r < 100 && g > 80 && g < 100 && b > 80 && b < 100"
+    scripted texture 6 "$textured" --view texture
+    # The texel unlit, as the file holds it: the dark square (44, 46, 52) and the light one (232, 230, 224).
+    expect_mean "texture right of the centre: the checker's dark square, unlit" \
+        "$(sphere_box "$work/texture.png" "$work/texture.txt" 0.35 -0.3)" "r > 38 && r < 50 && g > 40 && g < 52 && b > 46 && b < 58"
+    expect_mean "texture left of the centre: the light square, though the sun lights the other side" \
+        "$(sphere_box "$work/texture.png" "$work/texture.txt" -0.35 -0.3)" "r > 226 && g > 224 && b > 218"
+
     step "a bad --view or --view-light is refused"
     if "$shadelab" "$scene" --view n-dot-1 --screenshot "$work/bad.png" --frames 2 >"$work/bad.out" 2>&1; then
         fail "--view n-dot-1 was accepted"
     fi
-    grep -q "expected n-dot-l, attenuation, spot or normal" "$work/bad.out" || fail "no message: $(cat "$work/bad.out")"
+    grep -q "expected n-dot-l, attenuation, spot, normal, uv or texture" "$work/bad.out" || fail "no message: $(cat "$work/bad.out")"
     if "$shadelab" "$scene" --view spot --view-light 3 --screenshot "$work/bad.png" --frames 2 >"$work/bad.out" 2>&1; then
         fail "--view-light 3 was accepted for a scene of 2 lights"
     fi

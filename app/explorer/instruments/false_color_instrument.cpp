@@ -85,6 +85,21 @@ void FalseColorInstrument::drawPane(const PaneView& pane, PaneLayer layer) {
     }
 }
 
+void FalseColorInstrument::loadMaps(Pane& p, const Scene& s, const ResolvedObjs& obj) {
+    decltype(p.maps_of) wanted;
+    for (const Object& object : s.objects) wanted.emplace_back(object.material.diffuse_map, object.material.specular_map);
+    if (wanted == p.maps_of && obj.texture_dir == p.maps_dir && p.maps.size() == wanted.size()) return;
+    // Cleared first: a file that cannot be read leaves no half-loaded set behind, and the message
+    // (TextureError: the file and the reason) is the pane's error.
+    p.maps_of.clear();
+    p.maps.clear();
+    std::vector<MaterialMaps> loaded;
+    for (const Object& object : s.objects) loaded.push_back(loadMaterialMaps(object.material, obj));
+    p.maps = std::move(loaded);
+    p.maps_of = std::move(wanted);
+    p.maps_dir = obj.texture_dir;
+}
+
 void FalseColorInstrument::update(const Scene& a, Renderer& main, const ResolvedObjs& obj) {
     if (!view_) {
         // Off: give the images and textures back (a pane's images are five float pictures).
@@ -137,7 +152,12 @@ void FalseColorInstrument::update(const Scene& a, Renderer& main, const Resolved
         }
         try {
             const Clock::time_point start = Clock::now();
-            p.field = computeFalseColor(s, *view_, light, p.images.relative_position, p.images.normal, s.camera.eye);
+            if (usesMaps(*view_)) {
+                loadMaps(p, s, obj);
+                p.field = computeMapFalseColor(s, *view_, p.images.relative_position, p.images.uv, p.images.polygon, p.maps);
+            } else {
+                p.field = computeFalseColor(s, *view_, light, p.images.relative_position, p.images.normal, s.camera.eye);
+            }
             p.legend = falseColorLegend(s, p.field);
             p.texture.upload(falseColorRgba(p.field), p.field.width, p.field.height);
             p.last_cpu_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
@@ -162,12 +182,17 @@ void FalseColorInstrument::window(const Scene& a, float ui_scale) {
         return;
     }
     recordWindow(rects_, "falsecolor.window");
-    static constexpr std::array<const char*, 4> kShortNames{"n·l", "1/A(d)", "spot", "normal"};
+    static constexpr std::array<const char*, 6> kShortNames{"n·l", "1/A(d)", "spot", "normal", "uv", "texture"};
+    static_assert(kShortNames.size() == kFalseColorViews.size());
     for (std::size_t k = 0; k < kFalseColorViews.size(); ++k) {
         const FalseColorView view = kFalseColorViews[k];
         if (k > 0) ImGui::SameLine();
         if (ImGui::RadioButton(kShortNames[k], view_ == view) && view_ != view) setView(view);
-        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (key %s)", falseColorDescription(view), falseColorKey(view));
+        if (ImGui::IsItemHovered()) {
+            if (*falseColorKey(view) != '\0') ImGui::SetTooltip("%s (key %s)", falseColorDescription(view), falseColorKey(view));
+            else ImGui::SetTooltip("%s", falseColorDescription(view));
+        }
+        recordItem(rects_, (std::string("falsecolor.view.") + toString(view)).c_str());
     }
     if (!usesLight(*view_)) {
         ImGui::TextDisabled("(belongs to no light)");

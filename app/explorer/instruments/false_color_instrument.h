@@ -1,5 +1,6 @@
-// false_color_instrument.h — the false-colour views (keys 8 9 0 -): n·l, 1/A(d), the spot factor and
-// the normals as colours in every scene pane instead of the shaded picture, with a legend per pane
+// false_color_instrument.h — the false-colour views (keys 8 9 0 -, and uv and texture from the menu and
+// the window): n·l, 1/A(d), the spot factor, the normals as colours, the mesh uv and the diffuse
+// texel alone in every scene pane instead of the shaded picture, with a legend per pane
 // and a small window to switch views and lights (shadelab/false_color.h computes the values from the
 // CPU reference at the positions and normals the GPU rendered). Also the term views' menu items
 // (one term alone or the sum, keys 4-7), which are scene settings rather than display modes.
@@ -14,6 +15,9 @@
 #include "shadelab/false_color.h"
 
 #include <array>
+#include <filesystem>
+#include <utility>
+#include <vector>
 #include <optional>
 #include <string>
 
@@ -55,6 +59,10 @@ private:
         int field_light = -1;
         FalseColorField field;
         FalseColorLegend legend;
+        // The uv and texture views: each object's loaded maps, for the maps (and folder) they were loaded from.
+        std::vector<std::pair<std::optional<TextureMap>, std::optional<TextureMap>>> maps_of;
+        std::filesystem::path maps_dir;
+        std::vector<MaterialMaps> maps;
         ImGuiTexture texture;
         std::string error;               // renderDebug or computeFalseColor refused (shown in the pane)
         int gpu_renders = 0;             // renderDebug calls, and CPU-only recomputations, for the window
@@ -63,6 +71,9 @@ private:
     };
 
     void update(const Scene& a, Renderer& main, const ResolvedObjs& obj);
+    // Loads each object's maps for the uv and texture views when they differ from the ones loaded.
+    // Throws TextureError (the file and the reason).
+    static void loadMaps(Pane& p, const Scene& s, const ResolvedObjs& obj);
     void window(const Scene& a, float ui_scale);
     void drawPicture(const PaneView& pane);
     // The legend box (title, bar, numbers, swatches, lines) with its bottom-left corner at

@@ -49,6 +49,8 @@ const char* falseColorKey(FalseColorView view) {
     case FalseColorView::Attenuation: return "9";
     case FalseColorView::Spot: return "0";
     case FalseColorView::Normal: return "-";
+    case FalseColorView::Uv:
+    case FalseColorView::Texture: return "";  // menu and window only
     }
     return "";
 }
@@ -59,6 +61,10 @@ const char* falseColorDescription(FalseColorView view) {
     case FalseColorView::Attenuation: return "1/A(d) of one point or spot light: 0 .. the largest in the pane";
     case FalseColorView::Spot: return "the spot factor of one spot light: 0 .. 1, under the scene's convention";
     case FalseColorView::Normal: return "the unit normal as colour n·0.5 + 0.5: x→R y→G z→B";
+    case FalseColorView::Uv:
+        return "the mesh uv as colour (fract u, fract v, 0): u→R v→G; objects without maps are grey";
+    case FalseColorView::Texture:
+        return "the diffuse map's texel alone, unlit (sRGB as in the file); objects without one are grey";
     }
     return "";
 }
@@ -70,7 +76,9 @@ bool suits(const Light& light, FalseColorView view) {
     case FalseColorView::Attenuation: return light.type != LightType::Directional;
     case FalseColorView::Spot: return light.type == LightType::Spot;
     case FalseColorView::NDotL:
-    case FalseColorView::Normal: return true;
+    case FalseColorView::Normal:
+    case FalseColorView::Uv:
+    case FalseColorView::Texture: return true;
     }
     return true;
 }

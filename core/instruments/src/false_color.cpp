@@ -95,6 +95,8 @@ const char* toString(FalseColorView view) {
     case FalseColorView::Attenuation: return "attenuation";
     case FalseColorView::Spot: return "spot";
     case FalseColorView::Normal: return "normal";
+    case FalseColorView::Uv: return "uv";
+    case FalseColorView::Texture: return "texture";
     }
     return "?";
 }
@@ -115,11 +117,17 @@ const char* label(FalseColorView view) {
     case FalseColorView::Attenuation: return "attenuation 1/A(d)";
     case FalseColorView::Spot: return "spot factor";
     case FalseColorView::Normal: return "normal as colour";
+    case FalseColorView::Uv: return "uv as colour";
+    case FalseColorView::Texture: return "texture (unlit)";
     }
     return "?";
 }
 
-bool usesLight(FalseColorView view) { return view != FalseColorView::Normal; }
+bool usesLight(FalseColorView view) {
+    return view == FalseColorView::NDotL || view == FalseColorView::Attenuation || view == FalseColorView::Spot;
+}
+
+bool usesMaps(FalseColorView view) { return view == FalseColorView::Uv || view == FalseColorView::Texture; }
 
 FalseColorField computeFalseColor(const Scene& scene, FalseColorView view, int light_index,
                                   const Image& relative_position, const Image& normal, const Vec3& eye) {
@@ -128,6 +136,10 @@ FalseColorField computeFalseColor(const Scene& scene, FalseColorView view, int l
     if (relative_position.width != normal.width || relative_position.height != normal.height) {
         throw std::invalid_argument("computeFalseColor: the position (" + sizeText(relative_position) + ") and normal (" +
                                     sizeText(normal) + ") images differ in size");
+    }
+    if (usesMaps(view)) {
+        throw std::invalid_argument(std::string("computeFalseColor: the ") + label(view) +
+                                    " view reads the uv image and the maps: use computeMapFalseColor");
     }
     if (usesLight(view) && (light_index < 0 || static_cast<std::size_t>(light_index) >= scene.lights.size())) {
         throw std::invalid_argument(std::string("computeFalseColor: the ") + label(view) + " view needs a light, and " +
@@ -216,7 +228,9 @@ FalseColorField computeFalseColor(const Scene& scene, FalseColorView view, int l
                 if (!l.defined) continue;  // the light on the point: no direction to compare with the axis
                 value = spotFactor(cone, -l.unit);  // the reference's spotFactor, its cone computed once
                 break;
-            case FalseColorView::Normal: break;
+            case FalseColorView::Normal:
+            case FalseColorView::Uv:
+            case FalseColorView::Texture: break;
             }
             if (!std::isfinite(value)) continue;
             field.values[i] = value;
@@ -263,8 +277,15 @@ FalseColorField computeFalseColor(const Scene& scene, FalseColorView view, int l
 
 bool sameSurfaceGeometry(const Scene& a, const Scene& b) {
     if (a.objects.size() != b.objects.size()) return false;
-    for (std::size_t i = 0; i < a.objects.size(); ++i)
+    for (std::size_t i = 0; i < a.objects.size(); ++i) {
+        const Material& ma = a.objects[i].material;
+        const Material& mb = b.objects[i].material;
         if (a.objects[i].mesh != b.objects[i].mesh || a.objects[i].transform != b.objects[i].transform) return false;
+        // The uv image is read back only for objects with a map.
+        if (ma.diffuse_map.has_value() != mb.diffuse_map.has_value() ||
+            ma.specular_map.has_value() != mb.specular_map.has_value())
+            return false;
+    }
     return a.camera == b.camera && a.shading == b.shading;
 }
 
@@ -291,7 +312,9 @@ double scaleTop(const FalseColorField& field) {
     case FalseColorView::NDotL:
     case FalseColorView::Spot: return 1.0;
     case FalseColorView::Attenuation: return field.max > 0.0 ? field.max : 1.0;
-    case FalseColorView::Normal: return 0.0;
+    case FalseColorView::Normal:
+    case FalseColorView::Uv:
+    case FalseColorView::Texture: return 0.0;
     }
     return 1.0;
 }
@@ -303,6 +326,8 @@ glm::vec3 pixelColour(const FalseColorField& field, std::size_t i) {
     case FalseColorView::Attenuation: return sequentialColour(field.values[i] / scaleTop(field));
     case FalseColorView::Spot: return sequentialColour(field.values[i]);
     case FalseColorView::Normal: return normalColour(field.normals[i]);
+    case FalseColorView::Uv:
+    case FalseColorView::Texture: return field.colours[i];
     }
     return kNoDataColour;
 }
@@ -393,8 +418,27 @@ FalseColorLegend falseColorLegend(const Scene& scene, const FalseColorField& fie
                            {normalColour(Vec3(0, 0, 1)), "+z"}, {normalColour(Vec3(0, 0, -1)), "-z"}};
         legend.lines.push_back("x→R y→G z→B (world space, unit length)");
         break;
+    case FalseColorView::Uv:
+        legend.title = "uv as colour: (fract u, fract v, 0)";
+        legend.swatches = {{glm::vec3(0.0f, 0.0f, 0.0f), "(0,0)"}, {glm::vec3(1.0f, 0.0f, 0.0f), "(1,0)"},
+                           {glm::vec3(0.0f, 1.0f, 0.0f), "(0,1)"}, {glm::vec3(1.0f, 1.0f, 0.0f), "(1,1)"}};
+        legend.lines.push_back("u→R v→G: the mesh uv, before uv_scale and uv_offset");
+        legend.lines.push_back("fract: repeating uvs wrap to 0..1");
+        if (has_values)
+            legend.lines.push_back("u " + number(field.uv_min.x) + " .. " + number(field.uv_max.x) + "   v " +
+                                   number(field.uv_min.y) + " .. " + number(field.uv_max.y));
+        break;
+    case FalseColorView::Texture:
+        legend.title = "texture: the diffuse texel, unlit";
+        legend.lines.push_back("with the map's uv_scale, uv_offset, wrap, filter");
+        legend.lines.push_back("sRGB-encoded, as the file holds it");
+        break;
     }
-    if (field.undefined > 0 && field.applies) {
+    if (field.undefined > 0 && usesMaps(field.view)) {
+        legend.lines.push_back(std::to_string(field.undefined) + " pixel(s) grey (0.35): " +
+                               (field.view == FalseColorView::Uv ? "no uv read back (an object without maps)"
+                                                                 : "no diffuse map on the object"));
+    } else if (field.undefined > 0 && field.applies) {
         legend.lines.push_back(std::to_string(field.undefined) + " pixel(s) without a value (grey): " +
                                (field.view == FalseColorView::Attenuation ? "A(d) not positive"
                                 : field.view == FalseColorView::Spot  ? "the light on the point"

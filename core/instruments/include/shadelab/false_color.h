@@ -27,6 +27,16 @@
 //                convention (hard cone, soft edge, LearnOpenGL ramp). Sequential map 0 .. 1. Spot
 //                lights only.
 //   Normal       the unit world-space normal n as the colour n·0.5 + 0.5 (x→R, y→G, z→B).
+//   Uv           the mesh uv read back per pixel (DebugImages::uv, before a map's uv_scale and
+//                uv_offset) as (fract(u), fract(v), 0): u→R, v→G. fract keeps repeating uvs (a uv
+//                beyond 1 on an icosphere's seam, a tiled OBJ) in range; the legend says so. Only
+//                textured objects have their uv read back: every other object is kNoDataColour.
+//   Texture      the diffuse map's texel alone, unlit: sampleMap (the reference's sampler) at the
+//                pixel's uv, with the map's uv transform, wrap and filter; trilinear maps get their
+//                derivatives from the neighbouring pixels of the same object (one-sided at an edge).
+//                Shown sRGB-encoded, so it looks like the file. Objects without a diffuse map (or
+//                without a uv read back) are kNoDataColour.
+// Uv and Texture come from computeMapFalseColor (they need the uv image and the maps).
 // Pixels without a surface (coverage 0) and pixels where the quantity is undefined (a zero or
 // non-finite normal for n·l and the normal view; the light exactly at the point, d = 0, for n·l and
 // the spot factor; a view that does not apply to the light) are shown in kNoDataColour and are never
@@ -36,11 +46,13 @@
 #include "shadelab/image.h"
 #include "shadelab/scene.h"
 #include "shadelab/text_raster.h"
+#include "shadelab/texture_reference.h"
 
 #include <glm/vec3.hpp>
 
 #include <array>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -51,19 +63,25 @@ enum class FalseColorView {
     Attenuation,  // 1/A(d) of one point or spot light, (0, 1/a]
     Spot,         // the spot factor of one spot light, [0, 1]
     Normal,       // the unit normal as n·0.5 + 0.5
+    Uv,           // the mesh uv as (fract u, fract v, 0)
+    Texture,      // the diffuse map's texel, unlit
 };
 
-inline constexpr std::array<FalseColorView, 4> kFalseColorViews{FalseColorView::NDotL, FalseColorView::Attenuation,
-                                                                FalseColorView::Spot, FalseColorView::Normal};
+inline constexpr std::array<FalseColorView, 6> kFalseColorViews{FalseColorView::NDotL, FalseColorView::Attenuation,
+                                                                FalseColorView::Spot,  FalseColorView::Normal,
+                                                                FalseColorView::Uv,    FalseColorView::Texture};
 
-// Command-line names: "n-dot-l", "attenuation", "spot", "normal".
+// Command-line names: "n-dot-l", "attenuation", "spot", "normal", "uv", "texture".
 const char* toString(FalseColorView view);
 // False (and `out` untouched) for an unknown name.
 bool parse(const std::string& name, FalseColorView& out);
-// What the UI calls it: "n·l", "attenuation 1/A(d)", "spot factor", "normal as colour".
+// What the UI calls it: "n·l", "attenuation 1/A(d)", "spot factor", "normal as colour", "uv as colour",
+// "texture (unlit)".
 const char* label(FalseColorView view);
-// Whether the view belongs to one light (every view but Normal).
+// Whether the view belongs to one light (n·l, attenuation, spot).
 bool usesLight(FalseColorView view);
+// Whether the view reads the uv image and the maps (Uv, Texture: computeMapFalseColor).
+bool usesMaps(FalseColorView view);
 
 enum class PixelState : std::uint8_t {
     Value,       // the quantity was computed: shown through the map, part of min/max
@@ -81,6 +99,10 @@ struct FalseColorField {
     std::vector<double> values;
     // Normal: the unit normal per pixel ({0,0,0} where the state is not Value). Other views: empty.
     std::vector<Vec3> normals;
+    // Uv and Texture: the display colour per pixel (kNoDataColour where the state is not Value).
+    std::vector<glm::vec3> colours;
+    // Uv: the smallest and largest u and v over the Value pixels (before fract).
+    glm::dvec2 uv_min{0.0}, uv_max{0.0};
     int covered = 0;    // pixels with a surface (Value or Undefined)
     int undefined = 0;  // covered pixels without a value
     // Smallest and largest value over the Value pixels (both 0 when there is none; unused by Normal).
@@ -105,12 +127,22 @@ struct FalseColorField {
 // not width*height, or the view needs a light and `light` is not an index into scene.lights.
 // Large pictures are evaluated in bands on up to 8 threads (joined before it returns); the result
 // does not depend on how many.
+// Uv and Texture views, which it refuses (std::invalid_argument): they need computeMapFalseColor.
 FalseColorField computeFalseColor(const Scene& scene, FalseColorView view, int light, const Image& relative_position,
                                   const Image& normal, const Vec3& eye);
 
-// True when renderDebug would return the same position and normal images for both scenes (the same
-// mesh, transform, camera and shading model): only the lights, material, background or options
-// differ, so a view can be recomputed on the CPU from the images it already has.
+// The Uv and Texture views. `relative_position` gives the coverage (alpha > 0.5), `uv` is
+// DebugImages::uv (alpha > 0.5: the uv was read back), `polygon` DebugImages::polygon (y = object id
+// + 1), all of one size, and `maps[k]` holds the loaded maps of scene.objects[k] (loadMaterialMaps;
+// the Uv view needs none, an object past the end of `maps` has none). Throws std::invalid_argument for
+// another view or images of different sizes.
+FalseColorField computeMapFalseColor(const Scene& scene, FalseColorView view, const Image& relative_position,
+                                     const Image& uv, const Image& polygon, std::span<const MaterialMaps> maps);
+
+// True when renderDebug would return the same position, normal and uv images for both scenes (the same
+// mesh, transform, camera and shading model, and the same objects with texture maps, whose uv it
+// reads back): only the lights, material colours and map options, background or options differ, so a
+// view can be recomputed on the CPU from the images it already has.
 bool sameSurfaceGeometry(const Scene& a, const Scene& b);
 
 // ---- colours ------------------------------------------------------------------------------------
