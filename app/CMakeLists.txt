@@ -46,6 +46,7 @@ if(SHADELAB_BUILD_APP)
         explorer/example_files.cpp
         explorer/edit_history.cpp
         explorer/scene_objects.cpp
+        explorer/texture_slot_edits.cpp
         explorer/instruments/compare_scenes.cpp
         explorer/instruments/difference_map.cpp
         explorer/instruments/term_views.cpp
@@ -104,6 +105,7 @@ if(SHADELAB_BUILD_APP)
         explorer/document_actions.cpp
         explorer/panel.cpp
         explorer/objects_section.cpp
+        explorer/texture_slots.cpp
         explorer/dialogs.cpp
         explorer/glfw_window.cpp
         explorer/headless_fallback.cpp

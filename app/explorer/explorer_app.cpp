@@ -506,6 +506,7 @@ void ExplorerApp::frame() {
     env.viewport_width = layout_.pixels.width;
     env.viewport_height = layout_.pixels.height;
     env.last_screenshot = shots_.last_path;
+    env.resolved = resolvedObjects();
     float panel_left = area_min.x + area_size.x;
     if (!presenting) requests.merge(drawPanel(scene_, panel_, view_, env, area_min, area_size, glue_.uiScale(), panel_left));
     layout_.rect = ImVec4(area_min.x, area_min.y, std::max(0.0f, panel_left - area_min.x), area_size.y);

@@ -5,6 +5,7 @@
 #include "shadelab/image_size.h"
 #include "shadelab/validity.h"
 #include "slider_mappings.h"
+#include "texture_slots.h"
 #include "term_views.h"
 #include "widgets.h"
 
@@ -509,7 +510,10 @@ PanelRequests drawPanel(Scene& scene, PanelState& state, ViewSettings& view, con
 
     if (ImGui::CollapsingHeader("Preset", ImGuiTreeNodeFlags_DefaultOpen)) presetSection(scene, env, requests);
     if (ImGui::CollapsingHeader("Shading and model", ImGuiTreeNodeFlags_DefaultOpen)) shadingSection(scene, state);
-    if (ImGui::CollapsingHeader("Material", ImGuiTreeNodeFlags_DefaultOpen)) materialSection(scene, state);
+    if (ImGui::CollapsingHeader("Material", ImGuiTreeNodeFlags_DefaultOpen)) {
+        materialSection(scene, state);
+        textureSlotsSection(scene, state, env.resolved, ui_scale);
+    }
     if (state.same_material_for_all) shareMaterial(scene, state.selected_object);
     if (ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen)) lightsSection(scene, state, ui_scale);
     if (ImGui::CollapsingHeader("Objects")) objectsSection(scene, state, requests);

@@ -3,23 +3,28 @@
 // Contract: drawPanel() must be called between ImGui::NewFrame() and ImGui::Render(). It edits the
 // Scene in place (only ever with values that pass shadelab/validity.h / validateAttenuation) and reports what
 // it cannot do itself — opening or saving files, screenshots, a camera reset — as PanelRequests for
-// the explorer to carry out. It holds no lighting maths and makes no GL calls.
+// the explorer to carry out. It holds no lighting maths; its one GL work is the texture slots'
+// thumbnails (texture_slots.h), uploaded with the explorer's context current.
 #pragma once
 
 #include "example_files.h"
 #include "widget_rects.h"
 
+#include "shadelab/mesh_fit.h"
 #include "shadelab/scene.h"
 
 #include <imgui.h>
 
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace shadelab::app {
+
+class TextureSlots;  // texture_slots.cpp: the slots' inputs and thumbnails
 
 // Explorer settings the panel edits that are not part of the Scene (and so not saved in presets).
 struct ViewSettings {
@@ -50,6 +55,8 @@ struct PanelState {
     std::map<ImGuiID, std::string> refused;
     // Where some widgets were drawn this frame (window coordinates), for the window tests.
     WidgetRects widget_rects;
+    // The material's texture slots (texture_slots.h), made on first use.
+    std::shared_ptr<TextureSlots> texture_slots;
     // Sets link_ambient_to_diffuse from the scene (call after a preset is opened).
     void resetFor(const Scene& scene);
 };
@@ -64,6 +71,7 @@ struct PanelEnvironment {
     int viewport_width = 0;        // framebuffer pixels, for "screenshot at window size"
     int viewport_height = 0;
     std::string last_screenshot;   // path of the last screenshot written, if any
+    ResolvedObjs resolved;         // the objects' OBJ files and the folder texture maps resolve against
 };
 
 // Actions the explorer carries out after the frame.

@@ -377,6 +377,11 @@ std::string missingUvReason(const MeshData& mesh) {
            std::to_string(polygons) + " faces have no vt (uvs are used only when every face has them)";
 }
 
+std::string mapUvRefusal(const MeshData& mesh) {
+    const std::string reason = missingUvReason(mesh);
+    return reason.empty() ? reason : "a texture map needs texture coordinates, and " + reason;
+}
+
 void computeVertexNormals(MeshData& mesh) {
     requireValidIndices(mesh, "computeVertexNormals");
     // Summing the unnormalised cross products weights each face by its area; a degenerate face adds 0.

@@ -60,10 +60,10 @@ void checkMapsHaveUvs(const Object& object, const std::string& path, const ReadC
     } catch (const MeshError&) {
         return;  // the mesh's own problem is reported where the mesh is built, with its file and line
     }
-    const std::string reason = missingUvReason(mesh);
-    if (reason.empty()) return;
+    const std::string refusal = mapUvRefusal(mesh);
+    if (refusal.empty()) return;
     const char* key = m.diffuse_map ? "diffuse_map" : "specular_map";
-    fail(joinPath(joinPath(path, "material"), key), "a texture map needs texture coordinates, and " + reason);
+    fail(joinPath(joinPath(path, "material"), key), refusal);
 }
 
 Json textureMapJson(const TextureMap& map) {

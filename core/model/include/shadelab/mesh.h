@@ -138,6 +138,10 @@ MeshData buildMesh(const MeshDesc& desc, const std::filesystem::path& resolved_o
 // else e.g. "the mesh has no texture coordinates: 3 of 12 faces have no vt (uvs are used only when
 // every face has them)" or "the mesh has no texture coordinates (no face has vt)".
 std::string missingUvReason(const MeshData& mesh);
+// The whole refusal of a texture map on `mesh`, as the preset loader and the explorer give it after
+// the map's field path: "a texture map needs texture coordinates, and " + missingUvReason(mesh).
+// Empty when the mesh has uvs.
+std::string mapUvRefusal(const MeshData& mesh);
 
 // Area-weighted vertex normals from the faces (replaces existing normals): the sum of the incident
 // triangles' unnormalised cross products, normalised; (0,0,0) where that sum is zero.
