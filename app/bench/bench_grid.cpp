@@ -1,7 +1,10 @@
 // bench_grid.cpp — the benchmark scene and the grids of configurations (bench_grid.h).
 #include "bench/bench_grid.h"
 
+#include "shadelab/image.h"
+
 #include <cmath>
+#include <unistd.h>
 
 namespace shadelab::bench {
 
@@ -10,6 +13,7 @@ std::string GridConfig::name() const {
                     std::to_string(2 * sphere_detail) + " " + toString(model) + " L" + std::to_string(lights) +
                     (specialize ? " spec" : " generic") + (cull ? " cull" : " nocull") + " " + toString(approx);
     if (objects > 1) n += " O" + std::to_string(objects);
+    if (textures) n += std::string(" tex-") + toString(filter);
     return n;
 }
 
@@ -24,6 +28,12 @@ Scene gridScene(const GridConfig& c) {
     s.objects[0].material.diffuse = {0.55, 0.5, 0.45};
     s.objects[0].material.specular = {0.5, 0.5, 0.5};
     s.objects[0].material.shininess = 64.0;
+    if (c.textures) {
+        Material& m = s.objects[0].material;
+        const std::string file = benchTextureFile().string();
+        m.diffuse_map = TextureMap{file, {4.0, 2.0}, {0.0, 0.0}, Wrap::Repeat, c.filter};
+        m.specular_map = TextureMap{file, {4.0, 2.0}, {0.0, 0.0}, Wrap::Repeat, c.filter};
+    }
     if (c.objects > 1) {
         const Object sphere = s.objects[0];
         s.objects.clear();
@@ -61,6 +71,42 @@ Scene gridScene(const GridConfig& c) {
     return s;
 }
 
+namespace {
+
+// Removes the texture's folder when the process ends.
+struct BenchTexture {
+    std::filesystem::path file;
+    BenchTexture() {
+        const std::filesystem::path dir =
+            std::filesystem::temp_directory_path() / ("shadelab-bench-textures-" + std::to_string(::getpid()));
+        std::filesystem::create_directories(dir);
+        Image image;
+        image.width = image.height = 256;
+        image.pixels.resize(256 * 256);
+        for (int y = 0; y < 256; ++y)
+            for (int x = 0; x < 256; ++x) {
+                const float checker = ((x / 32 + y / 32) % 2 == 0) ? 0.8f : 0.3f;
+                const float grain = static_cast<float>((x * 7 + y * 13) % 17) / 170.0f;
+                image.at(x, y) = {checker + grain, checker * 0.7f + grain, checker * 0.4f, 1.0f};
+            }
+        file = dir / "bench-map.png";
+        writePng(image, file);
+    }
+    ~BenchTexture() {
+        std::error_code ignored;  // a folder that is already gone is fine
+        std::filesystem::remove_all(file.parent_path(), ignored);
+    }
+    BenchTexture(const BenchTexture&) = delete;
+    BenchTexture& operator=(const BenchTexture&) = delete;
+};
+
+}  // namespace
+
+const std::filesystem::path& benchTextureFile() {
+    static const BenchTexture texture;
+    return texture.file;
+}
+
 std::vector<Transform> sphereGrid(int count) {
     const double radius = 1.0 / std::sqrt(double(count));
     const int columns = static_cast<int>(std::ceil(std::sqrt(double(count))));
@@ -89,6 +135,20 @@ void addObjectCounts(std::vector<GridConfig>& grid) {
             }
 }
 
+// Textures on, with each filter, per shading and light count, on the 32x64 sphere. The untextured
+// row of the same configuration is in every grid that calls this.
+void addTextures(std::vector<GridConfig>& grid, std::initializer_list<ShadingModel> shadings,
+                 std::initializer_list<int> light_counts) {
+    for (ShadingModel shading : shadings)
+        for (int lights : light_counts)
+            for (Filter filter : {Filter::Nearest, Filter::Linear, Filter::Trilinear}) {
+                GridConfig c{shading, 32, LightingModel::BlinnPhong, lights, true, true, SpecularApprox::Pow};
+                c.textures = true;
+                c.filter = filter;
+                grid.push_back(c);
+            }
+}
+
 std::vector<GridConfig> fullGrid() {
     std::vector<GridConfig> grid;
     for (ShadingModel shading : {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong})
@@ -101,6 +161,7 @@ std::vector<GridConfig> fullGrid() {
                                  {SpecularApprox::Pow, SpecularApprox::Schlick, SpecularApprox::SphericalGaussian})
                                 grid.push_back({shading, detail, model, lights, specialize, cull, approx});
     addObjectCounts(grid);
+    addTextures(grid, {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong}, {1, 4});
     return grid;
 }
 
@@ -123,6 +184,7 @@ std::vector<GridConfig> sampledGrid() {
                             grid.push_back({shading, detail, LightingModel::BlinnPhong, lights, specialize, cull, approx});
                         }
     addObjectCounts(grid);
+    addTextures(grid, {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong}, {1, 4});
     return grid;
 }
 
@@ -140,6 +202,8 @@ std::vector<GridConfig> quickGrid() {
         c.objects = objects;
         grid.push_back(c);
     }
+    // Next to the quick grid's Phong 32x64 row with 4 lights.
+    addTextures(grid, {ShadingModel::Phong}, {4});
     return grid;
 }
 

@@ -16,6 +16,7 @@
 #include <functional>
 #include <map>
 #include <optional>
+#include <string_view>
 
 namespace shadelab::bench {
 namespace {
@@ -29,10 +30,14 @@ RenderOptions optionsFor(const GridConfig& config) {
     return options;
 }
 
-// The truth depends on the lighting model and the lights only: tessellation, shading, program,
+// The truth depends on the lighting model, the lights, the objects and the maps only (each filter has its
+// own truth: nearest samples texels, the others bilinearly, see truth_image.h): tessellation, shading, program,
 // culling and the specular approximation are what is measured against it (the truth uses exact pow).
+std::string textureText(const GridConfig& config) { return config.textures ? toString(config.filter) : "off"; }
+
 std::string truthKey(const GridConfig& config) {
-    return std::string(toString(config.model)) + "/" + std::to_string(config.lights) + "/" + std::to_string(config.objects);
+    return std::string(toString(config.model)) + "/" + std::to_string(config.lights) + "/" + std::to_string(config.objects) +
+           "/" + textureText(config);
 }
 
 Image truthFor(const GridConfig& config, int width, int height) {
@@ -44,7 +49,8 @@ Image truthFor(const GridConfig& config, int width, int height) {
 // Configurations are compared (Pareto front) only when they draw the same lighting: errors of
 // different scenes are not comparable.
 bool sameScene(const GridConfig& a, const GridConfig& b) {
-    return a.model == b.model && a.lights == b.lights && a.objects == b.objects;
+    return a.model == b.model && a.lights == b.lights && a.objects == b.objects && a.textures == b.textures &&
+           (!a.textures || a.filter == b.filter);
 }
 
 const GridResult* find(const std::vector<GridResult>& results, const std::function<bool(const GridConfig&)>& match) {
@@ -54,13 +60,13 @@ const GridResult* find(const std::vector<GridResult>& results, const std::functi
 }
 
 void printRow(const GridResult& r, int pixels) {
-    std::printf("%-52s %8.3f %7.3f %9.5f %9.6f %7.2f %9.5f %6.2f %3d%s\n", r.config.name().c_str(), r.timing.median_ms,
+    std::printf("%-58s %8.3f %7.3f %9.5f %9.6f %7.2f %9.5f %6.2f %3d%s\n", r.config.name().c_str(), r.timing.median_ms,
                 r.timing.p75_ms - r.timing.p25_ms, r.error.max_abs, r.error.rmse, r.error.psnr_db, r.error.p999_abs,
                 100.0 * double(r.error.differ_8bit) / double(pixels), r.lights_drawn, r.pareto ? "  *" : "");
 }
 
 void printHeader() {
-    std::printf("%-52s %8s %7s %9s %9s %7s %9s %6s %3s\n", "configuration", "ms/frame", "iqr_ms", "max_abs", "rmse",
+    std::printf("%-58s %8s %7s %9s %9s %7s %9s %6s %3s\n", "configuration", "ms/frame", "iqr_ms", "max_abs", "rmse",
                 "psnr", "p99.9", "8bit%", "drawn");
 }
 
@@ -76,7 +82,7 @@ void printObjectCounts(const std::vector<GridResult>& results) {
             const int counts[3] = {1, 24, 256};
             for (int k = 0; k < 3; ++k)
                 by_count[k] = find(results, [&](const GridConfig& c) {
-                    return c.shading == s && c.sphere_detail == 16 && c.model == LightingModel::BlinnPhong &&
+                    return !c.textures && c.shading == s && c.sphere_detail == 16 && c.model == LightingModel::BlinnPhong &&
                            c.lights == lights && c.specialize && c.cull && c.approx == SpecularApprox::Pow &&
                            c.objects == counts[k];
                 });
@@ -94,9 +100,46 @@ void printObjectCounts(const std::vector<GridResult>& results) {
         }
 }
 
+// Textures off and on with each filter (32x64, Blinn-Phong, specialised, culled, pow), per shading and
+// light count: ms/frame, the ratio to untextured, and the rmse against each one's own truth.
+void printTextures(const std::vector<GridResult>& results) {
+    bool header = false;
+    for (ShadingModel s : {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong})
+        for (int lights : {1, 4, 16}) {
+            const auto get = [&](bool textures, Filter filter) {
+                return find(results, [&](const GridConfig& c) {
+                    return c.objects == 1 && c.shading == s && c.sphere_detail == 32 && c.model == LightingModel::BlinnPhong &&
+                           c.lights == lights && c.specialize && c.cull && c.approx == SpecularApprox::Pow &&
+                           c.textures == textures && (!textures || c.filter == filter);
+                });
+            };
+            const GridResult* off = get(false, Filter::Nearest);
+            const GridResult* on[3] = {get(true, Filter::Nearest), get(true, Filter::Linear), get(true, Filter::Trilinear)};
+            if (!off || (!on[0] && !on[1] && !on[2])) continue;
+            if (!header) {
+                std::printf("\nTextures (32x64, Blinn-Phong, specialised, culled, pow; 256x256 diffuse + specular map, uv "
+                            "scale 4x2): ms/frame (x untextured) rmse\n");
+                std::printf("%-16s %-24s %-24s %-24s %-24s\n", "shading", "off", "nearest", "linear", "trilinear");
+                header = true;
+            }
+            char cells[4][64];
+            std::snprintf(cells[0], sizeof cells[0], "%.3f %.5f", off->timing.median_ms, off->error.rmse);
+            for (int k = 0; k < 3; ++k) {
+                if (on[k])
+                    std::snprintf(cells[k + 1], sizeof cells[k + 1], "%.3f (x%.2f) %.5f", on[k]->timing.median_ms,
+                                  on[k]->timing.median_ms / off->timing.median_ms, on[k]->error.rmse);
+                else
+                    std::snprintf(cells[k + 1], sizeof cells[k + 1], "-");
+            }
+            const std::string row = std::string(toString(s)) + " L" + std::to_string(lights);
+            std::printf("%-16s %-24s %-24s %-24s %-24s\n", row.c_str(), cells[0], cells[1], cells[2], cells[3]);
+        }
+}
+
 // Summary tables: each holds everything else fixed and varies one choice.
 void printSummaries(const std::vector<GridResult>& results) {
     printObjectCounts(results);
+    printTextures(results);
     std::printf("\nTessellation x shading (Blinn-Phong, 4 lights, specialised, culled, pow): ms/frame | rmse | max_abs\n");
     std::printf("%-8s", "detail");
     for (ShadingModel s : {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong})
@@ -109,7 +152,7 @@ void printSummaries(const std::vector<GridResult>& results) {
         std::printf("%-8s", line.c_str());
         for (ShadingModel s : {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong}) {
             const GridResult* r = find(results, [&](const GridConfig& c) {
-                return c.objects == 1 && c.shading == s && c.sphere_detail == detail && c.model == LightingModel::BlinnPhong &&
+                return c.objects == 1 && !c.textures && c.shading == s && c.sphere_detail == detail && c.model == LightingModel::BlinnPhong &&
                        c.lights == 4 && c.specialize && c.cull && c.approx == SpecularApprox::Pow;
             });
             if (r) {
@@ -133,7 +176,7 @@ void printSummaries(const std::vector<GridResult>& results) {
                 int i = 0;
                 for (SpecularApprox a : {SpecularApprox::Pow, SpecularApprox::Schlick, SpecularApprox::SphericalGaussian}) {
                     const GridResult* r = find(results, [&](const GridConfig& c) {
-                        return c.objects == 1 && c.shading == s && c.sphere_detail == detail && c.model == LightingModel::BlinnPhong &&
+                        return c.objects == 1 && !c.textures && c.shading == s && c.sphere_detail == detail && c.model == LightingModel::BlinnPhong &&
                                c.lights == lights && c.specialize && c.cull && c.approx == a;
                     });
                     char cell[96] = "-";
@@ -160,7 +203,7 @@ void printSummaries(const std::vector<GridResult>& results) {
             for (int lights : {1, 4, 16}) {
                 auto get = [&](bool specialize, bool cull) {
                     return find(results, [&](const GridConfig& c) {
-                        return c.objects == 1 && c.shading == s && c.sphere_detail == detail && c.model == LightingModel::BlinnPhong &&
+                        return c.objects == 1 && !c.textures && c.shading == s && c.sphere_detail == detail && c.model == LightingModel::BlinnPhong &&
                                c.lights == lights && c.specialize == specialize && c.cull == cull &&
                                c.approx == SpecularApprox::Pow;
                     });
@@ -186,7 +229,8 @@ void printSummaries(const std::vector<GridResult>& results) {
 void writeCsv(const std::vector<GridResult>& results, const std::string& path) {
     std::ostringstream csv;
     csv << "shading,detail,model,lights,program,culling,specular,ms_per_frame,ms_p25,ms_p75,first_frame_ms,frames,"
-           "max_abs,rmse,psnr_db,p999_abs,differ_8bit,coverage_mismatch,covered,lights_drawn,pareto,name,variant\n";
+           "max_abs,rmse,psnr_db,p999_abs,differ_8bit,coverage_mismatch,covered,lights_drawn,pareto,textures,filter,name,"
+           "variant\n";
     for (const GridResult& r : results) {
         const GridConfig& c = r.config;
         csv << toString(c.shading) << ',' << c.sphere_detail << ',' << toString(c.model) << ',' << c.lights << ','
@@ -195,7 +239,8 @@ void writeCsv(const std::vector<GridResult>& results, const std::string& path) {
             << ',' << r.timing.first_ms << ',' << r.timing.frames << ',' << r.error.max_abs << ',' << r.error.rmse
             << ',' << r.error.psnr_db << ',' << r.error.p999_abs << ',' << r.error.differ_8bit << ','
             << r.error.coverage_mismatch << ',' << r.error.covered << ',' << r.lights_drawn << ','
-            << (r.pareto ? 1 : 0) << ",\"" << c.name() << "\",\"" << r.variant << "\"\n";
+            << (r.pareto ? 1 : 0) << ',' << (c.textures ? "on" : "off") << ','
+            << (c.textures ? toString(c.filter) : "-") << ",\"" << c.name() << "\",\"" << r.variant << "\"\n";
     }
     writeFile(path, csv.str());
 }
@@ -257,22 +302,25 @@ int runGrid(const std::vector<GridConfig>& grid, const std::string& grid_name, i
         }
     }
     markParetoFront(results);
-    std::printf("\nPareto fronts per scene (lighting model and lights), fastest first: no other configuration of "
-                "the same scene is at least as fast and as accurate (RMSE), and better in one.\n");
+    std::printf("\nPareto fronts per scene (lighting model, lights and texture filter), fastest first: no other "
+                "configuration of the same scene is at least as fast and as accurate (RMSE), and better in one.\n");
     for (LightingModel model : {LightingModel::Phong, LightingModel::BlinnPhong})
-        for (int lights : {1, 4, 16}) {
-            std::vector<const GridResult*> front;
-            for (const GridResult& r : results)
-                if (r.pareto && r.config.model == model && r.config.lights == lights) front.push_back(&r);
-            if (front.empty()) continue;
-            std::sort(front.begin(), front.end(), [](const GridResult* a, const GridResult* b) {
-                return a->timing.median_ms < b->timing.median_ms;
-            });
-            std::printf(" %s, %d light%s:\n", toString(model), lights, lights == 1 ? "" : "s");
-            for (const GridResult* r : front)
-                std::printf("  %-52s %8.3f ms  rmse %.6f  max %.5f\n", r->config.name().c_str(), r->timing.median_ms,
-                            r->error.rmse, r->error.max_abs);
-        }
+        for (int lights : {1, 4, 16})
+            for (const char* textures : {"off", "nearest", "linear", "trilinear"}) {
+                std::vector<const GridResult*> front;
+                for (const GridResult& r : results)
+                    if (r.pareto && r.config.model == model && r.config.lights == lights && textureText(r.config) == textures)
+                        front.push_back(&r);
+                if (front.empty()) continue;
+                std::sort(front.begin(), front.end(), [](const GridResult* a, const GridResult* b) {
+                    return a->timing.median_ms < b->timing.median_ms;
+                });
+                std::printf(" %s, %d light%s%s%s:\n", toString(model), lights, lights == 1 ? "" : "s",
+                            std::string_view(textures) == "off" ? "" : ", textures ", std::string_view(textures) == "off" ? "" : textures);
+                for (const GridResult* r : front)
+                    std::printf("  %-58s %8.3f ms  rmse %.6f  max %.5f\n", r->config.name().c_str(), r->timing.median_ms,
+                                r->error.rmse, r->error.max_abs);
+            }
     printSummaries(results);
 
     if (!csv_path.empty()) {

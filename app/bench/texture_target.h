@@ -17,7 +17,7 @@ struct TextureTiming {
 };
 
 // The grid's sphere (Phong shading, one attenuated Blinn-Phong light) with a 256x256 diffuse and
-// specular map, written once to a temporary folder (the bench needs no files of its own).
+// specular map (benchTextureFile, bench_grid.h).
 TextureTiming measureTexturedPhong(Renderer& renderer, const TimingPlan& plan);
 
 }  // namespace shadelab::bench

@@ -2,11 +2,14 @@
 
 #include "shadelab/camera.h"
 #include "shadelab/reference.h"
+#include "shadelab/texture_reference.h"
 
 #include <glm/mat4x4.hpp>
 #include <glm/matrix.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <vector>
 #include <stdexcept>
 
@@ -40,7 +43,7 @@ double hitSphere(const glm::dmat4& inv_model, const Vec3& eye, const Vec3& to_fa
 }
 }  // namespace
 
-Image renderTruthImage(const Scene& scene, int width, int height) {
+Image renderTruthImage(const Scene& scene, int width, int height, const ResolvedObjs& resolved) {
     if (!hasAnalyticTruth(scene))
         throw std::invalid_argument("renderTruthImage: no analytic surface: every object must be a sphere or an icosphere");
     struct Sphere {
@@ -48,9 +51,11 @@ Image renderTruthImage(const Scene& scene, int width, int height) {
         glm::dmat3 normal_matrix;
     };
     std::vector<Sphere> spheres;
+    std::vector<MaterialMaps> maps;
     for (const Object& object : scene.objects) {
         const glm::dmat4 model = modelMatrix(object.transform);
         spheres.push_back({model, glm::inverse(model), normalMatrix(model)});
+        maps.push_back(loadMaterialMaps(object.material, resolved));
     }
     const glm::dmat4 inv_view_proj =
         glm::inverse(projectionMatrix(scene.camera, double(width) / double(height)) * viewMatrix(scene.camera));
@@ -88,7 +93,15 @@ Image renderTruthImage(const Scene& scene, int width, int height) {
             // From inside the sphere we see the inside: light the face that points to the eye.
             Vec3 world_normal = glm::normalize(sphere.normal_matrix * object_point);
             if (glm::dot(world_normal, eye - world_point) < 0.0) world_normal = -world_normal;
-            const Vec3 color = shadeColor(scene, scene.objects[nearest].material, world_point, world_normal, eye);
+            // The UV sphere's uv at the exact point (docs/textures.md): u = φ/2π from +z towards +x, v from
+            // the south pole (0) to the north pole (1). Sampled without derivatives: level 0, so a
+            // trilinear map's truth is its bilinear value at the exact uv.
+            const Vec3 unit = glm::normalize(object_point);
+            double u = std::atan2(unit.x, unit.z) / (2.0 * std::numbers::pi);
+            if (u < 0.0) u += 1.0;
+            const double v = 1.0 - std::acos(std::clamp(unit.y, -1.0, 1.0)) / std::numbers::pi;
+            const Material material = materialAt(scene.objects[nearest].material, maps[nearest], {u, v});
+            const Vec3 color = shadeColor(scene, material, world_point, world_normal, eye);
             out = glm::vec4(glm::vec3(color), 1.0f);
         }
     }
