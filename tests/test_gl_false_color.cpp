@@ -251,6 +251,7 @@ TEST_F(GlFalseColor, NoNaNForALightOnTheSurfaceOrAZeroNormal) {
     const std::size_t centre = static_cast<std::size_t>(kHeight / 2) * kWidth + kWidth / 2;
     images.normal.pixels[centre] = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
     for (FalseColorView view : kFalseColorViews) {
+        if (usesMaps(view)) continue;  // no light and no normal in them (test_false_color_maps.cpp)
         for (int light : {0, 1}) {
             const FalseColorField field = viewOf(scene, view, light, images);
             for (double v : field.values) ASSERT_TRUE(std::isfinite(v)) << toString(view);
