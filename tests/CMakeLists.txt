@@ -135,9 +135,10 @@ if(TARGET shadelab_app_logic)
     # window.explorer-instrument-input, window.explorer-live-shaders (the instruments inside
     # the explorer; window.instruments is the instruments' own demo window, below);
     # window.explorer-presentation (Tab, the UI scale and F11).
-    foreach(window_test IN ITEMS startup controls instruments instrument-input live-shaders presentation wysiwyg)
+    foreach(window_test IN ITEMS startup controls instruments instrument-input live-shaders presentation wysiwyg
+                                 texture-slots)
         set(test_name window.${window_test})
-        if(window_test MATCHES "^(instruments|instrument-input|live-shaders|presentation|wysiwyg)$")
+        if(window_test MATCHES "^(instruments|instrument-input|live-shaders|presentation|wysiwyg|texture-slots)$")
             set(test_name window.explorer-${window_test})
         endif()
         add_test(NAME ${test_name}

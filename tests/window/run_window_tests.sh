@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # run_window_tests.sh — the explorer in a real window under Xvfb, checked from its screenshots.
 #
-#   run_window_tests.sh startup|controls|instruments|instrument-input|live-shaders|false-color|document|presentation|wysiwyg SHADELAB SCREENSHOT_CHECK DATA_DIR
+#   run_window_tests.sh startup|controls|instruments|instrument-input|live-shaders|false-color|document|presentation|wysiwyg|texture-slots SHADELAB SCREENSHOT_CHECK DATA_DIR
 #
 # startup   Without a display, shadelab says so in one line and falls back to the headless render.
 #           Under Xvfb, `shadelab --screenshot OUT --frames N` writes the whole window; the picture
@@ -39,6 +39,8 @@
 #           (presentation_mode.sh).
 # wysiwyg   The viewport of a linear and of an sRGB preset matches shadelab-render's PNG within 1/255
 #           (wysiwyg.sh).
+# texture-slots  The crate's diffuse slot: Clear and Ctrl+Z, and a file that cannot be read changes
+#           nothing (texture_slots.sh).
 #
 # Each run starts its own Xvfb (-displayfd picks a free display, so parallel runs do not collide) and
 # its own settings folder (XDG_CONFIG_HOME). Exit 77 (CTest: skipped) where Xvfb or xdotool is
@@ -747,6 +749,7 @@ case "$mode" in
     document) source "$(dirname "${BASH_SOURCE[0]}")/document_mode.sh"; run_document ;;
     presentation) source "$(dirname "${BASH_SOURCE[0]}")/presentation_mode.sh"; run_presentation ;;
     wysiwyg) source "$(dirname "${BASH_SOURCE[0]}")/wysiwyg.sh"; run_wysiwyg ;;
+    texture-slots) source "$(dirname "${BASH_SOURCE[0]}")/texture_slots.sh"; run_texture_slots ;;
     *) fail "unknown mode $mode" ;;
 esac
 [[ $completed -eq 1 ]] || fail "the test stopped before its end"
