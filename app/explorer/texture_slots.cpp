@@ -80,8 +80,21 @@ const char* slotHelp(MapSlot slot) {
 }
 
 // The Open... dialog of one slot: a path (relative to the document's folder) and the images found there.
+// With "same material for all objects" the map reaches every object, so every mesh must take it.
+std::string setForObjects(Scene& scene, std::size_t object, MapSlot slot, const std::string& file,
+                          const ResolvedObjs& resolved, bool all_objects) {
+    if (all_objects) {
+        for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+            if (i == object) continue;
+            Scene trial = scene;
+            if (std::string error = setMapFile(trial, i, slot, file, resolved); !error.empty()) return error;
+        }
+    }
+    return setMapFile(scene, object, slot, file, resolved);
+}
+
 void openDialog(Scene& scene, std::size_t object, MapSlot slot, TextureSlotInput& input, const ResolvedObjs& resolved,
-                float ui_scale) {
+                bool all_objects, float ui_scale) {
     const std::string title = std::string("Open ") + (slot == MapSlot::Diffuse ? "diffuse" : "specular") + " map";
     if (input.open_requested) {
         ImGui::OpenPopup(title.c_str());
@@ -114,7 +127,7 @@ void openDialog(Scene& scene, std::size_t object, MapSlot slot, TextureSlotInput
     ImGui::Separator();
     ImGui::BeginDisabled(input.path.empty());
     if (ImGui::Button("Open") || (activated && !input.path.empty())) {
-        input.error = setMapFile(scene, object, slot, input.path, resolved);
+        input.error = setForObjects(scene, object, slot, input.path, resolved, all_objects);
         if (input.error.empty()) ImGui::CloseCurrentPopup();
     }
     ImGui::EndDisabled();
@@ -204,7 +217,7 @@ void slot(Scene& scene, std::size_t object, MapSlot which, PanelState& state, Te
         ImGui::PopStyleColor();
     }
     if (map) mapOptions(*map, state);
-    openDialog(scene, object, which, input, resolved, ui_scale);
+    openDialog(scene, object, which, input, resolved, state.same_material_for_all, ui_scale);
     ImGui::PopID();
 }
 

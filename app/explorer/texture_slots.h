@@ -8,7 +8,8 @@
 //    explorer's undo history records it (one step per change; Ctrl+Z undoes it). The edits themselves
 //    and their checks are texture_slot_edits.h: a file that cannot be read, or a map on a mesh without
 //    texture coordinates, is refused with the loader's message (field, file, reason) shown under the
-//    slot, and nothing changes.
+//    slot, and nothing changes. With "same material for all objects" on, every object's mesh must
+//    have texture coordinates, since the map reaches them all.
 //  * Thumbnails are the map's file decoded as the renderer decodes it, box-filtered down to at most
 //    64 texels a side, shown as the file looks (a colour map re-encoded to sRGB, a data map as its
 //    levels). They are GL textures (ImGuiTexture): the panel's one GL work, done while the explorer's

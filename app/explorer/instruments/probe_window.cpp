@@ -117,13 +117,15 @@ void textureRows(const ProbeReport& report) {
     ImGui::EndTable();
     const Material& k = report.base_material;
     const Material& t = report.material;
-    if (report.diffuse_map)
-        ImGui::Text("k_a = D·%s = %s   k_d = D·%s = %s", formatProbeNumber(k.ambient.x).c_str(),
-                    formatProbeNumber(t.ambient.x).c_str(), formatProbeNumber(k.diffuse.x).c_str(),
-                    formatProbeNumber(t.diffuse.x).c_str());
+    const auto vec = [](const Vec3& c) {
+        return "(" + formatProbeNumber(c.x) + ", " + formatProbeNumber(c.y) + ", " + formatProbeNumber(c.z) + ")";
+    };
+    if (report.diffuse_map) {
+        ImGui::Text("k_a = D∘k_a = D∘%s = %s", vec(k.ambient).c_str(), vec(t.ambient).c_str());
+        ImGui::Text("k_d = D∘k_d = D∘%s = %s", vec(k.diffuse).c_str(), vec(t.diffuse).c_str());
+    }
     if (report.specular_map)
-        ImGui::Text("k_s = S·%s = %s", formatProbeNumber(k.specular.x).c_str(), formatProbeNumber(t.specular.x).c_str());
-    if (report.diffuse_map || report.specular_map) ImGui::TextDisabled("(red channel shown; the formula has all three)");
+        ImGui::Text("k_s = S∘k_s = S∘%s = %s", vec(k.specular).c_str(), vec(t.specular).c_str());
     if (!ImGui::BeginTable("texel part", 3, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_Borders)) return;
     for (const char* heading : {"term", "without maps", "with maps"}) ImGui::TableSetupColumn(heading);
     ImGui::TableHeadersRow();
