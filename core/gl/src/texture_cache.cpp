@@ -3,8 +3,9 @@
 
 namespace shadelab::gl {
 
-TextureBinding TextureCache::get(const TextureMap& map, const std::filesystem::path& file, TextureEncoding encoding) {
-    const TextureSampling wanted{map.wrap, map.filter};
+TextureBinding TextureCache::get(const TextureMap& map, const std::filesystem::path& file, TextureEncoding encoding,
+                                 float max_anisotropy) {
+    const TextureSampling wanted{map.wrap, map.filter, max_anisotropy};
     for (auto& cached : textures_) {
         if (cached->file == file && cached->encoding == encoding) return {cached.get(), wanted};
     }
@@ -20,12 +21,15 @@ TextureBinding TextureCache::get(const TextureMap& map, const std::filesystem::p
 void TextureCache::bind(unsigned unit, const TextureBinding& binding) {
     CachedTexture& cached = *binding.texture;
     const TextureSampling& s = binding.sampling;
+    // The unit first: setSampling binds the texture to the active unit and unbinds it after, so with
+    // another unit active it would take away that unit's map (the diffuse map on unit 0 when the
+    // specular map's sampling changes).
+    glActiveTexture(GL_TEXTURE0 + unit);
     if (cached.sampling.wrap != s.wrap || cached.sampling.filter != s.filter ||
         cached.sampling.max_anisotropy != s.max_anisotropy) {
         cached.texture.setSampling(s);
         cached.sampling = s;
     }
-    glActiveTexture(GL_TEXTURE0 + unit);
     glBindTexture(GL_TEXTURE_2D, cached.texture.id());
     glActiveTexture(GL_TEXTURE0);
 }
