@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # run_window_tests.sh — the explorer in a real window under Xvfb, checked from its screenshots.
 #
-#   run_window_tests.sh startup|controls|instruments|instrument-input|live-shaders|false-color|document|presentation|wysiwyg|texture-slots SHADELAB SCREENSHOT_CHECK DATA_DIR
+#   run_window_tests.sh startup|controls|instruments|instrument-input|live-shaders|false-color|document|presentation|wysiwyg|hall|texture-slots SHADELAB SCREENSHOT_CHECK DATA_DIR
 #
 # startup   Without a display, shadelab says so in one line and falls back to the headless render.
 #           Under Xvfb, `shadelab --screenshot OUT --frames N` writes the whole window; the picture
@@ -39,6 +39,9 @@
 #           (presentation_mode.sh).
 # wysiwyg   The viewport of a linear and of an sRGB preset matches shadelab-render's PNG within 1/255
 #           (wysiwyg.sh).
+# hall      The light theme is light and remembered; "Animate this field" and "Record viewport" write
+#           GIFs; the window's size and place and the open instruments come back after a restart, a
+#           place off the screen is brought onto it, a bad or newer display.json is kept (lecture_hall.sh).
 # texture-slots  The crate's diffuse slot: Clear and Ctrl+Z, and a file that cannot be read changes
 #           nothing (texture_slots.sh).
 #
@@ -749,6 +752,7 @@ case "$mode" in
     document) source "$(dirname "${BASH_SOURCE[0]}")/document_mode.sh"; run_document ;;
     presentation) source "$(dirname "${BASH_SOURCE[0]}")/presentation_mode.sh"; run_presentation ;;
     wysiwyg) source "$(dirname "${BASH_SOURCE[0]}")/wysiwyg.sh"; run_wysiwyg ;;
+    hall) source "$(dirname "${BASH_SOURCE[0]}")/lecture_hall.sh"; run_hall ;;
     texture-slots) source "$(dirname "${BASH_SOURCE[0]}")/texture_slots.sh"; run_texture_slots ;;
     *) fail "unknown mode $mode" ;;
 esac
