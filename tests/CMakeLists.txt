@@ -119,6 +119,7 @@ if(TARGET shadelab_app_logic)
         app/test_app_shader_watch.cpp
         app/test_app_overlay_geometry.cpp
         app/test_app_instrument_host.cpp
+        app/test_app_object_pick.cpp
         app/test_app_texture_slots.cpp
     )
     target_link_libraries(shadelab_app_tests PRIVATE shadelab_app_logic shadelab_instruments shadelab_model shadelab_teaching GTest::gtest_main shadelab_warnings)
@@ -134,12 +135,13 @@ if(TARGET shadelab_app_logic)
     # window.explorer-instrument-input, window.explorer-live-shaders (the instruments inside
     # the explorer; window.instruments is the instruments' own demo window, below);
     # window.explorer-presentation (Tab, the UI scale and F11); window.explorer-hall (the light theme,
-    # animations from the explorer, the remembered window and instruments); window.explorer-texture-slots
-    # (the panel's texture slots).
-    foreach(window_test IN ITEMS startup controls instruments instrument-input live-shaders presentation wysiwyg hall
+    # animations from the explorer, the remembered window and instruments); window.explorer-objects
+    # (click to select, the outline, the glyphs on every object); window.explorer-texture-slots (the
+    # panel's texture slots).
+    foreach(window_test IN ITEMS startup controls instruments instrument-input live-shaders presentation wysiwyg hall objects
                                  texture-slots)
         set(test_name window.${window_test})
-        if(window_test MATCHES "^(instruments|instrument-input|live-shaders|presentation|wysiwyg|hall|texture-slots)$")
+        if(window_test MATCHES "^(instruments|instrument-input|live-shaders|presentation|wysiwyg|hall|objects|texture-slots)$")
             set(test_name window.explorer-${window_test})
         endif()
         add_test(NAME ${test_name}

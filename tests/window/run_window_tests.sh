@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # run_window_tests.sh — the explorer in a real window under Xvfb, checked from its screenshots.
 #
-#   run_window_tests.sh startup|controls|instruments|instrument-input|live-shaders|false-color|document|presentation|wysiwyg|hall|texture-slots SHADELAB SCREENSHOT_CHECK DATA_DIR
+#   run_window_tests.sh startup|controls|instruments|instrument-input|live-shaders|false-color|document|presentation|wysiwyg|hall|objects|texture-slots SHADELAB SCREENSHOT_CHECK DATA_DIR
 #
 # startup   Without a display, shadelab says so in one line and falls back to the headless render.
 #           Under Xvfb, `shadelab --screenshot OUT --frames N` writes the whole window; the picture
@@ -42,6 +42,9 @@
 # hall      The light theme is light and remembered; "Animate this field" and "Record viewport" write
 #           GIFs; the window's size and place and the open instruments come back after a restart, a
 #           place off the screen is brought onto it, a bad or newer display.json is kept (lecture_hall.sh).
+# objects   A scene of two objects: the normal glyphs cover both; a click selects the object under the cursor
+#           and outlines it; the background and an orbit drag keep the selection; the outline shows in
+#           the window, not in the viewport screenshot (objects_select.sh).
 # texture-slots  The crate's diffuse slot: Clear and Ctrl+Z, and a file that cannot be read changes
 #           nothing (texture_slots.sh).
 #
@@ -753,6 +756,7 @@ case "$mode" in
     presentation) source "$(dirname "${BASH_SOURCE[0]}")/presentation_mode.sh"; run_presentation ;;
     wysiwyg) source "$(dirname "${BASH_SOURCE[0]}")/wysiwyg.sh"; run_wysiwyg ;;
     hall) source "$(dirname "${BASH_SOURCE[0]}")/lecture_hall.sh"; run_hall ;;
+    objects) source "$(dirname "${BASH_SOURCE[0]}")/objects_select.sh"; run_objects ;;
     texture-slots) source "$(dirname "${BASH_SOURCE[0]}")/texture_slots.sh"; run_texture_slots ;;
     *) fail "unknown mode $mode" ;;
 esac
