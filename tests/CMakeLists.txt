@@ -27,6 +27,7 @@ add_executable(shadelab_cpu_tests
     test_texture.cpp
     # --- false-colour term views ---
     test_false_color.cpp
+    test_false_color_maps.cpp
 )
 target_link_libraries(shadelab_cpu_tests PRIVATE shadelab_model shadelab_teaching GTest::gtest_main shadelab_warnings)
 # --- textures: test_texture.cpp writes a JPEG with stb_image_write ---
@@ -119,6 +120,7 @@ if(TARGET shadelab_app_logic)
         app/test_app_overlay_geometry.cpp
         app/test_app_instrument_host.cpp
         app/test_app_object_pick.cpp
+        app/test_app_texture_slots.cpp
     )
     target_link_libraries(shadelab_app_tests PRIVATE shadelab_app_logic shadelab_instruments shadelab_model shadelab_teaching GTest::gtest_main shadelab_warnings)
     target_compile_definitions(shadelab_app_tests PRIVATE SHADELAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
@@ -134,10 +136,12 @@ if(TARGET shadelab_app_logic)
     # the explorer; window.instruments is the instruments' own demo window, below);
     # window.explorer-presentation (Tab, the UI scale and F11); window.explorer-hall (the light theme,
     # animations from the explorer, the remembered window and instruments); window.explorer-objects
-    # (click to select, the outline, the glyphs on every object).
-    foreach(window_test IN ITEMS startup controls instruments instrument-input live-shaders presentation wysiwyg hall objects)
+    # (click to select, the outline, the glyphs on every object); window.explorer-texture-slots (the
+    # panel's texture slots).
+    foreach(window_test IN ITEMS startup controls instruments instrument-input live-shaders presentation wysiwyg hall objects
+                                 texture-slots)
         set(test_name window.${window_test})
-        if(window_test MATCHES "^(instruments|instrument-input|live-shaders|presentation|wysiwyg|hall|objects)$")
+        if(window_test MATCHES "^(instruments|instrument-input|live-shaders|presentation|wysiwyg|hall|objects|texture-slots)$")
             set(test_name window.explorer-${window_test})
         endif()
         add_test(NAME ${test_name}
@@ -195,6 +199,7 @@ add_custom_command(
 
 add_executable(shadelab_instrument_tests
     test_probe.cpp
+    test_probe_texture.cpp
     test_lobe.cpp
     test_code_export.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/exported_scenes.cpp

@@ -251,6 +251,7 @@ TEST_F(GlFalseColor, NoNaNForALightOnTheSurfaceOrAZeroNormal) {
     const std::size_t centre = static_cast<std::size_t>(kHeight / 2) * kWidth + kWidth / 2;
     images.normal.pixels[centre] = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
     for (FalseColorView view : kFalseColorViews) {
+        if (usesMaps(view)) continue;  // no light and no normal in them (test_false_color_maps.cpp)
         for (int light : {0, 1}) {
             const FalseColorField field = viewOf(scene, view, light, images);
             for (double v : field.values) ASSERT_TRUE(std::isfinite(v)) << toString(view);
@@ -360,7 +361,7 @@ TEST_F(GlFalseColorRender, RefusesABadViewOrLightWithAClearMessage) {
     const std::string out = " -o \"" + (work_ / "x.png").string() + "\"";
     CommandResult run = runRender(preset + " --view ndotl" + out, work_ / "a.txt");
     EXPECT_EQ(run.exit_code, 2);
-    EXPECT_NE(run.output.find("--view: expected n-dot-l, attenuation, spot or normal"), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("--view: expected n-dot-l, attenuation, spot, normal, uv or texture"), std::string::npos) << run.output;
     run = runRender(preset + " --view spot --view-light 3" + out, work_ / "b.txt");
     EXPECT_EQ(run.exit_code, 2);
     EXPECT_NE(run.output.find("--view-light 3: the scene has 2 light(s)"), std::string::npos) << run.output;
