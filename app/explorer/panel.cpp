@@ -180,20 +180,28 @@ void shadingSection(Scene& scene, PanelState& state) {
 void materialSection(Scene& scene, PanelState& state) {
     Material& m = selectedObject(scene, state).material;
     const auto library = materialLibrary();
+    // The library sets the coefficients; the maps stay and scale them (docs/textures.md), so a
+    // textured material still shows the library entry whose coefficients it has.
+    const auto withMaps = [&](Material entry) {
+        entry.diffuse_map = m.diffuse_map;
+        entry.specular_map = m.specular_map;
+        return entry;
+    };
     const auto current = std::find_if(library.begin(), library.end(),
-                                      [&](const NamedMaterial& nm) { return nm.material == m; });
+                                      [&](const NamedMaterial& nm) { return withMaps(nm.material) == m; });
     const std::string preview = current != library.end() ? std::string(current->name) : std::string("(custom)");
     if (ImGui::BeginCombo("Library", preview.c_str())) {
         for (const NamedMaterial& entry : library) {
             const std::string name(entry.name);
             if (ImGui::Selectable(name.c_str(), current != library.end() && entry.name == current->name)) {
-                m = entry.material;
+                m = withMaps(entry.material);
                 state.link_ambient_to_diffuse = m.ambient == m.diffuse;
             }
         }
         ImGui::EndCombo();
     }
-    helpMarker("The classic OpenGL material table (McReynolds & Blythe).");
+    helpMarker("The classic OpenGL material table (McReynolds & Blythe). Choosing one keeps the texture maps: "
+               "they scale its coefficients.");
 
     if (ImGui::Checkbox("Link k_a = k_d", &state.link_ambient_to_diffuse) && state.link_ambient_to_diffuse) {
         m = linkAmbientToDiffuse(m);
