@@ -93,7 +93,10 @@ DisplaySettingsLoad parseDisplaySettings(const std::string& text, const std::str
         warn("\"" + field + "\": expected " + expected + ", got " + got.dump() + " (the default is used)");
         if (!load.keep_file) load.set_aside = text;
     };
-    for (const auto& [key, value] : doc.items()) {
+    for (const auto& item : doc.items()) {
+        // Plain references, not a structured binding: clang 15 cannot capture one in the lambdas below.
+        const std::string& key = item.key();
+        const nlohmann::json& value = item.value();
         if (key == "shadelab_display") continue;
         if (key == "ui_scale") {
             if (value.is_number() && value.get<double>() >= DisplaySettings::kMinUiScale &&
