@@ -96,23 +96,30 @@ TEST(CodeExportCpp, NamesTheVariableAndRefusesBadOnes) {
 
 // ---------------------------------------------------------------- GLSL (parsed back)
 
-// The numbers after '=' on the line declaring `name` ("uniform <type> <name>..."), read with strtod.
-std::vector<double> declaredNumbers(const std::string& glsl, const std::string& name) {
+// The numbers after '=' on the first line that `declaration` matches at its start, up to the ';', read
+// with strtod. An array constructor's size ("vec3[24](" holds the 24) is skipped. `what` names the
+// declaration in the failure when no line matches.
+std::vector<double> numbersDeclared(const std::string& glsl, const std::regex& declaration, const std::string& what) {
     std::istringstream lines(glsl);
-    const std::regex declaration("^uniform [a-z0-9]+ " + name + "(\\[[0-9]+\\])? = ");
     const std::regex number("(^|[(, ])(-?[0-9][0-9.e+-]*)");
     for (std::string line; std::getline(lines, line);) {
         std::smatch m;
         if (!std::regex_search(line, m, declaration)) continue;
         std::string rest = line.substr(static_cast<std::size_t>(m.length(0)));
         rest = rest.substr(0, rest.find(';'));
+        if (const std::size_t constructor = rest.find("]("); constructor != std::string::npos) rest = rest.substr(constructor);
         std::vector<double> values;
         for (auto it = std::sregex_iterator(rest.begin(), rest.end(), number); it != std::sregex_iterator(); ++it)
             values.push_back(std::strtod((*it)[2].str().c_str(), nullptr));
         return values;
     }
-    ADD_FAILURE() << "no declaration of " << name << " in\n" << glsl;
+    ADD_FAILURE() << "no " << what << " in\n" << glsl;
     return {};
+}
+
+// The numbers of the uniform `name` ("uniform <type> <name>[N] = ...").
+std::vector<double> declaredNumbers(const std::string& glsl, const std::string& name) {
+    return numbersDeclared(glsl, std::regex("^uniform [a-z0-9]+ " + name + "(\\[[0-9]+\\])? = "), "declaration of " + name);
 }
 
 std::string declaredText(const std::string& glsl, const std::string& name) {
@@ -185,25 +192,9 @@ TEST(CodeExportGlsl, TheUsualDeclarationForm) {
     EXPECT_NE(glsl.find("uniform vec3 u_light_position[2] = vec3[2](vec3(3.0, 3.0, 4.0), "), std::string::npos) << glsl;
 }
 
-// The numbers after '=' on the line declaring the constant array `name` ("const <type> <name>[N] = ").
+// The numbers of the constant array `name` ("const <type> <name>[N] = ...").
 std::vector<double> constantNumbers(const std::string& glsl, const std::string& name) {
-    std::istringstream lines(glsl);
-    const std::regex declaration("^const [a-z0-9]+ " + name + "\\[[0-9]+\\] = ");
-    const std::regex number("(^|[(, ])(-?[0-9][0-9.e+-]*)");
-    for (std::string line; std::getline(lines, line);) {
-        std::smatch m;
-        if (!std::regex_search(line, m, declaration)) continue;
-        std::string rest = line.substr(static_cast<std::size_t>(m.length(0)));
-        rest = rest.substr(0, rest.find(';'));
-        // Skip the array constructor's size ("vec3[24](" holds the 24).
-        rest = rest.substr(rest.find("]("));
-        std::vector<double> values;
-        for (auto it = std::sregex_iterator(rest.begin(), rest.end(), number); it != std::sregex_iterator(); ++it)
-            values.push_back(std::strtod((*it)[2].str().c_str(), nullptr));
-        return values;
-    }
-    ADD_FAILURE() << "no constant " << name << " in\n" << glsl;
-    return {};
+    return numbersDeclared(glsl, std::regex("^const [a-z0-9]+ " + name + "\\[[0-9]+\\] = "), "constant " + name);
 }
 
 TEST(CodeExportGlsl, TheMaterialChartExportsEveryObjectsMaterialNamed) {
