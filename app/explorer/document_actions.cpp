@@ -75,7 +75,7 @@ WidgetRect drawModelNotLoaded(const ModelError& error, const ImVec4& viewport, c
 ResolvedObjs ExplorerApp::resolvedObjects() const { return resolvedObjs(scene_, docs_.document.baseDirectory()); }
 
 void ExplorerApp::frame(bool selection) {
-    const PanePixels& view = layout_.pixels;
+    const PanePixels& view = viewport_.pixels;
     const double aspect = view.height > 0 ? static_cast<double>(view.width) / view.height : 1.0;
     std::string error;
     scene_.camera = framedCamera(scene_, resolvedObjects(),

@@ -102,7 +102,7 @@ void ExplorerApp::keyPressed(int key, int action, int mods) {
 }
 
 void ExplorerApp::cursorMoved(double x, double y) {
-    if (camera_.gesture() != CameraGesture::None) camera_.dragTo(x, y, layout_.rect.w, scene_.camera);
+    if (viewport_.camera.gesture() != CameraGesture::None) viewport_.camera.dragTo(x, y, viewport_.rect.w, scene_.camera);
 }
 
 void ExplorerApp::closeRequested() {
@@ -137,20 +137,20 @@ void ExplorerApp::filesDropped(const std::vector<fs::path>& paths) {
 void ExplorerApp::startViewportGestures() {
     const ImGuiIO& io = ImGui::GetIO();
     const bool imgui_wants_mouse = io.WantCaptureMouse;  // up to date: called after ImGui::NewFrame()
-    if (const auto click = click_.takeClick()) selectAt((*click)[0], (*click)[1]);
+    if (const auto click = viewport_.click.takeClick()) selectAt((*click)[0], (*click)[1]);
     if (const double scroll = glue_.takeScroll(); scroll != 0.0) {
         double x = 0.0, y = 0.0;
         glfwGetCursorPos(window_.handle(), &x, &y);
-        if (!imgui_wants_mouse && layout_.contains(x, y)) CameraControl::zoom(scroll, scene_.camera);
+        if (!imgui_wants_mouse && viewport_.contains(x, y)) CameraControl::zoom(scroll, scene_.camera);
     }
     const std::optional<PendingPress> pending = glue_.takePress();
     if (!pending) return;
     const PendingPress press = *pending;
     // A gesture starts only on the viewport and only when ImGui does not want the mouse (no window
     // hovered, no popup open); once started it follows the cursor anywhere until the release.
-    if (press.released || imgui_wants_mouse || !layout_.contains(press.x, press.y)) {
+    if (press.released || imgui_wants_mouse || !viewport_.contains(press.x, press.y)) {
         // Pressed and released before this frame: a click, unless the probe takes it.
-        const bool click = press.released && !imgui_wants_mouse && layout_.contains(press.x, press.y);
+        const bool click = press.released && !imgui_wants_mouse && viewport_.contains(press.x, press.y);
         if (click && press.button == GLFW_MOUSE_BUTTON_LEFT && !instruments_.probesOnClick(press.mods)) selectAt(press.x, press.y);
         return;
     }
@@ -170,14 +170,14 @@ void ExplorerApp::startViewportGestures() {
     if (press.button == GLFW_MOUSE_BUTTON_RIGHT) which = MouseButton::Right;
     else if (press.button == GLFW_MOUSE_BUTTON_MIDDLE) which = MouseButton::Middle;
     else if (press.button != GLFW_MOUSE_BUTTON_LEFT) return;
-    camera_.beginDrag(which, press.x, press.y, scene_.camera);
-    if (which == MouseButton::Left) click_.pressed(press.x, press.y);  // a click if released where it was pressed
-    if (camera_.gesture() == CameraGesture::None) return;
+    viewport_.camera.beginDrag(which, press.x, press.y, scene_.camera);
+    if (which == MouseButton::Left) viewport_.click.pressed(press.x, press.y);  // a click if released where it was pressed
+    if (viewport_.camera.gesture() == CameraGesture::None) return;
     glue_.startDrag(press.button);
     // Catch up with the motion that arrived between the press and this frame.
     double x = 0.0, y = 0.0;
     glfwGetCursorPos(window_.handle(), &x, &y);
-    camera_.dragTo(x, y, layout_.rect.w, scene_.camera);
+    viewport_.camera.dragTo(x, y, viewport_.rect.w, scene_.camera);
 }
 
 // ---- commands ------------------------------------------------------------------------------------
@@ -350,9 +350,9 @@ void ExplorerApp::drawScene(int fb_height) {
     const std::vector<PaneRect>& panes = instruments_.panes();
     const PanePixels whole = instruments_.panes().empty()
                                  ? PanePixels{}
-                                 : panePixels(PaneRect{layout_.rect.x, layout_.rect.y, layout_.rect.z, layout_.rect.w},
-                                              layout_.fb_scale_x, layout_.fb_scale_y, fb_height);
-    layout_.pixels = whole;
+                                 : panePixels(PaneRect{viewport_.rect.x, viewport_.rect.y, viewport_.rect.z, viewport_.rect.w},
+                                              viewport_.fb_scale_x, viewport_.fb_scale_y, fb_height);
+    viewport_.pixels = whole;
     if (panes.empty() || whole.width <= 0 || whole.height <= 0) return;
     // The document's own model did not load: nothing to draw until the mesh changes (the frame shows
     // the placeholder instead), and no reload of the same broken file every frame.
@@ -390,8 +390,8 @@ void ExplorerApp::writeLayoutFile() {
     if (!options_.layout_file) return;
     std::string text;
     char line[160];
-    std::snprintf(line, sizeof line, "viewport %.1f %.1f %.1f %.1f\n", layout_.rect.x, layout_.rect.y,
-                  layout_.rect.z, layout_.rect.w);
+    std::snprintf(line, sizeof line, "viewport %.1f %.1f %.1f %.1f\n", viewport_.rect.x, viewport_.rect.y,
+                  viewport_.rect.z, viewport_.rect.w);
     text += line;
     const std::initializer_list<const WidgetRects*> all_rects{&panel_.widget_rects, &dialogs_.widget_rects,
                                                               &instruments_.widgetRects(), &slides_.widgetRects()};
@@ -439,19 +439,19 @@ void ExplorerApp::frame() {
     env.example_presets = docs_.example_presets;
     env.example_objs = docs_.examples.objs;
     env.recent_presets = docs_.recent.items();
-    env.viewport_width = layout_.pixels.width;
-    env.viewport_height = layout_.pixels.height;
+    env.viewport_width = viewport_.pixels.width;
+    env.viewport_height = viewport_.pixels.height;
     env.last_screenshot = shots_.last_path;
     env.resolved = resolvedObjects();
     float panel_left = area_min.x + area_size.x;
     if (!presenting) requests.merge(drawPanel(scene_, panel_, view_, env, area_min, area_size, glue_.uiScale(), panel_left));
-    layout_.rect = ImVec4(area_min.x, area_min.y, std::max(0.0f, panel_left - area_min.x), area_size.y);
+    viewport_.rect = ImVec4(area_min.x, area_min.y, std::max(0.0f, panel_left - area_min.x), area_size.y);
     int fb_width = 0, fb_height = 0;
     glfwGetFramebufferSize(window_.handle(), &fb_width, &fb_height);
-    layout_.fb_scale_x = static_cast<float>(fb_width) / std::max(1.0f, ImGui::GetIO().DisplaySize.x);
-    layout_.fb_scale_y = static_cast<float>(fb_height) / std::max(1.0f, ImGui::GetIO().DisplaySize.y);
-    instruments_.layout(PaneRect{layout_.rect.x, layout_.rect.y, layout_.rect.z, layout_.rect.w}, fb_height,
-                        layout_.fb_scale_x, layout_.fb_scale_y);
+    viewport_.fb_scale_x = static_cast<float>(fb_width) / std::max(1.0f, ImGui::GetIO().DisplaySize.x);
+    viewport_.fb_scale_y = static_cast<float>(fb_height) / std::max(1.0f, ImGui::GetIO().DisplaySize.y);
+    instruments_.layout(PaneRect{viewport_.rect.x, viewport_.rect.y, viewport_.rect.z, viewport_.rect.w}, fb_height,
+                        viewport_.fb_scale_x, viewport_.fb_scale_y);
     instruments_.setSelection(clampSelection(scene_, panel_.selected_object), panel_.same_material_for_all, sceneSettled());
     if (!presenting) drawStatusLine(status_height);
     const InstrumentRequests instrument_requests =
@@ -461,11 +461,11 @@ void ExplorerApp::frame() {
     if (panel_.animate_request) slides_.openAnimate(*std::exchange(panel_.animate_request, std::nullopt), scene_);
     slides_.setRecordingFolder(view_.screenshot_folder);
     if (slides_.draw(scene_, docs_.document.baseDirectory(), docs_.document.hasPath() ? docs_.document.path().string() : "untitled",
-                     layout_.pixels.width, layout_.pixels.height, glue_.uiScale(), presenting)) requestFrames(1);
+                     viewport_.pixels.width, viewport_.pixels.height, glue_.uiScale(), presenting)) requestFrames(1);
     if (const auto message = slides_.takeMessage()) status_.message = *message;
     if (docs_.model_error) {
         panel_.widget_rects["model_error.banner"] =
-            drawModelNotLoaded(*docs_.model_error, layout_.rect, scene_.background, scene_.srgb_output, glue_.uiScale());
+            drawModelNotLoaded(*docs_.model_error, viewport_.rect, scene_.background, scene_.srgb_output, glue_.uiScale());
     }
 
     DialogEnvironment dialog_env;
@@ -493,7 +493,7 @@ void ExplorerApp::frame() {
     glClearColor(clear.x, clear.y, clear.z, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     drawScene(fb_height);
-    slides_.afterSceneDrawn(layout_.pixels);  // before ImGui draws over the viewport
+    slides_.afterSceneDrawn(viewport_.pixels);  // before ImGui draws over the viewport
     glue_.renderDrawData();
 
     recordHistory();

@@ -21,7 +21,6 @@
 #include "document_actions.h"
 #include "edit_history.h"
 #include "example_files.h"
-#include "instrument_host.h"
 #include "glfw_window.h"
 #include "instrument_host.h"
 #include "main_loop.h"
@@ -83,12 +82,14 @@ struct DocumentSession {
     explicit DocumentSession(const Scene& scene) : document(scene), history(scene) {}
 };
 
-// Where the last frame put the viewport.
-struct ViewportLayout {
+// The viewport: where the last frame put it, and the mouse gestures made on it.
+struct ViewportState {
     ImVec4 rect{0, 0, 0, 0};  // window coordinates (x, y, w, h)
     PanePixels pixels{};      // the whole viewport in framebuffer pixels (the panes lie inside it)
     float fb_scale_x = 1.0f;  // framebuffer pixels per window unit, measured this frame
     float fb_scale_y = 1.0f;
+    CameraControl camera;     // an orbit (left) or pan (right, middle) drag in progress
+    ClickTracker click;       // a left press that may be a click (select) rather than an orbit
     bool contains(double x, double y) const {
         return x >= rect.x && y >= rect.y && x < rect.x + rect.z && y < rect.y + rect.w;
     }
@@ -206,9 +207,7 @@ private:
     PanelState panel_;
     ViewSettings view_;
     DialogState dialogs_;
-    CameraControl camera_;
-    ClickTracker click_;  // a left press that may be a click (select) rather than an orbit
-    ViewportLayout layout_;
+    ViewportState viewport_;
     FrameLoop loop_;
     ScreenshotState shots_;
     StatusText status_;

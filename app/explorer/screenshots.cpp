@@ -44,8 +44,8 @@ Image renderSplitScreenshot(InstrumentHost& instruments, Renderer& main, const S
 
 void ExplorerApp::takeViewportScreenshot() {
     shots_.requested = false;
-    const int width = view_.screenshot_custom_size ? view_.screenshot_width : layout_.pixels.width;
-    const int height = view_.screenshot_custom_size ? view_.screenshot_height : layout_.pixels.height;
+    const int width = view_.screenshot_custom_size ? view_.screenshot_width : viewport_.pixels.width;
+    const int height = view_.screenshot_custom_size ? view_.screenshot_height : viewport_.pixels.height;
     if (width <= 0 || height <= 0) {
         status_.message = "No screenshot: the viewport is empty";
         return;
@@ -53,7 +53,7 @@ void ExplorerApp::takeViewportScreenshot() {
     fs::path path;
     try {
         const Image image = instruments_.panes().size() > 1
-                                ? renderSplitScreenshot(instruments_, renderer_, scene_, layout_.pixels, resolvedObjects(), width, height)
+                                ? renderSplitScreenshot(instruments_, renderer_, scene_, viewport_.pixels, resolvedObjects(), width, height)
                                 : renderer_.renderImage(scene_, width, height, resolvedObjects());
         // Claimed with O_EXCL: a name another process (or an earlier screenshot) took is never reused.
         const fs::path folder = view_.screenshot_folder.empty() ? fs::current_path() : fs::path(view_.screenshot_folder);
@@ -78,8 +78,8 @@ bool ExplorerApp::writeWindowScreenshot(int fb_width, int fb_height) {
         std::printf("shadelab: window screenshot written to %s\n", options_.window_screenshot->string().c_str());
         // Machine-readable layout in PNG pixels (top-left origin), for the window tests.
         std::printf("shadelab: layout viewport=%d,%d,%d,%d framebuffer=%dx%d display=%s\n",
-                    static_cast<int>(layout_.rect.x * s), static_cast<int>(layout_.rect.y * s),
-                    static_cast<int>(layout_.rect.z * s), static_cast<int>(layout_.rect.w * s), fb_width, fb_height,
+                    static_cast<int>(viewport_.rect.x * s), static_cast<int>(viewport_.rect.y * s),
+                    static_cast<int>(viewport_.rect.z * s), static_cast<int>(viewport_.rect.w * s), fb_width, fb_height,
                     scene_.srgb_output ? "srgb" : "linear");
         std::fflush(stdout);
         return true;

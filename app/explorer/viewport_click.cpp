@@ -11,10 +11,10 @@
 namespace shadelab::app {
 
 void ExplorerApp::dragEnded() {
-    camera_.endDrag();
+    viewport_.camera.endDrag();
     double x = 0.0, y = 0.0;
     glfwGetCursorPos(window_.handle(), &x, &y);
-    click_.released(x, y);  // a left press released where it was pressed: selectAt on the next frame
+    viewport_.click.released(x, y);  // a left press released where it was pressed: selectAt on the next frame
 }
 
 bool ExplorerApp::sceneSettled() const {
