@@ -254,7 +254,7 @@ TEST(ContactSheetPlan, AnObjMeshResolvesAgainstTheBaseFolder) {
     const LoadedPreset obj = loadPreset(examplesDir() / "obj-nonuniform-scale.json");
     ASSERT_FALSE(obj.resolved_obj.empty());
     const ContactSheetPlan plan = planFor(obj.scene, {"transform.scale[0]=0.5,2"});
-    EXPECT_EQ(plan.cell(0, 0).resolved_obj, obj.resolved_obj);
+    EXPECT_EQ(plan.cell(0, 0).resolved_objs.at(0), obj.resolved_obj);
     EXPECT_EQ(plan.cell(0, 1).scene.objects[0].transform.scale.x, 2.0);
     const std::string message = messageOf<ContactSheetError>([&] {
         planContactSheet(obj.scene, {parseSweep("transform.scale[0]=0.5")}, fs::temp_directory_path() / "no-such-dir",

@@ -1,6 +1,7 @@
 // The headless backends side by side: names and the SHADELAB_GL_BACKEND variable, each built-in
 // backend's context, and the same presets rendered on EGL and on OSMesa in one process agreeing.
 #include "shadelab/gl_api.h"
+#include "file_text.h"
 #include "gl_test_context.h"
 #include "shadelab/gl_loader.h"
 #include "shadelab/headless_context.h"
@@ -17,7 +18,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -145,18 +148,35 @@ struct Rendered {
     Image image;
 };
 
+// Thrown only when the backend's context cannot be made, so that a failing render is a failure, not a skip.
+struct NoContext : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
 std::vector<Rendered> renderExamples(GlBackend backend, int width, int height) {
-    const auto context = createHeadlessContext(backend);
+    std::unique_ptr<GlContext> context;
+    try {
+        context = createHeadlessContext(backend);
+    } catch (const std::runtime_error& e) {
+        throw NoContext(e.what());
+    }
     Renderer renderer;
     std::vector<Rendered> images;
     std::vector<fs::path> presets;
-    for (const auto& entry : fs::directory_iterator(SHADELAB_EXAMPLES_DIR))
-        if (entry.path().extension() == ".json") presets.push_back(entry.path());
+    // Every preset, the lecture's steps and the challenges' targets included; their two index files
+    // are not presets.
+    for (const auto& entry : fs::recursive_directory_iterator(SHADELAB_EXAMPLES_DIR)) {
+        if (entry.path().extension() != ".json") continue;
+        const std::string text = testing::readFileText(entry.path());
+        if (text.find("\"shadelab_lecture\"") != std::string::npos || text.find("\"shadelab_challenges\"") != std::string::npos)
+            continue;
+        presets.push_back(entry.path());
+    }
     std::sort(presets.begin(), presets.end());
     for (const fs::path& preset : presets) {
         const LoadedPreset loaded = loadPreset(preset);
-        images.push_back({preset.filename().string(),
-                          renderer.renderImage(loaded.scene, width, height, loaded.resolved_obj)});
+        images.push_back({preset.lexically_relative(SHADELAB_EXAMPLES_DIR).string(),
+                          renderer.renderImage(loaded.scene, width, height, loaded.resolved())});
     }
     return images;
 }
@@ -171,7 +191,7 @@ TEST(GlBackends, EveryExampleRendersTheSameOnEglAndOsMesa) {
     try {
         osmesa = renderExamples(GlBackend::OsMesa, kWidth, kHeight);
         egl = renderExamples(GlBackend::Egl, kWidth, kHeight);
-    } catch (const std::runtime_error& e) {
+    } catch (const NoContext& e) {
         GTEST_SKIP() << "a backend cannot start here: " << e.what();
     }
     ASSERT_EQ(osmesa.size(), egl.size());

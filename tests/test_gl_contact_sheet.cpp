@@ -121,7 +121,7 @@ protected:
     static Image sheetOf(const ContactSheetPlan& plan, const ContactSheetLayout& layout, const Font& font) {
         Renderer renderer;
         return renderContactSheet(plan, layout, font, [&](const ContactSheetCell& cell, int width, int height) {
-            return renderer.renderImage(cell.scene, width, height, cell.resolved_obj);
+            return renderer.renderImage(cell.scene, width, height, cell.resolved_objs);
         });
     }
 

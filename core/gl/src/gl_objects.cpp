@@ -70,6 +70,20 @@ std::string firstLineContaining(const std::string& text, std::string_view word) 
     return text.substr(0, end);
 }
 
+// A shader's or program's info log (glGet*InfoLog), without the terminating NUL.
+enum class LogOf { Shader, Program };
+std::string infoLog(GLuint id, LogOf of) {
+    GLint length = 0;
+    if (of == LogOf::Shader) glGetShaderiv(id, GL_INFO_LOG_LENGTH, &length);
+    else glGetProgramiv(id, GL_INFO_LOG_LENGTH, &length);
+    std::string log(static_cast<std::size_t>(length > 0 ? length : 1), '\0');
+    const auto size = static_cast<GLsizei>(log.size());
+    if (of == LogOf::Shader) glGetShaderInfoLog(id, size, nullptr, log.data());
+    else glGetProgramInfoLog(id, size, nullptr, log.data());
+    log.resize(log.find('\0') == std::string::npos ? log.size() : log.find('\0'));
+    return log;
+}
+
 }  // namespace
 
 Buffer Buffer::create() {
@@ -137,12 +151,7 @@ Shader Shader::compile(ShaderStage stage, const ShaderSource& source) {
     glGetShaderiv(shader.id(), GL_COMPILE_STATUS, &ok);
     if (ok == GL_TRUE) return shader;
 
-    GLint log_length = 0;
-    glGetShaderiv(shader.id(), GL_INFO_LOG_LENGTH, &log_length);
-    std::string log(static_cast<std::size_t>(log_length > 0 ? log_length : 1), '\0');
-    glGetShaderInfoLog(shader.id(), static_cast<GLsizei>(log.size()), nullptr, log.data());
-    log.resize(log.find('\0') == std::string::npos ? log.size() : log.find('\0'));
-    const std::string translated = translateInfoLog(log, source.file_names);
+    const std::string translated = translateInfoLog(infoLog(shader.id(), LogOf::Shader), source.file_names);
     const LogPosition where = firstErrorPosition(translated);
     std::string message = std::string(toString(stage)) + " shader '" + source.label + "' failed to compile: " +
                           firstLineContaining(translated, "error") + "\n" + translated;
@@ -168,11 +177,7 @@ Program Program::link(const Shader& vertex, const Shader& fragment, const std::v
     glGetProgramiv(program.id(), GL_LINK_STATUS, &ok);
     if (ok == GL_TRUE) return program;
 
-    GLint log_length = 0;
-    glGetProgramiv(program.id(), GL_INFO_LOG_LENGTH, &log_length);
-    std::string log(static_cast<std::size_t>(log_length > 0 ? log_length : 1), '\0');
-    glGetProgramInfoLog(program.id(), static_cast<GLsizei>(log.size()), nullptr, log.data());
-    log.resize(log.find('\0') == std::string::npos ? log.size() : log.find('\0'));
+    const std::string log = infoLog(program.id(), LogOf::Program);
     std::string message = "program '" + label + "' failed to link: " + firstLineContaining(log, "error") + "\n" + log;
     throw ShaderError(std::move(message), "link", "", 0, log);
 }

@@ -54,24 +54,29 @@ Program buildPlainProgram(const ShaderLibrary& library, const char* vertex_file,
     return Program::link(vertex, fragment, {}, label);
 }
 
+// The overlay programs (marker, wireframe) share u_clip_from_relative and u_color; `own` is the
+// uniform each has beside them.
+template <typename Overlay>
+Overlay buildOverlayProgram(const ShaderLibrary& library, const char* vertex_file, const char* fragment_file,
+                            const std::string& label, GLint Overlay::*own, const char* own_name) {
+    Overlay overlay;
+    overlay.program = buildPlainProgram(library, vertex_file, fragment_file, label);
+    overlay.clip_from_relative = overlay.program.uniformLocation("u_clip_from_relative");
+    overlay.color = overlay.program.uniformLocation("u_color");
+    overlay.*own = overlay.program.uniformLocation(own_name);
+    return overlay;
+}
+
 }  // namespace
 
 MarkerProgram buildMarkerProgram(const ShaderLibrary& library) {
-    MarkerProgram marker;
-    marker.program = buildPlainProgram(library, "marker.vert", "marker.frag", "light marker");
-    marker.clip_from_relative = marker.program.uniformLocation("u_clip_from_relative");
-    marker.point_size = marker.program.uniformLocation("u_point_size");
-    marker.color = marker.program.uniformLocation("u_color");
-    return marker;
+    return buildOverlayProgram(library, "marker.vert", "marker.frag", "light marker", &MarkerProgram::point_size,
+                               "u_point_size");
 }
 
 WireframeProgram buildWireframeProgram(const ShaderLibrary& library) {
-    WireframeProgram wireframe;
-    wireframe.program = buildPlainProgram(library, "wireframe.vert", "wireframe.frag", "wireframe");
-    wireframe.clip_from_relative = wireframe.program.uniformLocation("u_clip_from_relative");
-    wireframe.relative_from_object = wireframe.program.uniformLocation("u_relative_from_object");
-    wireframe.color = wireframe.program.uniformLocation("u_color");
-    return wireframe;
+    return buildOverlayProgram(library, "wireframe.vert", "wireframe.frag", "wireframe",
+                               &WireframeProgram::relative_from_object, "u_relative_from_object");
 }
 
 ProgramCache::ProgramCache(ShaderLibrary library) : library_(std::move(library)) {}

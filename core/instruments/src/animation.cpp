@@ -4,6 +4,7 @@
 #include "shadelab/animation.h"
 
 #include "shadelab/contact_sheet.h"
+#include "shadelab/number_format.h"
 #include "shadelab/preset.h"
 
 #include <nlohmann/json.hpp>
@@ -61,12 +62,6 @@ std::vector<double> numbersOf(const std::string& argument, const std::string& te
     for (double v : out)
         if (!std::isfinite(v)) fail(argument, "\"" + text + "\" is not finite");
     return out;
-}
-
-std::string formatShort(double value) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.4g", value);
-    return text;
 }
 
 // Turns (x, z) about the vertical axis by `degrees`, counter-clockwise seen from above.
@@ -131,17 +126,17 @@ std::vector<AnimationFrame> planAnimation(const Scene& base, const std::string& 
         if (camera_orbit) {
             json = root["camera"];
             json["eye"] = turned(json["eye"], value[0], base.camera.target);
-            label = formatShort(value[0]) + "°";
+            label = formatShort(value[0], 4) + "°";
         } else if (is_light_orbit) {
             json = root["lights"][light];
             const Light& l = base.lights[light];
             if (l.type != LightType::Directional) json["position"] = turned(json["position"], value[0], base.camera.target);
             // A spot keeps pointing the same way relative to the turn; a directional light turns.
             if (l.type != LightType::Point) json["direction"] = turned(json["direction"], value[0], Vec3{0.0, 0.0, 0.0});
-            label = formatShort(value[0]) + "°";
+            label = formatShort(value[0], 4) + "°";
         } else {
             json = value.size() == 1 ? Json(value[0]) : Json(value);
-            for (std::size_t k = 0; k < value.size(); ++k) label += (k ? ", " : "") + formatShort(value[k]);
+            for (std::size_t k = 0; k < value.size(); ++k) label += (k ? ", " : "") + formatShort(value[k], 4);
             if (value.size() > 1) label = "[" + label + "]";
         }
         sweep.values.push_back(json.dump());
@@ -162,7 +157,6 @@ std::vector<AnimationFrame> planAnimation(const Scene& base, const std::string& 
     for (std::size_t i = 0; i < plan.cells.size(); ++i) {
         AnimationFrame frame;
         frame.scene = std::move(plan.cells[i].scene);
-        frame.resolved_obj = std::move(plan.cells[i].resolved_obj);
         frame.resolved_objs = std::move(plan.cells[i].resolved_objs);
         frame.label = field + " = " + sweep.labels[i];
         out.push_back(std::move(frame));

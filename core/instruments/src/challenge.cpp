@@ -73,7 +73,7 @@ Challenge makeChallenge(const std::string& file, const fs::path& preset, std::st
     try {
         LoadedPreset loaded = loadPreset(preset);
         c.target = std::move(loaded.scene);
-        c.resolved_obj = loaded.resolved_obj;
+        c.resolved = loaded.resolved();
         // The explorer resolves a relative OBJ path against its own document, which a challenge does
         // not have: carry the absolute path instead.
         for (std::size_t i = 0; i < c.target.objects.size() && i < loaded.resolved_objs.size(); ++i) {

@@ -373,9 +373,7 @@ ContactSheetPlan planContactSheet(const Scene& base, const std::vector<Sweep>& s
         }
         LoadedPreset loaded = applyAndParse(root, settings, base_dir, source_name, "the combination " + combination);
         cell.scene = std::move(loaded.scene);
-        cell.resolved_obj = std::move(loaded.resolved_obj);
-        cell.resolved_objs = std::move(loaded.resolved_objs);
-        cell.resolved_objs.texture_dir = loaded.texture_dir;
+        cell.resolved_objs = loaded.resolved();
         if (cell.column == 0 && sweeps.size() > 1) {
             std::vector<std::string> lines;
             for (std::size_t s = 0; s + 1 < sweeps.size(); ++s) {

@@ -6,6 +6,7 @@
 // spotFactor with the scene's convention.
 #include "shadelab/false_color.h"
 
+#include "shadelab/number_format.h"
 #include "shadelab/reference.h"
 
 #include <glm/common.hpp>
@@ -34,20 +35,7 @@ void checkPixelCount(const Image& image, const char* name) {
     }
 }
 
-std::string number(double v) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.3g", v);
-    return text;
-}
-
-const char* typeName(LightType type) {
-    switch (type) {
-    case LightType::Directional: return "directional";
-    case LightType::Point: return "point";
-    case LightType::Spot: return "spot";
-    }
-    return "?";
-}
+std::string number(double v) { return formatShort(v, 3); }
 
 const char* conventionName(Convention convention) {
     switch (convention) {
@@ -165,7 +153,7 @@ FalseColorField computeFalseColor(const Scene& scene, FalseColorView view, int l
             field.message = light_name + " is directional: no attenuation (directional)";
         } else if (view == FalseColorView::Spot && light->type != LightType::Spot) {
             field.applies = false;
-            field.message = light_name + " is a " + typeName(light->type) + " light: it has no spot factor";
+            field.message = light_name + " is a " + toString(light->type) + " light: it has no spot factor";
         } else if (light->type == LightType::Directional && !directionOf(light->direction).defined) {
             // A zero direction is refused by the preset loader; the reference drops such a light.
             field.applies = false;
@@ -362,7 +350,7 @@ FalseColorLegend falseColorLegend(const Scene& scene, const FalseColorField& fie
                              ? &scene.lights[static_cast<std::size_t>(field.light)]
                              : nullptr;
     const std::string light_part =
-        light ? ", light " + std::to_string(field.light + 1) + " (" + typeName(light->type) + ")" : std::string();
+        light ? ", light " + std::to_string(field.light + 1) + " (" + toString(light->type) + ")" : std::string();
     const auto fill_bar = [&](auto colour_at) {
         for (int i = 0; i < bar_colours; ++i) legend.bar.push_back(colour_at(static_cast<double>(i) / (bar_colours - 1)));
     };

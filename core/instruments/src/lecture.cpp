@@ -102,7 +102,7 @@ LectureSequence LectureSequence::parse(const std::string& json_text, const fs::p
             for (const std::string& warning : loaded.warnings)
                 sequence.warnings_.push_back(where + ".file: " + step.file + ": " + warning);
             step.scene = std::move(loaded.scene);
-            step.resolved_obj = std::move(loaded.resolved_obj);
+            step.resolved = loaded.resolved();
         } catch (const PresetError& e) {
             throw LectureError(src + ": " + where + ".file: " + e.what());
         }

@@ -2,8 +2,10 @@
 // (specularPower, energyNormalization, shadeReference), so the plots cannot disagree with it.
 #include "shadelab/lobe.h"
 
+#include "shadelab/number_format.h"
 #include "shadelab/preset.h"
 #include "shadelab/reference.h"
+#include "shadelab/validity.h"
 
 #include <array>
 #include <cmath>
@@ -17,15 +19,12 @@ namespace {
 
 double radians(double degrees) { return degrees * (std::numbers::pi / 180.0); }
 
-std::string number(double value) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%g", value);
-    return buffer;
-}
+std::string number(double value) { return formatShort(value); }
 
+// A lobe's exponent follows the scene's one rule for shininess (validity.h).
 void requireShininess(const char* what, double shininess) {
-    if (!std::isfinite(shininess) || shininess < 0.0)
-        throw std::invalid_argument(std::string(what) + ": shininess must be a finite number >= 0, got " + number(shininess));
+    if (const std::string problem = checkShininess(shininess); !problem.empty())
+        throw std::invalid_argument(std::string(what) + ": " + problem);
 }
 
 void requireCount(int count) {

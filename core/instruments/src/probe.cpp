@@ -5,6 +5,7 @@
 // that explain a zero. Recomputing any lighting here would let the probe drift from the reference.
 #include "shadelab/probe.h"
 
+#include "shadelab/number_format.h"
 #include "shadelab/reference.h"
 #include "shadelab/texture_sampler.h"
 
@@ -51,11 +52,7 @@ std::string vec(const Vec3& v) {
 }
 
 // Shortest text for a coefficient the user typed (0.09, 0.032, 1): %g keeps 6 significant digits.
-std::string coefficient(double value) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%g", value);
-    return buffer;
-}
+std::string coefficient(double value) { return formatShort(value); }
 
 const char* shininessSymbol(LightingModel model) { return model == LightingModel::Phong ? "α" : "β"; }
 const char* baseSymbol(LightingModel model) { return model == LightingModel::Phong ? "r·v" : "n·h"; }

@@ -53,23 +53,12 @@ void describeInto(const Json& value, std::string& out) {
             out += '}';
             return;
         }
-        case Json::value_t::number_float: out += formatNumber(value.get<double>()); return;
+        case Json::value_t::number_float: out += formatRoundTrip(value.get<double>()); return;
         default: out += value.dump(); return;  // integers, strings (quoted, escaped), bools, null
     }
 }
 
 }  // namespace
-
-std::string formatNumber(double value) {
-    std::array<char, 64> buffer{};
-    // Shortest text that reads back as the same double: messages quote exactly what was read.
-    const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-    return std::string(buffer.data(), result.ptr);
-}
-
-std::string formatVec3(const Vec3& v) {
-    return "[" + formatNumber(v.x) + ", " + formatNumber(v.y) + ", " + formatNumber(v.z) + "]";
-}
 
 // A JSON value as a message quotes it: "[1, 0]", "\"smooth\"", "-3". Long values are shortened.
 std::string describe(const Json& value) {

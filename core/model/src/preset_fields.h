@@ -5,6 +5,7 @@
 // keys left over in an object are reported as warnings (with a "did you mean" for near misses).
 #pragma once
 
+#include "shadelab/number_format.h"
 #include "shadelab/preset.h"
 #include "shadelab/scene.h"
 #include "shadelab/texture.h"
@@ -45,8 +46,6 @@ inline constexpr std::size_t kMaxQuotedChars = 80;
 inline constexpr std::size_t kMaxQuotedKeyChars = 64;
 
 // Formatting values for messages.
-std::string formatNumber(double value);  // shortest text that reads back as the same double
-std::string formatVec3(const Vec3& v);   // "[1, 0, 1]"
 // A JSON value as a message quotes it: "[1, 0]", "\"smooth\"", "-3". Long values are shortened.
 std::string describe(const Json& value);
 std::string shortenedKey(std::string_view key);

@@ -102,7 +102,7 @@ Light readLight(const Json& value, const std::string& path, ReadContext& context
         light.soft_edge_deg = readNumber(*v, object.pathOf("soft_edge_deg"));
         if (!(light.soft_edge_deg >= 0.0 && light.soft_edge_deg <= light.cutoff_deg)) {
             fail(object.pathOf("soft_edge_deg"),
-                 "must be in [0, cutoff_deg = " + formatNumber(light.cutoff_deg) + "], got " + describe(*v));
+                 "must be in [0, cutoff_deg = " + formatRoundTrip(light.cutoff_deg) + "], got " + describe(*v));
         }
     }
     object.warnAboutUnknownKeys();
@@ -248,24 +248,24 @@ void readCamera(const Json& value, const std::string& path, ReadContext& context
     const Vec3 view = camera.target - camera.eye;
     if (glm::length(view) < kMinLength) {
         fail(object.pathOf("target"), "must differ from eye (the view direction target - eye would be zero), "
-                                      "got eye = " + formatVec3(camera.eye) + ", target = " +
-                                          formatVec3(camera.target));
+                                      "got eye = " + formatRoundTrip(camera.eye) + ", target = " +
+                                          formatRoundTrip(camera.target));
     }
     if (glm::length(camera.up) < kMinLength) {
-        fail(object.pathOf("up"), "must be a non-zero vector (length ≥ 1e-9), got " + formatVec3(camera.up));
+        fail(object.pathOf("up"), "must be a non-zero vector (length ≥ 1e-9), got " + formatRoundTrip(camera.up));
     }
     if (glm::length(glm::cross(glm::normalize(view), glm::normalize(camera.up))) < kMinUpSine) {
         fail(object.pathOf("up"), "must not be parallel to the view direction target - eye = " +
-                                      formatVec3(view) + ", got " + formatVec3(camera.up));
+                                      formatRoundTrip(view) + ", got " + formatRoundTrip(camera.up));
     }
     if (!(camera.fov_deg > 0.0 && camera.fov_deg < 180.0)) {
         fail(object.pathOf("fov_deg"), "must be in (0, 180) degrees (vertical field of view), got " +
-                                           formatNumber(camera.fov_deg));
+                                           formatRoundTrip(camera.fov_deg));
     }
-    if (!(camera.near > 0.0)) fail(object.pathOf("near"), "must be > 0, got " + formatNumber(camera.near));
+    if (!(camera.near > 0.0)) fail(object.pathOf("near"), "must be > 0, got " + formatRoundTrip(camera.near));
     if (!(camera.far > camera.near)) {
         fail(object.pathOf("far"),
-             "must be > near = " + formatNumber(camera.near) + ", got " + formatNumber(camera.far));
+             "must be > near = " + formatRoundTrip(camera.near) + ", got " + formatRoundTrip(camera.far));
     }
     object.warnAboutUnknownKeys();
 }
@@ -461,7 +461,7 @@ using namespace preset_detail;
 
 std::string validateAttenuation(const Attenuation& a) {
     const std::string got =
-        "got [" + formatNumber(a.constant) + ", " + formatNumber(a.linear) + ", " + formatNumber(a.quadratic) + "]";
+        "got [" + formatRoundTrip(a.constant) + ", " + formatRoundTrip(a.linear) + ", " + formatRoundTrip(a.quadratic) + "]";
     if (!std::isfinite(a.constant) || !std::isfinite(a.linear) || !std::isfinite(a.quadratic)) {
         return "coefficients must be finite, " + got;
     }
@@ -524,6 +524,12 @@ LoadedPreset loadPreset(const std::filesystem::path& path, ObjFileCheck obj_chec
     context.base_dir = fs::absolute(path, error).parent_path();
     if (error) throw PresetError(source + ": cannot resolve the preset's folder: " + error.message());
     return parseWith(text, std::move(context), source);
+}
+
+ResolvedObjs LoadedPreset::resolved() const {
+    ResolvedObjs resolved(resolved_objs);
+    resolved.texture_dir = texture_dir;
+    return resolved;
 }
 
 }  // namespace shadelab

@@ -1,6 +1,7 @@
 #include "shadelab/validity.h"
 
 #include "shadelab/mesh.h"
+#include "shadelab/number_format.h"
 
 #include <glm/geometric.hpp>
 
@@ -10,11 +11,7 @@
 namespace shadelab {
 
 namespace {
-std::string number(double v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%g", v);
-    return buf;
-}
+std::string number(double v) { return formatShort(v); }
 std::string vec(const Vec3& v) { return "[" + number(v.x) + ", " + number(v.y) + ", " + number(v.z) + "]"; }
 bool inRange(double v) { return std::isfinite(v) && std::abs(v) <= kMaxSceneMagnitude; }
 bool inRange(const Vec3& v) { return inRange(v.x) && inRange(v.y) && inRange(v.z); }

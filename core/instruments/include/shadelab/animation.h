@@ -40,8 +40,7 @@ public:
 
 struct AnimationFrame {
     Scene scene;
-    std::filesystem::path resolved_obj;  // as LoadedPreset::resolved_obj
-    ResolvedObjs resolved_objs;  // LoadedPreset::resolved_objs (one per object) and texture_dir
+    ResolvedObjs resolved_objs;          // LoadedPreset::resolved(): each object's OBJ, the texture folder
     std::string label;                   // "material.shininess = 27.5", "lights[0].orbit = 90°"
 };
 

@@ -24,6 +24,7 @@
 #pragma once
 
 #include "shadelab/image.h"
+#include "shadelab/mesh_fit.h"
 #include "shadelab/scene.h"
 
 #include <filesystem>
@@ -56,7 +57,7 @@ struct Challenge {
     std::string task;                    // what the student is asked to do
     std::vector<std::string> hidden;     // hidden fields, validated against the target
     Scene target;
-    std::filesystem::path resolved_obj;  // the target's OBJ, absolute, when its mesh is an OBJ
+    ResolvedObjs resolved;  // the target's files (LoadedPreset::resolved()): each OBJ, the texture folder
 };
 
 // The fields "hidden" may name (the per-light ones with "[i]").

@@ -71,8 +71,7 @@ struct ContactSheetCell {
     int column = 0;
     std::vector<std::size_t> value_indices;  // per sweep, the index of the value this cell uses
     Scene scene;                             // the validated scene of this combination
-    std::filesystem::path resolved_obj;      // as LoadedPreset::resolved_obj
-    ResolvedObjs resolved_objs;  // LoadedPreset::resolved_objs (one per object) and texture_dir
+    ResolvedObjs resolved_objs;              // LoadedPreset::resolved(): each object's OBJ, the texture folder
 };
 
 struct ContactSheetPlan {

@@ -44,7 +44,7 @@ struct LectureStep {
     std::string title;             // the preset's name
     std::string caption;
     Scene scene;                         // the preset, loaded
-    std::filesystem::path resolved_obj;  // as LoadedPreset::resolved_obj
+    ResolvedObjs resolved;  // the step's files (LoadedPreset::resolved()): each OBJ, the texture folder
 };
 
 class LectureSequence {

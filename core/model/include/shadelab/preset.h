@@ -17,6 +17,7 @@
 //    field path only. The full schema, ranges and defaults are in docs/presets.md.
 #pragma once
 
+#include "shadelab/mesh_fit.h"
 #include "shadelab/scene.h"
 
 #include <cstdint>
@@ -48,6 +49,8 @@ struct LoadedPreset {
     // The folder a material's relative texture map paths belong to (the preset's; empty for text parsed
     // without a base folder: the working directory). Give it to the renderer as ResolvedObjs::texture_dir.
     std::filesystem::path texture_dir;
+    // What the renderer needs to find this preset's files: resolved_objs and texture_dir together.
+    ResolvedObjs resolved() const;
     // With ObjFileCheck::Report: the message loadPreset would otherwise have thrown for the OBJ file,
     // word for word (e.g. "a.json: mesh.obj: file not found: /p/a.obj (from \"a.obj\")"); else empty.
     std::string obj_error;
