@@ -16,22 +16,18 @@
 #include "cli/cli.h"
 #include "shadelab/file_writer.h"
 #include "shadelab/headless_context.h"
+#include "shadelab/image_size.h"
 
 #include <cstdio>
 #include <exception>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <string>
 
 namespace {
 
 using namespace shadelab;
-
-bool parseSize(const std::string& text, int& width, int& height) {
-    char tail = 0;
-    return std::sscanf(text.c_str(), "%dx%d%c", &width, &height, &tail) == 2 && width > 0 && height > 0 &&
-           width <= 8192 && height <= 8192;
-}
 
 template <typename Enum>
 std::map<std::string, Enum> namesOf(std::initializer_list<Enum> values) {
@@ -111,9 +107,15 @@ int main(int argc, char** argv) {
     if (const auto exit_code = shadelab::cli::parse(cli, argc, argv)) return *exit_code;
 
     auto size = [](const std::string& text, int& width, int& height) {
-        if (parseSize(text, width, height)) return true;
-        std::cerr << "shadelab-bench: --size: expected WxH with sides in 1..8192, got \"" << text << "\"\n";
-        return false;
+        std::string error;
+        const std::optional<ImageSize> parsed = parseImageSize(text, &error);
+        if (!parsed) {
+            std::cerr << "shadelab-bench: --size: " << error << "\n";
+            return false;
+        }
+        width = parsed->width;
+        height = parsed->height;
+        return true;
     };
     const auto backend = parseGlBackend(backend_name);
     if (!backend) {

@@ -236,9 +236,20 @@ Measured measureOnce(int width, int height, int run) {
             fill.color = {0.05, 0.05, 0.05};
             s.lights.push_back(fill);
         }
-        const auto t0 = Clock::now();
-        renderer.renderOffscreen(s, width, height);
-        m.first_frame_ms = msSince(t0);
+        // The time of one call; a draw() is timed to the end of its rendering (Renderer::finish).
+        const auto timedMs = [](auto&& work) {
+            const auto start = Clock::now();
+            work();
+            return msSince(start);
+        };
+        const Viewport window{0, 0, GlContext::kDefaultBufferSize, GlContext::kDefaultBufferSize};
+        const auto drawMs = [&](const Scene& scene) {
+            return timedMs([&] {
+                renderer.draw(scene, window);
+                Renderer::finish();
+            });
+        };
+        m.first_frame_ms = timedMs([&] { renderer.renderOffscreen(s, width, height); });
         m.compile_ms = renderer.stats().last_compile_ms;
         const std::uint64_t compiles_before_hits = renderer.stats().programs_compiled;
         const FrameTiming hits = timeFrames(renderer, {s, specialised()}, width, height, plan);
@@ -250,32 +261,20 @@ Measured measureOnce(int width, int height, int run) {
         // model in renderOffscreen, flat shading in draw() into the bound framebuffer (here the headless
         // context's default one, in the explorer its window). Before that, a key nobody compiled ahead (Gouraud
         // shading) drawn with draw() for comparison.
-        const Viewport window{0, 0, GlContext::kDefaultBufferSize, GlContext::kDefaultBufferSize};
         Scene cold = s;
         cold.shading = ShadingModel::Gouraud;
-        const auto t1 = Clock::now();
-        renderer.draw(cold, window);
-        Renderer::finish();
-        m.first_draw_cold_ms = msSince(t1);
+        m.first_draw_cold_ms = drawMs(cold);
         const PrecompileStats pre = renderer.precompile(s, 1000);
         m.precompile_call_ms = pre.ms;
         m.precompiled = pre.compiled;
         const std::uint64_t compiles_before_neighbours = renderer.stats().programs_compiled;
         Scene neighbour = s;
         neighbour.model = LightingModel::BlinnPhong;
-        const auto t2 = Clock::now();
-        renderer.renderOffscreen(neighbour, width, height);
-        m.first_after_precompile_ms = msSince(t2);
+        m.first_after_precompile_ms = timedMs([&] { renderer.renderOffscreen(neighbour, width, height); });
         Scene flat_neighbour = s;
         flat_neighbour.shading = ShadingModel::Flat;
-        const auto t3 = Clock::now();
-        renderer.draw(flat_neighbour, window);
-        Renderer::finish();
-        m.first_draw_after_precompile_ms = msSince(t3);
-        const auto t4 = Clock::now();
-        renderer.draw(flat_neighbour, window);
-        Renderer::finish();
-        m.steady_draw_ms = msSince(t4);
+        m.first_draw_after_precompile_ms = drawMs(flat_neighbour);
+        m.steady_draw_ms = drawMs(flat_neighbour);
         if (renderer.stats().programs_compiled != compiles_before_neighbours)
             std::printf("  (unexpected: a precompiled neighbour compiled at its first frame)\n");
     }

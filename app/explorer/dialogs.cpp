@@ -146,15 +146,22 @@ void saveAsDialog(DialogState& state, DialogResults& results, float ui_scale) {
     ImGui::EndPopup();
 }
 
-void quitQuestion(DialogState& state, const DialogEnvironment& env, DialogResults& results) {
-    if (state.quit_requested) {
-        ImGui::OpenPopup("Unsaved changes");
-        state.quit_requested = false;
+// Opens the question `title` when `requested` (and clears it); while it is open, draws its words and
+// returns true: the caller adds the buttons and ends the popup.
+bool beginUnsavedQuestion(const char* title, bool& requested, const DialogEnvironment& env, const char* question) {
+    if (requested) {
+        ImGui::OpenPopup(title);
+        requested = false;
     }
-    if (!ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+    if (!ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return false;
     ImGui::Text("%s has unsaved changes.", env.document_label.c_str());
-    ImGui::TextUnformatted("Save them before quitting?");
+    ImGui::TextUnformatted(question);
     ImGui::Separator();
+    return true;
+}
+
+void quitQuestion(DialogState& state, const DialogEnvironment& env, DialogResults& results) {
+    if (!beginUnsavedQuestion("Unsaved changes", state.quit_requested, env, "Save them before quitting?")) return;
     const bool save_clicked = ImGui::Button("Save");
     recordRect(state, "quit.save");
     if (save_clicked) {
@@ -182,14 +189,8 @@ void quitQuestion(DialogState& state, const DialogEnvironment& env, DialogResult
 }
 
 void discardQuestion(DialogState& state, const DialogEnvironment& env, DialogResults& results) {
-    if (state.discard_requested) {
-        ImGui::OpenPopup("Discard changes?");
-        state.discard_requested = false;
-    }
-    if (!ImGui::BeginPopupModal("Discard changes?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
-    ImGui::Text("%s has unsaved changes.", env.document_label.c_str());
-    ImGui::TextUnformatted("Opening another scene discards them.");
-    ImGui::Separator();
+    if (!beginUnsavedQuestion("Discard changes?", state.discard_requested, env, "Opening another scene discards them."))
+        return;
     if (ImGui::Button("Discard and open")) {
         results.discard_confirmed = true;
         ImGui::CloseCurrentPopup();

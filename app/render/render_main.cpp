@@ -267,8 +267,7 @@ BaseScene loadBase(const std::string& preset_path) {
         shadelab::LoadedPreset loaded = shadelab::loadPreset(preset_path);
         for (const auto& warning : loaded.warnings) std::cerr << "shadelab-render: warning: " << warning << "\n";
         base.scene = std::move(loaded.scene);
-        base.resolved_obj = loaded.resolved_objs;
-        base.resolved_obj.texture_dir = loaded.texture_dir;
+        base.resolved_obj = loaded.resolved();
         base.base_dir = std::filesystem::absolute(preset_path).parent_path();
         base.source_name = preset_path;
     }

@@ -21,7 +21,7 @@ void updateAttempt(ChallengeWindowState& state, const Scene& scene, Renderer& re
     if (state.attempt_rendered_for && *state.attempt_rendered_for == scored) return;
     state.attempt_rendered_for = scored;
     try {
-        state.attempt_image = renderer.renderImage(scored, state.image_width, state.image_height, state.active->resolved_obj);
+        state.attempt_image = renderer.renderImage(scored, state.image_width, state.image_height, state.active->resolved);
         state.score = scoreChallenge(state.target_image, state.attempt_image);
         state.best = std::max(state.best, state.score.score);
         state.error.clear();
@@ -56,7 +56,7 @@ bool startChallenge(ChallengeWindowState& state, std::size_t index, Scene& scene
     const Challenge& challenge = state.challenges[index];
     try {
         state.target_image = renderer.renderImage(challenge.target, state.image_width, state.image_height,
-                                                  challenge.resolved_obj);
+                                                  challenge.resolved);
     } catch (const std::exception& e) {
         state.error = "cannot render the target of " + challenge.file + ": " + e.what();
         return false;
@@ -152,11 +152,7 @@ bool drawChallengeWindow(ChallengeWindowState& state, Scene& scene, Renderer& re
 
 namespace shadelab::app {
 
-void ChallengeInstrument::drawMenuItems(Scene&) { ImGui::MenuItem("Challenge mode", nullptr, &open_); }
-
-void ChallengeInstrument::drawWindow(InstrumentFrame& frame) {
-    if (!open_ || frame.windows_hidden) return;
-    firstAtTopLeft(frame.ui_scale, 8.0f);
+void ChallengeInstrument::drawOpenWindow(InstrumentFrame& frame) {
     if (instruments::drawChallengeWindow(state_, frame.scene, frame.main, &open_)) frame.requests.scene_replaced = true;
 }
 

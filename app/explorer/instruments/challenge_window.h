@@ -59,12 +59,11 @@ namespace shadelab::app {
 // Challenge mode as an explorer instrument: starting a challenge replaces the scene.
 class ChallengeInstrument final : public WindowInstrument {
 public:
-    explicit ChallengeInstrument(const PaneSplit& split) : WindowInstrument(split) {}
-    const char* name() const override { return "challenge"; }
-    void drawMenuItems(Scene& scene) override;
-    void drawWindow(InstrumentFrame& frame) override;
+    explicit ChallengeInstrument(const PaneSplit& split)
+        : WindowInstrument(split, "challenge", {"Challenge mode"}, {}) {}
 
 private:
+    void drawOpenWindow(InstrumentFrame& frame) override;
     instruments::ChallengeWindowState state_;
 };
 

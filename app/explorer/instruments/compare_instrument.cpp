@@ -6,6 +6,7 @@
 
 #include "shadelab/materials.h"
 #include "shadelab/mesh.h"
+#include "shadelab/number_format.h"
 
 #include <algorithm>
 #include <cmath>
@@ -31,16 +32,12 @@ const char* shadingTitle(ShadingModel s) {
     return "";
 }
 
-std::string formatScale(double v) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.3g", v);
-    return text;
-}
+std::string formatScale(double v) { return formatShort(v, 3); }
 
 }  // namespace
 
 CompareInstrument::CompareInstrument(PaneSplit& split, MeshOverlays& overlays, WidgetRects& rects)
-    : split_(split), overlays_(overlays), rects_(rects) {}
+    : Instrument("compare", 1), split_(split), overlays_(overlays), rects_(rects) {}
 
 void CompareInstrument::setLayout(ViewLayout layout) {
     if (split_.setLayout(layout) && layout != ViewLayout::Single) window_open_ = true;

@@ -21,8 +21,6 @@ public:
     // `overlays` draws its switches in the Compare window; `rects` receives the widget rectangles.
     CompareInstrument(PaneSplit& split, MeshOverlays& overlays, WidgetRects& rects);
 
-    const char* name() const override { return "compare"; }
-    int menuGroup() const override { return 1; }
     void drawMenuItems(Scene& scene) override;
     bool runCommand(Command command) override;
     void drawWindow(InstrumentFrame& frame) override;

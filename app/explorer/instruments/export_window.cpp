@@ -84,11 +84,7 @@ void drawExportWindow(const Scene& scene, ExportState& state, bool* open) {
 
 namespace shadelab::app {
 
-void ExportInstrument::drawMenuItems(Scene&) { ImGui::MenuItem("Export: GLSL, C++, JSON", nullptr, &open_); }
-
-void ExportInstrument::drawWindow(InstrumentFrame& frame) {
-    if (!open_ || frame.windows_hidden) return;
-    firstAtTopLeft(frame.ui_scale, 40.0f);
+void ExportInstrument::drawOpenWindow(InstrumentFrame& frame) {
     instruments::drawExportWindow(frame.scene, state_, &open_);
 }
 

@@ -39,12 +39,11 @@ namespace shadelab::app {
 // The Export window as an explorer instrument: the scene as GLSL, C++ and JSON.
 class ExportInstrument final : public WindowInstrument {
 public:
-    explicit ExportInstrument(const PaneSplit& split) : WindowInstrument(split) {}
-    const char* name() const override { return "export"; }
-    void drawMenuItems(Scene& scene) override;
-    void drawWindow(InstrumentFrame& frame) override;
+    explicit ExportInstrument(const PaneSplit& split)
+        : WindowInstrument(split, "export", {"Export: GLSL, C++, JSON"}, {.inset = 40.0f}) {}
 
 private:
+    void drawOpenWindow(InstrumentFrame& frame) override;
     instruments::ExportState state_;
 };
 

@@ -25,10 +25,9 @@ namespace shadelab::app {
 
 class FalseColorInstrument final : public Instrument {
 public:
-    FalseColorInstrument(PaneSplit& split, WidgetRects& rects) : split_(split), rects_(rects) {}
+    FalseColorInstrument(PaneSplit& split, WidgetRects& rects)
+        : Instrument("false-colour", 3), split_(split), rects_(rects) {}
 
-    const char* name() const override { return "false-colour"; }
-    int menuGroup() const override { return 3; }
     void drawMenuItems(Scene& scene) override;
     bool runCommand(Command command) override;
     void drawWindow(InstrumentFrame& frame) override;

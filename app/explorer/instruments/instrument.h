@@ -72,9 +72,9 @@ public:
     virtual ~Instrument() = default;
 
     // A short name for the command line and the settings ("probe", "compare", ...).
-    virtual const char* name() const = 0;
+    const char* name() const { return name_; }
     // Instruments with the same group stand together in the Instruments menu, groups apart by a separator.
-    virtual int menuGroup() const = 0;
+    int menuGroup() const { return menu_group_; }
     // Its entries in the Instruments menu (inside BeginMenu/EndMenu). May edit the scene.
     virtual void drawMenuItems(Scene& scene) { (void)scene; }
     // A key the instrument answers (shortcuts.h). Returns false when the command is not its own.
@@ -91,32 +91,65 @@ public:
     }
     // The scene differs from the one the last frame showed (an edit, an open, undo).
     virtual void sceneChanged(const Scene& scene) { (void)scene; }
+
+protected:
+    // `name`: a string literal (it is kept, not copied).
+    Instrument(const char* name, int menu_group) : name_(name), menu_group_(menu_group) {}
+
+private:
+    const char* name_;
+    int menu_group_;
 };
 
 // An instrument that is one window, opened and closed from its menu item (the plots, export, lecture
-// and challenge windows). Its first appearance keeps to a corner of the viewport.
+// and challenge windows). It answers name(), its menu item and the frame's window; the instrument
+// draws only the open window's contents (drawOpenWindow). Its first appearance keeps to a corner of
+// the viewport.
 class WindowInstrument : public Instrument {
 public:
-    int menuGroup() const override { return 4; }
+    // Where the window first appears: `inset` window units (times the UI scale) in from the
+    // viewport's top-left corner, or 8 units in from its bottom-left corner.
+    struct Placement {
+        bool bottom_left = false;
+        float inset = 8.0f;
+    };
+    // The menu item's text and its key hint (shortcuts.h; null: none).
+    struct MenuItem {
+        const char* label;
+        const char* shortcut = nullptr;
+    };
+
+    void drawMenuItems(Scene&) final { ImGui::MenuItem(menu_.label, menu_.shortcut, &open_); }
+    // Draws nothing while closed or in presentation mode (the state stays as it is).
+    void drawWindow(InstrumentFrame& frame) final {
+        if (!open_ || frame.windows_hidden) return;
+        const PaneRect& v = split_.viewport();
+        const float s = frame.ui_scale;
+        if (placement_.bottom_left)
+            ImGui::SetNextWindowPos(ImVec2(v.x + 8.0f * s, v.y + v.h - 8.0f * s), ImGuiCond_FirstUseEver,
+                                    ImVec2(0.0f, 1.0f));
+        else
+            ImGui::SetNextWindowPos(ImVec2(v.x + placement_.inset * s, v.y + placement_.inset * s),
+                                    ImGuiCond_FirstUseEver);
+        drawOpenWindow(frame);
+    }
     void openWindow() { open_ = true; }
     bool windowOpen() const { return open_; }
 
 protected:
-    explicit WindowInstrument(const PaneSplit& split) : split_(split) {}
-    // The next window first appears `inset` window units (times the UI scale) from the viewport's
-    // top-left corner, or 8 units in from its bottom-left corner.
-    void firstAtTopLeft(float ui_scale, float inset) const {
-        const PaneRect& v = split_.viewport();
-        ImGui::SetNextWindowPos(ImVec2(v.x + inset * ui_scale, v.y + inset * ui_scale), ImGuiCond_FirstUseEver);
-    }
-    void firstAtBottomLeft(float ui_scale) const {
-        const PaneRect& v = split_.viewport();
-        ImGui::SetNextWindowPos(ImVec2(v.x + 8.0f * ui_scale, v.y + v.h - 8.0f * ui_scale), ImGuiCond_FirstUseEver,
-                                ImVec2(0.0f, 1.0f));
-    }
+    // `name`: as Instrument::name(). Window instruments share the menu's last group.
+    WindowInstrument(const PaneSplit& split, const char* name, MenuItem menu, Placement placement)
+        : Instrument(name, 4), split_(split), menu_(menu), placement_(placement) {}
+    // The window itself (ImGui::Begin ... End), after its first position is set. `open_` is its
+    // close box.
+    virtual void drawOpenWindow(InstrumentFrame& frame) = 0;
 
     const PaneSplit& split_;
     bool open_ = false;
+
+private:
+    MenuItem menu_;
+    Placement placement_;
 };
 
 }  // namespace shadelab::app

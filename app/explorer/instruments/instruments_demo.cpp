@@ -23,6 +23,7 @@
 #include "shadelab/font_lookup.h"
 #include "shadelab/gl_loader.h"
 #include "shadelab/image.h"
+#include "shadelab/image_size.h"
 #include "shadelab/preset.h"
 #include "shadelab/renderer.h"
 
@@ -72,7 +73,7 @@ void writeReport(const fs::path& path, const nlohmann::json& report, std::string
 
 struct Demo {
     Scene scene;
-    fs::path resolved_obj;
+    ResolvedObjs resolved_obj;
     Renderer renderer;
     instruments::ProbeTool probe;
     instruments::PlotsState plots;
@@ -148,11 +149,15 @@ int main(int argc, char** argv) {
         }
     }
 
-    int width = 0, height = 0;
-    if (std::sscanf(size.c_str(), "%dx%d", &width, &height) != 2 || width < 200 || height < 200) {
-        std::cerr << "--size: expected WxH with both at least 200, got \"" << size << "\"\n";
+    // The demo lays out its windows side by side, so beyond the one size rule it needs 200 x 200.
+    std::string size_error;
+    const std::optional<ImageSize> parsed_size = parseImageSize(size, &size_error);
+    if (!parsed_size || parsed_size->width < 200 || parsed_size->height < 200) {
+        std::cerr << "--size: " << (parsed_size ? "both sides must be at least 200, got \"" + size + "\"" : size_error)
+                  << "\n";
         return 2;
     }
+    const int width = parsed_size->width, height = parsed_size->height;
     std::optional<std::array<int, 2>> pick;
     if (!probe_at.empty()) {
         int x = 0, y = 0;
@@ -164,13 +169,13 @@ int main(int argc, char** argv) {
     }
 
     Scene scene = defaultScene();
-    fs::path resolved_obj;
+    ResolvedObjs resolved_obj;
     if (!preset_path.empty()) {
         try {
             LoadedPreset loaded = loadPreset(preset_path);
             for (const std::string& warning : loaded.warnings) std::cerr << "warning: " << warning << "\n";
             scene = loaded.scene;
-            resolved_obj = loaded.resolved_obj;
+            resolved_obj = loaded.resolved();
         } catch (const PresetError& e) {
             std::cerr << e.what() << "\n";
             return 1;
@@ -293,7 +298,7 @@ int main(int argc, char** argv) {
                 // Without documents, the demo takes the step's scene directly.
                 if (instruments::drawLectureWindow(demo.lecture, &demo.lecture_open)) {
                     demo.scene = demo.lecture.lecture->current().scene;
-                    demo.resolved_obj = demo.lecture.lecture->current().resolved_obj;
+                    demo.resolved_obj = demo.lecture.lecture->current().resolved;
                 }
             }
             if (demo.shown.count("challenge")) {
@@ -303,10 +308,10 @@ int main(int argc, char** argv) {
                                                      demo.renderer))
                         std::cerr << "challenge " << challenge << ": " << demo.challenge.error << "\n";
                     else if (demo.challenge.active)
-                        demo.resolved_obj = demo.challenge.active->resolved_obj;
+                        demo.resolved_obj = demo.challenge.active->resolved;
                     if (attempt) {
                         demo.scene = attempt->scene;
-                        demo.resolved_obj = attempt->resolved_obj;
+                        demo.resolved_obj = attempt->resolved();
                     }
                     start_challenge = false;
                 }

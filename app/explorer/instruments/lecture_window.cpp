@@ -108,8 +108,6 @@ std::optional<std::filesystem::path> drawLectureWindow(LectureWindowState& state
 
 namespace shadelab::app {
 
-void LectureInstrument::drawMenuItems(Scene&) { ImGui::MenuItem("Lecture mode", nullptr, &open_); }
-
 void LectureInstrument::openAt(int step) {
     open_ = true;
     if (instruments::openLecture(state_, instruments::defaultLectureIndex()) && step > 1) {
@@ -118,9 +116,7 @@ void LectureInstrument::openAt(int step) {
     }
 }
 
-void LectureInstrument::drawWindow(InstrumentFrame& frame) {
-    if (!open_ || frame.windows_hidden) return;
-    firstAtBottomLeft(frame.ui_scale);
+void LectureInstrument::drawOpenWindow(InstrumentFrame& frame) {
     if (auto step = instruments::drawLectureWindow(state_, &open_)) {
         frame.requests.open_preset = *step;
         frame.requests.lecture_step = true;

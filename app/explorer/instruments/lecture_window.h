@@ -4,7 +4,7 @@
 // Contract: call between ImGui::NewFrame() and ImGui::Render(). The window does not edit the Scene
 // itself: drawLectureWindow returns the preset file of the step the user moved to (and of the first
 // step when a lecture is opened), for the explorer to open the way it opens any preset. Hosts without
-// documents can use state.lecture->current().scene (and .resolved_obj) directly.
+// documents can use state.lecture->current().scene (and .resolved) directly.
 //
 // Keys (while the window is open and no text field has the keyboard): PageDown or N = next step,
 // PageUp or P = previous step. Navigation clamps at both ends, as LectureSequence does. A lecture that
@@ -49,14 +49,14 @@ namespace shadelab::app {
 // Lecture mode as an explorer instrument: moving to a step opens the step's preset.
 class LectureInstrument final : public WindowInstrument {
 public:
-    explicit LectureInstrument(const PaneSplit& split) : WindowInstrument(split) {}
-    const char* name() const override { return "lecture"; }
-    void drawMenuItems(Scene& scene) override;
-    void drawWindow(InstrumentFrame& frame) override;
+    explicit LectureInstrument(const PaneSplit& split)
+        : WindowInstrument(split, "lecture", {"Lecture mode"}, {.bottom_left = true}) {}
     // Opens the built-in lecture at `step` (1-based; past the end: the last).
     void openAt(int step);
 
 private:
+    void drawOpenWindow(InstrumentFrame& frame) override;
+
     instruments::LectureWindowState state_;
 };
 

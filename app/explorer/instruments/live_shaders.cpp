@@ -28,7 +28,7 @@ std::string readText(const fs::path& path) {
 }  // namespace
 
 LiveShaders::LiveShaders(PaneSplit& split, WidgetRects& rects, fs::path folder_input)
-    : split_(split), rects_(rects), folder_input_(folder_input.string()) {}
+    : Instrument("shaders", 4), split_(split), rects_(rects), folder_input_(folder_input.string()) {}
 
 void LiveShaders::drawMenuItems(Scene&) { ImGui::MenuItem("Live shaders", nullptr, &window_open_); }
 

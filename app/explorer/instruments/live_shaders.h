@@ -21,8 +21,6 @@ public:
     // `folder_input`: the folder the window proposes (the command line's, or the source tree's shaders/).
     LiveShaders(PaneSplit& split, WidgetRects& rects, std::filesystem::path folder_input);
 
-    const char* name() const override { return "shaders"; }
-    int menuGroup() const override { return 4; }
     void drawMenuItems(Scene& scene) override;
     void drawWindow(InstrumentFrame& frame) override;
 

@@ -19,8 +19,7 @@ namespace shadelab::app {
 
 class MeshOverlays final : public Instrument {
 public:
-    const char* name() const override { return "overlays"; }
-    int menuGroup() const override { return 2; }
+    MeshOverlays() : Instrument("overlays", 2) {}
     void drawMenuItems(Scene& scene) override;
     bool runCommand(Command command) override;
     void drawWindow(InstrumentFrame& frame) override;

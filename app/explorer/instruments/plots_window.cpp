@@ -377,19 +377,13 @@ bool drawPlotsWindow(Scene& scene, int selected_light, PlotsState& state, bool* 
 
 namespace shadelab::app {
 
-void PlotsInstrument::drawMenuItems(Scene&) {
-    ImGui::MenuItem("Plots: lobes, polar, alpha <-> beta, attenuation", "G", &open_);
-}
-
 bool PlotsInstrument::runCommand(Command command) {
     if (command != Command::TogglePlots) return false;
     open_ = !open_;
     return true;
 }
 
-void PlotsInstrument::drawWindow(InstrumentFrame& frame) {
-    if (!open_ || frame.windows_hidden) return;
-    firstAtTopLeft(frame.ui_scale, 8.0f);
+void PlotsInstrument::drawOpenWindow(InstrumentFrame& frame) {
     state_.object = split_.overrideTarget().object;  // the explorer's selection
     instruments::drawPlotsWindow(frame.scene, frame.selected_light, state_, &open_);
 }

@@ -57,13 +57,14 @@ namespace shadelab::app {
 class PlotsInstrument final : public WindowInstrument {
 public:
     // `tab`: the tab to show first (0 lobe, 1 polar, 2 alpha <-> beta, 3 attenuation; -1: ImGui's choice).
-    PlotsInstrument(const PaneSplit& split, int tab) : WindowInstrument(split) { state_.select_tab = tab; }
-    const char* name() const override { return "plots"; }
-    void drawMenuItems(Scene& scene) override;
+    PlotsInstrument(const PaneSplit& split, int tab)
+        : WindowInstrument(split, "plots", {"Plots: lobes, polar, alpha <-> beta, attenuation", "G"}, {}) {
+        state_.select_tab = tab;
+    }
     bool runCommand(Command command) override;
-    void drawWindow(InstrumentFrame& frame) override;
 
 private:
+    void drawOpenWindow(InstrumentFrame& frame) override;
     instruments::PlotsState state_;
 };
 

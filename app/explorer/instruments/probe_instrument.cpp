@@ -13,7 +13,7 @@ namespace shadelab::app {
 namespace fs = std::filesystem;
 
 ProbeInstrument::ProbeInstrument(PaneSplit& split, WidgetRects& rects, std::optional<std::array<double, 2>> startup_fraction)
-    : split_(split), rects_(rects), startup_(startup_fraction) {
+    : Instrument("probe", 0), split_(split), rects_(rects), startup_(startup_fraction) {
     if (startup_) window_open_ = true;
 }
 

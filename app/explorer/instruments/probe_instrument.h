@@ -21,8 +21,6 @@ public:
     // `startup_fraction`: probe this point of pane A (x right, y down, 0..1) after the first frame.
     ProbeInstrument(PaneSplit& split, WidgetRects& rects, std::optional<std::array<double, 2>> startup_fraction);
 
-    const char* name() const override { return "probe"; }
-    int menuGroup() const override { return 0; }
     void drawMenuItems(Scene& scene) override;
     bool runCommand(Command command) override;
     void drawWindow(InstrumentFrame& frame) override;

@@ -39,10 +39,8 @@ struct ClickPick {
 
 class SelectionOutline final : public Instrument {
 public:
-    SelectionOutline(PaneSplit& split, WidgetRects& rects) : split_(split), rects_(rects) {}
+    SelectionOutline(PaneSplit& split, WidgetRects& rects) : Instrument("outline", 2), split_(split), rects_(rects) {}
 
-    const char* name() const override { return "outline"; }
-    int menuGroup() const override { return 2; }
     void drawMenuItems(Scene& scene) override;
     void drawWindow(InstrumentFrame& frame) override;
     void drawPane(const PaneView& pane, PaneLayer layer) override;
