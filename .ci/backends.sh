@@ -43,8 +43,8 @@ same_sheets() {
 }
 
 # Only what the gl and stress tiers run (the explorer and the cpu tier are not needed there).
-egl_only_targets=(shadelab-render shadelab_gl_tests shadelab_backend_tests shadelab_contact_sheet_gl_tests
-                  shadelab_instrument_gl_tests shadelab_gl_perf_tests shadelab_stress_tests shadelab_stress_gpu_tests)
+egl_only_targets=(shadelab-render shadelab_gl_tests shadelab_backend_tests shadelab_instrument_gl_tests
+                  shadelab_gl_perf_tests shadelab_stress_tests shadelab_stress_gpu_tests)
 build_egl_only() {
     cmake --preset egl-only >/dev/null && cmake --build --preset egl-only -j"$(nproc)" --target "${egl_only_targets[@]}"
 }

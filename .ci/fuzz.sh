@@ -3,7 +3,7 @@
 # fuzzer for a fixed time (FUZZ_SECONDS, default 60), seeded with examples/*.json and the regression
 # corpus tests/fuzz/corpus_regressions/, with the schema's keys as a dictionary (tests/fuzz/preset.dict). UBSan reports abort the run (halt_on_error), so libFuzzer sees
 # them as crashes. A crash leaves its input in build/fuzz/findings/ and fails this script: copy the
-# input into tests/fuzz/corpus_regressions/ (tests/test_fuzz_regressions.cpp replays it on every CI
+# input into tests/fuzz/corpus_regressions/ (tests/fuzz/test_fuzz_regressions.cpp replays it on every CI
 # run) together with the fix.
 set -euo pipefail
 cd "$(dirname "$0")/.."

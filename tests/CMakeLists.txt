@@ -4,50 +4,48 @@
 #            reference, goldens, the backends against each other
 #   window — the explorer under Xvfb (tests/window/*.sh)
 #   stress — numerical stability
+#
+# The folders mirror the targets they test: model/ (shadelab_model), gl/ (shadelab_gl), backends/
+# (the headless contexts), instruments/ (shadelab_teaching), app/ (the explorer's logic and
+# app/common), window/ and instruments_window/ (the real windows), cli/ (every binary's command line);
+# stress/ and fuzz/ are tiers of their own. support/ holds the helpers the suites share.
+include_directories(${CMAKE_CURRENT_SOURCE_DIR}/support)
 
-add_executable(shadelab_cpu_tests
-    test_scene.cpp
-    # --- reference + materials + camera ---
-    test_reference.cpp
-    test_materials.cpp
-    test_camera.cpp
-    # --- presets + images ---
-    test_preset.cpp
-    test_preset_obj_check.cpp
-    test_preset_objects.cpp
-    test_preset_maps.cpp
-    test_image.cpp
-    test_file_writer.cpp
-    test_srgb.cpp
-    test_validity.cpp
-    test_number_text.cpp
-    test_animation.cpp
-    # --- meshes + textures ---
-    test_mesh.cpp
-    test_texture.cpp
-    # --- false-colour term views ---
-    test_false_color.cpp
-    test_false_color_maps.cpp
+# --- model: scene, reference, materials, camera, presets, images, meshes, textures (cpu tier) ---
+add_executable(shadelab_model_tests
+    model/test_scene.cpp
+    model/test_reference.cpp
+    model/test_materials.cpp
+    model/test_camera.cpp
+    model/test_preset.cpp
+    model/test_preset_obj_check.cpp
+    model/test_preset_objects.cpp
+    model/test_preset_maps.cpp
+    model/test_image.cpp
+    model/test_file_writer.cpp
+    model/test_srgb.cpp
+    model/test_validity.cpp
+    model/test_number_text.cpp
+    model/test_mesh.cpp
+    model/test_texture.cpp
 )
-target_link_libraries(shadelab_cpu_tests PRIVATE shadelab_model shadelab_teaching GTest::gtest_main shadelab_warnings)
-# --- textures: test_texture.cpp writes a JPEG with stb_image_write ---
-target_link_libraries(shadelab_cpu_tests PRIVATE shadelab::stb)
-# --- presets: test_preset.cpp reads JSON itself to check that saving keeps every value ---
-target_link_libraries(shadelab_cpu_tests PRIVATE nlohmann_json::nlohmann_json)
-target_compile_definitions(shadelab_cpu_tests PRIVATE
+target_link_libraries(shadelab_model_tests PRIVATE shadelab_model GTest::gtest_main shadelab_warnings)
+# test_texture.cpp writes a JPEG with stb_image_write; test_preset.cpp reads JSON itself to check that
+# saving keeps every value.
+target_link_libraries(shadelab_model_tests PRIVATE shadelab::stb nlohmann_json::nlohmann_json)
+target_compile_definitions(shadelab_model_tests PRIVATE
     SHADELAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     SHADELAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
-gtest_discover_tests(shadelab_cpu_tests PROPERTIES LABELS cpu DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(shadelab_model_tests PROPERTIES LABELS cpu DISCOVERY_TIMEOUT 60)
 
+# --- gl: the GL objects, textures, variants, the GPU against the reference, the wireframe ---
 add_executable(shadelab_gl_tests
-    test_gl_objects.cpp
-    test_gl_texture.cpp
-    test_gl_texture_reference.cpp
-    test_gl_variants.cpp
-    test_gl_reference.cpp
-    test_gl_wireframe.cpp
-    # --- false-colour term views ---
-    test_gl_false_color.cpp
+    gl/test_gl_objects.cpp
+    gl/test_gl_texture.cpp
+    gl/test_gl_texture_reference.cpp
+    gl/test_gl_variants.cpp
+    gl/test_gl_reference.cpp
+    gl/test_gl_wireframe.cpp
 )
 target_link_libraries(shadelab_gl_tests PRIVATE shadelab_gl shadelab_teaching shadelab_headless shadelab_shaders
                                                 GTest::gtest_main shadelab_warnings)
@@ -59,7 +57,7 @@ gtest_discover_tests(shadelab_gl_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60
 
 # The headless backends: names, SHADELAB_GL_BACKEND, each backend's context, EGL's device platform,
 # and every example rendered on EGL and on OSMesa in one process (skipped where a backend is missing).
-add_executable(shadelab_backend_tests test_gl_backends.cpp)
+add_executable(shadelab_backend_tests backends/test_gl_backends.cpp)
 target_link_libraries(shadelab_backend_tests PRIVATE shadelab_gl shadelab_teaching shadelab_headless GTest::gtest_main shadelab_warnings)
 target_include_directories(shadelab_backend_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/gl/src)
 target_compile_definitions(shadelab_backend_tests PRIVATE SHADELAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
@@ -69,8 +67,8 @@ gtest_discover_tests(shadelab_backend_tests PROPERTIES LABELS gl DISCOVERY_TIMEO
 # --- stress tier ---
 # CPU: 10^6 reference evaluations, and a child process SIGKILLed while it saves presets.
 add_executable(shadelab_stress_tests
-    test_stress_reference.cpp
-    test_save_kill.cpp
+    stress/test_stress_reference.cpp
+    stress/test_save_kill.cpp
 )
 target_link_libraries(shadelab_stress_tests PRIVATE shadelab_model shadelab_teaching GTest::gtest_main shadelab_warnings)
 # One at a time: each SaveKill test's child keeps a core busy writing, and a second one beside it
@@ -80,19 +78,19 @@ gtest_discover_tests(shadelab_stress_tests PROPERTIES LABELS stress RESOURCE_LOC
 # GPU: >= 10^3 small renders of random and adversarial scenes through every pipeline, the
 # float-vs-double table, bad OBJ files through the Renderer.
 add_executable(shadelab_stress_gpu_tests
-    test_stress_gpu.cpp
-    test_float_vs_double.cpp
-    test_bad_obj_render.cpp
+    stress/test_stress_gpu.cpp
+    stress/test_float_vs_double.cpp
+    stress/test_bad_obj_render.cpp
 )
 target_link_libraries(shadelab_stress_gpu_tests PRIVATE shadelab_gl shadelab_teaching shadelab_headless shadelab_shaders
                                                         GTest::gtest_main shadelab_warnings)
 target_include_directories(shadelab_stress_gpu_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/gl/src)
 target_compile_definitions(shadelab_stress_gpu_tests PRIVATE SHADELAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-    SHADELAB_STRESS_REGRESSIONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/stress_regressions")
+    SHADELAB_STRESS_REGRESSIONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/stress/regressions")
 gtest_discover_tests(shadelab_stress_gpu_tests PROPERTIES LABELS stress TIMEOUT 600 DISCOVERY_TIMEOUT 60)
 # Every input the preset fuzzer ever found (tests/fuzz/corpus_regressions/) replayed through
 # parsePreset: the cpu tier, so it runs without clang or libFuzzer.
-add_executable(shadelab_fuzz_regression_tests test_fuzz_regressions.cpp)
+add_executable(shadelab_fuzz_regression_tests fuzz/test_fuzz_regressions.cpp)
 target_link_libraries(shadelab_fuzz_regression_tests PRIVATE shadelab_model shadelab_teaching GTest::gtest_main shadelab_warnings)
 target_compile_definitions(shadelab_fuzz_regression_tests PRIVATE
     SHADELAB_FUZZ_REGRESSIONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus_regressions"
@@ -153,24 +151,8 @@ if(TARGET shadelab_app_logic)
 endif()
 # --- end app (explorer) ---
 
-# --- contact sheets ---
-# Sweep parsing, path application, layout and labels run in the cpu tier with the other core tests; the
-# gl tier checks every cell of a sheet against single renders, in-process and through shadelab-render.
-# Both need the label font from fonts-dejavu-core.
-target_sources(shadelab_cpu_tests PRIVATE test_contact_sheet.cpp)
-
-add_executable(shadelab_contact_sheet_gl_tests test_gl_contact_sheet.cpp)
-target_link_libraries(shadelab_contact_sheet_gl_tests PRIVATE shadelab_gl shadelab_teaching shadelab_headless GTest::gtest_main
-                                                              shadelab_warnings)
-target_compile_definitions(shadelab_contact_sheet_gl_tests PRIVATE
-    SHADELAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
-    SHADELAB_RENDER_EXE="$<TARGET_FILE:shadelab-render>")
-add_dependencies(shadelab_contact_sheet_gl_tests shadelab-render)
-gtest_discover_tests(shadelab_contact_sheet_gl_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
-# --- end contact sheets ---
-
 # --- animation job: shadelab-render --animate and the explorer's Animate window (gl tier) ---
-add_executable(shadelab_animation_job_gl_tests test_gl_animation_job.cpp)
+add_executable(shadelab_animation_job_gl_tests app/test_gl_animation_job.cpp)
 target_link_libraries(shadelab_animation_job_gl_tests PRIVATE shadelab_animation_job shadelab_headless GTest::gtest_main
                                                               shadelab_warnings)
 gtest_discover_tests(shadelab_animation_job_gl_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
@@ -178,7 +160,8 @@ gtest_discover_tests(shadelab_animation_job_gl_tests PROPERTIES LABELS gl DISCOV
 
 # --- instruments ---
 # The teaching instruments' core logic: probe numbers against the reference, plot samples,
-# GLSL/C++ export, lecture sequence, challenge score. cpu tier.
+# GLSL/C++ export, lecture sequence, challenge score, animations, the false-colour views, contact
+# sheets (sweep parsing, layout and labels; they need the label font from fonts-dejavu-core). cpu tier.
 #
 # "Copy as C++" is tested by compiling its output: shadelab_code_export_generator writes exportCpp()
 # of an awkward scene and of these presets into exported_scenes.cpp, compiled into the test below.
@@ -187,7 +170,7 @@ set(SHADELAB_CODE_EXPORT_PRESETS
     chrome-torus.json)
 list(TRANSFORM SHADELAB_CODE_EXPORT_PRESETS PREPEND ${PROJECT_SOURCE_DIR}/examples/ OUTPUT_VARIABLE
      SHADELAB_CODE_EXPORT_PRESET_FILES)
-add_executable(shadelab_code_export_generator code_export/generate_exported_scenes.cpp)
+add_executable(shadelab_code_export_generator instruments/code_export/generate_exported_scenes.cpp)
 target_link_libraries(shadelab_code_export_generator PRIVATE shadelab_model shadelab_teaching shadelab_warnings)
 add_custom_command(
     OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/exported_scenes.cpp
@@ -198,24 +181,37 @@ add_custom_command(
     VERBATIM)
 
 add_executable(shadelab_instrument_tests
-    test_probe.cpp
-    test_probe_texture.cpp
-    test_lobe.cpp
-    test_code_export.cpp
+    instruments/test_probe.cpp
+    instruments/test_probe_texture.cpp
+    instruments/test_lobe.cpp
+    instruments/test_code_export.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/exported_scenes.cpp
-    test_lecture.cpp
-    test_challenge.cpp
+    instruments/test_lecture.cpp
+    instruments/test_challenge.cpp
+    instruments/test_animation.cpp
+    instruments/test_false_color.cpp
+    instruments/test_false_color_maps.cpp
+    instruments/test_contact_sheet.cpp
 )
-target_include_directories(shadelab_instrument_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(shadelab_instrument_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/instruments)
 target_link_libraries(shadelab_instrument_tests PRIVATE shadelab_model shadelab_teaching GTest::gtest_main shadelab_warnings)
 target_compile_definitions(shadelab_instrument_tests PRIVATE SHADELAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 gtest_discover_tests(shadelab_instrument_tests PROPERTIES LABELS cpu DISCOVERY_TIMEOUT 60)
 # gl tier: "copy as GLSL" compiles on the headless backend and its uniform initialisers hold the scene's values; the
-# built-in challenges score 100 against their own render and less from the starting scene.
-add_executable(shadelab_instrument_gl_tests test_code_export_gl.cpp test_challenge_gl.cpp)
+# built-in challenges score 100 against their own render and less from the starting scene; every cell of
+# a contact sheet against single renders, in-process and through shadelab-render; the false-colour views
+# against the GPU's debug outputs, and `shadelab-render --view` against the view computed in-process.
+add_executable(shadelab_instrument_gl_tests
+    instruments/test_code_export_gl.cpp
+    instruments/test_challenge_gl.cpp
+    instruments/test_gl_contact_sheet.cpp
+    instruments/test_gl_false_color.cpp
+)
 target_link_libraries(shadelab_instrument_gl_tests PRIVATE shadelab_gl shadelab_teaching shadelab_headless GTest::gtest_main shadelab_warnings)
 target_include_directories(shadelab_instrument_gl_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/gl/src)
-target_compile_definitions(shadelab_instrument_gl_tests PRIVATE SHADELAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+target_compile_definitions(shadelab_instrument_gl_tests PRIVATE SHADELAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
+                                                               SHADELAB_RENDER_EXE="$<TARGET_FILE:shadelab-render>")
+add_dependencies(shadelab_instrument_gl_tests shadelab-render)
 gtest_discover_tests(shadelab_instrument_gl_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
 # window tier: every instrument in a real window under Xvfb (shadelab-instruments-demo), checked from
 # its screenshots; skipped (77) where Xvfb, xdotool or ImageMagick is missing.
@@ -233,7 +229,7 @@ endif()
 # --- perf behaviour ---
 # What the renderer skips, checked by behaviour, never by time (gl tier).
 add_executable(shadelab_gl_perf_tests
-    test_gl_perf_behaviour.cpp
+    gl/test_gl_perf_behaviour.cpp
 )
 target_link_libraries(shadelab_gl_perf_tests PRIVATE shadelab_gl shadelab_teaching shadelab_headless shadelab_shaders
                                                      GTest::gtest_main shadelab_warnings)
@@ -242,11 +238,8 @@ gtest_discover_tests(shadelab_gl_perf_tests PROPERTIES LABELS gl DISCOVERY_TIMEO
 # --- end perf behaviour ---
 
 # --- false-colour term views ---
-# test_false_color.cpp (cpu) and test_gl_false_color.cpp (gl) are in the binaries above; the gl tests
-# also run `shadelab-render --view` and compare its PNG with the view computed in-process.
-target_compile_definitions(shadelab_gl_tests PRIVATE SHADELAB_RENDER_EXE="$<TARGET_FILE:shadelab-render>")
-add_dependencies(shadelab_gl_tests shadelab-render)
-# The explorer's keys, light choice and light names for the views (cpu tier, with the other app tests).
+# instruments/test_false_color.cpp (cpu) and instruments/test_gl_false_color.cpp (gl) are in the
+# instruments' binaries above. The explorer's keys, light choice and light names for the views (cpu tier, with the other app tests).
 if(TARGET shadelab_app_tests)
     target_sources(shadelab_app_tests PRIVATE app/test_app_false_color_views.cpp)
 endif()

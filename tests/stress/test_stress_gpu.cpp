@@ -19,7 +19,7 @@
 // Every scene is round-tripped through the preset loader first, so each one is a scene validation
 // allows; the renderer throwing on one of them is a failure. Run seed and volume: SHADELAB_STRESS_SEED
 // and SHADELAB_STRESS_SCALE (docs/testing.md); a failing scene (its JSON is printed) goes into
-// tests/stress_regressions/, replayed by RegressionScenesStayClean.
+// tests/stress/regressions/, replayed by RegressionScenesStayClean.
 #include "shadelab/gl_api.h"
 #include "shadelab/gl_objects.h"
 #include "light_culling.h"
@@ -451,7 +451,7 @@ public:
     // colours of one triangle differ by much (a light 1e-6 from a vertex, a zero normal next to a
     // lit one) and the triangle is a sliver on screen, llvmpipe's plane equations over- or undershoot
     // the vertex colours: by 3e-4 and 3.5e-3 of the largest in the two scenes kept in
-    // tests/stress_regressions/ (gouraud-*.json).
+    // tests/stress/regressions/ (gouraud-*.json).
     void pixel(const glm::vec4& c, bool covered, const stress::FormulaBound& object_bound, double slack, const std::string& at) {
         ++tally_.pixels;
         if (!finite(c)) {
@@ -790,7 +790,7 @@ TEST_F(StressGpu, ValidationRefusesAttenuationConstantsFloatCannotCarry) {
     EXPECT_GT(tally.compared, 0);
 }
 
-// Scenes that once failed, kept as presets in tests/stress_regressions/ (a failure prints the
+// Scenes that once failed, kept as presets in tests/stress/regressions/ (a failure prints the
 // failing scene's JSON: save it there under a name that says what it found, docs/accuracy.md; an OBJ
 // of the suite is named by its file name alone). Each is rendered with the generic and the
 // specialised programs, with light culling off and on.
