@@ -8,7 +8,7 @@
 #include "shadelab/mesh_fit.h"
 #include "shadelab/reference.h"
 #include "shadelab/renderer.h"
-#include "gl_test_context.h"
+#include "gl_test.h"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -94,14 +94,7 @@ bool nearAJump(const Scene& scene, const Vec3& position, const ShadeResult& ref)
     return false;
 }
 
-class GlObjects : public ::testing::Test {
-protected:
-    static void SetUpTestSuite() { context_ = createTestContext(); }
-    static void TearDownTestSuite() { context_.reset(); }
-    void SetUp() override { context_->makeCurrent(); }
-    static std::unique_ptr<GlContext> context_;
-};
-std::unique_ptr<GlContext> GlObjects::context_;
+class GlObjects : public GlTest {};
 
 struct PixelResult {
     double largest = 0.0;

@@ -10,7 +10,8 @@
 #include "program_cache.h"
 #include "shader_variant.h"
 #include "shadelab/mesh.h"
-#include "gl_test_context.h"
+#include "gl_test.h"
+#include "test_lights.h"
 #include "shadelab/reference.h"
 #include "shadelab/renderer.h"
 
@@ -28,28 +29,13 @@
 namespace shadelab {
 namespace {
 
-class GlPerfBehaviour : public ::testing::Test {
-protected:
-    static void SetUpTestSuite() { context_ = createTestContext(); }
-    static void TearDownTestSuite() { context_.reset(); }
-    void SetUp() override { context_->makeCurrent(); }
-    void TearDown() override {
-        const GLenum error = glGetError();
-        EXPECT_EQ(error, static_cast<GLenum>(GL_NO_ERROR)) << gl::glErrorName(error);
-    }
-    static std::unique_ptr<GlContext> context_;
-};
-std::unique_ptr<GlContext> GlPerfBehaviour::context_;
+class GlPerfBehaviour : public GlTest {};
 
 constexpr int kSize = 48;
 
+// This suite names the colour before the attenuation.
 Light pointLight(const Vec3& position, const Vec3& color, const Attenuation& attenuation = {}) {
-    Light l;
-    l.type = LightType::Point;
-    l.position = position;
-    l.color = color;
-    l.attenuation = attenuation;
-    return l;
+    return testing::pointLight(position, attenuation, color);
 }
 
 // A lit sphere with one point light near it and a directional fill light.

@@ -11,7 +11,7 @@
 #include "shadelab/gl_objects.h"
 #include "shadelab/camera.h"
 #include "shadelab/mesh.h"
-#include "gl_test_context.h"
+#include "gl_test.h"
 #include "shadelab/reference.h"
 #include "shadelab/renderer.h"
 
@@ -291,17 +291,8 @@ void reportConventions(const char* pipeline, const std::map<std::string, ErrorRe
 
 // ---------------------------------------------------------------------------------------------
 
-class GlReference : public ::testing::Test {
+class GlReference : public GlTest {
 protected:
-    static void SetUpTestSuite() { context_ = createTestContext(); }
-    static void TearDownTestSuite() { context_.reset(); }
-    void SetUp() override { context_->makeCurrent(); }
-
-    static void expectNoGlError(const std::string& after) {
-        const GLenum error = glGetError();
-        EXPECT_EQ(error, static_cast<GLenum>(GL_NO_ERROR)) << gl::glErrorName(error) << " after " << after;
-    }
-
     // Renders the debug targets and compares every covered pixel against the reference (the points
     // within 1e-4 of a jump are counted in record.skipped instead); `on_compared` sees the reference
     // at every compared pixel.
@@ -370,9 +361,7 @@ protected:
         return covered;
     }
 
-    static std::unique_ptr<GlContext> context_;
 };
-std::unique_ptr<GlContext> GlReference::context_;
 
 TEST_F(GlReference, PhongPipelineMatchesTheReferencePerPixel) {
     Renderer renderer;

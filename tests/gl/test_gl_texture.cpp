@@ -2,7 +2,7 @@
 // texture at given uvs into an RGBA32F target, and every pixel is compared with texture_sampler.h.
 #include "shadelab/gl_objects.h"
 #include "shadelab/texture_sampler.h"
-#include "gl_test_context.h"
+#include "gl_test.h"
 
 #include <gtest/gtest.h>
 
@@ -55,12 +55,10 @@ struct Query {
     float lod = 0.0f;
 };
 
-class GlTexture : public ::testing::Test {
+class GlTexture : public GlTest {
 protected:
-    static void SetUpTestSuite() { context_ = createTestContext(); }
-    static void TearDownTestSuite() { context_.reset(); }
     void SetUp() override {
-        context_->makeCurrent();
+        GlTest::SetUp();
         ShaderSource vs{kVertex, {"texture_test.vert"}, "texture test"};
         ShaderSource fs{kFragment, {"texture_test.frag"}, "texture test"};
         program_ = Program::link(Shader::compile(ShaderStage::Vertex, vs), Shader::compile(ShaderStage::Fragment, fs));
@@ -69,7 +67,7 @@ protected:
     void TearDown() override {
         program_.reset();
         vertex_array_.reset();
-        EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+        GlTest::TearDown();
     }
 
     // The GPU's sample of `texture` at every query (one pixel each).
@@ -119,11 +117,9 @@ protected:
         return worst;
     }
 
-    static std::unique_ptr<GlContext> context_;
     Program program_;
     VertexArray vertex_array_;
 };
-std::unique_ptr<GlContext> GlTexture::context_;
 
 // uvs whose texel-space fractions (s w - 0.5, t h - 0.5) are multiples of 1/16, over [-1.5, 2.5]: every
 // wrap region, the edges, texel centres and borders. GPUs keep bilinear weights to 8 bits at least, so

@@ -9,7 +9,7 @@
 #include "shadelab/reference.h"
 #include "shadelab/renderer.h"
 #include "shadelab/texture_reference.h"
-#include "gl_test_context.h"
+#include "gl_test.h"
 
 #include <gtest/gtest.h>
 
@@ -26,12 +26,8 @@ const std::filesystem::path kTextures = std::filesystem::path(SHADELAB_EXAMPLES_
 constexpr int kWidth = 160;
 constexpr int kHeight = 120;
 
-class GlTextureReference : public ::testing::Test {
+class GlTextureReference : public GlTest {
 protected:
-    static void SetUpTestSuite() { context_ = createTestContext(); }
-    static void TearDownTestSuite() { context_.reset(); }
-    void SetUp() override { context_->makeCurrent(); }
-
     struct Result {
         double max_error = 0.0;
         std::size_t compared = 0;
@@ -117,10 +113,8 @@ protected:
         return result;
     }
 
-    static std::unique_ptr<GlContext> context_;
 };
 
-std::unique_ptr<GlContext> GlTextureReference::context_;
 
 TEST_F(GlTextureReference, LinearFilteringWithoutMipmapsMatchesPerPixel) {
     for (Convention convention : {Convention::Lecture, Convention::OpenGL, Convention::LearnOpenGL}) {

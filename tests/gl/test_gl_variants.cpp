@@ -8,7 +8,7 @@
 #include "shadelab/embedded_shaders.h"
 #include "shadelab/gl_interface.h"
 #include "shadelab/mesh.h"
-#include "gl_test_context.h"
+#include "gl_test.h"
 #include "shadelab/reference.h"
 #include "shadelab/renderer.h"
 
@@ -350,18 +350,7 @@ TEST(GlLightCulling, TooManyLightsIsAClearError) {
 // ---------------------------------------------------------------------------------------------
 // With a headless context (gl_test_context.h)
 
-class GlVariants : public ::testing::Test {
-protected:
-    static void SetUpTestSuite() { context_ = createTestContext(); }
-    static void TearDownTestSuite() { context_.reset(); }
-    void SetUp() override { context_->makeCurrent(); }
-    void TearDown() override {
-        const GLenum error = glGetError();
-        EXPECT_EQ(error, static_cast<GLenum>(GL_NO_ERROR)) << glErrorName(error);
-    }
-    static std::unique_ptr<GlContext> context_;
-};
-std::unique_ptr<GlContext> GlVariants::context_;
+class GlVariants : public GlTest {};
 
 TEST_F(GlVariants, EveryVariantCompilesAndLinks) {
     const ShaderLibrary library = ShaderLibrary::embedded();

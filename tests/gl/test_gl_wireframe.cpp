@@ -6,7 +6,7 @@
 #include "shadelab/gl_objects.h"
 #include "shadelab/camera.h"
 #include "shadelab/mesh.h"
-#include "gl_test_context.h"
+#include "gl_test.h"
 #include "shadelab/renderer.h"
 
 #include <glm/geometric.hpp>
@@ -24,12 +24,10 @@ namespace {
 
 constexpr int kSize = 200;
 
-class GlWireframe : public ::testing::Test {
+class GlWireframe : public GlTest {
 protected:
-    static void SetUpTestSuite() { context_ = createTestContext(); }
-    static void TearDownTestSuite() { context_.reset(); }
     void SetUp() override {
-        context_->makeCurrent();
+        GlTest::SetUp();
         color_ = gl::Texture2D::create(GL_RGBA32F, kSize, kSize);
         depth_ = gl::Renderbuffer::create(GL_DEPTH_COMPONENT24, kSize, kSize);
         framebuffer_ = gl::Framebuffer::create();
@@ -39,8 +37,7 @@ protected:
     }
     void TearDown() override {
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
-        const GLenum error = glGetError();
-        EXPECT_EQ(error, static_cast<GLenum>(GL_NO_ERROR)) << gl::glErrorName(error);
+        GlTest::TearDown();
     }
 
     // draw() into the test's framebuffer; the green channel of every pixel, row 0 at the bottom.
@@ -54,12 +51,10 @@ protected:
         return green;
     }
 
-    static std::unique_ptr<GlContext> context_;
     gl::Texture2D color_;
     gl::Renderbuffer depth_;
     gl::Framebuffer framebuffer_;
 };
-std::unique_ptr<GlContext> GlWireframe::context_;
 
 // A coarse sphere seen from above and to the side (so the projected back edges do not coincide with
 // front ones), lit red with no green at all: a pixel with green 1 is a line pixel.

@@ -4,7 +4,7 @@
 #include "shadelab/gl_objects.h"
 
 #include "shadelab/code_export.h"
-#include "gl_test_context.h"
+#include "gl_test.h"
 #include "shadelab/preset.h"
 
 #include <gtest/gtest.h>
@@ -18,13 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class CodeExportGl : public ::testing::Test {
-protected:
-    static void SetUpTestSuite() { context_ = createTestContext(); }
-    static void TearDownTestSuite() { context_.reset(); }
-    static std::unique_ptr<GlContext> context_;
-};
-std::unique_ptr<GlContext> CodeExportGl::context_;
+class CodeExportGl : public GlTest {};
 
 // A fragment shader that uses every exported uniform, so none is optimised away.
 std::string fragmentShader(const Scene& scene) {

@@ -4,6 +4,7 @@
 #include "shadelab/false_color.h"
 
 #include "shadelab/reference.h"
+#include "test_lights.h"
 
 #include <gtest/gtest.h>
 
@@ -17,6 +18,10 @@
 
 namespace shadelab {
 namespace {
+
+using testing::directionalLight;
+using testing::pointLight;
+using testing::spotLight;
 
 // One pixel of a synthetic DebugImages pair.
 struct Sample {
@@ -64,31 +69,6 @@ FalseColorField viewOf(const Scene& scene, FalseColorView view, int light, const
     return computeFalseColor(scene, view, light, s.relative_position, s.normal, s.eye);
 }
 
-Light pointLight(const Vec3& position, Attenuation attenuation = {}) {
-    Light l;
-    l.type = LightType::Point;
-    l.position = position;
-    l.attenuation = attenuation;
-    return l;
-}
-
-Light directionalLight(const Vec3& direction) {
-    Light l;
-    l.type = LightType::Directional;
-    l.direction = direction;
-    return l;
-}
-
-Light spotLight(const Vec3& position, const Vec3& direction, double cutoff_deg, double exponent, double soft_edge_deg) {
-    Light l;
-    l.type = LightType::Spot;
-    l.position = position;
-    l.direction = direction;
-    l.cutoff_deg = cutoff_deg;
-    l.exponent = exponent;
-    l.soft_edge_deg = soft_edge_deg;
-    return l;
-}
 
 Scene sceneWith(std::vector<Light> lights) {
     Scene scene = defaultScene();

@@ -3,7 +3,8 @@
 // the sweep code), both in-process and through the shadelab-render command line.
 #include "shadelab/contact_sheet.h"
 #include "shadelab/image.h"
-#include "gl_test_context.h"
+#include "gl_test.h"
+#include "render_command.h"
 #include "shadelab/preset.h"
 #include "shadelab/renderer.h"
 #include "shadelab/font_lookup.h"
@@ -27,6 +28,10 @@
 #include <unistd.h>
 
 namespace shadelab {
+
+using testing::CommandResult;
+using testing::runRenderer;
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -62,39 +67,10 @@ Image clamped(Image image) {
     return image;
 }
 
-struct CommandResult {
-    int exit_code = -1;
-    std::string output;  // stdout and stderr together
-};
-
-std::string shellQuote(const std::string& text) {
-    std::string quoted = "'";
-    for (const char c : text) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return quoted + "'";
-}
-
-CommandResult runRenderer(const std::vector<std::string>& arguments, const fs::path& work_dir) {
-    // The child renders on the backend this test process was given (SHADELAB_GL_BACKEND).
-    std::string command = shellQuote(SHADELAB_RENDER_EXE) + " --backend " + std::string(toString(testGlBackend()));
-    for (const std::string& argument : arguments) command += " " + shellQuote(argument);
-    const fs::path log = work_dir / "command-output.txt";
-    command += " > " + shellQuote(log.string()) + " 2>&1";
-    const int status = std::system(command.c_str());
-    CommandResult result;
-    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    std::ifstream in(log);
-    std::stringstream text;
-    text << in.rdbuf();
-    result.output = text.str();
-    return result;
-}
-
-class GlContactSheet : public ::testing::Test {
+class GlContactSheet : public GlTest {
 protected:
-    static void SetUpTestSuite() { context_ = createTestContext(); }
-    static void TearDownTestSuite() { context_.reset(); }
-
     void SetUp() override {
+        GlTest::SetUp();
         work_dir_ = fs::temp_directory_path() /
                     ("shadelab-contact-sheet-" + std::to_string(::getpid()) + "-" +
                      ::testing::UnitTest::GetInstance()->current_test_info()->name());
@@ -103,6 +79,7 @@ protected:
     }
     void TearDown() override {
         if (!HasFailure()) fs::remove_all(work_dir_);
+        GlTest::TearDown();
     }
 
     // A single render the way `shadelab-render PRESET -o OUT` makes one: a renderer of its own.
@@ -125,10 +102,8 @@ protected:
         });
     }
 
-    static std::unique_ptr<GlContext> context_;
     fs::path work_dir_;
 };
-std::unique_ptr<GlContext> GlContactSheet::context_;
 
 TEST_F(GlContactSheet, EachCellEqualsASingleRenderOfItsCombination) {
     const LoadedPreset gold = loadPreset(examplesDir() / "gold-sphere.json");
@@ -191,8 +166,7 @@ TEST_F(GlContactSheet, TheCommandLineSheetMatchesSingleRendersCellByCell) {
     const fs::path png = work_dir_ / "sheet.png", pfm = work_dir_ / "sheet.pfm";
     const CommandResult result =
         runRenderer({preset.string(), "--sweep", "material.shininess=5,150", "--sweep", "model=phong,blinn-phong",
-                     "--size", "96x72", "-o", png.string(), "--raw", pfm.string()},
-                    work_dir_);
+                     "--size", "96x72", "-o", png.string(), "--raw", pfm.string()}, work_dir_ / "command-output.txt");
     ASSERT_EQ(result.exit_code, 0) << result.output;
     EXPECT_NE(result.output.find("contact sheet: 2 row(s) x 2 column(s)"), std::string::npos) << result.output;
 
@@ -229,8 +203,7 @@ TEST_F(GlContactSheet, TheCommandLineSheetMatchesSingleRendersCellByCell) {
 TEST_F(GlContactSheet, TheCommandLineUsesCellsOf320x240WithoutSize) {
     const fs::path pfm = work_dir_ / "sheet.pfm";
     const CommandResult result =
-        runRenderer({"--sweep", "model=phong,blinn-phong", "-o", (work_dir_ / "sheet.png").string(), "--raw", pfm.string()},
-                    work_dir_);
+        runRenderer({"--sweep", "model=phong,blinn-phong", "-o", (work_dir_ / "sheet.png").string(), "--raw", pfm.string()}, work_dir_ / "command-output.txt");
     ASSERT_EQ(result.exit_code, 0) << result.output;
     const Font font = Font::loadDefault();
     const ContactSheetLayout layout =
@@ -248,8 +221,7 @@ TEST_F(GlContactSheet, TheSingleRenderOptionsStillWork) {
     const fs::path pfm = work_dir_ / "single.pfm";
     const CommandResult result = runRenderer({preset.string(), "-o", (work_dir_ / "single.png").string(), "--size",
                                               "80x60", "--shading", "gouraud", "--model", "blinn-phong", "--raw",
-                                              pfm.string()},
-                                             work_dir_);
+                                              pfm.string()}, work_dir_ / "command-output.txt");
     ASSERT_EQ(result.exit_code, 0) << result.output;
     Scene expected = loadPreset(preset).scene;
     expected.shading = ShadingModel::Gouraud;
@@ -281,7 +253,7 @@ TEST_F(GlContactSheet, TheCommandLineRefusesBadSweepsWithoutWritingAnything) {
     for (const Case& c : cases) {
         std::vector<std::string> arguments{preset, "-o", out};
         arguments.insert(arguments.end(), c.arguments.begin(), c.arguments.end());
-        const CommandResult result = runRenderer(arguments, work_dir_);
+        const CommandResult result = runRenderer(arguments, work_dir_ / "command-output.txt");
         EXPECT_EQ(result.exit_code, c.exit_code) << c.arguments.front() << " " << c.arguments.back() << ": " << result.output;
         for (const std::string& expected : c.expected) {
             EXPECT_NE(result.output.find(expected), std::string::npos) << "wanted \"" << expected << "\" in: " << result.output;

@@ -5,7 +5,8 @@
 // reuse them); and shadelab-render --view writes the same picture.
 #include "shadelab/false_color.h"
 #include "shadelab/image.h"
-#include "gl_test_context.h"
+#include "gl_test.h"
+#include "render_command.h"
 #include "shadelab/preset.h"
 #include "shadelab/reference.h"
 #include "shadelab/renderer.h"
@@ -26,6 +27,10 @@
 #include <vector>
 
 namespace shadelab {
+
+using testing::CommandResult;
+using testing::runRenderer;
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -68,19 +73,12 @@ Pixel pixelOf(const DebugImages& images, const Vec3& eye, std::size_t i) {
     return {eye + Vec3(r.x, r.y, r.z), Vec3(n.x, n.y, n.z)};
 }
 
-class GlFalseColor : public ::testing::Test {
+class GlFalseColor : public GlTest {
 protected:
-    static void SetUpTestSuite() { context_ = createTestContext(); }
-    static void TearDownTestSuite() { context_.reset(); }
-    void SetUp() override { context_->makeCurrent(); }
-
     static FalseColorField viewOf(const Scene& scene, FalseColorView view, int light, const DebugImages& images) {
         return computeFalseColor(scene, view, light, images.relative_position, images.normal, scene.camera.eye);
     }
-
-    static std::unique_ptr<GlContext> context_;
 };
-std::unique_ptr<GlContext> GlFalseColor::context_;
 
 // The pixels the tests look at: a spread over the whole picture, some on the sphere, some not.
 std::vector<std::size_t> samplePixels() {
@@ -295,26 +293,6 @@ TEST_F(GlFalseColor, LightAndMaterialEditsLeaveTheImagesAsTheyWere) {
 
 // ---- shadelab-render --view ----------------------------------------------------------------------
 
-struct CommandResult {
-    int exit_code = -1;
-    std::string output;
-};
-
-CommandResult runRender(const std::string& arguments, const fs::path& log) {
-    // The child renders on the backend this test process was given (SHADELAB_GL_BACKEND).
-    const std::string command = std::string("\"") + SHADELAB_RENDER_EXE + "\" --backend " +
-                                std::string(toString(testGlBackend())) + " " + arguments + " >\"" + log.string() +
-                                "\" 2>&1";
-    const int status = std::system(command.c_str());
-    CommandResult result;
-    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    std::ifstream in(log);
-    std::stringstream text;
-    text << in.rdbuf();
-    result.output = text.str();
-    return result;
-}
-
 class GlFalseColorRender : public GlFalseColor {
 protected:
     void SetUp() override {
@@ -327,6 +305,7 @@ protected:
     }
     void TearDown() override {
         if (!HasFailure()) fs::remove_all(work_);
+        GlFalseColor::TearDown();
     }
     fs::path work_;
 };
@@ -334,8 +313,9 @@ protected:
 TEST_F(GlFalseColorRender, WritesTheViewAboveItsLegend) {
     const fs::path out = work_ / "n-dot-l.png";
     const CommandResult run =
-        runRender("\"" + (work_ / "sphere.json").string() + "\" --view n-dot-l --view-light 2 --size 96x72 -o \"" + out.string() + "\"",
-                  work_ / "log.txt");
+        runRenderer({(work_ / "sphere.json").string(), "--view", "n-dot-l", "--view-light", "2", "--size", "96x72", "-o",
+                     out.string()},
+                    work_ / "log.txt");
     ASSERT_EQ(run.exit_code, 0) << run.output;
     const Image png = readPng(out);
     ASSERT_EQ(png.width, kWidth);
@@ -357,23 +337,27 @@ TEST_F(GlFalseColorRender, WritesTheViewAboveItsLegend) {
 }
 
 TEST_F(GlFalseColorRender, RefusesABadViewOrLightWithAClearMessage) {
-    const std::string preset = "\"" + (work_ / "sphere.json").string() + "\"";
-    const std::string out = " -o \"" + (work_ / "x.png").string() + "\"";
-    CommandResult run = runRender(preset + " --view ndotl" + out, work_ / "a.txt");
+    // The preset, then the arguments, then -o.
+    const auto render = [&](std::vector<std::string> arguments, const char* log) {
+        arguments.insert(arguments.begin(), (work_ / "sphere.json").string());
+        arguments.insert(arguments.end(), {"-o", (work_ / "x.png").string()});
+        return runRenderer(arguments, work_ / log);
+    };
+    CommandResult run = render({"--view", "ndotl"}, "a.txt");
     EXPECT_EQ(run.exit_code, 2);
     EXPECT_NE(run.output.find("--view: expected n-dot-l, attenuation, spot, normal, uv or texture"), std::string::npos) << run.output;
-    run = runRender(preset + " --view spot --view-light 3" + out, work_ / "b.txt");
+    run = render({"--view", "spot", "--view-light", "3"}, "b.txt");
     EXPECT_EQ(run.exit_code, 2);
     EXPECT_NE(run.output.find("--view-light 3: the scene has 2 light(s)"), std::string::npos) << run.output;
-    run = runRender(preset + " --view-light 1" + out, work_ / "c.txt");
+    run = render({"--view-light", "1"}, "c.txt");
     EXPECT_EQ(run.exit_code, 2);
     EXPECT_NE(run.output.find("--view-light needs --view"), std::string::npos) << run.output;
-    run = runRender(preset + " --view normal --sweep model=phong,blinn-phong" + out, work_ / "d.txt");
+    run = render({"--view", "normal", "--sweep", "model=phong,blinn-phong"}, "d.txt");
     EXPECT_EQ(run.exit_code, 2);
     EXPECT_NE(run.output.find("--view"), std::string::npos) << run.output;
     EXPECT_FALSE(fs::exists(work_ / "x.png")) << "nothing is written for a refused command";
     // A view that does not apply to the light is not an error: the picture says why.
-    run = runRender(preset + " --view spot --view-light 1" + out, work_ / "e.txt");
+    run = render({"--view", "spot", "--view-light", "1"}, "e.txt");
     EXPECT_EQ(run.exit_code, 0) << run.output;
     EXPECT_NE(run.output.find("no spot factor"), std::string::npos) << run.output;
     EXPECT_TRUE(fs::exists(work_ / "x.png"));

@@ -4,6 +4,7 @@
 // surface point is the origin with normal n = (0,0,1), the light arrives at 45 degrees
 // (l = (1,0,1)/sqrt2, so n.l = 1/sqrt2), and the arithmetic is written out in the test.
 #include "shadelab/reference.h"
+#include "test_lights.h"
 
 #include <glm/geometric.hpp>
 
@@ -17,6 +18,10 @@
 
 namespace shadelab {
 namespace {
+
+using testing::directionalLight;
+using testing::pointLight;
+using testing::spotLight;
 
 constexpr double kTight = 1e-12;  // double arithmetic on O(1) values
 const double kInvSqrt2 = 1.0 / std::sqrt(2.0);
@@ -43,38 +48,13 @@ const Vec3 kKs{0.5, 0.5, 0.5};
 const Vec3 kOrigin{0.0};
 const Vec3 kUp{0.0, 0.0, 1.0};
 
-Light directional(const Vec3& travel, const Vec3& color = Vec3{1.0}) {
-    Light l;
-    l.type = LightType::Directional;
-    l.direction = travel;
-    l.color = color;
-    return l;
-}
-Light point(const Vec3& position, const Attenuation& a = {}, const Vec3& color = Vec3{1.0}) {
-    Light l;
-    l.type = LightType::Point;
-    l.position = position;
-    l.attenuation = a;
-    l.color = color;
-    return l;
-}
-Light spot(const Vec3& position, const Vec3& direction, double cutoff_deg, double exponent, double soft_edge_deg) {
-    Light l;
-    l.type = LightType::Spot;
-    l.position = position;
-    l.direction = direction;
-    l.cutoff_deg = cutoff_deg;
-    l.exponent = exponent;
-    l.soft_edge_deg = soft_edge_deg;
-    return l;
-}
 
 // ---------------------------------------------------------------- by hand, every light kind
 
 // Directional light travelling along (-1,0,-1): l = (1,0,1)/sqrt2, n.l = 1/sqrt2. Eye straight
 // above: v = (0,0,1).
 TEST(ReferenceByHand, DirectionalPhong) {
-    const Scene s = handScene(LightingModel::Phong, directional({-1.0, 0.0, -1.0}));
+    const Scene s = handScene(LightingModel::Phong, directionalLight({-1.0, 0.0, -1.0}));
     // r = 2(l.n)n - l = 2(1/sqrt2)(0,0,1) - (1,0,1)/sqrt2 = (-1,0,1)/sqrt2;  r.v = 1/sqrt2
     // spec = (1/sqrt2)^2 = 0.5
     const ShadeResult r = shadeReference(s, kOrigin, kUp, {0.0, 0.0, 5.0});
@@ -91,7 +71,7 @@ TEST(ReferenceByHand, DirectionalPhong) {
 }
 
 TEST(ReferenceByHand, DirectionalBlinnPhong) {
-    const Scene s = handScene(LightingModel::BlinnPhong, directional({-1.0, 0.0, -1.0}));
+    const Scene s = handScene(LightingModel::BlinnPhong, directionalLight({-1.0, 0.0, -1.0}));
     // l + v = (1/sqrt2, 0, 1 + 1/sqrt2): h bisects the 45 degrees between l and v, so n.h = cos 22.5deg
     // and spec = cos^2(22.5deg) = (1 + cos 45deg) / 2 = (1 + 1/sqrt2) / 2 = 0.853553...
     const double spec = (1.0 + kInvSqrt2) / 2.0;
@@ -104,7 +84,7 @@ TEST(ReferenceByHand, DirectionalBlinnPhong) {
 // Point light at (sqrt2, 0, sqrt2): d = 2 and l = (1,0,1)/sqrt2 again.
 // A(d) = a + b d + c d^2 = 1 + 0.5*2 + 0.25*4 = 1 + 1 + 1 = 3.
 TEST(ReferenceByHand, PointWithAttenuationPhong) {
-    const Scene s = handScene(LightingModel::Phong, point({kSqrt2, 0.0, kSqrt2}, {1.0, 0.5, 0.25}));
+    const Scene s = handScene(LightingModel::Phong, pointLight({kSqrt2, 0.0, kSqrt2}, {1.0, 0.5, 0.25}));
     const ShadeResult r = shadeReference(s, kOrigin, kUp, {0.0, 0.0, 5.0});
     // I/A (k_d n.l + k_s (r.v)^2) = (1/3)(k_d/sqrt2 + k_s*0.5)
     expectVecNear(r.color, kHandAmbient + (kKd * kInvSqrt2 + kKs * 0.5) / 3.0, kTight);
@@ -117,7 +97,7 @@ TEST(ReferenceByHand, PointWithAttenuationPhong) {
 TEST(ReferenceByHand, PointWithAttenuationBlinnPhong) {
     // Coloured light I = (1, 0.5, 0.25) multiplies channel by channel.
     const Vec3 intensity{1.0, 0.5, 0.25};
-    const Scene s = handScene(LightingModel::BlinnPhong, point({kSqrt2, 0.0, kSqrt2}, {1.0, 0.5, 0.25}, intensity));
+    const Scene s = handScene(LightingModel::BlinnPhong, pointLight({kSqrt2, 0.0, kSqrt2}, {1.0, 0.5, 0.25}, intensity));
     const ShadeResult r = shadeReference(s, kOrigin, kUp, {0.0, 0.0, 5.0});
     const double spec = (1.0 + kInvSqrt2) / 2.0;  // as in DirectionalBlinnPhong
     expectVecNear(r.color, kHandAmbient + intensity / 3.0 * (kKd * kInvSqrt2 + kKs * spec), kTight);
@@ -134,7 +114,7 @@ const Vec3 kSpotAxis{0.0, 0.0, -1.0};
 
 TEST(ReferenceByHand, SpotInsideConeBothModels) {
     for (LightingModel model : {LightingModel::Phong, LightingModel::BlinnPhong}) {
-        const Scene s = handScene(model, spot(kSpotPosition, kSpotAxis, 60.0, 2.0, 0.0));
+        const Scene s = handScene(model, spotLight(kSpotPosition, kSpotAxis, 60.0, 2.0, 0.0));
         const ShadeResult r = shadeReference(s, kSpotPoint, kUp, kSpotEye);
         // I/A * spot * (k_d n.l + k_s * 1) = 0.5 (k_d/sqrt2 + k_s)
         expectVecNear(r.color, kHandAmbient + 0.5 * (kKd * kInvSqrt2 + kKs), kTight, toString(model));
@@ -147,7 +127,7 @@ TEST(ReferenceByHand, SpotInsideConeBothModels) {
 TEST(ReferenceByHand, SpotOutsideConeGivesAmbientOnly) {
     for (LightingModel model : {LightingModel::Phong, LightingModel::BlinnPhong}) {
         // 45 degrees off the axis, cutoff 40: outside, the light adds nothing.
-        const Scene s = handScene(model, spot(kSpotPosition, kSpotAxis, 40.0, 2.0, 0.0));
+        const Scene s = handScene(model, spotLight(kSpotPosition, kSpotAxis, 40.0, 2.0, 0.0));
         const ShadeResult r = shadeReference(s, kSpotPoint, kUp, kSpotEye);
         EXPECT_EQ(r.color, kHandAmbient);
         EXPECT_FALSE(r.lights[0].contributes);
@@ -164,7 +144,7 @@ TEST(ReferenceByHand, SpotInsideTheSoftEdge) {
     EXPECT_NEAR(t, 0.521831, 1e-6);
     const double ramp = t * t * (3.0 - 2.0 * t);
     EXPECT_NEAR(ramp, 0.532725, 1e-6);
-    const Scene s = handScene(LightingModel::BlinnPhong, spot(kSpotPosition, kSpotAxis, 50.0, 2.0, 10.0));
+    const Scene s = handScene(LightingModel::BlinnPhong, spotLight(kSpotPosition, kSpotAxis, 50.0, 2.0, 10.0));
     const ShadeResult r = shadeReference(s, kSpotPoint, kUp, kSpotEye);
     EXPECT_NEAR(r.lights[0].spot, 0.5 * ramp, kTight);
     expectVecNear(r.color, kHandAmbient + 0.5 * ramp * (kKd * kInvSqrt2 + kKs), kTight);
@@ -174,9 +154,9 @@ TEST(ReferenceByHand, SpotAtTheEdgesOfTheRamp) {
     // The point is 45 degrees off the axis. With cutoff 55 and soft edge 10 the ramp ends exactly at
     // 45 degrees: full classic factor 0.5. With cutoff 45 + soft edge 10 the point is on the cutoff
     // itself, where the ramp is 0 (and the hard cone test is at its boundary): spot within 1e-12 of 0.
-    const Scene inner = handScene(LightingModel::Phong, spot(kSpotPosition, kSpotAxis, 55.0, 2.0, 10.0));
+    const Scene inner = handScene(LightingModel::Phong, spotLight(kSpotPosition, kSpotAxis, 55.0, 2.0, 10.0));
     EXPECT_NEAR(shadeReference(inner, kSpotPoint, kUp, kSpotEye).lights[0].spot, 0.5, kTight);
-    const Scene outer = handScene(LightingModel::Phong, spot(kSpotPosition, kSpotAxis, 45.0, 2.0, 10.0));
+    const Scene outer = handScene(LightingModel::Phong, spotLight(kSpotPosition, kSpotAxis, 45.0, 2.0, 10.0));
     const ShadeResult r = shadeReference(outer, kSpotPoint, kUp, kSpotEye);
     EXPECT_NEAR(r.lights[0].spot, 0.0, kTight);
     expectVecNear(r.color, kHandAmbient, kTight);
@@ -185,14 +165,14 @@ TEST(ReferenceByHand, SpotAtTheEdgesOfTheRamp) {
 TEST(ReferenceByHand, SpotFactorDirectly) {
     // spotFactor takes the unit vector from the light to the point. On the axis the classic factor
     // is 1^exponent = 1; at 60 degrees with exponent 3 it is 0.5^3 = 0.125.
-    const Light l = spot({0.0, 0.0, 0.0}, {0.0, 0.0, -1.0}, 70.0, 3.0, 0.0);
+    const Light l = spotLight({0.0, 0.0, 0.0}, {0.0, 0.0, -1.0}, 70.0, 3.0, 0.0);
     EXPECT_NEAR(spotFactor(l, {0.0, 0.0, -1.0}), 1.0, kTight);
     const double deg = std::numbers::pi / 180.0;
     EXPECT_NEAR(spotFactor(l, {std::sin(60 * deg), 0.0, -std::cos(60 * deg)}), 0.125, kTight);
     EXPECT_EQ(spotFactor(l, {1.0, 0.0, 0.0}), 0.0);  // 90 degrees: outside a 70 degree cone
-    EXPECT_EQ(spotFactor(point({0, 0, 0}), {1.0, 0.0, 0.0}), 1.0);  // not a spot light
+    EXPECT_EQ(spotFactor(pointLight({0, 0, 0}), {1.0, 0.0, 0.0}), 1.0);  // not a spot light
     // Exponent 0: a flat 1 everywhere inside the cone, including the cone's widest legal angle.
-    const Light flat = spot({0.0, 0.0, 0.0}, {0.0, 0.0, -1.0}, 90.0, 0.0, 0.0);
+    const Light flat = spotLight({0.0, 0.0, 0.0}, {0.0, 0.0, -1.0}, 90.0, 0.0, 0.0);
     EXPECT_EQ(spotFactor(flat, {std::sin(80 * deg), 0.0, -std::cos(80 * deg)}), 1.0);
 }
 
@@ -205,14 +185,14 @@ TEST(ReferenceByHand, SpotConeFormIsTheSameFunction) {
     std::vector<Light> lights;
     for (int i = 0; i < 40; ++i) {
         const double c = cutoff(random);
-        lights.push_back(spot({0.0, 0.0, 0.0}, {unit(random), unit(random), unit(random)}, c, exponent(random),
+        lights.push_back(spotLight({0.0, 0.0, 0.0}, {unit(random), unit(random), unit(random)}, c, exponent(random),
                               i % 3 == 0 ? 0.0 : fraction(random) * c));
     }
-    lights.push_back(spot({0, 0, 0}, {0.0, 0.0, 0.0}, 30.0, 2.0, 0.0));   // no axis
-    lights.push_back(spot({0, 0, 0}, {0.0, 0.0, -1.0}, 95.0, 2.0, 0.0));  // cutoff out of range
-    lights.push_back(spot({0, 0, 0}, {0.0, 0.0, -1.0}, 30.0, -1.0, 0.0)); // negative exponent
-    lights.push_back(spot({0, 0, 0}, {0.0, 0.0, -1.0}, 30.0, 2.0, 40.0)); // soft edge wider than the cone
-    lights.push_back(point({0, 0, 0}));
+    lights.push_back(spotLight({0, 0, 0}, {0.0, 0.0, 0.0}, 30.0, 2.0, 0.0));   // no axis
+    lights.push_back(spotLight({0, 0, 0}, {0.0, 0.0, -1.0}, 95.0, 2.0, 0.0));  // cutoff out of range
+    lights.push_back(spotLight({0, 0, 0}, {0.0, 0.0, -1.0}, 30.0, -1.0, 0.0)); // negative exponent
+    lights.push_back(spotLight({0, 0, 0}, {0.0, 0.0, -1.0}, 30.0, 2.0, 40.0)); // soft edge wider than the cone
+    lights.push_back(pointLight({0, 0, 0}));
     int compared = 0, lit = 0;
     for (const Convention convention : {Convention::Lecture, Convention::OpenGL, Convention::LearnOpenGL})
         for (const Light& light : lights) {
@@ -233,8 +213,8 @@ TEST(ReferenceByHand, SpotConeFormIsTheSameFunction) {
 
 TEST(ReferenceByHand, TwoLightsAdd) {
     // Directional (from DirectionalPhong) + point (from PointWithAttenuationPhong): the sum of both.
-    Scene s = handScene(LightingModel::Phong, directional({-1.0, 0.0, -1.0}));
-    s.lights.push_back(point({kSqrt2, 0.0, kSqrt2}, {1.0, 0.5, 0.25}));
+    Scene s = handScene(LightingModel::Phong, directionalLight({-1.0, 0.0, -1.0}));
+    s.lights.push_back(pointLight({kSqrt2, 0.0, kSqrt2}, {1.0, 0.5, 0.25}));
     const ShadeResult r = shadeReference(s, kOrigin, kUp, {0.0, 0.0, 5.0});
     const Vec3 one = kKd * kInvSqrt2 + kKs * 0.5;
     expectVecNear(r.color, kHandAmbient + one + one / 3.0, kTight);
@@ -279,7 +259,7 @@ TEST_F(ReferenceProperties, BrighterWithMoreIntensity) {
     for (int i = 0; i < 500; ++i) {
         const RandomConfig c = frontConfig();
         for (LightingModel model : {LightingModel::Phong, LightingModel::BlinnPhong}) {
-            Scene s = handScene(model, point(c.light_position, {1.0, 0.2, 0.1}, Vec3{0.5}));
+            Scene s = handScene(model, pointLight(c.light_position, {1.0, 0.2, 0.1}, Vec3{0.5}));
             const ShadeResult dim = shadeReference(s, c.position, c.normal, c.eye);
             s.lights[0].color = Vec3{0.8};
             const ShadeResult bright = shadeReference(s, c.position, c.normal, c.eye);
@@ -300,7 +280,7 @@ TEST_F(ReferenceProperties, ExactlyInverseAttenuationFalloff) {
     for (int i = 0; i < 200; ++i) {
         const RandomConfig c = frontConfig();
         for (const Attenuation& a : kinds) {
-            Scene s = handScene(LightingModel::BlinnPhong, point(c.light_position));
+            Scene s = handScene(LightingModel::BlinnPhong, pointLight(c.light_position));
             s.options.terms.ambient = false;
             const Vec3 unattenuated = shadeColor(s, c.position, c.normal, c.eye);
             s.lights[0].attenuation = a;
@@ -325,7 +305,7 @@ TEST_F(ReferenceProperties, BlinnPhongWithFourTimesShininessMatchesPhongNearTheM
     for (double theta = -0.3; theta <= 0.3 + 1e-9; theta += 0.01) {
         const double view_angle = 30 * deg + theta;  // r is at -30 degrees; v is theta away from it
         const Vec3 eye{-5.0 * std::sin(view_angle), 0.0, 5.0 * std::cos(view_angle)};
-        Scene phong = handScene(LightingModel::Phong, directional(-l));
+        Scene phong = handScene(LightingModel::Phong, directionalLight(-l));
         phong.objects[0].material.shininess = alpha;
         Scene blinn = phong;
         blinn.model = LightingModel::BlinnPhong;
@@ -344,7 +324,7 @@ TEST_F(ReferenceProperties, BlinnPhongSymmetricInLightAndEye) {
     // (n.l > 0, n.v > 0) are unchanged, so the specular factor is the same.
     for (int i = 0; i < 500; ++i) {
         const RandomConfig c = frontConfig();
-        Scene s = handScene(LightingModel::BlinnPhong, point(c.light_position));
+        Scene s = handScene(LightingModel::BlinnPhong, pointLight(c.light_position));
         s.objects[0].material.shininess = uniform(1.0, 200.0);
         const LightTerms forward = shadeReference(s, c.position, c.normal, c.eye).lights[0];
         s.lights[0].position = c.eye;
@@ -361,7 +341,7 @@ TEST_F(ReferenceProperties, SpecularIsZeroWhenTheLightIsBehindTheSurface) {
     const Vec3 grazing{1.0, 0.0, 0.0};
     for (LightingModel model : {LightingModel::Phong, LightingModel::BlinnPhong}) {
         for (const Vec3& to_light : {below, grazing}) {
-            Scene s = handScene(model, directional(-to_light));
+            Scene s = handScene(model, directionalLight(-to_light));
             s.objects[0].material.shininess = 0.5;  // a wide lobe, to make any leak visible
             const ShadeResult r = shadeReference(s, kOrigin, kUp, {-1.0, 0.0, 0.3});
             EXPECT_LE(r.lights[0].n_dot_l, 0.0);
@@ -372,7 +352,7 @@ TEST_F(ReferenceProperties, SpecularIsZeroWhenTheLightIsBehindTheSurface) {
         }
     }
     // The Blinn half vector really is above the surface in the "below" case.
-    Scene s = handScene(LightingModel::BlinnPhong, directional(-below));
+    Scene s = handScene(LightingModel::BlinnPhong, directionalLight(-below));
     EXPECT_GT(shadeReference(s, kOrigin, kUp, {-1.0, 0.0, 0.3}).lights[0].n_dot_h, 0.0);
 }
 
@@ -386,7 +366,7 @@ TEST_F(ReferenceProperties, EnergyNormalizationFactors) {
     // In the shade: the specular term with the option on is the plain one times the factor; diffuse
     // and ambient are untouched.
     for (LightingModel model : {LightingModel::Phong, LightingModel::BlinnPhong}) {
-        Scene s = handScene(model, directional({-1.0, 0.0, -1.0}));
+        Scene s = handScene(model, directionalLight({-1.0, 0.0, -1.0}));
         s.objects[0].material.shininess = 24.0;
         const ShadeResult plain = shadeReference(s, kOrigin, kUp, {0.3, 0.0, 5.0});
         s.options.energy_normalized = true;
@@ -440,7 +420,7 @@ TEST(SpecularApproximations, SphericalGaussianErrorAtMost0_035AtShininess8) {
 }
 
 TEST(SpecularApproximations, UsedByTheShade) {
-    Scene s = handScene(LightingModel::BlinnPhong, directional({-1.0, 0.0, -1.0}));
+    Scene s = handScene(LightingModel::BlinnPhong, directionalLight({-1.0, 0.0, -1.0}));
     s.objects[0].material.shininess = 8.0;
     s.options.specular_approx = SpecularApprox::Schlick;
     const LightTerms t = shadeReference(s, kOrigin, kUp, {0.0, 0.0, 5.0}).lights[0];
@@ -461,7 +441,7 @@ TEST(SpecularApproximations, BaseOutsideTheUnitInterval) {
 // ---------------------------------------------------------------- term toggles and bookkeeping
 
 TEST(ReferenceTerms, TogglesZeroTheirTerm) {
-    const Scene base = handScene(LightingModel::Phong, directional({-1.0, 0.0, -1.0}));
+    const Scene base = handScene(LightingModel::Phong, directionalLight({-1.0, 0.0, -1.0}));
     const Vec3 eye{0.0, 0.0, 5.0};
     const ShadeResult all = shadeReference(base, kOrigin, kUp, eye);
     Scene s = base;
@@ -481,10 +461,10 @@ TEST(ReferenceTerms, TogglesZeroTheirTerm) {
 }
 
 TEST(ReferenceTerms, OneEntryPerLightDisabledOnesIncluded) {
-    Scene s = handScene(LightingModel::BlinnPhong, directional({-1.0, 0.0, -1.0}));
-    s.lights.push_back(point({0.0, 0.0, 3.0}));
+    Scene s = handScene(LightingModel::BlinnPhong, directionalLight({-1.0, 0.0, -1.0}));
+    s.lights.push_back(pointLight({0.0, 0.0, 3.0}));
     s.lights.back().enabled = false;
-    s.lights.push_back(spot({0.0, 0.0, 3.0}, {0.0, 0.0, -1.0}, 30.0, 1.0, 5.0));
+    s.lights.push_back(spotLight({0.0, 0.0, 3.0}, {0.0, 0.0, -1.0}, 30.0, 1.0, 5.0));
     const ShadeResult r = shadeReference(s, kOrigin, kUp, {0.0, 0.0, 5.0});
     ASSERT_EQ(r.lights.size(), 3u);
     EXPECT_TRUE(r.lights[0].contributes);
@@ -500,9 +480,9 @@ TEST(ReferenceTerms, OneEntryPerLightDisabledOnesIncluded) {
 TEST_F(ReferenceProperties, ShadeColorEqualsShadeReferenceBitForBit) {
     for (int i = 0; i < 300; ++i) {
         const RandomConfig c = frontConfig();
-        Scene s = handScene(i % 2 ? LightingModel::Phong : LightingModel::BlinnPhong, point(c.light_position));
-        s.lights.push_back(directional(unitVector(), {0.3, 0.4, 0.5}));
-        s.lights.push_back(spot(c.light_position, c.position - c.light_position + 0.2 * unitVector(), 30.0, 4.0, 5.0));
+        Scene s = handScene(i % 2 ? LightingModel::Phong : LightingModel::BlinnPhong, pointLight(c.light_position));
+        s.lights.push_back(directionalLight(unitVector(), {0.3, 0.4, 0.5}));
+        s.lights.push_back(spotLight(c.light_position, c.position - c.light_position + 0.2 * unitVector(), 30.0, 4.0, 5.0));
         s.options.energy_normalized = i % 3 == 0;
         s.options.specular_approx = static_cast<SpecularApprox>(i % 3);
         s.objects[0].material.shininess = uniform(0.0, 300.0);
@@ -516,8 +496,8 @@ TEST_F(ReferenceProperties, ShadeColorEqualsShadeReferenceBitForBit) {
 class ReferenceDegenerate : public ::testing::Test {
 protected:
     Scene scene = [] {
-        Scene s = handScene(LightingModel::BlinnPhong, directional({-1.0, 0.0, -1.0}));
-        s.lights.push_back(point({kSqrt2, 0.0, kSqrt2}, {1.0, 0.5, 0.25}));
+        Scene s = handScene(LightingModel::BlinnPhong, directionalLight({-1.0, 0.0, -1.0}));
+        s.lights.push_back(pointLight({kSqrt2, 0.0, kSqrt2}, {1.0, 0.5, 0.25}));
         return s;
     }();
     static void expectFinite(const Vec3& c) {
@@ -542,7 +522,7 @@ TEST_F(ReferenceDegenerate, ZeroOrNonFiniteNormalGivesAmbientOnly) {
 TEST_F(ReferenceDegenerate, LightOppositeTheViewHasNoHalfVector) {
     // l = (0,0,1) (a light straight above), v = (0,0,-1) (eye straight below): l + v = 0. Whatever
     // the normal, n.v = -n.l, so one gate fails and spec = 0; the diffuse term is kept where n.l > 0.
-    Scene s = handScene(LightingModel::BlinnPhong, directional({0.0, 0.0, -1.0}));
+    Scene s = handScene(LightingModel::BlinnPhong, directionalLight({0.0, 0.0, -1.0}));
     s.objects[0].material.shininess = 0.0;  // even x^0 = 1 must not leak through
     for (const Vec3& n : {kUp, -kUp, Vec3{1.0, 0.0, 1.0}, Vec3{1.0, 0.0, 0.0}}) {
         const ShadeResult r = shadeReference(s, kOrigin, n, {0.0, 0.0, -5.0});
@@ -575,7 +555,7 @@ TEST_F(ReferenceDegenerate, PowZeroZeroIsOne) {
     EXPECT_EQ(specularPower(SpecularApprox::Pow, 0.0, 0.0), 1.0);
     EXPECT_EQ(specularPower(SpecularApprox::Schlick, 0.0, 0.0), 1.0);
     EXPECT_EQ(specularPower(SpecularApprox::SphericalGaussian, 0.0, 0.0), 1.0);
-    Scene s = handScene(LightingModel::Phong, directional({-1.0, 0.0, -1.0}));  // r = (-1,0,1)/sqrt2
+    Scene s = handScene(LightingModel::Phong, directionalLight({-1.0, 0.0, -1.0}));  // r = (-1,0,1)/sqrt2
     s.objects[0].material.shininess = 0.0;
     const ShadeResult r = shadeReference(s, kOrigin, kUp, {5.0, 0.0, 0.5});
     EXPECT_LT(r.lights[0].r_dot_v, 0.0);
@@ -585,7 +565,7 @@ TEST_F(ReferenceDegenerate, PowZeroZeroIsOne) {
 
 TEST_F(ReferenceDegenerate, HugeShininessStaysFiniteAndExact) {
     for (LightingModel model : {LightingModel::Phong, LightingModel::BlinnPhong}) {
-        Scene s = handScene(model, directional({-1.0, 0.0, -1.0}));
+        Scene s = handScene(model, directionalLight({-1.0, 0.0, -1.0}));
         s.objects[0].material.shininess = 1e4;
         s.options.energy_normalized = true;
         // On the mirror direction the lobe is 1 (times the normalisation factor).
@@ -606,7 +586,7 @@ TEST_F(ReferenceDegenerate, HugeShininessStaysFiniteAndExact) {
 
 TEST_F(ReferenceDegenerate, DistancesUpToAMillion) {
     // A point light 1e6 away with A = 1 + d^2 = 1 + 1e12: the diffuse term is k_d * 1/(1 + 1e12).
-    Scene s = handScene(LightingModel::BlinnPhong, point({0.0, 0.0, 1e6}, {1.0, 0.0, 1.0}));
+    Scene s = handScene(LightingModel::BlinnPhong, pointLight({0.0, 0.0, 1e6}, {1.0, 0.0, 1.0}));
     const ShadeResult r = shadeReference(s, kOrigin, kUp, {0.0, 0.0, 1e6});
     expectFinite(r.color);
     EXPECT_NEAR(r.lights[0].attenuation, 1.0 + 1e12, 1.0);
@@ -616,7 +596,7 @@ TEST_F(ReferenceDegenerate, DistancesUpToAMillion) {
     const ShadeResult r2 = shadeReference(s, far, kUp, far + Vec3{3e5, 2e5, 1e6});
     expectFinite(r2.color);
     // An unattenuated light a million units away is as bright as a near one in the same direction.
-    Scene unattenuated = handScene(LightingModel::Phong, point({kSqrt2 * 1e6, 0.0, kSqrt2 * 1e6}));
+    Scene unattenuated = handScene(LightingModel::Phong, pointLight({kSqrt2 * 1e6, 0.0, kSqrt2 * 1e6}));
     const Vec3 c = shadeColor(unattenuated, kOrigin, kUp, {0.0, 0.0, 5.0});
     expectVecNear(c, kHandAmbient + kKd * kInvSqrt2 + kKs * 0.5, 1e-9);
 }
@@ -655,13 +635,13 @@ TEST_F(ReferenceDegenerate, EyeAtThePointKeepsDiffuseOnly) {
 TEST_F(ReferenceDegenerate, InvalidLightParametersSwitchTheLightOff) {
     const double nan = std::nan("");
     const Light spots[] = {
-        spot(kSpotPosition, kSpotAxis, 0.0, 2.0, 0.0),    // cutoff 0
-        spot(kSpotPosition, kSpotAxis, 95.0, 2.0, 0.0),   // cutoff > 90
-        spot(kSpotPosition, kSpotAxis, nan, 2.0, 0.0),    // cutoff NaN
-        spot(kSpotPosition, kSpotAxis, 60.0, -1.0, 0.0),  // negative exponent
-        spot(kSpotPosition, kSpotAxis, 60.0, 2.0, 61.0),  // soft edge wider than the cone
-        spot(kSpotPosition, kSpotAxis, 60.0, 2.0, -1.0),  // negative soft edge
-        spot(kSpotPosition, Vec3{0.0}, 60.0, 2.0, 0.0),   // no axis
+        spotLight(kSpotPosition, kSpotAxis, 0.0, 2.0, 0.0),    // cutoff 0
+        spotLight(kSpotPosition, kSpotAxis, 95.0, 2.0, 0.0),   // cutoff > 90
+        spotLight(kSpotPosition, kSpotAxis, nan, 2.0, 0.0),    // cutoff NaN
+        spotLight(kSpotPosition, kSpotAxis, 60.0, -1.0, 0.0),  // negative exponent
+        spotLight(kSpotPosition, kSpotAxis, 60.0, 2.0, 61.0),  // soft edge wider than the cone
+        spotLight(kSpotPosition, kSpotAxis, 60.0, 2.0, -1.0),  // negative soft edge
+        spotLight(kSpotPosition, Vec3{0.0}, 60.0, 2.0, 0.0),   // no axis
     };
     for (const Light& l : spots) {
         const Scene s = handScene(LightingModel::Phong, l);
@@ -670,13 +650,13 @@ TEST_F(ReferenceDegenerate, InvalidLightParametersSwitchTheLightOff) {
         EXPECT_FALSE(r.lights[0].contributes);
     }
     // A directional light without a direction, a NaN intensity, and a negative or NaN shininess.
-    EXPECT_EQ(shadeColor(handScene(LightingModel::Phong, directional(Vec3{0.0})), kOrigin, kUp, kSpotEye),
+    EXPECT_EQ(shadeColor(handScene(LightingModel::Phong, directionalLight(Vec3{0.0})), kOrigin, kUp, kSpotEye),
               kHandAmbient);
-    EXPECT_EQ(shadeColor(handScene(LightingModel::Phong, directional({-1, 0, -1}, Vec3{nan})), kOrigin, kUp,
+    EXPECT_EQ(shadeColor(handScene(LightingModel::Phong, directionalLight({-1, 0, -1}, Vec3{nan})), kOrigin, kUp,
                          kSpotEye),
               kHandAmbient);
     for (double shininess : {-1.0, nan, std::numeric_limits<double>::infinity()}) {
-        Scene s = handScene(LightingModel::BlinnPhong, directional({-1.0, 0.0, -1.0}));
+        Scene s = handScene(LightingModel::BlinnPhong, directionalLight({-1.0, 0.0, -1.0}));
         s.objects[0].material.shininess = shininess;
         s.options.energy_normalized = true;
         const ShadeResult r = shadeReference(s, kOrigin, kUp, {0.0, 0.0, 5.0});
@@ -701,7 +681,7 @@ Scene underConvention(Scene s, Convention convention) {
 TEST(ReferenceConventions, BlinnPhongHighlightOnTheUnlitSideOnlyUnderLearnOpenGL) {
     const double spec = (1.0 - kInvSqrt2) / 2.0;
     EXPECT_NEAR(spec, 0.146447, 1e-6);
-    const Scene base = handScene(LightingModel::BlinnPhong, directional({-1.0, 0.0, 1.0}));
+    const Scene base = handScene(LightingModel::BlinnPhong, directionalLight({-1.0, 0.0, 1.0}));
     for (Convention convention : kConventions) {
         const ShadeResult r = shadeReference(underConvention(base, convention), kOrigin, kUp, {0.0, 0.0, 5.0});
         EXPECT_NEAR(r.lights[0].n_dot_l, -kInvSqrt2, kTight);
@@ -721,7 +701,7 @@ TEST(ReferenceConventions, BlinnPhongHighlightOnTheUnlitSideOnlyUnderLearnOpenGL
 // Same light below the horizon, seen edge-on from -x: v = (-1,0,0). r = 2(n.l)n - l = (-1,0,-1)/sqrt2,
 // r.v = 1/sqrt2, so the Phong lobe with shininess 2 is 0.5 -- under LearnOpenGL only.
 TEST(ReferenceConventions, PhongHighlightOnTheUnlitSideOnlyUnderLearnOpenGL) {
-    const Scene base = handScene(LightingModel::Phong, directional({-1.0, 0.0, 1.0}));
+    const Scene base = handScene(LightingModel::Phong, directionalLight({-1.0, 0.0, 1.0}));
     for (Convention convention : kConventions) {
         const ShadeResult r = shadeReference(underConvention(base, convention), kOrigin, kUp, {-5.0, 0.0, 0.0});
         EXPECT_NEAR(r.lights[0].r_dot_v, kInvSqrt2, kTight);
@@ -739,7 +719,7 @@ TEST(ReferenceConventions, OnlyTheLectureGatesSpecularOnNDotV) {
     const Vec3 eye{-5.0, 0.0, 0.0};
     for (LightingModel model : {LightingModel::Phong, LightingModel::BlinnPhong}) {
         const double spec = model == LightingModel::Phong ? 0.5 : (1.0 + kInvSqrt2) / 2.0;
-        const Scene base = handScene(model, directional({-1.0, 0.0, -1.0}));
+        const Scene base = handScene(model, directionalLight({-1.0, 0.0, -1.0}));
         for (Convention convention : kConventions) {
             const ShadeResult r = shadeReference(underConvention(base, convention), kOrigin, kUp, eye);
             const double expected = convention == Convention::Lecture ? 0.0 : spec;
@@ -756,7 +736,7 @@ TEST(ReferenceConventions, OnlyTheLectureGatesSpecularOnNDotV) {
 TEST(ReferenceConventions, UndefinedHalfVectorWithoutTheNDotVGate) {
     const Vec3 eye = -5.0 * Vec3{kInvSqrt2, 0.0, kInvSqrt2};
     for (Convention convention : {Convention::OpenGL, Convention::LearnOpenGL}) {
-        Scene blinn = underConvention(handScene(LightingModel::BlinnPhong, directional({-1.0, 0.0, -1.0})), convention);
+        Scene blinn = underConvention(handScene(LightingModel::BlinnPhong, directionalLight({-1.0, 0.0, -1.0})), convention);
         blinn.objects[0].material.shininess = 0.0;
         const ShadeResult b = shadeReference(blinn, kOrigin, kUp, eye);
         EXPECT_EQ(b.lights[0].h, Vec3{0.0});
@@ -775,7 +755,7 @@ TEST(ReferenceConventions, UndefinedHalfVectorWithoutTheNDotVGate) {
 // (cos g - 0.5) / 0.5 = 2 cos g - 1 and the exponent (8 here) plays no part. At 45deg: sqrt2 - 1.
 TEST(ReferenceConventions, LearnOpenGLSpotIsALinearInnerOuterRamp) {
     const double deg = std::numbers::pi / 180.0;
-    const Light l = spot({0.0, 0.0, 0.0}, {0.0, 0.0, -1.0}, 60.0, 8.0, 60.0);
+    const Light l = spotLight({0.0, 0.0, 0.0}, {0.0, 0.0, -1.0}, 60.0, 8.0, 60.0);
     auto at = [&](double angle_deg) {
         return Vec3{std::sin(angle_deg * deg), 0.0, -std::cos(angle_deg * deg)};
     };
@@ -794,7 +774,7 @@ TEST(ReferenceConventions, LearnOpenGLSpotIsALinearInnerOuterRamp) {
     // Inner 20deg, outer 30deg: at 25deg the ramp is (cos25 - cos30) / (cos20 - cos30)
     // = (0.9063078 - 0.8660254) / (0.9396926 - 0.8660254) = 0.0402824 / 0.0736672 = 0.546816, between
     // the two edges, linear in cos.
-    const Light narrow = spot({0.0, 0.0, 0.0}, {0.0, 0.0, -1.0}, 30.0, 0.0, 10.0);
+    const Light narrow = spotLight({0.0, 0.0, 0.0}, {0.0, 0.0, -1.0}, 30.0, 0.0, 10.0);
     EXPECT_NEAR(spotFactor(narrow, at(25.0), Convention::LearnOpenGL), 0.546816, 1e-6);
     EXPECT_EQ(spotFactor(narrow, at(15.0), Convention::LearnOpenGL), 1.0);
     EXPECT_EQ(spotFactor(narrow, at(31.0), Convention::LearnOpenGL), 0.0);
@@ -808,21 +788,21 @@ TEST(ReferenceConventions, LearnOpenGLSpotWithoutSoftEdgeIsHard) {
     // soft_edge 0, and a soft edge so narrow that cos_inner - cos_outer is below kMinSpotConeWidth:
     // 1 anywhere inside (no exponent), 0 outside.
     for (double soft_edge : {0.0, 1e-7}) {
-        const Light l = spot({0.0, 0.0, 0.0}, {0.0, 0.0, -1.0}, 40.0, 5.0, soft_edge);
+        const Light l = spotLight({0.0, 0.0, 0.0}, {0.0, 0.0, -1.0}, 40.0, 5.0, soft_edge);
         EXPECT_LT(std::cos((40.0 - soft_edge) * deg) - std::cos(40.0 * deg), kMinSpotConeWidth);
         EXPECT_EQ(spotFactor(l, at(0.0), Convention::LearnOpenGL), 1.0) << soft_edge;
         EXPECT_EQ(spotFactor(l, at(39.9), Convention::LearnOpenGL), 1.0) << soft_edge;
         EXPECT_EQ(spotFactor(l, at(40.1), Convention::LearnOpenGL), 0.0) << soft_edge;
     }
     // Invalid parameters switch the light off under every convention.
-    const Light invalid = spot({0.0, 0.0, 0.0}, {0.0, 0.0, -1.0}, 40.0, 5.0, 41.0);
+    const Light invalid = spotLight({0.0, 0.0, 0.0}, {0.0, 0.0, -1.0}, 40.0, 5.0, 41.0);
     for (Convention convention : kConventions) EXPECT_EQ(spotFactor(invalid, at(0.0), convention), 0.0);
 }
 
 // The spot scene of SpotInsideConeBothModels (45deg off the axis, cutoff 60, exponent 2): the classic
 // factor 0.5 under the lecture and OpenGL; LearnOpenGL's hard cone (soft_edge 0) gives 1.
 TEST(ReferenceConventions, SpotLightShadedUnderEachConvention) {
-    const Scene base = handScene(LightingModel::BlinnPhong, spot(kSpotPosition, kSpotAxis, 60.0, 2.0, 0.0));
+    const Scene base = handScene(LightingModel::BlinnPhong, spotLight(kSpotPosition, kSpotAxis, 60.0, 2.0, 0.0));
     for (Convention convention : kConventions) {
         const ShadeResult r = shadeReference(underConvention(base, convention), kSpotPoint, kUp, kSpotEye);
         const double factor = convention == Convention::LearnOpenGL ? 1.0 : 0.5;
@@ -837,7 +817,7 @@ TEST(ReferenceConventions, SpotLightShadedUnderEachConvention) {
 // l = (-1,0,1)/sqrt2 and the eye straight above the point, v = (0,0,1): Blinn-Phong spec with
 // shininess 2 = cos^2 22.5deg = (1 + 1/sqrt2)/2.
 TEST(ReferenceConventions, OpenGLPerLightAmbientIsAttenuatedAndSpotted) {
-    Light l = spot({0.0, 0.0, 1.0}, {0.0, 0.0, -1.0}, 60.0, 2.0, 0.0);
+    Light l = spotLight({0.0, 0.0, 1.0}, {0.0, 0.0, -1.0}, 60.0, 2.0, 0.0);
     l.attenuation = {1.0, 0.0, 0.5};
     l.ambient = {0.4, 0.4, 0.4};
     const Vec3 ka{0.1, 0.2, 0.3};
@@ -871,7 +851,7 @@ TEST(ReferenceConventions, OpenGLPerLightAmbientIsAttenuatedAndSpotted) {
 
 TEST(ReferenceConventions, OpenGLPerLightAmbientNeedsNoNormalAndFollowsTheAmbientToggle) {
     // A directional light is not attenuated: its ambient 0.2 adds 0.2 k_a.
-    Light d = directional({-1.0, 0.0, -1.0});
+    Light d = directionalLight({-1.0, 0.0, -1.0});
     d.ambient = {0.2, 0.2, 0.2};
     Scene s = underConvention(handScene(LightingModel::Phong, d), Convention::OpenGL);
     const Vec3 ka{0.1, 0.2, 0.3};
@@ -905,7 +885,7 @@ TEST(ReferenceConventions, OpenGLWithoutLocalViewerUsesTheConstantViewDirection)
     const Vec3 far_point{3.0, 0.0, 0.0};
     for (LightingModel model : {LightingModel::Phong, LightingModel::BlinnPhong}) {
         const double spec = model == LightingModel::Phong ? 0.5 : (1.0 + kInvSqrt2) / 2.0;
-        Scene s = underConvention(handScene(model, directional({-1.0, 0.0, -1.0})), Convention::OpenGL);
+        Scene s = underConvention(handScene(model, directionalLight({-1.0, 0.0, -1.0})), Convention::OpenGL);
         s.camera.eye = {0.0, 0.0, 10.0};
         s.camera.target = {0.0, 0.0, 0.0};
         s.options.local_viewer = false;
@@ -936,7 +916,7 @@ TEST(ReferenceConventions, OpenGLWithoutLocalViewerUsesTheConstantViewDirection)
 }
 
 TEST(ReferenceConventions, OpenGLNonLocalViewerWithEyeAtTheTargetHasNoSpecular) {
-    Scene s = underConvention(handScene(LightingModel::BlinnPhong, directional({-1.0, 0.0, -1.0})), Convention::OpenGL);
+    Scene s = underConvention(handScene(LightingModel::BlinnPhong, directionalLight({-1.0, 0.0, -1.0})), Convention::OpenGL);
     s.options.local_viewer = false;
     s.camera.target = s.camera.eye;  // an invalid camera (presets refuse it): v has no direction
     const ShadeResult r = shadeReference(s, kOrigin, kUp, {0.0, 0.0, 5.0});
@@ -951,7 +931,7 @@ TEST(ReferenceConventions, TheDefaultIsTheLecture) {
     EXPECT_TRUE(defaults.local_viewer);
     EXPECT_EQ(Light{}.ambient, Vec3{0.0});
     // A per-light ambient value changes nothing under the lecture.
-    Light d = directional({-1.0, 0.0, -1.0});
+    Light d = directionalLight({-1.0, 0.0, -1.0});
     const Scene plain = handScene(LightingModel::Phong, d);
     d.ambient = {5.0, 5.0, 5.0};
     const Scene with_ambient = handScene(LightingModel::Phong, d);
@@ -961,9 +941,9 @@ TEST(ReferenceConventions, TheDefaultIsTheLecture) {
 TEST_F(ReferenceProperties, ShadeColorEqualsShadeReferenceBitForBitUnderEveryConvention) {
     for (int i = 0; i < 300; ++i) {
         const RandomConfig c = frontConfig();
-        Scene s = handScene(i % 2 ? LightingModel::Phong : LightingModel::BlinnPhong, point(c.light_position));
-        s.lights.push_back(directional(unitVector(), {0.3, 0.4, 0.5}));
-        s.lights.push_back(spot(c.light_position, c.position - c.light_position + 0.2 * unitVector(), 30.0, 4.0, 5.0));
+        Scene s = handScene(i % 2 ? LightingModel::Phong : LightingModel::BlinnPhong, pointLight(c.light_position));
+        s.lights.push_back(directionalLight(unitVector(), {0.3, 0.4, 0.5}));
+        s.lights.push_back(spotLight(c.light_position, c.position - c.light_position + 0.2 * unitVector(), 30.0, 4.0, 5.0));
         for (Light& l : s.lights) l.ambient = {uniform(0.0, 1.0), uniform(0.0, 1.0), uniform(0.0, 1.0)};
         s.options.convention = kConventions[i % 3];
         s.options.local_viewer = (i / 3) % 2 == 0;

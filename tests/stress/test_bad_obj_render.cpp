@@ -4,7 +4,7 @@
 // million-triangle OBJ rendered through every pipeline: finite everywhere, and it covers the image.
 // (The loader's own messages are tested in test_mesh.cpp; this is the path a user takes.)
 #include "shadelab/mesh.h"
-#include "gl_test_context.h"
+#include "gl_test.h"
 #include "shadelab/renderer.h"
 
 #include <gtest/gtest.h>
@@ -27,18 +27,17 @@ namespace fs = std::filesystem;
 
 const fs::path kObjDir = fs::path(SHADELAB_TEST_DATA_DIR) / "obj";
 
-class BadObjRender : public ::testing::Test {
+class BadObjRender : public GlTest {
 protected:
-    static void SetUpTestSuite() { context_ = createTestContext(); }
-    static void TearDownTestSuite() { context_.reset(); }
     void SetUp() override {
-        context_->makeCurrent();
+        GlTest::SetUp();
         dir_ = fs::temp_directory_path() / ("shadelab-bad-obj-" + std::to_string(::getpid()));
         fs::create_directories(dir_);
     }
     void TearDown() override {
         std::error_code ignored;
         fs::remove_all(dir_, ignored);
+        GlTest::TearDown();
     }
     fs::path write(const std::string& name, const std::string& text) const {
         const fs::path path = dir_ / name;
@@ -55,10 +54,8 @@ protected:
         return scene;
     }
 
-    static std::unique_ptr<GlContext> context_;
     fs::path dir_;
 };
-std::unique_ptr<GlContext> BadObjRender::context_;
 
 // The message of the MeshError that `f` throws, or a failure if it throws anything else or nothing.
 template <typename F>
