@@ -42,7 +42,8 @@ WidgetRect drawModelNotLoaded(const ModelError& error, const ImVec4& viewport, c
     draw->AddRectFilled(min, max,
                         ImGui::GetColorU32(ImVec4(displayValue(background.x, srgb), displayValue(background.y, srgb),
                                                   displayValue(background.z, srgb), 1.0f)));
-    const std::string label = "Model not loaded: " + error.file.filename().string() + " (" + error.object_name + ")";
+    const std::string label = "Model not loaded: " + error.file.filename().string() +
+                              (error.object_name.empty() ? std::string() : " (" + error.object_name + ")");
     const ImVec2 size = ImGui::CalcTextSize(label.c_str());
     const ImVec2 at(min.x + (viewport.z - size.x) * 0.5f, min.y + (viewport.w - size.y) * 0.5f);
     const float pad = 8.0f * ui_scale;
@@ -59,8 +60,8 @@ WidgetRect drawModelNotLoaded(const ModelError& error, const ImVec4& viewport, c
                      ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav | ImGuiWindowFlags_AlwaysAutoResize);
     // Window-local wrap position: the banner grows to the viewport's width and no further.
     ImGui::PushTextWrapPos(std::max(50.0f, viewport.z - 2.0f * margin - ImGui::GetStyle().WindowPadding.x));
-    ImGui::Text("The model of object %zu, \"%s\", could not be loaded. The preset keeps its reference to the file, "
-                "and Save writes it back unchanged:", error.object + 1, error.object_name.c_str());
+    ImGui::Text("The model of %s could not be loaded. The preset keeps its reference to the file, and Save "
+                "writes it back unchanged:", error.object_label.c_str());
     ImGui::TextUnformatted(error.message.c_str());
     ImGui::PopTextWrapPos();
     const ImVec2 pos = ImGui::GetWindowPos();
@@ -169,8 +170,8 @@ void ExplorerApp::showModelError(const std::string& message, std::optional<std::
         docs_.model_error->message != message) {
         std::cerr << "shadelab: " << message << "\n";
     }
-    docs_.model_error = ModelError{failed.mesh, resolvedObjects().at(i), message, i, failed.name};
-    panel_.mesh_error = "Model of " + failed.name + " not loaded: " + message;
+    docs_.model_error = ModelError{failed.mesh, resolvedObjects().at(i), message, i, failed.name, objectLabel(scene_, i)};
+    panel_.mesh_error = "The model of " + objectLabel(scene_, i) + " is not loaded: " + message;
     status_.message = panel_.mesh_error;
     requestFrames(kFramesAfterInput);
 }

@@ -117,6 +117,13 @@ std::vector<MeshDesc> meshesOf(const Scene& scene) {
     return meshes;
 }
 
+std::string objectLabel(const Scene& scene, std::size_t index) {
+    std::string label = "object " + std::to_string(index + 1);
+    if (index < scene.objects.size() && !scene.objects[index].name.empty())
+        label += ", \"" + scene.objects[index].name + "\"";
+    return label;
+}
+
 ResolvedObjs resolvedObjs(const Scene& scene, const std::filesystem::path& base_dir) {
     std::vector<std::filesystem::path> paths;
     for (const Object& object : scene.objects)

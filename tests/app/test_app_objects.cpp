@@ -103,5 +103,14 @@ TEST(SceneObjects, MeshesOfListsEachObjectsMesh) {
     EXPECT_EQ(meshes[1].shape, MeshShape::Torus);
 }
 
+TEST(SceneObjects, AMessageNamesTheObjectByNumberAndByNameWhenItHasOne) {
+    Scene scene = defaultScene();
+    scene.objects[0].name = "";
+    addShape(scene, MeshShape::Cube, 0);
+    scene.objects[1].name = "statue";
+    EXPECT_EQ(objectLabel(scene, 0), "object 1");
+    EXPECT_EQ(objectLabel(scene, 1), "object 2, \"statue\"");
+}
+
 }  // namespace
 }  // namespace shadelab::app
