@@ -68,9 +68,12 @@ TEST(CodeExportNumber, RefusesNonFiniteNamingTheField) {
 
 TEST(CodeExportCpp, CompiledSnippetsReproduceTheirScenes) {
     const auto scenes = test::exportedScenes();
-    ASSERT_GE(scenes.size(), 5u);
+    ASSERT_GE(scenes.size(), 8u);
     for (const auto& [label, compiled] : scenes) {
-        const Scene original = label == "unusual" ? test::unusualScene() : loadPreset(examplesDir() / label).scene;
+        Scene original;
+        if (label == "unusual") original = test::unusualScene();
+        else if (label.starts_with("every value ")) original = test::everyEnumScenes().at(std::stoul(label.substr(12)) - 1);
+        else original = loadPreset(examplesDir() / label).scene;
         EXPECT_TRUE(compiled == original) << label;
         // == on doubles treats -0.0 and 0.0 alike; the literals must keep even the sign.
         EXPECT_TRUE(sameBits(compiled.objects[0].material.specular.x, original.objects[0].material.specular.x)) << label;

@@ -98,6 +98,25 @@ std::string cppString(const std::string& text) {
     return out + "\"";
 }
 
+// The C++ enumerator of `value`: its preset name (toString, scene.h and texture_map.h) in PascalCase,
+// which is how every enumerator the export writes is spelled: "blinn-phong" ->
+// shadelab::LightingModel::BlinnPhong, "spherical-gaussian" -> shadelab::SpecularApprox::SphericalGaussian.
+// The export's compile test (tests/instruments/code_export) builds every value of every such enum.
+template <typename Enum>
+std::string cppEnum(const char* type, Enum value) {
+    std::string out = std::string("shadelab::") + type + "::";
+    bool word_start = true;
+    for (const char* c = toString(value); *c != '\0'; ++c) {
+        if (*c == '-') {
+            word_start = true;
+            continue;
+        }
+        out += word_start && *c >= 'a' && *c <= 'z' ? static_cast<char>(*c - 'a' + 'A') : *c;
+        word_start = false;
+    }
+    return out;
+}
+
 // A material's map as a C++ expression: std::nullopt, or the TextureMap with every field.
 std::string cppMap(const std::optional<TextureMap>& map, const std::string& field) {
     if (!map) return "std::nullopt";
@@ -105,50 +124,9 @@ std::string cppMap(const std::optional<TextureMap>& map, const std::string& fiel
         return "glm::dvec2{" + exportNumber(v.x, field + "." + name + "[0]") + ", " +
                exportNumber(v.y, field + "." + name + "[1]") + "}";
     };
-    const char* wrap = map->wrap == Wrap::Repeat ? "Repeat" : map->wrap == Wrap::Clamp ? "Clamp" : "Mirror";
-    const char* filter = map->filter == Filter::Nearest ? "Nearest" : map->filter == Filter::Linear ? "Linear" : "Trilinear";
     return "shadelab::TextureMap{.path = " + cppString(map->path) + ", .uv_scale = " + vec2(map->uv_scale, "uv_scale") +
-           ", .uv_offset = " + vec2(map->uv_offset, "uv_offset") + ", .wrap = shadelab::Wrap::" + wrap +
-           ", .filter = shadelab::Filter::" + filter + "}";
-}
-
-const char* cppEnum(ShadingModel m) {
-    switch (m) {
-        case ShadingModel::Flat: return "shadelab::ShadingModel::Flat";
-        case ShadingModel::Gouraud: return "shadelab::ShadingModel::Gouraud";
-        case ShadingModel::Phong: return "shadelab::ShadingModel::Phong";
-    }
-    return "";
-}
-const char* cppEnum(LightingModel m) {
-    return m == LightingModel::Phong ? "shadelab::LightingModel::Phong" : "shadelab::LightingModel::BlinnPhong";
-}
-const char* cppEnum(SpecularApprox a) {
-    switch (a) {
-        case SpecularApprox::Pow: return "shadelab::SpecularApprox::Pow";
-        case SpecularApprox::Schlick: return "shadelab::SpecularApprox::Schlick";
-        case SpecularApprox::SphericalGaussian: return "shadelab::SpecularApprox::SphericalGaussian";
-    }
-    return "";
-}
-const char* cppEnum(LightType t) {
-    switch (t) {
-        case LightType::Directional: return "shadelab::LightType::Directional";
-        case LightType::Point: return "shadelab::LightType::Point";
-        case LightType::Spot: return "shadelab::LightType::Spot";
-    }
-    return "";
-}
-const char* cppEnum(MeshShape s) {
-    switch (s) {
-        case MeshShape::Sphere: return "shadelab::MeshShape::Sphere";
-        case MeshShape::Icosphere: return "shadelab::MeshShape::Icosphere";
-        case MeshShape::Cube: return "shadelab::MeshShape::Cube";
-        case MeshShape::Torus: return "shadelab::MeshShape::Torus";
-        case MeshShape::Plane: return "shadelab::MeshShape::Plane";
-        case MeshShape::Obj: return "shadelab::MeshShape::Obj";
-    }
-    return "";
+           ", .uv_offset = " + vec2(map->uv_offset, "uv_offset") + ", .wrap = " + cppEnum("Wrap", map->wrap) +
+           ", .filter = " + cppEnum("Filter", map->filter) + "}";
 }
 
 bool isIdentifier(std::string_view name) {
@@ -271,8 +249,8 @@ std::string exportCpp(const Scene& scene, std::string_view variable) {
     line("// Needs #include \"shadelab/scene.h\"; the values are exact (shortest round-trip literals).");
     line("shadelab::Scene " + std::string(variable) + "{");
     line("    .name = " + cppString(scene.name) + ",");
-    line(std::string("    .shading = ") + cppEnum(scene.shading) + ",");
-    line(std::string("    .model = ") + cppEnum(scene.model) + ",");
+    line(std::string("    .shading = ") + cppEnum("ShadingModel", scene.shading) + ",");
+    line(std::string("    .model = ") + cppEnum("LightingModel", scene.model) + ",");
     line("    .ambient_light = " + cppVec3(scene.ambient_light, "ambient_light") + ",");
     if (scene.lights.empty()) {
         line("    .lights = {},");
@@ -281,7 +259,7 @@ std::string exportCpp(const Scene& scene, std::string_view variable) {
         for (std::size_t i = 0; i < scene.lights.size(); ++i) {
             const Light& l = scene.lights[i];
             const Attenuation& a = l.attenuation;
-            line(std::string("        shadelab::Light{.type = ") + cppEnum(l.type) + ",");
+            line(std::string("        shadelab::Light{.type = ") + cppEnum("LightType", l.type) + ",");
             line("                        .enabled = " + cppBool(l.enabled) + ",");
             line("                        .position = " + cppVec3(l.position, indexed("lights", i, "position")) + ",");
             line("                        .direction = " + cppVec3(l.direction, indexed("lights", i, "direction")) + ",");
@@ -305,7 +283,7 @@ std::string exportCpp(const Scene& scene, std::string_view variable) {
         const Transform& t = object.transform;
         auto field = [i](const char* name) { return indexed("objects", i, name); };
         line("        shadelab::Object{.name = " + cppString(object.name) + ",");
-        line(std::string("                         .mesh = {.shape = ") + cppEnum(object.mesh.shape) +
+        line(std::string("                         .mesh = {.shape = ") + cppEnum("MeshShape", object.mesh.shape) +
              ", .detail = " + std::to_string(object.mesh.detail) + ", .obj_path = " + cppString(object.mesh.obj_path) +
              ", .fit = " + cppBool(object.mesh.fit) + "},");
         line("                         .material = {.ambient = " + cppVec3(m.ambient, field("material.ambient")) + ",");
@@ -329,7 +307,7 @@ std::string exportCpp(const Scene& scene, std::string_view variable) {
     line("               .far = " + exportNumber(c.far, "camera.far") + "},");
     line("    .background = " + cppVec3(scene.background, "background") + ",");
     line("    .options = {.energy_normalized = " + cppBool(o.energy_normalized) + ",");
-    line(std::string("                .specular_approx = ") + cppEnum(o.specular_approx) + ",");
+    line(std::string("                .specular_approx = ") + cppEnum("SpecularApprox", o.specular_approx) + ",");
     line("                .terms = {.ambient = " + cppBool(o.terms.ambient) + ", .diffuse = " + cppBool(o.terms.diffuse) +
          ", .specular = " + cppBool(o.terms.specular) + "}},");
     line("    .srgb_output = " + cppBool(scene.srgb_output) + ",");

@@ -5,16 +5,16 @@
 //   shadelab_code_export_generator OUT.cpp EXAMPLES_DIR PRESET...
 //
 // PRESET paths are relative to EXAMPLES_DIR. The file defines shadelab::test::exportedScenes():
-// {"unusual", unusualScene() as exported} first, then {PRESET, the preset's scene as exported} per
-// preset, in argument order.
+// {"unusual", unusualScene() as exported} first, then everyEnumScenes() under their names, then
+// {PRESET, the preset's scene as exported} per preset, in argument order.
 #include "unusual_scene.h"
 
 #include "shadelab/code_export.h"
+#include "shadelab/file_writer.h"
 #include "shadelab/preset.h"
 
 #include <exception>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <string>
 
@@ -40,20 +40,14 @@ int main(int argc, char** argv) {
             "std::vector<std::pair<std::string, Scene>> exportedScenes() {\n"
             "    std::vector<std::pair<std::string, Scene>> scenes;\n";
         source += exportedBlock("unusual", shadelab::test::unusualScene());
+        for (const shadelab::Scene& scene : shadelab::test::everyEnumScenes()) source += exportedBlock(scene.name, scene);
         const std::filesystem::path examples = argv[2];
         for (int i = 3; i < argc; ++i) {
             const std::string relative = argv[i];
             source += exportedBlock(relative, shadelab::loadPreset(examples / relative).scene);
         }
         source += "    return scenes;\n}\n\n}  // namespace shadelab::test\n";
-        const std::filesystem::path out = argv[1];
-        const std::filesystem::path temporary = out.string() + ".tmp";
-        {
-            std::ofstream file(temporary, std::ios::binary);
-            file << source;
-            if (!file.flush()) throw std::runtime_error("cannot write " + temporary.string());
-        }
-        std::filesystem::rename(temporary, out);
+        shadelab::writeFile(argv[1], source);
     } catch (const std::exception& e) {
         std::cerr << "shadelab_code_export_generator: " << e.what() << "\n";
         return 1;

@@ -7,6 +7,9 @@
 
 #include "shadelab/scene.h"
 
+#include <string>
+#include <vector>
+
 namespace shadelab::test {
 
 inline Scene unusualScene() {
@@ -42,6 +45,36 @@ inline Scene unusualScene() {
     s.options = Options{true, SpecularApprox::SphericalGaussian, Terms{true, false, true}};
     s.srgb_output = true;
     return s;
+}
+
+// Three scenes that between them hold every value of every enum the export writes as an enumerator
+// (shading, lighting model, specular approximation, light type, mesh shape, a map's wrap and filter),
+// so the compile test builds each enumerator's spelling.
+inline std::vector<Scene> everyEnumScenes() {
+    const ShadingModel shadings[] = {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong};
+    const LightingModel models[] = {LightingModel::Phong, LightingModel::BlinnPhong, LightingModel::Phong};
+    const SpecularApprox approxes[] = {SpecularApprox::Pow, SpecularApprox::Schlick, SpecularApprox::SphericalGaussian};
+    const MeshShape shapes[] = {MeshShape::Sphere, MeshShape::Icosphere, MeshShape::Cube,
+                                MeshShape::Torus,  MeshShape::Plane,     MeshShape::Obj};
+    const Wrap wraps[] = {Wrap::Repeat, Wrap::Clamp, Wrap::Mirror};
+    const Filter filters[] = {Filter::Nearest, Filter::Linear, Filter::Trilinear};
+    std::vector<Scene> scenes;
+    for (int i = 0; i < 3; ++i) {
+        Scene s = unusualScene();
+        s.name = "every value " + std::to_string(i + 1);
+        s.shading = shadings[i];
+        s.model = models[i];
+        s.options.specular_approx = approxes[i];
+        s.objects.resize(2);
+        for (int k = 0; k < 2; ++k) {
+            Object& object = s.objects[static_cast<std::size_t>(k)];
+            object.name = "shape " + std::to_string(2 * i + k);
+            object.mesh = MeshDesc{shapes[2 * i + k], 8, shapes[2 * i + k] == MeshShape::Obj ? "models/any.obj" : ""};
+            object.material.diffuse_map = TextureMap{"textures/a.png", {1.0, 1.0}, {0.0, 0.0}, wraps[i], filters[(i + k) % 3]};
+        }
+        scenes.push_back(s);
+    }
+    return scenes;
 }
 
 }  // namespace shadelab::test
