@@ -1,5 +1,7 @@
 #include "platform_glue.h"
 
+#include "ui_font.h"
+
 #include "shadelab/font_lookup.h"
 
 #include <GLFW/glfw3.h>
@@ -41,8 +43,6 @@ PlatformGlue::PlatformGlue(GLFWwindow* window, PlatformListener& listener) : win
     ImGui::GetIO().IniFilename = nullptr;  // ImGui writes no file itself: the explorer's settings do
     ImGui_ImplGlfw_InitForOpenGL(window_, /*install_callbacks=*/false);
     ImGui_ImplOpenGL3_Init("#version 410 core");
-    // Latin-1, Greek, general punctuation, arrows and maths operators (the messages use "·", "²", "≥").
-    glyph_ranges_ = {0x0020, 0x00FF, 0x0370, 0x03FF, 0x2010, 0x205E, 0x2190, 0x21FF, 0x2200, 0x22FF, 0, 0, 0};
     buildFonts();
 }
 
@@ -67,12 +67,12 @@ void PlatformGlue::buildFonts() {
 
     ImGuiIO& io = ImGui::GetIO();
     io.Fonts->Clear();
-    const float pixels = 15.0f * ui_scale_ * fb_scale_;
+    const float pixels = kUiFontPixels * ui_scale_ * fb_scale_;
     ImFont* font = nullptr;
     // DejaVu Sans where fontconfig finds it (font_lookup.h); ImGui's own bitmap font otherwise, which
     // lacks the Greek and maths glyphs the formulas use, so the status line still says so.
     if (const fs::path path = uiFontPath(); !path.empty()) {
-        font = io.Fonts->AddFontFromFileTTF(path.c_str(), pixels, nullptr, glyph_ranges_.data());
+        font = io.Fonts->AddFontFromFileTTF(path.c_str(), pixels, nullptr, kUiGlyphRanges.data());
     }
     if (font == nullptr) {
         ImFontConfig config;

@@ -129,7 +129,6 @@ private:
     WindowPlacement windowed_;  // where the window was before fullscreen
     bool fonts_built_ = false;
     bool fonts_dirty_ = false;  // the content scale changed: rebuild the font atlas
-    std::array<ImWchar, 13> glyph_ranges_{};
 };
 
 }  // namespace shadelab::app

@@ -19,6 +19,7 @@
 #include "probe_overlay.h"
 #include "glfw_window.h"
 #include "probe_window.h"
+#include "ui_font.h"
 
 #include "shadelab/font_lookup.h"
 #include "shadelab/gl_loader.h"
@@ -50,11 +51,6 @@ namespace fs = std::filesystem;
 using namespace shadelab;
 
 namespace {
-
-// The explorer's font (DejaVu Sans, from fonts-dejavu-core) with its ranges: Latin-1, Greek, general
-// punctuation, arrows and maths operators, which the instruments' formulas use (· ² α β θ Σ − ≤ ∘).
-constexpr std::array<ImWchar, 11> kGlyphRanges{0x0020, 0x00FF, 0x0370, 0x03FF, 0x2010, 0x205E,
-                                               0x2190, 0x21FF, 0x2200, 0x22FF, 0};
 
 // What the window tests read back (--report): the challenge's score as the window shows it, where
 // the Export window's Copy button is, and what the last Copy put on the clipboard (read back through
@@ -231,7 +227,7 @@ int main(int argc, char** argv) {
         ImGui_ImplGlfw_InitForOpenGL(window, true);
         ImGui_ImplOpenGL3_Init("#version 410 core");
         if (const fs::path font = uiFontPath(); !font.empty()) {
-            io.Fonts->AddFontFromFileTTF(font.c_str(), 15.0f, nullptr, kGlyphRanges.data());
+            io.Fonts->AddFontFromFileTTF(font.c_str(), app::kUiFontPixels, nullptr, app::kUiGlyphRanges.data());
         } else {
             io.Fonts->AddFontDefault();
         }
