@@ -2,6 +2,7 @@
 // backend's context, and the same presets rendered on EGL and on OSMesa in one process agreeing.
 #include "shadelab/gl_api.h"
 #include "file_text.h"
+#include "image_compare.h"
 #include "gl_test_context.h"
 #include "shadelab/gl_loader.h"
 #include "shadelab/headless_context.h"
@@ -196,20 +197,17 @@ TEST(GlBackends, EveryExampleRendersTheSameOnEglAndOsMesa) {
     }
     ASSERT_EQ(osmesa.size(), egl.size());
     ASSERT_FALSE(osmesa.empty());
-    float worst = 0.0f;
+    double worst = 0.0;
     for (std::size_t i = 0; i < osmesa.size(); ++i) {
         const Image& a = osmesa[i].image;
         const Image& b = egl[i].image;
         ASSERT_EQ(a.pixels.size(), b.pixels.size()) << osmesa[i].name;
-        float max_difference = 0.0f;
-        for (std::size_t p = 0; p < a.pixels.size(); ++p)
-            for (int c = 0; c < 4; ++c)
-                max_difference = std::max(max_difference, std::abs(a.pixels[p][c] - b.pixels[p][c]));
-        EXPECT_LE(max_difference, 1.0f / 255.0f) << osmesa[i].name;
+        const double max_difference = testing::largestDifference(a, b);
+        EXPECT_LE(max_difference, 1.0 / 255.0) << osmesa[i].name;
         worst = std::max(worst, max_difference);
     }
     std::cout << osmesa.size() << " presets at " << kWidth << "x" << kHeight
-              << ": max |OSMesa - EGL| = " << worst << " (" << worst * 255.0f << "/255)\n";
+              << ": max |OSMesa - EGL| = " << worst << " (" << worst * 255.0 << "/255)\n";
     RecordProperty("max_abs_difference", std::to_string(worst));
 }
 

@@ -9,6 +9,7 @@
 #include "shadelab/reference.h"
 #include "shadelab/renderer.h"
 #include "gl_test.h"
+#include "image_compare.h"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -194,10 +195,7 @@ TEST_F(GlObjects, ALightIsLeftOutForAnObjectItCannotReachAndKeptForOneItCan) {
     renderer.options().cull_lights = false;
     const Image full = renderer.renderImage(scene, 96, 64);
     EXPECT_EQ(renderer.stats().lights_drawn, 2);
-    double largest = 0.0;
-    for (std::size_t i = 0; i < full.pixels.size(); ++i)
-        for (int c = 0; c < 3; ++c) largest = std::max(largest, double(std::abs(full.pixels[i][c] - culled.pixels[i][c])));
-    EXPECT_LT(largest, 1.0 / 510.0);
+    EXPECT_LT(testing::largestDifference(full, culled, 3), 1.0 / 510.0);
 }
 
 TEST_F(GlObjects, ObjectsOutsideTheFrustumAreNotDrawnAndChangeNoPixel) {

@@ -11,6 +11,7 @@
 #include "shader_variant.h"
 #include "shadelab/mesh.h"
 #include "gl_test.h"
+#include "image_compare.h"
 #include "test_lights.h"
 #include "shadelab/reference.h"
 #include "shadelab/renderer.h"
@@ -29,9 +30,25 @@
 namespace shadelab {
 namespace {
 
+using testing::largestDifference;
+
 class GlPerfBehaviour : public GlTest {};
 
 constexpr int kSize = 48;
+
+// `scene` drawn by `renderer` with every light, then with light culling; afterwards the renderer's
+// stats describe the culled frame.
+struct CullingRun {
+    Image all;
+    Image culled;
+};
+CullingRun renderWithAndWithoutCulling(Renderer& renderer, const Scene& scene) {
+    renderer.options().cull_lights = false;
+    CullingRun run{renderer.renderImage(scene, kSize, kSize), {}};
+    renderer.options().cull_lights = true;
+    run.culled = renderer.renderImage(scene, kSize, kSize);
+    return run;
+}
 
 // This suite names the colour before the attenuation.
 Light pointLight(const Vec3& position, const Vec3& color, const Attenuation& attenuation = {}) {
@@ -70,14 +87,6 @@ Scene withFarLights(Scene s) {
     s.lights.push_back(away);
     s.lights.push_back(pointLight({0.0, -40.0, 0.0}, {0.5, 0.5, 0.5}, {1.0, 0.0, 1.0}));
     return s;
-}
-
-double largestDifference(const Image& a, const Image& b) {
-    double largest = 0.0;
-    for (std::size_t i = 0; i < a.pixels.size(); ++i)
-        for (int c = 0; c < 4; ++c)
-            largest = std::max(largest, std::abs(double(a.pixels[i][c]) - double(b.pixels[i][c])));
-    return largest;
 }
 
 std::size_t coveredPixels(const Image& image) {
@@ -201,10 +210,7 @@ TEST_F(GlPerfBehaviour, AnAmbientOnlyOpenGLLightIsDrawnWhileItReachesTheObject) 
     for (Convention convention : {Convention::Lecture, Convention::OpenGL}) {
         scene.options.convention = convention;
         Renderer renderer;
-        renderer.options().cull_lights = false;
-        const Image all = renderer.renderImage(scene, kSize, kSize);
-        renderer.options().cull_lights = true;
-        const Image culled = renderer.renderImage(scene, kSize, kSize);
+        const auto [all, culled] = renderWithAndWithoutCulling(renderer, scene);
         const bool opengl = convention == Convention::OpenGL;
         EXPECT_EQ(renderer.stats().lights_culled, opengl ? 0 : 1) << toString(convention);
         EXPECT_EQ(renderer.stats().lights_drawn, opengl ? 3 : 2) << toString(convention);
@@ -255,10 +261,7 @@ TEST_F(GlPerfBehaviour, ALearnOpenGLSpotIsNotCulledByTheExponentItIgnores) {
     for (Convention convention : {Convention::Lecture, Convention::OpenGL, Convention::LearnOpenGL}) {
         scene.options.convention = convention;
         Renderer renderer;
-        renderer.options().cull_lights = false;
-        const Image all = renderer.renderImage(scene, kSize, kSize);
-        renderer.options().cull_lights = true;
-        const Image culled = renderer.renderImage(scene, kSize, kSize);
+        const auto [all, culled] = renderWithAndWithoutCulling(renderer, scene);
         const bool learnopengl = convention == Convention::LearnOpenGL;
         EXPECT_EQ(renderer.stats().lights_culled, learnopengl ? 0 : 1) << toString(convention);
         EXPECT_LE(largestDifference(all, culled), 1.0 / 255.0) << toString(convention);

@@ -9,6 +9,7 @@
 #include "shadelab/gl_interface.h"
 #include "shadelab/mesh.h"
 #include "gl_test.h"
+#include "image_compare.h"
 #include "shadelab/reference.h"
 #include "shadelab/renderer.h"
 
@@ -630,12 +631,8 @@ TEST_F(GlVariants, ReloadWithoutShaderDirExplainsWhy) {
     EXPECT_NE(renderer.lastShaderError().find("embedded"), std::string::npos);
 }
 
-double maxAbsDifference(const Image& a, const Image& b) {
-    double largest = 0.0;
-    for (std::size_t i = 0; i < a.pixels.size(); ++i)
-        for (int c = 0; c < 3; ++c) largest = std::max(largest, std::abs(double(a.pixels[i][c]) - b.pixels[i][c]));
-    return largest;
-}
+// RGB only: the programs compared here agree on alpha by construction.
+double maxAbsDifference(const Image& a, const Image& b) { return testing::largestDifference(a, b, 3); }
 
 TEST_F(GlVariants, GenericProgramMatchesTheSpecialisedOnes) {
     Scene scene = smallScene();

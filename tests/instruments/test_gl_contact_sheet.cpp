@@ -4,6 +4,7 @@
 #include "shadelab/contact_sheet.h"
 #include "shadelab/image.h"
 #include "gl_test.h"
+#include "image_compare.h"
 #include "render_command.h"
 #include "shadelab/preset.h"
 #include "shadelab/renderer.h"
@@ -30,6 +31,7 @@
 namespace shadelab {
 
 using testing::CommandResult;
+using testing::largestDifference;
 using testing::runRenderer;
 
 namespace {
@@ -47,18 +49,6 @@ Image crop(const Image& sheet, const PixelRect& rect) {
         for (int x = 0; x < rect.width; ++x) out.pixels.push_back(sheet.at(rect.x + x, rect.y + y));
     }
     return out;
-}
-
-// Largest |a - b| over the first `channels` channels of every pixel (4: RGBA, 3: RGB).
-float maxDifference(const Image& a, const Image& b, int channels = 4) {
-    EXPECT_EQ(a.width, b.width);
-    EXPECT_EQ(a.height, b.height);
-    if (a.pixels.size() != b.pixels.size()) return INFINITY;
-    float worst = 0.0f;
-    for (std::size_t i = 0; i < a.pixels.size(); ++i) {
-        for (int c = 0; c < channels; ++c) worst = std::max(worst, std::abs(a.pixels[i][c] - b.pixels[i][c]));
-    }
-    return worst;
 }
 
 // What an 8-bit linear PNG can hold of `image`: every channel clamped to [0, 1].
@@ -123,13 +113,13 @@ TEST_F(GlContactSheet, EachCellEqualsASingleRenderOfItsCombination) {
             expected.model = models[column];
             const Image single = singleRender(expected, 96, 72);
             const Image cell = crop(sheet, layout.cells[static_cast<std::size_t>(row * 2 + column)]);
-            EXPECT_EQ(maxDifference(cell, single), 0.0f) << "cell row " << row << ", column " << column;
+            EXPECT_EQ(largestDifference(cell, single), 0.0f) << "cell row " << row << ", column " << column;
             cells.push_back(cell);
         }
     }
     // The swept values matter: no two cells are alike, so a sheet of one repeated render cannot pass.
     for (std::size_t a = 0; a < cells.size(); ++a) {
-        for (std::size_t b = a + 1; b < cells.size(); ++b) EXPECT_GT(maxDifference(cells[a], cells[b]), 0.01f) << a << ", " << b;
+        for (std::size_t b = a + 1; b < cells.size(); ++b) EXPECT_GT(largestDifference(cells[a], cells[b]), 0.01f) << a << ", " << b;
     }
 }
 
@@ -156,7 +146,7 @@ TEST_F(GlContactSheet, CellsThatChangeProgramsAndMeshesStillMatchSingleRenders) 
             expected.objects[0].mesh.detail = details[row % 2];
             expected.lights[0].color = colours[column];
             const Image cell = crop(sheet, layout.cells[static_cast<std::size_t>(row * 2 + column)]);
-            EXPECT_EQ(maxDifference(cell, singleRender(expected, 64, 48)), 0.0f) << "row " << row << ", column " << column;
+            EXPECT_EQ(largestDifference(cell, singleRender(expected, 64, 48)), 0.0f) << "row " << row << ", column " << column;
         }
     }
 }
@@ -192,9 +182,9 @@ TEST_F(GlContactSheet, TheCommandLineSheetMatchesSingleRendersCellByCell) {
             expected.model = models[column];
             const Image single = singleRender(expected, 96, 72);
             const PixelRect& rect = layout.cells[static_cast<std::size_t>(row * 2 + column)];
-            EXPECT_EQ(maxDifference(crop(raw, rect), single, 3), 0.0f) << "PFM cell " << row << ", " << column;
+            EXPECT_EQ(largestDifference(crop(raw, rect), single, 3), 0.0f) << "PFM cell " << row << ", " << column;
             // The PNG holds the same values, clamped and rounded to 8 bits (linear, no curve).
-            EXPECT_LE(maxDifference(crop(png_image, rect), clamped(single), 3), 0.5f / 255.0f + 1e-6f)
+            EXPECT_LE(largestDifference(crop(png_image, rect), clamped(single), 3), 0.5f / 255.0f + 1e-6f)
                 << "PNG cell " << row << ", " << column;
         }
     }
@@ -213,7 +203,7 @@ TEST_F(GlContactSheet, TheCommandLineUsesCellsOf320x240WithoutSize) {
     ASSERT_EQ(raw.height, layout.height);
     Scene expected = defaultScene();
     expected.model = LightingModel::Phong;
-    EXPECT_EQ(maxDifference(crop(raw, layout.cells[0]), singleRender(expected, 320, 240), 3), 0.0f);
+    EXPECT_EQ(largestDifference(crop(raw, layout.cells[0]), singleRender(expected, 320, 240), 3), 0.0f);
 }
 
 TEST_F(GlContactSheet, TheSingleRenderOptionsStillWork) {
@@ -226,7 +216,7 @@ TEST_F(GlContactSheet, TheSingleRenderOptionsStillWork) {
     Scene expected = loadPreset(preset).scene;
     expected.shading = ShadingModel::Gouraud;
     expected.model = LightingModel::BlinnPhong;
-    EXPECT_EQ(maxDifference(readPfm(pfm), singleRender(expected, 80, 60), 3), 0.0f);
+    EXPECT_EQ(largestDifference(readPfm(pfm), singleRender(expected, 80, 60), 3), 0.0f);
     EXPECT_TRUE(fs::exists(work_dir_ / "single.png"));
 }
 
