@@ -310,7 +310,7 @@ TEST(ContactSheetPlan, ACombinationThatIsInvalidTogetherNamesEverySetting) {
     // near = 50 is fine with the preset's far = 100, and far = 40 with its near = 0.1; together not.
     const std::string message = planError(goldSphere().scene, {"camera.near=0.1,50", "camera.far=40,100"});
     EXPECT_NE(message.find("the combination camera.near = 50, camera.far = 40"), std::string::npos) << message;
-    EXPECT_NE(message.find("camera.far: must be > near"), std::string::npos) << message;
+    EXPECT_NE(message.find("camera.far: far = 40 must be > near = 50"), std::string::npos) << message;
 }
 
 TEST(ContactSheetPlan, OverlappingSweepsAreRefused) {

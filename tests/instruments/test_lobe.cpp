@@ -109,8 +109,8 @@ TEST(Lobe, SamplesCoverTheRangeAndFall) {
 
 TEST(Lobe, BadArgumentsAreNamed) {
     EXPECT_EQ(thrownMessage([] { sampleLobes(16.0, 64.0, 1); }), "count: the number of samples must be in [2, 100000], got 1");
-    EXPECT_EQ(thrownMessage([] { phongLobe(10.0, -1.0); }), "alpha: shininess must be in [0, 1e9], got -1");
-    EXPECT_EQ(thrownMessage([] { blinnLobe(10.0, NAN); }), "beta: shininess must be in [0, 1e9], got nan");
+    EXPECT_EQ(thrownMessage([] { phongLobe(10.0, -1.0); }), "alpha: must be ≥ 0, got -1");
+    EXPECT_EQ(thrownMessage([] { blinnLobe(10.0, NAN); }), "beta: must be finite, got nan");
     EXPECT_EQ(thrownMessage([] { sampleLobes(1.0, 1.0, 10, 0.0); }), "max_angle_deg: must be in (0, 180] degrees, got 0");
     EXPECT_EQ(thrownMessage([] { samplePlaneOfIncidence(Scene{}, 95.0, 10); }),
               "incident_deg: must be in [0, 90] degrees, got 95");

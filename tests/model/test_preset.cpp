@@ -163,7 +163,7 @@ std::vector<BadPreset> badPresets() {
         {"camera-up-zero.json", "camera.up: must be a non-zero vector (length ≥ 1e-9), got [0, 0, 0]"},
         {"camera-fov-180.json", "camera.fov_deg: must be in (0, 180) degrees (vertical field of view), got 180"},
         {"camera-near-zero.json", "camera.near: must be > 0, got 0"},
-        {"camera-far-before-near.json", "camera.far: must be > near = 0.5, got 0.25"},
+        {"camera-far-before-near.json", "camera.far: far = 0.25 must be > near = 0.5"},
         {"options-specular-fast.json", "options.specular: expected \"pow\", \"schlick\" or \"spherical-gaussian\", got \"fast\""},
         {"options-term-string.json", "options.terms.specular: expected true or false, got \"yes\""},
         {"output-srgb-string.json", "output.srgb: expected true or false, got \"true\""},

@@ -39,7 +39,7 @@ TEST(EditChecks, SpotLightAngles) {
     EXPECT_EQ(checkSpotCutoff(90.0, 0.0), "");
     expectRefused(checkSpotCutoff(0.0, 0.0), "(0, 90]");
     expectRefused(checkSpotCutoff(91.0, 0.0), "91");
-    expectRefused(checkSpotCutoff(10.0, 12.0), "soft edge");
+    expectRefused(checkSpotCutoff(10.0, 12.0), "must be ≥ soft_edge_deg = 12, got 10");
     EXPECT_EQ(checkSoftEdge(0.0, 25.0), "");
     EXPECT_EQ(checkSoftEdge(25.0, 25.0), "");
     expectRefused(checkSoftEdge(26.0, 25.0), "26");
@@ -55,7 +55,7 @@ TEST(EditChecks, DirectionsAndScale) {
     expectRefused(checkScale({1.0, 0.0, 1.0}), "non-zero");
     EXPECT_EQ(checkPosition({1e8, -1e8, 0.0}), "");
     expectRefused(checkPosition({kInf, 0.0, 0.0}), "inf");
-    expectRefused(checkAngles({0.0, kNaN, 0.0}), "angles");
+    expectRefused(checkAngles({0.0, kNaN, 0.0}), "components must be finite");
 }
 
 TEST(EditChecks, Camera) {
@@ -63,12 +63,18 @@ TEST(EditChecks, Camera) {
     expectRefused(checkFieldOfView(0.0), "(0, 180)");
     expectRefused(checkFieldOfView(180.0), "180");
     EXPECT_EQ(checkClipPlanes(0.1, 100.0), "");
-    expectRefused(checkClipPlanes(0.0, 100.0), "near 0");
-    expectRefused(checkClipPlanes(5.0, 5.0), "far 5");
+    const char* field = "";
+    expectRefused(checkClipPlanes(0.0, 100.0, &field), "must be > 0, got 0");
+    EXPECT_STREQ(field, "near");
+    expectRefused(checkClipPlanes(5.0, 5.0, &field), "far = 5 must be > near = 5");
+    EXPECT_STREQ(field, "far");
     EXPECT_EQ(checkCameraFrame({0, 0, 4}, {0, 0, 0}, {0, 1, 0}), "");
-    expectRefused(checkCameraFrame({1, 2, 3}, {1, 2, 3}, {0, 1, 0}), "must differ");
-    expectRefused(checkCameraFrame({0, 4, 0}, {0, 0, 0}, {0, 1, 0}), "parallel");
-    expectRefused(checkCameraFrame({0, 0, 4}, {0, 0, 0}, {0, 0, 0}), "up");
+    expectRefused(checkCameraFrame({1, 2, 3}, {1, 2, 3}, {0, 1, 0}, &field), "must differ");
+    EXPECT_STREQ(field, "target");
+    expectRefused(checkCameraFrame({0, 4, 0}, {0, 0, 0}, {0, 1, 0}, &field), "parallel");
+    EXPECT_STREQ(field, "up");
+    expectRefused(checkCameraFrame({0, 0, 4}, {0, 0, 0}, {0, 0, 0}, &field), "must be a non-zero vector");
+    EXPECT_STREQ(field, "up");
 }
 
 TEST(EditChecks, MeshDetailFollowsTheCoresRanges) {

@@ -1,6 +1,8 @@
 // renderer_draw.cpp — planning and drawing a frame of several objects (renderer_impl.h).
 #include "renderer_impl.h"
 
+#include "shadelab/validity.h"
+
 #include "face_culling.h"
 #include "read_back.h"
 #include "uniform_blocks.h"
@@ -63,11 +65,9 @@ Renderer::Impl::Item Renderer::Impl::planObject(const Scene& scene, std::size_t 
                                                 const ResolvedObjs& resolved, bool debug, bool capture) {
     const Object& object = scene.objects[index];
     // pow(x, s) is undefined for s < 0 in GLSL (and NaN for a NaN s); the preset loader refuses
-    // these, and the renderer does not guess for a scene built in code.
-    const double shininess = object.material.shininess;
-    if (!(shininess >= 0.0) || !std::isfinite(shininess))
-        throw std::invalid_argument("objects[" + std::to_string(index) +
-                                    "].material.shininess: must be finite and >= 0, got " + std::to_string(shininess));
+    // these by the same rule, and the renderer does not guess for a scene built in code.
+    if (const std::string problem = checkShininess(object.material.shininess); !problem.empty())
+        throw std::invalid_argument("objects[" + std::to_string(index) + "].material.shininess: " + problem);
     Item item;
     item.object = index;
     // Built-in shapes ignore the OBJ path, so every sphere of one description shares one mesh.

@@ -121,10 +121,7 @@ void ObjectReader::warnAboutUnknownKeys() {
 double readNumber(const Json& value, const std::string& path) {
     if (!value.is_number()) fail(path, "expected a number, got " + describe(value));
     const double number = value.get<double>();
-    if (!std::isfinite(number)) fail(path, "must be finite, got " + describe(value));
-    if (std::abs(number) > kMaxMagnitude) {
-        fail(path, "must be within ±1e9 (the GPU works in float), got " + describe(value));
-    }
+    failIf(path, checkNumber(number));
     return number;
 }
 
@@ -154,29 +151,20 @@ Vec3 readVec3(const Json& value, const std::string& path) {
     const bool shape_ok = value.is_array() && value.size() == 3 &&
                           std::all_of(value.begin(), value.end(), [](const Json& e) { return e.is_number(); });
     if (!shape_ok) fail(path, "expected an array of 3 numbers, got " + describe(value));
-    Vec3 v{value[0].get<double>(), value[1].get<double>(), value[2].get<double>()};
-    for (int i = 0; i < 3; ++i) {
-        if (!std::isfinite(v[i])) fail(path, "components must be finite, got " + describe(value));
-        if (std::abs(v[i]) > kMaxMagnitude) {
-            fail(path, "components must be within ±1e9 (the GPU works in float), got " + describe(value));
-        }
-    }
+    const Vec3 v{value[0].get<double>(), value[1].get<double>(), value[2].get<double>()};
+    failIf(path, checkPosition(v));
     return v;
 }
 
 Vec3 readColour(const Json& value, const std::string& path) {
     const Vec3 c = readVec3(value, path);
-    if (c.x < 0.0 || c.y < 0.0 || c.z < 0.0) {
-        fail(path, "colour components must be ≥ 0, got " + describe(value));
-    }
+    failIf(path, checkColor(c));
     return c;
 }
 
 Vec3 readDirection(const Json& value, const std::string& path) {
     const Vec3 d = readVec3(value, path);
-    if (glm::length(d) < kMinLength) {
-        fail(path, "must be a non-zero vector (length ≥ 1e-9), got " + describe(value));
-    }
+    failIf(path, checkDirection(d));
     return d;
 }
 

@@ -9,6 +9,7 @@
 #include "shadelab/preset.h"
 #include "shadelab/scene.h"
 #include "shadelab/texture.h"
+#include "shadelab/validity.h"
 
 #include <nlohmann/json.hpp>
 
@@ -29,15 +30,8 @@ namespace fs = std::filesystem;
 // emits keys in schema order.
 using Json = nlohmann::ordered_json;
 
-// Limits that are part of the schema (docs/presets.md quotes them).
-// Every number must stay within ±1e9: the GPU path converts to float, and squared distances or
-// normalisations of larger values would overflow float arithmetic long before double does.
-inline constexpr double kMaxMagnitude = 1e9;
-// Directions, the camera's view vector and up vector, and scale components must be at least this long
-// (in absolute value); smaller ones vanish or become denormal when the GPU normalises them in float.
-inline constexpr double kMinLength = 1e-9;
-// |cross(unit view, unit up)| below this means the camera's up vector is parallel to the view.
-inline constexpr double kMinUpSine = 1e-6;
+// Limits that are part of the schema (docs/presets.md quotes them). The ranges of the numbers and
+// vectors themselves are validity.h's (kMaxSceneMagnitude, kMinVectorLength, kMinUpSine).
 // "detail" left out of an icosphere mesh: 4 subdivisions (5120 triangles), a smooth sphere.
 inline constexpr int kDefaultIcosphereDetail = 4;
 // Messages quote at most this many characters of a value.
@@ -76,6 +70,11 @@ struct FieldError {
 
 [[noreturn]] inline void fail(const std::string& path, std::string detail) {
     throw FieldError{path, std::move(detail)};
+}
+
+// A validity rule's verdict (validity.h): fails at `path` when it names a problem.
+inline void failIf(const std::string& path, const std::string& problem) {
+    if (!problem.empty()) fail(path, problem);
 }
 
 struct ReadContext {
@@ -133,7 +132,7 @@ bool readBool(const Json& value, const std::string& path);
 std::string readString(const Json& value, const std::string& path);
 Vec3 readVec3(const Json& value, const std::string& path);       // 3 finite numbers within ±1e9
 Vec3 readColour(const Json& value, const std::string& path);     // ... each >= 0
-Vec3 readDirection(const Json& value, const std::string& path);  // ... of length >= kMinLength
+Vec3 readDirection(const Json& value, const std::string& path);  // ... of length >= kMinVectorLength
 
 template <typename Enum>
 Enum readEnum(const Json& value, const std::string& path, std::initializer_list<Enum> values) {

@@ -38,7 +38,7 @@ void readMaterial(const Json& value, const std::string& path, ReadContext& conte
     optionalColour(object, "specular", material.specular);
     if (const Json* v = object.find("shininess")) {
         material.shininess = readNumber(*v, object.pathOf("shininess"));
-        if (material.shininess < 0.0) fail(object.pathOf("shininess"), "must be ≥ 0, got " + describe(*v));
+        failIf(object.pathOf("shininess"), checkShininess(material.shininess));
     }
     const std::pair<const char*, std::optional<TextureMap>*> maps[] = {{"diffuse_map", &material.diffuse_map},
                                                                       {"specular_map", &material.specular_map}};
@@ -90,20 +90,16 @@ Light readLight(const Json& value, const std::string& path, ReadContext& context
 
     if (const Json* v = object.find("cutoff_deg")) {
         light.cutoff_deg = readNumber(*v, object.pathOf("cutoff_deg"));
-        if (!(light.cutoff_deg > 0.0 && light.cutoff_deg <= 90.0)) {
-            fail(object.pathOf("cutoff_deg"), "must be in (0, 90], got " + describe(*v));
-        }
+        // Against the soft edge when that is read, below.
+        failIf(object.pathOf("cutoff_deg"), checkSpotCutoff(light.cutoff_deg, 0.0));
     }
     if (const Json* v = object.find("exponent")) {
         light.exponent = readNumber(*v, object.pathOf("exponent"));
-        if (light.exponent < 0.0) fail(object.pathOf("exponent"), "must be ≥ 0, got " + describe(*v));
+        failIf(object.pathOf("exponent"), checkSpotExponent(light.exponent));
     }
     if (const Json* v = object.find("soft_edge_deg")) {
         light.soft_edge_deg = readNumber(*v, object.pathOf("soft_edge_deg"));
-        if (!(light.soft_edge_deg >= 0.0 && light.soft_edge_deg <= light.cutoff_deg)) {
-            fail(object.pathOf("soft_edge_deg"),
-                 "must be in [0, cutoff_deg = " + formatRoundTrip(light.cutoff_deg) + "], got " + describe(*v));
-        }
+        failIf(object.pathOf("soft_edge_deg"), checkSoftEdge(light.soft_edge_deg, light.cutoff_deg));
     }
     object.warnAboutUnknownKeys();
     return light;
@@ -193,13 +189,7 @@ void readTransform(const Json& value, const std::string& path, ReadContext& cont
     optionalVec3(object, "rotate_deg", transform.rotate_deg);
     if (const Json* v = object.find("scale")) {
         transform.scale = readVec3(*v, object.pathOf("scale"));
-        for (int i = 0; i < 3; ++i) {
-            if (std::abs(transform.scale[i]) < kMinLength) {
-                fail(object.pathOf("scale"),
-                     "every component must be non-zero (|s| ≥ 1e-9; a zero scale flattens the mesh and "
-                     "leaves its normals undefined), got " + describe(*v));
-            }
-        }
+        failIf(object.pathOf("scale"), checkScale(transform.scale));
     }
     object.warnAboutUnknownKeys();
 }
@@ -245,28 +235,12 @@ void readCamera(const Json& value, const std::string& path, ReadContext& context
 
     // Checked after reading all members, because eye, target and up constrain each other (and may
     // each come from the defaults).
-    const Vec3 view = camera.target - camera.eye;
-    if (glm::length(view) < kMinLength) {
-        fail(object.pathOf("target"), "must differ from eye (the view direction target - eye would be zero), "
-                                      "got eye = " + formatRoundTrip(camera.eye) + ", target = " +
-                                          formatRoundTrip(camera.target));
-    }
-    if (glm::length(camera.up) < kMinLength) {
-        fail(object.pathOf("up"), "must be a non-zero vector (length ≥ 1e-9), got " + formatRoundTrip(camera.up));
-    }
-    if (glm::length(glm::cross(glm::normalize(view), glm::normalize(camera.up))) < kMinUpSine) {
-        fail(object.pathOf("up"), "must not be parallel to the view direction target - eye = " +
-                                      formatRoundTrip(view) + ", got " + formatRoundTrip(camera.up));
-    }
-    if (!(camera.fov_deg > 0.0 && camera.fov_deg < 180.0)) {
-        fail(object.pathOf("fov_deg"), "must be in (0, 180) degrees (vertical field of view), got " +
-                                           formatRoundTrip(camera.fov_deg));
-    }
-    if (!(camera.near > 0.0)) fail(object.pathOf("near"), "must be > 0, got " + formatRoundTrip(camera.near));
-    if (!(camera.far > camera.near)) {
-        fail(object.pathOf("far"),
-             "must be > near = " + formatRoundTrip(camera.near) + ", got " + formatRoundTrip(camera.far));
-    }
+    const char* member = "";
+    if (const std::string problem = checkCameraFrame(camera.eye, camera.target, camera.up, &member); !problem.empty())
+        fail(object.pathOf(member), problem);
+    failIf(object.pathOf("fov_deg"), checkFieldOfView(camera.fov_deg));
+    if (const std::string problem = checkClipPlanes(camera.near, camera.far, &member); !problem.empty())
+        fail(object.pathOf(member), problem);
     object.warnAboutUnknownKeys();
 }
 

@@ -11,94 +11,113 @@
 namespace shadelab {
 
 namespace {
-std::string number(double v) { return formatShort(v); }
-std::string vec(const Vec3& v) { return "[" + number(v.x) + ", " + number(v.y) + ", " + number(v.z) + "]"; }
-bool inRange(double v) { return std::isfinite(v) && std::abs(v) <= kMaxSceneMagnitude; }
-bool inRange(const Vec3& v) { return inRange(v.x) && inRange(v.y) && inRange(v.z); }
+std::string number(double v) { return formatRoundTrip(v); }
+std::string vec(const Vec3& v) { return formatRoundTrip(v); }
+
+// What every number of a scene must be: finite and within +-1e9.
+std::string numberProblem(double v) {
+    if (!std::isfinite(v)) return "must be finite, got " + number(v);
+    if (std::abs(v) > kMaxSceneMagnitude) return "must be within ±1e9 (the GPU works in float), got " + number(v);
+    return {};
+}
+std::string vectorProblem(const Vec3& v) {
+    for (int i = 0; i < 3; ++i) {
+        if (!std::isfinite(v[i])) return "components must be finite, got " + vec(v);
+        if (std::abs(v[i]) > kMaxSceneMagnitude)
+            return "components must be within ±1e9 (the GPU works in float), got " + vec(v);
+    }
+    return {};
+}
 }  // namespace
 
+std::string checkNumber(double value) { return numberProblem(value); }
+
 std::string checkColor(const Vec3& c) {
-    if (!inRange(c) || c.x < 0.0 || c.y < 0.0 || c.z < 0.0) {
-        return "colour components must be in [0, 1e9], got " + vec(c);
-    }
+    if (std::string problem = vectorProblem(c); !problem.empty()) return problem;
+    if (c.x < 0.0 || c.y < 0.0 || c.z < 0.0) return "colour components must be ≥ 0, got " + vec(c);
     return {};
 }
 
 std::string checkShininess(double s) {
-    if (!inRange(s) || s < 0.0) return "shininess must be in [0, 1e9], got " + number(s);
+    if (std::string problem = numberProblem(s); !problem.empty()) return problem;
+    if (s < 0.0) return "must be ≥ 0, got " + number(s);
     return {};
 }
 
 std::string checkSpotCutoff(double cutoff, double soft_edge) {
-    if (!std::isfinite(cutoff) || cutoff <= 0.0 || cutoff > 90.0) {
-        return "cutoff must be in (0, 90] degrees, got " + number(cutoff);
-    }
-    if (cutoff < soft_edge) {
-        return "cutoff must stay >= the soft edge (" + number(soft_edge) + " degrees), got " + number(cutoff);
-    }
+    if (!(cutoff > 0.0 && cutoff <= 90.0)) return "must be in (0, 90], got " + number(cutoff);
+    if (cutoff < soft_edge) return "must be ≥ soft_edge_deg = " + number(soft_edge) + ", got " + number(cutoff);
     return {};
 }
 
 std::string checkSpotExponent(double e) {
-    if (!inRange(e) || e < 0.0) return "spot exponent must be in [0, 1e9], got " + number(e);
+    if (std::string problem = numberProblem(e); !problem.empty()) return problem;
+    if (e < 0.0) return "must be ≥ 0, got " + number(e);
     return {};
 }
 
 std::string checkSoftEdge(double soft_edge, double cutoff) {
-    if (!std::isfinite(soft_edge) || soft_edge < 0.0 || soft_edge > cutoff) {
-        return "soft edge must be in [0, cutoff = " + number(cutoff) + "] degrees, got " + number(soft_edge);
+    if (!(soft_edge >= 0.0 && soft_edge <= cutoff)) {
+        return "must be in [0, cutoff_deg = " + number(cutoff) + "], got " + number(soft_edge);
     }
     return {};
 }
 
-std::string checkPosition(const Vec3& p) {
-    if (!inRange(p)) return "coordinates must be finite and within +-1e9, got " + vec(p);
-    return {};
-}
+std::string checkPosition(const Vec3& p) { return vectorProblem(p); }
 
-std::string checkAngles(const Vec3& a) {
-    if (!inRange(a)) return "angles must be finite and within +-1e9 degrees, got " + vec(a);
-    return {};
-}
+std::string checkAngles(const Vec3& a) { return vectorProblem(a); }
 
 std::string checkDirection(const Vec3& d) {
-    if (!inRange(d) || glm::length(d) < kMinVectorLength) {
-        return "a direction must be a non-zero vector (length >= 1e-9) within +-1e9, got " + vec(d);
-    }
+    if (std::string problem = vectorProblem(d); !problem.empty()) return problem;
+    if (glm::length(d) < kMinVectorLength) return "must be a non-zero vector (length ≥ 1e-9), got " + vec(d);
     return {};
 }
 
 std::string checkScale(const Vec3& s) {
-    const auto ok = [](double v) { return inRange(v) && std::abs(v) >= kMinVectorLength; };
-    if (!ok(s.x) || !ok(s.y) || !ok(s.z)) {
-        return "every scale component must be non-zero (1e-9 <= |s| <= 1e9; a zero scale flattens the mesh), got " +
-               vec(s);
+    if (std::string problem = vectorProblem(s); !problem.empty()) return problem;
+    if (std::abs(s.x) < kMinVectorLength || std::abs(s.y) < kMinVectorLength || std::abs(s.z) < kMinVectorLength) {
+        return "every component must be non-zero (|s| ≥ 1e-9; a zero scale flattens the mesh and leaves its "
+               "normals undefined), got " + vec(s);
     }
     return {};
 }
 
 std::string checkFieldOfView(double fov) {
-    if (!std::isfinite(fov) || fov <= 0.0 || fov >= 180.0) {
-        return "field of view must be in (0, 180) degrees, got " + number(fov);
-    }
+    if (!(fov > 0.0 && fov < 180.0)) return "must be in (0, 180) degrees (vertical field of view), got " + number(fov);
     return {};
 }
 
-std::string checkClipPlanes(double near, double far) {
-    if (!inRange(near) || !inRange(far) || near <= 0.0 || far <= near) {
-        return "clip planes need 0 < near < far <= 1e9, got near " + number(near) + ", far " + number(far);
-    }
+std::string checkClipPlanes(double near, double far, const char** field) {
+    const auto problem = [&](const char* name, std::string message) {
+        if (field != nullptr) *field = name;
+        return message;
+    };
+    if (std::string p = numberProblem(near); !p.empty()) return problem("near", p);
+    if (std::string p = numberProblem(far); !p.empty()) return problem("far", p);
+    if (!(near > 0.0)) return problem("near", "must be > 0, got " + number(near));
+    // Said the same way from either side, since the panel shows it under whichever was edited.
+    if (!(far > near)) return problem("far", "far = " + number(far) + " must be > near = " + number(near));
     return {};
 }
 
-std::string checkCameraFrame(const Vec3& eye, const Vec3& target, const Vec3& up) {
-    if (!inRange(eye) || !inRange(target) || !inRange(up)) return "camera vectors must be finite and within +-1e9";
+std::string checkCameraFrame(const Vec3& eye, const Vec3& target, const Vec3& up, const char** field) {
+    const auto problem = [&](const char* name, std::string message) {
+        if (field != nullptr) *field = name;
+        return message;
+    };
+    if (std::string p = vectorProblem(eye); !p.empty()) return problem("eye", p);
+    if (std::string p = vectorProblem(target); !p.empty()) return problem("target", p);
+    if (std::string p = vectorProblem(up); !p.empty()) return problem("up", p);
     const Vec3 view = target - eye;
-    if (glm::length(view) < kMinVectorLength) return "eye and target must differ, both are " + vec(eye);
-    if (glm::length(up) < kMinVectorLength) return "up must be a non-zero vector (length >= 1e-9)";
+    if (glm::length(view) < kMinVectorLength) {
+        return problem("target", "must differ from eye (the view direction target - eye would be zero), got eye = " +
+                                     vec(eye) + ", target = " + vec(target));
+    }
+    if (glm::length(up) < kMinVectorLength) return problem("up", "must be a non-zero vector (length ≥ 1e-9), got " + vec(up));
     // |cross of the unit vectors| = sin(angle): lookAt has no stable right vector when it is ~0.
-    const double sine = glm::length(glm::cross(glm::normalize(view), glm::normalize(up)));
-    if (sine < kMinUpSine) return "up " + vec(up) + " must not be parallel to the view direction " + vec(view);
+    if (glm::length(glm::cross(glm::normalize(view), glm::normalize(up))) < kMinUpSine) {
+        return problem("up", "must not be parallel to the view direction target - eye = " + vec(view) + ", got " + vec(up));
+    }
     return {};
 }
 
