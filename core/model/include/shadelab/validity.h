@@ -3,9 +3,9 @@
 // Contract: every function returns an empty string when the value is valid, and otherwise the reason
 // in words, without the field's name ("must be ≥ 0, got -1"), which each caller puts in its own
 // context: the preset loader after the field path ("objects[0].material.shininess: must be ≥ 0, got
-// -1"), the panel under the widget, the shortcuts refuse a step that would leave the range, and the
-// renderer throws std::invalid_argument with it. The loader, the panel, the shortcuts and the renderer
-// therefore agree on every range and say it in the same words. Numbers are quoted as formatRoundTrip
+// -1"), the panel under the widget, and the renderer and the lobe plots throw std::invalid_argument
+// with it. They therefore agree on every range and say it in the same words (the shininess keys step
+// only within the slider's range, slider_mappings.h, which lies inside the rule). Numbers are quoted as formatRoundTrip
 // writes them (number_format.h), so a message shows exactly the value refused. Attenuation has its
 // own validateAttenuation (preset.h) and mesh detail detailRange (mesh.h).
 // Every number must be finite and within ±1e9 (the GPU works in float); vectors that must be
