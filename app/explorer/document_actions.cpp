@@ -61,7 +61,7 @@ WidgetRect drawModelNotLoaded(const ModelError& error, const ImVec4& viewport, c
     // Window-local wrap position: the banner grows to the viewport's width and no further.
     ImGui::PushTextWrapPos(std::max(50.0f, viewport.z - 2.0f * margin - ImGui::GetStyle().WindowPadding.x));
     ImGui::Text("The model of %s could not be loaded. The preset keeps its reference to the file, and Save "
-                "writes it back unchanged:", error.object_label.c_str());
+                "writes it back unchanged:", objectLabel(error.object, error.object_name).c_str());
     ImGui::TextUnformatted(error.message.c_str());
     ImGui::PopTextWrapPos();
     const ImVec2 pos = ImGui::GetWindowPos();
@@ -149,10 +149,10 @@ void ExplorerApp::noteMeshRefused(const std::exception& error) {
     // describes what the renderer shows (it kept its mesh).
     const std::string name = scene_.objects[i].name;
     if (i < docs_.last_good_meshes.size()) {
-        panel_.mesh_error = "Mesh of " + name + " not changed: " + error.what();
+        panel_.mesh_error = "The mesh of " + objectLabel(i, name) + " is not changed: " + error.what();
         scene_.objects[i].mesh = docs_.last_good_meshes[i];
     } else {
-        panel_.mesh_error = "Object " + name + " not added: " + error.what();
+        panel_.mesh_error = "The new " + objectLabel(i, name) + " is not added: " + error.what();
         panel_.selected_object = deleteObject(scene_, i);
     }
     status_.message = panel_.mesh_error;
@@ -170,8 +170,8 @@ void ExplorerApp::showModelError(const std::string& message, std::optional<std::
         docs_.model_error->message != message) {
         std::cerr << "shadelab: " << message << "\n";
     }
-    docs_.model_error = ModelError{failed.mesh, resolvedObjects().at(i), message, i, failed.name, objectLabel(scene_, i)};
-    panel_.mesh_error = "The model of " + objectLabel(scene_, i) + " is not loaded: " + message;
+    docs_.model_error = ModelError{failed.mesh, resolvedObjects().at(i), message, i, failed.name};
+    panel_.mesh_error = "The model of " + objectLabel(i, failed.name) + " is not loaded: " + message;
     status_.message = panel_.mesh_error;
     requestFrames(kFramesAfterInput);
 }

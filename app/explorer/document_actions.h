@@ -27,7 +27,6 @@ struct ModelError {
     std::string message;          // the core's MeshError text, naming the file and the reason
     std::size_t object = 0;       // the index in scene.objects of the object whose mesh it is
     std::string object_name;      // that object's name (may be empty)
-    std::string object_label;     // that object as messages name it (objectLabel, scene_objects.h)
     // Whether `scene` still holds that mesh at that object (an edit of it ends the error).
     bool stillIn(const Scene& scene) const { return object < scene.objects.size() && scene.objects[object].mesh == mesh; }
 };

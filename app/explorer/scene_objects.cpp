@@ -117,11 +117,8 @@ std::vector<MeshDesc> meshesOf(const Scene& scene) {
     return meshes;
 }
 
-std::string objectLabel(const Scene& scene, std::size_t index) {
-    std::string label = "object " + std::to_string(index + 1);
-    if (index < scene.objects.size() && !scene.objects[index].name.empty())
-        label += ", \"" + scene.objects[index].name + "\"";
-    return label;
+std::string objectLabel(std::size_t index, const std::string& name) {
+    return "object " + std::to_string(index + 1) + (name.empty() ? std::string() : ", \"" + name + "\"");
 }
 
 ResolvedObjs resolvedObjs(const Scene& scene, const std::filesystem::path& base_dir) {

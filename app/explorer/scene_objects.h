@@ -34,8 +34,9 @@ std::size_t moveObject(Scene& scene, std::size_t index, int direction);
 // anything changed.
 bool shareMaterial(Scene& scene, std::size_t index);
 
-// How a message names object `index` (0-based): "object 2, \"statue\"", or "object 2" when it has no name.
-std::string objectLabel(const Scene& scene, std::size_t index);
+// How a message names the object at `index` (0-based) called `name`: "object 2, \"statue\"", or
+// "object 2" when it has no name.
+std::string objectLabel(std::size_t index, const std::string& name);
 
 // Where each object's OBJ file and texture maps are, resolved against the document's folder (document.h).
 ResolvedObjs resolvedObjs(const Scene& scene, const std::filesystem::path& base_dir);

@@ -108,8 +108,8 @@ TEST(SceneObjects, AMessageNamesTheObjectByNumberAndByNameWhenItHasOne) {
     scene.objects[0].name = "";
     addShape(scene, MeshShape::Cube, 0);
     scene.objects[1].name = "statue";
-    EXPECT_EQ(objectLabel(scene, 0), "object 1");
-    EXPECT_EQ(objectLabel(scene, 1), "object 2, \"statue\"");
+    EXPECT_EQ(objectLabel(0, scene.objects[0].name), "object 1");
+    EXPECT_EQ(objectLabel(1, scene.objects[1].name), "object 2, \"statue\"");
 }
 
 }  // namespace
