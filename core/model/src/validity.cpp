@@ -14,12 +14,6 @@ namespace {
 std::string number(double v) { return formatRoundTrip(v); }
 std::string vec(const Vec3& v) { return formatRoundTrip(v); }
 
-// What every number of a scene must be: finite and within +-1e9.
-std::string numberProblem(double v) {
-    if (!std::isfinite(v)) return "must be finite, got " + number(v);
-    if (std::abs(v) > kMaxSceneMagnitude) return "must be within ±1e9 (the GPU works in float), got " + number(v);
-    return {};
-}
 std::string vectorProblem(const Vec3& v) {
     for (int i = 0; i < 3; ++i) {
         if (!std::isfinite(v[i])) return "components must be finite, got " + vec(v);
@@ -30,7 +24,20 @@ std::string vectorProblem(const Vec3& v) {
 }
 }  // namespace
 
-std::string checkNumber(double value) { return numberProblem(value); }
+std::string checkNumber(double v) {
+    if (!std::isfinite(v)) return "must be finite, got " + number(v);
+    if (std::abs(v) > kMaxSceneMagnitude) return "must be within ±1e9 (the GPU works in float), got " + number(v);
+    return {};
+}
+
+namespace {
+// Shininess and the spot exponent: a number that is not negative.
+std::string nonNegativeProblem(double v) {
+    if (std::string problem = checkNumber(v); !problem.empty()) return problem;
+    if (v < 0.0) return "must be ≥ 0, got " + number(v);
+    return {};
+}
+}  // namespace
 
 std::string checkColor(const Vec3& c) {
     if (std::string problem = vectorProblem(c); !problem.empty()) return problem;
@@ -38,11 +45,7 @@ std::string checkColor(const Vec3& c) {
     return {};
 }
 
-std::string checkShininess(double s) {
-    if (std::string problem = numberProblem(s); !problem.empty()) return problem;
-    if (s < 0.0) return "must be ≥ 0, got " + number(s);
-    return {};
-}
+std::string checkShininess(double s) { return nonNegativeProblem(s); }
 
 std::string checkSpotCutoff(double cutoff, double soft_edge) {
     if (!(cutoff > 0.0 && cutoff <= 90.0)) return "must be in (0, 90], got " + number(cutoff);
@@ -50,11 +53,7 @@ std::string checkSpotCutoff(double cutoff, double soft_edge) {
     return {};
 }
 
-std::string checkSpotExponent(double e) {
-    if (std::string problem = numberProblem(e); !problem.empty()) return problem;
-    if (e < 0.0) return "must be ≥ 0, got " + number(e);
-    return {};
-}
+std::string checkSpotExponent(double e) { return nonNegativeProblem(e); }
 
 std::string checkSoftEdge(double soft_edge, double cutoff) {
     if (!(soft_edge >= 0.0 && soft_edge <= cutoff)) {
@@ -92,8 +91,8 @@ std::string checkClipPlanes(double near, double far, const char** field) {
         if (field != nullptr) *field = name;
         return message;
     };
-    if (std::string p = numberProblem(near); !p.empty()) return problem("near", p);
-    if (std::string p = numberProblem(far); !p.empty()) return problem("far", p);
+    if (std::string p = checkNumber(near); !p.empty()) return problem("near", p);
+    if (std::string p = checkNumber(far); !p.empty()) return problem("far", p);
     if (!(near > 0.0)) return problem("near", "must be > 0, got " + number(near));
     // Said the same way from either side, since the panel shows it under whichever was edited.
     if (!(far > near)) return problem("far", "far = " + number(far) + " must be > near = " + number(near));
