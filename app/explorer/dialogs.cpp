@@ -1,5 +1,6 @@
 #include "dialogs.h"
 
+#include "imgui_compat.h"
 #include "shortcuts.h"
 
 #include <imgui.h>
@@ -114,7 +115,7 @@ void openDialog(DialogState& state, const DialogEnvironment& env, DialogResults&
     }
     ImGui::EndDisabled();
     ImGui::SameLine();
-    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
+    if (ImGui::Button("Cancel") || imgui_compat::keyPressed(ImGuiKey_Escape)) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
 }
 
@@ -139,7 +140,7 @@ void saveAsDialog(DialogState& state, DialogResults& results, float ui_scale) {
     }
     ImGui::EndDisabled();
     ImGui::SameLine();
-    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+    if (ImGui::Button("Cancel") || imgui_compat::keyPressed(ImGuiKey_Escape)) {
         state.quit_after_save = false;
         ImGui::CloseCurrentPopup();
     }
@@ -184,7 +185,7 @@ void quitQuestion(DialogState& state, const DialogEnvironment& env, DialogResult
     ImGui::SameLine();
     const bool cancel_clicked = ImGui::Button("Cancel");
     recordRect(state, "quit.cancel");
-    if (cancel_clicked || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
+    if (cancel_clicked || imgui_compat::keyPressed(ImGuiKey_Escape)) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
 }
 
@@ -196,7 +197,7 @@ void discardQuestion(DialogState& state, const DialogEnvironment& env, DialogRes
         ImGui::CloseCurrentPopup();
     }
     ImGui::SameLine();
-    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+    if (ImGui::Button("Cancel") || imgui_compat::keyPressed(ImGuiKey_Escape)) {
         results.discard_cancelled = true;
         ImGui::CloseCurrentPopup();
     }
@@ -210,8 +211,8 @@ void errorMessages(DialogState& state, float ui_scale) {
     if (!ImGui::BeginPopupModal("Error", nullptr)) return;
     ImGui::TextWrapped("%s", state.errors.front().c_str());
     ImGui::Separator();
-    if (ImGui::Button("OK") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter)) ||
-        ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+    if (ImGui::Button("OK") || imgui_compat::keyPressed(ImGuiKey_Enter) ||
+        imgui_compat::keyPressed(ImGuiKey_Escape)) {
         state.errors.erase(state.errors.begin());
         ImGui::CloseCurrentPopup();
     }

@@ -1,5 +1,6 @@
 #include "platform_glue.h"
 
+#include "imgui_compat.h"
 #include "ui_font.h"
 
 #include "shadelab/font_lookup.h"
@@ -16,15 +17,12 @@ namespace shadelab::app {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-}  // namespace
-
 PlatformGlue::PlatformGlue(GLFWwindow* window, PlatformListener& listener) : window_(window), listener_(listener) {
     glfwSetWindowUserPointer(window_, this);
     // Every callback is installed here and forwards input to the ImGui GLFW backend itself
-    // (ImGui_ImplGlfw_InitForOpenGL with install_callbacks = false), so key releases that Dear ImGui
-    // 1.86 would otherwise lose can be held back (see onKey).
+    // (ImGui_ImplGlfw_InitForOpenGL with install_callbacks = false), so the explorer sees input
+    // beside ImGui, and key releases that Dear ImGui 1.86 would otherwise lose can be held back
+    // (see onKey).
     glfwSetMouseButtonCallback(window_, onMouseButton);
     glfwSetCursorPosCallback(window_, onCursorPos);
     glfwSetScrollCallback(window_, onScroll);
@@ -197,7 +195,7 @@ double PlatformGlue::takeScroll() { return std::exchange(pending_scroll_, 0.0); 
 PlatformGlue& PlatformGlue::from(GLFWwindow* window) { return *static_cast<PlatformGlue*>(glfwGetWindowUserPointer(window)); }
 
 void PlatformGlue::onMouseButton(GLFWwindow* window, int button, int action, int mods) {
-    ImGui_ImplGlfw_MouseButtonCallback(window, button, action, mods);  // 1.86 keeps quick clicks itself
+    ImGui_ImplGlfw_MouseButtonCallback(window, button, action, mods);  // keeps quick clicks itself
     PlatformGlue& glue = from(window);
     glue.listener_.requestFrames(kFramesAfterInput);
     if (action == GLFW_PRESS) {
@@ -219,6 +217,11 @@ void PlatformGlue::onMouseButton(GLFWwindow* window, int button, int action, int
 }
 
 void PlatformGlue::onCursorPos(GLFWwindow* window, double x, double y) {
+#if SHADELAB_IMGUI_INPUT_EVENTS
+    // Once the cursor has entered the window, this callback is the backend's only source of its
+    // position (1.86's backend polls it in NewFrame instead).
+    ImGui_ImplGlfw_CursorPosCallback(window, x, y);
+#endif
     PlatformGlue& glue = from(window);
     glue.listener_.requestFrames(kFramesAfterInput);
     glue.listener_.cursorMoved(x, y);
@@ -234,8 +237,11 @@ void PlatformGlue::onScroll(GLFWwindow* window, double dx, double dy) {
 void PlatformGlue::onKey(GLFWwindow* window, int key, int scancode, int action, int mods) {
     PlatformGlue& glue = from(window);
     glue.listener_.requestFrames(kFramesAfterInput);
-    // A release of a key pressed since the last frame began is held back (see the header).
-    if (action == GLFW_PRESS) {
+    // A release of a key pressed since the last frame began is held back where ImGui would not see
+    // the press (see the header).
+    if (imgui_compat::kSeesPressAndReleaseInOneFrame) {
+        // nothing held: ImGui's event queue hands the press and the release to separate frames
+    } else if (action == GLFW_PRESS) {
         glue.keys_down_since_frame_.push_back(key);
     } else if (action == GLFW_RELEASE &&
                std::find(glue.keys_down_since_frame_.begin(), glue.keys_down_since_frame_.end(), key) !=

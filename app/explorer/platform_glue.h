@@ -6,9 +6,10 @@
 //
 // Dear ImGui 1.86 samples key state once per frame (there is no input queue before 1.87): a press and
 // its release arriving in one batch of events, as from a fast typist or xdotool, would never be seen,
-// so Enter would not commit a text field. Such a release is held back and handed on after the next
-// frame (endFrame). Mouse presses and scrolls are held too: whether ImGui wants them is only known
-// after the next ImGui::NewFrame() (takePress, takeScroll). A shortcut key pressed while
+// so Enter would not commit a text field. There such a release is held back and handed on after the
+// next frame (endFrame); 1.87 and later queue the events themselves (imgui_compat.h). Mouse presses
+// and scrolls are held too: whether ImGui wants them is only known after the next ImGui::NewFrame()
+// (takePress, takeScroll). A shortcut key pressed while
 // io.WantTextInput is set is held as well: that flag describes the frame before, so a key typed just
 // after Enter closed a text field would otherwise be lost. It goes to the listener at the start of the
 // third frame after it, if the flag is clear by then, that is, if no text field was active in the frame

@@ -1,6 +1,7 @@
 // texture_slots.cpp — the panel's texture slots (texture_slots.h).
 #include "texture_slots.h"
 
+#include "imgui_compat.h"
 #include "imgui_texture.h"
 #include "texture_slot_edits.h"
 #include "widgets.h"
@@ -132,7 +133,7 @@ void openDialog(Scene& scene, std::size_t object, MapSlot slot, TextureSlotInput
     }
     ImGui::EndDisabled();
     ImGui::SameLine();
-    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
+    if (ImGui::Button("Cancel") || imgui_compat::keyPressed(ImGuiKey_Escape)) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
 }
 

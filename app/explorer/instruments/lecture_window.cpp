@@ -1,6 +1,7 @@
 #include "lecture_window.h"
 
 #include "common/data_dir.h"
+#include "imgui_compat.h"
 
 #include <imgui.h>
 
@@ -8,15 +9,6 @@
 #include <string>
 
 namespace shadelab::instruments {
-
-namespace {
-
-// Dear ImGui 1.86 indexes io.KeysDown by the platform backend's key codes; for GLFW, letters are
-// their ASCII capitals (GLFW_KEY_N == 'N') and the named keys go through GetKeyIndex.
-bool pressed(ImGuiKey named) { return ImGui::IsKeyPressed(ImGui::GetKeyIndex(named), false); }
-bool pressedLetter(char upper) { return ImGui::IsKeyPressed(upper, false); }
-
-}  // namespace
 
 std::filesystem::path defaultLectureIndex() {
     return app::examplesDir() / "lecture" / "lecture.json";
@@ -40,8 +32,9 @@ std::optional<std::filesystem::path> drawLectureWindow(LectureWindowState& state
     LectureSequence* lecture = state.lecture ? &*state.lecture : nullptr;
     bool moved = false;
     if (lecture != nullptr && state.keys && !ImGui::GetIO().WantTextInput) {
-        if (pressed(ImGuiKey_PageDown) || pressedLetter('N')) moved |= lecture->next();
-        if (pressed(ImGuiKey_PageUp) || pressedLetter('P')) moved |= lecture->previous();
+        namespace keys = app::imgui_compat;
+        if (keys::keyPressed(ImGuiKey_PageDown, false) || keys::letterPressed('N')) moved |= lecture->next();
+        if (keys::keyPressed(ImGuiKey_PageUp, false) || keys::letterPressed('P')) moved |= lecture->previous();
     }
 
     ImGui::SetNextWindowSize(ImVec2(560, 300), ImGuiCond_FirstUseEver);
