@@ -21,8 +21,7 @@ if(SHADELAB_BUILD_APP)
     add_library(shadelab_imgui_backends STATIC
         ${SHADELAB_IMGUI_BACKENDS_DIR}/imgui_impl_glfw.cpp
         ${SHADELAB_IMGUI_BACKENDS_DIR}/imgui_impl_opengl3.cpp)
-    # The backend headers are installed in /usr/include/imgui/backends.
-    target_include_directories(shadelab_imgui_backends PUBLIC /usr/include/imgui/backends)
+    target_include_directories(shadelab_imgui_backends PUBLIC ${SHADELAB_IMGUI_BACKENDS_INCLUDE_DIR})
     target_link_libraries(shadelab_imgui_backends PUBLIC shadelab::imgui glfw OpenGL::OpenGL)
     # GL through libOpenGL's exported prototypes, not the backend's embedded loader, which overflows
     # its function table in 1.86 (imgui_backend_gl.h). The core's own calls go through its loaded
