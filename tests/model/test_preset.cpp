@@ -109,7 +109,7 @@ std::vector<BadPreset> badPresets() {
     return {
         {"syntax-trailing-comma.json", "invalid JSON: parse error at line 4, column 1: syntax error while parsing object key"},
         {"syntax-unterminated-string.json", "invalid JSON: parse error at line 4, column 0: syntax error while parsing value - invalid string: control character U+000A (LF)"},
-        {"empty-file.json", "invalid JSON: parse error at line 1, column 1: syntax error while parsing value - unexpected end of input"},
+        {"empty-file.json", "invalid JSON: the file is empty (a preset is a JSON object)"},
         {"number-overflow.json", "invalid JSON at line 3, column 21: number overflow parsing '1e999'"},
         {"top-level-array.json", "(top level): expected a JSON object, got [1, 2]"},
         {"version-missing.json", "shadelab: missing; a preset starts with \"shadelab\": 1"},

@@ -391,6 +391,10 @@ std::string positionOfToken(const std::string& json_text, const std::string& mes
 LoadedPreset parseWith(const std::string& json_text, ReadContext context, const std::string& source_name) {
     Json root;
     DuplicateKeyFinder duplicates;
+    // Said in our own words: each nlohmann-json release words an empty input differently.
+    if (json_text.find_first_not_of(" \t\r\n") == std::string::npos) {
+        throw PresetError(source_name + ": invalid JSON: the file is empty (a preset is a JSON object)");
+    }
     try {
         root = Json::parse(json_text, std::ref(duplicates), /*allow_exceptions=*/true, /*ignore_comments=*/false);
     } catch (const nlohmann::json::parse_error& error) {
