@@ -7,12 +7,33 @@
 #   4. the Debian package, extracted and run without the source tree (.ci/package.sh);
 #   5. the libFuzzer preset target for FUZZ_SECONDS (default 60) over the examples and the regression
 #      corpus (.ci/fuzz.sh);
-#   6. the whole suite again under AddressSanitizer + UndefinedBehaviorSanitizer (.ci/sanitizers.sh).
+#   6. the whole suite again under AddressSanitizer + UndefinedBehaviorSanitizer (.ci/sanitizers.sh);
+#   7. Debian 13 in a fresh debootstrap'd system (.ci/debian13.sh): the README's first command, a full
+#      build, the cpu, gl, window and stress tiers, and the .deb installed with apt. Its system is made
+#      and its packages installed in the background while steps 1-6 run (that part waits on the
+#      network, not the processor), and the folder is removed on every exit.
 # Every step runs even when an earlier one fails, so one CI log shows everything; the exit status is
-# non-zero if any failed. About 30 min on 2 cores (docs/testing.md); SHADELAB_QUICK=1 stops after 1-2.
+# non-zero if any failed. About 50 min on 2 cores (docs/testing.md); SHADELAB_QUICK=1 stops after 1-2,
+# SHADELAB_SKIP_DEBIAN13=1 leaves step 7 out (it needs root and Debian's archive).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash .ci/install-deps.sh
+
+debian13=""
+if [[ -z ${SHADELAB_QUICK:-} && -z ${SHADELAB_SKIP_DEBIAN13:-} ]]; then
+    debian13=$(mktemp -d /tmp/shadelab-debian13.XXXXXX)
+    prepare_log=$debian13.prepare.log
+    bash .ci/debian13.sh prepare "$debian13" >"$prepare_log" 2>&1 &
+    prepare_pid=$!
+    cleanup() {
+        if kill -0 "$prepare_pid" 2>/dev/null; then kill "$prepare_pid"; fi
+        wait "$prepare_pid" 2>/dev/null || true
+        bash .ci/debian13.sh remove "$debian13"
+        rm -f "$prepare_log"
+    }
+    trap cleanup EXIT
+fi
+
 bash .ci/build.sh default
 ./build/default/app/shadelab-bench grid --quick --csv build/default/bench-quick.csv
 status=0
@@ -22,6 +43,19 @@ if [[ -z ${SHADELAB_QUICK:-} ]]; then
     bash .ci/package.sh || status=$?
     bash .ci/fuzz.sh || status=$?
     bash .ci/sanitizers.sh || status=$?
+fi
+if [[ -n $debian13 ]]; then
+    echo "== test.sh: Debian 13 (its system was prepared in the background)"
+    prepared=0
+    wait "$prepare_pid" && prepared=1
+    if ((prepared)); then
+        grep -E '^(debian13|install-deps):' "$prepare_log"  # not dpkg's lines
+        bash .ci/debian13.sh test "$debian13" || status=$?
+    else
+        tail -n 40 "$prepare_log"
+        echo "test.sh: preparing Debian 13 failed (above)" >&2
+        status=1
+    fi
 fi
 if ((status != 0)); then echo "test.sh: FAILED (see the steps above)" >&2; fi
 exit "$status"
