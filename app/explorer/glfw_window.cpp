@@ -1,5 +1,7 @@
 #include "glfw_window.h"
 
+#include "glfw_compat.h"
+
 #include "shadelab/gl_loader.h"
 
 // GLFW brings in <GL/gl.h> (GL 1.x declarations): enough for the few calls the platform layer makes.
@@ -22,6 +24,7 @@ GlfwLibrary::~GlfwLibrary() {
 }
 
 GlfwLibrary GlfwLibrary::tryInit(std::string& error) {
+    glfw_compat::hintPlatformFromEnvironment();
     if (glfwInit() == GLFW_TRUE) return GlfwLibrary(true);
     error = lastGlfwError();
     return GlfwLibrary(false);

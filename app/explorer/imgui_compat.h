@@ -8,7 +8,9 @@
 //     an ImGuiKey value, and 1.90 removed the integer overloads;
 //   - input: 1.86 samples the key and mouse state once per frame, and its GLFW backend polls the
 //     cursor; 1.87 and later queue input events (io.AddKeyEvent, io.AddMousePosEvent), and their GLFW
-//     backend learns the cursor position only from the cursor callback it is handed.
+//     backend learns the cursor position only from the cursor callback it is handed. The queue hands
+//     a fast burst (a key's press and its release, each typed character) to ImGui one change per
+//     frame, so a frame loop that idles between events must go on drawing while events wait.
 #pragma once
 
 #include <imgui.h>
@@ -26,11 +28,26 @@
 #define SHADELAB_IMGUI_INPUT_EVENTS 0
 #endif
 
+#if SHADELAB_IMGUI_INPUT_EVENTS
+#include <imgui_internal.h>  // ImGuiContext::InputEventsQueue
+#endif
+
 namespace shadelab::app::imgui_compat {
 
 // Whether ImGui sees a press and its release that arrive between two frames (true with the event
 // queue; false in 1.86, where the platform glue holds such a release back for a frame).
 inline constexpr bool kSeesPressAndReleaseInOneFrame = SHADELAB_IMGUI_INPUT_EVENTS == 1;
+
+// Input events that ImGui has queued and not yet applied (always false in 1.86, which has no queue).
+// While true, the explorer draws another frame instead of waiting for the next event.
+inline bool inputEventsPending() {
+#if SHADELAB_IMGUI_INPUT_EVENTS
+    const ImGuiContext* context = ImGui::GetCurrentContext();
+    return context != nullptr && !context->InputEventsQueue.empty();
+#else
+    return false;
+#endif
+}
 
 // A named key (ImGuiKey_Escape, ImGuiKey_Enter, ImGuiKey_PageDown, ...) went down this frame; with
 // `repeat`, also when it auto-repeats while held.

@@ -3,6 +3,8 @@
 #include "explorer_app.h"
 #include "main_loop.h"
 
+#include "imgui_compat.h"
+
 #include <GLFW/glfw3.h>
 
 #include <chrono>
@@ -48,6 +50,8 @@ int ExplorerApp::run() {
     const bool scripted = options_.frames > 0;
     requestFrames(kFramesAfterInput);
     while (!glfwWindowShouldClose(handle)) {
+        // ImGui applies queued input one change per frame: a burst of typed text needs a frame each.
+        if (loop_.frames_pending == 0 && imgui_compat::inputEventsPending()) requestFrames(1);
         if (scripted || loop_.frames_pending > 0) {
             glfwPollEvents();
         } else if (!docs_.model_error && instruments_.outlinePending(scene_, resolvedObjects())) {

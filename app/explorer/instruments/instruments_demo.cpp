@@ -17,6 +17,7 @@
 #include "lecture_window.h"
 #include "plots_window.h"
 #include "probe_overlay.h"
+#include "glfw_compat.h"
 #include "glfw_window.h"
 #include "probe_window.h"
 #include "ui_font.h"
@@ -178,6 +179,7 @@ int main(int argc, char** argv) {
         }
     }
 
+    app::glfw_compat::hintPlatformFromEnvironment();
     if (glfwInit() != GLFW_TRUE) {
         std::cerr << "cannot initialise GLFW (no display?)\n";
         return 1;

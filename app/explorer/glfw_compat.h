@@ -1,0 +1,29 @@
+// glfw_compat.h — the one home of the differences between the GLFW versions shadelab builds against:
+// 3.3 (Debian 12) and 3.4 (Debian 13). GLFW_VERSION_MINOR is read here and nowhere else.
+//
+// What differs: 3.4 is built with X11 and Wayland in one library and, left to choose, tries Wayland
+// first. Where no Wayland compositor is announced, libwayland then prints an error of its own to
+// stderr ("XDG_RUNTIME_DIR is invalid or not set") before GLFW falls back to X11. 3.3 on Debian is X11
+// only.
+#pragma once
+
+#include <GLFW/glfw3.h>
+
+#include <cstdlib>
+
+namespace shadelab::app::glfw_compat {
+
+// Call before glfwInit(). On 3.4, picks X11 where DISPLAY is set and WAYLAND_DISPLAY is not, so GLFW
+// does not try a Wayland compositor that is not there; otherwise leaves the choice to GLFW (with
+// neither variable set, glfwInit then fails and says so). Does nothing on 3.3.
+inline void hintPlatformFromEnvironment() {
+#if GLFW_VERSION_MAJOR > 3 || (GLFW_VERSION_MAJOR == 3 && GLFW_VERSION_MINOR >= 4)
+    const char* wayland = std::getenv("WAYLAND_DISPLAY");
+    const char* x11 = std::getenv("DISPLAY");
+    const bool has_wayland = wayland != nullptr && *wayland != '\0';
+    const bool has_x11 = x11 != nullptr && *x11 != '\0';
+    glfwInitHint(GLFW_PLATFORM, has_x11 && !has_wayland ? GLFW_PLATFORM_X11 : GLFW_ANY_PLATFORM);
+#endif
+}
+
+}  // namespace shadelab::app::glfw_compat
