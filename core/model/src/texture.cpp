@@ -12,9 +12,12 @@
 #include <stb_image.h>
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
 #include <cstring>
 #include <initializer_list>
 #include <limits>
+#include <optional>
 #include <system_error>
 
 namespace shadelab {
@@ -46,6 +49,24 @@ void fillTexels(TextureImage& image, const Level* levels, double max_level, Text
     }
 }
 
+// A PNG's size from its IHDR chunk, which the format places first (bytes 8..32), read here rather than
+// by stb: stb releases differ in what else they want to see before they report it.
+std::optional<std::array<std::uint32_t, 2>> pngHeaderSize(std::span<const unsigned char> bytes) {
+    if (bytes.size() < 24 || !std::equal(bytes.begin() + 12, bytes.begin() + 16, "IHDR")) return std::nullopt;
+    const auto be32 = [&](std::size_t at) {
+        return std::uint32_t{bytes[at]} << 24 | std::uint32_t{bytes[at + 1]} << 16 | std::uint32_t{bytes[at + 2]} << 8 |
+               std::uint32_t{bytes[at + 3]};
+    };
+    return std::array<std::uint32_t, 2>{be32(16), be32(20)};
+}
+
+void checkSize(std::uint64_t width, std::uint64_t height, const std::string& name) {
+    if (width > kMaxTextureSize || height > kMaxTextureSize) {
+        throw TextureError(name, "image is " + std::to_string(width) + "x" + std::to_string(height) +
+                                     ", over the limit of " + std::to_string(kMaxTextureSize) + " texels a side");
+    }
+}
+
 std::string stbReason() {
     const char* reason = stbi_failure_reason();
     return reason != nullptr ? reason : "unknown reason";
@@ -63,13 +84,13 @@ TextureImage decodeTexture(std::span<const unsigned char> bytes, TextureEncoding
     const auto length = static_cast<int>(bytes.size());
     int width = 0, height = 0, channels = 0;
     // The header alone first, so a huge image is refused before any memory is spent on its pixels.
+    if (png) {
+        if (const auto size = pngHeaderSize(bytes)) checkSize((*size)[0], (*size)[1], name);
+    }
     if (stbi_info_from_memory(bytes.data(), length, &width, &height, &channels) == 0) {
         throw TextureError(name, "cannot decode the " + std::string(png ? "PNG" : "JPEG") + " image (" + stbReason() + ")");
     }
-    if (width > kMaxTextureSize || height > kMaxTextureSize) {
-        throw TextureError(name, "image is " + std::to_string(width) + "x" + std::to_string(height) +
-                                     ", over the limit of " + std::to_string(kMaxTextureSize) + " texels a side");
-    }
+    checkSize(static_cast<std::uint64_t>(width), static_cast<std::uint64_t>(height), name);
     TextureImage image;
     // stb gives 16-bit levels for a 16-bit PNG and 8-bit levels for everything else; both are
     // decoded to linear floats the same way.
