@@ -64,14 +64,16 @@ click_in_demo() {  # what report button args...
     shift 3
     "$demo" "$@" --size "$size" --report "$report" >"$report.log" 2>&1 &
     app_pid=$!
-    local probe_button="import json,sys; r=json.load(open(sys.argv[1])); b=$button; sys.exit(0 if b[2] > 0 else 1)"
+    # The button's centre once two reads 0.2 s apart agree: a window that has just appeared can still
+    # move while ImGui fits it to its contents (Dear ImGui 1.90 places it a frame later than 1.86).
+    local centre="" seen="" window
     for _ in $(seq 100); do
-        [[ -s "$report" ]] && python3 -c "$probe_button" "$report" 2>/dev/null && break
-        sleep 0.1
+        seen=$(python3 -c "import json,sys; r=json.load(open(sys.argv[1])); b=$button; assert b[2] > 0; print(int(b[0] + b[2] / 2), int(b[1] + b[3] / 2))" "$report" 2>/dev/null || true)
+        [[ -n "$seen" && $seen == "$centre" ]] && break
+        centre=$seen
+        sleep 0.2
     done
-    local centre window
-    centre=$(python3 -c "import json,sys; r=json.load(open(sys.argv[1])); b=$button; print(int(b[0] + b[2] / 2), int(b[1] + b[3] / 2))" "$report" 2>/dev/null || true)
-    [[ -n "$centre" ]] || fail "$what: the report never named the button ($(cat "$report.log"))"
+    [[ -n "$centre" && $seen == "$centre" ]] || fail "$what: the report never named the button where it stays ($(cat "$report.log"))"
     read -r bx by <<<"$centre"  # global: the callers name the point in their messages
     window=$(xdotool search --name "shadelab instruments" 2>/dev/null | head -n1 || true)
     [[ -n "$window" ]] || fail "$what: the interactive demo window did not appear"
