@@ -153,12 +153,10 @@ TEST(PresetObjects, UnknownKeysAreWarnedWithTheObjectsPath) {
     const LoadedPreset loaded = parsePreset(v2With(R"([{}, {"colour": [1, 0, 0]}])"));
     ASSERT_EQ(loaded.warnings.size(), 1u);
     EXPECT_EQ(loaded.warnings.front().rfind("objects[1].colour: unknown key (ignored)", 0), 0u) << loaded.warnings.front();
-    // Version 1 keeps its meaning: "fit" and "objects" are not version 1 fields.
-    const LoadedPreset v1 = parsePreset(R"({"shadelab": 1, "mesh": {"shape": "cube", "fit": true}, "objects": []})");
-    EXPECT_FALSE(v1.scene.objects.front().mesh.fit);
-    ASSERT_EQ(v1.warnings.size(), 2u);
-    EXPECT_NE(v1.warnings[0].find("mesh.fit: unknown key"), std::string::npos) << v1.warnings[0];
-    EXPECT_NE(v1.warnings[1].find("objects: unknown key"), std::string::npos) << v1.warnings[1];
+    // "objects" is not a version 1 field.
+    const LoadedPreset v1 = parsePreset(R"({"shadelab": 1, "mesh": {"shape": "cube"}, "objects": []})");
+    ASSERT_EQ(v1.warnings.size(), 1u);
+    EXPECT_NE(v1.warnings[0].find("objects: unknown key"), std::string::npos) << v1.warnings[0];
     // Version 2 has no top-level material, mesh or transform.
     const LoadedPreset v2 = parsePreset(R"({"shadelab": 2, "material": {}, "objects": [{}]})");
     ASSERT_EQ(v2.warnings.size(), 1u);
@@ -185,6 +183,30 @@ TEST(PresetObjects, FitIsReadWrittenAndResolvedPerObject) {
     EXPECT_NEAR(glm::length(bounds.center), 0.0, 1e-6);
     const BoundingSphere raw = boundingSphere(buildMesh(loaded.scene.objects[1].mesh, loaded.resolved_objs[1]));
     EXPECT_NEAR(raw.center.x, 100.5, 1e-6) << "without fit the file's own coordinates";
+    fs::remove_all(dir);
+}
+
+// "fit" is a mesh option in both versions: a version 1 file reads it, keeps it and stays version 1.
+TEST(PresetObjects, VersionOneReadsFitAndSavesItAsVersionOne) {
+    const std::string json = R"({"shadelab": 1, "mesh": {"obj": "bunny.obj", "fit": true}})";
+    const fs::path dir = fs::temp_directory_path() / "shadelab_preset_v1_fit";
+    fs::create_directories(dir);
+    writeFile(dir / "bunny.obj", "v 100 0 0\nv 101 0 0\nv 100 1 0\nf 1 2 3\n");
+    writeFile(dir / "bunny.json", json);
+    const LoadedPreset loaded = loadPreset(dir / "bunny.json");
+    EXPECT_TRUE(loaded.warnings.empty()) << loaded.warnings.front();
+    EXPECT_TRUE(loaded.scene.objects.front().mesh.fit);
+    const std::string text = presetToJson(loaded.scene);
+    EXPECT_NE(text.find("\"shadelab\": 1"), std::string::npos) << text;
+    EXPECT_NE(text.find("\"fit\": true"), std::string::npos) << text;
+    const LoadedPreset again = parsePreset(text, dir);
+    EXPECT_EQ(again.scene, loaded.scene);
+    EXPECT_EQ(presetToJson(again.scene), text) << "saved again: the same bytes";
+    // A version 1 file without "fit" writes none.
+    EXPECT_EQ(presetToJson(parsePreset(R"({"shadelab": 1})").scene).find("\"fit\""), std::string::npos);
+    // The value is checked as in version 2.
+    EXPECT_NE(errorOf(R"({"shadelab": 1, "mesh": {"shape": "cube", "fit": 1}})").find("mesh.fit: expected true or false"),
+              std::string::npos);
     fs::remove_all(dir);
 }
 

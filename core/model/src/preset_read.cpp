@@ -119,10 +119,10 @@ std::string shapeWithArticle(MeshShape shape) {
     return std::string(vowel ? "an " : "a ") + name;
 }
 
-// `version` 2 adds "fit"; a version 1 file reports it as an unknown key (and keeps the default false).
-void readMesh(const Json& value, const std::string& path, ReadContext& context, MeshDesc& mesh, int version) {
+// "fit" is read in both versions: a file without it means what it always did (docs/presets.md).
+void readMesh(const Json& value, const std::string& path, ReadContext& context, MeshDesc& mesh) {
     ObjectReader object(value, path, context);
-    if (version >= 2) optionalBool(object, "fit", mesh.fit);
+    optionalBool(object, "fit", mesh.fit);
     const Json* shape = object.find("shape");
     const Json* obj = object.find("obj");
     const Json* detail = object.find("detail");
@@ -200,7 +200,7 @@ Object readObject(const Json& value, const std::string& path, ReadContext& conte
     Object result;
     if (const Json* v = object.find("name")) result.name = readString(*v, object.pathOf("name"));
     if (const Json* v = object.find("mesh")) {
-        readMesh(*v, object.pathOf("mesh"), context, result.mesh, 2);
+        readMesh(*v, object.pathOf("mesh"), context, result.mesh);
         resolved_obj = context.resolved_obj;
     }
     if (const Json* v = object.find("material")) readMaterial(*v, object.pathOf("material"), context, result.material, 2);
@@ -303,7 +303,7 @@ Scene readScene(const Json& root, ReadContext& context) {
         optionalColour(object, "ambient_light", scene.ambient_light);
         if (const Json* v = object.find("lights")) readLights(*v, "lights", context, scene.lights);
         if (const Json* v = object.find("mesh")) {
-            readMesh(*v, "mesh", context, only.mesh, 1);
+            readMesh(*v, "mesh", context, only.mesh);
             context.resolved_objs.front() = context.resolved_obj;
         }
         if (const Json* v = object.find("transform")) readTransform(*v, "transform", context, only.transform);

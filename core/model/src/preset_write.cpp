@@ -46,7 +46,7 @@ Json materialJson(const Material& m) {
     return j;
 }
 
-Json meshJson(const MeshDesc& desc, int version) {
+Json meshJson(const MeshDesc& desc) {
     Json mesh = Json::object();
     if (desc.shape == MeshShape::Obj) {
         mesh["obj"] = desc.obj_path;
@@ -56,7 +56,7 @@ Json meshJson(const MeshDesc& desc, int version) {
         mesh["detail"] = desc.detail;
         if (!desc.obj_path.empty()) mesh["obj"] = desc.obj_path;
     }
-    if (version >= 2 && desc.fit) mesh["fit"] = true;
+    if (desc.fit) mesh["fit"] = true;
     return mesh;
 }
 
@@ -67,8 +67,8 @@ Json transformJson(const Transform& t) {
 // preset.h: version 1 while the scene fits it and was not read as version 2.
 int versionFor(const Scene& scene) {
     const Object& first = scene.objects.front();
-    const bool fits_v1 = scene.objects.size() == 1 && first.name.empty() && !first.mesh.fit &&
-                         !first.material.diffuse_map && !first.material.specular_map;
+    const bool fits_v1 = scene.objects.size() == 1 && first.name.empty() && !first.material.diffuse_map &&
+                         !first.material.specular_map;
     return fits_v1 && scene.origin.version != 2 ? 1 : 2;
 }
 
@@ -84,13 +84,13 @@ Json sceneJson(const Scene& scene) {
     j["lights"] = Json::array();
     for (const Light& light : scene.lights) j["lights"].push_back(lightJson(light, scene.options.convention));
     if (version == 1) {
-        j["mesh"] = meshJson(scene.objects.front().mesh, 1);
+        j["mesh"] = meshJson(scene.objects.front().mesh);
         j["transform"] = transformJson(scene.objects.front().transform);
     } else {
         j["objects"] = Json::array();
         for (const Object& object : scene.objects) {
             j["objects"].push_back({{"name", object.name},
-                                    {"mesh", meshJson(object.mesh, 2)},
+                                    {"mesh", meshJson(object.mesh)},
                                     {"material", materialJson(object.material)},
                                     {"transform", transformJson(object.transform)}});
         }

@@ -2,7 +2,8 @@
 //
 // Version 1 holds one object: "material", "mesh" and "transform" at the top level. Version 2 holds
 // "objects": [{"name", "mesh", "material", "transform"}, ...] (1..kMaxObjects entries) and adds
-// "mesh": {"fit": true}. A version 1 file loads as a scene of one object with an empty name.
+// texture maps. "mesh": {"fit": true} is read in both. A version 1 file loads as a scene of one object
+// with an empty name.
 //
 // Contract:
 //  * loadPreset validates everything. A bad file throws PresetError whose message names the field path
@@ -69,7 +70,7 @@ LoadedPreset loadPreset(const std::filesystem::path& path);  // ObjFileCheck::Th
 LoadedPreset loadPreset(const std::filesystem::path& path, ObjFileCheck obj_check);
 
 // Serialises every field (defaults included), pretty-printed, keys in schema order. The version written
-// is 1 when the scene still fits it (one object with an empty name, fit off and no texture maps) and was not read from
+// is 1 when the scene still fits it (one object with an empty name and no texture maps) and was not read from
 // a version 2 file (scene.origin); else 2. So save(load(x)) of a version 1 file is version 1, byte for
 // byte, and a scene of several objects is version 2.
 // Fields a light's type does not use (e.g. a point light's cutoff_deg), a built-in shape's obj_path and
