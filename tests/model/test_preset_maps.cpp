@@ -130,5 +130,42 @@ TEST(PresetMaps, VersionOneHasNoMapsAndStillRoundTrips) {
     EXPECT_NE(presetToJson(loaded.scene).find("\"shadelab\": 2"), std::string::npos);
 }
 
+// "diffuse_map": "wood.png" is {"file": "wood.png"} with every default, and the writer keeps the form
+// the file used while the map still fits it.
+TEST(PresetMaps, AFileNameAloneIsAMapWithEveryDefault) {
+    const MapDir dir;
+    const std::string objects = R"([{"mesh": {"shape": "plane"}, "material": {"diffuse_map": "textures/wood.png",
+        "specular_map": {"file": "textures/wood.png"}}}])";
+    const fs::path file = dir.write("short.json", withObjects(objects));
+    const LoadedPreset loaded = loadPreset(file);
+    EXPECT_TRUE(loaded.warnings.empty());
+    const Material& m = loaded.scene.objects.front().material;
+    ASSERT_TRUE(m.diffuse_map.has_value());
+    EXPECT_EQ(*m.diffuse_map, *m.specular_map) << "the same map as the object form with only a file";
+    EXPECT_EQ(m.diffuse_map->path, "textures/wood.png");
+    const std::string text = presetToJson(loaded.scene);
+    EXPECT_NE(text.find("\"diffuse_map\": \"textures/wood.png\""), std::string::npos) << text;
+    EXPECT_NE(text.find("\"specular_map\": {"), std::string::npos) << "the object form stays an object: " << text;
+    const LoadedPreset again = parsePreset(text, dir.path());
+    EXPECT_EQ(again.scene, loaded.scene);
+    EXPECT_EQ(presetToJson(again.scene), text);
+    // A map that no longer fits the short form is written as an object.
+    Scene edited = loaded.scene;
+    edited.objects.front().material.diffuse_map->wrap = Wrap::Clamp;
+    const std::string edited_text = presetToJson(edited);
+    EXPECT_EQ(edited_text.find("\"diffuse_map\": \""), std::string::npos) << edited_text;
+    EXPECT_EQ(parsePreset(edited_text, dir.path()).scene, edited);
+    // The string is checked as the object's "file" is.
+    const auto error = [&](const std::string& map) {
+        return loadError(dir.write("bad.json", withObjects(R"([{"material": {"diffuse_map": )" + map + "}}]")));
+    };
+    EXPECT_NE(error(R"("")").find("objects[0].material.diffuse_map: must name an image file, got \"\""), std::string::npos)
+        << error(R"("")");
+    EXPECT_NE(error(R"("nowhere.png")").find(R"(objects[0].material.diffuse_map: cannot read "nowhere.png": file not found)"),
+              std::string::npos);
+    EXPECT_NE(error("3").find("objects[0].material.diffuse_map: expected a file name or an object, got 3"), std::string::npos)
+        << error("3");
+}
+
 }  // namespace
 }  // namespace shadelab

@@ -150,7 +150,8 @@ void optionalColour(ObjectReader& object, std::string_view key, Vec3& field);
 void optionalVec3(ObjectReader& object, std::string_view key, Vec3& field);
 
 // Texture maps (preset_maps.cpp). readTextureMap reads {"file", "uv_scale", "uv_offset", "wrap",
-// "filter"} and, when context.check_obj_file, decodes the file (relative to context.base_dir) so that
+// "filter"}, or a string as {"file": string} (MapForm::file_name_only, which textureMapJson keeps while
+// the map has every other default), and, when context.check_obj_file, decodes the file (relative to context.base_dir) so that
 // a bad one fails with the map's path. checkMapsHaveUvs refuses a map on a mesh without uvs
 // (missingUvReason in mesh.h), naming `path`.material.diffuse_map or .specular_map.
 TextureMap readTextureMap(const Json& value, const std::string& path, ReadContext& context, TextureEncoding encoding);

@@ -30,15 +30,24 @@ fs::path resolvedMapFile(const std::string& file, const ReadContext& context) {
 }  // namespace
 
 TextureMap readTextureMap(const Json& value, const std::string& path, ReadContext& context, TextureEncoding encoding) {
-    ObjectReader object(value, path, context);
     TextureMap map;
-    map.path = readString(object.require("file", "a map names its image file (PNG or JPEG)"), object.pathOf("file"));
-    if (map.path.empty()) fail(object.pathOf("file"), "must name an image file, got \"\"");
-    if (const Json* v = object.find("uv_scale")) map.uv_scale = readVec2(*v, object.pathOf("uv_scale"));
-    if (const Json* v = object.find("uv_offset")) map.uv_offset = readVec2(*v, object.pathOf("uv_offset"));
-    if (const Json* v = object.find("wrap")) map.wrap = readEnum(*v, object.pathOf("wrap"), kWraps);
-    if (const Json* v = object.find("filter")) map.filter = readEnum(*v, object.pathOf("filter"), kFilters);
-    object.warnAboutUnknownKeys();
+    std::string file_field = path;  // where the file is named: the map itself in the short form
+    if (value.is_string()) {
+        // The short form most tools write first: the file alone, every other field at its default.
+        map.path = readString(value, path);
+        map.form.file_name_only = true;
+    } else {
+        if (!value.is_object()) fail(path, "expected a file name or an object, got " + describe(value));
+        ObjectReader object(value, path, context);
+        file_field = object.pathOf("file");
+        map.path = readString(object.require("file", "a map names its image file (PNG or JPEG)"), file_field);
+        if (const Json* v = object.find("uv_scale")) map.uv_scale = readVec2(*v, object.pathOf("uv_scale"));
+        if (const Json* v = object.find("uv_offset")) map.uv_offset = readVec2(*v, object.pathOf("uv_offset"));
+        if (const Json* v = object.find("wrap")) map.wrap = readEnum(*v, object.pathOf("wrap"), kWraps);
+        if (const Json* v = object.find("filter")) map.filter = readEnum(*v, object.pathOf("filter"), kFilters);
+        object.warnAboutUnknownKeys();
+    }
+    if (map.path.empty()) fail(file_field, "must name an image file, got \"\"");
     if (context.check_obj_file) {
         // Read and decode now, so a bad file is refused with its field rather than at the first draw.
         try {
@@ -67,11 +76,14 @@ void checkMapsHaveUvs(const Object& object, const std::string& path, const ReadC
 }
 
 Json textureMapJson(const TextureMap& map) {
-    return {{"file", map.path},
-            {"uv_scale", vec2Json(map.uv_scale)},
-            {"uv_offset", vec2Json(map.uv_offset)},
-            {"wrap", toString(map.wrap)},
-            {"filter", toString(map.filter)}};
+    // The short form while the map still says nothing but its file (TextureMap's == ignores the form).
+    if (map.form.file_name_only && map == TextureMap{map.path}) return map.path;
+    Json j = {{"file", map.path},
+              {"uv_scale", vec2Json(map.uv_scale)},
+              {"uv_offset", vec2Json(map.uv_offset)},
+              {"wrap", toString(map.wrap)}};
+    j["filter"] = toString(map.filter);
+    return j;
 }
 
 }  // namespace shadelab::preset_detail

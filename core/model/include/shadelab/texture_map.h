@@ -32,12 +32,19 @@ const char* toString(Filter);  // "nearest", "linear", "trilinear"
 bool parse(const std::string& name, Wrap& out);
 bool parse(const std::string& name, Filter& out);
 
+// How a preset wrote a map. Bookkeeping, like PresetOrigin: two maps compare equal whatever it holds.
+struct MapForm {
+    bool file_name_only = false;  // "diffuse_map": "wood.png" rather than {"file": "wood.png", ...}
+    bool operator==(const MapForm&) const { return true; }
+};
+
 struct TextureMap {
     std::string path;                  // as written (a preset resolves it relative to itself)
     glm::dvec2 uv_scale{1.0, 1.0};     // any finite values; negative flips the image
     glm::dvec2 uv_offset{0.0, 0.0};    // in uv units (1 = one whole texture)
     Wrap wrap = Wrap::Repeat;
     Filter filter = Filter::Trilinear;  // what a textured surface needs far away; tests pick their own
+    MapForm form{};
     bool operator==(const TextureMap&) const = default;
 };
 
