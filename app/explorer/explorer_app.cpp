@@ -57,6 +57,7 @@ ExplorerApp::ExplorerApp(GlfwWindow& window, ExplorerOptions options, Scene scen
     panel_.resetFor(scene_);
     view_.screenshot_folder = options_.screenshot_folder.string();
     status_.gl_renderer = Renderer::glRendererString();
+    status_.map_filter = defaultFilterText(status_.gl_renderer);
 
     docs_.config_dir = configDirectory();
     if (!docs_.config_dir.empty()) {
@@ -333,11 +334,12 @@ void ExplorerApp::drawStatusLine(float height) {
     const DrawStats& stats = renderer_.stats();
     // The encoding the viewport shows is the preset's output encoding (what S and shadelab-render save).
     ImGui::Text("%s  |  frame %.2f ms (%.0f fps)  |  scene %.2f ms  |  variant %s  |  %d light(s) drawn, %d culled  |  "
-                "%d programs (%d built ahead)  |  %s",
+                "%d programs (%d built ahead)  |  maps: %s  |  %s",
                 scene_.srgb_output ? "sRGB display" : "linear display", frame_ms,
                 frame_ms > 0.0 ? 1000.0 / frame_ms : 0.0, loop_.scene_ms.recentMedian(),
                 stats.variant.empty() ? "-" : stats.variant.c_str(), stats.lights_drawn, stats.lights_culled,
-                static_cast<int>(stats.programs_compiled), loop_.programs_built_ahead, status_.gl_renderer.c_str());
+                static_cast<int>(stats.programs_compiled), loop_.programs_built_ahead, status_.map_filter.c_str(),
+                status_.gl_renderer.c_str());
     if (!status_.message.empty()) {
         ImGui::SameLine();
         ImGui::TextDisabled("|  %s", status_.message.c_str());
@@ -443,6 +445,7 @@ void ExplorerApp::frame() {
     env.viewport_height = viewport_.pixels.height;
     env.last_screenshot = shots_.last_path;
     env.resolved = resolvedObjects();
+    env.default_filter = renderer_.defaultFilter();
     float panel_left = area_min.x + area_size.x;
     if (!presenting) requests.merge(drawPanel(scene_, panel_, view_, env, area_min, area_size, glue_.uiScale(), panel_left));
     viewport_.rect = ImVec4(area_min.x, area_min.y, std::max(0.0f, panel_left - area_min.x), area_size.y);

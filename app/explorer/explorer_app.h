@@ -99,6 +99,7 @@ struct ViewportState {
 struct StatusText {
     std::string message;
     std::string gl_renderer;
+    std::string map_filter;    // defaultFilterText: the filter of maps that name none
     std::string last_title;
     std::string last_layout;
     std::string layout_error;  // the last --layout-file failure reported

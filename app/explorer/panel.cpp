@@ -532,7 +532,7 @@ PanelRequests drawPanel(Scene& scene, PanelState& state, ViewSettings& view, con
     if (ImGui::CollapsingHeader("Shading and model", ImGuiTreeNodeFlags_DefaultOpen)) shadingSection(scene, state);
     if (ImGui::CollapsingHeader("Material", ImGuiTreeNodeFlags_DefaultOpen)) {
         materialSection(scene, state);
-        textureSlotsSection(scene, state, env.resolved, ui_scale);
+        textureSlotsSection(scene, state, env.resolved, env.default_filter, ui_scale);
     }
     if (state.same_material_for_all) shareMaterial(scene, state.selected_object);
     if (ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen)) lightsSection(scene, state, ui_scale);

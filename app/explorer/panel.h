@@ -82,6 +82,7 @@ struct PanelEnvironment {
     int viewport_height = 0;
     std::string last_screenshot;   // path of the last screenshot written, if any
     ResolvedObjs resolved;         // the objects' OBJ files and the folder texture maps resolve against
+    Filter default_filter = Filter::Trilinear;  // the renderer's, for maps that name none (Renderer::defaultFilter)
 };
 
 // Actions the explorer carries out after the frame.

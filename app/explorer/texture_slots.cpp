@@ -151,11 +151,32 @@ bool enumCombo(const char* label, Enum& value, const std::array<Enum, N>& values
     return changed;
 }
 
-void mapOptions(TextureMap& map, PanelState& state) {
+// The filter, or the renderer's default (a map that names none, saved without one).
+bool filterCombo(std::optional<Filter>& filter, Filter default_filter) {
+    const std::string default_label = std::string("default (") + toString(default_filter) + ")";
+    bool changed = false;
+    if (ImGui::BeginCombo("Filter", filter ? toString(*filter) : default_label.c_str())) {
+        if (ImGui::Selectable(default_label.c_str(), !filter) && filter) {
+            filter.reset();
+            changed = true;
+        }
+        for (Filter f : {Filter::Nearest, Filter::Linear, Filter::Trilinear}) {
+            if (ImGui::Selectable(toString(f), filter == f) && filter != f) {
+                filter = f;
+                changed = true;
+            }
+        }
+        ImGui::EndCombo();
+    }
+    return changed;
+}
+
+void mapOptions(TextureMap& map, PanelState& state, Filter default_filter) {
     TextureMap edited = map;
-    bool changed = enumCombo("Filter", edited.filter, std::array{Filter::Nearest, Filter::Linear, Filter::Trilinear});
+    bool changed = filterCombo(edited.filter, default_filter);
     helpMarker("nearest: GL_NEAREST; linear: GL_LINEAR (bilinear, no mipmaps);\n"
-               "trilinear: GL_LINEAR_MIPMAP_LINEAR with anisotropy where the driver has it.");
+               "trilinear: GL_LINEAR_MIPMAP_LINEAR with anisotropy where the driver has it;\n"
+               "default: the renderer's choice, linear on a software rasteriser, else trilinear.");
     changed |= enumCombo("Wrap", edited.wrap, std::array{Wrap::Repeat, Wrap::Clamp, Wrap::Mirror});
     helpMarker("repeat: GL_REPEAT; clamp: GL_CLAMP_TO_EDGE; mirror: GL_MIRRORED_REPEAT.");
     const ImGuiID scale_id = ImGui::GetID("uv_scale");
@@ -175,7 +196,7 @@ void mapOptions(TextureMap& map, PanelState& state) {
 }
 
 void slot(Scene& scene, std::size_t object, MapSlot which, PanelState& state, TextureSlots& slots,
-          const ResolvedObjs& resolved, float ui_scale) {
+          const ResolvedObjs& resolved, Filter default_filter, float ui_scale) {
     TextureSlotInput& input = slots.inputs[which == MapSlot::Diffuse ? 0 : 1];
     std::optional<TextureMap>& map = slotMap(scene.objects[object].material, which);
     ImGui::PushID(slotKey(which));
@@ -216,14 +237,15 @@ void slot(Scene& scene, std::size_t object, MapSlot which, PanelState& state, Te
         ImGui::TextWrapped("%s: %s", slotField(object, which).c_str(), thumb->error.c_str());
         ImGui::PopStyleColor();
     }
-    if (map) mapOptions(*map, state);
+    if (map) mapOptions(*map, state, default_filter);
     openDialog(scene, object, which, input, resolved, state.same_material_for_all, ui_scale);
     ImGui::PopID();
 }
 
 }  // namespace
 
-void textureSlotsSection(Scene& scene, PanelState& state, const ResolvedObjs& resolved, float ui_scale) {
+void textureSlotsSection(Scene& scene, PanelState& state, const ResolvedObjs& resolved, Filter default_filter,
+                         float ui_scale) {
     if (!state.texture_slots) state.texture_slots = std::make_shared<TextureSlots>();
     selectedObject(scene, state);  // brings state.selected_object into range
     const std::size_t object = state.selected_object;
@@ -232,7 +254,7 @@ void textureSlotsSection(Scene& scene, PanelState& state, const ResolvedObjs& re
     helpMarker("The texel replaces the colour of k_a and k_d (diffuse map) or scales k_s (specular map),\n"
                "at the mesh's uv. Files are relative to the document's folder.");
     for (MapSlot which : {MapSlot::Diffuse, MapSlot::Specular})
-        slot(scene, object, which, state, *state.texture_slots, resolved, ui_scale);
+        slot(scene, object, which, state, *state.texture_slots, resolved, default_filter, ui_scale);
 }
 
 }  // namespace shadelab::app

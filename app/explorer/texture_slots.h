@@ -26,6 +26,8 @@ namespace shadelab::app {
 
 // The slots of scene.objects[state.selected_object]'s material. `resolved`: the document's OBJ files
 // and its folder, against which map files are resolved (ResolvedObjs::texture_dir).
-void textureSlotsSection(Scene& scene, PanelState& state, const ResolvedObjs& resolved, float ui_scale);
+// `default_filter`: the renderer's filter for a map that names none (Renderer::defaultFilter).
+void textureSlotsSection(Scene& scene, PanelState& state, const ResolvedObjs& resolved, Filter default_filter,
+                         float ui_scale);
 
 }  // namespace shadelab::app

@@ -331,7 +331,8 @@ int printInfo(shadelab::GlBackend requested) {
     const auto backend = shadelab::backendOf(*context);
     std::cout << "backend:     " << (backend ? shadelab::toString(*backend) : "?") << " (" << context->description()
               << ")\nGL_RENDERER: " << shadelab::currentGlRenderer() << "\nGL_VERSION:  " << shadelab::currentGlVersion()
-              << "\n";
+              << "\nmap filter:  " << shadelab::defaultFilterText(shadelab::currentGlRenderer())
+              << " for texture maps that name none\n";
     return 0;
 }
 
@@ -378,7 +379,8 @@ int main(int argc, char** argv) {
                        "(EGL, then OSMesa); default: $SHADELAB_GL_BACKEND, else auto")
             ->capture_default_str();
     bool info = false;
-    cli.add_flag("--info", info, "Print the backend, GL_RENDERER and GL_VERSION and exit without rendering");
+    cli.add_flag("--info", info,
+                 "Print the backend, GL_RENDERER, GL_VERSION and the default texture map filter and exit without rendering");
     auto* size_option = cli.add_option("--size", size_text,
                                        "Image size WxH in pixels (with --sweep: the size of each cell, default 320x240)")
                             ->capture_default_str();

@@ -54,6 +54,16 @@ expect 2 "shadelab-render without -o" -- "$render" "$preset"
 expect 2 "shadelab-render --size 0x5" -- "$render" -o a.png --size 0x5
 [[ $bench != - ]] && expect 2 "shadelab-bench grid --passes 99" -- "$bench" grid --passes 99
 
+# --- --info names the filter of texture maps that name none, as GL_RENDERER decides it ---
+expect 0 "shadelab-render --info" -- "$render" --info
+gl_renderer=$(sed -n 's/^GL_RENDERER: //p' "$work/out")
+if [[ ${gl_renderer,,} =~ llvmpipe|softpipe|swiftshader ]]; then wanted="linear (software rasteriser)"; else wanted="trilinear"; fi
+if grep -qxF "map filter:  $wanted for texture maps that name none" "$work/out"; then
+    pass "  --info on $gl_renderer: map filter $wanted"
+else
+    fail "  --info on $gl_renderer lacks \"map filter:  $wanted\": $(cat "$work/out")"
+fi
+
 # --- formats follow the extension ---
 expect 0 "-o out.png" -- "$render" "$preset" "${small[@]}" -o out.png
 magic_is out.png 89504e47

@@ -6,6 +6,7 @@
 #include "shadelab/gl_objects.h"
 #include "shadelab/image.h"
 #include "shadelab/srgb.h"
+#include "shadelab/preset.h"
 #include "shadelab/reference.h"
 #include "shadelab/renderer.h"
 #include "shadelab/texture_reference.h"
@@ -232,6 +233,31 @@ TEST_F(GlTextureReference, MaxAnisotropyChangesTrilinearMapsOnly) {
     } else {
         EXPECT_EQ(changed, 0u);
     }
+}
+
+// A map whose preset names no filter is drawn with the renderer's default filter. On a software
+// rasteriser (llvmpipe, which the gl tier runs on) that is linear: a floor seen at a grazing angle gets
+// the pixels of a map that names "linear", while a map that names "trilinear" keeps its mipmaps.
+TEST_F(GlTextureReference, AMapWithoutAFilterGetsTheSoftwareDefault) {
+    const std::string gl_renderer = Renderer::glRendererString();
+    if (!isSoftwareRasterizer(gl_renderer)) GTEST_SKIP() << "not a software rasteriser: " << gl_renderer;
+    const auto floor = [](const std::string& filter) {
+        const std::string map = R"({"file": "wood-floor.png", "uv_scale": [6, 6])" + filter + "}";
+        return parsePreset(R"({"shadelab": 2, "lights": [{"type": "directional", "direction": [0, -1, -0.5]}],
+            "camera": {"eye": [0, -0.55, 3.6], "target": [0, -0.8, 0]},
+            "objects": [{"mesh": {"shape": "plane"}, "material": {"diffuse_map": )" + map + R"(},
+                         "transform": {"translate": [0, -0.8, 0], "scale": [3, 1, 3]}}]})",
+                           kTextures)
+            .scene;
+    };
+    ResolvedObjs resolved;
+    resolved.texture_dir = kTextures;
+    Renderer renderer;
+    EXPECT_EQ(renderer.defaultFilter(), Filter::Linear);
+    const auto pixels = [&](const Scene& scene) { return renderer.renderImage(scene, kWidth, kHeight, resolved).pixels; };
+    const auto unset = pixels(floor(""));
+    EXPECT_EQ(unset, pixels(floor(R"(, "filter": "linear")")));
+    EXPECT_NE(unset, pixels(floor(R"(, "filter": "trilinear")"))) << "the grazing floor differs with mipmaps";
 }
 
 // Two objects sharing one file with different sampling make the cache change the texture's state

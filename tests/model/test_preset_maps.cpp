@@ -63,7 +63,7 @@ TEST(PresetMaps, ReadsEveryFieldRelativeToThePreset) {
     EXPECT_EQ(m.diffuse_map->wrap, Wrap::Mirror);
     EXPECT_EQ(m.diffuse_map->filter, Filter::Linear);
     ASSERT_TRUE(m.specular_map.has_value());
-    EXPECT_EQ(*m.specular_map, TextureMap{"textures/wood.png"}) << "defaults: scale 1, offset 0, repeat, trilinear";
+    EXPECT_EQ(*m.specular_map, TextureMap{"textures/wood.png"}) << "defaults: scale 1, offset 0, repeat, the renderer's filter";
     // The renderer finds the file through texture_dir.
     ResolvedObjs resolved = loaded.resolved_objs;
     resolved.texture_dir = loaded.texture_dir;
@@ -165,6 +165,24 @@ TEST(PresetMaps, AFileNameAloneIsAMapWithEveryDefault) {
               std::string::npos);
     EXPECT_NE(error("3").find("objects[0].material.diffuse_map: expected a file name or an object, got 3"), std::string::npos)
         << error("3");
+}
+
+// A map whose preset names no filter leaves it to the renderer and is saved without one; a filter the
+// file gives is kept, trilinear included.
+TEST(PresetMaps, AFilterIsWrittenOnlyWhereTheFileGivesOne) {
+    const MapDir dir;
+    const fs::path file = dir.write("filters.json", withObjects(R"([{"mesh": {"shape": "plane"}, "material": {
+        "diffuse_map": {"file": "textures/wood.png"},
+        "specular_map": {"file": "textures/wood.png", "filter": "trilinear"}}}])"));
+    const LoadedPreset loaded = loadPreset(file);
+    const std::string text = presetToJson(loaded.scene);
+    const std::size_t specular = text.find("\"specular_map\"");
+    ASSERT_NE(specular, std::string::npos);
+    EXPECT_EQ(text.substr(0, specular).find("\"filter\""), std::string::npos) << "the diffuse map names no filter: " << text;
+    EXPECT_NE(text.find("\"filter\": \"trilinear\"", specular), std::string::npos) << text;
+    EXPECT_EQ(parsePreset(text, dir.path()).scene, loaded.scene);
+    EXPECT_FALSE(loaded.scene.objects.front().material.diffuse_map == loaded.scene.objects.front().material.specular_map)
+        << "a given trilinear is not the renderer's default";
 }
 
 }  // namespace

@@ -408,5 +408,26 @@ TEST(ExampleTextures, AreSmallTileableSquaresAndTheSpecularMapShinesOnTheFrameOn
     EXPECT_GT(wood_floor.y, wood_floor.z);
 }
 
+// The one rule for "software rasteriser": Mesa's llvmpipe and softpipe and SwiftShader, by GL_RENDERER,
+// whatever the case; a GPU driver whose name mentions LLVM (radeonsi) is not one.
+TEST(TextureDefaults, SoftwareRasterisersAreNamedByTheirGlRenderer) {
+    for (const char* software : {"llvmpipe (LLVM 15.0.6, 256 bits) / 4.5 (Core Profile) Mesa 22.3.6", "softpipe",
+                                 "SwiftShader Device (Subzero) (0x0000C0DE)", "Google SwiftShader",
+                                 "zink Vulkan 1.3(llvmpipe (LLVM 15.0.6, 256 bits) (MESA_LLVMPIPE))", "LLVMPIPE"})
+        EXPECT_TRUE(isSoftwareRasterizer(software)) << software;
+    for (const char* gpu : {"NVIDIA GeForce RTX 3080/PCIe/SSE2", "AMD Radeon RX 6800 (radeonsi, navi21, LLVM 15.0.6, DRM 3.49)",
+                            "Mesa Intel(R) UHD Graphics 620 (KBL GT2)", "Apple M1", ""})
+        EXPECT_FALSE(isSoftwareRasterizer(gpu)) << gpu;
+    EXPECT_EQ(defaultFilter(true), Filter::Linear);
+    EXPECT_EQ(defaultFilter(false), Filter::Trilinear);
+    EXPECT_EQ(defaultFilterText("llvmpipe (LLVM 15.0.6, 256 bits)"), "linear (software rasteriser)");
+    EXPECT_EQ(defaultFilterText("NVIDIA GeForce RTX 3080/PCIe/SSE2"), "trilinear");
+    // A map keeps the filter it names; one that names none takes the default it is given.
+    TextureMap map{"a.png"};
+    EXPECT_EQ(filterOf(map, Filter::Linear), Filter::Linear);
+    map.filter = Filter::Trilinear;
+    EXPECT_EQ(filterOf(map, Filter::Linear), Filter::Trilinear);
+}
+
 }  // namespace
 }  // namespace shadelab

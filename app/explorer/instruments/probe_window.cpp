@@ -108,7 +108,7 @@ void textureRows(const ProbeReport& report) {
         ImGui::Text("st = %s", uv(m->st).c_str());
         if (ImGui::IsItemHovered())
             ImGui::SetTooltip("st = uv·(%s) + (%s), %s, %s", uv(m->map.uv_scale).c_str(), uv(m->map.uv_offset).c_str(),
-                              toString(m->map.filter), toString(m->map.wrap));
+                              toString(referenceFilter(m->map)), toString(m->map.wrap));
         ImGui::TableNextColumn();
         colourCell(id, m->texel);
     };

@@ -89,7 +89,12 @@ using gl::SavedFramebuffer;
 using gl::SavedState;
 using gl::requireSize;
 
-Renderer::Renderer(std::filesystem::path shader_dir) : impl_(std::make_unique<Impl>(std::move(shader_dir))) {}
+Renderer::Renderer(std::filesystem::path shader_dir) : impl_(std::make_unique<Impl>(std::move(shader_dir))) {
+    const auto* name = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    impl_->default_filter = shadelab::defaultFilter(isSoftwareRasterizer(name ? name : ""));
+}
+
+Filter Renderer::defaultFilter() const { return impl_->default_filter; }
 Renderer::~Renderer() = default;
 Renderer::Renderer(Renderer&&) noexcept = default;
 Renderer& Renderer::operator=(Renderer&&) noexcept = default;

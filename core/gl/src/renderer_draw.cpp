@@ -82,11 +82,11 @@ Renderer::Impl::Item Renderer::Impl::planObject(const Scene& scene, std::size_t 
     const gl::VariantKey drawn = item.key.normalized();
     if (drawn.diffuse_map)
         item.diffuse_texture = textures.get(*object.material.diffuse_map, resolved.texture(object.material.diffuse_map->path),
-                                             TextureEncoding::Srgb, options.max_anisotropy);
+                                             TextureEncoding::Srgb, default_filter, options.max_anisotropy);
     if (drawn.specular_map)
         item.specular_texture = textures.get(*object.material.specular_map,
                                               resolved.texture(object.material.specular_map->path), TextureEncoding::Linear,
-                                              options.max_anisotropy);
+                                              default_filter, options.max_anisotropy);
     item.mirrors = gl::modelMirrors(object.transform);
     return item;
 }

@@ -45,6 +45,8 @@ struct Renderer::Impl {
     // Set by draw() only, for the frame it draws: keyFor gives scenes with sRGB output the encoding
     // variant (VariantKey::encode_srgb), so a window shows what the image writers save.
     bool display_srgb = false;
+    // The filter of maps that name none, from the context's GL_RENDERER (Renderer::defaultFilter).
+    Filter default_filter = Filter::Trilinear;
     gl::Buffer marker_vertices;
     gl::VertexArray marker_array;
     // Keys precompile() found unbuildable; never retried (draw() reports the error when one is used).

@@ -4,8 +4,8 @@
 namespace shadelab::gl {
 
 TextureBinding TextureCache::get(const TextureMap& map, const std::filesystem::path& file, TextureEncoding encoding,
-                                 float max_anisotropy) {
-    const TextureSampling wanted{map.wrap, map.filter, max_anisotropy};
+                                 Filter default_filter, float max_anisotropy) {
+    const TextureSampling wanted{map.wrap, filterOf(map, default_filter), max_anisotropy};
     for (auto& cached : textures_) {
         if (cached->file == file && cached->encoding == encoding) return {cached.get(), wanted};
     }

@@ -33,9 +33,10 @@ struct TextureBinding {
 
 class TextureCache {
 public:
+    // `default_filter`: the renderer's filter for a map that names none (Renderer::defaultFilter);
     // `max_anisotropy`: RenderOptions::max_anisotropy, applied to trilinear maps only.
     TextureBinding get(const TextureMap& map, const std::filesystem::path& file, TextureEncoding encoding,
-                       float max_anisotropy);
+                       Filter default_filter, float max_anisotropy);
     // glActiveTexture(unit), sampling applied, texture bound; leaves GL_TEXTURE0 active.
     static void bind(unsigned unit, const TextureBinding& binding);
 

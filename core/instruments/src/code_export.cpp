@@ -117,7 +117,8 @@ std::string cppEnum(const char* type, Enum value) {
     return out;
 }
 
-// A material's map as a C++ expression: std::nullopt, or the TextureMap with every field.
+// A material's map as a C++ expression: std::nullopt, or the TextureMap with every field (the filter
+// where the map names one).
 std::string cppMap(const std::optional<TextureMap>& map, const std::string& field) {
     if (!map) return "std::nullopt";
     auto vec2 = [&](const glm::dvec2& v, const char* name) {
@@ -126,7 +127,7 @@ std::string cppMap(const std::optional<TextureMap>& map, const std::string& fiel
     };
     return "shadelab::TextureMap{.path = " + cppString(map->path) + ", .uv_scale = " + vec2(map->uv_scale, "uv_scale") +
            ", .uv_offset = " + vec2(map->uv_offset, "uv_offset") + ", .wrap = " + cppEnum("Wrap", map->wrap) +
-           ", .filter = " + cppEnum("Filter", map->filter) + "}";
+           (map->filter ? ", .filter = " + cppEnum("Filter", *map->filter) : std::string()) + "}";
 }
 
 bool isIdentifier(std::string_view name) {

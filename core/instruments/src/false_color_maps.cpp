@@ -96,7 +96,7 @@ FalseColorField computeMapFalseColor(const Scene& scene, FalseColorView view, co
                 const std::size_t k = static_cast<std::size_t>(object);
                 if (!material.diffuse_map || k >= maps.size() || !maps[k].diffuse) continue;
                 UvDerivatives derivatives;
-                if (material.diffuse_map->filter == Filter::Trilinear) {
+                if (referenceFilter(*material.diffuse_map) == Filter::Trilinear) {
                     // Image rows run top to bottom; the screen's y derivative is taken as the rows run,
                     // which only flips its sign: the level of detail uses its length.
                     derivatives.d_dx = derivative(x, y, 1, 0, object);

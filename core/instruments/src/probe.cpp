@@ -113,7 +113,7 @@ std::string uvText(const glm::dvec2& uv) { return "(" + formatProbeNumber(uv.x) 
 
 std::string mapLine(const char* role, const char* symbol, const ProbeMapSample& m) {
     return std::string(role) + " \"" + m.map.path + "\": st = uv∘" + uvText(m.map.uv_scale) + " + " +
-           uvText(m.map.uv_offset) + " = " + uvText(m.st) + ", " + toString(m.map.filter) + ", " + toString(m.map.wrap) +
+           uvText(m.map.uv_offset) + " = " + uvText(m.st) + ", " + toString(referenceFilter(m.map)) + ", " + toString(m.map.wrap) +
            "  →  " + symbol + " = " + vec(m.texel) + " (linear)";
 }
 

@@ -82,7 +82,7 @@ Json textureMapJson(const TextureMap& map) {
               {"uv_scale", vec2Json(map.uv_scale)},
               {"uv_offset", vec2Json(map.uv_offset)},
               {"wrap", toString(map.wrap)}};
-    j["filter"] = toString(map.filter);
+    if (map.filter) j["filter"] = toString(*map.filter);
     return j;
 }
 

@@ -10,7 +10,7 @@ MaterialMaps loadMaterialMaps(const Material& material, const ResolvedObjs& reso
     // Nearest and linear maps sample level 0 only, so only trilinear maps pay for the chain.
     auto load = [&](const TextureMap& map, TextureEncoding encoding) {
         TextureImage image = loadTexture(resolved.texture(map.path), encoding, map.path);
-        if (map.filter == Filter::Trilinear) return buildMipChain(image);
+        if (referenceFilter(map) == Filter::Trilinear) return buildMipChain(image);
         MipChain chain;
         chain.levels.push_back(std::move(image));
         return chain;

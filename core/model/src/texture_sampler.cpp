@@ -129,7 +129,7 @@ glm::dvec4 sampleTrilinear(const MipChain& chain, glm::dvec2 st, const UvDerivat
 glm::dvec4 sampleMap(const TextureMap& map, const MipChain& chain, glm::dvec2 uv, const UvDerivatives& derivatives) {
     if (chain.levels.empty()) throw std::invalid_argument("sampleMap: the mip chain is empty");
     const glm::dvec2 st = transformUv(map, uv);
-    switch (map.filter) {
+    switch (referenceFilter(map)) {
         case Filter::Nearest: return sampleNearest(chain.levels.front(), st, map.wrap);
         case Filter::Linear: return sampleLinear(chain.levels.front(), st, map.wrap);
         case Filter::Trilinear:

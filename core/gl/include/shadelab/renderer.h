@@ -206,6 +206,11 @@ public:
     // GL_RENDERER / GL_VERSION of the current context, for the status line.
     static std::string glRendererString();
 
+    // The filter of texture maps that name none (TextureMap::filter empty): defaultFilter (texture_map.h)
+    // of the context's GL_RENDERER at construction, Linear on a software rasteriser, else Trilinear.
+    // Maps that name a filter keep it.
+    Filter defaultFilter() const;
+
     struct Impl;
 
 private:

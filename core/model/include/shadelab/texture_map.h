@@ -8,7 +8,9 @@
 
 #include <glm/vec2.hpp>
 
+#include <optional>
 #include <string>
+#include <string_view>
 
 namespace shadelab {
 
@@ -32,6 +34,20 @@ const char* toString(Filter);  // "nearest", "linear", "trilinear"
 bool parse(const std::string& name, Wrap& out);
 bool parse(const std::string& name, Filter& out);
 
+// Whether a GL_RENDERER string names a software rasteriser: Mesa's llvmpipe or softpipe, or
+// SwiftShader (case-insensitive; a GPU driver's name, "radeonsi ... LLVM 15" included, is not one).
+// There every texel a filter reads costs CPU time (docs/performance.md, target 7).
+bool isSoftwareRasterizer(std::string_view gl_renderer);
+
+// The filter a renderer gives a map that names none. A GPU filters in hardware: Trilinear (mipmaps
+// and anisotropy, what a surface far away or at a grazing angle needs). A software rasteriser: Linear,
+// the cheapest filter that still interpolates (on llvmpipe at 800x600 a textured frame costs 1.55x
+// the untextured one with it, 4.56x with trilinear and anisotropy 16).
+Filter defaultFilter(bool software_rasterizer);
+// That default for a GL_RENDERER string, in words for the explorer's status line and
+// `shadelab-render --info`: "linear (software rasteriser)" or "trilinear".
+std::string defaultFilterText(std::string_view gl_renderer);
+
 // How a preset wrote a map. Bookkeeping, like PresetOrigin: two maps compare equal whatever it holds.
 struct MapForm {
     bool file_name_only = false;  // "diffuse_map": "wood.png" rather than {"file": "wood.png", ...}
@@ -43,10 +59,15 @@ struct TextureMap {
     glm::dvec2 uv_scale{1.0, 1.0};     // any finite values; negative flips the image
     glm::dvec2 uv_offset{0.0, 0.0};    // in uv units (1 = one whole texture)
     Wrap wrap = Wrap::Repeat;
-    Filter filter = Filter::Trilinear;  // what a textured surface needs far away; tests pick their own
+    // The filter the preset or an edit chose; empty: the renderer's own (defaultFilter), and a preset
+    // writer leaves it out again.
+    std::optional<Filter> filter{};
     MapForm form{};
     bool operator==(const TextureMap&) const = default;
 };
+
+// The filter `map` is sampled with where the default is `renderer_default`.
+inline Filter filterOf(const TextureMap& map, Filter renderer_default) { return map.filter.value_or(renderer_default); }
 
 // uv * uv_scale + uv_offset.
 inline glm::dvec2 transformUv(const TextureMap& map, const glm::dvec2& uv) {

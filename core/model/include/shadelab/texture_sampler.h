@@ -60,8 +60,13 @@ double levelOfDetail(int width, int height, const UvDerivatives& derivatives);
 
 glm::dvec4 sampleTrilinear(const MipChain& chain, glm::dvec2 st, const UvDerivatives& derivatives, Wrap wrap);
 
-// A whole map: st = transformUv(map, uv) (derivatives scaled by uv_scale), then map.filter and
-// map.wrap. Nearest and Linear use level 0 only (`chain` needs only level 0 for them).
+// The filter the reference samples `map` with: its own, else a GPU's default (defaultFilter(false)).
+// A renderer on a software rasteriser draws a map without a filter as Linear; give such a map its
+// filter (Renderer::defaultFilter) to compare the two.
+inline Filter referenceFilter(const TextureMap& map) { return filterOf(map, defaultFilter(false)); }
+
+// A whole map: st = transformUv(map, uv) (derivatives scaled by uv_scale), then referenceFilter(map)
+// and map.wrap. Nearest and Linear use level 0 only (`chain` needs only level 0 for them).
 glm::dvec4 sampleMap(const TextureMap& map, const MipChain& chain, glm::dvec2 uv, const UvDerivatives& derivatives = {});
 
 }  // namespace shadelab
