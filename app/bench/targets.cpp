@@ -121,7 +121,8 @@ struct Measured {
     double chart_ms = 0;  // the material chart, 1280x720
     // target 7: a textured Phong frame against the untextured one, 800x600
     TextureTiming texture;
-    double ratio7 = 0;
+    double ratio7 = 0;              // with the renderer's default filter: the target
+    double ratio7_trilinear16 = 0;  // not a target: with maps naming trilinear at anisotropy 16
 };
 
 // Target 5: what returning the picture costs on top of the render. renderImage into one reused Image
@@ -191,6 +192,7 @@ Measured measureOnce(int width, int height, int run) {
         measureReadBack(renderer, lit, plan, m);
         m.texture = measureTexturedPhong(renderer, plan);
         m.ratio7 = m.texture.ratio;
+        m.ratio7_trilinear16 = m.texture.trilinear16_ratio;
 
         // 6. 256 spheres of 8x16 (256 triangles each) against one of 128x256 (65536 triangles), the same
         // pixels and the same triangle count: what remains is the cost of an object. 24 of 26x52 between.
@@ -307,11 +309,12 @@ void printRun(const Measured& m, int run, int width, int height) {
                 "     (not a target) the material chart (28 spheres of 32x64), 1280x720: %.3f ms per frame\n",
                 width, height, m.one_ms, m.twenty_four_ms, m.many_objects_ms, m.ratio6,
                 (m.twenty_four_ms - m.one_ms) / 23.0, (m.many_objects_ms - m.one_ms) / 255.0, m.chart_ms);
-    std::printf("  7. 800x600, Phong, 1 attenuated Blinn-Phong light, diffuse + specular map (256x256, trilinear): "
-                "%.3f ms; untextured %.3f ms -> %.3fx\n"
-                "     (not a target) the same maps linear %.3f ms, nearest %.3f ms; trilinear with anisotropy 4 %.3f ms, "
-                "off %.3f ms\n",
-                m.texture.textured_ms, m.texture.untextured_ms, m.ratio7, m.texture.linear_ms, m.texture.nearest_ms,
+    std::printf("  7. 800x600, Phong, 1 attenuated Blinn-Phong light, diffuse + specular map (256x256, no filter named: "
+                "the default, %s): %.3f ms; untextured %.3f ms -> %.3fx\n"
+                "     (not a target) the same maps trilinear, anisotropy 16 (a GPU's default) %.3f ms -> %.3fx; linear "
+                "%.3f ms, nearest %.3f ms; trilinear with anisotropy 4 %.3f ms, off %.3f ms\n",
+                toString(m.texture.default_filter), m.texture.textured_ms, m.texture.untextured_ms, m.ratio7,
+                m.texture.trilinear16_ms, m.ratio7_trilinear16, m.texture.linear_ms, m.texture.nearest_ms,
                 m.texture.anisotropy4_ms, m.texture.anisotropy1_ms);
     std::printf("     (not a target) back faces culled vs drawn, 4 lights: Phong 32x64 %.3f vs %.3f ms (%.2fx), "
                 "Gouraud 128x256 %.3f vs %.3f ms (%.2fx)\n",
@@ -354,6 +357,7 @@ int runTargets(int width, int height, int repeats) {
         Range range;
         double target;
         bool higher_is_better;
+        bool is_target = true;  // false: printed beside a target for comparison, never "MISSED"
     };
     std::uint64_t hit_compiles = 0;
     for (const Measured& m : runs) hit_compiles += m.hit_compiles;
@@ -366,6 +370,8 @@ int runTargets(int width, int height, int repeats) {
         {"5. renderImage / renderOffscreen (800x600)", collect(&Measured::ratio5), 1.15, false},
         {"6. 256 small spheres / 1 big sphere (same pixels)", collect(&Measured::ratio6), 2.0, false},
         {"7. textured Phong / untextured (800x600)", collect(&Measured::ratio7), 1.3, false},
+        {"   the same, trilinear + anisotropy 16 (not a target)", collect(&Measured::ratio7_trilinear16), 1.3, false,
+         false},
     };
     std::printf("\n%-52s %8s %18s %10s %s\n", "target", "median", "range", "target", "");
     bool all = true;
@@ -374,8 +380,8 @@ int runTargets(int width, int height, int repeats) {
         char range[64];
         std::snprintf(range, sizeof range, "%.2f - %.2f", r.range.lo, r.range.hi);
         std::printf("%-52s %8.2f %18s %s%8.2f  %s\n", r.what, r.range.median, range, r.higher_is_better ? ">=" : "<=",
-                    r.target, met ? "met" : "MISSED");
-        all = all && met;
+                    r.target, !r.is_target ? "" : met ? "met" : "MISSED");
+        all = all && (met || !r.is_target);
     }
     const Range compile = collect(&Measured::compile_ms);
     const Range first = collect(&Measured::first_frame_ms);

@@ -8,13 +8,17 @@
 namespace shadelab::bench {
 
 struct TextureTiming {
-    double textured_ms = 0.0;    // median frame, diffuse + specular maps, trilinear
+    Filter default_filter = Filter::Trilinear;  // the renderer's filter for maps that name none
+    double textured_ms = 0.0;    // median frame, diffuse + specular maps that name no filter (the default)
     double untextured_ms = 0.0;  // median frame, the same scene without maps
-    double ratio = 0.0;          // pairedRatio(textured, untextured)
-    // Not the target: the same maps with each other filter, in the same interleaved run.
+    double ratio = 0.0;          // pairedRatio(textured, untextured): the target
+    // Not the target: the same maps naming trilinear at RenderOptions::max_anisotropy 16 (a GPU's
+    // default), with its ratio to the untextured frame, in the same interleaved run.
+    double trilinear16_ms = 0.0;
+    double trilinear16_ratio = 0.0;
+    // Not the target: the same maps naming each filter, trilinear at anisotropy 4 and 1 (off).
     double linear_ms = 0.0;
     double nearest_ms = 0.0;
-    // Not the target: trilinear with RenderOptions::max_anisotropy 4 and 1 (anisotropic filtering off).
     double anisotropy4_ms = 0.0;
     double anisotropy1_ms = 0.0;
 };

@@ -41,8 +41,8 @@ bool isSoftwareRasterizer(std::string_view gl_renderer);
 
 // The filter a renderer gives a map that names none. A GPU filters in hardware: Trilinear (mipmaps
 // and anisotropy, what a surface far away or at a grazing angle needs). A software rasteriser: Linear,
-// the cheapest filter that still interpolates (on llvmpipe at 800x600 a textured frame costs 1.55x
-// the untextured one with it, 4.56x with trilinear and anisotropy 16).
+// the cheapest filter that still interpolates (on llvmpipe at 800x600 a textured frame costs about
+// 1.5x the untextured one with it, 4.5x with trilinear and anisotropy 16: docs/performance.md).
 Filter defaultFilter(bool software_rasterizer);
 // That default for a GL_RENDERER string, in words for the explorer's status line and
 // `shadelab-render --info`: "linear (software rasteriser)" or "trilinear".
