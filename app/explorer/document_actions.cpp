@@ -4,76 +4,99 @@
 #include "document_actions.h"
 
 #include "explorer_app.h"
+#include "overlay_geometry.h"
 #include "scene_objects.h"
 #include "shortcuts.h"
 
 #include "shadelab/file_writer.h"
 #include "shadelab/mesh.h"
 #include "shadelab/preset.h"
-#include "shadelab/srgb.h"
 
 #include <imgui.h>
 
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <optional>
 #include <system_error>
 
 namespace shadelab::app {
 
 namespace fs = std::filesystem;
 
-// ---- the model placeholder -----------------------------------------------------------------------
+// ---- the models that did not load ---------------------------------------------------------------
 
-namespace {
-float displayValue(double linear, bool srgb) {
-    const float c = static_cast<float>(std::clamp(linear, 0.0, 1.0));
-    if (!srgb) return c;
-    return srgbEncode(c);
-}
-}  // namespace
-
-WidgetRect drawModelNotLoaded(const ModelError& error, const ImVec4& viewport, const Vec3& background, bool srgb,
-                              float ui_scale) {
-    if (viewport.z <= 0.0f || viewport.w <= 0.0f) return {};
-    const ImVec2 min(viewport.x, viewport.y);
-    const ImVec2 max(viewport.x + viewport.z, viewport.y + viewport.w);
+void drawModelErrors(const std::vector<ModelError>& errors, const Scene& scene, const PaneRect& pane, float ui_scale,
+                     WidgetRects& rects) {
+    if (errors.empty() || pane.w <= 0.0f || pane.h <= 0.0f) return;
     ImDrawList* draw = ImGui::GetBackgroundDrawList();
-    draw->AddRectFilled(min, max,
-                        ImGui::GetColorU32(ImVec4(displayValue(background.x, srgb), displayValue(background.y, srgb),
-                                                  displayValue(background.z, srgb), 1.0f)));
-    const std::string label = "Model not loaded: " + error.file.filename().string() +
-                              (error.object_name.empty() ? std::string() : " (" + error.object_name + ")");
-    const ImVec2 size = ImGui::CalcTextSize(label.c_str());
-    const ImVec2 at(min.x + (viewport.z - size.x) * 0.5f, min.y + (viewport.w - size.y) * 0.5f);
     const float pad = 8.0f * ui_scale;
-    draw->AddRectFilled(ImVec2(at.x - pad, at.y - pad), ImVec2(at.x + size.x + pad, at.y + size.y + pad),
-                        IM_COL32(0, 0, 0, 170), 3.0f * ui_scale);
-    draw->AddText(at, IM_COL32(255, 255, 255, 255), label.c_str());
+    const ImU32 red = IM_COL32(230, 60, 50, 255);
+    std::optional<ScreenProjector> projector;
+    try {
+        projector.emplace(scene.camera, pane);
+    } catch (const std::exception&) {
+        // A degenerate camera places nothing: the markers go to the pane's centre.
+    }
+    for (const ModelError& error : errors) {
+        if (error.object >= scene.objects.size()) continue;
+        const std::string label = "Model not loaded: " + error.file.filename().string() +
+                                  (error.object_name.empty() ? std::string() : " (" + error.object_name + ")");
+        const ImVec2 size = ImGui::CalcTextSize(label.c_str());
+        std::optional<glm::dvec2> at;
+        if (projector) at = projector->project(scene.objects[error.object].transform.translate);
+        // Kept inside the pane, so an object behind the eye or beside the view is still named.
+        const auto inside = [&](double v, float lo, float extent) {
+            return std::clamp(static_cast<float>(v), lo + pad, std::max(lo + pad, lo + extent - pad));
+        };
+        const float cx = at ? inside(at->x, pane.x, pane.w) : pane.x + pane.w * 0.5f;
+        const float cy = at ? inside(at->y, pane.y, pane.h) : pane.y + pane.h * 0.5f;
+        const float radius = 12.0f * ui_scale;
+        draw->AddCircle(ImVec2(cx, cy), radius, red, 0, 2.0f * ui_scale);
+        draw->AddLine(ImVec2(cx - radius * 0.7f, cy - radius * 0.7f), ImVec2(cx + radius * 0.7f, cy + radius * 0.7f), red,
+                      2.0f * ui_scale);
+        const float x = std::clamp(cx - size.x * 0.5f, pane.x + pad, std::max(pane.x + pad, pane.x + pane.w - size.x - pad));
+        const float y = std::max(pane.y + pad, std::min(cy + radius + pad, pane.y + pane.h - size.y - pad));
+        draw->AddRectFilled(ImVec2(x - pad, y - pad * 0.5f), ImVec2(x + size.x + pad, y + size.y + pad * 0.5f),
+                            IM_COL32(0, 0, 0, 170), 3.0f * ui_scale);
+        draw->AddText(ImVec2(x, y), IM_COL32(255, 255, 255, 255), label.c_str());
+        rects["model_error.marker." + std::to_string(error.object)] =
+            WidgetRect{std::min(cx - radius, x - pad), cy - radius, std::max(cx + radius, x + size.x + pad) - std::min(cx - radius, x - pad),
+                       y + size.y + pad * 0.5f - (cy - radius)};
+    }
 
-    // The banner: the full message, wrapped to the viewport's width.
+    // The banner: every message, wrapped to the pane's width.
     const float margin = 10.0f * ui_scale;
-    ImGui::SetNextWindowPos(ImVec2(min.x + margin, min.y + margin));
+    ImGui::SetNextWindowPos(ImVec2(pane.x + margin, pane.y + margin));
     ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0.45f, 0.08f, 0.08f, 0.95f));
     ImGui::Begin("##model_not_loaded", nullptr,
                  ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
                      ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav | ImGuiWindowFlags_AlwaysAutoResize);
-    // Window-local wrap position: the banner grows to the viewport's width and no further.
-    ImGui::PushTextWrapPos(std::max(50.0f, viewport.z - 2.0f * margin - ImGui::GetStyle().WindowPadding.x));
-    ImGui::Text("The model of %s could not be loaded. The preset keeps its reference to the file, and Save "
-                "writes it back unchanged:", objectLabel(error.object, error.object_name).c_str());
-    ImGui::TextUnformatted(error.message.c_str());
+    // Window-local wrap position: the banner grows to the pane's width and no further.
+    ImGui::PushTextWrapPos(std::max(50.0f, pane.w - 2.0f * margin - ImGui::GetStyle().WindowPadding.x));
+    for (const ModelError& error : errors) {
+        ImGui::Text("The model of %s could not be loaded; the other objects are drawn. The preset keeps its reference "
+                    "to the file, and Save writes it back unchanged:",
+                    objectLabel(error.object, error.object_name).c_str());
+        ImGui::TextUnformatted(error.message.c_str());
+    }
     ImGui::PopTextWrapPos();
     const ImVec2 pos = ImGui::GetWindowPos();
     const ImVec2 window_size = ImGui::GetWindowSize();
     ImGui::End();
     ImGui::PopStyleColor();
-    return WidgetRect{pos.x, pos.y, window_size.x, window_size.y};
+    rects["model_error.banner"] = WidgetRect{pos.x, pos.y, window_size.x, window_size.y};
 }
 
 // ---- opening -------------------------------------------------------------------------------------
 
-ResolvedObjs ExplorerApp::resolvedObjects() const { return resolvedObjs(scene_, docs_.document.baseDirectory()); }
+ResolvedObjs ExplorerApp::resolvedObjects() const {
+    ResolvedObjs resolved = resolvedObjs(scene_, docs_.document.baseDirectory());
+    // The document's models that did not load are left out, so the other objects still draw.
+    for (const ModelError& error : docs_.model_errors)
+        if (error.stillIn(scene_)) resolved.not_loaded.push_back(error.object);
+    return resolved;
+}
 
 void ExplorerApp::frame(bool selection) {
     const PanePixels& view = viewport_.pixels;
@@ -122,7 +145,7 @@ void ExplorerApp::useScene(const Scene& scene, const fs::path& path, const std::
     // What an edit that the renderer refuses goes back to: the document's own mesh, even when that
     // one cannot be loaded either (drawScene then shows the placeholder for it).
     docs_.last_good_meshes = meshesOf(scene_);
-    docs_.model_error.reset();
+    docs_.model_errors.clear();
     panel_.resetFor(scene_);
     // An open or a drop asks nothing, so it can be undone like any edit.
     docs_.history.record(scene_, !label.empty() ? label
@@ -137,7 +160,12 @@ void ExplorerApp::noteMeshRefused(const std::exception& error) {
     const std::optional<MeshFailure> failure = mesh_error ? firstMeshFailure(scene_, resolvedObjects()) : std::nullopt;
     const std::size_t i = failure ? failure->object : clampSelection(scene_, panel_.selected_object);
     const Scene& saved = docs_.document.savedScene();
-    if (mesh_error != nullptr && i < saved.objects.size() && scene_.objects[i].mesh == saved.objects[i].mesh) {
+    // The document's own model: a mesh the saved document holds, wherever the object now stands in the
+    // list (a move or a duplicate keeps it the document's).
+    const bool own = mesh_error != nullptr && std::any_of(saved.objects.begin(), saved.objects.end(), [&](const Object& o) {
+        return o.mesh == scene_.objects[i].mesh;
+    });
+    if (own) {
         // The model the preset itself names (as opened or last saved): a problem with a file, not with
         // an edit. Keep the reference exactly, so the document stays unmodified and Save writes it
         // back; show the error where the model would be.
@@ -166,12 +194,11 @@ void ExplorerApp::showModelError(const std::string& message, std::optional<std::
     }
     const std::size_t i = std::min(*object, scene_.objects.size() - 1);
     const Object& failed = scene_.objects[i];
-    if (!docs_.model_error || !docs_.model_error->stillIn(scene_) || docs_.model_error->object != i ||
-        docs_.model_error->message != message) {
-        std::cerr << "shadelab: " << message << "\n";
-    }
-    docs_.model_error = ModelError{failed.mesh, resolvedObjects().at(i), message, i, failed.name};
+    std::erase_if(docs_.model_errors, [&](const ModelError& e) { return e.object == i || !e.stillIn(scene_); });
+    std::cerr << "shadelab: " << message << "\n";
+    docs_.model_errors.push_back(ModelError{failed.mesh, resolvedObjects().at(i), message, i, failed.name});
     panel_.mesh_error = "The model of " + objectLabel(i, failed.name) + " is not loaded: " + message;
+    panel_.open_objects = true;  // the Objects list flags it
     status_.message = panel_.mesh_error;
     requestFrames(kFramesAfterInput);
 }

@@ -6,10 +6,12 @@
 //
 // A preset whose OBJ cannot be loaded (missing, unreadable, not an OBJ) still opens: the document
 // keeps the preset's mesh reference untouched, so it is not "modified" and Save writes the reference
-// back as it was. The viewport shows the scene's background with a centred "Model not loaded: <file>"
-// and a banner above it with the core's message — the words shadelab-render prints for the same file.
+// back as it was. The renderer leaves that object out (ResolvedObjs::not_loaded) and draws the others;
+// the viewport marks the object where it stands with "Model not loaded: <file>", the Objects list flags
+// it, and a banner gives the core's message — the words shadelab-render prints for the same file.
 #pragma once
 
+#include "compare_scenes.h"
 #include "widget_rects.h"
 
 #include "shadelab/scene.h"
@@ -18,6 +20,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace shadelab::app {
 
@@ -31,11 +34,12 @@ struct ModelError {
     bool stillIn(const Scene& scene) const { return object < scene.objects.size() && scene.objects[object].mesh == mesh; }
 };
 
-// Draws the placeholder into `viewport` (window coordinates x, y, w, h) on ImGui's background draw
-// list, and the banner as a small ImGui window at the viewport's top. Call between ImGui::NewFrame()
-// and ImGui::Render(). `background` is the scene's linear background colour; `srgb` encodes it for
-// display as the renderer would. Returns the banner's rectangle (window coordinates).
-WidgetRect drawModelNotLoaded(const ModelError& error, const ImVec4& viewport, const Vec3& background, bool srgb,
-                              float ui_scale);
+// Marks each error's object in `pane` (window coordinates): a ring at its origin (transform.translate,
+// projected with scene.camera; brought inside the pane when it lies outside it or behind the eye) and
+// the label "Model not loaded: <file> (<name>)", on ImGui's background draw list; and the banner, one
+// small ImGui window at the pane's top listing every error. Records "model_error.marker.<object>" and
+// "model_error.banner" (window coordinates) in `rects`. Call between ImGui::NewFrame() and Render().
+void drawModelErrors(const std::vector<ModelError>& errors, const Scene& scene, const PaneRect& pane, float ui_scale,
+                     WidgetRects& rects);
 
 }  // namespace shadelab::app

@@ -356,13 +356,11 @@ void ExplorerApp::drawScene(int fb_height) {
                                               viewport_.fb_scale_x, viewport_.fb_scale_y, fb_height);
     viewport_.pixels = whole;
     if (panes.empty() || whole.width <= 0 || whole.height <= 0) return;
-    // The document's own model did not load: nothing to draw until the mesh changes (the frame shows
-    // the placeholder instead), and no reload of the same broken file every frame.
-    if (docs_.model_error && !docs_.model_error->stillIn(scene_)) {
-        docs_.model_error.reset();
-        panel_.mesh_error.clear();
-    }
-    if (docs_.model_error) return;
+    // A model error ends when its object's mesh changes; until then that object is left out of the draw
+    // (resolvedObjects), so the same broken file is not read every frame and the others still draw.
+    const std::size_t errors_before = docs_.model_errors.size();
+    std::erase_if(docs_.model_errors, [&](const ModelError& e) { return !e.stillIn(scene_); });
+    if (errors_before > 0 && docs_.model_errors.empty()) panel_.mesh_error.clear();
 
     // One draw per pane: scene A alone, A and B, or A in the three shadings (instrument_host.h).
     const std::vector<Scene> scenes = instruments_.paneScenes(scene_);
@@ -459,17 +457,15 @@ void ExplorerApp::frame() {
     if (!presenting) drawStatusLine(status_height);
     const InstrumentRequests instrument_requests =
         instruments_.drawWindows(scene_, renderer_, resolvedObjects(), panel_.selected_light, glue_.uiScale(), presenting);
-    if (options_.frames > 0 && !docs_.model_error) instruments_.refreshOutline(scene_, renderer_, resolvedObjects());  // no idle turns
+    if (options_.frames > 0) instruments_.refreshOutline(scene_, renderer_, resolvedObjects());  // no idle turns
     instruments_.drawOverlays(scene_, glue_.uiScale());
     if (panel_.animate_request) slides_.openAnimate(*std::exchange(panel_.animate_request, std::nullopt), scene_);
     slides_.setRecordingFolder(view_.screenshot_folder);
     if (slides_.draw(scene_, docs_.document.baseDirectory(), docs_.document.hasPath() ? docs_.document.path().string() : "untitled",
                      viewport_.pixels.width, viewport_.pixels.height, glue_.uiScale(), presenting)) requestFrames(1);
     if (const auto message = slides_.takeMessage()) status_.message = *message;
-    if (docs_.model_error) {
-        panel_.widget_rects["model_error.banner"] =
-            drawModelNotLoaded(*docs_.model_error, viewport_.rect, scene_.background, scene_.srgb_output, glue_.uiScale());
-    }
+    if (!docs_.model_errors.empty() && !instruments_.panes().empty())
+        drawModelErrors(docs_.model_errors, scene_, instruments_.panes().front(), glue_.uiScale(), panel_.widget_rects);
 
     DialogEnvironment dialog_env;
     dialog_env.document_label = env.document_label;

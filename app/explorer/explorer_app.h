@@ -68,7 +68,7 @@ struct DocumentSession {
     RecentFiles recent;
     Camera home_camera;                       // what "Reset camera" returns to: the camera the preset opened with
     std::vector<MeshDesc> last_good_meshes;   // each object's mesh, restored when the renderer refuses an edit of it
-    std::optional<ModelError> model_error;    // the document's own model did not load
+    std::vector<ModelError> model_errors;     // the document's own models that did not load (left out of the draw)
     std::optional<std::filesystem::path> pending_open;  // waiting for "discard changes?" (empty: the default scene)
     std::filesystem::path config_dir;         // empty: settings are not kept
     std::string ini_path;                     // imgui.ini, written by persistIniSettings (ImGui gets no file name)
@@ -176,12 +176,13 @@ private:
     bool saveAs(const std::filesystem::path& path);
     void requestQuit();
     void persistRecent();
-    // The renderer refused the scene's mesh: the document's own model (placeholder and banner, the
-    // reference kept) or an edit (that object's mesh reverted to last_good_meshes, a new object removed).
+    // The renderer refused the scene's mesh: the document's own model (a model error: the object left
+    // out and marked, the reference kept) or an edit (that object's mesh reverted to last_good_meshes, a
+    // new object removed).
     void noteMeshRefused(const std::exception& error);
-    // The document's own model of scene_.objects[object] cannot be shown: the placeholder and banner
-    // with `message` naming the object, once on stderr. Without `object`, the first object whose mesh
-    // does not build (scene_objects.h: firstMeshFailure).
+    // The document's own model of scene_.objects[object] cannot be shown: the object is left out of the
+    // draw (resolvedObjects) and marked, the banner names it with `message`, once on stderr. Without
+    // `object`, the first object whose mesh does not build (scene_objects.h: firstMeshFailure).
     void showModelError(const std::string& message, std::optional<std::size_t> object = std::nullopt);
     void refreshPresetLists();
     void loadIniSettings();

@@ -28,10 +28,6 @@ double median(std::vector<double> values) {
 }
 
 void ExplorerApp::precompileWhileIdle() {
-    if (docs_.model_error) {  // each try would read the broken model file again
-        loop_.precompile_pending = false;
-        return;
-    }
     try {
         const PrecompileStats built = renderer_.precompile(scene_, 1, resolvedObjects());
         loop_.programs_built_ahead += built.compiled;
@@ -50,7 +46,7 @@ int ExplorerApp::run() {
     while (!glfwWindowShouldClose(handle)) {
         if (scripted || loop_.frames_pending > 0) {
             glfwPollEvents();
-        } else if (!docs_.model_error && instruments_.outlinePending(scene_, resolvedObjects())) {
+        } else if (instruments_.outlinePending(scene_, resolvedObjects())) {
             // Idle with the selection's outline out of date: its id image is rendered now, after the
             // frames input asked for, so a key pressed meanwhile waits for one render, not a frame.
             glfwPollEvents();

@@ -2,6 +2,7 @@
 #include "objects_section.h"
 
 #include "scene_objects.h"
+#include "widgets.h"
 
 #include <imgui.h>
 #include <imgui_stdlib.h>
@@ -31,13 +32,21 @@ void select(PanelState& state, const Scene& scene, std::size_t index) {
 }
 }  // namespace
 
-void objectsSection(Scene& scene, PanelState& state, PanelRequests& requests) {
+void objectsSection(Scene& scene, PanelState& state, const ResolvedObjs& resolved, PanelRequests& requests) {
     Object& current = selectedObject(scene, state);
     if (state.object_name_input != current.name && !ImGui::IsAnyItemActive()) state.object_name_input = current.name;
     const float rows = static_cast<float>(std::min<std::size_t>(scene.objects.size(), 8));
     if (ImGui::BeginListBox("##objects", ImVec2(-1.0f, (rows + 0.5f) * ImGui::GetTextLineHeightWithSpacing()))) {
         for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-            if (ImGui::Selectable(labelOf(scene.objects[i], i).c_str(), i == state.selected_object)) select(state, scene, i);
+            const bool not_loaded = resolved.isNotLoaded(i);
+            if (not_loaded) ImGui::PushStyleColor(ImGuiCol_Text, refusedColour());
+            const std::string label = not_loaded ? "(not loaded) " + labelOf(scene.objects[i], i) : labelOf(scene.objects[i], i);
+            if (ImGui::Selectable(label.c_str(), i == state.selected_object)) select(state, scene, i);
+            if (not_loaded) {
+                ImGui::PopStyleColor();
+                if (ImGui::IsItemHovered()) ImGui::SetTooltip("Its model did not load: see the banner over the viewport");
+                recordRect(state, ("objects.not_loaded." + std::to_string(i)).c_str());
+            }
         }
         ImGui::EndListBox();
     }

@@ -8,6 +8,7 @@
 
 namespace shadelab::app {
 
-void objectsSection(Scene& scene, PanelState& state, PanelRequests& requests);
+// `resolved.not_loaded`: objects whose model did not load, flagged in the list.
+void objectsSection(Scene& scene, PanelState& state, const ResolvedObjs& resolved, PanelRequests& requests);
 
 }  // namespace shadelab::app

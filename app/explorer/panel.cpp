@@ -24,6 +24,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 namespace shadelab::app {
 
@@ -536,7 +537,12 @@ PanelRequests drawPanel(Scene& scene, PanelState& state, ViewSettings& view, con
     }
     if (state.same_material_for_all) shareMaterial(scene, state.selected_object);
     if (ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen)) lightsSection(scene, state, ui_scale);
-    if (ImGui::CollapsingHeader("Objects")) objectsSection(scene, state, requests);
+    const bool show_objects = std::exchange(state.open_objects, false);
+    if (show_objects) ImGui::SetNextItemOpen(true);
+    if (ImGui::CollapsingHeader("Objects")) {
+        if (show_objects) ImGui::SetScrollHereY(0.0f);  // the flagged object comes into view
+        objectsSection(scene, state, env.resolved, requests);
+    }
     if (ImGui::CollapsingHeader("Object")) objectSection(scene, state, env);
     if (ImGui::CollapsingHeader("Camera")) cameraSection(scene, state, requests);
     if (ImGui::CollapsingHeader("View and screenshot")) viewSection(scene, view, state, env, requests);

@@ -52,6 +52,7 @@ struct PanelState {
     int selected_light = 0;
     std::string obj_path_input;
     std::string mesh_error;  // set by the explorer when the renderer refused a mesh
+    bool open_objects = false;  // set by the explorer: open the Objects section once (a model did not load)
     // The object the panel edits (an index into scene.objects, kept in range by selectedObject) and the
     // Objects section's inputs (objects_section.h).
     std::size_t selected_object = 0;

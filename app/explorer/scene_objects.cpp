@@ -97,6 +97,7 @@ bool shareMaterial(Scene& scene, std::size_t index) {
 std::optional<MeshFailure> firstMeshFailure(const Scene& scene, const ResolvedObjs& resolved) {
     std::vector<std::pair<MeshDesc, std::filesystem::path>> built;  // descriptions already found good
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        if (resolved.isNotLoaded(i)) continue;  // already known
         const MeshDesc& desc = scene.objects[i].mesh;
         const std::filesystem::path path = desc.shape == MeshShape::Obj ? resolved.at(i) : std::filesystem::path{};
         if (std::find(built.begin(), built.end(), std::pair{desc, path}) != built.end()) continue;

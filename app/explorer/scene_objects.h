@@ -42,8 +42,9 @@ std::string objectLabel(std::size_t index, const std::string& name);
 ResolvedObjs resolvedObjs(const Scene& scene, const std::filesystem::path& base_dir);
 
 // The first object whose mesh cannot be built (buildObjectMesh: an OBJ file that is missing or does
-// not parse, a mesh without triangles), with the reason; nullopt when every mesh builds. Builds each
-// distinct mesh description once, so call it when a draw has failed, not every frame.
+// not parse, a mesh without triangles), with the reason; nullopt when every mesh builds. Objects that
+// resolved.not_loaded names are passed over (already known). Builds each distinct mesh description
+// once, so call it when a draw has failed, not every frame.
 struct MeshFailure {
     std::size_t object = 0;
     std::string message;

@@ -25,7 +25,6 @@ bool ExplorerApp::sceneSettled() const {
 }
 
 void ExplorerApp::selectAt(double x, double y) {
-    if (docs_.model_error) return;  // the placeholder shows no object to click
     const ClickPick pick = instruments_.pickAt(x, y, scene_, renderer_, resolvedObjects());
     if (!pick.error.empty()) {
         status_.message = "Select: " + pick.error;

@@ -216,6 +216,32 @@ TEST_F(GlObjects, ObjectsOutsideTheFrustumAreNotDrawnAndChangeNoPixel) {
     EXPECT_EQ(six.pixels, four.pixels);
 }
 
+// An object whose model does not load (ResolvedObjs::not_loaded: its OBJ file is missing) is left out
+// of every render; the other objects draw exactly as in the scene without it, and its own index stays
+// its own (the polygon image's object ids are unchanged), while the scene's bounds leave it out too.
+TEST_F(GlObjects, AnObjectWhoseModelDoesNotLoadIsLeftOutAndTheOthersDraw) {
+    Renderer renderer;
+    Scene scene = fourObjects();
+    Scene without = scene;
+    without.objects.erase(without.objects.begin() + 2);
+    scene.objects[2].mesh = {MeshShape::Obj, 32, "/nowhere/gone.obj"};
+    EXPECT_THROW(renderer.renderImage(scene, 64, 64), MeshError) << "unmarked, the missing file is an error";
+    ResolvedObjs resolved;
+    resolved.not_loaded = {2};
+    const Image left_out = renderer.renderImage(scene, 64, 64, resolved);
+    EXPECT_EQ(renderer.stats().objects_drawn, 3);
+    EXPECT_EQ(left_out.pixels, renderer.renderImage(without, 64, 64).pixels);
+    const DebugImages debug = renderer.renderDebug(scene, 64, 64, resolved);
+    std::set<int> ids;
+    for (const glm::vec4& p : debug.polygon.pixels) ids.insert(static_cast<int>(p.y));
+    EXPECT_EQ(ids, (std::set<int>{0, 1, 2, 4})) << "object 3 (index 2) is not drawn; the ring keeps id 4";
+    EXPECT_NO_THROW(renderer.draw(scene, Viewport{0, 0, 16, 16}, resolved));
+    EXPECT_NO_THROW(renderer.precompile(scene, 1, resolved));
+    const BoundingSphere bounds = sceneBounds(scene, resolved);
+    EXPECT_EQ(bounds.center, sceneBounds(without).center);
+    EXPECT_EQ(bounds.radius, sceneBounds(without).radius);
+}
+
 TEST_F(GlObjects, DrawsAreSortedByProgramAndShareOneMeshPerDescription) {
     Renderer renderer;
     Scene scene;

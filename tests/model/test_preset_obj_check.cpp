@@ -5,7 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 namespace shadelab {
@@ -32,6 +35,21 @@ TEST(PresetObjCheck, AMissingOrNonFileObjIsReportedInTheSameWordsAndTheReference
         EXPECT_EQ(loaded.scene.objects[0].mesh.shape, MeshShape::Obj) << name;
         EXPECT_FALSE(loaded.scene.objects[0].mesh.obj_path.empty()) << name;
     }
+}
+
+// Of several objects, the first missing file is the one reported (as Throw would throw it), and an
+// object with a good file after it does not clear it.
+TEST(PresetObjCheck, TheFirstMissingFileOfSeveralObjectsIsReported) {
+    const fs::path dir = fs::temp_directory_path() / ("shadelab-obj-check-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    std::ofstream(dir / "good.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    const fs::path path = dir / "three.json";
+    std::ofstream(path) << R"({"shadelab": 2, "objects": [{"mesh": {"obj": "gone.obj"}}, {"mesh": {"obj": "lost.obj"}},
+                                                       {"mesh": {"obj": "good.obj"}}]})";
+    const LoadedPreset loaded = loadPreset(path, ObjFileCheck::Report);
+    EXPECT_EQ(loaded.obj_error, thrownBy(path));
+    EXPECT_NE(loaded.obj_error.find("objects[0].mesh.obj: file not found"), std::string::npos) << loaded.obj_error;
+    fs::remove_all(dir);
 }
 
 TEST(PresetObjCheck, EverythingElseIsStillRefused) {

@@ -2,8 +2,10 @@
 #
 # (a) A preset whose OBJ is missing (from the command line) or garbage (through File > Open) opens
 #     with a red banner naming the file and the reason in the words shadelab-render prints for it (and
-#     the same line on stderr), a "Model not loaded" placeholder instead of any object, a title without
-#     "modified"; Ctrl+S writes the preset back with the mesh reference exactly as it was.
+#     the same line on stderr), no object drawn, a title without "modified"; Ctrl+S writes the preset
+#     back with the mesh reference exactly as it was. In a scene of two objects whose second OBJ is
+#     missing, the first is drawn, and the second is marked in the viewport and flagged in the Objects
+#     list.
 #     A recent list or imgui.ini that cannot be written is reported on stderr.
 # (b) An example opens read-only (the title says so); Ctrl+S leaves the example byte for byte as it
 #     was and, through Save As, writes the copy into $XDG_DATA_HOME/shadelab/presets; Save As into
@@ -54,6 +56,26 @@ run_document() {
     scripted missing 5 "$mine/missing.json"
     grep -q "^model_error.banner " "$work/missing.txt" || fail "no banner for the missing OBJ"
     grep -qxF "shadelab: $message" "$work/missing.out" || fail "stderr differs from shadelab-render: $(cat "$work/missing.out")"
+
+    step "in a scene of two objects whose second OBJ is missing, the first still draws and the second is marked"
+    python3 - "$data/two_objects.json" "$mine/two_missing.json" <<'EOF_JSON'
+import json, sys
+scene = json.load(open(sys.argv[1]))
+scene["objects"][1]["mesh"] = {"obj": "models/gone.obj"}
+json.dump(scene, open(sys.argv[2], "w"), indent=2)
+EOF_JSON
+    scripted two_missing 6 "$mine/two_missing.json"
+    grep -q "^model_error.banner " "$work/two_missing.txt" || fail "no banner for the missing OBJ"
+    local px py pw ph bx by bw bh
+    read -r px py pw ph <<<"$(irect pane.0 "$work/two_missing.txt")"
+    read -r bx by bw bh <<<"$(irect model_error.banner "$work/two_missing.txt")"
+    # The left half of the pane below the banner: the red ball, which does not depend on the OBJ.
+    expect "the red ball is drawn although the cube's model did not load" lit \
+        "$work/two_missing.png@$px,$((by + bh + 4)),$((pw / 2)),$((py + ph - by - bh - 8))"
+    grep -q "^model_error.marker.1 " "$work/two_missing.txt" || fail "the cube's place is not marked in the viewport"
+    grep -q "^objects.not_loaded.1 " "$work/two_missing.txt" || fail "the Objects list does not flag the cube"
+    grep -q "^objects.not_loaded.0 " "$work/two_missing.txt" && fail "the Objects list flags the ball, whose model loads"
+    grep -qF "objects[1].mesh.obj: file not found" "$work/two_missing.out" || fail "stderr does not name the cube's file: $(cat "$work/two_missing.out")"
 
     step "settings that cannot be written are reported, not ignored"
     local settings=$XDG_CONFIG_HOME

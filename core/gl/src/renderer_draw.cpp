@@ -99,6 +99,7 @@ Renderer::Impl::Plan Renderer::Impl::plan(const Scene& scene, double aspect, con
     meshes.beginFrame();
     Plan result;
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        if (resolved.isNotLoaded(i)) continue;  // its model does not load: the others still draw
         Item item = planObject(scene, i, aspect, resolved, debug, false);
         if (frustum && !gl::sphereInFrustum(item.world, scene.camera, aspect)) {
             ++result.objects_culled;

@@ -15,6 +15,10 @@ std::filesystem::path ResolvedObjs::at(std::size_t object) const {
     return all;
 }
 
+bool ResolvedObjs::isNotLoaded(std::size_t object) const {
+    return std::find(not_loaded.begin(), not_loaded.end(), object) != not_loaded.end();
+}
+
 std::filesystem::path ResolvedObjs::texture(const std::string& map_path) const {
     const std::filesystem::path path(map_path);
     if (path.is_absolute() || texture_dir.empty()) return path;
@@ -60,7 +64,7 @@ BoundingSphere objectBounds(const Object& object, const std::filesystem::path& r
 BoundingSphere sceneBounds(const Scene& scene, const ResolvedObjs& resolved) {
     BoundingSphere bounds{Vec3{0.0}, -1.0};
     for (std::size_t i = 0; i < scene.objects.size(); ++i)
-        bounds = enclosingSphere(bounds, objectBounds(scene.objects[i], resolved.at(i)));
+        if (!resolved.isNotLoaded(i)) bounds = enclosingSphere(bounds, objectBounds(scene.objects[i], resolved.at(i)));
     return bounds;
 }
 

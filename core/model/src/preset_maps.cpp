@@ -62,7 +62,7 @@ TextureMap readTextureMap(const Json& value, const std::string& path, ReadContex
 void checkMapsHaveUvs(const Object& object, const std::string& path, const ReadContext& context,
                       const fs::path& resolved_obj) {
     const Material& m = object.material;
-    if ((!m.diffuse_map && !m.specular_map) || !context.check_obj_file || context.obj_problem) return;
+    if ((!m.diffuse_map && !m.specular_map) || !context.check_obj_file) return;
     MeshData mesh;
     try {
         mesh = buildObjectMesh(object.mesh, resolved_obj);

@@ -175,7 +175,8 @@ void readMesh(const Json& value, const std::string& path, ReadContext& context, 
             problem = FieldError{object.pathOf("obj"), "not a regular file: " + resolved.string() + " (from " + describe(*obj) + ")"};
         }
         if (problem && !context.report_obj_file) fail(problem->path, problem->detail);
-        context.obj_problem = std::move(problem);
+        // The first problem, as ObjFileCheck::Throw would have thrown it; a later good file keeps it.
+        if (problem && !context.obj_problem) context.obj_problem = std::move(problem);
         context.resolved_obj = resolved;
     } else {
         context.resolved_obj.clear();

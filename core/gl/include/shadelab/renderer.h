@@ -141,8 +141,9 @@ public:
     Renderer& operator=(const Renderer&) = delete;
 
     // Draws into the bound framebuffer. `resolved_obj` holds the absolute OBJ paths of the objects whose
-    // mesh is an OBJ file (mesh_fit.h; LoadedPreset::resolved_objs). Throws MeshError if a mesh cannot
-    // be built (the meshes already built are kept).
+    // mesh is an OBJ file (mesh_fit.h; LoadedPreset::resolved_objs), and the objects whose model does not
+    // load (ResolvedObjs::not_loaded), which every draw, render and precompile leaves out. Throws
+    // MeshError if any other object's mesh cannot be built (the meshes already built are kept).
     void draw(const Scene& scene, const Viewport& viewport, const ResolvedObjs& resolved_obj = {});
 
     // Renders offscreen into a float target of the given size and reads it back (top row first). The

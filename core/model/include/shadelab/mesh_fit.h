@@ -24,6 +24,11 @@ struct ResolvedObjs {
     // The folder relative texture map paths are resolved against (the preset's folder,
     // LoadedPreset::texture_dir); empty: relative to the working directory.
     std::filesystem::path texture_dir;
+    // Objects (indices into scene.objects) whose model is known not to load, such as an OBJ file that
+    // is missing or does not parse: the renderer and sceneBounds leave them out, so the other objects
+    // still draw (the explorer marks these itself).
+    std::vector<std::size_t> not_loaded;
+    bool isNotLoaded(std::size_t object) const;
     ResolvedObjs() = default;
     ResolvedObjs(std::filesystem::path one) : all(std::move(one)) {}  // NOLINT: implicit on purpose
     ResolvedObjs(std::vector<std::filesystem::path> each) : per_object(std::move(each)) {}  // NOLINT
@@ -48,8 +53,8 @@ BoundingSphere transformedSphere(const BoundingSphere& object_space, const Trans
 // The smallest sphere holding both (a sphere of radius < 0 counts as empty).
 BoundingSphere enclosingSphere(const BoundingSphere& a, const BoundingSphere& b);
 
-// World-space bounds of one object, and of every object of a scene (radius -1 for a scene without
-// objects). Build the meshes (throw MeshError as buildObjectMesh).
+// World-space bounds of one object, and of every object of a scene but those resolved.not_loaded names
+// (radius -1 when none is left). Build the meshes (throw MeshError as buildObjectMesh).
 BoundingSphere objectBounds(const Object& object, const std::filesystem::path& resolved_obj = {});
 BoundingSphere sceneBounds(const Scene& scene, const ResolvedObjs& resolved = {});
 
