@@ -57,6 +57,7 @@ ExplorerApp::ExplorerApp(GlfwWindow& window, ExplorerOptions options, Scene scen
     panel_.resetFor(scene_);
     view_.screenshot_folder = options_.screenshot_folder.string();
     status_.gl_renderer = Renderer::glRendererString();
+    status_.map_filter = defaultFilterText(status_.gl_renderer);
 
     docs_.config_dir = configDirectory();
     if (!docs_.config_dir.empty()) {
@@ -333,11 +334,12 @@ void ExplorerApp::drawStatusLine(float height) {
     const DrawStats& stats = renderer_.stats();
     // The encoding the viewport shows is the preset's output encoding (what S and shadelab-render save).
     ImGui::Text("%s  |  frame %.2f ms (%.0f fps)  |  scene %.2f ms  |  variant %s  |  %d light(s) drawn, %d culled  |  "
-                "%d programs (%d built ahead)  |  %s",
+                "%d programs (%d built ahead)  |  maps: %s  |  %s",
                 scene_.srgb_output ? "sRGB display" : "linear display", frame_ms,
                 frame_ms > 0.0 ? 1000.0 / frame_ms : 0.0, loop_.scene_ms.recentMedian(),
                 stats.variant.empty() ? "-" : stats.variant.c_str(), stats.lights_drawn, stats.lights_culled,
-                static_cast<int>(stats.programs_compiled), loop_.programs_built_ahead, status_.gl_renderer.c_str());
+                static_cast<int>(stats.programs_compiled), loop_.programs_built_ahead, status_.map_filter.c_str(),
+                status_.gl_renderer.c_str());
     if (!status_.message.empty()) {
         ImGui::SameLine();
         ImGui::TextDisabled("|  %s", status_.message.c_str());
@@ -354,13 +356,11 @@ void ExplorerApp::drawScene(int fb_height) {
                                               viewport_.fb_scale_x, viewport_.fb_scale_y, fb_height);
     viewport_.pixels = whole;
     if (panes.empty() || whole.width <= 0 || whole.height <= 0) return;
-    // The document's own model did not load: nothing to draw until the mesh changes (the frame shows
-    // the placeholder instead), and no reload of the same broken file every frame.
-    if (docs_.model_error && !docs_.model_error->stillIn(scene_)) {
-        docs_.model_error.reset();
-        panel_.mesh_error.clear();
-    }
-    if (docs_.model_error) return;
+    // A model error ends when its object's mesh changes; until then that object is left out of the draw
+    // (resolvedObjects), so the same broken file is not read every frame and the others still draw.
+    const std::size_t errors_before = docs_.model_errors.size();
+    std::erase_if(docs_.model_errors, [&](const ModelError& e) { return !e.stillIn(scene_); });
+    if (errors_before > 0 && docs_.model_errors.empty()) panel_.mesh_error.clear();
 
     // One draw per pane: scene A alone, A and B, or A in the three shadings (instrument_host.h).
     const std::vector<Scene> scenes = instruments_.paneScenes(scene_);
@@ -443,6 +443,7 @@ void ExplorerApp::frame() {
     env.viewport_height = viewport_.pixels.height;
     env.last_screenshot = shots_.last_path;
     env.resolved = resolvedObjects();
+    env.default_filter = renderer_.defaultFilter();
     float panel_left = area_min.x + area_size.x;
     if (!presenting) requests.merge(drawPanel(scene_, panel_, view_, env, area_min, area_size, glue_.uiScale(), panel_left));
     viewport_.rect = ImVec4(area_min.x, area_min.y, std::max(0.0f, panel_left - area_min.x), area_size.y);
@@ -456,17 +457,15 @@ void ExplorerApp::frame() {
     if (!presenting) drawStatusLine(status_height);
     const InstrumentRequests instrument_requests =
         instruments_.drawWindows(scene_, renderer_, resolvedObjects(), panel_.selected_light, glue_.uiScale(), presenting);
-    if (options_.frames > 0 && !docs_.model_error) instruments_.refreshOutline(scene_, renderer_, resolvedObjects());  // no idle turns
+    if (options_.frames > 0) instruments_.refreshOutline(scene_, renderer_, resolvedObjects());  // no idle turns
     instruments_.drawOverlays(scene_, glue_.uiScale());
     if (panel_.animate_request) slides_.openAnimate(*std::exchange(panel_.animate_request, std::nullopt), scene_);
     slides_.setRecordingFolder(view_.screenshot_folder);
     if (slides_.draw(scene_, docs_.document.baseDirectory(), docs_.document.hasPath() ? docs_.document.path().string() : "untitled",
                      viewport_.pixels.width, viewport_.pixels.height, glue_.uiScale(), presenting)) requestFrames(1);
     if (const auto message = slides_.takeMessage()) status_.message = *message;
-    if (docs_.model_error) {
-        panel_.widget_rects["model_error.banner"] =
-            drawModelNotLoaded(*docs_.model_error, viewport_.rect, scene_.background, scene_.srgb_output, glue_.uiScale());
-    }
+    if (!docs_.model_errors.empty() && !instruments_.panes().empty())
+        drawModelErrors(docs_.model_errors, scene_, instruments_.panes().front(), glue_.uiScale(), panel_.widget_rects);
 
     DialogEnvironment dialog_env;
     dialog_env.document_label = env.document_label;

@@ -24,6 +24,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 namespace shadelab::app {
 
@@ -532,11 +533,16 @@ PanelRequests drawPanel(Scene& scene, PanelState& state, ViewSettings& view, con
     if (ImGui::CollapsingHeader("Shading and model", ImGuiTreeNodeFlags_DefaultOpen)) shadingSection(scene, state);
     if (ImGui::CollapsingHeader("Material", ImGuiTreeNodeFlags_DefaultOpen)) {
         materialSection(scene, state);
-        textureSlotsSection(scene, state, env.resolved, ui_scale);
+        textureSlotsSection(scene, state, env.resolved, env.default_filter, ui_scale);
     }
     if (state.same_material_for_all) shareMaterial(scene, state.selected_object);
     if (ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen)) lightsSection(scene, state, ui_scale);
-    if (ImGui::CollapsingHeader("Objects")) objectsSection(scene, state, requests);
+    const bool show_objects = std::exchange(state.open_objects, false);
+    if (show_objects) ImGui::SetNextItemOpen(true);
+    if (ImGui::CollapsingHeader("Objects")) {
+        if (show_objects) ImGui::SetScrollHereY(0.0f);  // the flagged object comes into view
+        objectsSection(scene, state, env.resolved, requests);
+    }
     if (ImGui::CollapsingHeader("Object")) objectSection(scene, state, env);
     if (ImGui::CollapsingHeader("Camera")) cameraSection(scene, state, requests);
     if (ImGui::CollapsingHeader("View and screenshot")) viewSection(scene, view, state, env, requests);

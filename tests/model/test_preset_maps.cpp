@@ -63,7 +63,7 @@ TEST(PresetMaps, ReadsEveryFieldRelativeToThePreset) {
     EXPECT_EQ(m.diffuse_map->wrap, Wrap::Mirror);
     EXPECT_EQ(m.diffuse_map->filter, Filter::Linear);
     ASSERT_TRUE(m.specular_map.has_value());
-    EXPECT_EQ(*m.specular_map, TextureMap{"textures/wood.png"}) << "defaults: scale 1, offset 0, repeat, trilinear";
+    EXPECT_EQ(*m.specular_map, TextureMap{"textures/wood.png"}) << "defaults: scale 1, offset 0, repeat, the renderer's filter";
     // The renderer finds the file through texture_dir.
     ResolvedObjs resolved = loaded.resolved_objs;
     resolved.texture_dir = loaded.texture_dir;
@@ -128,6 +128,61 @@ TEST(PresetMaps, VersionOneHasNoMapsAndStillRoundTrips) {
     EXPECT_NE(text.find("\"shadelab\": 1"), std::string::npos);
     loaded.scene.objects.front().material.diffuse_map = TextureMap{"textures/wood.png"};
     EXPECT_NE(presetToJson(loaded.scene).find("\"shadelab\": 2"), std::string::npos);
+}
+
+// "diffuse_map": "wood.png" is {"file": "wood.png"} with every default, and the writer keeps the form
+// the file used while the map still fits it.
+TEST(PresetMaps, AFileNameAloneIsAMapWithEveryDefault) {
+    const MapDir dir;
+    const std::string objects = R"([{"mesh": {"shape": "plane"}, "material": {"diffuse_map": "textures/wood.png",
+        "specular_map": {"file": "textures/wood.png"}}}])";
+    const fs::path file = dir.write("short.json", withObjects(objects));
+    const LoadedPreset loaded = loadPreset(file);
+    EXPECT_TRUE(loaded.warnings.empty());
+    const Material& m = loaded.scene.objects.front().material;
+    ASSERT_TRUE(m.diffuse_map.has_value());
+    EXPECT_EQ(*m.diffuse_map, *m.specular_map) << "the same map as the object form with only a file";
+    EXPECT_EQ(m.diffuse_map->path, "textures/wood.png");
+    const std::string text = presetToJson(loaded.scene);
+    EXPECT_NE(text.find("\"diffuse_map\": \"textures/wood.png\""), std::string::npos) << text;
+    EXPECT_NE(text.find("\"specular_map\": {"), std::string::npos) << "the object form stays an object: " << text;
+    const LoadedPreset again = parsePreset(text, dir.path());
+    EXPECT_EQ(again.scene, loaded.scene);
+    EXPECT_EQ(presetToJson(again.scene), text);
+    // A map that no longer fits the short form is written as an object.
+    Scene edited = loaded.scene;
+    edited.objects.front().material.diffuse_map->wrap = Wrap::Clamp;
+    const std::string edited_text = presetToJson(edited);
+    EXPECT_EQ(edited_text.find("\"diffuse_map\": \""), std::string::npos) << edited_text;
+    EXPECT_EQ(parsePreset(edited_text, dir.path()).scene, edited);
+    // The string is checked as the object's "file" is.
+    const auto error = [&](const std::string& map) {
+        return loadError(dir.write("bad.json", withObjects(R"([{"material": {"diffuse_map": )" + map + "}}]")));
+    };
+    EXPECT_NE(error(R"("")").find("objects[0].material.diffuse_map: must name an image file, got \"\""), std::string::npos)
+        << error(R"("")");
+    EXPECT_NE(error(R"("nowhere.png")").find(R"(objects[0].material.diffuse_map: cannot read "nowhere.png": file not found)"),
+              std::string::npos);
+    EXPECT_NE(error("3").find("objects[0].material.diffuse_map: expected a file name or an object, got 3"), std::string::npos)
+        << error("3");
+}
+
+// A map whose preset names no filter leaves it to the renderer and is saved without one; a filter the
+// file gives is kept, trilinear included.
+TEST(PresetMaps, AFilterIsWrittenOnlyWhereTheFileGivesOne) {
+    const MapDir dir;
+    const fs::path file = dir.write("filters.json", withObjects(R"([{"mesh": {"shape": "plane"}, "material": {
+        "diffuse_map": {"file": "textures/wood.png"},
+        "specular_map": {"file": "textures/wood.png", "filter": "trilinear"}}}])"));
+    const LoadedPreset loaded = loadPreset(file);
+    const std::string text = presetToJson(loaded.scene);
+    const std::size_t specular = text.find("\"specular_map\"");
+    ASSERT_NE(specular, std::string::npos);
+    EXPECT_EQ(text.substr(0, specular).find("\"filter\""), std::string::npos) << "the diffuse map names no filter: " << text;
+    EXPECT_NE(text.find("\"filter\": \"trilinear\"", specular), std::string::npos) << text;
+    EXPECT_EQ(parsePreset(text, dir.path()).scene, loaded.scene);
+    EXPECT_FALSE(loaded.scene.objects.front().material.diffuse_map == loaded.scene.objects.front().material.specular_map)
+        << "a given trilinear is not the renderer's default";
 }
 
 }  // namespace
