@@ -7,7 +7,8 @@
 #   .ci/debian13.sh test ROOT      copies this working tree (tracked and untracked, not ignored files)
 #                                  into ROOT/src and runs there, as steps: the README's first command
 #                                  (without a display its headless fallback must write a PNG), a full
-#                                  build, the cpu, gl, window and stress tiers, and the .deb built,
+#                                  build, the cpu, gl, window and stress tiers (the gl and stress
+#                                  tiers again on OSMesa, Mesa 25.0 still has it), and the .deb built,
 #                                  installed with `apt install ./shadelab_*.deb` and rendering an example
 #   .ci/debian13.sh remove ROOT    unmounts anything left under ROOT and removes it
 #
@@ -109,6 +110,7 @@ test)
         'rm -f shadelab-*.png && bash .ci/explore.sh && ls shadelab-*.png && test -s "$(ls shadelab-*.png | head -n 1)"'
     step "full build" 'bash .ci/build.sh default'
     step "cpu, gl, window and stress tiers" "ctest --preset default -L 'cpu|gl|window|stress'"
+    step "gl and stress tiers on OSMesa" "SHADELAB_GL_BACKEND=osmesa ctest --preset default -L 'gl|stress'"
     step ".deb built and installed with apt" \
         'rm -f build/default/packages/shadelab_*.deb && cpack --preset default >build/default/cpack.log &&
          cd build/default/packages && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq ./shadelab_*.deb >/dev/null &&
