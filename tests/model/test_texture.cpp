@@ -3,6 +3,7 @@
 #include "shadelab/srgb.h"
 #include "shadelab/texture.h"
 #include "shadelab/texture_map.h"
+#include "shadelab/texture_reference.h"
 #include "shadelab/texture_sampler.h"
 
 #include "png_bytes.h"
@@ -427,6 +428,23 @@ TEST(TextureDefaults, SoftwareRasterisersAreNamedByTheirGlRenderer) {
     EXPECT_EQ(filterOf(map, Filter::Linear), Filter::Linear);
     map.filter = Filter::Trilinear;
     EXPECT_EQ(filterOf(map, Filter::Linear), Filter::Trilinear);
+}
+
+// The probe and false colour sample maps through the reference: one that names no filter must be
+// sampled with the filter the renderer gave it, and one that names a filter keeps it.
+TEST(TextureDefaults, TheReferenceTakesTheRenderersFilterForMapsThatNameNone) {
+    Scene scene;
+    scene.objects.resize(2);
+    scene.objects[0].material.diffuse_map = TextureMap{.path = "a.png"};
+    scene.objects[0].material.specular_map = TextureMap{.path = "b.png", .filter = Filter::Nearest};
+    scene.objects[1].material.specular_map = TextureMap{.path = "c.png"};
+    ASSERT_EQ(referenceFilter(*scene.objects[0].material.diffuse_map), Filter::Trilinear);
+    const Scene sampled = withMapFilterDefault(scene, Filter::Linear);
+    EXPECT_EQ(referenceFilter(*sampled.objects[0].material.diffuse_map), Filter::Linear);
+    EXPECT_EQ(referenceFilter(*sampled.objects[0].material.specular_map), Filter::Nearest);
+    EXPECT_EQ(referenceFilter(*sampled.objects[1].material.specular_map), Filter::Linear);
+    EXPECT_FALSE(sampled.objects[1].material.diffuse_map);
+    EXPECT_EQ(withMapFilterDefault(scene, Filter::Trilinear).objects[0].material.diffuse_map->filter, Filter::Trilinear);
 }
 
 }  // namespace

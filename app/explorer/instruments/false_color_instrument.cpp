@@ -3,6 +3,8 @@
 #include "term_views.h"
 #include "widgets.h"
 
+#include "shadelab/texture_reference.h"
+
 #include <algorithm>
 #include <chrono>
 #include <exception>
@@ -121,7 +123,8 @@ void FalseColorInstrument::update(const Scene& a, Renderer& main, const Resolved
         }
         const PanePixels& pixels = pane_pixels[i];
         if (pixels.width <= 0 || pixels.height <= 0) continue;
-        const Scene& s = scenes[i];
+        // Maps that name no filter are sampled as the renderer that draws the pane samples them.
+        const Scene s = withMapFilterDefault(scenes[i], main.defaultFilter());
         // The GPU part: only when the surface the pane shows changed.
         const bool new_images = !p.images_of || !sameSurfaceGeometry(*p.images_of, s) || p.width != pixels.width ||
                                 p.height != pixels.height || p.images_obj != obj;

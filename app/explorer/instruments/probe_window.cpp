@@ -151,6 +151,7 @@ bool ProbeTool::pick(Renderer& renderer, const Scene& scene, const ResolvedObjs&
     error_.clear();
     pixel_lost_.clear();
     resolved_ = resolved_obj;
+    map_filter_ = renderer.defaultFilter();
     try {
         const DebugImages images = renderer.renderDebug(scene, width, height, resolved_obj);
         point_ = probePointAt(images, scene.camera.eye, x, y);
@@ -163,7 +164,9 @@ bool ProbeTool::pick(Renderer& renderer, const Scene& scene, const ResolvedObjs&
     return point_.has_value();
 }
 
-ProbeReport ProbeTool::report(const Scene& scene) const {
+ProbeReport ProbeTool::report(const Scene& drawn) const {
+    // Maps that name no filter are sampled as the renderer that drew the point samples them.
+    const Scene scene = withMapFilterDefault(drawn, map_filter_);
     const ProbePoint& p = *point_;
     const std::size_t object = probedObject(scene, p);
     const Material& material = scene.objects[object].material;
@@ -223,6 +226,7 @@ void ProbeTool::refreshGpuColour(const Scene& scene, Renderer& renderer, const R
 void ProbeTool::drawWindow(const Scene& scene, Renderer& renderer, const ResolvedObjs& resolved_obj, bool* open) {
     if (open != nullptr && !*open) return;
     resolved_ = resolved_obj;
+    map_filter_ = renderer.defaultFilter();
     refreshGpuColour(scene, renderer, resolved_obj);
 
     ImGui::SetNextWindowSize(ImVec2(640, 480), ImGuiCond_FirstUseEver);

@@ -80,6 +80,7 @@ private:
     std::string error_;          // the last render failure, shown in the window
     std::string pixel_lost_;     // the probed pixel no longer shows the object (camera or mesh moved)
     ResolvedObjs resolved_;      // of the last pick or window: where map files are found
+    Filter map_filter_ = defaultFilter(false);  // that renderer's filter for maps that name none
     // The probed object's loaded maps, for the maps and folder they were loaded from.
     mutable std::optional<std::pair<Material, std::filesystem::path>> maps_of_;
     mutable MaterialMaps maps_;

@@ -34,4 +34,13 @@ Material materialAt(const Material& material, const MaterialMaps& maps, glm::dve
     return out;
 }
 
+Scene withMapFilterDefault(Scene scene, Filter renderer_default) {
+    for (Object& object : scene.objects) {
+        for (std::optional<TextureMap>* map : {&object.material.diffuse_map, &object.material.specular_map}) {
+            if (*map && !(*map)->filter) (*map)->filter = renderer_default;
+        }
+    }
+    return scene;
+}
+
 }  // namespace shadelab

@@ -30,4 +30,10 @@ MaterialMaps loadMaterialMaps(const Material& material, const ResolvedObjs& reso
 Material materialAt(const Material& material, const MaterialMaps& maps, glm::dvec2 uv,
                     const UvDerivatives& derivatives = {});
 
+// `scene` with every texture map that names no filter given `renderer_default`: the filter the
+// renderer that drew the scene gives such a map (Renderer::defaultFilter, linear on a software
+// rasteriser), so that the reference samples each map as that renderer did. Maps that name a filter
+// keep it.
+Scene withMapFilterDefault(Scene scene, Filter renderer_default);
+
 }  // namespace shadelab
