@@ -63,13 +63,14 @@ kill "$app" 2>/dev/null || true
 wait "$app" 2>/dev/null || true
 echo "wrote $out/explorer-live-shader-error.png"
 
-# A preset whose model is not an OBJ file (docs/explorer-files.md): the banner and the placeholder,
-# in a smaller window and 96 colours to keep the file small.
+# A scene of several objects whose knot's model is not an OBJ file (docs/explorer-files.md): the
+# banner, the other objects drawn, the knot's ring and label, in a smaller window and 96 colours to keep
+# the file small.
 mkdir -p "$work/my-scenes/models"
-cp "$root/tests/data/obj/garbage.obj" "$work/my-scenes/models/bunny.obj"
-sed 's|"mesh": { "obj": "models/trefoil-knot.obj" }|"mesh": { "obj": "models/bunny.obj" }|; s|"name": "[^"]*"|"name": "My bunny"|' \
-    "$examples/obj-nonuniform-scale.json" >"$work/my-scenes/bunny.json"
+cp "$root/tests/data/obj/garbage.obj" "$work/my-scenes/models/knot.obj"
+sed 's|"obj": "models/trefoil-knot.obj"|"obj": "models/knot.obj"|' "$examples/spot-floor-objects.json" >"$work/my-scenes/objects.json"
+grep -q '"models/knot.obj"' "$work/my-scenes/objects.json" || { echo "spot-floor-objects.json names no trefoil knot"; exit 1; }
 rm -rf "$XDG_CONFIG_HOME"
-"$shadelab" "$work/my-scenes/bunny.json" --size 960x540 --screenshot "$work/missing-model.png" --frames 5 >/dev/null 2>&1
+"$shadelab" "$work/my-scenes/objects.json" --size 960x540 --screenshot "$work/missing-model.png" --frames 5 >/dev/null 2>&1
 convert "$work/missing-model.png" -strip -colors 96 "PNG8:$out/explorer-missing-model.png"
 echo "wrote $out/explorer-missing-model.png"
