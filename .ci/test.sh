@@ -14,13 +14,17 @@
 #      network, not the processor), and the folder is removed on every exit.
 # Every step runs even when an earlier one fails, so one CI log shows everything; the exit status is
 # non-zero if any failed. About 50 min on 2 cores (docs/testing.md); SHADELAB_QUICK=1 stops after 1-2,
-# SHADELAB_SKIP_DEBIAN13=1 leaves step 7 out (it needs root and Debian's archive).
+# SHADELAB_SKIP_DEBIAN13=1 leaves step 7 out (it needs root and Debian's archive); on Debian 13 itself
+# step 7 is left out, as steps 1-6 already run there.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash .ci/install-deps.sh
 
 debian13=""
-if [[ -z ${SHADELAB_QUICK:-} && -z ${SHADELAB_SKIP_DEBIAN13:-} ]]; then
+codename=$(. /etc/os-release 2>/dev/null && echo "${VERSION_CODENAME:-}")
+if [[ $codename == trixie ]]; then
+    echo "test.sh: this system is Debian 13 already: the Debian 13 step (.ci/debian13.sh) is left out"
+elif [[ -z ${SHADELAB_QUICK:-} && -z ${SHADELAB_SKIP_DEBIAN13:-} ]]; then
     debian13=$(mktemp -d /tmp/shadelab-debian13.XXXXXX)
     prepare_log=$debian13.prepare.log
     bash .ci/debian13.sh prepare "$debian13" >"$prepare_log" 2>&1 &
