@@ -86,7 +86,7 @@ case $phase in
 prepare)
     start=$SECONDS
     if [[ ! -x $root/usr/bin/apt-get ]]; then
-        command -v debootstrap >/dev/null || apt-get install -y -qq --no-install-recommends debootstrap >/dev/null
+        command -v debootstrap >/dev/null || { echo "debian13: debootstrap is missing (bash .ci/install-deps.sh)" >&2; exit 2; }
         mkdir -p "$root"
         debootstrap --variant=minbase trixie "$root" "$mirror" >"$root.debootstrap.log" 2>&1 ||
             { tail -n 20 "$root.debootstrap.log"; echo "debian13: debootstrap failed" >&2; exit 1; }

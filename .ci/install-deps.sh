@@ -21,6 +21,7 @@ packages=(
     gnuplot-nox                     # .ci/bench-plot.sh
     python3
     help2man dpkg-dev file desktop-file-utils  # man pages; the .deb and its Depends; .ci/package.sh
+    debootstrap                     # .ci/debian13.sh makes a fresh Debian 13 with it
 )
 
 sudo=""
