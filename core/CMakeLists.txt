@@ -17,6 +17,7 @@
 
 add_library(shadelab_model STATIC
     model/src/scene.cpp
+    model/src/lighting_models.cpp
     model/src/reference.cpp
     model/src/materials.cpp
     model/src/camera.cpp

@@ -14,6 +14,7 @@ include_directories(${CMAKE_CURRENT_SOURCE_DIR}/support)
 # --- model: scene, reference, materials, camera, presets, images, meshes, textures (cpu tier) ---
 add_executable(shadelab_model_tests
     model/test_scene.cpp
+    model/test_lighting_models.cpp
     model/test_reference.cpp
     model/test_materials.cpp
     model/test_camera.cpp

@@ -2,6 +2,7 @@
 #include "bench/bench_grid.h"
 
 #include "shadelab/image.h"
+#include "shadelab/lighting_models.h"
 
 #include <cmath>
 #include <unistd.h>
@@ -153,7 +154,7 @@ std::vector<GridConfig> fullGrid() {
     std::vector<GridConfig> grid;
     for (ShadingModel shading : {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong})
         for (int detail : {8, 16, 32, 64, 128})
-            for (LightingModel model : {LightingModel::Phong, LightingModel::BlinnPhong})
+            for (LightingModel model : lightingModelIds())
                 for (int lights : {1, 4, 16})
                     for (bool specialize : {true, false})
                         for (bool cull : {true, false})
@@ -171,7 +172,7 @@ std::vector<GridConfig> sampledGrid() {
     std::vector<GridConfig> grid;
     for (ShadingModel shading : {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong})
         for (int detail : {8, 16, 32, 64, 128})
-            for (LightingModel model : {LightingModel::Phong, LightingModel::BlinnPhong})
+            for (LightingModel model : lightingModelIds())
                 for (int lights : {1, 4, 16}) grid.push_back({shading, detail, model, lights, true, true, SpecularApprox::Pow});
     for (ShadingModel shading : {ShadingModel::Gouraud, ShadingModel::Phong})
         for (int detail : {16, 64})

@@ -17,22 +17,25 @@
 #include "shadelab/file_writer.h"
 #include "shadelab/headless_context.h"
 #include "shadelab/image_size.h"
+#include "shadelab/lighting_models.h"
 
 #include <cstdio>
 #include <exception>
+#include <initializer_list>
 #include <iostream>
 #include <map>
 #include <optional>
+#include <ranges>
 #include <string>
 
 namespace {
 
 using namespace shadelab;
 
-template <typename Enum>
-std::map<std::string, Enum> namesOf(std::initializer_list<Enum> values) {
-    std::map<std::string, Enum> names;
-    for (Enum v : values) names.emplace(toString(v), v);
+template <typename Values>
+auto namesOf(const Values& values) {
+    std::map<std::string, std::ranges::range_value_t<Values>> names;
+    for (auto v : values) names.emplace(toString(v), v);
     return names;
 }
 
@@ -78,14 +81,14 @@ int main(int argc, char** argv) {
     images->add_option("-o,--output", image_path, "Image to write; its extension picks the format")->required();
     images->add_option("--size", image_size, "Size of each panel WxH")->capture_default_str();
     images->add_option("--shading", image_config.shading, "flat | gouraud | phong")
-        ->transform(CLI::CheckedTransformer(namesOf({ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong})))
+        ->transform(CLI::CheckedTransformer(namesOf(std::initializer_list{ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong})))
         ->default_str("phong");
     images->add_option("--model", image_config.model, "phong | blinn-phong")
-        ->transform(CLI::CheckedTransformer(namesOf({LightingModel::Phong, LightingModel::BlinnPhong})))
+        ->transform(CLI::CheckedTransformer(namesOf(lightingModelIds())))
         ->default_str("blinn-phong");
     images->add_option("--specular", image_config.approx, "pow | schlick | spherical-gaussian")
         ->transform(CLI::CheckedTransformer(
-            namesOf({SpecularApprox::Pow, SpecularApprox::Schlick, SpecularApprox::SphericalGaussian})))
+            namesOf(std::initializer_list{SpecularApprox::Pow, SpecularApprox::Schlick, SpecularApprox::SphericalGaussian})))
         ->default_str("pow");
     images->add_option("--detail", image_config.sphere_detail, "UV sphere detail (stacks; slices = 2 x detail)")
         ->check(CLI::Range(3, 512))

@@ -3,6 +3,7 @@
 
 #include "shadelab/file_writer.h"
 #include "shadelab/image.h"
+#include "shadelab/lighting_models.h"
 #include "shadelab/renderer.h"
 #include "bench/truth_image.h"
 
@@ -304,7 +305,7 @@ int runGrid(const std::vector<GridConfig>& grid, const std::string& grid_name, i
     markParetoFront(results);
     std::printf("\nPareto fronts per scene (lighting model, lights and texture filter), fastest first: no other "
                 "configuration of the same scene is at least as fast and as accurate (RMSE), and better in one.\n");
-    for (LightingModel model : {LightingModel::Phong, LightingModel::BlinnPhong})
+    for (LightingModel model : lightingModelIds())
         for (int lights : {1, 4, 16})
             for (const char* textures : {"off", "nearest", "linear", "trilinear"}) {
                 std::vector<const GridResult*> front;

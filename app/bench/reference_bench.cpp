@@ -1,6 +1,7 @@
 // reference_bench.cpp — shadeColor and shadeReference timed per light kind with Google Benchmark.
 #include "bench/reference_bench.h"
 
+#include "shadelab/lighting_models.h"
 #include "shadelab/reference.h"
 
 #include <benchmark/benchmark.h>
@@ -55,14 +56,12 @@ void BM_Reference(benchmark::State& state, LightType type, LightingModel model, 
 int runReferenceBenchmarks(int argc, char** argv) {
     const std::pair<LightType, const char*> kinds[] = {
         {LightType::Directional, "directional"}, {LightType::Point, "point"}, {LightType::Spot, "spot"}};
-    const std::pair<LightingModel, const char*> models[] = {{LightingModel::Phong, "phong"},
-                                                            {LightingModel::BlinnPhong, "blinn-phong"}};
     for (const auto& [type, type_name] : kinds)
-        for (const auto& [model, model_name] : models)
+        for (const LightingModelInfo& m : lightingModels())
             for (int count : {1, 16}) {
                 const std::string name =
-                    std::string("shadeColor/") + type_name + "/" + model_name + "/lights:" + std::to_string(count);
-                benchmark::RegisterBenchmark(name.c_str(), [type = type, model = model, count](benchmark::State& st) {
+                    std::string("shadeColor/") + type_name + "/" + m.key + "/lights:" + std::to_string(count);
+                benchmark::RegisterBenchmark(name.c_str(), [type = type, model = m.id, count](benchmark::State& st) {
                     BM_Reference<false>(st, type, model, count);
                 });
             }

@@ -10,6 +10,7 @@
 #include "widgets.h"
 
 #include "shadelab/gl_interface.h"
+#include "shadelab/lighting_models.h"
 #include "shadelab/materials.h"
 #include "shadelab/mesh.h"
 #include "shadelab/number_format.h"
@@ -107,17 +108,22 @@ void shadingSection(Scene& scene, PanelState& state) {
         if (ImGui::RadioButton(shadings[i].second, scene.shading == shadings[i].first)) scene.shading = shadings[i].first;
         recordRect(state, shading_names[i]);
     }
-    ImGui::TextUnformatted("Lighting model");
-    helpMarker("Phong: k_s (r.v)^alpha with r = 2(l.n)n - l. Blinn-Phong: k_s (n.h)^beta with h = (l+v)/|l+v|. Key B.");
-    if (ImGui::RadioButton("Phong", scene.model == LightingModel::Phong)) scene.model = LightingModel::Phong;
-    recordRect(state, "model.phong");
-    ImGui::SameLine();
-    if (ImGui::RadioButton("Blinn-Phong (B)", scene.model == LightingModel::BlinnPhong)) scene.model = LightingModel::BlinnPhong;
-    recordRect(state, "model.blinn-phong");
+    ImGui::TextUnformatted("Lighting model (B: next)");
+    std::string model_help;
+    for (const LightingModelInfo& m : lightingModels())
+        model_help += std::string(m.name) + ": " + m.formula_ascii + " with " + m.vectors + ". ";
+    helpMarker((model_help + "Key B steps to the next model.").c_str());
+    for (const LightingModelInfo& m : lightingModels()) {
+        if (m.id != lightingModels().front().id) ImGui::SameLine();
+        if (ImGui::RadioButton(m.name, scene.model == m.id)) scene.model = m.id;
+        recordRect(state, (std::string("model.") + m.key).c_str());
+    }
 
     ImGui::Checkbox("Energy-normalised specular (E)", &scene.options.energy_normalized);
-    helpMarker("Multiplies the lobe by (alpha+2)/(2 pi) for Phong or (beta+8)/(8 pi) for Blinn-Phong, so a "
-               "sharper highlight is also brighter and the reflected energy stays about the same.");
+    std::string energy_help = "Multiplies the lobe by";
+    for (const LightingModelInfo& m : lightingModels())
+        if (m.energy_factor) energy_help += std::string(" ") + m.energy_formula_ascii + " for " + m.name + ",";
+    helpMarker((energy_help + " so a sharper highlight is also brighter and the reflected energy stays about the same.").c_str());
     ImGui::TextUnformatted("Terms");
     ImGui::SameLine();
     ImGui::Checkbox("ambient", &scene.options.terms.ambient);

@@ -4,6 +4,8 @@
 #include "slider_mappings.h"
 #include "term_views.h"
 
+#include "shadelab/lighting_models.h"
+
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
@@ -17,7 +19,7 @@ static_assert(kModShift == GLFW_MOD_SHIFT && kModControl == GLFW_MOD_CONTROL && 
 
 namespace {
 constexpr std::array kShortcuts{
-    Shortcut{GLFW_KEY_B, 0, "B", Command::ToggleLightingModel, "Phong / Blinn-Phong lighting model"},
+    Shortcut{GLFW_KEY_B, 0, "B", Command::NextLightingModel, "next lighting model"},
     Shortcut{GLFW_KEY_1, 0, "1", Command::ShadingFlat, "Flat shading"},
     Shortcut{GLFW_KEY_2, 0, "2", Command::ShadingGouraud, "Gouraud shading"},
     Shortcut{GLFW_KEY_3, 0, "3", Command::ShadingPhong, "Phong shading"},
@@ -73,8 +75,8 @@ std::optional<Command> commandForKey(int key, int mods) {
 
 bool applySceneCommand(Command command, Scene& scene, MaterialTarget target) {
     switch (command) {
-    case Command::ToggleLightingModel:
-        scene.model = scene.model == LightingModel::Phong ? LightingModel::BlinnPhong : LightingModel::Phong;
+    case Command::NextLightingModel:
+        scene.model = nextModel(scene.model);
         return true;
     case Command::ShadingFlat:
     case Command::ShadingGouraud:

@@ -15,7 +15,7 @@
 namespace shadelab::app {
 
 enum class Command {
-    ToggleLightingModel,  // Phong <-> Blinn-Phong
+    NextLightingModel,  // the next lighting model (nextModel), wrapping
     ShadingFlat,
     ShadingGouraud,
     ShadingPhong,

@@ -2,6 +2,8 @@
 // and the labels the Edit menu shows.
 #include "edit_history.h"
 
+#include "shadelab/lighting_models.h"
+
 #include <gtest/gtest.h>
 
 namespace shadelab::app {
@@ -79,7 +81,7 @@ TEST(EditHistory, DescribesWhatChangedInFieldPaths) {
     EXPECT_EQ(describeChange(base, many), "3 changes");
     EXPECT_EQ(describeChange(base, base), "no change");
     Scene model = base;
-    model.model = base.model == LightingModel::Phong ? LightingModel::BlinnPhong : LightingModel::Phong;
+    model.model = nextModel(base.model);
     EXPECT_NE(describeChange(base, model).find("model "), std::string::npos) << describeChange(base, model);
 }
 

@@ -3,6 +3,8 @@
 
 #include "slider_mappings.h"
 
+#include "shadelab/lighting_models.h"
+
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <gtest/gtest.h>
@@ -14,7 +16,7 @@ namespace shadelab::app {
 namespace {
 
 TEST(Shortcuts, TheIssuesKeysAreBound) {
-    EXPECT_EQ(commandForKey(GLFW_KEY_B, 0), Command::ToggleLightingModel);
+    EXPECT_EQ(commandForKey(GLFW_KEY_B, 0), Command::NextLightingModel);
     EXPECT_EQ(commandForKey(GLFW_KEY_1, 0), Command::ShadingFlat);
     EXPECT_EQ(commandForKey(GLFW_KEY_2, 0), Command::ShadingGouraud);
     EXPECT_EQ(commandForKey(GLFW_KEY_3, 0), Command::ShadingPhong);
@@ -27,7 +29,7 @@ TEST(Shortcuts, TheIssuesKeysAreBound) {
 }
 
 TEST(Shortcuts, ModifiersMustMatchButLocksAreIgnored) {
-    EXPECT_EQ(commandForKey(GLFW_KEY_B, GLFW_MOD_CAPS_LOCK), Command::ToggleLightingModel);
+    EXPECT_EQ(commandForKey(GLFW_KEY_B, GLFW_MOD_CAPS_LOCK), Command::NextLightingModel);
     EXPECT_EQ(commandForKey(GLFW_KEY_1, GLFW_MOD_NUM_LOCK), Command::ShadingFlat);
     EXPECT_EQ(commandForKey(GLFW_KEY_S, GLFW_MOD_CONTROL | GLFW_MOD_CAPS_LOCK), Command::Save);
     EXPECT_FALSE(commandForKey(GLFW_KEY_B, GLFW_MOD_CONTROL).has_value());
@@ -46,12 +48,16 @@ TEST(Shortcuts, TableHasNoConflictsAndEveryEntryIsReachable) {
     EXPECT_GE(seen.size(), 10u);
 }
 
-TEST(SceneCommands, ToggleLightingModelFlipsBackAndForth) {
+TEST(SceneCommands, NextLightingModelStepsThroughEveryModelAndWraps) {
     Scene scene = defaultScene();
     const LightingModel original = scene.model;
-    ASSERT_TRUE(applySceneCommand(Command::ToggleLightingModel, scene));
-    EXPECT_NE(scene.model, original);
-    ASSERT_TRUE(applySceneCommand(Command::ToggleLightingModel, scene));
+    std::set<LightingModel> seen{original};
+    for (std::size_t i = 1; i < lightingModels().size(); ++i) {
+        ASSERT_TRUE(applySceneCommand(Command::NextLightingModel, scene));
+        EXPECT_TRUE(seen.insert(scene.model).second) << "B came back to " << toString(scene.model) << " early";
+    }
+    EXPECT_EQ(seen.size(), lightingModels().size());
+    ASSERT_TRUE(applySceneCommand(Command::NextLightingModel, scene));
     EXPECT_EQ(scene.model, original);
 }
 

@@ -5,6 +5,7 @@
 #include "widgets.h"
 
 #include "shadelab/materials.h"
+#include "shadelab/lighting_models.h"
 #include "shadelab/mesh.h"
 #include "shadelab/number_format.h"
 
@@ -123,14 +124,15 @@ void CompareInstrument::compareWindow(Scene& scene, float ui_scale) {
         ImGui::TextDisabled("Left: A, the scene the panel edits. Right: B = A, except:");
         bool own_model = o.model.has_value();
         if (ImGui::Checkbox("its own lighting model", &own_model)) {
-            const LightingModel other = scene.model == LightingModel::Phong ? LightingModel::BlinnPhong : LightingModel::Phong;
-            o.model = own_model ? std::optional(other) : std::nullopt;
+            o.model = own_model ? std::optional(nextModel(scene.model)) : std::nullopt;
         }
         if (o.model) {
             ImGui::Indent();
-            if (ImGui::RadioButton("Phong##B", *o.model == LightingModel::Phong)) o.model = LightingModel::Phong;
-            ImGui::SameLine();
-            if (ImGui::RadioButton("Blinn-Phong##B", *o.model == LightingModel::BlinnPhong)) o.model = LightingModel::BlinnPhong;
+            for (const LightingModelInfo& m : lightingModels()) {
+                if (m.id != lightingModels().front().id) ImGui::SameLine();
+                const std::string label = std::string(m.name) + "##B";
+                if (ImGui::RadioButton(label.c_str(), *o.model == m.id)) o.model = m.id;
+            }
             ImGui::Unindent();
         }
         bool own_shading = o.shading.has_value();

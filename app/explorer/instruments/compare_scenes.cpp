@@ -1,6 +1,7 @@
 #include "compare_scenes.h"
 
 #include "shadelab/materials.h"
+#include "shadelab/lighting_models.h"
 
 #include <algorithm>
 #include <cmath>
@@ -30,7 +31,7 @@ Scene deriveSceneB(const Scene& a, const SceneOverrides& overrides, OverrideTarg
 
 SceneOverrides contrastingOverrides(const Scene& a) {
     SceneOverrides overrides;
-    overrides.model = a.model == LightingModel::Phong ? LightingModel::BlinnPhong : LightingModel::Phong;
+    overrides.model = nextModel(a.model);
     return overrides;
 }
 
@@ -148,7 +149,7 @@ std::string materialDisplayName(const Material& material) {
 }
 
 std::string describeScene(const Scene& s, std::size_t object) {
-    std::string text = std::string(s.model == LightingModel::Phong ? "Phong" : "Blinn-Phong") + ", " + toString(s.shading) + " shading";
+    std::string text = std::string(info(s.model).name) + ", " + toString(s.shading) + " shading";
     if (s.objects.empty()) return text;
     const Object& shown = s.objects[std::min(object, s.objects.size() - 1)];
     const std::string material = materialDisplayName(shown.material);

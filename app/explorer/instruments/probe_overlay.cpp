@@ -1,5 +1,7 @@
 #include "probe_overlay.h"
 
+#include "shadelab/lighting_models.h"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -7,6 +9,7 @@
 #include <cstdio>
 #include <numbers>
 #include <string>
+#include <string_view>
 
 namespace shadelab::app {
 
@@ -84,7 +87,7 @@ void drawProbeVectors(ImDrawList* list, const ProbeReport& report, const ScreenP
                       double arrow_length, float ui_scale) {
     const PaneRect& pane = projector.pane();
     list->PushClipRect(ImVec2(pane.x, pane.y), ImVec2(pane.x + pane.w, pane.y + pane.h), true);
-    const bool phong = report.model == LightingModel::Phong;
+    const bool phong = std::string_view(info(report.model).lobe_vector) == "r";  // r bold, else h
     const float bold = 2.6f * ui_scale, thin = 1.3f * ui_scale;
     for (const ProbeLight& light : report.lights) {
         if (!light.enabled || !(glm::length(light.l) > 0.0)) continue;
@@ -115,7 +118,9 @@ PaneRect drawProbeLegend(ImDrawList* list, const ProbeReport& report, const Pane
     const float line = ImGui::GetTextLineHeightWithSpacing();
     const float pad = 6.0f * ui_scale;
     const float swatch = 22.0f * ui_scale;
-    const char* model_note = report.model == LightingModel::Phong ? "bold: r, used by Phong" : "bold: h, used by Blinn-Phong";
+    const std::string model_note_text =
+        std::string("bold: ") + info(report.model).lobe_vector + ", used by " + info(report.model).name;
+    const char* model_note = model_note_text.c_str();
     const std::string lights_note = report.lights.empty() ? std::string("no lights")
                                                           : "l1 r1 h1 = light 1, l2 ... = light 2";
     float text_width = std::max(ImGui::CalcTextSize(model_note).x, ImGui::CalcTextSize(lights_note.c_str()).x);

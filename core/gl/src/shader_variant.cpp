@@ -3,6 +3,7 @@
 
 #include "shadelab/embedded_shaders.h"
 #include "shadelab/gl_interface.h"
+#include "shadelab/lighting_models.h"
 
 #include <fstream>
 #include <set>
@@ -178,7 +179,7 @@ std::vector<VariantKey> neighbourKeys(const VariantKey& key, bool back_faces_cul
     if (base.generic) return keys;
 
     VariantKey other_model = base;
-    other_model.model = base.model == LightingModel::Phong ? LightingModel::BlinnPhong : LightingModel::Phong;
+    other_model.model = nextModel(base.model);
     // A key without specular does not depend on the model: the neighbour is then the same program.
     add(other_model);
     const int total = base.directional_lights + base.point_lights + base.spot_lights;

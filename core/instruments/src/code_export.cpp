@@ -4,12 +4,14 @@
 // preset messages do ("lights[1].color"), so a value that cannot be written is reported where it is.
 #include "shadelab/code_export.h"
 
+#include "shadelab/lighting_models.h"
 #include "shadelab/materials.h"
 
 #include "shadelab/number_format.h"
 #include "shadelab/reference.h"
 
 #include <array>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -43,6 +45,15 @@ std::string glslVec3(const Vec3& v, std::string_view field) {
 }
 
 std::string glslBool(bool b) { return b ? "true" : "false"; }
+
+// The exported GLSL's constant for a lighting model: its key in upper case, '-' as '_'
+// ("blinn-phong" -> SHADELAB_BLINN_PHONG); its value is the model's place in lightingModels().
+std::string glslModelConstant(const LightingModelInfo& model) {
+    std::string out = "SHADELAB_";
+    for (const char* c = model.key; *c != '\0'; ++c)
+        out += *c == '-' ? '_' : static_cast<char>(std::toupper(static_cast<unsigned char>(*c)));
+    return out;
+}
 
 // GLSL source is ASCII; a comment holding the scene's name keeps printable ASCII only.
 std::string asciiComment(const std::string& text) {
@@ -145,25 +156,28 @@ std::string exportGlsl(const Scene& scene) {
     std::string out;
     auto line = [&out](const std::string& text) { out += text + "\n"; };
     const Material& m = firstMaterial(scene);  // the uniforms: the first object's; the arrays below: every object's
-    const bool phong = scene.model == LightingModel::Phong;
+    const LightingModelInfo& model = info(scene.model);
 
     line("// shadelab scene \"" + asciiComment(scene.name) + "\"");
-    line(std::string("// lighting model: ") + (phong ? "Phong, k_s (r.v)^alpha" : "Blinn-Phong, k_s (n.h)^beta") +
+    line(std::string("// lighting model: ") + model.name + ", " + model.formula_ascii +
          "; shading: " + toString(scene.shading) + " (shadelab builds one shader variant per shading model)");
     line("// Uniforms with initialisers (GLSL 4.10): the values below are the scene's; setting a uniform");
     line("// from the application overrides its initialiser. Colours are linear RGB, positions world space,");
     line("// and a light's direction is the way the light travels (l = -direction for a directional light).");
-    line("const int SHADELAB_PHONG = 0;");
-    line("const int SHADELAB_BLINN_PHONG = 1;");
-    line(std::string("uniform int u_lighting_model = ") + (phong ? "SHADELAB_PHONG" : "SHADELAB_BLINN_PHONG") + ";");
+    std::string energy_factors;
+    for (const LightingModelInfo& m : lightingModels()) {
+        line("const int " + glslModelConstant(m) + " = " + std::to_string(static_cast<int>(m.id)) + ";");
+        if (m.energy_factor) energy_factors += (energy_factors.empty() ? "" : " or ") + std::string(m.energy_formula_ascii) + " for " + m.name;
+    }
+    line("uniform int u_lighting_model = " + glslModelConstant(model) + ";");
     line("uniform vec3 u_ka = " + glslVec3(m.ambient, "material.ambient") + ";  // k_a, ambient reflectance");
     line("uniform vec3 u_kd = " + glslVec3(m.diffuse, "material.diffuse") + ";  // k_d, diffuse reflectance");
     line("uniform vec3 u_ks = " + glslVec3(m.specular, "material.specular") + ";  // k_s, specular reflectance");
     line("uniform float u_shininess = " + exportNumber(m.shininess, "material.shininess") + ";  // " +
-         (phong ? "alpha" : "beta"));
+         model.shininess_ascii);
     line("uniform vec3 u_ambient_light = " + glslVec3(scene.ambient_light, "ambient_light") + ";  // I_a");
-    line("uniform bool u_energy_normalized = " + glslBool(scene.options.energy_normalized) +
-         ";  // lobe times (alpha+2)/2pi or (beta+8)/8pi");
+    line("uniform bool u_energy_normalized = " + glslBool(scene.options.energy_normalized) + ";  // lobe times " +
+         energy_factors);
     line("uniform int u_specular_approx = " + std::to_string(glslApprox(scene.options.specular_approx)) +
          ";  // 0 pow, 1 Schlick, 2 spherical Gaussian");
     line("uniform bool u_term_ambient = " + glslBool(scene.options.terms.ambient) + ";");

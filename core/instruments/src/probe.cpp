@@ -5,6 +5,7 @@
 // that explain a zero. Recomputing any lighting here would let the probe drift from the reference.
 #include "shadelab/probe.h"
 
+#include "shadelab/lighting_models.h"
 #include "shadelab/number_format.h"
 #include "shadelab/reference.h"
 #include "shadelab/texture_sampler.h"
@@ -54,16 +55,14 @@ std::string vec(const Vec3& v) {
 // Shortest text for a coefficient the user typed (0.09, 0.032, 1): %g keeps 6 significant digits.
 std::string coefficient(double value) { return formatShort(value); }
 
-const char* shininessSymbol(LightingModel model) { return model == LightingModel::Phong ? "α" : "β"; }
-const char* baseSymbol(LightingModel model) { return model == LightingModel::Phong ? "r·v" : "n·h"; }
 
 std::string specularLine(const ProbeReport& report, const ProbeLight& p) {
-    const char* s = shininessSymbol(report.model);
+    const char* s = info(report.model).shininess_symbol;
     const std::string shininess = formatProbeNumber(report.material.shininess);
     if (!(p.n_dot_l > 0.0)) return "spec = 0 (gated: n·l ≤ 0)";
     if (isZero(report.v) || !(report.n_dot_v > 0.0)) return "spec = 0 (gated: n·v ≤ 0)";
     const double x = std::clamp(p.specular_base, 0.0, 1.0);
-    const std::string base = std::string("(") + baseSymbol(report.model) + ")";
+    const std::string base = std::string("(") + info(report.model).base_symbol + ")";
     std::string line = "spec = ";
     switch (report.specular_approx) {
         case SpecularApprox::Pow:
@@ -79,8 +78,7 @@ std::string specularLine(const ProbeReport& report, const ProbeLight& p) {
             break;
     }
     if (report.energy_normalized) {
-        const char* factor = report.model == LightingModel::Phong ? "(α+2)/2π" : "(β+8)/8π";
-        line += std::string(" · ") + factor + " [" + formatProbeNumber(report.energy_factor) + "]";
+        line += std::string(" · ") + info(report.model).energy_formula + " [" + formatProbeNumber(report.energy_factor) + "]";
     }
     return line + " = " + formatProbeNumber(p.specular_factor);
 }
@@ -278,7 +276,7 @@ ProbeReport probeAt(const Scene& scene, const Vec3& world_position, const Vec3& 
 }
 
 std::string formatProbe(const ProbeReport& report) {
-    const char* s = shininessSymbol(report.model);
+    const LightingModelInfo& model = info(report.model);
     std::string text;
     auto line = [&text](const std::string& l) { text += l + "\n"; };
 
@@ -286,8 +284,7 @@ std::string formatProbe(const ProbeReport& report) {
          (report.object_name.empty() ? std::string() : " \"" + report.object_name + "\""));
     line("p = " + vec(report.position) + "  n = " + vec(report.n) + "  v = " + vec(report.v) +
          "  n·v = " + formatProbeNumber(report.n_dot_v));
-    line(std::string(report.model == LightingModel::Phong ? "Phong: k_s (r·v)^α" : "Blinn-Phong: k_s (n·h)^β") + ", " +
-         s + " = " + formatProbeNumber(report.material.shininess) + "; " + toString(report.shading) + " shading");
+    line(std::string(model.name) + ": " + model.formula + ", " + model.shininess_symbol + " = " + formatProbeNumber(report.material.shininess) + "; " + toString(report.shading) + " shading");
     if (!report.note.empty()) line("note: " + report.note);
     for (const std::string& l : textureLines(report)) line(l);
     const bool per_light_ambient = report.convention == Convention::OpenGL;

@@ -18,6 +18,7 @@
 #include <filesystem>
 #include <initializer_list>
 #include <optional>
+#include <ranges>
 #include <set>
 #include <string>
 #include <string_view>
@@ -47,12 +48,12 @@ std::string joinPath(const std::string& parent, std::string_view key);
 std::size_t editDistance(std::string_view a, std::string_view b);
 std::string osError(int error_number);
 
-// "a", "b" or "c" — the accepted names of an enum, in the order given.
-template <typename Enum>
-std::string choiceList(std::initializer_list<Enum> values) {
+// "a", "b" or "c" — the accepted names of an enum, in the order given (any sized range of its values).
+template <typename Values>
+std::string choiceList(const Values& values) {
     std::string out;
     std::size_t i = 0;
-    for (Enum v : values) {
+    for (auto v : values) {
         if (i > 0) out += (i + 1 == values.size()) ? " or " : ", ";
         out += '"';
         out += toString(v);
@@ -134,9 +135,9 @@ Vec3 readVec3(const Json& value, const std::string& path);       // 3 finite num
 Vec3 readColour(const Json& value, const std::string& path);     // ... each >= 0
 Vec3 readDirection(const Json& value, const std::string& path);  // ... of length >= kMinVectorLength
 
-template <typename Enum>
-Enum readEnum(const Json& value, const std::string& path, std::initializer_list<Enum> values) {
-    Enum out{};
+template <typename Values>
+auto readEnum(const Json& value, const std::string& path, const Values& values) {
+    std::ranges::range_value_t<Values> out{};
     if (!value.is_string() || !parse(value.get<std::string>(), out)) {
         fail(path, "expected " + choiceList(values) + ", got " + describe(value));
     }

@@ -2,6 +2,7 @@
 #include "preset_fields.h"
 
 #include "shadelab/mesh.h"
+#include "shadelab/lighting_models.h"
 
 #include <glm/geometric.hpp>
 
@@ -19,7 +20,6 @@ namespace {
 
 constexpr std::initializer_list<ShadingModel> kShadingModels{ShadingModel::Flat, ShadingModel::Gouraud,
                                                              ShadingModel::Phong};
-constexpr std::initializer_list<LightingModel> kLightingModels{LightingModel::Phong, LightingModel::BlinnPhong};
 constexpr std::initializer_list<SpecularApprox> kSpecularApproxes{
     SpecularApprox::Pow, SpecularApprox::Schlick, SpecularApprox::SphericalGaussian};
 constexpr std::initializer_list<LightType> kLightTypes{LightType::Directional, LightType::Point,
@@ -296,7 +296,7 @@ Scene readScene(const Json& root, ReadContext& context) {
     context.resolved_objs.assign(1, fs::path{});
     if (const Json* v = object.find("name")) scene.name = readString(*v, "name");
     if (const Json* v = object.find("shading")) scene.shading = readEnum(*v, "shading", kShadingModels);
-    if (const Json* v = object.find("model")) scene.model = readEnum(*v, "model", kLightingModels);
+    if (const Json* v = object.find("model")) scene.model = readEnum(*v, "model", lightingModelIds());
     if (scene.origin.version == 1) {
         // Version 1: one object, whose fields sit at the top level (and whose name is empty).
         Object& only = scene.objects.front();

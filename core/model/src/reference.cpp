@@ -8,6 +8,8 @@
 // term; each difference is one branch on scene.options.convention below.
 #include "shadelab/reference.h"
 
+#include "shadelab/lighting_models.h"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -172,8 +174,8 @@ double energyNormalization(LightingModel model, double shininess) {
     // An invalid shininess has no lobe (specularPower returns 0); returning 0 here too keeps
     // factor * lobe from becoming inf * 0.
     if (!std::isfinite(shininess) || shininess < 0.0) return 0.0;
-    if (model == LightingModel::Phong) return (shininess + 2.0) / (2.0 * std::numbers::pi);
-    return (shininess + 8.0) / (8.0 * std::numbers::pi);
+    const LightingModelInfo& m = info(model);
+    return m.energy_factor ? m.energy_factor(shininess) : 1.0;
 }
 
 SpotCone spotConeOf(const Light& light, Convention convention) {

@@ -34,8 +34,6 @@ using detail::valueOf;
 
 constexpr NameTable<ShadingModel, 3> kShadingNames{{
     {ShadingModel::Flat, "flat"}, {ShadingModel::Gouraud, "gouraud"}, {ShadingModel::Phong, "phong"}}};
-constexpr NameTable<LightingModel, 2> kModelNames{{
-    {LightingModel::Phong, "phong"}, {LightingModel::BlinnPhong, "blinn-phong"}}};
 constexpr NameTable<SpecularApprox, 3> kApproxNames{{{SpecularApprox::Pow, "pow"},
                                                      {SpecularApprox::Schlick, "schlick"},
                                                      {SpecularApprox::SphericalGaussian, "spherical-gaussian"}}};
@@ -54,13 +52,11 @@ constexpr NameTable<Convention, 3> kConventionNames{{{Convention::Lecture, "lect
 }  // namespace
 
 const char* toString(ShadingModel v) { return nameOf(kShadingNames, v); }
-const char* toString(LightingModel v) { return nameOf(kModelNames, v); }
 const char* toString(SpecularApprox v) { return nameOf(kApproxNames, v); }
 const char* toString(LightType v) { return nameOf(kLightNames, v); }
 const char* toString(MeshShape v) { return nameOf(kShapeNames, v); }
 const char* toString(Convention v) { return nameOf(kConventionNames, v); }
 bool parse(const std::string& n, ShadingModel& out) { return valueOf(kShadingNames, n, out); }
-bool parse(const std::string& n, LightingModel& out) { return valueOf(kModelNames, n, out); }
 bool parse(const std::string& n, SpecularApprox& out) { return valueOf(kApproxNames, n, out); }
 bool parse(const std::string& n, LightType& out) { return valueOf(kLightNames, n, out); }
 bool parse(const std::string& n, MeshShape& out) { return valueOf(kShapeNames, n, out); }

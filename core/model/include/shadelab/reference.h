@@ -108,7 +108,8 @@ const Material& firstMaterial(const Scene& scene);
 // x^s as the chosen approximation evaluates it, for x in [0,1], s >= 0 (x < 0 is treated as 0).
 double specularPower(SpecularApprox approx, double x, double s);
 
-// The energy-normalisation factor for the model and shininess.
+// The energy-normalisation factor for the model and shininess: the model's energy_factor
+// (lighting_models.h), 1 for a model without one, 0 for a shininess that is negative or not finite.
 double energyNormalization(LightingModel model, double shininess);
 
 // A(d) = a + b d + c d^2.

@@ -204,7 +204,8 @@ struct Scene {
 // and one directional fill light.
 Scene defaultScene();
 
-// Names used in presets, the CLI and the UI ("flat", "gouraud", "phong", "blinn-phong", ...).
+// Names used in presets, the CLI and the UI ("flat", "gouraud", "phong", "blinn-phong", ...). The
+// lighting models' names are their keys in lighting_models.h.
 const char* toString(ShadingModel);
 const char* toString(LightingModel);
 const char* toString(SpecularApprox);

@@ -1,0 +1,42 @@
+// lighting_models.h — the lighting models ("Phong", "Blinn-Phong"), one entry each, in one table.
+//
+// Everything that shows, names, steps through or normalises a lighting model asks this table: the
+// preset and CLI names (toString/parse in scene.h), the panel, the B shortcut, A | B, the probe and
+// the benchmark grid. An entry holds what is said about a model; the reference (reference.cpp) and
+// the shaders (shaders/lighting.glsl) evaluate its lobe.
+#pragma once
+
+#include "shadelab/scene.h"
+
+#include <span>
+
+namespace shadelab {
+
+struct LightingModelInfo {
+    LightingModel id;
+    const char* key;               // preset and command-line spelling: "phong", "blinn-phong"
+    const char* name;              // shown in the UI: "Phong", "Blinn-Phong"
+    const char* shininess_symbol;  // the exponent's letter: "α" (Phong), "β" (Blinn-Phong)
+    const char* shininess_ascii;   // the same spelt out in ASCII: "alpha", "beta"
+    const char* base_symbol;       // what is raised to the exponent: "r·v", "n·h" (UTF-8)
+    const char* formula;           // the specular term, UTF-8: "k_s (r·v)^α"
+    const char* formula_ascii;     // the same in ASCII, for tooltips and code comments: "k_s (r.v)^alpha"
+    const char* vectors;           // how its vectors are made, ASCII: "r = 2(l.n)n - l"
+    const char* lobe_vector;       // the probe vector its lobe is measured against: "r" or "h"
+    // The energy-normalisation factor for a shininess s >= 0 (dimensionless, per steradian), or
+    // nullptr where the model has none (energyNormalization then returns 1), with its formula text.
+    double (*energy_factor)(double shininess);
+    const char* energy_formula;        // UTF-8: "(α+2)/2π"
+    const char* energy_formula_ascii;  // ASCII: "(alpha+2)/(2 pi)"
+};
+
+// Every model, in the order of the enum (lightingModels()[i].id == LightingModel(i)).
+std::span<const LightingModelInfo> lightingModels();
+// The ids of lightingModels(), in the same order (for loops and choice lists over the models).
+std::span<const LightingModel> lightingModelIds();
+// The entry of `model`; throws std::invalid_argument for a value outside the enum.
+const LightingModelInfo& info(LightingModel model);
+// The model after `model` in the table, wrapping from the last to the first (the B shortcut).
+LightingModel nextModel(LightingModel model);
+
+}  // namespace shadelab

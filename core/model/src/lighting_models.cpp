@@ -1,0 +1,92 @@
+#include "shadelab/lighting_models.h"
+
+#include <array>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+namespace shadelab {
+namespace {
+
+// (s+2)/(2 pi): the Phong lobe (r.v)^s times n.l integrates to 1 over the hemisphere at r = n.
+double phongEnergy(double s) { return (s + 2.0) / (2.0 * std::numbers::pi); }
+// (s+8)/(8 pi): the usual approximation of the Blinn-Phong factor (lighting-conventions note: 7.5 %
+// high at s = 8, 0.2 % at s = 1024).
+double blinnPhongEnergy(double s) { return (s + 8.0) / (8.0 * std::numbers::pi); }
+
+constexpr std::array kModels{
+    LightingModelInfo{.id = LightingModel::Phong,
+                      .key = "phong",
+                      .name = "Phong",
+                      .shininess_symbol = "α",
+                      .shininess_ascii = "alpha",
+                      .base_symbol = "r·v",
+                      .formula = "k_s (r·v)^α",
+                      .formula_ascii = "k_s (r.v)^alpha",
+                      .vectors = "r = 2(l.n)n - l",
+                      .lobe_vector = "r",
+                      .energy_factor = phongEnergy,
+                      .energy_formula = "(α+2)/2π",
+                      .energy_formula_ascii = "(alpha+2)/(2 pi)"},
+    LightingModelInfo{.id = LightingModel::BlinnPhong,
+                      .key = "blinn-phong",
+                      .name = "Blinn-Phong",
+                      .shininess_symbol = "β",
+                      .shininess_ascii = "beta",
+                      .base_symbol = "n·h",
+                      .formula = "k_s (n·h)^β",
+                      .formula_ascii = "k_s (n.h)^beta",
+                      .vectors = "h = (l+v)/|l+v|",
+                      .lobe_vector = "h",
+                      .energy_factor = blinnPhongEnergy,
+                      .energy_formula = "(β+8)/8π",
+                      .energy_formula_ascii = "(beta+8)/(8 pi)"},
+};
+
+constexpr bool inEnumOrder() {
+    for (std::size_t i = 0; i < kModels.size(); ++i)
+        if (kModels[i].id != static_cast<LightingModel>(i)) return false;
+    return true;
+}
+static_assert(inEnumOrder(), "kModels is indexed by LightingModel");
+
+constexpr auto kIds = [] {
+    std::array<LightingModel, kModels.size()> ids{};
+    for (std::size_t i = 0; i < kModels.size(); ++i) ids[i] = kModels[i].id;
+    return ids;
+}();
+
+}  // namespace
+
+std::span<const LightingModelInfo> lightingModels() { return kModels; }
+
+std::span<const LightingModel> lightingModelIds() { return kIds; }
+
+const LightingModelInfo& info(LightingModel model) {
+    const auto index = static_cast<std::size_t>(model);
+    if (index >= kModels.size())
+        throw std::invalid_argument("LightingModel: no such model (" + std::to_string(index) + ")");
+    return kModels[index];
+}
+
+LightingModel nextModel(LightingModel model) {
+    const auto index = static_cast<std::size_t>(model);
+    return kModels[(index + 1) % kModels.size()].id;
+}
+
+const char* toString(LightingModel model) {
+    const auto index = static_cast<std::size_t>(model);
+    return index < kModels.size() ? kModels[index].key : "?";
+}
+
+bool parse(const std::string& name, LightingModel& out) {
+    for (const LightingModelInfo& m : kModels) {
+        if (name == m.key) {
+            out = m.id;
+            return true;
+        }
+    }
+    return false;
+}
+
+}  // namespace shadelab
