@@ -4,6 +4,8 @@
 set(SHADELAB_SHADER_FILES
     interface.glsl
     lighting.glsl
+    model_phong.glsl
+    model_blinn_phong.glsl
     lights.glsl
     surface.vert
     surface.frag

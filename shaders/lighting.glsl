@@ -1,8 +1,9 @@
-// lighting.glsl — the lecture's lobes, attenuation and spot cone, in float.
+// lighting.glsl — the light's response, attenuation and spot cone, in float.
 //
 // Mirrors reference.h formula for formula (the reference is written independently, in double):
 //   colour = I_a k_a + sum_p (I_p / A(d_p)) * spot_p * (k_d max(n.l, 0) + k_s spec_p)
-//   Phong: spec = max(r.v, 0)^s with r = 2(n.l)n - l;  Blinn-Phong: spec = max(n.h, 0)^s
+//   spec_p is the lighting model's lobe, modelLobe, one file per model (model_*.glsl; Phong:
+//   max(r.v, 0)^s with r = 2(n.l)n - l, Blinn-Phong: max(n.h, 0)^s)
 //   spec = 0 unless n.l > 0 and n.v > 0; the base is clamped to [0, 1]; x^0 = 1 (pow(0, 0) included).
 // The conventions switch (docs/conventions.md) changes the gate (specularPasses), the undefined half
 // vector, the spot cone (spotFactor) and, in lights.glsl, the view vector and the per-light ambient.
@@ -19,7 +20,6 @@
 
 #if GENERIC
 // Uniform switches: one program for every scene (the baseline of the specialisation benchmark).
-#define LIGHTING_BLINN_PHONG (u_modes.x == 1)
 #define LIGHTING_SPECULAR_APPROX (u_modes.y)
 #define LIGHTING_ENERGY_NORMALIZED (u_modes.z != 0)
 #define LIGHTING_HAS_AMBIENT ((u_modes.w & 1) != 0)
@@ -34,7 +34,6 @@
 // as well skips the work, as the specialised programs do.
 #define LIGHTING_HAS_LIGHT_AMBIENT (LIGHTING_OPENGL && LIGHTING_HAS_AMBIENT)
 #else
-#define LIGHTING_BLINN_PHONG (MODEL_BLINN_PHONG != 0)
 #define LIGHTING_SPECULAR_APPROX SPECULAR_APPROX
 #define LIGHTING_ENERGY_NORMALIZED (ENERGY_NORMALIZED != 0)
 #define LIGHTING_HAS_AMBIENT (HAS_AMBIENT != 0)
@@ -115,20 +114,8 @@ bool specularPasses(float n_dot_l, vec3 n, vec3 v) {
     return dot(n, n) > 0.0 && dot(v, v) > 0.0;
 }
 
-// The specular lobe (without k_s) for unit n, l, v that specularPasses let through.
-float specularLobe(float n_dot_l, vec3 n, vec3 l, vec3 v) {
-    float base;
-    if (LIGHTING_BLINN_PHONG)
-        base = dot(n, safeNormalize(l + v));     // n.h; the lecture's two gates guarantee |l + v| > 0
-    else
-        base = dot(2.0 * n_dot_l * n - l, v);    // r.v
-    float lobe = specularPower(base, u_lobe.x);
-    if (LIGHTING_ENERGY_NORMALIZED) lobe *= u_lobe.y;
-    // Without the n.v gate (OpenGL, LearnOpenGL) l = -v gets through: the half vector is undefined
-    // and the reference defines the Blinn-Phong lobe as 0 there, shininess 0 included.
-    if (LIGHTING_BLINN_PHONG && !LIGHTING_LECTURE && !(dot(l + v, l + v) > 0.0)) lobe = 0.0;
-    return lobe;
-}
+// modelLobe(n_dot_l, n, l, v): the key's lighting model (model_phong.glsl states the contract).
+#include "<lighting model>"
 
 // k_d max(n.l, 0) + k_s spec for unit n, l, v (n may be 0: then nothing but the ambient terms light the
 // point). The light's colour, attenuation and spot factor are applied by the caller.
@@ -136,7 +123,7 @@ vec3 surfaceResponse(vec3 n, vec3 l, vec3 v) {
     float n_dot_l = dot(n, l);
     vec3 response = vec3(0.0);
     if (LIGHTING_HAS_DIFFUSE) response += u_diffuse.rgb * max(n_dot_l, 0.0);
-    if (LIGHTING_HAS_SPECULAR && specularPasses(n_dot_l, n, v)) response += u_specular.rgb * specularLobe(n_dot_l, n, l, v);
+    if (LIGHTING_HAS_SPECULAR && specularPasses(n_dot_l, n, v)) response += u_specular.rgb * modelLobe(n_dot_l, n, l, v);
     return response;
 }
 
@@ -145,6 +132,6 @@ vec3 surfaceResponseSplit(vec3 arriving, inout vec3 specular, vec3 n, vec3 l, ve
     float n_dot_l = dot(n, l);
     vec3 response = vec3(0.0);
     if (LIGHTING_HAS_DIFFUSE) response += u_diffuse.rgb * max(n_dot_l, 0.0);
-    if (LIGHTING_HAS_SPECULAR && specularPasses(n_dot_l, n, v)) specular += arriving * (u_specular.rgb * specularLobe(n_dot_l, n, l, v));
+    if (LIGHTING_HAS_SPECULAR && specularPasses(n_dot_l, n, v)) specular += arriving * (u_specular.rgb * modelLobe(n_dot_l, n, l, v));
     return response;
 }

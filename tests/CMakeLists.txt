@@ -45,6 +45,7 @@ add_executable(shadelab_gl_tests
     gl/test_gl_texture.cpp
     gl/test_gl_texture_reference.cpp
     gl/test_gl_variants.cpp
+    gl/test_gl_model_files.cpp
     gl/test_gl_reference.cpp
     gl/test_gl_wireframe.cpp
 )

@@ -184,7 +184,7 @@ TEST(GlVariantKey, DescribeAndDefinesFollowTheKey) {
                          .directional_lights = 1, .point_lights = 2, .spot_lights = 0, .debug_outputs = true};
     EXPECT_EQ(key.describe(), "phong/blinn-phong spherical-gaussian D1 P2 S0 att debug");
     const std::string defines = variantDefines(key);
-    for (const char* line : {"#define SHADING_PHONG 1\n", "#define SHADING_FLAT 0\n", "#define MODEL_BLINN_PHONG 1\n",
+    for (const char* line : {"#define SHADING_PHONG 1\n", "#define SHADING_FLAT 0\n", "#define LIGHTING_MODEL 1\n",
                              "#define SPECULAR_APPROX 2\n", "#define NUM_POINT_LIGHTS 2\n",
                              "#define HAS_ATTENUATION 1\n", "#define DEBUG_OUTPUTS 1\n"})
         EXPECT_NE(defines.find(line), std::string::npos) << line;
@@ -479,11 +479,14 @@ TEST_F(GlVariants, ActiveShaderSourcesAreWhatTheLastDrawCompiled) {
     EXPECT_EQ(sources.variant, "phong/blinn-phong D1 P1 S0 learnopengl");
     for (const std::string* stage : {&sources.vertex, &sources.fragment}) {
         EXPECT_EQ(stage->rfind("#version 410 core\n", 0), 0u) << "the version line comes first";
-        for (const char* text : {"#define MODEL_BLINN_PHONG 1\n", "#define CONVENTION_LEARNOPENGL 1\n",
+        for (const char* text : {"#define LIGHTING_MODEL 1\n", "#define CONVENTION_LEARNOPENGL 1\n",
                                  "#define NUM_POINT_LIGHTS 1\n", "#define SHADING_PHONG 1\n",
                                  "vec3 surfaceResponse(vec3 n, vec3 l, vec3 v)", "bool specularPasses(",
-                                 "#line 1 1\n"})
+                                 "float modelLobe(float n_dot_l, vec3 n, vec3 l, vec3 v)",
+                                 "dot(n, safeNormalize(l + v))", "#line 1 1\n"})
             EXPECT_NE(stage->find(text), std::string::npos) << text;
+        // Only the key's model file is compiled in: not Phong's r.v.
+        EXPECT_EQ(stage->find("dot(2.0 * n_dot_l * n - l, v)"), std::string::npos);
         EXPECT_EQ(stage->find("#include"), std::string::npos) << "the includes are resolved";
     }
     EXPECT_NE(sources.vertex.find("void main()"), std::string::npos);

@@ -22,7 +22,7 @@ TEST(LightingModels, EveryEntryHasAUniqueKeyNameAndTheIdOfItsPlace) {
         EXPECT_EQ(lightingModelIds()[index], m.id);
         EXPECT_TRUE(keys.insert(m.key).second) << m.key;
         EXPECT_TRUE(names.insert(m.name).second) << m.name;
-        for (const char* text : {m.shininess_symbol, m.shininess_ascii, m.base_symbol, m.formula, m.formula_ascii, m.vectors, m.lobe_vector})
+        for (const char* text : {m.shininess_symbol, m.shininess_ascii, m.base_symbol, m.formula, m.formula_ascii, m.vectors, m.lobe_vector, m.glsl_file})
             EXPECT_STRNE(text, "") << m.key;
         if (m.energy_factor) {
             EXPECT_STRNE(m.energy_formula, "") << m.key;

@@ -21,8 +21,9 @@ Program buildSurfaceProgram(const ShaderLibrary& library, const VariantKey& key,
     const VariantKey k = key.normalized();
     const std::string label = k.describe();
     const std::string defines = variantDefines(k);
-    const ShaderSource vertex_source = assembleStage(library, "surface.vert", defines, label);
-    const ShaderSource fragment_source = assembleStage(library, "surface.frag", defines, label);
+    const std::string lighting_model = lightingModelChunk(k);
+    const ShaderSource vertex_source = assembleStage(library, "surface.vert", defines, label, lighting_model);
+    const ShaderSource fragment_source = assembleStage(library, "surface.frag", defines, label, lighting_model);
     if (sources) *sources = {vertex_source.text, fragment_source.text};
     const Shader vertex = Shader::compile(ShaderStage::Vertex, vertex_source);
     const Shader fragment = Shader::compile(ShaderStage::Fragment, fragment_source);

@@ -69,30 +69,34 @@ std::uint64_t VariantKey::bits() const {
                                         std::to_string(gl_interface::kMaxLights) + ", got " + std::to_string(n));
         return static_cast<std::uint64_t>(n);
     };
+    const auto model = static_cast<std::size_t>(k.model);
+    if (model >= kMaxLightingModels)
+        throw std::invalid_argument("VariantKey: room for " + std::to_string(kMaxLightingModels) +
+                                    " lighting models, got model " + std::to_string(model));
     using Bits = std::uint64_t;
     Bits b = 0;
     b |= static_cast<Bits>(k.shading);                 // bits 0-1
-    b |= static_cast<Bits>(k.model) << 2;              // bit 2
-    b |= static_cast<Bits>(k.specular_approx) << 3;    // bits 3-4
-    b |= Bits{k.energy_normalized} << 5;
-    b |= Bits{k.attenuation} << 6;
-    b |= Bits{k.ambient} << 7;
-    b |= Bits{k.diffuse} << 8;
-    b |= Bits{k.specular} << 9;
-    b |= count(k.directional_lights) << 10;            // bits 10-14
-    b |= count(k.point_lights) << 15;                  // bits 15-19
-    b |= count(k.spot_lights) << 20;                   // bits 20-24
-    b |= Bits{k.generic} << 25;
-    b |= Bits{k.debug_outputs} << 26;
-    b |= Bits{k.capture_vertices} << 27;
-    b |= Bits{k.constant_color} << 28;
-    b |= Bits{k.one_sided} << 29;
-    b |= static_cast<Bits>(k.convention) << 30;        // bits 30-31
-    b |= Bits{k.local_viewer} << 32;
-    b |= Bits{k.light_ambient} << 33;
-    b |= Bits{k.diffuse_map} << 34;
-    b |= Bits{k.specular_map} << 35;
-    b |= Bits{k.encode_srgb} << 36;
+    b |= static_cast<Bits>(model) << 2;                // bits 2-4
+    b |= static_cast<Bits>(k.specular_approx) << 5;    // bits 5-6
+    b |= Bits{k.energy_normalized} << 7;
+    b |= Bits{k.attenuation} << 8;
+    b |= Bits{k.ambient} << 9;
+    b |= Bits{k.diffuse} << 10;
+    b |= Bits{k.specular} << 11;
+    b |= count(k.directional_lights) << 12;            // bits 12-16
+    b |= count(k.point_lights) << 17;                  // bits 17-21
+    b |= count(k.spot_lights) << 22;                   // bits 22-26
+    b |= Bits{k.generic} << 27;
+    b |= Bits{k.debug_outputs} << 28;
+    b |= Bits{k.capture_vertices} << 29;
+    b |= Bits{k.constant_color} << 30;
+    b |= Bits{k.one_sided} << 31;
+    b |= static_cast<Bits>(k.convention) << 32;        // bits 32-33
+    b |= Bits{k.local_viewer} << 34;
+    b |= Bits{k.light_ambient} << 35;
+    b |= Bits{k.diffuse_map} << 36;
+    b |= Bits{k.specular_map} << 37;
+    b |= Bits{k.encode_srgb} << 38;
     return b;
 }
 
@@ -134,7 +138,7 @@ std::string variantDefines(const VariantKey& key) {
     define("SHADING_FLAT", k.shading == ShadingModel::Flat);
     define("SHADING_GOURAUD", k.shading == ShadingModel::Gouraud);
     define("SHADING_PHONG", k.shading == ShadingModel::Phong);
-    define("MODEL_BLINN_PHONG", k.model == LightingModel::BlinnPhong);
+    define("LIGHTING_MODEL", static_cast<long>(k.model));
     define("SPECULAR_APPROX", static_cast<long>(k.specular_approx));  // lighting.glsl's SPECULAR_APPROX_*
     define("ENERGY_NORMALIZED", k.energy_normalized);
     define("HAS_ATTENUATION", k.attenuation);
@@ -219,6 +223,20 @@ std::vector<VariantKey> neighbourKeys(const VariantKey& key, bool back_faces_cul
     return keys;
 }
 
+std::string lightingModelChunk(const VariantKey& key) {
+    const VariantKey k = key.normalized();
+    if (!k.generic) return std::string("#include \"") + info(k.model).glsl_file + "\"\n";
+    std::string files, choice;
+    for (const LightingModelInfo& m : lightingModels()) {
+        const std::string id = std::to_string(static_cast<int>(m.id));
+        files += "#define modelLobe modelLobe" + id + "\n#include \"" + m.glsl_file + "\"\n#undef modelLobe\n";
+        choice += "    if (u_modes.x == " + id + ") return modelLobe" + id + "(n_dot_l, n, l, v);\n";
+    }
+    // u_modes.x is uploaded from the scene's model (uniform_blocks.cpp), so the final return is
+    // never reached; GLSL needs it all the same.
+    return files + "float modelLobe(float n_dot_l, vec3 n, vec3 l, vec3 v) {\n" + choice + "    return 0.0;\n}\n";
+}
+
 ShaderLibrary ShaderLibrary::embedded() {
     ShaderLibrary library;
     library.origin_ = "embedded";
@@ -263,7 +281,8 @@ std::string includedName(const std::string& line) {
 
 class StageAssembler {
 public:
-    explicit StageAssembler(const ShaderLibrary& library) : library_(library) {}
+    StageAssembler(const ShaderLibrary& library, std::string_view lighting_model)
+        : library_(library), lighting_model_(lighting_model) {}
 
     void append(std::string_view file_name, std::string& out, std::vector<std::string>& file_names) {
         const int number = static_cast<int>(file_names.size());
@@ -271,7 +290,7 @@ public:
         included_.emplace(file_name);
         // GLSL 4.10 §3.4: after "#line L S" the next line is line L of source string S.
         out += "#line 1 " + std::to_string(number) + "\n";
-        std::istringstream lines(library_.text(file_name));
+        std::istringstream lines(std::string(textOf(file_name)));
         std::string line;
         int line_number = 0;
         while (std::getline(lines, line)) {
@@ -288,20 +307,29 @@ public:
     }
 
 private:
+    std::string_view textOf(std::string_view file_name) const {
+        if (file_name != kLightingModelInclude) return library_.text(file_name);
+        if (lighting_model_.empty())
+            throw std::runtime_error("shader assembly: " + std::string(kLightingModelInclude) +
+                                     " is included, but no lighting model was given");
+        return lighting_model_;
+    }
+
     const ShaderLibrary& library_;
+    std::string_view lighting_model_;
     std::set<std::string, std::less<>> included_;
 };
 
 }  // namespace
 
 ShaderSource assembleStage(const ShaderLibrary& library, std::string_view main_file, const std::string& defines,
-                           const std::string& label) {
+                           const std::string& label, std::string_view lighting_model) {
     ShaderSource source;
     source.label = label;
     source.file_names.push_back("<variant defines>");
     // The version line must come first; the defines follow it, still in source string 0.
     source.text = "#version 410 core\n" + defines;
-    StageAssembler(library).append(main_file, source.text, source.file_names);
+    StageAssembler(library, lighting_model).append(main_file, source.text, source.file_names);
     return source;
 }
 

@@ -1,7 +1,9 @@
 // shader_variant.h — variant keys, the #defines they become, and the sources they are built from.
 //
 // One source per stage (surface.vert, surface.frag) plus shared chunks pulled in with
-// `#include "name"` lines (interface.glsl, lights.glsl, lighting.glsl). A VariantKey (Filament's
+// `#include "name"` lines (interface.glsl, lights.glsl, lighting.glsl), and one file per lighting
+// model (model_*.glsl, named by lighting_models.h) that lighting.glsl pulls in through
+// `#include "<lighting model>"` (lightingModelChunk). A VariantKey (Filament's
 // Variant bits) says which features a program has; variantDefines() turns it into the #define block
 // inserted right after `#version 410 core`, and assembleStage() joins the chunks with `#line`
 // directives so the driver's "string:line" positions map back to file names.
@@ -10,6 +12,7 @@
 #include "shadelab/gl_objects.h"
 #include "shadelab/scene.h"
 
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -18,6 +21,9 @@
 #include <vector>
 
 namespace shadelab::gl {
+
+// How many lighting models VariantKey::bits() has room for (its model field is 3 bits wide).
+inline constexpr std::size_t kMaxLightingModels = 8;
 
 // What one surface program does. Two keys compile to the same program exactly when they are equal
 // after normalized() (which also is what bits() packs).
@@ -71,7 +77,8 @@ struct VariantKey {
     // light_ambient; elsewhere it is reset to Lecture, so e.g. a diffuse-only point-light program is
     // shared by all three conventions.
     VariantKey normalized() const;
-    // Unique packing of normalized() (36 bits used), the cache's index.
+    // Unique packing of normalized() (39 bits used), the cache's index. Throws std::invalid_argument for
+    // a light count outside 0..kMaxLights or a model outside the first kMaxLightingModels.
     std::uint64_t bits() const;
     // Human-readable, e.g. "phong/blinn-phong pow D1 P1 S0 att" or "gouraud generic debug". It names
     // what the program computes; one_sided (a consequence of back-face culling, reported as
@@ -92,8 +99,15 @@ struct VariantKey {
 // in every neighbour where that applies (the key of a Phong-shaded scene cannot carry it).
 std::vector<VariantKey> neighbourKeys(const VariantKey& key, bool back_faces_culled);
 
-// The #define block for `key` (every switch defined, 0 or 1, so a misspelt name in an #if is an error).
+// The #define block for `key` (every switch defined, 0 or 1, so a misspelt name in an #if is an error;
+// LIGHTING_MODEL is the model's id, its place in lightingModels()).
 std::string variantDefines(const VariantKey& key);
+
+// What lighting.glsl's `#include "<lighting model>"` line stands for. A specialised key: an include
+// of its model's file, which defines modelLobe. The generic program: every model's file, each with
+// modelLobe renamed modelLobe<id>, and a modelLobe that calls the one Frame.u_modes.x names.
+inline constexpr std::string_view kLightingModelInclude = "<lighting model>";
+std::string lightingModelChunk(const VariantKey& key);
 
 // GLSL files by name, either the ones embedded at build time or a copy read from a folder.
 class ShaderLibrary {
@@ -113,9 +127,10 @@ private:
 // Joins `main_file` and its includes (each file at most once: a repeated #include is dropped, which
 // also rules out cycles; "#include" lines must stand alone) after
 // "#version 410 core" and `defines`. Source string 0 is the version + defines block ("<variant
-// defines>"), 1 the main file, 2.. the includes in first-use order. Throws std::runtime_error for an
-// include of an unknown file.
+// defines>"), 1 the main file, 2.. the includes in first-use order; `#include "<lighting model>"`
+// takes its text from `lighting_model` (lightingModelChunk). Throws std::runtime_error for an
+// include of an unknown file, or of "<lighting model>" when `lighting_model` is empty.
 ShaderSource assembleStage(const ShaderLibrary& library, std::string_view main_file, const std::string& defines,
-                           const std::string& label);
+                           const std::string& label, std::string_view lighting_model = {});
 
 }  // namespace shadelab::gl

@@ -62,7 +62,7 @@ FrameBlock packFrame(const Scene& scene, const Transform& transform, int object_
     block.light_counts = {static_cast<int>(lights.directional.size()), static_cast<int>(lights.point.size()),
                           static_cast<int>(lights.spot.size()), 0};
     const Terms& terms = scene.options.terms;
-    block.modes = {scene.model == LightingModel::BlinnPhong ? 1 : 0, static_cast<int>(scene.options.specular_approx),
+    block.modes = {static_cast<int>(scene.model), static_cast<int>(scene.options.specular_approx),
                    scene.options.energy_normalized ? 1 : 0,
                    (terms.ambient ? kTermAmbientBit : 0) | (terms.diffuse ? kTermDiffuseBit : 0) |
                        (terms.specular ? kTermSpecularBit : 0)};

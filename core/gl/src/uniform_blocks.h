@@ -25,7 +25,7 @@ struct FrameBlock {
     glm::mat4 relative_from_object;   // translate(-eye) * model
     std::array<glm::vec4, 3> normal_from_object;  // mat3 columns, w unused
     glm::ivec4 light_counts;          // generic: (directional, point, spot, 0)
-    glm::ivec4 modes;                 // generic: (model, approximation, energy 0/1, terms mask)
+    glm::ivec4 modes;                 // generic: (model id, approximation, energy 0/1, terms mask)
     // The OpenGL convention's non-local viewer (local_viewer false): xyz = normalize(camera.eye -
     // camera.target), normalised in double (0 when eye == target: no view direction, no specular);
     // w = 1 when the scene uses it, else 0. Specialised programs read xyz only when LOCAL_VIEWER is 0.

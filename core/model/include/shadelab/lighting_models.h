@@ -23,6 +23,7 @@ struct LightingModelInfo {
     const char* formula_ascii;     // the same in ASCII, for tooltips and code comments: "k_s (r.v)^alpha"
     const char* vectors;           // how its vectors are made, ASCII: "r = 2(l.n)n - l"
     const char* lobe_vector;       // the probe vector its lobe is measured against: "r" or "h"
+    const char* glsl_file;         // its lobe in GLSL, shaders/<glsl_file>, defining modelLobe
     // The energy-normalisation factor for a shininess s >= 0 (dimensionless, per steradian), or
     // nullptr where the model has none (energyNormalization then returns 1), with its formula text.
     double (*energy_factor)(double shininess);
