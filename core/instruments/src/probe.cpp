@@ -244,7 +244,7 @@ ProbeReport probeWith(const Scene& scene, const Vec3& world_position, const Vec3
             p.spot_exponent = light.exponent;
             p.soft_edge_deg = light.soft_edge_deg;
         }
-        p.specular_base = scene.model == LightingModel::Phong ? t.r_dot_v : t.n_dot_h;
+        p.specular_base = info(scene.model).lobe_base(LobeGeometry{t.n_dot_l, t.r_dot_v, t.n_dot_h, !isZero(t.h)});
         p.specular_factor = t.specular_factor;
         p.intensity = light.color;
         p.arriving = t.contributes ? light.color * (t.spot / t.attenuation) : Vec3{0.0};

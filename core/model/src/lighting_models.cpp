@@ -1,5 +1,7 @@
 #include "shadelab/lighting_models.h"
 
+#include "shadelab/reference.h"
+
 #include <array>
 #include <numbers>
 #include <stdexcept>
@@ -14,6 +16,17 @@ double phongEnergy(double s) { return (s + 2.0) / (2.0 * std::numbers::pi); }
 // high at s = 8, 0.2 % at s = 1024).
 double blinnPhongEnergy(double s) { return (s + 8.0) / (8.0 * std::numbers::pi); }
 
+double phongBase(const LobeGeometry& g) { return g.r_dot_v; }
+double phongLobe(const LobeGeometry& g, SpecularApprox approx, double s) {
+    return specularPower(approx, g.r_dot_v, s);
+}
+double blinnPhongBase(const LobeGeometry& g) { return g.n_dot_h; }
+// Outside the lecture's n.v gate l = -v gets through; the lobe is defined as 0 there (normalize(0)
+// would be NaN in GLSL), shininess 0 included.
+double blinnPhongLobe(const LobeGeometry& g, SpecularApprox approx, double s) {
+    return g.half_defined ? specularPower(approx, g.n_dot_h, s) : 0.0;
+}
+
 constexpr std::array kModels{
     LightingModelInfo{.id = LightingModel::Phong,
                       .key = "phong",
@@ -26,6 +39,8 @@ constexpr std::array kModels{
                       .vectors = "r = 2(l.n)n - l",
                       .lobe_vector = "r",
                       .glsl_file = "model_phong.glsl",
+                      .lobe_base = phongBase,
+                      .reference_lobe = phongLobe,
                       .energy_factor = phongEnergy,
                       .energy_formula = "(α+2)/2π",
                       .energy_formula_ascii = "(alpha+2)/(2 pi)"},
@@ -40,6 +55,8 @@ constexpr std::array kModels{
                       .vectors = "h = (l+v)/|l+v|",
                       .lobe_vector = "h",
                       .glsl_file = "model_blinn_phong.glsl",
+                      .lobe_base = blinnPhongBase,
+                      .reference_lobe = blinnPhongLobe,
                       .energy_factor = blinnPhongEnergy,
                       .energy_formula = "(β+8)/8π",
                       .energy_formula_ascii = "(beta+8)/(8 pi)"},

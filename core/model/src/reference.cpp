@@ -105,17 +105,17 @@ LightTerms evaluateLight(const Scene& scene, const Material& material, const Lig
         const Vec3& v = surface.v.unit;
         t.r_dot_v = glm::dot(t.r, v);
         // l = -v leaves h undefined. The lecture's gates reject that case anyway (n.l > 0 and n.v > 0
-        // give n.(l+v) > 0, so |l+v| > 0); OpenGL and LearnOpenGL have no n.v gate, so there the
-        // Blinn-Phong lobe is defined as 0 (normalize(0) would be NaN in GLSL).
+        // give n.(l+v) > 0, so |l+v| > 0); OpenGL and LearnOpenGL have no n.v gate, so there a lobe
+        // made of h is defined by its model (lighting_models.cpp: Blinn-Phong's is 0).
         const Direction half = directionOf(t.l + v);
         if (half.defined) {
             t.h = half.unit;
             t.n_dot_h = glm::dot(n, t.h);
         }
-        const bool lobe_defined = scene.model == LightingModel::Phong || half.defined;
-        if (lobe_defined && specularPasses(scene.options.convention, t.n_dot_l, glm::dot(n, v))) {
-            const double base = scene.model == LightingModel::Phong ? t.r_dot_v : t.n_dot_h;
-            specular_factor = specularPower(scene.options.specular_approx, base, material.shininess);
+        if (specularPasses(scene.options.convention, t.n_dot_l, glm::dot(n, v))) {
+            const LobeGeometry geometry{t.n_dot_l, t.r_dot_v, t.n_dot_h, half.defined};
+            specular_factor =
+                info(scene.model).reference_lobe(geometry, scene.options.specular_approx, material.shininess);
             if (scene.options.energy_normalized)
                 specular_factor *= energyNormalization(scene.model, material.shininess);
         }

@@ -2,8 +2,9 @@
 //
 // Everything that shows, names, steps through or normalises a lighting model asks this table: the
 // preset and CLI names (toString/parse in scene.h), the panel, the B shortcut, A | B, the probe and
-// the benchmark grid. An entry holds what is said about a model; the reference (reference.cpp) and
-// the shaders (shaders/lighting.glsl) evaluate its lobe.
+// the benchmark grid. An entry holds what is said about a model and its lobe: in double for the
+// reference (reference_lobe, which shadeReference calls) and in GLSL (glsl_file, which
+// shaders/lighting.glsl calls as modelLobe).
 #pragma once
 
 #include "shadelab/scene.h"
@@ -11,6 +12,15 @@
 #include <span>
 
 namespace shadelab {
+
+// The dot products a lobe is made of at one point, as the reference computes them: raw (unclamped),
+// for unit n, l, v; n_dot_h only where the half vector exists (half_defined: l = -v leaves h undefined).
+struct LobeGeometry {
+    double n_dot_l = 0.0;
+    double r_dot_v = 0.0;  // r = 2(l.n)n - l
+    double n_dot_h = 0.0;  // h = (l+v)/|l+v|
+    bool half_defined = false;
+};
 
 struct LightingModelInfo {
     LightingModel id;
@@ -24,6 +34,12 @@ struct LightingModelInfo {
     const char* vectors;           // how its vectors are made, ASCII: "r = 2(l.n)n - l"
     const char* lobe_vector;       // the probe vector its lobe is measured against: "r" or "h"
     const char* glsl_file;         // its lobe in GLSL, shaders/<glsl_file>, defining modelLobe
+    // The number its lobe raises to the shininess, as the probe shows it: r.v or n.h.
+    double (*lobe_base)(const LobeGeometry&);
+    // The double-precision lobe (the reference's), without k_s and without the energy factor, at a
+    // point the convention's gate let through: `approx` of the base at shininess s (specularPower,
+    // reference.h), 0 where the model's lobe is undefined.
+    double (*reference_lobe)(const LobeGeometry&, SpecularApprox approx, double shininess);
     // The energy-normalisation factor for a shininess s >= 0 (dimensionless, per steradian), or
     // nullptr where the model has none (energyNormalization then returns 1), with its formula text.
     double (*energy_factor)(double shininess);
