@@ -14,6 +14,7 @@ include_directories(${CMAKE_CURRENT_SOURCE_DIR}/support)
 # --- model: scene, reference, materials, camera, presets, images, meshes, textures (cpu tier) ---
 add_executable(shadelab_model_tests
     model/test_scene.cpp
+    model/test_lighting_models.cpp
     model/test_reference.cpp
     model/test_materials.cpp
     model/test_camera.cpp
@@ -44,6 +45,7 @@ add_executable(shadelab_gl_tests
     gl/test_gl_texture.cpp
     gl/test_gl_texture_reference.cpp
     gl/test_gl_variants.cpp
+    gl/test_gl_model_files.cpp
     gl/test_gl_reference.cpp
     gl/test_gl_wireframe.cpp
 )
