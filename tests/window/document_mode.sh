@@ -21,8 +21,6 @@ render_error() {  # preset
 mesh_of() { python3 -c 'import json, sys; print(json.dumps(json.load(open(sys.argv[1]))["mesh"], sort_keys=True))' "$1"; }
 obj_of() { python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["mesh"]["obj"])' "$1"; }
 
-title_of() { xdotool getwindowname "$wid"; }
-
 wait_for_line() {  # pattern file seconds
     local deadline=$((SECONDS + $3))
     until grep -qF -- "$1" "$2" 2>/dev/null; do

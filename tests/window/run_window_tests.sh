@@ -136,6 +136,8 @@ click_at() {  # x y (window coordinates)
     sleep 0.3
 }
 
+title_of() { xdotool getwindowname "$wid"; }  # the window's title: the document's name and state
+
 click_widget() {  # name: clicks the centre of the widget
     local x y w h
     read -r x y w h <<<"$(rect "$1")"

@@ -15,6 +15,11 @@ run_texture_slots() {
 
     step "Clear takes the diffuse map off; Ctrl+Z puts it back"
     click_widget texture.diffuse.clear
+    # The edit marks the document modified in the frame that applied the click: wait for that, not a
+    # fixed time, as a loaded machine draws slowly.
+    local waited
+    for waited in $(seq 75); do [[ $(title_of) == *modified* ]] && break; sleep 0.2; done
+    [[ $(title_of) == *modified* ]] || fail "Clear did not change the document: $(title_of)"
     pointer_to_viewport
     shot cleared
     expect "without the wood the crate looks different" differ "$work/crate.png" "$work/cleared.png" 0.05
