@@ -95,7 +95,8 @@ std::string setForObjects(Scene& scene, std::size_t object, MapSlot slot, const 
 }
 
 void openDialog(Scene& scene, std::size_t object, MapSlot slot, TextureSlotInput& input, const ResolvedObjs& resolved,
-                bool all_objects, float ui_scale) {
+                PanelState& state, float ui_scale) {
+    const bool all_objects = state.same_material_for_all;
     const std::string title = std::string("Open ") + (slot == MapSlot::Diffuse ? "diffuse" : "specular") + " map";
     if (input.open_requested) {
         ImGui::OpenPopup(title.c_str());
@@ -105,6 +106,7 @@ void openDialog(Scene& scene, std::size_t object, MapSlot slot, TextureSlotInput
     if (!ImGui::BeginPopupModal(title.c_str(), nullptr)) return;
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
     bool activated = ImGui::InputText("Path", &input.path, ImGuiInputTextFlags_EnterReturnsTrue);
+    recordRect(state, "texture.dialog.path");
     const std::string folder = resolved.texture_dir.empty() ? std::string("the working directory")
                                                             : resolved.texture_dir.string();
     ImGui::TextDisabled("PNG or JPEG, relative to %s", folder.c_str());
@@ -124,6 +126,7 @@ void openDialog(Scene& scene, std::size_t object, MapSlot slot, TextureSlotInput
         ImGui::PushStyleColor(ImGuiCol_Text, refusedColour());
         ImGui::TextWrapped("%s", input.error.c_str());
         ImGui::PopStyleColor();
+        recordRect(state, "texture.dialog.refusal");
     }
     ImGui::Separator();
     ImGui::BeginDisabled(input.path.empty());
@@ -239,7 +242,7 @@ void slot(Scene& scene, std::size_t object, MapSlot which, PanelState& state, Te
         ImGui::PopStyleColor();
     }
     if (map) mapOptions(*map, state, default_filter);
-    openDialog(scene, object, which, input, resolved, state.same_material_for_all, ui_scale);
+    openDialog(scene, object, which, input, resolved, state, ui_scale);
     ImGui::PopID();
 }
 

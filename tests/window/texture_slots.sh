@@ -29,11 +29,12 @@ run_texture_slots() {
 
     step "Open... with a file that is not there changes nothing"
     click_widget texture.diffuse.open
-    sleep 0.5
+    wait_for_widget texture.dialog.path 15 || fail "Open... showed no dialog"
+    sleep 0.3  # the field takes the keyboard in the frame after the dialog appears
     keys ctrl+a
     xdotool type --delay 30 "textures/no-such-wood.png"
     keys Return
-    sleep 0.5
+    wait_for_widget texture.dialog.refusal 15 || fail "the dialog showed no refusal for the missing file"
     # The dialog with its message, for a person to look at (kept with SHADELAB_WINDOW_TEST_KEEP=1).
     if command -v import >/dev/null 2>&1; then capture refused_dialog; fi
     keys Escape
