@@ -129,7 +129,7 @@ check "lecture step 1 (ambient only) is a flat disc" uniform "$work/lecture1.png
 "$probe" uniform "$work/lecture3.png" $disc 1 >/dev/null && fail "lecture step 3 should be shaded, not flat"
 check "lecture: step 1 and step 3 differ" differ "$work/lecture1.png" "$work/lecture3.png" 0 0 585 820 1.0
 # Drive the running window: N moves to the next step.
-"$demo" --show lecture --lecture-step 1 --size "$size" >"$work/interactive.log" 2>&1 &
+"$demo" --show lecture --lecture-step 1 --size "$size" --report "$work/lecture.json" >"$work/interactive.log" 2>&1 &
 app_pid=$!
 window=""
 for _ in $(seq 100); do
@@ -138,7 +138,10 @@ for _ in $(seq 100); do
     sleep 0.1
 done
 [[ -n "$window" ]] || fail "the interactive demo window did not appear"
-sleep 1.5
+# The report is written from the first frame on: by then ImGui takes the window's keys.
+for _ in $(seq 150); do [[ -s "$work/lecture.json" ]] && break; sleep 0.1; done
+[[ -s "$work/lecture.json" ]] || fail "the interactive demo drew no frame ($(cat "$work/interactive.log"))"
+sleep 0.5
 xdotool mousemove --window "$window" 300 400
 xdotool windowfocus --sync "$window" 2>/dev/null || true
 xdotool key --window "$window" n
