@@ -242,6 +242,22 @@ TEST_F(GlObjects, AnObjectWhoseModelDoesNotLoadIsLeftOutAndTheOthersDraw) {
     EXPECT_EQ(bounds.radius, sceneBounds(without).radius);
 }
 
+// A scene whose one object did not load draws nothing but its background, in every entry point (an
+// empty per-object uniform array: the sanitizer build checks that nothing is read from it).
+TEST_F(GlObjects, ASceneWhoseOnlyObjectDidNotLoadDrawsItsBackground) {
+    Renderer renderer;
+    Scene scene;
+    scene.objects.front().mesh = {MeshShape::Obj, 32, "/nowhere/gone.obj"};
+    ResolvedObjs resolved;
+    resolved.not_loaded = {0};
+    const Image image = renderer.renderImage(scene, 32, 32, resolved);
+    EXPECT_EQ(renderer.stats().objects_drawn, 0);
+    for (const glm::vec4& p : image.pixels) ASSERT_EQ(p, image.pixels.front()) << "only the background";
+    EXPECT_NO_THROW(renderer.draw(scene, Viewport{0, 0, 16, 16}, resolved));
+    EXPECT_NO_THROW(renderer.renderDebug(scene, 16, 16, resolved));
+    EXPECT_NO_THROW(renderer.precompile(scene, 1, resolved));
+}
+
 TEST_F(GlObjects, DrawsAreSortedByProgramAndShareOneMeshPerDescription) {
     Renderer renderer;
     Scene scene;

@@ -19,8 +19,9 @@ std::size_t UniformArray::alignedStride(std::size_t size) {
 }
 
 bool UniformArray::upload(const std::vector<std::byte>& bytes) {
-    if (buffer_ && contents_.size() == bytes.size() && std::memcmp(contents_.data(), bytes.data(), bytes.size()) == 0)
-        return false;
+    // Vector equality rather than memcmp: a scene that draws no object uploads no bytes, and memcmp
+    // must not be handed the null data() of an empty vector.
+    if (buffer_ && contents_ == bytes) return false;
     if (!buffer_ || bytes.size() > capacity_) {
         buffer_ = gl::Buffer::create();
         buffer_.setData(GL_UNIFORM_BUFFER, bytes, GL_DYNAMIC_DRAW);
