@@ -85,9 +85,11 @@ copy_tree() {
 case $phase in
 prepare)
     start=$SECONDS
+    # A system's / is world-readable (mktemp -d makes 0700, which would lock every user but root out).
+    mkdir -p "$root"
+    chmod 0755 "$root"
     if [[ ! -x $root/usr/bin/apt-get ]]; then
         command -v debootstrap >/dev/null || { echo "debian13: debootstrap is missing (bash .ci/install-deps.sh)" >&2; exit 2; }
-        mkdir -p "$root"
         debootstrap --variant=minbase trixie "$root" "$mirror" >"$root.debootstrap.log" 2>&1 ||
             { tail -n 20 "$root.debootstrap.log"; echo "debian13: debootstrap failed" >&2; exit 1; }
         rm -f "$root.debootstrap.log"

@@ -13,7 +13,7 @@
 #      and its packages installed in the background while steps 1-6 run (that part waits on the
 #      network, not the processor), and the folder is removed on every exit.
 # Every step runs even when an earlier one fails, so one CI log shows everything; the exit status is
-# non-zero if any failed. About 50 min on 2 cores (docs/testing.md); SHADELAB_QUICK=1 stops after 1-2,
+# non-zero if any failed. About 30 min on 2 cores (docs/testing.md); SHADELAB_QUICK=1 stops after 1-2,
 # SHADELAB_SKIP_DEBIAN13=1 leaves step 7 out (it needs root and Debian's archive); on Debian 13 itself
 # step 7 is left out, as steps 1-6 already run there.
 set -euo pipefail
