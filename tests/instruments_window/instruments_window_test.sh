@@ -144,7 +144,11 @@ for _ in $(seq 150); do [[ -s "$work/lecture.json" ]] && break; sleep 0.1; done
 sleep 0.5
 xdotool mousemove --window "$window" 300 400
 xdotool windowfocus --sync "$window" 2>/dev/null || true
-xdotool key --window "$window" n
+# Down and up 0.2 s apart: the demo hands keys to ImGui directly, and Dear ImGui 1.86 samples them
+# once per frame, so a press and release between two frames would go unseen.
+xdotool keydown --window "$window" n
+sleep 0.2
+xdotool keyup --window "$window" n
 # Poll: the next step renders within a frame or two, but a sanitizer build is several times slower.
 for _ in $(seq 20); do
     sleep 0.5
