@@ -12,8 +12,19 @@ add_library(shadelab_animation_job STATIC common/animation_job.cpp)
 target_include_directories(shadelab_animation_job PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shadelab_animation_job PUBLIC shadelab_gl shadelab_teaching PRIVATE shadelab_warnings)
 
+# Where the binaries find the examples and shaders: the source tree from the build tree, else
+# PREFIX/share/shadelab next to PREFIX/bin (common/data_dir.h). shadelab-render reads the examples a
+# link names from there.
+add_library(shadelab_data_dir STATIC common/data_dir.cpp)
+target_include_directories(shadelab_data_dir PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(shadelab_data_dir PRIVATE shadelab_warnings)
+target_compile_definitions(shadelab_data_dir PRIVATE
+    SHADELAB_BUILD_DIR="${PROJECT_BINARY_DIR}"
+    SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SHADELAB_INSTALL_PREFIX="${CMAKE_INSTALL_PREFIX}")
+
 add_executable(shadelab-render render/render_main.cpp render/render_animation.cpp render/progress_line.cpp)
-target_link_libraries(shadelab-render PRIVATE shadelab_animation_job shadelab_gl shadelab_teaching shadelab_headless shadelab_cli
+target_link_libraries(shadelab-render PRIVATE shadelab_animation_job shadelab_data_dir shadelab_gl shadelab_teaching shadelab_headless shadelab_cli
                                               shadelab_warnings)
 
 if(SHADELAB_BUILD_APP)
@@ -28,16 +39,6 @@ if(SHADELAB_BUILD_APP)
     # table (glad's glad_gl* pointers), so the two never share a symbol.
     target_compile_definitions(shadelab_imgui_backends PRIVATE IMGUI_IMPL_OPENGL_LOADER_CUSTOM)
     target_compile_options(shadelab_imgui_backends PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/explorer/imgui_backend_gl.h)
-
-    # Where the binaries find the examples and shaders: the source tree from the build tree, else
-    # PREFIX/share/shadelab next to PREFIX/bin (common/data_dir.h).
-    add_library(shadelab_data_dir STATIC common/data_dir.cpp)
-    target_include_directories(shadelab_data_dir PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-    target_link_libraries(shadelab_data_dir PRIVATE shadelab_warnings)
-    target_compile_definitions(shadelab_data_dir PRIVATE
-        SHADELAB_BUILD_DIR="${PROJECT_BINARY_DIR}"
-        SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-        SHADELAB_INSTALL_PREFIX="${CMAKE_INSTALL_PREFIX}")
 
     # --- explorer ---
     # The explorer's logic without a UI: slider mappings, documents and recent files, camera gestures,

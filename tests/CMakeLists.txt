@@ -29,6 +29,7 @@ add_executable(shadelab_model_tests
     model/test_number_text.cpp
     model/test_mesh.cpp
     model/test_texture.cpp
+    model/test_scene_link.cpp
 )
 target_link_libraries(shadelab_model_tests PRIVATE shadelab_model GTest::gtest_main shadelab_warnings)
 # test_texture.cpp writes a JPEG with stb_image_write; test_preset.cpp reads JSON itself to check that
@@ -194,6 +195,7 @@ add_executable(shadelab_instrument_tests
     instruments/test_false_color.cpp
     instruments/test_false_color_maps.cpp
     instruments/test_contact_sheet.cpp
+    instruments/test_link_loader.cpp
 )
 target_include_directories(shadelab_instrument_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/instruments)
 target_link_libraries(shadelab_instrument_tests PRIVATE shadelab_model shadelab_teaching GTest::gtest_main shadelab_warnings)
@@ -208,6 +210,7 @@ add_executable(shadelab_instrument_gl_tests
     instruments/test_challenge_gl.cpp
     instruments/test_gl_contact_sheet.cpp
     instruments/test_gl_false_color.cpp
+    instruments/test_gl_scene_link.cpp
 )
 target_link_libraries(shadelab_instrument_gl_tests PRIVATE shadelab_gl shadelab_teaching shadelab_headless GTest::gtest_main shadelab_warnings)
 target_include_directories(shadelab_instrument_gl_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/gl/src)

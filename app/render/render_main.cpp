@@ -5,6 +5,7 @@
 #include "cli/cli.h"
 #include "progress_line.h"
 #include "render_animation.h"
+#include "common/data_dir.h"
 #include "shadelab/animation.h"
 #include "shadelab/contact_sheet.h"
 #include "shadelab/file_writer.h"
@@ -13,9 +14,11 @@
 #include "shadelab/mesh.h"
 #include "shadelab/gl_loader.h"
 #include "shadelab/headless_context.h"
+#include "shadelab/link_loader.h"
 #include "shadelab/preset.h"
 #include "shadelab/renderer.h"
 #include "shadelab/scene.h"
+#include "shadelab/scene_link.h"
 #include "shadelab/font_lookup.h"
 #include "shadelab/image_size.h"
 #include "shadelab/text_raster.h"
@@ -258,12 +261,19 @@ int renderSheet(const BaseScene& base, const std::vector<std::string>& sweep_arg
     return 0;
 }
 
-// The preset (or the built-in default scene), its warnings printed.
+// The preset, a link (scene_link.h, link_loader.h) or the built-in default scene, its warnings printed.
 BaseScene loadBase(const std::string& preset_path) {
     BaseScene base;
     base.scene = shadelab::defaultScene();
     base.source_name = "built-in default scene";
-    if (!preset_path.empty()) {
+    if (shadelab::looksLikeLink(preset_path)) {
+        shadelab::LoadedLink link = shadelab::loadLink(preset_path, shadelab::app::examplesDir());
+        for (const auto& warning : link.warnings) std::cerr << "shadelab-render: warning: " << warning << "\n";
+        base.scene = std::move(link.scene);
+        base.resolved_obj = std::move(link.files);
+        base.base_dir = std::move(link.base_dir);
+        base.source_name = std::move(link.source_name);
+    } else if (!preset_path.empty()) {
         shadelab::LoadedPreset loaded = shadelab::loadPreset(preset_path);
         for (const auto& warning : loaded.warnings) std::cerr << "shadelab-render: warning: " << warning << "\n";
         base.scene = std::move(loaded.scene);
@@ -272,6 +282,20 @@ BaseScene loadBase(const std::string& preset_path) {
         base.source_name = preset_path;
     }
     return base;
+}
+
+// --link: the scene's link on standard output, or the files it cannot carry (exit 1).
+int printLink(const BaseScene& base) {
+    const shadelab::SceneLink link =
+        shadelab::makeSceneLink(base.scene, base.resolved_obj, shadelab::app::examplesDir(), shadelab::webSiteUrl());
+    if (link.local_files.empty()) {
+        std::cout << link.url << "\n";
+        return 0;
+    }
+    std::cerr << "shadelab-render: --link: the scene uses files a link cannot carry (only the examples' own models "
+                 "and textures travel); share the preset file instead:\n";
+    for (const auto& file : link.local_files) std::cerr << "  " << file.field << ": " << file.file.string() << "\n";
+    return 1;
 }
 
 // Picks each output's format and refuses, before any rendering, what cannot work: an unknown
@@ -361,13 +385,16 @@ int main(int argc, char** argv) {
     std::vector<std::string> sweep_args;
     Overrides overrides;
     bool timing = false;
-    cli.add_option("preset", preset_path, "Preset JSON file (omit to render the built-in default scene)");
+    cli.add_option("preset", preset_path,
+                   "Preset JSON file, or a link: " + std::string(shadelab::kDefaultWebUrl) + std::string(shadelab::kLinkPage) +
+                       "#scene=..., its fragment #scene=..., or ?preset=NAME&FIELD=VALUE (docs/links.md); omit to "
+                       "render the built-in default scene");
     shadelab::cli::addConventions(cli, "shadelab-render");
     std::string format_name;
     int jpeg_quality = 90;
     // Required unless --info (checked after parsing).
     cli.add_option("-o,--output", output_path,
-                   "Output image (required unless --info); its extension picks the format, - is standard output");
+                   "Output image (required unless --info or --link); its extension picks the format, - is standard output");
     cli.add_option("--format", format_name,
                    "The output's format, whatever its name: " + std::string(shadelab::supportedImageExtensions()) +
                        " (required with -o -)");
@@ -422,6 +449,10 @@ int main(int argc, char** argv) {
                    std::string("TrueType font for contact-sheet labels (default: ") +
                        std::string(shadelab::kUiFontFamily) + " as fontconfig finds it, from the Debian package " +
                        shadelab::kUiFontPackage + ")");
+    bool print_link = false;
+    cli.add_flag("--link", print_link,
+                 std::string("Print the scene's link (site: $") + shadelab::kWebUrlVariable + ", default " +
+                     std::string(shadelab::kDefaultWebUrl) + ") and exit without rendering");
     if (const auto exit_code = shadelab::cli::parse(cli, argc, argv)) return *exit_code;
 
     const auto backend = shadelab::parseGlBackend(backend_name);
@@ -433,6 +464,15 @@ int main(int argc, char** argv) {
     if (info) {
         try {
             return printInfo(*backend);
+        } catch (const std::exception& e) {
+            std::cerr << "shadelab-render: " << e.what() << "\n";
+            return 1;
+        }
+    }
+    if (print_link) {
+        try {
+            BaseScene base = loadBase(preset_path);
+            return applyOverrides(overrides, base.scene) ? printLink(base) : 2;
         } catch (const std::exception& e) {
             std::cerr << "shadelab-render: " << e.what() << "\n";
             return 1;

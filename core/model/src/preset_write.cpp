@@ -154,6 +154,11 @@ void writePretty(const Json& j, int indent, std::string& out) {
     }
 }
 
+// The only type error dump() raises is a string that is not valid UTF-8 (name or obj path).
+[[noreturn]] void failToWrite(const Scene& scene, const nlohmann::json::type_error& error) {
+    throw PresetError("cannot write preset \"" + scene.name + "\": " + withoutExceptionTag(error.what()));
+}
+
 }  // namespace
 
 std::string presetToJson(const Scene& scene) {
@@ -161,11 +166,18 @@ std::string presetToJson(const Scene& scene) {
     try {
         writePretty(sceneJson(scene), 0, out);
     } catch (const nlohmann::json::type_error& error) {
-        // The only type error dump() raises is a string that is not valid UTF-8 (name or obj path).
-        throw PresetError("cannot write preset \"" + scene.name + "\": " + withoutExceptionTag(error.what()));
+        failToWrite(scene, error);
     }
     out += '\n';
     return out;
+}
+
+std::string presetToCompactJson(const Scene& scene) {
+    try {
+        return sceneJson(scene).dump();
+    } catch (const nlohmann::json::type_error& error) {
+        failToWrite(scene, error);
+    }
 }
 
 void savePreset(const Scene& scene, const std::filesystem::path& path) {

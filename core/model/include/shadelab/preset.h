@@ -79,6 +79,9 @@ LoadedPreset loadPreset(const std::filesystem::path& path, ObjFileCheck obj_chec
 // "ambient" (used by the "opengl" convention only) is written under that convention or when non-zero. Throws PresetError when a
 // string is not valid UTF-8 (JSON cannot hold it).
 std::string presetToJson(const Scene& scene);
+// The same fields as presetToJson on one line with no spaces and no final newline, for a link
+// (scene_link.h). Throws PresetError as presetToJson does.
+std::string presetToCompactJson(const Scene& scene);
 
 // The message of a JSON library exception without its tag: "[json.exception.parse_error.101] parse
 // error at line 3, column 5: ..." -> "parse error at line 3, column 5: ...". Preset and sweep
