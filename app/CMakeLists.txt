@@ -55,6 +55,7 @@ if(SHADELAB_BUILD_APP)
         explorer/edit_history.cpp
         explorer/scene_objects.cpp
         explorer/texture_slot_edits.cpp
+        explorer/copy_link.cpp
         explorer/instruments/compare_scenes.cpp
         explorer/instruments/difference_map.cpp
         explorer/instruments/term_views.cpp

@@ -219,6 +219,25 @@ void errorMessages(DialogState& state, float ui_scale) {
     ImGui::EndPopup();
 }
 
+// File > Copy link, for a scene that uses files of the user's own: which ones, and Download instead.
+void copyLinkRefusal(DialogState& state, float ui_scale) {
+    if (state.copy_link_refusal.empty()) return;
+    if (!ImGui::IsPopupOpen("Copy link")) ImGui::OpenPopup("Copy link");
+    ImGui::SetNextWindowSize(ImVec2(560.0f * ui_scale, 0.0f), ImGuiCond_Appearing);
+    if (!ImGui::BeginPopupModal("Copy link", nullptr)) return;
+    ImGui::TextWrapped("%s", state.copy_link_refusal.c_str());
+    ImGui::Separator();
+    const bool download = ImGui::Button("Download (Save as...)");
+    recordRect(state, "copy_link.download");
+    if (download) state.save_as_requested = true;
+    ImGui::SameLine();
+    if (download || ImGui::Button("Cancel") || imgui_compat::keyPressed(ImGuiKey_Escape)) {
+        state.copy_link_refusal.clear();
+        ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+}
+
 }  // namespace
 
 DialogResults drawDialogs(DialogState& state, const DialogEnvironment& env, float ui_scale) {
@@ -230,6 +249,7 @@ DialogResults drawDialogs(DialogState& state, const DialogEnvironment& env, floa
     quitQuestion(state, env, results);
     discardQuestion(state, env, results);
     errorMessages(state, ui_scale);
+    copyLinkRefusal(state, ui_scale);
     return results;
 }
 

@@ -25,6 +25,9 @@ struct DialogState {
     std::string open_path;
     std::string save_as_path;
     std::vector<std::string> errors;  // shown one after the other
+    // Copy link's words when the scene uses files of the user's own (copy_link.h): shown with a
+    // Download button that opens Save as.
+    std::string copy_link_refusal;
     WidgetRects widget_rects;         // the open dialog's buttons, for the window tests
 };
 

@@ -3,6 +3,9 @@
 // shown (an error dialog or the status line), never dropped.
 #include "document_actions.h"
 
+#include "copy_link.h"
+#include "common/data_dir.h"
+
 #include "explorer_app.h"
 #include "overlay_geometry.h"
 #include "scene_objects.h"
@@ -11,7 +14,9 @@
 #include "shadelab/file_writer.h"
 #include "shadelab/mesh.h"
 #include "shadelab/preset.h"
+#include "shadelab/scene_link.h"
 
+#include <GLFW/glfw3.h>
 #include <imgui.h>
 
 #include <algorithm>
@@ -217,6 +222,13 @@ bool ExplorerApp::save() {
         return false;
     }
     return saveAs(docs_.document.path());
+}
+
+void ExplorerApp::copyLink() {
+    const LinkOffer offer = offerLink(scene_, resolvedObjects(), examplesDir(), webSiteUrl());
+    if (!offer.url.empty()) glfwSetClipboardString(window_.handle(), offer.url.c_str());
+    if (!offer.local_files.empty()) dialogs_.copy_link_refusal = offer.local_files;
+    status_.message = offer.status;
 }
 
 bool ExplorerApp::saveAs(const fs::path& requested) {

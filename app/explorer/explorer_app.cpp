@@ -253,6 +253,7 @@ void ExplorerApp::carryOut(const PanelRequests& requests) {
         }
     }
     if (requests.screenshot) shots_.requested = true;
+    if (requests.copy_link) copyLink();
     if (requests.reset_camera) scene_.camera = docs_.home_camera;
     if (requests.frame_selection) frame(true);
     if (requests.frame_scene) frame(false);

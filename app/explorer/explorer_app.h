@@ -175,6 +175,8 @@ private:
     // Refuses an example folder; every failure is shown in an error dialog.
     bool saveAs(const std::filesystem::path& path);
     void requestQuit();
+    // File > Copy link: the link in the clipboard, or the Copy link dialog naming the files it cannot carry.
+    void copyLink();
     void persistRecent();
     // The renderer refused the scene's mesh: the document's own model (a model error: the object left
     // out and marked, the reference kept) or an edit (that object's mesh reverted to last_good_meshes, a

@@ -30,6 +30,7 @@ void ExplorerApp::drawMenuBar(PanelRequests& requests, float& menu_height) {
         ImGui::Separator();
         if (ImGui::MenuItem("Save", "Ctrl+S")) requests.save = true;
         if (ImGui::MenuItem("Save as...", "Ctrl+Shift+S")) requests.show_save_as_dialog = true;
+        if (ImGui::MenuItem("Copy link")) requests.copy_link = true;
         ImGui::Separator();
         if (ImGui::MenuItem("Screenshot of the viewport", "S")) requests.screenshot = true;
         ImGui::Separator();

@@ -47,6 +47,7 @@ void PanelRequests::merge(const PanelRequests& other) {
     show_save_as_dialog |= other.show_save_as_dialog;
     new_default_scene |= other.new_default_scene;
     screenshot |= other.screenshot;
+    copy_link |= other.copy_link;
     reset_camera |= other.reset_camera;
     frame_selection |= other.frame_selection;
     frame_scene |= other.frame_scene;

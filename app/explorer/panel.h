@@ -94,6 +94,7 @@ struct PanelRequests {
     bool show_save_as_dialog = false;
     bool new_default_scene = false;
     bool screenshot = false;
+    bool copy_link = false;        // File -> Copy link
     bool reset_camera = false;
     bool frame_selection = false;  // View -> Frame selection (F)
     bool frame_scene = false;      // View -> Frame scene
