@@ -31,6 +31,8 @@ add_library(shadelab_model STATIC
     model/src/preset_maps.cpp
     model/src/link_payload.cpp
     model/src/scene_link.cpp
+    model/src/link_loader.cpp
+    model/src/field_edit.cpp
     model/src/image.cpp
     model/src/file_writer.cpp
     model/src/image_size.cpp
@@ -58,7 +60,6 @@ add_library(shadelab_teaching STATIC
     instruments/src/code_export.cpp
     instruments/src/contact_sheet.cpp
     instruments/src/animation.cpp
-    instruments/src/link_loader.cpp
     instruments/src/text_raster.cpp
     instruments/src/font_lookup.cpp
 )

@@ -10,6 +10,7 @@
 #include "shadelab/contact_sheet.h"
 #include "shadelab/file_writer.h"
 #include "shadelab/false_color.h"
+#include "shadelab/field_edit.h"
 #include "shadelab/image.h"
 #include "shadelab/mesh.h"
 #include "shadelab/gl_loader.h"
@@ -88,8 +89,7 @@ std::optional<std::string> overrideConflict(const Overrides& overrides, const st
         const std::string pointer = field.field;
         for (const auto& sweep : sweeps) {
             const std::string& swept = sweep.json_pointer;
-            const bool overlap = swept == pointer || pointer.rfind(swept + "/", 0) == 0 || swept.rfind(pointer + "/", 0) == 0;
-            if (overlap) {
+            if (shadelab::fieldPointersOverlap(swept, pointer)) {
                 return "--sweep " + sweep.argument + " and " + field.option +
                        " both set the same field; drop one of them";
             }

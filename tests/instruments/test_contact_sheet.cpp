@@ -1,6 +1,7 @@
 // Contact sheets without GL (cpu tier): parsing --sweep arguments, field paths, applying sweeps to a
 // preset, the grid's order and labels, its layout, and the label text raster.
 #include "shadelab/contact_sheet.h"
+#include "shadelab/field_edit.h"
 #include "shadelab/preset.h"
 #include "shadelab/font_lookup.h"
 #include "shadelab/text_raster.h"
@@ -145,7 +146,7 @@ TEST(FieldPath, MalformedPathsAreRefusedWithTheReason) {
         {"lights[99999999999]", "too large"},
     };
     for (const Case& c : cases) {
-        const std::string message = messageOf<ContactSheetError>([&] { fieldPathToJsonPointer(c.path); });
+        const std::string message = messageOf<FieldEditError>([&] { fieldPathToJsonPointer(c.path); });
         EXPECT_NE(message.find(std::string("\"") + c.path + "\""), std::string::npos) << message;
         EXPECT_NE(message.find(c.expected), std::string::npos) << c.path << " -> " << message;
     }

@@ -2,6 +2,7 @@
 // process and through shadelab-render (the link as its preset argument, and `--link`), gives the same
 // pixels, byte for byte.
 #include "gl_test.h"
+#include "example_presets.h"
 #include "render_command.h"
 #include "file_text.h"
 #include "shadelab/link_loader.h"
@@ -25,22 +26,11 @@ namespace fs = std::filesystem;
 
 const fs::path kExamples = SHADELAB_EXAMPLES_DIR;
 
-std::vector<fs::path> examplePresets() {
-    std::vector<fs::path> presets;
-    for (const auto& entry : fs::recursive_directory_iterator(kExamples)) {
-        const std::string name = entry.path().filename().string();
-        if (entry.path().extension() == ".json" && name != "lecture.json" && name != "challenges.json")
-            presets.push_back(entry.path());
-    }
-    std::sort(presets.begin(), presets.end());
-    return presets;
-}
-
 using GlSceneLink = GlTest;
 
 TEST_F(GlSceneLink, EveryExampleRendersTheSameFromItsLink) {
     Renderer renderer;
-    const std::vector<fs::path> presets = examplePresets();
+    const std::vector<fs::path> presets = testing::examplePresets(kExamples);
     ASSERT_GE(presets.size(), 40u);
     for (const fs::path& preset : presets) {
         SCOPED_TRACE(preset.string());

@@ -1,5 +1,6 @@
 // Links as presets (link_loader.h, cpu tier): preset= with fields on top, a link's scene with fields,
-// and each refusal naming the parameter and its fault in the words --sweep uses.
+// and each refusal naming the parameter and its fault in the words --sweep uses. (In this suite because
+// it compares a field with a --sweep of the same value.)
 #include "shadelab/link_loader.h"
 
 #include "shadelab/contact_sheet.h"
@@ -67,19 +68,22 @@ TEST(LinkLoader, EachRefusalNamesTheParameterAndItsFault) {
         {"?preset=lecture/lecture", "link parameter preset=lecture/lecture: "},
         {"?material.shininess=64", "the link names no scene: it needs scene=... (Copy link) or preset=NAME"},
         {"?preset=gold-sphere&scene=jAA", "the link gives both scene= and preset=gold-sphere"},
-        {"?preset=gold-sphere&material.shinyness=64", "link field material.shinyness=64: value 64: "
+        {"?preset=gold-sphere&material.shinyness=64", "link field material.shinyness=64: "
                                                       "material.shinyness: unknown key (not a preset field); did you "
                                                       "mean \"shininess\"?"},
-        {"?preset=gold-sphere&material.shininess=-1", "link field material.shininess=-1: value -1: "},
+        {"?preset=gold-sphere&material.shininess=-1", "link field material.shininess=-1: "},
         {"?preset=gold-sphere&material.shininess=5x", "link field material.shininess=5x: value \"5x\" is not a JSON value"},
-        {"?preset=gold-sphere&model=phong-ish", "link field model=phong-ish: value phong-ish: "},
+        {"?preset=gold-sphere&model=phong-ish", "link field model=phong-ish: "},
         {"?preset=gold-sphere&lights[7].color=[1,0,0]", "link field lights[7].color=[1,0,0]: lights[7]: no such element; "
                                                         "lights has 2 element(s)"},
         {"?preset=gold-sphere&lights[0]color=1", "link field lights[0]color=1: field path \"lights[0]color\": expected '.' "
                                                  "or '[' after \"lights[0]\""},
-        {"?preset=gold-sphere&material.shininess=5,50", "link field material.shininess=5,50: one value per field"},
-        {"?preset=gold-sphere&model=phong&model=blinn-phong", "link field model=blinn-phong: model overlaps model"},
-        {"?preset=gold-sphere&material.shininess=", "link field material.shininess=: no values after '='"},
+        {"?preset=gold-sphere&material.shininess=5,50", "link field material.shininess=5,50: value \"5,50\" is not a JSON value"},
+        {"?preset=gold-sphere&model=phong&model=blinn-phong", "link field model=blinn-phong: model overlaps model of the "
+                                                              "earlier link field model=phong; set each field once"},
+        {"?preset=gold-sphere&lights[0].color=[1,1,1]&lights[0].color[0]=0.5",
+         "link field lights[0].color[0]=0.5: lights[0].color[0] overlaps lights[0].color"},
+        {"?preset=gold-sphere&material.shininess=", "link field material.shininess=: value \"\" is not a JSON value"},
         {"#scene=q", "unknown format 'q'"},
     };
     for (const auto& c : cases) {

@@ -2,6 +2,7 @@
 // format is chosen, local files are named instead of travelling, the URL's parameters, and 50 damaged
 // or forged links each refused with a message that names the fault.
 #include "shadelab/scene_link.h"
+#include "example_presets.h"
 
 #include "shadelab/preset.h"
 
@@ -20,18 +21,6 @@ namespace {
 namespace fs = std::filesystem;
 
 const fs::path kExamples = SHADELAB_EXAMPLES_DIR;
-
-// Every preset among the examples (the lecture's and the challenges' index files are not presets).
-std::vector<fs::path> examplePresets() {
-    std::vector<fs::path> presets;
-    for (const auto& entry : fs::recursive_directory_iterator(kExamples)) {
-        const std::string name = entry.path().filename().string();
-        if (entry.path().extension() == ".json" && name != "lecture.json" && name != "challenges.json")
-            presets.push_back(entry.path());
-    }
-    std::sort(presets.begin(), presets.end());
-    return presets;
-}
 
 std::string payloadOf(const std::string& url) { return url.substr(url.find("#scene=") + 7); }
 
@@ -69,7 +58,7 @@ std::string withMaterial(const std::string& material) {
 std::string withObject(const std::string& object) { return R"({"shadelab":2,"objects":[)" + object + "]}"; }
 
 TEST(SceneLink, EveryExampleReadsBackToTheSameScene) {
-    const std::vector<fs::path> presets = examplePresets();
+    const std::vector<fs::path> presets = testing::examplePresets(kExamples);
     ASSERT_GE(presets.size(), 40u);
     for (const fs::path& preset : presets) {
         SCOPED_TRACE(preset.string());

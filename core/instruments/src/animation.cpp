@@ -4,6 +4,7 @@
 #include "shadelab/animation.h"
 
 #include "shadelab/contact_sheet.h"
+#include "shadelab/field_edit.h"
 #include "shadelab/number_format.h"
 #include "shadelab/preset.h"
 
@@ -110,7 +111,7 @@ std::vector<AnimationFrame> planAnimation(const Scene& base, const std::string& 
     }
     try {
         sweep.json_pointer = fieldPathToJsonPointer(sweep.field);
-    } catch (const ContactSheetError& error) {
+    } catch (const FieldEditError& error) {
         fail(argument, error.what());
     }
 

@@ -6,6 +6,7 @@
 // then goes through parsePreset, so validation and its messages are the preset loader's own.
 #include "shadelab/contact_sheet.h"
 
+#include "shadelab/field_edit.h"
 #include "shadelab/preset.h"
 #include "shadelab/srgb.h"
 
@@ -15,6 +16,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <string_view>
 #include <utility>
 
@@ -29,10 +31,6 @@ std::string_view trim(std::string_view text) {
     while (!text.empty() && is_space(text.back())) text.remove_suffix(1);
     return text;
 }
-
-bool isNameStart(char c) { return std::isalpha(static_cast<unsigned char>(c)) != 0 || c == '_'; }
-bool isNameChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_'; }
-bool isDigit(char c) { return c >= '0' && c <= '9'; }
 
 // Splits the value list at the commas outside brackets, braces and double-quoted strings.
 std::vector<std::string_view> splitValues(std::string_view list, const std::string& argument) {
@@ -73,142 +71,20 @@ std::vector<std::string_view> splitValues(std::string_view list, const std::stri
     return values;
 }
 
-// One step of a field path: a name ("material") or an array index ("[0]").
-struct PathStep {
-    bool is_index = false;
-    std::string name;
-    std::size_t index = 0;
-};
-
-std::vector<PathStep> parseFieldPath(const std::string& path) {
-    const auto fail = [&](const std::string& why) -> void {
-        throw ContactSheetError("field path \"" + path + "\": " + why +
-                                " (expected names joined by '.', with [index] for list elements, "
-                                "e.g. lights[0].color)");
-    };
-    if (path.empty()) fail("empty");
-    std::vector<PathStep> steps;
-    std::size_t i = 0;
-    while (i < path.size()) {
-        const char c = path[i];
-        if (c == '[') {
-            if (steps.empty()) fail("starts with an index; it must start with a field name");
-            const std::size_t close = path.find(']', i);
-            if (close == std::string::npos) fail("'[' at offset " + std::to_string(i) + " is not closed");
-            const std::string digits = path.substr(i + 1, close - i - 1);
-            if (digits.empty() || !std::all_of(digits.begin(), digits.end(), isDigit)) {
-                fail("the index \"" + digits + "\" is not a non-negative whole number");
-            }
-            if (digits.size() > 1 && digits.front() == '0') fail("the index \"" + digits + "\" has a leading zero");
-            if (digits.size() > 9) fail("the index \"" + digits + "\" is too large");
-            steps.push_back(PathStep{true, {}, static_cast<std::size_t>(std::stoul(digits))});
-            i = close + 1;
-            if (i < path.size() && path[i] != '.' && path[i] != '[') {
-                fail("expected '.' or '[' after \"" + path.substr(0, i) + "\"");
-            }
-        } else {
-            if (c == '.') {
-                if (steps.empty()) fail("starts with '.'");
-                ++i;
-                if (i == path.size()) fail("ends with '.'");
-            }
-            if (!isNameStart(path[i])) {
-                fail("expected a field name at offset " + std::to_string(i) + ", got '" + std::string(1, path[i]) + "'");
-            }
-            const std::size_t start = i;
-            while (i < path.size() && isNameChar(path[i])) ++i;
-            steps.push_back(PathStep{false, path.substr(start, i - start), 0});
-            if (i < path.size() && path[i] != '.' && path[i] != '[') {
-                fail("unexpected '" + std::string(1, path[i]) + "' at offset " + std::to_string(i));
-            }
-        }
-    }
-    return steps;
-}
-
-// The field path of the first `count` steps, as preset messages write it ("lights[1].color").
-std::string fieldPathOf(const std::vector<PathStep>& steps, std::size_t count) {
-    std::string out;
-    for (std::size_t i = 0; i < count; ++i) {
-        if (steps[i].is_index) {
-            out += "[" + std::to_string(steps[i].index) + "]";
-        } else {
-            if (!out.empty()) out += '.';
-            out += steps[i].name;
-        }
-    }
-    return out;
-}
-
-const char* kindOf(const Json& value) {
-    if (value.is_object()) return "an object";
-    if (value.is_array()) return "a list";
-    if (value.is_string()) return "a string";
-    if (value.is_boolean()) return "a boolean";
-    if (value.is_number()) return "a number";
-    return "null";
-}
-
-// Checks that the sweep's field can be written in `root`: every step but the last must exist, an index
-// must be inside its list, and only the last name may be new (parsePreset then says whether the preset
-// knows it). Throws ContactSheetError naming the argument and the first step that is wrong.
-void checkFieldExists(const Json& root, const Sweep& sweep) {
-    const std::vector<PathStep> steps = parseFieldPath(sweep.field);
-    const Json* node = &root;
-    for (std::size_t i = 0; i < steps.size(); ++i) {
-        const std::string here = fieldPathOf(steps, i + 1);
-        const std::string parent = i == 0 ? std::string("the preset") : fieldPathOf(steps, i);
-        if (steps[i].is_index) {
-            if (!node->is_array()) {
-                throw ContactSheetError("--sweep " + sweep.argument + ": " + here + ": " + parent + " is " +
-                                        kindOf(*node) + ", not a list, so it has no elements");
-            }
-            if (steps[i].index >= node->size()) {
-                throw ContactSheetError("--sweep " + sweep.argument + ": " + here + ": no such element; " + parent +
-                                        " has " + std::to_string(node->size()) + " element(s)");
-            }
-            node = &(*node)[steps[i].index];
-        } else {
-            if (!node->is_object()) {
-                throw ContactSheetError("--sweep " + sweep.argument + ": " + here + ": " + parent + " is " +
-                                        kindOf(*node) + ", so it has no field \"" + steps[i].name + "\"");
-            }
-            const auto member = node->find(steps[i].name);
-            if (member == node->end()) {
-                if (i + 1 == steps.size()) return;  // a new key: parsePreset decides whether it is a field
-                throw ContactSheetError("--sweep " + sweep.argument + ": " + here + ": not in the preset");
-            }
-            node = &*member;
-        }
-    }
-}
-
-// Writes the given values into a copy of `base` and validates it. `describe` names the combination in
-// a message ("--sweep model=phong,x: value x").
-LoadedPreset applyAndParse(const Json& base, const std::vector<std::pair<const Sweep*, std::size_t>>& settings,
+// Writes the given values into the base and validates it. `describe` names the combination in a
+// message ("--sweep model=phong,x: value x").
+LoadedPreset applyAndParse(const FieldEditor& editor, const std::vector<std::pair<const Sweep*, std::size_t>>& settings,
                            const std::filesystem::path& base_dir, const std::string& source_name,
                            const std::string& describe) {
-    Json root = base;
-    for (const auto& [sweep, value_index] : settings) {
-        root[Json::json_pointer(sweep->json_pointer)] = Json::parse(sweep->values[value_index]);
-    }
-    LoadedPreset loaded;
+    std::vector<FieldValue> values;
+    for (const auto& [sweep, value_index] : settings) values.push_back({sweep->json_pointer, sweep->values[value_index]});
     try {
-        loaded = parsePreset(root.dump(), base_dir, source_name);
+        return editor.apply(values, base_dir, source_name);
     } catch (const PresetError& error) {
         throw ContactSheetError(describe + ": " + error.what());
+    } catch (const FieldEditError& error) {
+        throw ContactSheetError(describe + ": " + error.what());
     }
-    // The base is canonical and has no warnings, so every warning comes from a sweep: an unknown key
-    // means a misspelt or unsupported field, which must not silently render the unchanged preset.
-    if (!loaded.warnings.empty()) {
-        std::string warning = loaded.warnings.front();
-        const std::string ignored = " (ignored)";
-        if (const std::size_t at = warning.find(ignored); at != std::string::npos) {
-            warning.replace(at, ignored.size(), " (not a preset field)");
-        }
-        throw ContactSheetError(describe + ": " + warning);
-    }
-    return loaded;
 }
 
 }  // namespace
@@ -223,15 +99,6 @@ ContactSheetStyle contactSheetStyleFor(bool srgb_output) {
     return style;
 }
 
-std::string fieldPathToJsonPointer(const std::string& field_path) {
-    std::string pointer;
-    for (const PathStep& step : parseFieldPath(field_path)) {
-        pointer += '/';
-        pointer += step.is_index ? std::to_string(step.index) : step.name;
-    }
-    return pointer;
-}
-
 Sweep parseSweep(const std::string& argument) {
     Sweep sweep;
     sweep.argument = argument;
@@ -242,7 +109,7 @@ Sweep parseSweep(const std::string& argument) {
     sweep.field = std::string(trim(std::string_view(argument).substr(0, equals)));
     try {
         sweep.json_pointer = fieldPathToJsonPointer(sweep.field);
-    } catch (const ContactSheetError& error) {
+    } catch (const FieldEditError& error) {
         throw ContactSheetError("--sweep " + argument + ": " + error.what());
     }
     const std::string_view list = trim(std::string_view(argument).substr(equals + 1));
@@ -255,24 +122,12 @@ Sweep parseSweep(const std::string& argument) {
             throw ContactSheetError("--sweep " + argument + ": value " + std::to_string(i + 1) + " of " +
                                     std::to_string(tokens.size()) + " is empty");
         }
-        Json value;
         try {
-            value = Json::parse(token);
-        } catch (const nlohmann::json::exception& error) {
-            // A bare word (phong, blinn-phong, flat) is the string it spells. Anything else that is not
-            // JSON (5x, [1,0, "a) is a mistake, not a string.
-            if (!isNameStart(token.front())) {
-                throw ContactSheetError("--sweep " + argument + ": value \"" + token +
-                                        "\" is not a JSON value (number, string, true/false, [list]): " +
-                                        withoutExceptionTag(error.what()));
-            }
-            value = token;
+            sweep.values.push_back(fieldValueJson(token));
+        } catch (const FieldEditError& error) {
+            throw ContactSheetError("--sweep " + argument + ": " + error.what());
         }
-        try {
-            sweep.values.push_back(value.dump());
-        } catch (const nlohmann::json::exception& error) {
-            throw ContactSheetError("--sweep " + argument + ": value \"" + token + "\": " + withoutExceptionTag(error.what()));
-        }
+        const Json value = Json::parse(sweep.values.back());
         sweep.labels.push_back(value.is_string() ? value.get<std::string>() : token);
     }
     return sweep;
@@ -295,9 +150,7 @@ ContactSheetPlan planContactSheet(const Scene& base, const std::vector<Sweep>& s
         for (std::size_t k = 0; k < i; ++k) {
             const std::string& a = sweeps[k].json_pointer;
             const std::string& b = sweeps[i].json_pointer;
-            const bool overlap = a == b || (b.size() > a.size() && b.compare(0, a.size(), a) == 0 && b[a.size()] == '/') ||
-                                 (a.size() > b.size() && a.compare(0, b.size(), b) == 0 && a[b.size()] == '/');
-            if (overlap) {
+            if (fieldPointersOverlap(a, b)) {
                 throw ContactSheetError("--sweep " + sweeps[i].argument + ": " + sweeps[i].field + " overlaps " +
                                         sweeps[k].field + " of the earlier --sweep " + sweeps[k].argument +
                                         "; sweep each field once");
@@ -321,26 +174,28 @@ ContactSheetPlan planContactSheet(const Scene& base, const std::vector<Sweep>& s
     }
     const auto cell_count = static_cast<std::size_t>(cell_total);
 
-    Json root;
+    std::unique_ptr<FieldEditor> editor;
     try {
-        root = Json::parse(presetToJson(base));
-    } catch (const nlohmann::json::exception& error) {
-        throw ContactSheetError("cannot write the base scene as JSON: " + withoutExceptionTag(error.what()));
-    } catch (const PresetError& error) {
-        throw ContactSheetError(std::string("cannot write the base scene as JSON: ") + error.what());
+        editor = std::make_unique<FieldEditor>(base);
+    } catch (const FieldEditError& error) {
+        throw ContactSheetError(error.what());
     }
 
     // Each value on its own first, so a bad value is named alone rather than as part of a combination.
     for (const Sweep& sweep : sweeps) {
-        if (sweep.json_pointer != fieldPathToJsonPointer(sweep.field)) {
-            throw ContactSheetError("--sweep " + sweep.argument + ": json_pointer does not match the field " + sweep.field);
+        try {
+            if (sweep.json_pointer != fieldPathToJsonPointer(sweep.field)) {
+                throw ContactSheetError("--sweep " + sweep.argument + ": json_pointer does not match the field " + sweep.field);
+            }
+            editor->checkField(sweep.field);
+        } catch (const FieldEditError& error) {
+            throw ContactSheetError("--sweep " + sweep.argument + ": " + error.what());
         }
         if (sweep.labels.size() != sweep.values.size()) {
             throw ContactSheetError("--sweep " + sweep.argument + ": one label per value is needed");
         }
-        checkFieldExists(root, sweep);
         for (std::size_t v = 0; v < sweep.values.size(); ++v) {
-            applyAndParse(root, {{&sweep, v}}, base_dir, source_name,
+            applyAndParse(*editor, {{&sweep, v}}, base_dir, source_name,
                           "--sweep " + sweep.argument + ": value " + sweep.labels[v]);
         }
     }
@@ -371,7 +226,7 @@ ContactSheetPlan planContactSheet(const Scene& base, const std::vector<Sweep>& s
             settings.emplace_back(&sweeps[s], cell.value_indices[s]);
             combination += (combination.empty() ? "" : ", ") + sweeps[s].field + " = " + sweeps[s].labels[cell.value_indices[s]];
         }
-        LoadedPreset loaded = applyAndParse(root, settings, base_dir, source_name, "the combination " + combination);
+        LoadedPreset loaded = applyAndParse(*editor, settings, base_dir, source_name, "the combination " + combination);
         cell.scene = std::move(loaded.scene);
         cell.resolved_objs = loaded.resolved();
         if (cell.column == 0 && sweeps.size() > 1) {

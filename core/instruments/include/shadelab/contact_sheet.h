@@ -2,14 +2,13 @@
 // (`shadelab-render PRESET.json --sweep material.shininess=5,50 --sweep model=phong,blinn-phong`).
 //
 // Contract:
-//  * A sweep is "FIELD=V1,V2,...". FIELD is a preset field path as preset messages write it:
-//    names joined by '.', array elements as [index] — "material.shininess", "lights[0].color",
-//    "lights[0].color[2]". Each value is JSON (5, 0.5, true, "phong", [1,0,0], {...}); a bare word that
-//    is not JSON (phong, blinn-phong) is taken as a string. Values are split at the commas outside
-//    brackets, braces and quotes, so "lights[0].color=[1,0,0],[0,1,0]" has two values.
-//  * planContactSheet writes each combination into the base scene's canonical JSON (presetToJson) at
-//    the field's JSON pointer ("/lights/0/color") and validates it with parsePreset, so every value
-//    gets the preset's own checks and messages. A field the preset schema does not know
+//  * A sweep is "FIELD=V1,V2,...". FIELD is a preset field path and each value a field value, as
+//    field_edit.h defines them: "material.shininess", "lights[0].color", "lights[0].color[2]"; 5, 0.5,
+//    true, "phong", [1,0,0], {...}, or a bare word (phong, blinn-phong) as a string. Values are split
+//    at the commas outside brackets, braces and quotes, so "lights[0].color=[1,0,0],[0,1,0]" has two.
+//  * planContactSheet writes each combination into the base scene's canonical JSON through a
+//    FieldEditor (field_edit.h), which validates it with parsePreset, so every value gets the preset's
+//    own checks and messages. A field the preset schema does not know
 //    ("material.shinyness"), an array index past the end, a malformed value or a value parsePreset
 //    refuses throws ContactSheetError naming the --sweep argument, the value and (from parsePreset)
 //    the field. Nothing is clamped or skipped.
@@ -61,10 +60,6 @@ struct Sweep {
 // Parses "FIELD=V1,V2,..." (see the contract). Throws ContactSheetError naming the argument: no '=',
 // a malformed field path, an empty value, an unbalanced bracket or quote, or a value that is not JSON.
 Sweep parseSweep(const std::string& argument);
-
-// "lights[0].color" -> "/lights/0/color". Names are [A-Za-z_][A-Za-z0-9_]*, indices decimal without
-// leading zeros. Throws ContactSheetError naming the path and what is wrong with it.
-std::string fieldPathToJsonPointer(const std::string& field_path);
 
 struct ContactSheetCell {
     int row = 0;

@@ -1,8 +1,9 @@
-// link_loader.cpp — see link_loader.h. The fields go through the contact sheet's planner as one
-// single-valued sweep each, so a link's field and a --sweep of the same value are the same edit.
+// link_loader.cpp — see link_loader.h. The fields go through the FieldEditor that --sweep and
+// --animate use (field_edit.h): each value alone first, so that a refusal names its own parameter,
+// then all of them together.
 #include "shadelab/link_loader.h"
 
-#include "shadelab/contact_sheet.h"
+#include "shadelab/field_edit.h"
 #include "shadelab/preset.h"
 #include "shadelab/scene_link.h"
 
@@ -11,15 +12,6 @@
 
 namespace shadelab {
 namespace {
-
-// The planner's words are for --sweep; a link's reader asked for fields.
-std::string asLinkMessage(std::string message) {
-    const std::string sweep = "--sweep ";
-    for (std::size_t at = message.find(sweep); at != std::string::npos; at = message.find(sweep, at)) {
-        message.replace(at, sweep.size(), "link field ");
-    }
-    return message;
-}
 
 LoadedLink baseOf(const LinkParameters& parameters, const std::filesystem::path& examples_dir) {
     LoadedLink out;
@@ -60,20 +52,42 @@ LoadedLink loadLink(std::string_view link, const std::filesystem::path& examples
     const LinkParameters parameters = parseLinkParameters(link);
     LoadedLink out = baseOf(parameters, examples_dir);
     if (parameters.fields.empty()) return out;
+    std::unique_ptr<FieldEditor> editor;
     try {
-        std::vector<Sweep> sweeps;
-        for (const auto& [field, value] : parameters.fields) {
-            sweeps.push_back(parseSweep(field + "=" + value));
-            if (sweeps.back().values.size() != 1) {
-                throw LinkError("link field " + field + "=" + value + ": one value per field (a ',' outside brackets "
-                                "and quotes starts a second one; quote a string that holds one)");
+        editor = std::make_unique<FieldEditor>(out.scene);
+    } catch (const FieldEditError& e) {
+        throw LinkError(e.what());
+    }
+    std::vector<FieldValue> values;
+    std::vector<std::string> named;  // "link field F=V" of each value, for messages
+    for (const auto& [field, value] : parameters.fields) {
+        const std::string parameter = "link field " + field + "=" + value;
+        try {
+            FieldValue set{fieldPathToJsonPointer(field), fieldValueJson(value)};
+            for (std::size_t i = 0; i < values.size(); ++i) {
+                if (fieldPointersOverlap(values[i].json_pointer, set.json_pointer)) {
+                    throw LinkError(parameter + ": " + field + " overlaps " + parameters.fields[i].first +
+                                    " of the earlier " + named[i] + "; set each field once");
+                }
             }
+            editor->checkField(field);
+            (void)editor->apply({set}, out.base_dir, out.source_name);
+            values.push_back(std::move(set));
+            named.push_back(parameter);
+        } catch (const FieldEditError& e) {
+            throw LinkError(parameter + ": " + e.what());
+        } catch (const PresetError& e) {
+            throw LinkError(parameter + ": " + e.what());
         }
-        ContactSheetPlan plan = planContactSheet(out.scene, sweeps, out.base_dir, out.source_name, 1);
-        out.scene = std::move(plan.cells.front().scene);
-        out.files = std::move(plan.cells.front().resolved_objs);
-    } catch (const ContactSheetError& e) {
-        throw LinkError(asLinkMessage(e.what()));
+    }
+    try {
+        LoadedPreset loaded = editor->apply(values, out.base_dir, out.source_name);
+        out.scene = std::move(loaded.scene);
+        out.files = loaded.resolved();
+    } catch (const PresetError& e) {
+        throw LinkError("the link's fields together: " + std::string(e.what()));
+    } catch (const FieldEditError& e) {
+        throw LinkError("the link's fields together: " + std::string(e.what()));
     }
     return out;
 }

@@ -3,9 +3,9 @@
 // (material.shininess=64&model=blinn-phong).
 //
 // Contract:
-//  * A field is "FIELD=VALUE" as one --sweep value is (contact_sheet.h): the same field paths, the same
-//    JSON-or-bare-word values, the same checks by the preset loader and the same messages, with
-//    "link field FIELD=VALUE" in place of "--sweep ...". One value per field; each field once.
+//  * A field is "FIELD=VALUE" with the field paths and values of --sweep and --animate (field_edit.h):
+//    the same checks by the preset loader and the same messages, after "link field FIELD=VALUE: ".
+//    Each field once (a field and a part of it count as one).
 //  * Everything refused throws LinkError naming the parameter and its fault: a link with no scene=
 //    and no preset=, both at once, an example preset that does not exist, a field the preset does not
 //    know or a value it refuses, and every fault of the scene data (scene_link.h).
