@@ -30,4 +30,15 @@ LinkOffer offerLink(const Scene& scene, const ResolvedObjs& files, const std::fi
     return offer;
 }
 
+Scene withFullFilePaths(Scene scene, const ResolvedObjs& files) {
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        Object& object = scene.objects[i];
+        if (object.mesh.shape == MeshShape::Obj && !files.at(i).empty()) object.mesh.obj_path = files.at(i).string();
+        for (std::optional<TextureMap>* map : {&object.material.diffuse_map, &object.material.specular_map}) {
+            if (*map) (*map)->path = files.texture((*map)->path).string();
+        }
+    }
+    return scene;
+}
+
 }  // namespace shadelab::app

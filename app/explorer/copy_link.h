@@ -25,4 +25,9 @@ struct LinkOffer {
 LinkOffer offerLink(const Scene& scene, const ResolvedObjs& files, const std::filesystem::path& examples_dir,
                     std::string_view site);
 
+// `scene` with each OBJ and texture map named by the file `files` resolves it to (a link's scene, whose
+// names are relative to the examples folder, opened as an untitled document that resolves against the
+// working directory). A built-in shape's unused OBJ path is left as it is.
+Scene withFullFilePaths(Scene scene, const ResolvedObjs& files);
+
 }  // namespace shadelab::app

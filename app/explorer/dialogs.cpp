@@ -128,6 +128,7 @@ void saveAsDialog(DialogState& state, DialogResults& results, float ui_scale) {
     if (!ImGui::BeginPopupModal("Save preset as", nullptr)) return;
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
     const bool activated = ImGui::InputText("Path", &state.save_as_path, ImGuiInputTextFlags_EnterReturnsTrue);
+    recordRect(state, "save_as.path");
     std::error_code ec;
     const bool exists = !state.save_as_path.empty() && fs::exists(fs::path(state.save_as_path), ec);
     if (exists) ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "The file exists and will be replaced.");
@@ -220,7 +221,7 @@ void errorMessages(DialogState& state, float ui_scale) {
 }
 
 // File > Copy link, for a scene that uses files of the user's own: which ones, and Download instead.
-void copyLinkRefusal(DialogState& state, float ui_scale) {
+void copyLinkRefusal(DialogState& state, DialogResults& results, float ui_scale) {
     if (state.copy_link_refusal.empty()) return;
     if (!ImGui::IsPopupOpen("Copy link")) ImGui::OpenPopup("Copy link");
     ImGui::SetNextWindowSize(ImVec2(560.0f * ui_scale, 0.0f), ImGuiCond_Appearing);
@@ -229,7 +230,7 @@ void copyLinkRefusal(DialogState& state, float ui_scale) {
     ImGui::Separator();
     const bool download = ImGui::Button("Download (Save as...)");
     recordRect(state, "copy_link.download");
-    if (download) state.save_as_requested = true;
+    results.download = download;
     ImGui::SameLine();
     if (download || ImGui::Button("Cancel") || imgui_compat::keyPressed(ImGuiKey_Escape)) {
         state.copy_link_refusal.clear();
@@ -249,7 +250,7 @@ DialogResults drawDialogs(DialogState& state, const DialogEnvironment& env, floa
     quitQuestion(state, env, results);
     discardQuestion(state, env, results);
     errorMessages(state, ui_scale);
-    copyLinkRefusal(state, ui_scale);
+    copyLinkRefusal(state, results, ui_scale);
     return results;
 }
 

@@ -47,6 +47,7 @@ struct DialogResults {
     bool quit = false;                             // quit now, discarding or after saving
     bool discard_confirmed = false;                // drop the unsaved changes and open the other scene
     bool discard_cancelled = false;
+    bool download = false;                         // Copy link's Download: Save as, with its proposed path
 };
 
 DialogResults drawDialogs(DialogState& state, const DialogEnvironment& env, float ui_scale);

@@ -281,6 +281,7 @@ void ExplorerApp::carryOut(const DialogResults& results) {
         }
     }
     if (results.discard_cancelled) docs_.pending_open.reset();
+    if (results.download) runCommand(Command::SaveAs);
 }
 
 void ExplorerApp::carryOut(const InstrumentRequests& requests) {

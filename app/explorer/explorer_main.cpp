@@ -8,6 +8,7 @@
 // Where no display is available it says so in one line and renders the preset headlessly with the
 // sibling shadelab-render instead.
 #include "common/data_dir.h"
+#include "copy_link.h"
 #include "explorer_app.h"
 #include "instrument_host.h"
 #include "glfw_window.h"
@@ -16,7 +17,9 @@
 #include "shadelab/false_color.h"
 #include "shadelab/image_size.h"
 #include "shadelab/headless_context.h"
+#include "shadelab/link_loader.h"
 #include "shadelab/preset.h"
+#include "shadelab/scene_link.h"
 #include "shadelab/scene.h"
 
 #include "cli/cli.h"
@@ -79,8 +82,11 @@ int main(int argc, char** argv) {
     std::string size_text;
     std::string screenshot_dir;
     std::string layout_file;
-    cli.add_option("preset", preset, "Preset to open (JSON, docs/presets.md); default: the built-in scene")
-        ->check(CLI::ExistingFile);
+    cli.add_option("preset", preset,
+                   "Preset to open (JSON, docs/presets.md), or a link (#scene=..., ?preset=NAME&FIELD=VALUE, "
+                   "docs/links.md); default: the built-in scene")
+        ->check(CLI::Validator(
+            [](std::string& text) { return looksLikeLink(text) ? std::string() : CLI::ExistingFile(text); }, "FILE|LINK"));
     cli.add_option("--screenshot", screenshot,
                    "Draw --frames frames (default 5), write the whole window (panel included) to this PNG, exit");
     cli.add_option("-o,--output", headless_output,
@@ -160,7 +166,18 @@ int main(int argc, char** argv) {
     // shadelab-render does).
     Scene scene = defaultScene();
     std::string obj_error;
-    if (!preset.empty()) {
+    // A link opens as an untitled scene whose files are named by their full paths (the examples').
+    const bool link = looksLikeLink(preset);
+    if (link) {
+        try {
+            const LoadedLink loaded = loadLink(preset, app::examplesDir());
+            for (const std::string& warning : loaded.warnings) std::cerr << "shadelab: link: " << warning << "\n";
+            scene = app::withFullFilePaths(loaded.scene, loaded.files);
+        } catch (const std::exception& e) {
+            std::cerr << "shadelab: " << e.what() << "\n";
+            return shadelab::cli::kExitFailure;
+        }
+    } else if (!preset.empty()) {
         try {
             const LoadedPreset loaded = loadPreset(preset, ObjFileCheck::Report);
             for (const std::string& warning : loaded.warnings) std::cerr << "shadelab: " << preset << ": " << warning << "\n";
@@ -292,7 +309,8 @@ int main(int argc, char** argv) {
     }
     if (place_window) window->place(*remembered.window);
     try {
-        app::ExplorerApp explorer(*window, options, scene, preset.empty() ? fs::path() : fs::path(preset), obj_error);
+        app::ExplorerApp explorer(*window, options, scene, preset.empty() || link ? fs::path() : fs::path(preset),
+                                  obj_error);
         return explorer.run();
     } catch (const std::exception& e) {
         std::cerr << "shadelab: " << e.what() << "\n";

@@ -12,7 +12,9 @@ namespace fs = std::filesystem;
 void ExplorerApp::drawMenuBar(PanelRequests& requests, float& menu_height) {
     menu_height = 0.0f;
     if (!ImGui::BeginMainMenuBar()) return;
-    if (ImGui::BeginMenu("File")) {
+    const bool file_menu = ImGui::BeginMenu("File");
+    if (!file_menu) slides_.noteMenuItem("menu.file");  // while it is open the last item is its popup
+    if (file_menu) {
         if (ImGui::MenuItem("Default scene")) requests.new_default_scene = true;
         if (ImGui::MenuItem("Open...", "Ctrl+O")) requests.show_open_dialog = true;
         if (ImGui::BeginMenu("Open recent", !docs_.recent.items().empty())) {
@@ -31,6 +33,7 @@ void ExplorerApp::drawMenuBar(PanelRequests& requests, float& menu_height) {
         if (ImGui::MenuItem("Save", "Ctrl+S")) requests.save = true;
         if (ImGui::MenuItem("Save as...", "Ctrl+Shift+S")) requests.show_save_as_dialog = true;
         if (ImGui::MenuItem("Copy link")) requests.copy_link = true;
+        slides_.noteMenuItem("file.copy_link");
         ImGui::Separator();
         if (ImGui::MenuItem("Screenshot of the viewport", "S")) requests.screenshot = true;
         ImGui::Separator();

@@ -5,6 +5,7 @@
 
 #include "scene_objects.h"
 
+#include "shadelab/link_loader.h"
 #include "shadelab/preset.h"
 #include "shadelab/scene_link.h"
 
@@ -58,6 +59,24 @@ TEST(CopyLink, AnUntitledSceneOfBuiltInShapesTravels) {
                                       kDefaultWebUrl);
     ASSERT_FALSE(offer.url.empty()) << offer.status;
     EXPECT_EQ(loadScenePayload(offer.url.substr(offer.url.find("#scene=") + 7), kExamples).scene, defaultScene());
+}
+
+TEST(CopyLink, ALinkOpensWithFullPathsAndCopiesBackToTheSameLink) {
+    const LoadedPreset preset = loadPreset(kExamples / "spot-floor-objects.json");
+    const std::string url = offerLink(preset.scene, preset.resolved(), kExamples, kDefaultWebUrl).url;
+    const LoadedLink link = loadLink(url, kExamples);
+    const Scene opened = withFullFilePaths(link.scene, link.files);
+    bool has_obj = false;
+    for (const Object& object : opened.objects) {
+        if (object.mesh.shape != MeshShape::Obj) continue;
+        has_obj = true;
+        EXPECT_EQ(fs::path(object.mesh.obj_path), kExamples / "models" / "trefoil-knot.obj");
+    }
+    EXPECT_TRUE(has_obj);
+    const Scene crate = withFullFilePaths(loadLink("?preset=crate", kExamples).scene, loadLink("?preset=crate", kExamples).files);
+    EXPECT_EQ(fs::path(crate.objects[0].material.specular_map->path), kExamples / "textures" / "crate-specular.png");
+    // An untitled document resolves against the working directory; full paths need none.
+    EXPECT_EQ(offerLink(opened, resolvedObjs(opened, fs::temp_directory_path()), kExamples, kDefaultWebUrl).url, url);
 }
 
 }  // namespace

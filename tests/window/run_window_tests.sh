@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # run_window_tests.sh — the explorer in a real window under Xvfb, checked from its screenshots.
 #
-#   run_window_tests.sh startup|controls|instruments|instrument-input|live-shaders|false-color|document|presentation|wysiwyg|hall|objects|texture-slots SHADELAB SCREENSHOT_CHECK DATA_DIR
+#   run_window_tests.sh startup|controls|instruments|instrument-input|live-shaders|false-color|document|presentation|wysiwyg|hall|objects|texture-slots|links SHADELAB SCREENSHOT_CHECK DATA_DIR
 #
 # startup   Without a display, shadelab says so in one line and falls back to the headless render.
 #           Under Xvfb, `shadelab --screenshot OUT --frames N` writes the whole window; the picture
@@ -47,6 +47,8 @@
 #           the window, not in the viewport screenshot (objects_select.sh).
 # texture-slots  The crate's diffuse slot: Clear and Ctrl+Z, and a file that cannot be read changes
 #           nothing (texture_slots.sh).
+# links     File > Copy link puts shadelab-render's --link in the clipboard, and the explorer opened on
+#           that link shows the preset's viewport (links.sh).
 #
 # Each run starts its own Xvfb (-displayfd picks a free display, so parallel runs do not collide) and
 # its own settings folder (XDG_CONFIG_HOME). Exit 77 (CTest: skipped) where Xvfb or xdotool is
@@ -760,6 +762,7 @@ case "$mode" in
     hall) source "$(dirname "${BASH_SOURCE[0]}")/lecture_hall.sh"; run_hall ;;
     objects) source "$(dirname "${BASH_SOURCE[0]}")/objects_select.sh"; run_objects ;;
     texture-slots) source "$(dirname "${BASH_SOURCE[0]}")/texture_slots.sh"; run_texture_slots ;;
+    links) source "$(dirname "${BASH_SOURCE[0]}")/links.sh"; run_links ;;
     *) fail "unknown mode $mode" ;;
 esac
 [[ $completed -eq 1 ]] || fail "the test stopped before its end"
