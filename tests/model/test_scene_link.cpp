@@ -152,6 +152,11 @@ TEST(SceneLink, ParametersComeFromAWholeUrlAFragmentOrAQuery) {
     EXPECT_EQ(whole.fields[0], (std::pair<std::string, std::string>{"material.shininess", "64"}));
     EXPECT_EQ(whole.fields[1], (std::pair<std::string, std::string>{"model", "blinn-phong"}));
     EXPECT_EQ(whole.fields[2], (std::pair<std::string, std::string>{"name", "\"a b\""}));
+    const LinkParameters embedded = parseLinkParameters("?preset=gold-sphere&ui=0&size=320x240&model=phong");
+    ASSERT_EQ(embedded.page.size(), 2u);
+    EXPECT_EQ(embedded.page[0], (std::pair<std::string, std::string>{"ui", "0"}));
+    EXPECT_EQ(embedded.page[1], (std::pair<std::string, std::string>{"size", "320x240"}));
+    ASSERT_EQ(embedded.fields.size(), 1u);
     EXPECT_EQ(parseLinkParameters("#scene=jAA").scene, "jAA");
     EXPECT_EQ(parseLinkParameters("scene=jAA").scene, "jAA");
     EXPECT_EQ(parseLinkParameters("?preset=gold-sphere").preset, "gold-sphere");

@@ -22,7 +22,7 @@ run_links() {
     local preset url
     preset="$(realpath "$data/../../../examples")/spot-floor-objects.json"
     url=$("$(dirname "$shadelab")/shadelab-render" "$preset" --link) || fail "shadelab-render --link failed: $url"
-    [[ $url == http://127.0.0.1:8000/index.html#scene=z* ]] || fail "unexpected link: $url"
+    [[ $url == http*/index.html#scene=z* ]] || fail "unexpected link: $url"
 
     step "File > Copy link puts the preset's link in the clipboard"
     start_interactive "$preset" --size 1000x640

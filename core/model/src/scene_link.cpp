@@ -67,7 +67,10 @@ void readParameters(std::string_view text, LinkParameters& out) {
         const std::string name = percentDecoded(parameter.substr(0, equals), quoted);
         std::string value = percentDecoded(parameter.substr(equals + 1), quoted);
         std::optional<std::string>* slot = name == kSceneParameter ? &out.scene : name == kPresetParameter ? &out.preset : nullptr;
-        if (slot == nullptr) {
+        const bool page = std::find(kPageParameters.begin(), kPageParameters.end(), name) != kPageParameters.end();
+        if (page) {
+            out.page.emplace_back(name, std::move(value));
+        } else if (slot == nullptr) {
             out.fields.emplace_back(name, std::move(value));
         } else if (*slot) {
             throw LinkError("link parameter " + name + "= is given twice; a link names one " + name);

@@ -27,6 +27,7 @@
 #include "shadelab/preset.h"
 #include "shadelab/scene.h"
 
+#include <array>
 #include <cstddef>
 #include <filesystem>
 #include <optional>
@@ -46,6 +47,9 @@ inline constexpr std::string_view kLinkPage = "index.html";
 // Parameter names: the scene itself, or an example preset to start from; any other name is a field.
 inline constexpr std::string_view kSceneParameter = "scene";
 inline constexpr std::string_view kPresetParameter = "preset";
+// Parameters the web page reads for itself (how it shows the scene), not scene fields: no preset has a
+// top-level key of these names. A link's reader keeps them apart (LinkParameters::page).
+inline constexpr std::array<std::string_view, 2> kPageParameters = {"ui", "size"};
 // Format letters (the payload's first character).
 inline constexpr char kRawJsonFormat = 'j';
 inline constexpr char kDeflatedJsonFormat = 'z';
@@ -109,6 +113,7 @@ std::string decodeScenePayload(std::string_view payload);
 struct LinkParameters {
     std::optional<std::string> scene;                         // the payload of scene=
     std::optional<std::string> preset;                        // the name given by preset=
+    std::vector<std::pair<std::string, std::string>> page;    // kPageParameters given, in order
     std::vector<std::pair<std::string, std::string>> fields;  // every other parameter, in order
 };
 LinkParameters parseLinkParameters(std::string_view link);
