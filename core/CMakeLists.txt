@@ -29,6 +29,10 @@ add_library(shadelab_model STATIC
     model/src/preset_read.cpp
     model/src/preset_write.cpp
     model/src/preset_maps.cpp
+    model/src/link_payload.cpp
+    model/src/scene_link.cpp
+    model/src/link_loader.cpp
+    model/src/field_edit.cpp
     model/src/image.cpp
     model/src/file_writer.cpp
     model/src/image_size.cpp

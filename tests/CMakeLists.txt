@@ -29,6 +29,7 @@ add_executable(shadelab_model_tests
     model/test_number_text.cpp
     model/test_mesh.cpp
     model/test_texture.cpp
+    model/test_scene_link.cpp
 )
 target_link_libraries(shadelab_model_tests PRIVATE shadelab_model GTest::gtest_main shadelab_warnings)
 # test_texture.cpp writes a JPEG with stb_image_write; test_preset.cpp reads JSON itself to check that
@@ -121,6 +122,7 @@ if(TARGET shadelab_app_logic)
         app/test_app_instrument_host.cpp
         app/test_app_object_pick.cpp
         app/test_app_texture_slots.cpp
+        app/test_app_copy_link.cpp
     )
     target_link_libraries(shadelab_app_tests PRIVATE shadelab_app_logic shadelab_instruments shadelab_model shadelab_teaching GTest::gtest_main shadelab_warnings)
     target_compile_definitions(shadelab_app_tests PRIVATE SHADELAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
@@ -137,11 +139,11 @@ if(TARGET shadelab_app_logic)
     # window.explorer-presentation (Tab, the UI scale and F11); window.explorer-hall (the light theme,
     # animations from the explorer, the remembered window and instruments); window.explorer-objects
     # (click to select, the outline, the glyphs on every object); window.explorer-texture-slots (the
-    # panel's texture slots).
+    # panel's texture slots); window.explorer-links (File > Copy link, and a link opened).
     foreach(window_test IN ITEMS startup controls instruments instrument-input live-shaders presentation wysiwyg hall objects
-                                 texture-slots)
+                                 texture-slots links)
         set(test_name window.${window_test})
-        if(window_test MATCHES "^(instruments|instrument-input|live-shaders|presentation|wysiwyg|hall|objects|texture-slots)$")
+        if(window_test MATCHES "^(instruments|instrument-input|live-shaders|presentation|wysiwyg|hall|objects|texture-slots|links)$")
             set(test_name window.explorer-${window_test})
         endif()
         add_test(NAME ${test_name}
@@ -194,6 +196,7 @@ add_executable(shadelab_instrument_tests
     instruments/test_false_color.cpp
     instruments/test_false_color_maps.cpp
     instruments/test_contact_sheet.cpp
+    instruments/test_link_loader.cpp
 )
 target_include_directories(shadelab_instrument_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/instruments)
 target_link_libraries(shadelab_instrument_tests PRIVATE shadelab_model shadelab_teaching GTest::gtest_main shadelab_warnings)
@@ -208,6 +211,7 @@ add_executable(shadelab_instrument_gl_tests
     instruments/test_challenge_gl.cpp
     instruments/test_gl_contact_sheet.cpp
     instruments/test_gl_false_color.cpp
+    instruments/test_gl_scene_link.cpp
 )
 target_link_libraries(shadelab_instrument_gl_tests PRIVATE shadelab_gl shadelab_teaching shadelab_headless GTest::gtest_main shadelab_warnings)
 target_include_directories(shadelab_instrument_gl_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/gl/src)
