@@ -46,7 +46,7 @@ ExplorerApp::ExplorerApp(GlfwWindow& window, ExplorerOptions options, Scene scen
       docs_(scene_),
       instruments_(options_.instruments),
       glue_(window_.handle(), *this) {
-    instruments_.shaderFolderInUse(startupShaderFolder(options_.instruments));
+    instruments_.shaderFolderChanged(startupShaderFolder(options_.instruments));
     docs_.read_only_folders = exampleFolders();
     docs_.examples = findExampleFiles(docs_.read_only_folders);
     docs_.user_presets_dir = userPresetsDirectory();
@@ -152,19 +152,14 @@ void ExplorerApp::startViewportGestures() {
     if (press.released || imgui_wants_mouse || !viewport_.contains(press.x, press.y)) {
         // Pressed and released before this frame: a click, unless the probe takes it.
         const bool click = press.released && !imgui_wants_mouse && viewport_.contains(press.x, press.y);
-        if (click && press.button == GLFW_MOUSE_BUTTON_LEFT && !instruments_.probesOnClick(press.mods)) selectAt(press.x, press.y);
+        if (click && press.button == GLFW_MOUSE_BUTTON_LEFT && !instruments_.claimsPress(press.mods)) selectAt(press.x, press.y);
         return;
     }
-    if (press.button == GLFW_MOUSE_BUTTON_LEFT && instruments_.probesOnClick(press.mods)) {
-        // The probe renders the pane's debug images once and reads the pixel under the cursor.
-        if (!instruments_.probeAt(press.x, press.y, scene_, renderer_, resolvedObjects())) {
-            status_.message = "Probe: that pixel shows the background; click the object";
-        } else {
-            status_.message.clear();
-            // The probed object becomes the selection the panel edits.
-            if (const auto object = instruments_.probedObject(); object && *object < scene_.objects.size())
-                panel_.selected_object = *object;
-        }
+    if (press.button == GLFW_MOUSE_BUTTON_LEFT && instruments_.claimsPress(press.mods)) {
+        // An instrument's press (the probe's): what it found becomes the selection the panel edits.
+        const ClickPick pick = instruments_.press(press.x, press.y, press.mods, InstrumentContext{scene_, renderer_, resolvedObjects()});
+        status_.message = pick.error;
+        if (pick.object && *pick.object < scene_.objects.size()) panel_.selected_object = *pick.object;
         return;
     }
     MouseButton which = MouseButton::Left;
@@ -303,10 +298,10 @@ void ExplorerApp::useShaderFolder(const fs::path& folder) {
         Renderer replacement(folder);  // reads every shader file now; a missing one throws
         replacement.options() = renderer_.options();
         renderer_ = std::move(replacement);
-        instruments_.shaderFolderInUse(folder);
+        instruments_.shaderFolderChanged(folder);
         status_.message = folder.empty() ? "Shaders: the built-in copies" : "Shaders: watching " + folder.string();
     } catch (const std::exception& e) {
-        instruments_.shaderFolderRefused(e.what());
+        instruments_.shaderFolderChanged(folder, e.what());
     }
     requestFrames(kFramesAfterInput);
 }
@@ -364,15 +359,16 @@ void ExplorerApp::drawScene(int fb_height) {
 
     // One draw per pane: scene A alone, A and B, or A in the three shadings (instrument_host.h).
     const std::vector<Scene> scenes = instruments_.paneScenes(scene_);
+    const bool wireframe = instruments_.paneRequests().rendererWireframe();
     const Clock::time_point start = Clock::now();
     for (std::size_t i = 0; i < panes.size() && i < scenes.size(); ++i) {
         const PanePixels& p = instruments_.panePixels(static_cast<int>(i));
         if (p.width <= 0 || p.height <= 0) continue;
         // A false-colour picture covers the pane: drawing the shaded scene under it would be wasted.
-        if (instruments_.falseColorCovers(i)) continue;
+        if (instruments_.coversPane(i)) continue;
         Renderer& renderer = instruments_.paneRenderer(static_cast<int>(i), renderer_);
         renderer.options().draw_light_markers = view_.light_markers;
-        renderer.options().wireframe = instruments_.rendererWireframe();
+        renderer.options().wireframe = wireframe;
         try {
             renderer.draw(scenes[i], Viewport{p.x, p.y_bottom, p.width, p.height}, resolvedObjects());
             if (i == 0) docs_.last_good_meshes = meshesOf(scene_);
@@ -453,11 +449,11 @@ void ExplorerApp::frame() {
     viewport_.fb_scale_y = static_cast<float>(fb_height) / std::max(1.0f, ImGui::GetIO().DisplaySize.y);
     instruments_.layout(PaneRect{viewport_.rect.x, viewport_.rect.y, viewport_.rect.z, viewport_.rect.w}, fb_height,
                         viewport_.fb_scale_x, viewport_.fb_scale_y);
-    instruments_.setSelection(clampSelection(scene_, panel_.selected_object), panel_.same_material_for_all, sceneSettled());
+    instruments_.setSelection(Selection{clampSelection(scene_, panel_.selected_object), panel_.same_material_for_all, sceneSettled()});
     if (!presenting) drawStatusLine(status_height);
     const InstrumentRequests instrument_requests =
         instruments_.drawWindows(scene_, renderer_, resolvedObjects(), panel_.selected_light, glue_.uiScale(), presenting);
-    if (options_.frames > 0) instruments_.refreshOutline(scene_, renderer_, resolvedObjects());  // no idle turns
+    if (options_.frames > 0) instruments_.idleWork(InstrumentContext{scene_, renderer_, resolvedObjects()});  // no idle turns
     instruments_.drawOverlays(scene_, glue_.uiScale());
     if (panel_.animate_request) slides_.openAnimate(*std::exchange(panel_.animate_request, std::nullopt), scene_);
     slides_.setRecordingFolder(view_.screenshot_folder);
@@ -499,7 +495,7 @@ void ExplorerApp::frame() {
     ++loop_.frames_drawn;
     if (loop_.frames_drawn == 1) {
         // The start-up probe needs the panes of a drawn frame.
-        instruments_.afterFirstFrame(scene_, renderer_, resolvedObjects());
+        instruments_.afterFirstFrame(InstrumentContext{scene_, renderer_, resolvedObjects()});
         requestFrames(kFramesAfterInput);
     }
     if (options_.window_screenshot && options_.frames > 0 && loop_.frames_drawn == options_.frames) {

@@ -50,12 +50,13 @@ int ExplorerApp::run() {
         if (loop_.frames_pending == 0 && imgui_compat::inputEventsPending()) requestFrames(1);
         if (scripted || loop_.frames_pending > 0) {
             glfwPollEvents();
-        } else if (instruments_.outlinePending(scene_, resolvedObjects())) {
-            // Idle with the selection's outline out of date: its id image is rendered now, after the
-            // frames input asked for, so a key pressed meanwhile waits for one render, not a frame.
+        } else if (instruments_.idlePending(InstrumentContext{scene_, renderer_, resolvedObjects()})) {
+            // Idle with an instrument's work to do (the selection's outline out of date: its id image),
+            // done now, after the frames input asked for, so a key pressed meanwhile waits for one
+            // render, not a frame.
             glfwPollEvents();
             if (loop_.frames_pending == 0 && !glfwWindowShouldClose(handle) &&
-                instruments_.refreshOutline(scene_, renderer_, resolvedObjects()))
+                instruments_.idleWork(InstrumentContext{scene_, renderer_, resolvedObjects()}))
                 requestFrames(1);
         } else if (loop_.precompile_pending) {
             // Idle, with programs still to build ahead: one per turn, then look at the events again,
@@ -63,9 +64,9 @@ int ExplorerApp::run() {
             // frame times would include the compiles.
             glfwPollEvents();
             if (loop_.frames_pending == 0 && !glfwWindowShouldClose(handle)) precompileWhileIdle();
-        } else if (instruments_.watchingShaders()) {
-            // Watching shader files: wake a few times a second to look at them (a stat() per file).
-            glfwWaitEventsTimeout(std::chrono::duration<double>(InstrumentHost::kShaderPollInterval).count());
+        } else if (const auto interval = instruments_.pollInterval()) {
+            // An instrument watches files (the live shaders): wake a few times a second to look at them.
+            glfwWaitEventsTimeout(std::chrono::duration<double>(*interval).count());
         } else if (ImGui::GetIO().WantTextInput) {
             glfwWaitEventsTimeout(0.5);  // keep the text cursor blinking, at two frames a second
             requestFrames(1);
@@ -73,7 +74,7 @@ int ExplorerApp::run() {
             glfwWaitEvents();  // idle: sleep until the next event
         }
         if (glfwWindowShouldClose(handle)) break;
-        if (instruments_.pollShaders(renderer_)) requestFrames(kFramesAfterInput);
+        if (instruments_.poll(renderer_)) requestFrames(kFramesAfterInput);
         if (!scripted && loop_.frames_pending == 0) continue;
         if (loop_.frames_pending > 0) --loop_.frames_pending;
         frame();
@@ -83,8 +84,7 @@ int ExplorerApp::run() {
         // The first frames compile shader variants; the median is the steady state.
         std::printf("shadelab: %d frames, median frame %.2f ms, median scene draw %.2f ms (%s)\n", loop_.frames_drawn,
                     loop_.frame_ms.overallMedian(), loop_.scene_ms.overallMedian(), status_.gl_renderer.c_str());
-        const std::string probe = instruments_.probeSummary(scene_);
-        if (!probe.empty()) std::printf("shadelab: %s\n", probe.c_str());
+        for (const std::string& line : instruments_.reports(scene_)) std::printf("shadelab: %s\n", line.c_str());
     }
     return loop_.exit_status;
 }

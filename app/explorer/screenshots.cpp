@@ -32,12 +32,9 @@ Image renderSplitScreenshot(InstrumentHost& instruments, Renderer& main, const S
             pasteTile(shot, renderer.renderImage(scenes[i], tile.width, tile.height, obj), tile);
             continue;
         }
-        // The |A - B| pane: the heat map of A and B rendered at this tile's size, on the scale the
-        // window's pane uses (its largest difference, or the Compare window's fixed value).
-        if (scenes.size() < 2) continue;
-        const DifferenceMap map = differenceOf(main.renderImage(scenes[0], tile.width, tile.height, obj),
-                                               instruments.paneRenderer(1, main).renderImage(scenes[1], tile.width, tile.height, obj));
-        pasteTile(shot, heatMapImage(map, instruments.differenceScaleFor(map), a.srgb_output), tile);
+        // A pane without a scene (the |A - B| heat map): its instrument's picture at this tile's size.
+        if (const std::optional<Image> picture = instruments.screenshotPane(i, tile.width, tile.height, InstrumentContext{a, main, obj}))
+            pasteTile(shot, *picture, tile);
     }
     return shot;
 }

@@ -25,9 +25,9 @@ bool ExplorerApp::sceneSettled() const {
 }
 
 void ExplorerApp::selectAt(double x, double y) {
-    const ClickPick pick = instruments_.pickAt(x, y, scene_, renderer_, resolvedObjects());
+    const ClickPick pick = instruments_.click(x, y, InstrumentContext{scene_, renderer_, resolvedObjects()});
     if (!pick.error.empty()) {
-        status_.message = "Select: " + pick.error;
+        status_.message = pick.error;
     } else if (!pick.on_scene_pane) {
         return;  // the |A - B| pane: nothing to select there
     } else if (!pick.object || *pick.object >= scene_.objects.size()) {

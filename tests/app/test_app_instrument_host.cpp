@@ -42,20 +42,20 @@ TEST(InstrumentHost, RoutesEachInstrumentKeyAndLeavesTheOthers) {
     EXPECT_TRUE(host.runCommand(Command::ToggleShadingTriptych));
     EXPECT_EQ(host.viewLayout(), ViewLayout::Single);
 
-    EXPECT_FALSE(host.rendererWireframe());
+    EXPECT_FALSE(host.paneRequests().rendererWireframe());
     EXPECT_TRUE(host.runCommand(Command::ToggleWireframe));
-    EXPECT_TRUE(host.rendererWireframe());
+    EXPECT_TRUE(host.paneRequests().rendererWireframe());
     // A false-colour view covers the drawn scene: the renderers stop drawing the wireframe under it.
     EXPECT_TRUE(host.runCommand(Command::FalseColorNDotL));
-    EXPECT_FALSE(host.rendererWireframe());
-    EXPECT_FALSE(host.falseColorCovers(0));  // nothing computed yet: the shaded scene stays visible
+    EXPECT_FALSE(host.paneRequests().rendererWireframe());
+    EXPECT_FALSE(host.coversPane(0));  // nothing computed yet: the shaded scene stays visible
     EXPECT_TRUE(host.runCommand(Command::FalseColorNDotL));  // the same key goes back
-    EXPECT_TRUE(host.rendererWireframe());
+    EXPECT_TRUE(host.paneRequests().rendererWireframe());
 
-    EXPECT_FALSE(host.probesOnClick(0));
-    EXPECT_TRUE(host.probesOnClick(kModControl));  // Ctrl+click probes at any time
+    EXPECT_FALSE(host.claimsPress(0));
+    EXPECT_TRUE(host.claimsPress(kModControl));  // Ctrl+click probes at any time
     EXPECT_TRUE(host.runCommand(Command::ToggleProbeTool));
-    EXPECT_TRUE(host.probesOnClick(0));
+    EXPECT_TRUE(host.claimsPress(0));
 
     // Keys of the explorer and of the scene are no instrument's.
     for (Command other : {Command::Save, Command::Undo, Command::ShadingFlat, Command::TermsSum, Command::ResetCamera})
@@ -65,8 +65,8 @@ TEST(InstrumentHost, RoutesEachInstrumentKeyAndLeavesTheOthers) {
 TEST(InstrumentHost, StartupOptionsOpenTheirInstruments) {
     const InstrumentHost host = hostWith({"compare", "wireframe", "probe"});
     EXPECT_EQ(host.viewLayout(), ViewLayout::CompareAB);
-    EXPECT_TRUE(host.rendererWireframe());
-    EXPECT_TRUE(host.probesOnClick(0));
+    EXPECT_TRUE(host.paneRequests().rendererWireframe());
+    EXPECT_TRUE(host.claimsPress(0));
     EXPECT_EQ(hostWith({"shading"}).viewLayout(), ViewLayout::ShadingTriptych);
 }
 

@@ -61,6 +61,8 @@ class ChallengeInstrument final : public WindowInstrument {
 public:
     explicit ChallengeInstrument(const PaneSplit& split)
         : WindowInstrument(split, "challenge", {"Challenge mode"}, {}) {}
+    // None: starting a challenge replaces the scene, so it is not reopened at start-up.
+    void appendOpenNames(std::vector<std::string>&) const override {}
 
 private:
     void drawOpenWindow(InstrumentFrame& frame) override;

@@ -44,6 +44,28 @@ void CompareInstrument::setLayout(ViewLayout layout) {
     if (split_.setLayout(layout) && layout != ViewLayout::Single) window_open_ = true;
 }
 
+void CompareInstrument::start(const InstrumentOptions& options) {
+    for (const std::string& name : options.open) {
+        if (name == "compare") setLayout(ViewLayout::CompareAB);
+        else if (name == "shading") setLayout(ViewLayout::ShadingTriptych);
+        else if (name == "difference") heat_map_open_ = true;
+    }
+}
+
+void CompareInstrument::appendOpenNames(std::vector<std::string>& names) const {
+    if (split_.viewLayout() == ViewLayout::CompareAB) names.emplace_back("compare");
+    if (split_.viewLayout() == ViewLayout::ShadingTriptych) names.emplace_back("shading");
+    if (heat_map_open_) names.emplace_back("difference");
+}
+
+std::optional<Image> CompareInstrument::screenshotPane(std::size_t pane, int width, int height, const InstrumentContext& context) {
+    const std::vector<Scene> scenes = split_.paneScenes(context.scene);
+    if (!heatMapInPane() || pane < scenes.size() || scenes.size() < 2) return std::nullopt;
+    const DifferenceMap map = differenceOf(context.main.renderImage(scenes[0], width, height, context.obj),
+                                           split_.paneRenderer(1, context.main).renderImage(scenes[1], width, height, context.obj));
+    return heatMapImage(map, scaleFor(map), context.scene.srgb_output);
+}
+
 void CompareInstrument::drawMenuItems(Scene&) {
     const ViewLayout layout = split_.viewLayout();
     if (ImGui::MenuItem("Compare A | B side by side", "C", layout == ViewLayout::CompareAB)) runCommand(Command::ToggleCompare);

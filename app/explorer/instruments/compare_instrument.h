@@ -13,6 +13,7 @@
 #include <chrono>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace shadelab::app {
 
@@ -26,17 +27,21 @@ public:
     void drawWindow(InstrumentFrame& frame) override;
     void drawPane(const PaneView& pane, PaneLayer layer) override;
 
+    // "compare", "shading" and "difference" in InstrumentOptions::open (of the layouts, the last named).
+    void start(const InstrumentOptions& options) override;
+    void appendOpenNames(std::vector<std::string>& names) const override;
+    // The heat map, while on, takes a pane of its own in A | B.
+    void shapePanes(PaneRequests& requests) const override { requests.heat_map_pane = heat_map_open_; }
+    // The |A - B| pane: the heat map of A and B rendered at this size, on the scale the pane shows.
+    std::optional<Image> screenshotPane(std::size_t pane, int width, int height, const InstrumentContext& context) override;
+
+private:
     // Changes the split (and opens the Compare window for a split layout).
     void setLayout(ViewLayout layout);
-    void openHeatMap() { heat_map_open_ = true; }
-    // Whether the heat map is on (in A | B it takes a third pane).
-    bool heatMapOpen() const { return heat_map_open_; }
+    bool heatMapInPane() const;
     // The top of the heat map's scale for `map`: its largest difference, or the fixed value the
     // Compare window sets (so a screenshot of the pane uses the scale the window shows).
     double scaleFor(const DifferenceMap& map) const { return auto_scale_ ? map.max : fixed_scale_; }
-
-private:
-    bool heatMapInPane() const;
     void compareWindow(Scene& scene, float ui_scale);
     void updateHeatMap(const Scene& a, Renderer& main, const ResolvedObjs& obj);
     void heatMapWindow(const Scene& a, float ui_scale);

@@ -20,7 +20,7 @@ void FalseColorInstrument::setView(std::optional<FalseColorView> view, std::opti
     choose_light_ = view.has_value() && !light.has_value();
 }
 
-bool FalseColorInstrument::covers(std::size_t pane) const {
+bool FalseColorInstrument::coversPane(std::size_t pane) const {
     const std::vector<PanePixels>& pixels = split_.pixels();
     if (!view_ || pane >= panes_.size() || pane >= pixels.size()) return false;
     const Pane& p = panes_[pane];

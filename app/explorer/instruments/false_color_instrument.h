@@ -42,7 +42,13 @@ public:
     // the pane's size, without an error): the picture covers the whole pane, so the explorer need not
     // draw the shaded scene under it. False otherwise, also when the view failed: the shaded scene
     // stays visible behind the error message.
-    bool covers(std::size_t pane) const;
+    bool coversPane(std::size_t pane) const override;
+    // InstrumentOptions::false_color_view and its light, shown from the start.
+    void start(const InstrumentOptions& options) override {
+        if (options.false_color_view) setView(options.false_color_view, options.false_color_light);
+    }
+    // A chosen view replaces the shaded picture (once computed, see coversPane).
+    void shapePanes(PaneRequests& requests) const override { requests.picture_replaced = view_.has_value(); }
 
 private:
     // One scene pane's view. The debug images are rendered again only when the pane's surface changes

@@ -1,11 +1,13 @@
 // instrument.h — the one small interface every teaching instrument in the explorer implements.
 //
-// The host (instrument_host.h) keeps a list of instruments and calls each of them, in its list's
-// order, at fixed points of the frame: its menu items (the Instruments menu), its commands (keys),
-// its windows, its drawing over the panes, and the notice that the scene changed. An instrument owns
-// all of its own state; what several instruments share is the split of the viewport into panes
-// (pane_split.h), which they receive at construction, and the widget rectangles the window tests
-// read (widget_rects.h).
+// The host (instrument_host.h) keeps a list of instruments and reaches them only through this
+// interface, calling each of them, in its list's order, at fixed points of the frame: its menu items
+// (the Instruments menu), its commands (keys), its windows, its drawing over the panes, the notice
+// that the scene changed, and the explorer's questions between frames (a press or click in the
+// viewport, idle work, a scripted run's report). An instrument owns all of its own state; what
+// several instruments share is the split of the viewport into panes (pane_split.h), which they
+// receive at construction, and the widget rectangles the window tests read (widget_rects.h). What
+// an instrument needs of the explorer outside a frame comes as an InstrumentContext.
 //
 // Nothing here makes GL calls of its own: pictures come from the core's Renderer, numbers from the
 // core's reference, and drawing over the panes goes through Dear ImGui's draw lists.
@@ -17,16 +19,78 @@
 #include "shortcuts.h"
 #include "widget_rects.h"
 
+#include "shadelab/false_color.h"
+#include "shadelab/image.h"
 #include "shadelab/renderer.h"
 #include "shadelab/scene.h"
 
 #include <imgui.h>
 
+#include <algorithm>
+#include <array>
+#include <chrono>
 #include <cstddef>
 #include <filesystem>
 #include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
 
 namespace shadelab::app {
+
+// Start-up choices (command line; the window tests use them to open an instrument directly). Each
+// instrument takes its own part (Instrument::start).
+struct InstrumentOptions {
+    // Any of instrumentNames() (instrument_host.h). Unknown names are refused by the command line, not here.
+    std::vector<std::string> open;
+    // Probe the point at this fraction of pane A (x right, y down, 0..1) after the first frame.
+    std::optional<std::array<double, 2>> probe_fraction;
+    std::filesystem::path shader_dir;  // the folder "watch shaders" reads (default: shaderSourceDir())
+    bool watch_shaders = false;
+    int plots_tab = -1;                // 0 lobe, 1 polar, 2 alpha <-> beta, 3 attenuation
+    int lecture_step = 1;              // with "lecture": the step to open first (1-based; past the end: the last)
+    // A false-colour view to show from the start (explorer --view), and its light (0-based; unset:
+    // the first light that suits the view, see preferredLight in term_views.h).
+    std::optional<FalseColorView> false_color_view;
+    std::optional<int> false_color_light;
+
+    // Whether `open` names `name`.
+    bool opens(std::string_view name) const { return std::find(open.begin(), open.end(), name) != open.end(); }
+};
+
+// What an instrument may use of the explorer outside its windows (a press, idle work, the first frame).
+struct InstrumentContext {
+    const Scene& scene;         // scene A, the document
+    Renderer& main;             // the explorer's renderer (it draws pane 0)
+    const ResolvedObjs& obj;    // each object's OBJ file, resolved against the document's folder
+};
+
+// What a press or click in the viewport found.
+struct ClickPick {
+    bool on_scene_pane = false;         // false: outside every pane that shows a scene (or it failed to render)
+    std::optional<std::size_t> object;  // the object under the cursor; empty: the background
+    // Why nothing could be picked, in the status line's words with the instrument's own name first
+    // ("Select: ...", "Probe: ..."); empty when something was.
+    std::string error;
+};
+
+// The explorer's selection, handed to every instrument each frame before the panes are drawn.
+struct Selection {
+    std::size_t object = 0;              // the object the panel edits (and the outline shows)
+    bool same_material_for_all = false;  // the panel edits every object's material at once
+    bool settled = true;                 // no gesture or held widget is changing the scene
+};
+
+// What the instruments together ask of the panes' drawing this frame; each sets its own part
+// (Instrument::shapePanes) and the host reads the whole.
+struct PaneRequests {
+    bool heat_map_pane = false;     // the |A - B| heat map takes a pane of its own (pane_split.h)
+    bool picture_replaced = false;  // a false-colour view is chosen: its picture covers the drawn scene
+    bool wireframe = false;         // the wireframe overlay is on
+    // Whether the panes' renderers draw the wireframe: not under a false-colour picture, which covers
+    // the drawn scene (the mesh overlays draw the wireframe over the picture instead).
+    bool rendererWireframe() const { return wireframe && !picture_replaced; }
+};
 
 // What the explorer has to do for the instruments after the frame.
 struct InstrumentRequests {
@@ -92,6 +156,81 @@ public:
     // The scene differs from the one the last frame showed (an edit, an open, undo).
     virtual void sceneChanged(const Scene& scene) { (void)scene; }
 
+    // ---- start-up and settings ----
+    // Opens what `options` ask of this instrument (InstrumentOptions::open names it, or its own fields).
+    virtual void start(const InstrumentOptions& options) { (void)options; }
+    // Appends the names InstrumentOptions::open reopens this instrument's present state with (the
+    // explorer remembers them). An instrument whose opening replaces the scene appends none.
+    virtual void appendOpenNames(std::vector<std::string>& names) const { (void)names; }
+
+    // ---- the panes ----
+    // Sets this instrument's part of what the panes' drawing needs this frame.
+    virtual void shapePanes(PaneRequests& requests) const { (void)requests; }
+    // True when this instrument's picture covers pane `pane` this frame: the explorer does not draw
+    // the shaded scene under it.
+    virtual bool coversPane(std::size_t pane) const {
+        (void)pane;
+        return false;
+    }
+    // The picture of pane `pane` in a viewport screenshot at `width` x `height` pixels, for a pane
+    // that shows no scene but this instrument's own picture (the |A - B| heat map); empty otherwise.
+    virtual std::optional<Image> screenshotPane(std::size_t pane, int width, int height, const InstrumentContext& context) {
+        (void)pane, (void)width, (void)height, (void)context;
+        return std::nullopt;
+    }
+
+    // ---- the pointer and the selection ----
+    // True when a left press in the viewport with these GLFW modifier bits is this instrument's: the
+    // explorer neither orbits nor selects then, and hands the press to press().
+    virtual bool claimsPress(int mods) const {
+        (void)mods;
+        return false;
+    }
+    // A press this instrument claimed, at window point (x, y). `object`: the object the explorer selects.
+    virtual ClickPick press(double x, double y, const InstrumentContext& context) {
+        (void)x, (void)y, (void)context;
+        return {};
+    }
+    // A click that selects (press and release in place, claimed by no instrument) at window point
+    // (x, y): what lies under it, when this instrument is the one that finds out; empty otherwise.
+    virtual std::optional<ClickPick> click(double x, double y, const InstrumentContext& context) {
+        (void)x, (void)y, (void)context;
+        return std::nullopt;
+    }
+    // The explorer's selection, every frame before the panes are drawn.
+    virtual void setSelection(const Selection& selection) { (void)selection; }
+
+    // ---- between frames ----
+    // Whether idleWork() has something to do now (the explorer then does it when no frame is pending).
+    virtual bool idlePending(const InstrumentContext& context) const {
+        (void)context;
+        return false;
+    }
+    // Does the work idlePending() announced. Returns whether a frame is needed to show its result.
+    virtual bool idleWork(const InstrumentContext& context) {
+        (void)context;
+        return false;
+    }
+    // How often the explorer should wake to call poll() while it is idle; empty: no need.
+    virtual std::optional<std::chrono::milliseconds> pollInterval() const { return std::nullopt; }
+    // Looks at what this instrument watches outside the explorer (files). Returns whether a frame is needed.
+    virtual bool poll(Renderer& main) {
+        (void)main;
+        return false;
+    }
+    // The explorer's renderers read their shaders from `folder` (empty: the embedded copies), or, with
+    // `refusal` not empty, refused to switch to it (why), keeping the folder they had.
+    virtual void shaderFolderChanged(const std::filesystem::path& folder, const std::string& refusal) {
+        (void)folder, (void)refusal;
+    }
+    // After the explorer's first frame (the pane layout is known).
+    virtual void afterFirstFrame(const InstrumentContext& context) { (void)context; }
+    // One line for scripted runs and the window tests (empty: nothing to say).
+    virtual std::string report(const Scene& scene) const {
+        (void)scene;
+        return {};
+    }
+
 protected:
     // `name`: a string literal (it is kept, not copied).
     Instrument(const char* name, int menu_group) : name_(name), menu_group_(menu_group) {}
@@ -135,6 +274,14 @@ public:
     }
     void openWindow() { open_ = true; }
     bool windowOpen() const { return open_; }
+    // Opens the window when InstrumentOptions::open names it (name()).
+    void start(const InstrumentOptions& options) override {
+        if (options.opens(name())) open_ = true;
+    }
+    // Its name while the window is open (see Instrument::appendOpenNames).
+    void appendOpenNames(std::vector<std::string>& names) const override {
+        if (open_) names.emplace_back(name());
+    }
 
 protected:
     // `name`: as Instrument::name(). Window instruments share the menu's last group.

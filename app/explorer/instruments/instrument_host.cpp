@@ -18,8 +18,6 @@ namespace shadelab::app {
 
 namespace fs = std::filesystem;
 
-const std::chrono::milliseconds InstrumentHost::kShaderPollInterval = LiveShaders::kPollInterval;
-
 const std::vector<std::string>& instrumentNames() {
     static const std::vector<std::string> names{"probe",  "compare", "shading", "difference", "plots",    "export",
                                                 "shaders", "lecture", "challenge", "wireframe", "normals"};
@@ -37,29 +35,6 @@ InstrumentHost::InstrumentHost(const InstrumentOptions& options) {
     auto lecture = std::make_unique<LectureInstrument>(split_);
     auto challenge = std::make_unique<ChallengeInstrument>(split_);
     auto outline = std::make_unique<SelectionOutline>(split_, rects_);
-    probe_ = probe.get();
-    outline_ = outline.get();
-    compare_ = compare.get();
-    false_color_ = false_color.get();
-    overlays_ = overlays.get();
-    shaders_ = shaders.get();
-    plots_ = plots.get();
-    exporter_ = exporter.get();
-
-    for (const std::string& name : options.open) {
-        if (name == "probe") probe->open();
-        else if (name == "compare") compare->setLayout(ViewLayout::CompareAB);
-        else if (name == "shading") compare->setLayout(ViewLayout::ShadingTriptych);
-        else if (name == "difference") compare->openHeatMap();
-        else if (name == "plots") plots->openWindow();
-        else if (name == "export") exporter->openWindow();
-        else if (name == "shaders") shaders->openWindow();
-        else if (name == "lecture") lecture->openAt(options.lecture_step);
-        else if (name == "challenge") challenge->openWindow();
-        else if (name == "wireframe") overlays->showWireframe();
-        else if (name == "normals") overlays->showFaceNormals();
-    }
-    if (options.false_color_view) false_color->setView(options.false_color_view, options.false_color_light);
 
     menu_ = {probe.get(), compare.get(), overlays.get(), outline.get(), false_color.get(), plots.get(),
              exporter.get(), shaders.get(), lecture.get(), challenge.get()};
@@ -75,46 +50,55 @@ InstrumentHost::InstrumentHost(const InstrumentOptions& options) {
     instruments_.push_back(std::move(lecture));
     instruments_.push_back(std::move(challenge));
     instruments_.push_back(std::move(shaders));
+    for (const std::unique_ptr<Instrument>& instrument : instruments_) instrument->start(options);
 }
 
 InstrumentHost::~InstrumentHost() = default;
 
 std::vector<std::string> InstrumentHost::openNames() const {
     std::vector<std::string> names;
-    if (probe_->windowOpen()) names.emplace_back("probe");
-    if (split_.viewLayout() == ViewLayout::CompareAB) names.emplace_back("compare");
-    if (split_.viewLayout() == ViewLayout::ShadingTriptych) names.emplace_back("shading");
-    if (compare_->heatMapOpen()) names.emplace_back("difference");
-    if (plots_->windowOpen()) names.emplace_back("plots");
-    if (exporter_->windowOpen()) names.emplace_back("export");
-    if (shaders_->windowOpen()) names.emplace_back("shaders");
-    if (overlays_->wireframeShown()) names.emplace_back("wireframe");
-    if (overlays_->faceNormalsShown()) names.emplace_back("normals");
+    for (const Instrument* instrument : menu_) instrument->appendOpenNames(names);
     return names;
 }
 
 void InstrumentHost::layout(const PaneRect& viewport, int framebuffer_height, float scale_x, float scale_y) {
-    split_.layout(viewport, framebuffer_height, scale_x, scale_y, compare_->heatMapOpen(), rects_);
+    split_.layout(viewport, framebuffer_height, scale_x, scale_y, paneRequests().heat_map_pane, rects_);
 }
 
-bool InstrumentHost::probesOnClick(int mods) const { return probe_->probesOnClick(mods); }
-std::optional<std::size_t> InstrumentHost::probedObject() const { return probe_->probedObject(); }
-
-bool InstrumentHost::probeAt(double x, double y, const Scene& a, Renderer& main, const ResolvedObjs& obj) {
-    return probe_->probeAt(x, y, a, main, obj);
+bool InstrumentHost::claimsPress(int mods) const {
+    for (const std::unique_ptr<Instrument>& instrument : instruments_)
+        if (instrument->claimsPress(mods)) return true;
+    return false;
 }
 
-ClickPick InstrumentHost::pickAt(double x, double y, const Scene& a, Renderer& main, const ResolvedObjs& obj) {
-    return outline_->pick(x, y, a, main, obj);
+ClickPick InstrumentHost::press(double x, double y, int mods, const InstrumentContext& context) {
+    for (const std::unique_ptr<Instrument>& instrument : instruments_)
+        if (instrument->claimsPress(mods)) return instrument->press(x, y, context);
+    return {};
 }
 
-void InstrumentHost::setSelection(std::size_t object, bool same_material_for_all, bool settled) {
-    split_.setOverrideTarget(OverrideTarget{object, same_material_for_all});
-    outline_->setSelection(object, settled);
+ClickPick InstrumentHost::click(double x, double y, const InstrumentContext& context) {
+    for (const std::unique_ptr<Instrument>& instrument : instruments_)
+        if (std::optional<ClickPick> pick = instrument->click(x, y, context)) return std::move(*pick);
+    return {};
 }
 
-bool InstrumentHost::outlinePending(const Scene& a, const ResolvedObjs& obj) const { return outline_->pending(a, obj); }
-bool InstrumentHost::refreshOutline(const Scene& a, Renderer& main, const ResolvedObjs& obj) { return outline_->refresh(a, main, obj); }
+void InstrumentHost::setSelection(const Selection& selection) {
+    split_.setOverrideTarget(OverrideTarget{selection.object, selection.same_material_for_all});
+    for (const std::unique_ptr<Instrument>& instrument : instruments_) instrument->setSelection(selection);
+}
+
+bool InstrumentHost::idlePending(const InstrumentContext& context) const {
+    for (const std::unique_ptr<Instrument>& instrument : instruments_)
+        if (instrument->idlePending(context)) return true;
+    return false;
+}
+
+bool InstrumentHost::idleWork(const InstrumentContext& context) {
+    bool frame_needed = false;
+    for (const std::unique_ptr<Instrument>& instrument : instruments_) frame_needed |= instrument->idleWork(context);
+    return frame_needed;
+}
 
 bool InstrumentHost::runCommand(Command command) {
     for (const std::unique_ptr<Instrument>& instrument : instruments_) {
@@ -123,9 +107,23 @@ bool InstrumentHost::runCommand(Command command) {
     return false;
 }
 
-bool InstrumentHost::rendererWireframe() const { return overlays_->rendererWireframe(false_color_->view().has_value()); }
-bool InstrumentHost::falseColorCovers(std::size_t pane) const { return false_color_->covers(pane); }
-double InstrumentHost::differenceScaleFor(const DifferenceMap& map) const { return compare_->scaleFor(map); }
+PaneRequests InstrumentHost::paneRequests() const {
+    PaneRequests requests;
+    for (const std::unique_ptr<Instrument>& instrument : instruments_) instrument->shapePanes(requests);
+    return requests;
+}
+
+bool InstrumentHost::coversPane(std::size_t pane) const {
+    for (const std::unique_ptr<Instrument>& instrument : instruments_)
+        if (instrument->coversPane(pane)) return true;
+    return false;
+}
+
+std::optional<Image> InstrumentHost::screenshotPane(std::size_t pane, int width, int height, const InstrumentContext& context) {
+    for (const std::unique_ptr<Instrument>& instrument : instruments_)
+        if (std::optional<Image> image = instrument->screenshotPane(pane, width, height, context)) return image;
+    return std::nullopt;
+}
 
 void InstrumentHost::drawMenu(Scene& scene) {
     if (!ImGui::BeginMenu("Instruments")) return;
@@ -151,7 +149,7 @@ void InstrumentHost::drawOverlays(const Scene& scene, float ui_scale) {
     PaneView view;
     view.list = ImGui::GetBackgroundDrawList();
     view.ui_scale = ui_scale;
-    view.picture_replaced = false_color_->view().has_value();
+    view.picture_replaced = paneRequests().picture_replaced;
     const auto draw = [&](std::initializer_list<PaneLayer> layers) {
         for (PaneLayer layer : layers)
             for (const std::unique_ptr<Instrument>& instrument : instruments_) instrument->drawPane(view, layer);
@@ -191,12 +189,32 @@ void InstrumentHost::sceneChanged(const Scene& scene) {
     for (const std::unique_ptr<Instrument>& instrument : instruments_) instrument->sceneChanged(scene);
 }
 
-void InstrumentHost::afterFirstFrame(const Scene& a, Renderer& main, const ResolvedObjs& obj) { probe_->afterFirstFrame(a, main, obj); }
-std::string InstrumentHost::probeSummary(const Scene& a) const { return probe_->summary(a); }
+void InstrumentHost::afterFirstFrame(const InstrumentContext& context) {
+    for (const std::unique_ptr<Instrument>& instrument : instruments_) instrument->afterFirstFrame(context);
+}
 
-bool InstrumentHost::watchingShaders() const { return shaders_->watching(); }
-void InstrumentHost::shaderFolderInUse(const fs::path& folder) { shaders_->folderInUse(folder); }
-void InstrumentHost::shaderFolderRefused(const std::string& message) { shaders_->folderRefused(message); }
-bool InstrumentHost::pollShaders(Renderer& main) { return shaders_->poll(main); }
+std::vector<std::string> InstrumentHost::reports(const Scene& a) const {
+    std::vector<std::string> lines;
+    for (const std::unique_ptr<Instrument>& instrument : instruments_)
+        if (std::string line = instrument->report(a); !line.empty()) lines.push_back(std::move(line));
+    return lines;
+}
+
+std::optional<std::chrono::milliseconds> InstrumentHost::pollInterval() const {
+    std::optional<std::chrono::milliseconds> shortest;
+    for (const std::unique_ptr<Instrument>& instrument : instruments_)
+        if (const auto interval = instrument->pollInterval(); interval && (!shortest || *interval < *shortest)) shortest = interval;
+    return shortest;
+}
+
+bool InstrumentHost::poll(Renderer& main) {
+    bool frame_needed = false;
+    for (const std::unique_ptr<Instrument>& instrument : instruments_) frame_needed |= instrument->poll(main);
+    return frame_needed;
+}
+
+void InstrumentHost::shaderFolderChanged(const fs::path& folder, const std::string& refusal) {
+    for (const std::unique_ptr<Instrument>& instrument : instruments_) instrument->shaderFolderChanged(folder, refusal);
+}
 
 }  // namespace shadelab::app

@@ -53,6 +53,12 @@ public:
         : WindowInstrument(split, "lecture", {"Lecture mode"}, {.bottom_left = true}) {}
     // Opens the built-in lecture at `step` (1-based; past the end: the last).
     void openAt(int step);
+    // "lecture" in InstrumentOptions::open: the lecture at InstrumentOptions::lecture_step.
+    void start(const InstrumentOptions& options) override {
+        if (options.opens(name())) openAt(options.lecture_step);
+    }
+    // None: opening lecture mode replaces the scene, so it is not reopened at start-up.
+    void appendOpenNames(std::vector<std::string>&) const override {}
 
 private:
     void drawOpenWindow(InstrumentFrame& frame) override;

@@ -174,7 +174,12 @@ void LiveShaders::drawWindow(InstrumentFrame& frame) {
     ImGui::End();
 }
 
-void LiveShaders::folderInUse(const fs::path& folder) {
+void LiveShaders::shaderFolderChanged(const fs::path& folder, const std::string& refusal) {
+    if (!refusal.empty()) {
+        error_ = "Not switched: " + refusal;
+        window_open_ = true;
+        return;
+    }
     folder_in_use_ = folder;
     error_.clear();
     reloads_ = 0;
@@ -188,11 +193,6 @@ void LiveShaders::folderInUse(const fs::path& folder) {
     }
     // The other panes' renderers are rebuilt on their next use, from the same source.
     split_.useShaderFolder(folder);
-}
-
-void LiveShaders::folderRefused(const std::string& message) {
-    error_ = "Not switched: " + message;
-    window_open_ = true;
 }
 
 bool LiveShaders::poll(Renderer& main) {

@@ -24,15 +24,22 @@ public:
     void drawMenuItems(Scene& scene) override;
     void drawWindow(InstrumentFrame& frame) override;
 
-    void openWindow() { window_open_ = true; }
-    bool windowOpen() const { return window_open_; }
-    bool watching() const { return watch_.has_value(); }
+    // "shaders" in InstrumentOptions::open: the window open.
+    void start(const InstrumentOptions& options) override {
+        if (options.opens(name())) window_open_ = true;
+    }
+    void appendOpenNames(std::vector<std::string>& names) const override {
+        if (window_open_) names.emplace_back(name());
+    }
     // Called by the explorer once it switched its renderer (folder empty: embedded), or failed to.
-    void folderInUse(const std::filesystem::path& folder);
-    void folderRefused(const std::string& message);
+    void shaderFolderChanged(const std::filesystem::path& folder, const std::string& refusal) override;
+    // While a folder is watched: every kPollInterval.
+    std::optional<std::chrono::milliseconds> pollInterval() const override {
+        return watch_ ? std::optional<std::chrono::milliseconds>(kPollInterval) : std::nullopt;
+    }
     // Polls the watched folder (at most every kPollInterval) and reloads every renderer when a file
     // changed. Returns true when it reloaded (the explorer then draws a frame).
-    bool poll(Renderer& main);
+    bool poll(Renderer& main) override;
     static constexpr std::chrono::milliseconds kPollInterval{300};
 
 private:

@@ -2,8 +2,9 @@
 // face, drawn over every scene pane from CPU copies of the scene's meshes (overlay_geometry.h): every
 // object with its own mesh and transform.
 //
-// The renderer draws the wireframe itself, depth-tested (rendererWireframe()); only over a
-// false-colour picture, which covers the drawn scene, is it drawn here from the front-facing edges.
+// The renderer draws the wireframe itself, depth-tested (PaneRequests::rendererWireframe,
+// instrument.h); only over a false-colour picture, which covers the drawn scene, is it drawn here
+// from the front-facing edges.
 #pragma once
 
 #include "instrument.h"
@@ -26,12 +27,16 @@ public:
     void drawPane(const PaneView& pane, PaneLayer layer) override;
     void sceneChanged(const Scene& scene) override;
 
-    void showWireframe() { wireframe_ = true; }
-    void showFaceNormals() { normals_per_face_ = true; }
-    bool wireframeShown() const { return wireframe_; }
-    bool faceNormalsShown() const { return normals_per_face_; }
-    // Whether the panes' renderers draw the wireframe: on, and no false-colour picture covers it.
-    bool rendererWireframe(bool picture_replaced) const { return wireframe_ && !picture_replaced; }
+    // "wireframe" and "normals" (per face) in InstrumentOptions::open.
+    void start(const InstrumentOptions& options) override {
+        if (options.opens("wireframe")) wireframe_ = true;
+        if (options.opens("normals")) normals_per_face_ = true;
+    }
+    void appendOpenNames(std::vector<std::string>& names) const override {
+        if (wireframe_) names.emplace_back("wireframe");
+        if (normals_per_face_) names.emplace_back("normals");
+    }
+    void shapePanes(PaneRequests& requests) const override { requests.wireframe = wireframe_; }
     // The three switches and the last mesh error (the Compare window shows them).
     void drawSwitches();
 

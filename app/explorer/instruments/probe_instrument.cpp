@@ -17,9 +17,14 @@ ProbeInstrument::ProbeInstrument(PaneSplit& split, WidgetRects& rects, std::opti
     if (startup_) window_open_ = true;
 }
 
-void ProbeInstrument::open() {
+void ProbeInstrument::start(const InstrumentOptions& options) {
+    if (!options.opens(name())) return;
     tool_ = true;
     window_open_ = true;
+}
+
+void ProbeInstrument::appendOpenNames(std::vector<std::string>& names) const {
+    if (window_open_) names.emplace_back(name());
 }
 
 void ProbeInstrument::followLayout() {
@@ -47,9 +52,21 @@ bool ProbeInstrument::runCommand(Command command) {
     return true;
 }
 
-bool ProbeInstrument::probesOnClick(int mods) const { return tool_ || (mods & kModControl) != 0; }
+bool ProbeInstrument::claimsPress(int mods) const { return tool_ || (mods & kModControl) != 0; }
 
-bool ProbeInstrument::probeAt(double x, double y, const Scene& a, Renderer& main, const ResolvedObjs& obj) {
+ClickPick ProbeInstrument::press(double x, double y, const InstrumentContext& context) {
+    ClickPick pick;
+    // The probe renders the pane's debug images once and reads the pixel under the cursor.
+    if (!probeAt(x, y, context)) {
+        pick.error = "Probe: that pixel shows the background; click the object";
+        return pick;
+    }
+    pick.on_scene_pane = true;
+    if (probe_.hasPoint()) pick.object = probe_.point()->object;
+    return pick;
+}
+
+bool ProbeInstrument::probeAt(double x, double y, const InstrumentContext& context) {
     followLayout();
     const std::vector<PaneRect>& panes = split_.panes();
     const std::optional<int> pane = paneAt(panes, x, y);
@@ -58,23 +75,24 @@ bool ProbeInstrument::probeAt(double x, double y, const Scene& a, Renderer& main
     const PanePixels& pixels = split_.pixels()[i];
     const std::optional<PanePixel> pixel = pixelInPane(panes[i], pixels, x, y);
     if (!pixel) return false;
-    const std::vector<Scene> scenes = split_.paneScenes(a);
+    const std::vector<Scene> scenes = split_.paneScenes(context.scene);
     if (i >= scenes.size()) return false;  // the |A - B| pane shows no scene
     pane_ = *pane;
     window_open_ = true;
-    return probe_.pick(split_.paneRenderer(*pane, main), scenes[i], obj, pixel->x, pixel->y, pixels.width, pixels.height);
+    return probe_.pick(split_.paneRenderer(*pane, context.main), scenes[i], context.obj, pixel->x, pixel->y, pixels.width,
+                       pixels.height);
 }
 
-void ProbeInstrument::afterFirstFrame(const Scene& a, Renderer& main, const ResolvedObjs& obj) {
+void ProbeInstrument::afterFirstFrame(const InstrumentContext& context) {
     if (!startup_ || split_.panes().empty()) return;
     const PaneRect& pane = split_.panes().front();
     const double x = pane.x + std::clamp((*startup_)[0], 0.0, 1.0) * (pane.w - 1.0f);
     const double y = pane.y + std::clamp((*startup_)[1], 0.0, 1.0) * (pane.h - 1.0f);
     startup_.reset();
-    probeAt(x, y, a, main, obj);
+    probeAt(x, y, context);
 }
 
-std::string ProbeInstrument::summary(const Scene& a) const {
+std::string ProbeInstrument::report(const Scene& a) const {
     if (!probe_.hasPoint()) return {};
     const std::vector<Scene> scenes = split_.paneScenes(a);
     const Scene& s = scenes[static_cast<std::size_t>(std::clamp(pane_, 0, static_cast<int>(scenes.size()) - 1))];

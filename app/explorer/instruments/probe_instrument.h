@@ -13,6 +13,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace shadelab::app {
 
@@ -26,30 +27,28 @@ public:
     void drawWindow(InstrumentFrame& frame) override;
     void drawPane(const PaneView& pane, PaneLayer layer) override;
 
-    // The probe tool and its window on.
-    void open();
-    bool windowOpen() const { return window_open_; }
-    // True when a left press with these GLFW modifier bits probes instead of orbiting: with the probe
-    // tool on, or with Ctrl held.
-    bool probesOnClick(int mods) const;
-    // Probes window point (x, y) if it lies on a scene pane. Returns false when it does not (or shows
-    // the background there, which the probe window then says).
-    // The object the probe's point lies on (read from the object-id buffer), once a point is probed.
-    std::optional<std::size_t> probedObject() const {
-        return probe_.hasPoint() ? std::optional<std::size_t>(probe_.point()->object) : std::nullopt;
-    }
-    bool probeAt(double x, double y, const Scene& a, Renderer& main, const ResolvedObjs& obj);
+    // "probe" in InstrumentOptions::open: the probe tool and its window on.
+    void start(const InstrumentOptions& options) override;
+    void appendOpenNames(std::vector<std::string>& names) const override;
+    // A left press probes instead of orbiting with the probe tool on, or with Ctrl held.
+    bool claimsPress(int mods) const override;
+    // Probes window point (x, y) if it lies on a scene pane; `object` is the object the point lies on
+    // (read from the object-id buffer). A miss (no scene pane there, or the background) is an error.
+    ClickPick press(double x, double y, const InstrumentContext& context) override;
     // After the first frame: the start-up probe, if one was asked for.
-    void afterFirstFrame(const Scene& a, Renderer& main, const ResolvedObjs& obj);
+    void afterFirstFrame(const InstrumentContext& context) override;
     // One line on the probed point for scripted runs and the window tests: the pixel, the reference
     // colour, the GPU colour and the largest difference, then for a textured point its uv and diffuse
     // texel. Empty when nothing is probed.
-    std::string summary(const Scene& a) const;
+    std::string report(const Scene& a) const override;
 
 private:
     // A probed pixel belongs to a pane that changed size with the layout: the point would no longer
     // be under it, so it is dropped (and a new layout starts on pane A).
     void followLayout();
+    // Probes window point (x, y) if it lies on a scene pane. Returns false when it does not (or shows
+    // the background there, which the probe window then says).
+    bool probeAt(double x, double y, const InstrumentContext& context);
 
     PaneSplit& split_;
     WidgetRects& rects_;

@@ -36,7 +36,8 @@ bool SelectionOutline::renderIds(std::size_t pane, const Scene& scene, Renderer&
     return !panes_[pane]->failed;
 }
 
-ClickPick SelectionOutline::pick(double x, double y, const Scene& a, Renderer& main, const ResolvedObjs& obj) {
+std::optional<ClickPick> SelectionOutline::click(double x, double y, const InstrumentContext& context) {
+    const Scene& a = context.scene;
     ClickPick result;
     const std::vector<PaneRect>& panes = split_.panes();
     const std::optional<int> pane = paneAt(panes, x, y);
@@ -47,9 +48,10 @@ ClickPick SelectionOutline::pick(double x, double y, const Scene& a, Renderer& m
     const PanePixels& pixels = split_.pixels()[i];
     const std::optional<PanePixel> pixel = pixelInPane(panes[i], pixels, x, y);
     if (!pixel) return result;
-    const bool cached = i < panes_.size() && panes_[i] && current(*panes_[i], scenes[i], obj, pixels.width, pixels.height);
-    if ((!cached || panes_[i]->failed) && !renderIds(i, scenes[i], main, obj)) {
-        result.error = error_;
+    const bool cached =
+        i < panes_.size() && panes_[i] && current(*panes_[i], scenes[i], context.obj, pixels.width, pixels.height);
+    if ((!cached || panes_[i]->failed) && !renderIds(i, scenes[i], context.main, context.obj)) {
+        result.error = "Select: " + error_;
         return result;
     }
     result.on_scene_pane = true;
@@ -57,28 +59,31 @@ ClickPick SelectionOutline::pick(double x, double y, const Scene& a, Renderer& m
     return result;
 }
 
-bool SelectionOutline::pending(const Scene& a, const ResolvedObjs& obj) const {
+bool SelectionOutline::idlePending(const InstrumentContext& context) const {
+    const Scene& a = context.scene;
     if (!enabled_ || hidden_ || !settled_ || a.objects.size() < 2) return false;
     const std::vector<Scene> scenes = split_.paneScenes(a);
     const std::size_t count = std::min(scenes.size(), split_.pixels().size());
     for (std::size_t i = 0; i < count; ++i) {
         const PanePixels& pixels = split_.pixels()[i];
         if (pixels.width <= 0 || pixels.height <= 0) continue;
-        if (i >= panes_.size() || !panes_[i] || !current(*panes_[i], scenes[i], obj, pixels.width, pixels.height)) return true;
+        if (i >= panes_.size() || !panes_[i] || !current(*panes_[i], scenes[i], context.obj, pixels.width, pixels.height))
+            return true;
     }
     return false;
 }
 
-bool SelectionOutline::refresh(const Scene& a, Renderer& main, const ResolvedObjs& obj) {
-    if (!pending(a, obj)) return false;
+bool SelectionOutline::idleWork(const InstrumentContext& context) {
+    if (!idlePending(context)) return false;
+    const Scene& a = context.scene;
     const std::vector<Scene> scenes = split_.paneScenes(a);
     const std::size_t count = std::min(scenes.size(), split_.pixels().size());
     bool rendered = false;
     for (std::size_t i = 0; i < count; ++i) {
         const PanePixels& pixels = split_.pixels()[i];
         if (pixels.width <= 0 || pixels.height <= 0) continue;
-        if (i < panes_.size() && panes_[i] && current(*panes_[i], scenes[i], obj, pixels.width, pixels.height)) continue;
-        rendered |= renderIds(i, scenes[i], main, obj);
+        if (i < panes_.size() && panes_[i] && current(*panes_[i], scenes[i], context.obj, pixels.width, pixels.height)) continue;
+        rendered |= renderIds(i, scenes[i], context.main, context.obj);
         updateRuns(*panes_[i]);
     }
     return rendered;

@@ -30,13 +30,6 @@
 
 namespace shadelab::app {
 
-// What a click found.
-struct ClickPick {
-    bool on_scene_pane = false;         // false: outside every pane that shows a scene (or it failed to render)
-    std::optional<std::size_t> object;  // the object under the cursor; empty: the background
-    std::string error;                  // why nothing could be picked (a mesh that does not build)
-};
-
 class SelectionOutline final : public Instrument {
 public:
     SelectionOutline(PaneSplit& split, WidgetRects& rects) : Instrument("outline", 2), split_(split), rects_(rects) {}
@@ -45,18 +38,19 @@ public:
     void drawWindow(InstrumentFrame& frame) override;
     void drawPane(const PaneView& pane, PaneLayer layer) override;
 
-    // The object under window point (x, y) of scene A's panes (A, B, the shadings of A).
-    ClickPick pick(double x, double y, const Scene& a, Renderer& main, const ResolvedObjs& obj);
-    // Whether refresh() has an id image to render for scene A's panes now.
-    bool pending(const Scene& a, const ResolvedObjs& obj) const;
+    // The object under window point (x, y) of scene A's panes (A, B, the shadings of A); `error`
+    // when a mesh does not build.
+    std::optional<ClickPick> click(double x, double y, const InstrumentContext& context) override;
+    // Whether idleWork() has an id image to render for scene A's panes now.
+    bool idlePending(const InstrumentContext& context) const override;
     // Renders the id images that are out of date (each pane's scene at its pixel size). Returns whether
     // one was rendered (the explorer then draws a frame to show the outline). A render that fails is
     // not tried again until the scene changes.
-    bool refresh(const Scene& a, Renderer& main, const ResolvedObjs& obj);
-    // The object to outline, every frame; `settled`: no gesture or held widget is changing the scene.
-    void setSelection(std::size_t object, bool settled) {
-        selected_ = object;
-        settled_ = settled;
+    bool idleWork(const InstrumentContext& context) override;
+    // The object to outline, every frame.
+    void setSelection(const Selection& selection) override {
+        selected_ = selection.object;
+        settled_ = selection.settled;
     }
 
 private:
