@@ -69,7 +69,7 @@ AnimationJob::AnimationJob(const Scene& base, const std::filesystem::path& base_
 void AnimationJob::renderNext(Renderer& renderer) {
     if (allRendered()) return;
     const AnimationFrame& frame = frames_[next_];
-    renderer.renderImage(frame.scene, request_.width, request_.height, image_, frame.resolved_objs);
+    renderer.renderImage({frame.scene, frame.resolved_objs}, request_.width, request_.height, image_);
     if (request_.output.gif) {
         gif_.addFrame(image_);
     } else {

@@ -370,7 +370,7 @@ void ExplorerApp::drawScene(int fb_height) {
         renderer.options().draw_light_markers = view_.light_markers;
         renderer.options().wireframe = wireframe;
         try {
-            renderer.draw(scenes[i], Viewport{p.x, p.y_bottom, p.width, p.height}, resolvedObjects());
+            renderer.draw({scenes[i], resolvedObjects()}, Viewport{p.x, p.y_bottom, p.width, p.height});
             if (i == 0) docs_.last_good_meshes = meshesOf(scene_);
         } catch (const std::exception& e) {
             noteMeshRefused(e);  // the preset's own model: placeholder; an edit: reverted

@@ -31,7 +31,7 @@ double median(std::vector<double> values) {
 
 void ExplorerApp::precompileWhileIdle() {
     try {
-        const PrecompileStats built = renderer_.precompile(scene_, 1, resolvedObjects());
+        const PrecompileStats built = renderer_.precompile({scene_, resolvedObjects()}, 1);
         loop_.programs_built_ahead += built.compiled;
         loop_.precompile_pending = built.remaining > 0 && built.compiled > 0;
         if (built.compiled > 0 && !loop_.precompile_pending) requestFrames(1);  // show the count in the status line

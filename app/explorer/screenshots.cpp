@@ -29,7 +29,7 @@ Image renderSplitScreenshot(InstrumentHost& instruments, Renderer& main, const S
         const ScreenshotTile& tile = tiles[i];
         if (i < scenes.size()) {
             Renderer& renderer = instruments.paneRenderer(static_cast<int>(i), main);
-            pasteTile(shot, renderer.renderImage(scenes[i], tile.width, tile.height, obj), tile);
+            pasteTile(shot, renderer.renderImage({scenes[i], obj}, tile.width, tile.height), tile);
             continue;
         }
         // A pane without a scene (the |A - B| heat map): its instrument's picture at this tile's size.
@@ -51,7 +51,7 @@ void ExplorerApp::takeViewportScreenshot() {
     try {
         const Image image = instruments_.panes().size() > 1
                                 ? renderSplitScreenshot(instruments_, renderer_, scene_, viewport_.pixels, resolvedObjects(), width, height)
-                                : renderer_.renderImage(scene_, width, height, resolvedObjects());
+                                : renderer_.renderImage({scene_, resolvedObjects()}, width, height);
         // Claimed with O_EXCL: a name another process (or an earlier screenshot) took is never reused.
         const fs::path folder = view_.screenshot_folder.empty() ? fs::current_path() : fs::path(view_.screenshot_folder);
         path = claimNumberedFile(folder, "shadelab", ".png");

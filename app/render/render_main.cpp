@@ -138,7 +138,7 @@ int renderSingle(const BaseScene& base, const Size& size, bool timing, const Out
                  shadelab::GlBackend backend) {
     const auto context = shadelab::createHeadlessContext(backend);
     shadelab::Renderer renderer;
-    shadelab::Image image = renderer.renderImage(base.scene, size.width, size.height, base.resolved_obj);
+    shadelab::Image image = renderer.renderImage({base.scene, base.resolved_obj}, size.width, size.height);
 
     if (timing) {
         // Each frame is timed on its own (render + read-back ends at glFinish inside renderImage);
@@ -146,7 +146,7 @@ int renderSingle(const BaseScene& base, const Size& size, bool timing, const Out
         std::vector<double> ms;
         for (int i = 0; i < 20; ++i) {
             const auto t0 = std::chrono::steady_clock::now();
-            image = renderer.renderImage(base.scene, size.width, size.height, base.resolved_obj);
+            image = renderer.renderImage({base.scene, base.resolved_obj}, size.width, size.height);
             ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
         }
         std::sort(ms.begin(), ms.end());
@@ -174,7 +174,7 @@ int renderView(const BaseScene& base, const Size& size, const ViewRequest& reque
     const shadelab::Font font = shadelab::Font::loadDefault();
     const auto context = shadelab::createHeadlessContext(backend);
     shadelab::Renderer renderer;
-    shadelab::DebugImages images = renderer.renderDebug(base.scene, size.width, size.height, base.resolved_obj);
+    shadelab::DebugImages images = renderer.renderDebug({base.scene, base.resolved_obj}, size.width, size.height);
     // The uv and texture views sample each object's maps (loaded once, resolved as the renderer resolves them).
     std::vector<shadelab::MaterialMaps> maps;
     if (shadelab::usesMaps(request.view))
@@ -194,7 +194,7 @@ int renderView(const BaseScene& base, const Size& size, const ViewRequest& reque
         std::vector<double> gpu_ms, cpu_ms;
         for (int i = 0; i < 10; ++i) {
             auto t0 = std::chrono::steady_clock::now();
-            images = renderer.renderDebug(base.scene, size.width, size.height, base.resolved_obj);
+            images = renderer.renderDebug({base.scene, base.resolved_obj}, size.width, size.height);
             gpu_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
             t0 = std::chrono::steady_clock::now();
             field = compute();
@@ -240,7 +240,7 @@ int renderSheet(const BaseScene& base, const std::vector<std::string>& sweep_arg
     shadelab::app::ProgressLine progress("cell", static_cast<int>(plan.cells.size()));
     const shadelab::Image sheet = shadelab::renderContactSheet(
         plan, layout, font, [&](const shadelab::ContactSheetCell& cell, int width, int height) {
-            shadelab::Image image = renderer.renderImage(cell.scene, width, height, cell.resolved_objs);
+            shadelab::Image image = renderer.renderImage({cell.scene, cell.resolved_objs}, width, height);
             progress.step();
             return image;
         },

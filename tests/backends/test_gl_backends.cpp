@@ -177,7 +177,7 @@ std::vector<Rendered> renderExamples(GlBackend backend, int width, int height) {
     for (const fs::path& preset : presets) {
         const LoadedPreset loaded = loadPreset(preset);
         images.push_back({preset.lexically_relative(SHADELAB_EXAMPLES_DIR).string(),
-                          renderer.renderImage(loaded.scene, width, height, loaded.resolved())});
+                          renderer.renderImage({loaded.scene, loaded.resolved()}, width, height)});
     }
     return images;
 }

@@ -158,7 +158,7 @@ TEST_F(GlObjects, TheVertexStagesLightEveryObjectWithItsOwnMaterialAndTransform)
         Scene scene = fourObjects();
         scene.shading = shading;
         for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-            const std::vector<VertexLighting> vertices = renderer.captureVertexLighting(scene, {}, i);
+            const std::vector<VertexLighting> vertices = renderer.captureVertexLighting(scene, i);
             ASSERT_FALSE(vertices.empty());
             for (const VertexLighting& v : vertices) {
                 const ShadeResult ref =
@@ -228,15 +228,15 @@ TEST_F(GlObjects, AnObjectWhoseModelDoesNotLoadIsLeftOutAndTheOthersDraw) {
     EXPECT_THROW(renderer.renderImage(scene, 64, 64), MeshError) << "unmarked, the missing file is an error";
     ResolvedObjs resolved;
     resolved.not_loaded = {2};
-    const Image left_out = renderer.renderImage(scene, 64, 64, resolved);
+    const Image left_out = renderer.renderImage({scene, resolved}, 64, 64);
     EXPECT_EQ(renderer.stats().objects_drawn, 3);
     EXPECT_EQ(left_out.pixels, renderer.renderImage(without, 64, 64).pixels);
-    const DebugImages debug = renderer.renderDebug(scene, 64, 64, resolved);
+    const DebugImages debug = renderer.renderDebug({scene, resolved}, 64, 64);
     std::set<int> ids;
     for (const glm::vec4& p : debug.polygon.pixels) ids.insert(static_cast<int>(p.y));
     EXPECT_EQ(ids, (std::set<int>{0, 1, 2, 4})) << "object 3 (index 2) is not drawn; the ring keeps id 4";
-    EXPECT_NO_THROW(renderer.draw(scene, Viewport{0, 0, 16, 16}, resolved));
-    EXPECT_NO_THROW(renderer.precompile(scene, 1, resolved));
+    EXPECT_NO_THROW(renderer.draw({scene, resolved}, Viewport{0, 0, 16, 16}));
+    EXPECT_NO_THROW(renderer.precompile({scene, resolved}, 1));
     const BoundingSphere bounds = sceneBounds(scene, resolved);
     EXPECT_EQ(bounds.center, sceneBounds(without).center);
     EXPECT_EQ(bounds.radius, sceneBounds(without).radius);
@@ -250,12 +250,12 @@ TEST_F(GlObjects, ASceneWhoseOnlyObjectDidNotLoadDrawsItsBackground) {
     scene.objects.front().mesh = {MeshShape::Obj, 32, "/nowhere/gone.obj"};
     ResolvedObjs resolved;
     resolved.not_loaded = {0};
-    const Image image = renderer.renderImage(scene, 32, 32, resolved);
+    const Image image = renderer.renderImage({scene, resolved}, 32, 32);
     EXPECT_EQ(renderer.stats().objects_drawn, 0);
     for (const glm::vec4& p : image.pixels) ASSERT_EQ(p, image.pixels.front()) << "only the background";
-    EXPECT_NO_THROW(renderer.draw(scene, Viewport{0, 0, 16, 16}, resolved));
-    EXPECT_NO_THROW(renderer.renderDebug(scene, 16, 16, resolved));
-    EXPECT_NO_THROW(renderer.precompile(scene, 1, resolved));
+    EXPECT_NO_THROW(renderer.draw({scene, resolved}, Viewport{0, 0, 16, 16}));
+    EXPECT_NO_THROW(renderer.renderDebug({scene, resolved}, 16, 16));
+    EXPECT_NO_THROW(renderer.precompile({scene, resolved}, 1));
 }
 
 TEST_F(GlObjects, DrawsAreSortedByProgramAndShareOneMeshPerDescription) {

@@ -78,7 +78,7 @@ protected:
         ResolvedObjs resolved;
         resolved.texture_dir = kTextures;
         Renderer renderer;
-        const DebugImages images = renderer.renderDebug(scene, kWidth, kHeight, resolved);
+        const DebugImages images = renderer.renderDebug({scene, resolved}, kWidth, kHeight);
         std::vector<MaterialMaps> maps;
         for (const Object& object : scene.objects) maps.push_back(loadMaterialMaps(object.material, resolved));
         Result result;
@@ -216,7 +216,7 @@ TEST_F(GlTextureReference, MaxAnisotropyChangesTrilinearMapsOnly) {
     Renderer renderer;
     const auto render = [&](const Scene& scene, float anisotropy) {
         renderer.options().max_anisotropy = anisotropy;
-        return renderer.renderImage(scene, kWidth, kHeight, resolved);
+        return renderer.renderImage({scene, resolved}, kWidth, kHeight);
     };
     const auto differing = [](const Image& a, const Image& b) {
         std::size_t count = 0;
@@ -254,7 +254,7 @@ TEST_F(GlTextureReference, AMapWithoutAFilterGetsTheSoftwareDefault) {
     resolved.texture_dir = kTextures;
     Renderer renderer;
     EXPECT_EQ(renderer.defaultFilter(), Filter::Linear);
-    const auto pixels = [&](const Scene& scene) { return renderer.renderImage(scene, kWidth, kHeight, resolved).pixels; };
+    const auto pixels = [&](const Scene& scene) { return renderer.renderImage({scene, resolved}, kWidth, kHeight).pixels; };
     const auto unset = pixels(floor(""));
     EXPECT_EQ(unset, pixels(floor(R"(, "filter": "linear")")));
     EXPECT_NE(unset, pixels(floor(R"(, "filter": "trilinear")"))) << "the grazing floor differs with mipmaps";

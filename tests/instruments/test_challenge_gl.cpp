@@ -24,13 +24,13 @@ TEST(ChallengeGl, RenderedTargetsScoreAsDefined) {
     const auto challenges = loadChallenges(fs::path(SHADELAB_EXAMPLES_DIR) / "challenges" / "challenges.json");
     for (const Challenge& c : challenges) {
         SCOPED_TRACE(c.file);
-        const Image target = renderer.renderImage(c.target, 128, 96, c.resolved);
-        const Image again = renderer.renderImage(scoredAttempt(c.target, c.target), 128, 96, c.resolved);
+        const Image target = renderer.renderImage({c.target, c.resolved}, 128, 96);
+        const Image again = renderer.renderImage({scoredAttempt(c.target, c.target), c.resolved}, 128, 96);
         EXPECT_EQ(challengeScore(target, again), 100.0);
 
         const Scene start = challengeStart(c.target, c.hidden);
         const double start_score =
-            challengeScore(target, renderer.renderImage(scoredAttempt(start, c.target), 128, 96, c.resolved));
+            challengeScore(target, renderer.renderImage({scoredAttempt(start, c.target), c.resolved}, 128, 96));
         EXPECT_LT(start_score, 99.0);
 
         // Half way from the start to the target in every material colour: a better score.
@@ -41,7 +41,7 @@ TEST(ChallengeGl, RenderedTargetsScoreAsDefined) {
             half.objects[0].material.specular = glm::mix(start.objects[0].material.specular, c.target.objects[0].material.specular, 0.5);
             half.objects[0].material.shininess = c.target.objects[0].material.shininess;
             const double half_score =
-                challengeScore(target, renderer.renderImage(scoredAttempt(half, c.target), 128, 96, c.resolved));
+                challengeScore(target, renderer.renderImage({scoredAttempt(half, c.target), c.resolved}, 128, 96));
             EXPECT_GT(half_score, start_score);
             EXPECT_LT(half_score, 100.0);
         }

@@ -75,7 +75,7 @@ protected:
     // A single render the way `shadelab-render PRESET -o OUT` makes one: a renderer of its own.
     static Image singleRender(const Scene& scene, int width, int height, const fs::path& resolved_obj = {}) {
         Renderer renderer;
-        return renderer.renderImage(scene, width, height, resolved_obj);
+        return renderer.renderImage({scene, resolved_obj}, width, height);
     }
 
     static ContactSheetPlan plan(const Scene& base, const std::vector<std::string>& arguments, const fs::path& base_dir) {
@@ -88,7 +88,7 @@ protected:
     static Image sheetOf(const ContactSheetPlan& plan, const ContactSheetLayout& layout, const Font& font) {
         Renderer renderer;
         return renderContactSheet(plan, layout, font, [&](const ContactSheetCell& cell, int width, int height) {
-            return renderer.renderImage(cell.scene, width, height, cell.resolved_objs);
+            return renderer.renderImage({cell.scene, cell.resolved_objs}, width, height);
         });
     }
 

@@ -94,18 +94,18 @@ TEST_F(BadObjRender, EveryMalformedObjThrowsMeshErrorInEveryPipelineAndTheRender
     Renderer renderer;
     const fs::path good = kObjDir / "cube_no_normals.obj";
     for (ShadingModel shading : {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong}) {
-        const Image before = renderer.renderImage(objScene(good, shading), 16, 16, good);
+        const Image before = renderer.renderImage({objScene(good, shading), good}, 16, 16);
         for (const fs::path& path : bad) {
             const Scene scene = objScene(path, shading);
             const std::string what = path.filename().string() + " (" + toString(shading) + ")";
-            const std::string message = meshErrorOf([&] { renderer.renderImage(scene, 16, 16, path); }, what);
+            const std::string message = meshErrorOf([&] { renderer.renderImage({scene, path}, 16, 16); }, what);
             EXPECT_NE(message.find(path.filename().string()), std::string::npos) << what << ": " << message;
-            meshErrorOf([&] { renderer.renderDebug(scene, 16, 16, path); }, what + " renderDebug");
+            meshErrorOf([&] { renderer.renderDebug({scene, path}, 16, 16); }, what + " renderDebug");
             if (shading != ShadingModel::Phong)
-                meshErrorOf([&] { renderer.captureVertexLighting(scene, path); }, what + " capture");
+                meshErrorOf([&] { renderer.captureVertexLighting({scene, path}); }, what + " capture");
         }
         // The previous mesh is kept and the renderer still draws the same picture.
-        const Image after = renderer.renderImage(objScene(good, shading), 16, 16, good);
+        const Image after = renderer.renderImage({objScene(good, shading), good}, 16, 16);
         EXPECT_EQ(before.pixels, after.pixels) << toString(shading);
     }
 }
@@ -135,7 +135,7 @@ TEST_F(BadObjRender, MillionTriangleObjRendersFiniteInEveryPipeline) {
         scene.shading = shading;
         scene.camera.eye = {0.0, -0.5, 2.5};
         const auto start = std::chrono::steady_clock::now();
-        const DebugImages images = renderer.renderDebug(scene, 64, 64, path);
+        const DebugImages images = renderer.renderDebug({scene, path}, 64, 64);
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         long covered = 0, non_finite = 0;
         for (std::size_t i = 0; i < images.color.pixels.size(); ++i) {

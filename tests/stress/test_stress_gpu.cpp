@@ -583,7 +583,7 @@ protected:
                 const std::size_t failures_before = failures.size();
                 const long failed_before = tally.failures();
                 try {
-                    const DebugImages images = renderer.renderDebug(scene, kImageSize, kImageSize, obj);
+                    const DebugImages images = renderer.renderDebug({scene, obj}, kImageSize, kImageSize);
                     ++tally.renders;
                     const GLenum error = glGetError();
                     if (error != GL_NO_ERROR && failures.size() < kMaxReportedFailures)
@@ -605,7 +605,7 @@ protected:
                             check.point(Vec3(p.x, p.y, p.z) + scene.camera.eye, Vec3(n.x, n.y, n.z), Vec3(c.x, c.y, c.z), at);
                         }
                     if (shading != ShadingModel::Phong) {
-                        const std::vector<VertexLighting> vertices = renderer.captureVertexLighting(scene, obj);
+                        const std::vector<VertexLighting> vertices = renderer.captureVertexLighting({scene, obj});
                         ++tally.captures;
                         for (std::size_t i = 0; i < vertices.size(); ++i)
                             check.point(vertices[i].position, vertices[i].normal, vertices[i].color, "vertex " + std::to_string(i));

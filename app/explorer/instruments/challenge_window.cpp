@@ -21,7 +21,7 @@ void updateAttempt(ChallengeWindowState& state, const Scene& scene, Renderer& re
     if (state.attempt_rendered_for && *state.attempt_rendered_for == scored) return;
     state.attempt_rendered_for = scored;
     try {
-        state.attempt_image = renderer.renderImage(scored, state.image_width, state.image_height, state.active->resolved);
+        state.attempt_image = renderer.renderImage({scored, state.active->resolved}, state.image_width, state.image_height);
         state.score = scoreChallenge(state.target_image, state.attempt_image);
         state.best = std::max(state.best, state.score.score);
         state.error.clear();
@@ -55,8 +55,7 @@ bool startChallenge(ChallengeWindowState& state, std::size_t index, Scene& scene
     if (index >= state.challenges.size()) return false;
     const Challenge& challenge = state.challenges[index];
     try {
-        state.target_image = renderer.renderImage(challenge.target, state.image_width, state.image_height,
-                                                  challenge.resolved);
+        state.target_image = renderer.renderImage({challenge.target, challenge.resolved}, state.image_width, state.image_height);
     } catch (const std::exception& e) {
         state.error = "cannot render the target of " + challenge.file + ": " + e.what();
         return false;

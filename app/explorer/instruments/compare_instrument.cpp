@@ -61,8 +61,8 @@ void CompareInstrument::appendOpenNames(std::vector<std::string>& names) const {
 std::optional<Image> CompareInstrument::screenshotPane(std::size_t pane, int width, int height, const InstrumentContext& context) {
     const std::vector<Scene> scenes = split_.paneScenes(context.scene);
     if (!heatMapInPane() || pane < scenes.size() || scenes.size() < 2) return std::nullopt;
-    const DifferenceMap map = differenceOf(context.main.renderImage(scenes[0], width, height, context.obj),
-                                           split_.paneRenderer(1, context.main).renderImage(scenes[1], width, height, context.obj));
+    const DifferenceMap map = differenceOf(context.main.renderImage({scenes[0], context.obj}, width, height),
+                                           split_.paneRenderer(1, context.main).renderImage({scenes[1], context.obj}, width, height));
     return heatMapImage(map, scaleFor(map), context.scene.srgb_output);
 }
 
@@ -265,8 +265,8 @@ void CompareInstrument::updateHeatMap(const Scene& a, Renderer& main, const Reso
         r.width = width;
         r.height = height;
         try {
-            const Image image_a = main.renderImage(shown_a, width, height, obj);
-            const Image image_b = split_.paneRenderer(1, main).renderImage(b, width, height, obj);
+            const Image image_a = main.renderImage({shown_a, obj}, width, height);
+            const Image image_b = split_.paneRenderer(1, main).renderImage({b, obj}, width, height);
             map_ = differenceOf(image_a, image_b);
             error_.clear();
         } catch (const std::exception& e) {

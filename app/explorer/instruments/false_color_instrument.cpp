@@ -134,7 +134,7 @@ void FalseColorInstrument::update(const Scene& a, Renderer& main, const Resolved
             p.width = pixels.width;
             p.height = pixels.height;
             try {
-                p.images = split_.paneRenderer(static_cast<int>(i), main).renderDebug(s, pixels.width, pixels.height, obj);
+                p.images = split_.paneRenderer(static_cast<int>(i), main).renderDebug({s, obj}, pixels.width, pixels.height);
                 p.error.clear();
                 ++p.gpu_renders;
             } catch (const std::exception& e) {

@@ -248,7 +248,7 @@ int main(int argc, char** argv) {
             glClearColor(0.1f, 0.1f, 0.12f, 1.0f);
             glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
             try {
-                demo.renderer.draw(demo.scene, Viewport{0, 0, viewport_w, fb_h}, demo.resolved_obj);
+                demo.renderer.draw({demo.scene, demo.resolved_obj}, Viewport{0, 0, viewport_w, fb_h});
             } catch (const std::exception& e) {
                 std::cerr << "draw: " << e.what() << "\n";
                 status = 1;

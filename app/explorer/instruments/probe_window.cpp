@@ -154,7 +154,7 @@ bool ProbeTool::pick(Renderer& renderer, const Scene& scene, const ResolvedObjs&
     resolved_ = resolved_obj;
     map_filter_ = renderer.defaultFilter();
     try {
-        const DebugImages images = renderer.renderDebug(scene, width, height, resolved_obj);
+        const DebugImages images = renderer.renderDebug({scene, resolved_obj}, width, height);
         point_ = probePointAt(images, scene.camera.eye, x, y);
     } catch (const std::exception& e) {
         error_ = e.what();
@@ -208,7 +208,7 @@ void ProbeTool::refreshGpuColour(const Scene& scene, Renderer& renderer, const R
     if (ImGui::IsAnyItemActive()) return;
     probed_scene_ = scene;
     try {
-        const DebugImages images = renderer.renderDebug(scene, point_->width, point_->height, resolved_obj);
+        const DebugImages images = renderer.renderDebug({scene, resolved_obj}, point_->width, point_->height);
         const auto again = probePointAt(images, scene.camera.eye, point_->pixel_x, point_->pixel_y);
         error_.clear();
         if (again) {

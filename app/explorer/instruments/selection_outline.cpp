@@ -26,7 +26,7 @@ bool SelectionOutline::renderIds(std::size_t pane, const Scene& scene, Renderer&
     if (panes_.size() <= pane) panes_.resize(pane + 1);
     PaneIds ids{scene, obj, pixels.width, pixels.height, {}, std::nullopt, {}, false};
     try {
-        ids.ids = split_.paneRenderer(static_cast<int>(pane), main).renderDebug(scene, pixels.width, pixels.height, obj).polygon;
+        ids.ids = split_.paneRenderer(static_cast<int>(pane), main).renderDebug({scene, obj}, pixels.width, pixels.height).polygon;
         error_.clear();
     } catch (const std::exception& e) {
         ids.failed = true;  // not tried again until the scene changes; the explorer's own draw reports it

@@ -99,7 +99,8 @@ Renderer::~Renderer() = default;
 Renderer::Renderer(Renderer&&) noexcept = default;
 Renderer& Renderer::operator=(Renderer&&) noexcept = default;
 
-void Renderer::draw(const Scene& scene, const Viewport& viewport, const ResolvedObjs& resolved_obj) {
+void Renderer::draw(SceneView view, const Viewport& viewport) {
+    const Scene& scene = view.scene;
     if (viewport.width < 1 || viewport.height < 1)
         throw std::invalid_argument("draw: viewport " + std::to_string(viewport.width) + "x" +
                                     std::to_string(viewport.height) + " must be at least 1x1");
@@ -121,7 +122,7 @@ void Renderer::draw(const Scene& scene, const Viewport& viewport, const Resolved
         ~DisplayEncoding() { flag = false; }
     } const encoding{impl_->display_srgb = true};
     try {
-        Impl::Plan frame = impl_->plan(scene, aspect, resolved_obj, false);
+        Impl::Plan frame = impl_->plan(scene, aspect, view.resolved, false);
         impl_->uploadBlocks(scene, aspect, frame);
         impl_->recordStats(scene, frame, true);
         const bool wireframe = impl_->options.wireframe;
@@ -143,34 +144,34 @@ void Renderer::draw(const Scene& scene, const Viewport& viewport, const Resolved
     }
 }
 
-Image Renderer::renderImage(const Scene& scene, int width, int height, const ResolvedObjs& resolved_obj) {
+Image Renderer::renderImage(SceneView view, int width, int height) {
     Image image;
-    renderImage(scene, width, height, image, resolved_obj);
+    renderImage(view, width, height, image);
     return image;
 }
 
-void Renderer::renderImage(const Scene& scene, int width, int height, Image& into,
-                           const ResolvedObjs& resolved_obj) {
+void Renderer::renderImage(SceneView view, int width, int height, Image& into) {
     requireSize(width, height);
     const SavedState saved;
     const SavedFramebuffer saved_framebuffer;
-    impl_->renderInto(impl_->image_target, 1, scene, width, height, resolved_obj, false);
+    impl_->renderInto(impl_->image_target, 1, view.scene, width, height, view.resolved, false);
     gl::readAttachment(0, width, height, into, impl_->packInvert());
 }
 
-void Renderer::renderOffscreen(const Scene& scene, int width, int height, const ResolvedObjs& resolved_obj) {
+void Renderer::renderOffscreen(SceneView view, int width, int height) {
     requireSize(width, height);
     const SavedState saved;
     const SavedFramebuffer saved_framebuffer;
-    impl_->renderInto(impl_->image_target, 1, scene, width, height, resolved_obj, false);
+    impl_->renderInto(impl_->image_target, 1, view.scene, width, height, view.resolved, false);
     glFinish();
 }
 
-DebugImages Renderer::renderDebug(const Scene& scene, int width, int height, const ResolvedObjs& resolved_obj) {
+DebugImages Renderer::renderDebug(SceneView view, int width, int height) {
     requireSize(width, height);
+    const Scene& scene = view.scene;
     const SavedState saved;
     const SavedFramebuffer saved_framebuffer;
-    impl_->renderInto(impl_->debug_target, 5, scene, width, height, resolved_obj, true);
+    impl_->renderInto(impl_->debug_target, 5, scene, width, height, view.resolved, true);
     DebugImages images;
     const bool invert = impl_->packInvert();
     images.color = gl::readAttachment(0, width, height, invert);
@@ -186,15 +187,15 @@ DebugImages Renderer::renderDebug(const Scene& scene, int width, int height, con
     return images;
 }
 
-std::vector<VertexLighting> Renderer::captureVertexLighting(const Scene& scene, const ResolvedObjs& resolved_obj,
-                                                            std::size_t object) {
+std::vector<VertexLighting> Renderer::captureVertexLighting(SceneView view, std::size_t object) {
+    const Scene& scene = view.scene;
     if (scene.shading == ShadingModel::Phong)
         throw std::invalid_argument("captureVertexLighting: Phong shading lights per pixel, not per vertex");
     if (object >= scene.objects.size())
         throw std::invalid_argument("captureVertexLighting: object " + std::to_string(object) + " of a scene with " +
                                     std::to_string(scene.objects.size()) + " objects");
     const SavedState saved;
-    const Impl::Item item = impl_->planObject(scene, object, 1.0, resolved_obj, false, true);
+    const Impl::Item item = impl_->planObject(scene, object, 1.0, view.resolved, false, true);
     Impl::Plan frame;
     frame.items.push_back(item);
     impl_->uploadBlocks(scene, 1.0, frame);
@@ -231,10 +232,10 @@ std::vector<VertexLighting> Renderer::captureVertexLighting(const Scene& scene, 
     return result;
 }
 
-PrecompileStats Renderer::precompile(const Scene& scene, int max_programs, const ResolvedObjs& resolved_obj) {
+PrecompileStats Renderer::precompile(SceneView view, int max_programs) {
     if (max_programs < 0)
         throw std::invalid_argument("precompile: max_programs must be >= 0, got " + std::to_string(max_programs));
-    return impl_->precompile(scene, max_programs, resolved_obj);
+    return impl_->precompile(view.scene, max_programs, view.resolved);
 }
 
 RenderOptions& Renderer::options() { return impl_->options; }

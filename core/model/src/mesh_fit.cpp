@@ -25,6 +25,11 @@ std::filesystem::path ResolvedObjs::texture(const std::string& map_path) const {
     return texture_dir / path;
 }
 
+const ResolvedObjs& ResolvedObjs::asWritten() {
+    static const ResolvedObjs none;
+    return none;
+}
+
 void fitToUnitSphere(MeshData& mesh) {
     const BoundingSphere bounds = boundingSphere(mesh);
     // In double, then rounded once: the fitted positions are as exact as float allows.

@@ -140,25 +140,26 @@ public:
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
 
-    // Draws into the bound framebuffer. `resolved_obj` holds the absolute OBJ paths of the objects whose
-    // mesh is an OBJ file (mesh_fit.h; LoadedPreset::resolved_objs), and the objects whose model does not
-    // load (ResolvedObjs::not_loaded), which every draw, render and precompile leaves out. Throws
-    // MeshError if any other object's mesh cannot be built (the meshes already built are kept).
-    void draw(const Scene& scene, const Viewport& viewport, const ResolvedObjs& resolved_obj = {});
+    // Draws `view` into the bound framebuffer. Every draw, render and precompile takes a SceneView
+    // (mesh_fit.h): the scene, and where its objects' files lie (view.resolved: the absolute OBJ paths
+    // of the objects whose mesh is an OBJ file, LoadedPreset::resolved_objs, and the objects whose model
+    // does not load, ResolvedObjs::not_loaded, which they leave out); a Scene alone converts to a view
+    // whose paths are used as written. Throws MeshError if any other object's mesh cannot be built (the
+    // meshes already built are kept).
+    void draw(SceneView view, const Viewport& viewport);
 
     // Renders offscreen into a float target of the given size and reads it back (top row first). The
     // colour is unclamped linear RGB; alpha is coverage: 1 where the surface covers the pixel, 0 for
     // background pixels (whose RGB is scene.background). writePng writes opaque PNGs by default.
-    Image renderImage(const Scene& scene, int width, int height, const ResolvedObjs& resolved_obj = {});
+    Image renderImage(SceneView view, int width, int height);
     // The same into `into`, whose pixel buffer is reused: nothing is allocated when its capacity already
     // holds width x height (the frames of an animation or a sweep). Throws as renderImage.
-    void renderImage(const Scene& scene, int width, int height, Image& into,
-                     const ResolvedObjs& resolved_obj = {});
+    void renderImage(SceneView view, int width, int height, Image& into);
     // The same render as renderImage without the read-back, ending with glFinish: the frame is complete
     // when it returns. For timing (shadelab-bench); the result stays in the renderer's offscreen target.
     // Throws as renderImage.
-    void renderOffscreen(const Scene& scene, int width, int height, const ResolvedObjs& resolved_obj = {});
-    DebugImages renderDebug(const Scene& scene, int width, int height, const ResolvedObjs& resolved_obj = {});
+    void renderOffscreen(SceneView view, int width, int height);
+    DebugImages renderDebug(SceneView view, int width, int height);
     // renderImage/renderDebug throw std::invalid_argument for a size outside 1..GL_MAX_RENDERBUFFER_SIZE,
     // more than gl_interface::kMaxLights lights to draw (enabled lights that can contribute; with
     // cull_lights on, only those that can reach the object count, so a scene may hold more far away) or
@@ -171,8 +172,7 @@ public:
     // its flat expansion) with transform feedback and returns what it computed, in vertex order: the
     // per-vertex half of the accuracy tests. Throws std::invalid_argument for Phong shading (which has
     // no per-vertex colour) and for an object index out of range.
-    std::vector<VertexLighting> captureVertexLighting(const Scene& scene, const ResolvedObjs& resolved_obj = {},
-                                                      std::size_t object = 0);
+    std::vector<VertexLighting> captureVertexLighting(SceneView view, std::size_t object = 0);
 
     // Compiles ahead, so that the explorer never stalls on a compile when the user changes one thing:
     // builds the programs of the keys next to the scene's current key (the other lighting model, the
@@ -185,7 +185,7 @@ public:
     // built costs a few microseconds. Respects options().specialize and cull_lights like draw(). Never
     // throws for a program that fails to build (that key is skipped; draw() reports it when it is used);
     // throws as renderImage for an invalid scene.
-    PrecompileStats precompile(const Scene& scene, int max_programs = 1, const ResolvedObjs& resolved_obj = {});
+    PrecompileStats precompile(SceneView view, int max_programs = 1);
 
     RenderOptions& options();
     const DrawStats& stats() const;

@@ -36,6 +36,20 @@ struct ResolvedObjs {
     bool operator==(const ResolvedObjs&) const = default;
     // A map's file: `map_path` itself when absolute (or texture_dir is empty), else texture_dir / map_path.
     std::filesystem::path texture(const std::string& map_path) const;
+    // The empty one: every path as written, every object loaded.
+    static const ResolvedObjs& asWritten();
+};
+
+// What the renderer needs to draw a scene, as one value: the scene and where its objects' files lie
+// (the Renderer's draw, render and precompile calls take it). A view: it refers to both and copies
+// neither (two pointers, cheap to hand down each frame), so it is valid only while both live. Pass it
+// down a call; never keep it past the call.
+struct SceneView {
+    SceneView(const Scene& s, const ResolvedObjs& r) : scene(s), resolved(r) {}
+    // A scene whose OBJ and texture paths are used as written (ResolvedObjs::asWritten).
+    SceneView(const Scene& s) : scene(s), resolved(ResolvedObjs::asWritten()) {}  // NOLINT: implicit on purpose
+    const Scene& scene;
+    const ResolvedObjs& resolved;
 };
 
 // Moves and scales `mesh` uniformly so that boundingSphere(mesh) has centre 0 and radius 1 (normals are
