@@ -22,6 +22,7 @@
 #include <memory>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace shadelab {
@@ -369,6 +370,35 @@ TEST_F(GlObjects, FramingFillsAStatedShareOfThePictureAndTouchesNoEdge) {
                   << " after; extent " << share * 100.0 << "% of the height\n";
     }
     fs::remove_all(dir);
+}
+
+// The framing rule (viewFovDeg, camera.h) on the rendered picture: two spheres inside a 16:9 view but
+// outside a square one with the same vertical field of view.
+TEST_F(GlObjects, AComposedAspectKeepsTheWholeWidthInANarrowerViewAndChangesNoWiderOne) {
+    Renderer renderer;
+    Scene scene;
+    scene.objects.clear();
+    for (double x : {-3.5, 3.5})
+        scene.objects.push_back({"ball", {MeshShape::Sphere, 32, {}}, Material{}, {{x, 0.0, 0.0}, {}, Vec3{0.6}}});
+    scene.camera.eye = {0.0, 0.0, 10.0};
+    scene.camera.fov_deg = 30.0;  // half extents at the spheres: 2.7 up, 4.8 across at 16:9
+    Scene composed = scene;
+    composed.camera.aspect = 16.0 / 9.0;
+
+    const int size = 64;
+    const Coverage cut = coverageOf(renderer.renderImage(scene, size, size));
+    EXPECT_TRUE(cut.pixels == 0 || cut.min_x == 0 || cut.max_x == size - 1) << "without aspect the sides are cut off";
+    const Coverage kept = coverageOf(renderer.renderImage(composed, size, size));
+    ASSERT_GT(kept.pixels, 0u);
+    EXPECT_GT(kept.min_x, 0) << "both spheres whole, touching no edge";
+    EXPECT_LT(kept.max_x, size - 1);
+    EXPECT_NEAR(kept.min_x, size - 1 - kept.max_x, 1) << "symmetric about the centre";
+    // An upright view keeps the same horizontal extent: the spheres' outer edges at the same share.
+    const Coverage upright = coverageOf(renderer.renderImage(composed, size, 2 * size));
+    EXPECT_NEAR(double(upright.max_x - upright.min_x), double(kept.max_x - kept.min_x), 2.0);
+    // At the composed shape, and wider, the picture is the one without aspect, byte for byte.
+    for (const auto& [w, h] : {std::pair{64, 36}, std::pair{96, 36}})
+        EXPECT_EQ(renderer.renderImage(composed, w, h).pixels, renderer.renderImage(scene, w, h).pixels) << w << "x" << h;
 }
 
 TEST_F(GlObjects, AFittedModelStandsInTheUnitSphere) {

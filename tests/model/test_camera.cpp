@@ -135,6 +135,51 @@ TEST(ViewProjection, MatchGlmInDouble) {
     expectVecNear(target_in_eye, {0.0, 0.0, -glm::length(c.eye - c.target)}, 1e-14);
 }
 
+// The framing rule (viewFovDeg): the horizontal half-angle's tangent is tan(fov / 2) times the aspect.
+double tanHalfHorizontal(double fov_deg, double aspect) { return std::tan(fov_deg * std::numbers::pi / 360.0) * aspect; }
+
+TEST(ViewFov, WithoutAComposedAspectTheVerticalFieldOfViewIsKeptAtEveryShape) {
+    Camera c;
+    c.fov_deg = 30.0;
+    for (double aspect : {0.25, 1.0, 16.0 / 9.0, 4.0}) EXPECT_EQ(viewFovDeg(c, aspect), 30.0) << aspect;
+    // And the projection is the plain perspective, bit for bit.
+    expectMatrixNear(projectionMatrix(c, 0.5), glm::perspective(glm::radians(30.0), 0.5, c.near, c.far), 0.0);
+}
+
+TEST(ViewFov, ANarrowerViewKeepsTheComposedHorizontalExtentAndAWiderOneTheVerticalFieldOfView) {
+    Camera c;
+    c.fov_deg = 30.0;
+    c.aspect = 16.0 / 9.0;
+    // As wide as composed, or wider: fov_deg itself.
+    EXPECT_EQ(viewFovDeg(c, 16.0 / 9.0), 30.0);
+    EXPECT_EQ(viewFovDeg(c, 3.0), 30.0);
+    // Narrower: the horizontal extent is that of the composed view, and the vertical one grows.
+    for (double aspect : {1.0, 0.75, 9.0 / 16.0, 0.1}) {
+        const double fov = viewFovDeg(c, aspect);
+        EXPECT_GT(fov, 30.0) << aspect;
+        EXPECT_LT(fov, 180.0) << aspect;
+        EXPECT_NEAR(tanHalfHorizontal(fov, aspect), tanHalfHorizontal(30.0, 16.0 / 9.0), 1e-12) << aspect;
+    }
+    // A square view of a 16:9 composition: tan(v / 2) = tan(15 degrees) * 16 / 9.
+    EXPECT_NEAR(viewFovDeg(c, 1.0), 2.0 * std::atan(std::tan(std::numbers::pi / 12.0) * 16.0 / 9.0) * 180.0 / std::numbers::pi, 1e-12);
+    // The projection uses it: x scale = 1 / (aspect tan(v / 2)) is the composed view's.
+    const glm::dmat4 square = projectionMatrix(c, 1.0);
+    const glm::dmat4 composed = projectionMatrix(c, 16.0 / 9.0);
+    EXPECT_NEAR(square[0][0], composed[0][0], 1e-12);
+    EXPECT_LT(square[1][1], composed[1][1]);
+}
+
+TEST(ViewFov, ABadComposedAspectIsRefusedByName) {
+    Camera c;
+    for (double bad : {0.0, -1.0, std::nan(""), 1e300}) {
+        c.aspect = bad;
+        expectRefused([&] { viewFovDeg(c, 1.0); }, "camera.aspect");
+        expectRefused([&] { projectionMatrix(c, 1.0); }, "camera.aspect");
+    }
+    c.aspect = 1.5;
+    expectRefused([&] { viewFovDeg(c, 0.0); }, "aspect");
+}
+
 TEST(ViewProjection, RefuseDegenerateCameras) {
     Camera c;
     c.eye = c.target;

@@ -164,6 +164,8 @@ std::vector<BadPreset> badPresets() {
         {"camera-fov-180.json", "camera.fov_deg: must be in (0, 180) degrees (vertical field of view), got 180"},
         {"camera-near-zero.json", "camera.near: must be > 0, got 0"},
         {"camera-far-before-near.json", "camera.far: far = 0.25 must be > near = 0.5"},
+        {"camera-aspect-zero.json", "camera.aspect: must be > 0 (width / height of the view the scene was composed for), got 0"},
+        {"camera-aspect-string.json", "camera.aspect: expected a number, got \"16:9\""},
         {"options-specular-fast.json", "options.specular: expected \"pow\", \"schlick\" or \"spherical-gaussian\", got \"fast\""},
         {"options-term-string.json", "options.terms.specular: expected true or false, got \"yes\""},
         {"output-srgb-string.json", "output.srgb: expected true or false, got \"true\""},
@@ -372,6 +374,22 @@ TEST(PresetConventions, DefaultsAreTheLectureWithALocalViewerAndNoLightAmbient) 
     EXPECT_TRUE(scene.options.local_viewer);
     ASSERT_EQ(scene.lights.size(), 1u);
     EXPECT_EQ(scene.lights[0].ambient, Vec3(0.0));
+}
+
+TEST(PresetCamera, TheComposedAspectIsReadAndRoundTripsAndIsWrittenOnlyWhenSet) {
+    const LoadedPreset loaded = parsePreset(R"({"shadelab": 1, "camera": {"fov_deg": 30, "aspect": 1.7778}})");
+    EXPECT_TRUE(loaded.warnings.empty()) << loaded.warnings.front();
+    ASSERT_TRUE(loaded.scene.camera.aspect.has_value());
+    EXPECT_EQ(*loaded.scene.camera.aspect, 1.7778);
+    const std::string text = presetToJson(loaded.scene);
+    EXPECT_EQ(nlohmann::json::parse(text)["camera"]["aspect"], 1.7778);
+    const LoadedPreset again = parsePreset(text);
+    EXPECT_TRUE(again.scene == loaded.scene);
+    EXPECT_EQ(presetToJson(again.scene), text);
+    // Without it the camera has none, and none is written.
+    const LoadedPreset plain = parsePreset(R"({"shadelab": 1})");
+    EXPECT_FALSE(plain.scene.camera.aspect.has_value());
+    EXPECT_FALSE(nlohmann::json::parse(presetToJson(plain.scene))["camera"].contains("aspect"));
 }
 
 TEST(PresetConventions, FieldsAreReadAndRoundTripExactly) {

@@ -1,5 +1,6 @@
 #include "compare_scenes.h"
 
+#include "shadelab/camera.h"
 #include "shadelab/materials.h"
 #include "shadelab/lighting_models.h"
 
@@ -47,13 +48,14 @@ Camera fitCameraToPane(const Camera& camera, double aspect) {
     if (!std::isfinite(aspect) || !(aspect > 0.0)) {
         throw std::invalid_argument("fitCameraToPane: aspect must be a positive finite number, got " + std::to_string(aspect));
     }
-    if (aspect >= 1.0) return camera;
-    constexpr double kPi = 3.14159265358979323846;
+    // A camera with its own composed aspect already frames every pane by it (viewFovDeg, camera.h).
+    if (camera.aspect || aspect >= 1.0) return camera;
     constexpr double kMaxFovDeg = 150.0;
-    const double half = camera.fov_deg * kPi / 360.0;
-    const double widened = 2.0 * std::atan(std::tan(half) / aspect) * 180.0 / kPi;
+    // The same rule as a scene composed for a square view.
+    Camera square = camera;
+    square.aspect = 1.0;
     Camera fitted = camera;
-    fitted.fov_deg = std::min(widened, std::max(camera.fov_deg, kMaxFovDeg));
+    fitted.fov_deg = std::min(viewFovDeg(square, aspect), std::max(camera.fov_deg, kMaxFovDeg));
     return fitted;
 }
 

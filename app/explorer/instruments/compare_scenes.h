@@ -58,8 +58,10 @@ std::string describeScene(const Scene& scene, std::size_t object = 0);
 // The camera a pane narrower than it is tall shows a scene with: the vertical field of view widened so
 // that the pane's horizontal view spans what the vertical one spans in a landscape viewport, so a
 // side-by-side pane shows the whole object, smaller, instead of cutting it off at the sides. A pane
-// at least as wide as tall (aspect >= 1) keeps the camera as it is. The widened angle stays below
-// 150 degrees. Throws std::invalid_argument for an aspect that is not a positive finite number.
+// at least as wide as tall (aspect >= 1) keeps the camera as it is, and so does a camera with its own
+// composed aspect (Camera::aspect), which viewFovDeg (camera.h) applies in every pane. The widened
+// angle stays below 150 degrees. Throws std::invalid_argument for an aspect that is not a positive
+// finite number.
 Camera fitCameraToPane(const Camera& camera, double aspect);
 
 // A rectangle in window coordinates (x right, y down), as ImGui measures them.

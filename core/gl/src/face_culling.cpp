@@ -50,7 +50,7 @@ bool isClosedOutward(const MeshData& mesh) {
 
 bool backFacesHidden(const BoundingSphere& world_sphere, const Camera& camera, double aspect) {
     // The farthest point of the near plane's rectangle from the eye.
-    const double half_height = std::tan(0.5 * camera.fov_deg * std::numbers::pi / 180.0);
+    const double half_height = std::tan(0.5 * viewFovDeg(camera, aspect) * std::numbers::pi / 180.0);
     const double corner = camera.near * std::sqrt(1.0 + half_height * half_height * (1.0 + aspect * aspect));
     const double distance = glm::length(camera.eye - world_sphere.center);
     // 1e-9 relative slack against rounding in the sphere's radius.

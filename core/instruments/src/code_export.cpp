@@ -319,7 +319,8 @@ std::string exportCpp(const Scene& scene, std::string_view variable) {
     line("               .up = " + cppVec3(c.up, "camera.up") + ",");
     line("               .fov_deg = " + exportNumber(c.fov_deg, "camera.fov_deg") + ",");
     line("               .near = " + exportNumber(c.near, "camera.near") + ",");
-    line("               .far = " + exportNumber(c.far, "camera.far") + "},");
+    line("               .far = " + exportNumber(c.far, "camera.far") + ",");
+    line("               .aspect = " + (c.aspect ? exportNumber(*c.aspect, "camera.aspect") : std::string("std::nullopt")) + "},");
     line("    .background = " + cppVec3(scene.background, "background") + ",");
     line("    .options = {.energy_normalized = " + cppBool(o.energy_normalized) + ",");
     line(std::string("                .specular_approx = ") + cppEnum("SpecularApprox", o.specular_approx) + ",");

@@ -1,6 +1,8 @@
 // camera.cpp — model, normal, view and projection matrices, and the explorer's orbit controls.
 #include "shadelab/camera.h"
 
+#include "shadelab/validity.h"
+
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/matrix.hpp>
@@ -117,13 +119,24 @@ glm::dmat4 viewMatrix(const Camera& c) {
     return glm::lookAt(c.eye, c.target, c.up);
 }
 
-glm::dmat4 projectionMatrix(const Camera& c, double aspect) {
+double viewFovDeg(const Camera& c, double aspect) {
     requireFov("camera.fov_deg", c.fov_deg);
     if (!(aspect > 0.0) || !isFinite(aspect)) fail("aspect: must be finite and > 0, got " + str(aspect));
+    if (!c.aspect) return c.fov_deg;
+    if (const std::string problem = checkAspect(*c.aspect); !problem.empty()) fail("camera.aspect: " + problem);
+    if (aspect >= *c.aspect) return c.fov_deg;
+    // The narrower view keeps the composed horizontal half-angle: tan(h) = tan(v / 2) * composed aspect.
+    constexpr double kPi = 3.14159265358979323846;
+    const double half = c.fov_deg * kPi / 360.0;
+    return 2.0 * std::atan(std::tan(half) * *c.aspect / aspect) * 180.0 / kPi;
+}
+
+glm::dmat4 projectionMatrix(const Camera& c, double aspect) {
+    const double fov_deg = viewFovDeg(c, aspect);
     if (!(c.near > 0.0) || !isFinite(c.near)) fail("camera.near: must be finite and > 0, got " + str(c.near));
     if (!(c.far > c.near) || !isFinite(c.far))
         fail("camera.far: must be finite and > camera.near (" + str(c.near) + "), got " + str(c.far));
-    return glm::perspective(glm::radians(c.fov_deg), aspect, c.near, c.far);
+    return glm::perspective(glm::radians(fov_deg), aspect, c.near, c.far);
 }
 
 Orbit orbitFromCamera(const Camera& c) {

@@ -1,6 +1,8 @@
 // framing.cpp — frameSphere (framing.h).
 #include "shadelab/framing.h"
 
+#include "shadelab/camera.h"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -27,7 +29,7 @@ Camera frameSphere(const Camera& camera, const BoundingSphere& sphere, double as
     framed.target = sphere.center;
     double distance = view_length;
     if (sphere.radius > 0.0) {
-        const double tan_half_vertical = std::tan(camera.fov_deg * std::numbers::pi / 360.0);
+        const double tan_half_vertical = std::tan(viewFovDeg(camera, aspect) * std::numbers::pi / 360.0);
         // The horizontal half-angle's tangent is the vertical one's times the aspect ratio.
         const double t = tan_half_vertical * std::min(1.0, aspect);
         // A sphere of radius r at distance d has an outline of angular radius asin(r/d), whose tangent

@@ -233,6 +233,12 @@ void readCamera(const Json& value, const std::string& path, ReadContext& context
     optionalNumber(object, "fov_deg", camera.fov_deg);
     optionalNumber(object, "near", camera.near);
     optionalNumber(object, "far", camera.far);
+    if (object.find("aspect") != nullptr) {
+        double aspect = 0.0;
+        optionalNumber(object, "aspect", aspect);
+        failIf(object.pathOf("aspect"), checkAspect(aspect));
+        camera.aspect = aspect;
+    }
 
     // Checked after reading all members, because eye, target and up constrain each other (and may
     // each come from the defaults).

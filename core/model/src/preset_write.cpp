@@ -98,6 +98,7 @@ Json sceneJson(const Scene& scene) {
     j["camera"] = {{"eye", vec3Json(scene.camera.eye)},   {"target", vec3Json(scene.camera.target)},
                    {"up", vec3Json(scene.camera.up)},     {"fov_deg", scene.camera.fov_deg},
                    {"near", scene.camera.near},           {"far", scene.camera.far}};
+    if (scene.camera.aspect) j["camera"]["aspect"] = *scene.camera.aspect;
     j["background"] = vec3Json(scene.background);
     j["options"] = {{"energy_normalized", scene.options.energy_normalized},
                     {"specular", toString(scene.options.specular_approx)},

@@ -86,6 +86,12 @@ std::string checkFieldOfView(double fov) {
     return {};
 }
 
+std::string checkAspect(double aspect) {
+    if (std::string p = checkNumber(aspect); !p.empty()) return p;
+    if (!(aspect > 0.0)) return "must be > 0 (width / height of the view the scene was composed for), got " + number(aspect);
+    return {};
+}
+
 std::string checkClipPlanes(double near, double far, const char** field) {
     const auto problem = [&](const char* name, std::string message) {
         if (field != nullptr) *field = name;

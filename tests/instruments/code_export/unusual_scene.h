@@ -40,7 +40,7 @@ inline Scene unusualScene() {
     s.lights = {directional, point, spot};
     s.objects[0].mesh = MeshDesc{MeshShape::Obj, 17, "models/knot \"quoted\".obj"};
     s.objects[0].transform = Transform{{0.1, 0.2, 0.3}, {10.0, -20.0, 370.0}, {2.0, 0.5, -1.0}};
-    s.camera = Camera{{0.0, 4.0, 6.0}, {0.0, 0.1, 0.0}, {0.0, 1.0, 0.0}, 33.3, 0.05, 250.0};
+    s.camera = Camera{{0.0, 4.0, 6.0}, {0.0, 0.1, 0.0}, {0.0, 1.0, 0.0}, 33.3, 0.05, 250.0, 1.25};
     s.background = {0.05, 0.05, 0.08};
     s.options = Options{true, SpecularApprox::SphericalGaussian, Terms{true, false, true}};
     s.srgb_output = true;

@@ -21,7 +21,15 @@ glm::dmat4 modelMatrix(const Transform& t);             // T * Rz * Ry * Rx * S
 // scale (shaders renormalise). A non-finite model gives a non-finite result.
 glm::dmat3 normalMatrix(const glm::dmat4& model);
 glm::dmat4 viewMatrix(const Camera& c);                 // lookAt(eye, target, up)
-glm::dmat4 projectionMatrix(const Camera& c, double aspect);  // perspective(fov_deg, aspect, near, far)
+// The framing rule: the vertical field of view (degrees) a view of `aspect` = width / height shows
+// camera `c` with. Without c.aspect, or for a view at least as wide as c.aspect: c.fov_deg itself. For
+// a view narrower than c.aspect: widened so that the horizontal extent stays that of a view of
+// c.aspect with c.fov_deg, tan(fov / 2) = tan(c.fov_deg / 2) * c.aspect / aspect (below 180 degrees).
+// So a scene composed for 16:9 shows all of its width in a square or upright view, with more above
+// and below. Throws for fov_deg outside (0, 180) or an aspect (either) that is not finite and > 0.
+double viewFovDeg(const Camera& c, double aspect);
+// perspective(viewFovDeg(c, aspect), aspect, near, far)
+glm::dmat4 projectionMatrix(const Camera& c, double aspect);
 
 // Orbit controls for the explorer. Angles in radians; distances in scene units.
 // The eye sits at target + distance * (cos(pitch) sin(yaw) e_x + sin(pitch) up + cos(pitch) cos(yaw) e_z),

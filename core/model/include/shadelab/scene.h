@@ -166,6 +166,9 @@ struct Camera {
     double fov_deg = 45.0;  // vertical field of view; aspect = image width / height
     double near = 0.1;
     double far = 100.0;
+    // The view's shape the scene was composed for (width / height, > 0). A view narrower than that keeps
+    // its horizontal extent instead of fov_deg (viewFovDeg, camera.h); unset: fov_deg at any shape.
+    std::optional<double> aspect;
     bool operator==(const Camera&) const = default;
 };
 

@@ -33,6 +33,7 @@ std::string checkAngles(const Vec3& degrees);                    // components w
 std::string checkDirection(const Vec3& direction);               // within ±1e9, length >= 1e-9
 std::string checkScale(const Vec3& scale);                       // 1e-9 <= |component| <= 1e9
 std::string checkFieldOfView(double fov_deg);                    // (0, 180)
+std::string checkAspect(double aspect);                          // width / height: finite, in (0, 1e9]
 // 0 < near < far <= 1e9. On a problem, `field` (when given) is set to "near" or "far".
 std::string checkClipPlanes(double near, double far, const char** field = nullptr);
 // eye != target, up non-zero and not parallel to the view direction. On a problem, `field` (when
