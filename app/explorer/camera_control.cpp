@@ -18,7 +18,7 @@ void CameraControl::beginDrag(MouseButton button, double x, double y, const Came
     last_y_ = y;
 }
 
-bool CameraControl::dragTo(double x, double y, double viewport_height, Camera& camera) {
+bool CameraControl::dragTo(double x, double y, double viewport_width, double viewport_height, Camera& camera) {
     if (gesture_ == CameraGesture::None) return false;
     const double dx = x - last_x_;
     const double dy = y - last_y_;
@@ -32,7 +32,9 @@ bool CameraControl::dragTo(double x, double y, double viewport_height, Camera& c
         if (gesture_ == CameraGesture::Orbit) {
             orbit_ = orbitDrag(orbit_, dx, dy);
         } else {
-            orbit_ = orbitPan(orbit_, dx, dy, viewport_height > 1.0 ? viewport_height : 1.0, camera.fov_deg);
+            const double height = viewport_height > 1.0 ? viewport_height : 1.0;
+            const double width = viewport_width > 1.0 ? viewport_width : 1.0;
+            orbit_ = orbitPan(orbit_, dx, dy, height, viewFovDeg(camera, width / height));
         }
         moved = cameraFromOrbit(orbit_, camera);
     } catch (const std::invalid_argument&) {

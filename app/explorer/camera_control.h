@@ -23,9 +23,10 @@ public:
     // Starts a gesture at (x, y): left button orbits, right or middle pans. The orbit is taken from
     // `camera` now, so edits made in the panel since the last gesture are respected.
     void beginDrag(MouseButton button, double x, double y, const Camera& camera);
-    // Moves the gesture in progress to (x, y) and writes the new camera. `viewport_height` (in the same
-    // units as x, y) scales panning so the target follows the cursor. Returns true when `camera` changed.
-    bool dragTo(double x, double y, double viewport_height, Camera& camera);
+    // Moves the gesture in progress to (x, y) and writes the new camera. The viewport's size (in the
+    // same units as x, y) scales panning so the target follows the cursor, with the vertical field of
+    // view the viewport's shape gives (viewFovDeg, camera.h). Returns true when `camera` changed.
+    bool dragTo(double x, double y, double viewport_width, double viewport_height, Camera& camera);
     // Ends the gesture (any button release).
     void endDrag() { gesture_ = CameraGesture::None; }
     CameraGesture gesture() const { return gesture_; }

@@ -103,7 +103,7 @@ void ExplorerApp::keyPressed(int key, int action, int mods) {
 }
 
 void ExplorerApp::cursorMoved(double x, double y) {
-    if (viewport_.camera.gesture() != CameraGesture::None) viewport_.camera.dragTo(x, y, viewport_.rect.w, scene_.camera);
+    if (viewport_.camera.gesture() != CameraGesture::None) viewport_.camera.dragTo(x, y, viewport_.rect.z, viewport_.rect.w, scene_.camera);
 }
 
 void ExplorerApp::closeRequested() {
@@ -173,7 +173,7 @@ void ExplorerApp::startViewportGestures() {
     // Catch up with the motion that arrived between the press and this frame.
     double x = 0.0, y = 0.0;
     glfwGetCursorPos(window_.handle(), &x, &y);
-    viewport_.camera.dragTo(x, y, viewport_.rect.w, scene_.camera);
+    viewport_.camera.dragTo(x, y, viewport_.rect.z, viewport_.rect.w, scene_.camera);
 }
 
 // ---- commands ------------------------------------------------------------------------------------
