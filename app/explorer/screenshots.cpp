@@ -14,8 +14,9 @@ namespace shadelab::app {
 
 namespace fs = std::filesystem;
 
-Image renderSplitScreenshot(InstrumentHost& instruments, Renderer& main, const Scene& a, const PanePixels& viewport,
-                            const ResolvedObjs& obj, int width, int height) {
+Image renderSplitScreenshot(InstrumentHost& instruments, Renderer& main, SceneView view, const PanePixels& viewport,
+                            int width, int height) {
+    const Scene& a = view.scene;
     const std::vector<Scene> scenes = instruments.paneScenes(a);
     std::vector<PanePixels> panes;
     for (std::size_t i = 0; i < instruments.panes().size(); ++i) panes.push_back(instruments.panePixels(static_cast<int>(i)));
@@ -29,11 +30,11 @@ Image renderSplitScreenshot(InstrumentHost& instruments, Renderer& main, const S
         const ScreenshotTile& tile = tiles[i];
         if (i < scenes.size()) {
             Renderer& renderer = instruments.paneRenderer(static_cast<int>(i), main);
-            pasteTile(shot, renderer.renderImage({scenes[i], obj}, tile.width, tile.height), tile);
+            pasteTile(shot, renderer.renderImage({scenes[i], view.resolved}, tile.width, tile.height), tile);
             continue;
         }
         // A pane without a scene (the |A - B| heat map): its instrument's picture at this tile's size.
-        if (const std::optional<Image> picture = instruments.screenshotPane(i, tile.width, tile.height, InstrumentContext{a, main, obj}))
+        if (const std::optional<Image> picture = instruments.screenshotPane(i, tile.width, tile.height, InstrumentContext{a, main, view.resolved}))
             pasteTile(shot, *picture, tile);
     }
     return shot;
@@ -50,7 +51,7 @@ void ExplorerApp::takeViewportScreenshot() {
     fs::path path;
     try {
         const Image image = instruments_.panes().size() > 1
-                                ? renderSplitScreenshot(instruments_, renderer_, scene_, viewport_.pixels, resolvedObjects(), width, height)
+                                ? renderSplitScreenshot(instruments_, renderer_, {scene_, resolvedObjects()}, viewport_.pixels, width, height)
                                 : renderer_.renderImage({scene_, resolvedObjects()}, width, height);
         // Claimed with O_EXCL: a name another process (or an earlier screenshot) took is never reused.
         const fs::path folder = view_.screenshot_folder.empty() ? fs::current_path() : fs::path(view_.screenshot_folder);

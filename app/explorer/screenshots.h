@@ -23,11 +23,11 @@ struct ScreenshotState {
     std::string last_path;   // the last viewport screenshot written (the panel shows it)
 };
 
-// The viewport screenshot of a split layout: each pane of `instruments` rendered offscreen at its
-// share of `width` x `height` and pasted where the window shows it (`viewport`: the whole viewport in
-// framebuffer pixels), the |A - B| pane as its heat map on the scale its pane shows. The gaps keep
-// scene A's background colour.
-Image renderSplitScreenshot(InstrumentHost& instruments, Renderer& main, const Scene& a, const PanePixels& viewport,
-                            const ResolvedObjs& obj, int width, int height);
+// The viewport screenshot of a split layout of scene A (`view`): each pane of `instruments` rendered
+// offscreen at its share of `width` x `height` and pasted where the window shows it (`viewport`: the
+// whole viewport in framebuffer pixels), a pane without a scene as its instrument's picture (the
+// |A - B| heat map on the scale its pane shows). The gaps keep scene A's background colour.
+Image renderSplitScreenshot(InstrumentHost& instruments, Renderer& main, SceneView view, const PanePixels& viewport,
+                            int width, int height);
 
 }  // namespace shadelab::app

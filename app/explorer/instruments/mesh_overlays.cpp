@@ -58,15 +58,16 @@ void MeshOverlays::sceneChanged(const Scene& scene) {
 }
 
 void MeshOverlays::drawWindow(InstrumentFrame& frame) {
-    if (any()) ensureMeshes(frame.scene, frame.obj);
+    if (any()) ensureMeshes({frame.scene, frame.obj});
 }
 
-void MeshOverlays::ensureMeshes(const Scene& scene, const ResolvedObjs& obj) {
+void MeshOverlays::ensureMeshes(SceneView view) {
+    const Scene& scene = view.scene;
     object_mesh_.assign(scene.objects.size(), 0);
     error_.clear();
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const Object& object = scene.objects[i];
-        const std::filesystem::path path = object.mesh.shape == MeshShape::Obj ? obj.at(i) : std::filesystem::path{};
+        const std::filesystem::path path = object.mesh.shape == MeshShape::Obj ? view.resolved.at(i) : std::filesystem::path{};
         auto found = std::find_if(meshes_.begin(), meshes_.end(),
                                   [&](const BuiltMesh& b) { return b.desc == object.mesh && b.obj == path; });
         if (found == meshes_.end()) {

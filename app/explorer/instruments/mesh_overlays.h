@@ -52,7 +52,7 @@ private:
     bool any() const { return wireframe_ || normals_per_vertex_ || normals_per_face_; }
     // Builds the meshes of the scene's objects that are not built yet (object_mesh_[i] then indexes
     // meshes_ for scene.objects[i]); the first failure is kept in error_, naming the object.
-    void ensureMeshes(const Scene& scene, const ResolvedObjs& obj);
+    void ensureMeshes(SceneView view);
 
     bool wireframe_ = false;
     bool normals_per_vertex_ = false;
