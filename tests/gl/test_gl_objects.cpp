@@ -22,6 +22,7 @@
 #include <memory>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace shadelab {
@@ -158,7 +159,7 @@ TEST_F(GlObjects, TheVertexStagesLightEveryObjectWithItsOwnMaterialAndTransform)
         Scene scene = fourObjects();
         scene.shading = shading;
         for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-            const std::vector<VertexLighting> vertices = renderer.captureVertexLighting(scene, {}, i);
+            const std::vector<VertexLighting> vertices = renderer.captureVertexLighting(scene, i);
             ASSERT_FALSE(vertices.empty());
             for (const VertexLighting& v : vertices) {
                 const ShadeResult ref =
@@ -228,15 +229,15 @@ TEST_F(GlObjects, AnObjectWhoseModelDoesNotLoadIsLeftOutAndTheOthersDraw) {
     EXPECT_THROW(renderer.renderImage(scene, 64, 64), MeshError) << "unmarked, the missing file is an error";
     ResolvedObjs resolved;
     resolved.not_loaded = {2};
-    const Image left_out = renderer.renderImage(scene, 64, 64, resolved);
+    const Image left_out = renderer.renderImage({scene, resolved}, 64, 64);
     EXPECT_EQ(renderer.stats().objects_drawn, 3);
     EXPECT_EQ(left_out.pixels, renderer.renderImage(without, 64, 64).pixels);
-    const DebugImages debug = renderer.renderDebug(scene, 64, 64, resolved);
+    const DebugImages debug = renderer.renderDebug({scene, resolved}, 64, 64);
     std::set<int> ids;
     for (const glm::vec4& p : debug.polygon.pixels) ids.insert(static_cast<int>(p.y));
     EXPECT_EQ(ids, (std::set<int>{0, 1, 2, 4})) << "object 3 (index 2) is not drawn; the ring keeps id 4";
-    EXPECT_NO_THROW(renderer.draw(scene, Viewport{0, 0, 16, 16}, resolved));
-    EXPECT_NO_THROW(renderer.precompile(scene, 1, resolved));
+    EXPECT_NO_THROW(renderer.draw({scene, resolved}, Viewport{0, 0, 16, 16}));
+    EXPECT_NO_THROW(renderer.precompile({scene, resolved}, 1));
     const BoundingSphere bounds = sceneBounds(scene, resolved);
     EXPECT_EQ(bounds.center, sceneBounds(without).center);
     EXPECT_EQ(bounds.radius, sceneBounds(without).radius);
@@ -250,12 +251,12 @@ TEST_F(GlObjects, ASceneWhoseOnlyObjectDidNotLoadDrawsItsBackground) {
     scene.objects.front().mesh = {MeshShape::Obj, 32, "/nowhere/gone.obj"};
     ResolvedObjs resolved;
     resolved.not_loaded = {0};
-    const Image image = renderer.renderImage(scene, 32, 32, resolved);
+    const Image image = renderer.renderImage({scene, resolved}, 32, 32);
     EXPECT_EQ(renderer.stats().objects_drawn, 0);
     for (const glm::vec4& p : image.pixels) ASSERT_EQ(p, image.pixels.front()) << "only the background";
-    EXPECT_NO_THROW(renderer.draw(scene, Viewport{0, 0, 16, 16}, resolved));
-    EXPECT_NO_THROW(renderer.renderDebug(scene, 16, 16, resolved));
-    EXPECT_NO_THROW(renderer.precompile(scene, 1, resolved));
+    EXPECT_NO_THROW(renderer.draw({scene, resolved}, Viewport{0, 0, 16, 16}));
+    EXPECT_NO_THROW(renderer.renderDebug({scene, resolved}, 16, 16));
+    EXPECT_NO_THROW(renderer.precompile({scene, resolved}, 1));
 }
 
 TEST_F(GlObjects, DrawsAreSortedByProgramAndShareOneMeshPerDescription) {
@@ -369,6 +370,35 @@ TEST_F(GlObjects, FramingFillsAStatedShareOfThePictureAndTouchesNoEdge) {
                   << " after; extent " << share * 100.0 << "% of the height\n";
     }
     fs::remove_all(dir);
+}
+
+// The framing rule (viewFovDeg, camera.h) on the rendered picture: two spheres inside a 16:9 view but
+// outside a square one with the same vertical field of view.
+TEST_F(GlObjects, AComposedAspectKeepsTheWholeWidthInANarrowerViewAndChangesNoWiderOne) {
+    Renderer renderer;
+    Scene scene;
+    scene.objects.clear();
+    for (double x : {-3.5, 3.5})
+        scene.objects.push_back({"ball", {MeshShape::Sphere, 32, {}}, Material{}, {{x, 0.0, 0.0}, {}, Vec3{0.6}}});
+    scene.camera.eye = {0.0, 0.0, 10.0};
+    scene.camera.fov_deg = 30.0;  // half extents at the spheres: 2.7 up, 4.8 across at 16:9
+    Scene composed = scene;
+    composed.camera.aspect = 16.0 / 9.0;
+
+    const int size = 64;
+    const Coverage cut = coverageOf(renderer.renderImage(scene, size, size));
+    EXPECT_TRUE(cut.pixels == 0 || cut.min_x == 0 || cut.max_x == size - 1) << "without aspect the sides are cut off";
+    const Coverage kept = coverageOf(renderer.renderImage(composed, size, size));
+    ASSERT_GT(kept.pixels, 0u);
+    EXPECT_GT(kept.min_x, 0) << "both spheres whole, touching no edge";
+    EXPECT_LT(kept.max_x, size - 1);
+    EXPECT_NEAR(kept.min_x, size - 1 - kept.max_x, 1) << "symmetric about the centre";
+    // An upright view keeps the same horizontal extent: the spheres' outer edges at the same share.
+    const Coverage upright = coverageOf(renderer.renderImage(composed, size, 2 * size));
+    EXPECT_NEAR(double(upright.max_x - upright.min_x), double(kept.max_x - kept.min_x), 2.0);
+    // At the composed shape, and wider, the picture is the one without aspect, byte for byte.
+    for (const auto& [w, h] : {std::pair{64, 36}, std::pair{96, 36}})
+        EXPECT_EQ(renderer.renderImage(composed, w, h).pixels, renderer.renderImage(scene, w, h).pixels) << w << "x" << h;
 }
 
 TEST_F(GlObjects, AFittedModelStandsInTheUnitSphere) {

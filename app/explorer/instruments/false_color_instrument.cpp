@@ -20,7 +20,7 @@ void FalseColorInstrument::setView(std::optional<FalseColorView> view, std::opti
     choose_light_ = view.has_value() && !light.has_value();
 }
 
-bool FalseColorInstrument::covers(std::size_t pane) const {
+bool FalseColorInstrument::coversPane(std::size_t pane) const {
     const std::vector<PanePixels>& pixels = split_.pixels();
     if (!view_ || pane >= panes_.size() || pane >= pixels.size()) return false;
     const Pane& p = panes_[pane];
@@ -134,7 +134,7 @@ void FalseColorInstrument::update(const Scene& a, Renderer& main, const Resolved
             p.width = pixels.width;
             p.height = pixels.height;
             try {
-                p.images = split_.paneRenderer(static_cast<int>(i), main).renderDebug(s, pixels.width, pixels.height, obj);
+                p.images = split_.paneRenderer(static_cast<int>(i), main).renderDebug({s, obj}, pixels.width, pixels.height);
                 p.error.clear();
                 ++p.gpu_renders;
             } catch (const std::exception& e) {
