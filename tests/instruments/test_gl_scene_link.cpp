@@ -38,8 +38,8 @@ TEST_F(GlSceneLink, EveryExampleRendersTheSameFromItsLink) {
         const SceneLink made = makeSceneLink(loaded.scene, loaded.resolved(), kExamples, kDefaultWebUrl);
         ASSERT_FALSE(made.url.empty());
         const LoadedLink link = loadLink(made.url, kExamples);
-        const Image from_file = renderer.renderImage(loaded.scene, 96, 72, loaded.resolved());
-        const Image from_link = renderer.renderImage(link.scene, 96, 72, link.files);
+        const Image from_file = renderer.renderImage({loaded.scene, loaded.resolved()}, 96, 72);
+        const Image from_link = renderer.renderImage({link.scene, link.files}, 96, 72);
         ASSERT_EQ(from_file.pixels.size(), from_link.pixels.size());
         EXPECT_TRUE(from_file.pixels == from_link.pixels);
     }
