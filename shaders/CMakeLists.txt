@@ -1,11 +1,14 @@
 # Embeds every GLSL file of this folder into the library shadelab_shaders at build time, so the binaries
 # run from any folder. The renderer can still read this folder at run time as a development feature
 # (Renderer(shader_dir), hot reload); SHADELAB_SHADER_SOURCE_DIR names it.
+# The lighting models' files (model_*.glsl, one per entry of lighting_models.h) are found by name, so
+# that adding a model adds a file and touches no list.
+file(GLOB _model_files CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/model_*.glsl)
+list(SORT _model_files)
 set(SHADELAB_SHADER_FILES
     interface.glsl
     lighting.glsl
-    model_phong.glsl
-    model_blinn_phong.glsl
+    ${_model_files}
     lights.glsl
     surface.vert
     surface.frag

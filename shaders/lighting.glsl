@@ -2,8 +2,9 @@
 //
 // Mirrors reference.h formula for formula (the reference is written independently, in double):
 //   colour = I_a k_a + sum_p (I_p / A(d_p)) * spot_p * (k_d max(n.l, 0) + k_s spec_p)
-//   spec_p is the lighting model's lobe, modelLobe, one file per model (model_*.glsl; Phong:
-//   max(r.v, 0)^s with r = 2(n.l)n - l, Blinn-Phong: max(n.h, 0)^s)
+//   k_s spec_p is the lighting model's response, modelSpecular, one file per model (model_*.glsl;
+//   Phong: max(r.v, 0)^s with r = 2(n.l)n - l, Blinn-Phong: max(n.h, 0)^s; the microfacet models
+//   replace k_s by Schlick's F)
 //   spec = 0 unless n.l > 0 and n.v > 0; the base is clamped to [0, 1]; x^0 = 1 (pow(0, 0) included).
 // The conventions switch (docs/conventions.md) changes the gate (specularPasses), the undefined half
 // vector, the spot cone (spotFactor) and, in lights.glsl, the view vector and the per-light ambient.
@@ -114,7 +115,21 @@ bool specularPasses(float n_dot_l, vec3 n, vec3 v) {
     return dot(n, n) > 0.0 && dot(v, v) > 0.0;
 }
 
-// modelLobe(n_dot_l, n, l, v): the key's lighting model (model_phong.glsl states the contract).
+// What the microfacet models (model_cook_torrance.glsl, model_ggx.glsl) share with the reference
+// (reference.h's schlickFresnel, lighting_models.cpp's kMinVisibilityDenominator).
+#define MICROFACET_PI 3.14159265358979
+// The smallest denominator a visibility term divides by: it keeps V finite where n.l and n.v are both
+// a float rounding away from 0.
+#define MICROFACET_MIN_DENOMINATOR 1e-12
+
+// Schlick's F = F0 + (1 - F0)(1 - v.h)^5 per channel, v.h clamped to [0, 1].
+vec3 schlickFresnel(vec3 f0, float v_dot_h) {
+    float x = 1.0 - clamp(v_dot_h, 0.0, 1.0);
+    float x2 = x * x;
+    return f0 + (vec3(1.0) - f0) * (x2 * x2 * x);
+}
+
+// modelSpecular(n_dot_l, n, l, v, k_s): the key's lighting model (model_phong.glsl states the contract).
 #include "<lighting model>"
 
 // k_d max(n.l, 0) + k_s spec for unit n, l, v (n may be 0: then nothing but the ambient terms light the
@@ -123,7 +138,7 @@ vec3 surfaceResponse(vec3 n, vec3 l, vec3 v) {
     float n_dot_l = dot(n, l);
     vec3 response = vec3(0.0);
     if (LIGHTING_HAS_DIFFUSE) response += u_diffuse.rgb * max(n_dot_l, 0.0);
-    if (LIGHTING_HAS_SPECULAR && specularPasses(n_dot_l, n, v)) response += u_specular.rgb * modelLobe(n_dot_l, n, l, v);
+    if (LIGHTING_HAS_SPECULAR && specularPasses(n_dot_l, n, v)) response += modelSpecular(n_dot_l, n, l, v, u_specular.rgb);
     return response;
 }
 
@@ -132,6 +147,6 @@ vec3 surfaceResponseSplit(vec3 arriving, inout vec3 specular, vec3 n, vec3 l, ve
     float n_dot_l = dot(n, l);
     vec3 response = vec3(0.0);
     if (LIGHTING_HAS_DIFFUSE) response += u_diffuse.rgb * max(n_dot_l, 0.0);
-    if (LIGHTING_HAS_SPECULAR && specularPasses(n_dot_l, n, v)) specular += arriving * (u_specular.rgb * modelLobe(n_dot_l, n, l, v));
+    if (LIGHTING_HAS_SPECULAR && specularPasses(n_dot_l, n, v)) specular += arriving * modelSpecular(n_dot_l, n, l, v, u_specular.rgb);
     return response;
 }

@@ -23,7 +23,8 @@ layout(std140) uniform MaterialBlock {
     vec4 u_ambient_term;  // I_a * k_a (rgb), multiplied in double on the CPU
     vec4 u_diffuse;       // k_d (rgb)
     vec4 u_specular;      // k_s (rgb)
-    vec4 u_lobe;          // x: shininess s >= 0, y: energy normalisation factor for s (CPU, double)
+    vec4 u_lobe;          // x: shininess s >= 0, y: energy normalisation factor for s (CPU, double),
+                          // z: the microfacet alpha = roughness^2 (CPU, double)
     vec4 u_uv_diffuse;    // the diffuse map's (uv_scale.xy, uv_offset.xy): st = uv * xy + zw
     vec4 u_uv_specular;   // the same for the specular map
 };

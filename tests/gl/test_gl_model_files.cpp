@@ -26,14 +26,14 @@ TEST(GlModelFiles, EveryLightingModelHasItsOwnBitsAndFile) {
         EXPECT_TRUE(bits.insert(key.bits()).second) << m.key;
         EXPECT_EQ(lightingModelChunk(key), std::string("#include \"") + m.glsl_file + "\"\n") << m.key;
         EXPECT_NE(embeddedShader(m.glsl_file), "") << m.glsl_file << " is not embedded";
-        EXPECT_NE(embeddedShader(m.glsl_file).find("float modelLobe(float n_dot_l, vec3 n, vec3 l, vec3 v) {"),
+        EXPECT_NE(embeddedShader(m.glsl_file).find("vec3 modelSpecular(float n_dot_l, vec3 n, vec3 l, vec3 v, vec3 k_s) {"),
                   std::string::npos)
             << m.glsl_file;
         const std::string id = std::to_string(static_cast<int>(m.id));
         EXPECT_NE(variantDefines(key).find("#define LIGHTING_MODEL " + id + "\n"), std::string::npos) << m.key;
         // The generic program holds every model under its own name and picks one by u_modes.x.
         EXPECT_NE(all.find(std::string("#include \"") + m.glsl_file + "\""), std::string::npos) << m.key;
-        EXPECT_NE(all.find("if (u_modes.x == " + id + ") return modelLobe" + id + "("), std::string::npos) << m.key;
+        EXPECT_NE(all.find("if (u_modes.x == " + id + ") return modelSpecular" + id + "("), std::string::npos) << m.key;
     }
     // The model field has room for kMaxLightingModels ids and no more.
     const VariantKey last{.model = static_cast<LightingModel>(kMaxLightingModels - 1)};

@@ -34,7 +34,7 @@ constexpr double kTolerance = 1e-4;
 // float and double (as in test_gl_reference.cpp).
 constexpr double kEdgeMargin = 1e-4;
 
-Material material(Vec3 ka, Vec3 kd, Vec3 ks, double s) { return {ka, kd, ks, s, {}, {}}; }
+Material material(Vec3 ka, Vec3 kd, Vec3 ks, double s) { return {ka, kd, ks, s, 0.5, {}, {}}; }
 
 // Four objects of different shapes, materials and transforms (non-uniform and mirrored scales).
 Scene fourObjects() {

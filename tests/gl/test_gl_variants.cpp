@@ -482,7 +482,7 @@ TEST_F(GlVariants, ActiveShaderSourcesAreWhatTheLastDrawCompiled) {
         for (const char* text : {"#define LIGHTING_MODEL 1\n", "#define CONVENTION_LEARNOPENGL 1\n",
                                  "#define NUM_POINT_LIGHTS 1\n", "#define SHADING_PHONG 1\n",
                                  "vec3 surfaceResponse(vec3 n, vec3 l, vec3 v)", "bool specularPasses(",
-                                 "float modelLobe(float n_dot_l, vec3 n, vec3 l, vec3 v)",
+                                 "vec3 modelSpecular(float n_dot_l, vec3 n, vec3 l, vec3 v, vec3 k_s)",
                                  "dot(n, safeNormalize(l + v))", "#line 1 1\n"})
             EXPECT_NE(stage->find(text), std::string::npos) << text;
         // Only the key's model file is compiled in: not Phong's r.v.

@@ -123,7 +123,7 @@ TEST(Lobe, BadArgumentsAreNamed) {
 Scene polarScene(LightingModel model) {
     Scene s;
     s.model = model;
-    s.objects[0].material = Material{{0.1, 0.1, 0.1}, {0.6, 0.4, 0.2}, {0.5, 0.5, 0.5}, 10.0, {}, {}};
+    s.objects[0].material = Material{{0.1, 0.1, 0.1}, {0.6, 0.4, 0.2}, {0.5, 0.5, 0.5}, 10.0, 0.5, {}, {}};
     return s;
 }
 

@@ -36,7 +36,7 @@ Scene handScene(LightingModel model) {
     Scene s;
     s.model = model;
     s.shading = ShadingModel::Phong;
-    s.objects[0].material = Material{{0.1, 0.2, 0.3}, {0.8, 0.6, 0.4}, {0.5, 0.5, 0.5}, 2.0, {}, {}};
+    s.objects[0].material = Material{{0.1, 0.2, 0.3}, {0.8, 0.6, 0.4}, {0.5, 0.5, 0.5}, 2.0, 0.5, {}, {}};
     s.ambient_light = {0.5, 0.5, 0.5};
     Light light;
     light.type = LightType::Point;

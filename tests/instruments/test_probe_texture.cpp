@@ -27,7 +27,7 @@ Scene texturedPlane(Filter filter) {
     s.shading = ShadingModel::Phong;
     s.objects[0].mesh.shape = MeshShape::Plane;
     Material& m = s.objects[0].material;
-    m = Material{{0.05, 0.05, 0.05}, {0.9, 0.8, 0.7}, {0.6, 0.6, 0.6}, 32.0, {}, {}};
+    m = Material{{0.05, 0.05, 0.05}, {0.9, 0.8, 0.7}, {0.6, 0.6, 0.6}, 32.0, 0.5, {}, {}};
     m.diffuse_map = TextureMap{"crate-diffuse.png", {1.0, 1.0}, {0.0, 0.0}, Wrap::Repeat, filter};
     m.specular_map = TextureMap{"crate-specular.png", {2.0, 1.0}, {0.25, 0.0}, Wrap::Mirror, filter};
     s.ambient_light = {1.0, 1.0, 1.0};

@@ -13,6 +13,14 @@
 
 using namespace shadelab;
 
+namespace {
+Material shiny(double shininess) {
+    Material m;
+    m.shininess = shininess;
+    return m;
+}
+}  // namespace
+
 TEST(LightingModels, EveryEntryHasAUniqueKeyNameAndTheIdOfItsPlace) {
     std::set<std::string> keys, names;
     std::size_t index = 0;
@@ -86,19 +94,19 @@ TEST(LightingModels, TheReferenceLobeRaisesEachModelsOwnBase) {
     const LobeGeometry g{.n_dot_l = 0.6, .r_dot_v = 0.8, .n_dot_h = 0.95, .half_defined = true};
     for (SpecularApprox approx : {SpecularApprox::Pow, SpecularApprox::Schlick, SpecularApprox::SphericalGaussian})
         for (double s : {0.0, 1.0, 10.0, 100.0}) {
-            EXPECT_EQ(info(LightingModel::Phong).reference_lobe(g, approx, s), specularPower(approx, 0.8, s));
-            EXPECT_EQ(info(LightingModel::BlinnPhong).reference_lobe(g, approx, s), specularPower(approx, 0.95, s));
+            EXPECT_EQ(info(LightingModel::Phong).reference_lobe(g, approx, shiny(s)), specularPower(approx, 0.8, s));
+            EXPECT_EQ(info(LightingModel::BlinnPhong).reference_lobe(g, approx, shiny(s)), specularPower(approx, 0.95, s));
         }
     EXPECT_EQ(info(LightingModel::Phong).lobe_base(g), 0.8);
     EXPECT_EQ(info(LightingModel::BlinnPhong).lobe_base(g), 0.95);
-    EXPECT_EQ(std::pow(0.8, 10.0), info(LightingModel::Phong).reference_lobe(g, SpecularApprox::Pow, 10.0));
+    EXPECT_EQ(std::pow(0.8, 10.0), info(LightingModel::Phong).reference_lobe(g, SpecularApprox::Pow, shiny(10.0)));
 }
 
 TEST(LightingModels, AnUndefinedHalfVectorLeavesBlinnPhongWithoutALobeAndPhongWithIts) {
     // l = -v: no half vector. Blinn-Phong's lobe is 0 there, at shininess 0 too; Phong's r.v is defined.
     const LobeGeometry g{.n_dot_l = 0.5, .r_dot_v = 0.25, .n_dot_h = 0.0, .half_defined = false};
     for (double s : {0.0, 4.0}) {
-        EXPECT_EQ(info(LightingModel::BlinnPhong).reference_lobe(g, SpecularApprox::Pow, s), 0.0);
-        EXPECT_EQ(info(LightingModel::Phong).reference_lobe(g, SpecularApprox::Pow, s), std::pow(0.25, s));
+        EXPECT_EQ(info(LightingModel::BlinnPhong).reference_lobe(g, SpecularApprox::Pow, shiny(s)), 0.0);
+        EXPECT_EQ(info(LightingModel::Phong).reference_lobe(g, SpecularApprox::Pow, shiny(s)), std::pow(0.25, s));
     }
 }

@@ -2,6 +2,7 @@
 #include "shadelab/preset.h"
 
 #include "shadelab/mesh.h"
+#include "shadelab/validity.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -627,7 +628,7 @@ Scene randomScene(RandomDoubles& r, int index) {
     scene.name = "random scene " + std::to_string(index) + " \"quoted\" \\ ünïcode";
     scene.shading = static_cast<ShadingModel>(r.bits() % 3);
     scene.model = static_cast<LightingModel>(r.bits() % 2);
-    scene.objects[0].material = {r.colour(), r.colour(), r.colour(), r.nonNegative(), {}, {}};
+    scene.objects[0].material = {r.colour(), r.colour(), r.colour(), r.nonNegative(), r.in(kMinRoughness, kMaxRoughness), {}, {}};
     scene.ambient_light = r.colour();
     const int light_count = static_cast<int>(r.bits() % 9);
     for (int i = 0; i < light_count; ++i) {

@@ -37,7 +37,7 @@ void expectVecNear(const Vec3& actual, const Vec3& expected, double tolerance, c
 Scene handScene(LightingModel model, const Light& light) {
     Scene s;
     s.model = model;
-    s.objects[0].material = Material{{0.1, 0.2, 0.3}, {0.8, 0.6, 0.4}, {0.5, 0.5, 0.5}, 2.0, {}, {}};
+    s.objects[0].material = Material{{0.1, 0.2, 0.3}, {0.8, 0.6, 0.4}, {0.5, 0.5, 0.5}, 2.0, 0.5, {}, {}};
     s.ambient_light = {0.5, 0.5, 0.5};
     s.lights = {light};
     return s;

@@ -229,12 +229,13 @@ std::string lightingModelChunk(const VariantKey& key) {
     std::string files, choice;
     for (const LightingModelInfo& m : lightingModels()) {
         const std::string id = std::to_string(static_cast<int>(m.id));
-        files += "#define modelLobe modelLobe" + id + "\n#include \"" + m.glsl_file + "\"\n#undef modelLobe\n";
-        choice += "    if (u_modes.x == " + id + ") return modelLobe" + id + "(n_dot_l, n, l, v);\n";
+        files += "#define modelSpecular modelSpecular" + id + "\n#include \"" + m.glsl_file + "\"\n#undef modelSpecular\n";
+        choice += "    if (u_modes.x == " + id + ") return modelSpecular" + id + "(n_dot_l, n, l, v, k_s);\n";
     }
     // u_modes.x is uploaded from the scene's model (uniform_blocks.cpp), so the final return is
     // never reached; GLSL needs it all the same.
-    return files + "float modelLobe(float n_dot_l, vec3 n, vec3 l, vec3 v) {\n" + choice + "    return 0.0;\n}\n";
+    return files + "vec3 modelSpecular(float n_dot_l, vec3 n, vec3 l, vec3 v, vec3 k_s) {\n" + choice +
+           "    return vec3(0.0);\n}\n";
 }
 
 ShaderLibrary ShaderLibrary::embedded() {

@@ -104,8 +104,8 @@ std::vector<VariantKey> neighbourKeys(const VariantKey& key, bool back_faces_cul
 std::string variantDefines(const VariantKey& key);
 
 // What lighting.glsl's `#include "<lighting model>"` line stands for. A specialised key: an include
-// of its model's file, which defines modelLobe. The generic program: every model's file, each with
-// modelLobe renamed modelLobe<id>, and a modelLobe that calls the one Frame.u_modes.x names.
+// of its model's file, which defines modelSpecular. The generic program: every model's file, each with
+// modelSpecular renamed modelSpecular<id>, and a modelSpecular that calls the one Frame.u_modes.x names.
 inline constexpr std::string_view kLightingModelInclude = "<lighting model>";
 std::string lightingModelChunk(const VariantKey& key);
 

@@ -83,8 +83,9 @@ MaterialBlock packMaterial(const Scene& scene, const Material& m) {
     block.ambient_term = vector4(scene.options.terms.ambient ? scene.ambient_light * m.ambient : Vec3{0.0});
     block.diffuse = vector4(m.diffuse);
     block.specular = vector4(m.specular);
+    // alpha = r^2 in double, then rounded once (the microfacet models' parameter).
     block.lobe = {static_cast<float>(m.shininess), static_cast<float>(energyNormalization(scene.model, m.shininess)),
-                  0.0f, 0.0f};
+                  static_cast<float>(m.roughness * m.roughness), 0.0f};
     auto uv = [](const std::optional<TextureMap>& map) {
         if (!map) return glm::vec4(1.0f, 1.0f, 0.0f, 0.0f);
         return glm::vec4(glm::vec2(map->uv_scale), glm::vec2(map->uv_offset));

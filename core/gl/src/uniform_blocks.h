@@ -46,7 +46,7 @@ struct MaterialBlock {
     glm::vec4 ambient_term;  // I_a * k_a (0 where the ambient term is off)
     glm::vec4 diffuse;       // k_d
     glm::vec4 specular;      // k_s
-    glm::vec4 lobe;          // (shininess, energy factor, 0, 0)
+    glm::vec4 lobe;          // (shininess, energy factor, microfacet alpha = roughness^2, 0)
     glm::vec4 uv_diffuse;    // diffuse map: (uv_scale, uv_offset); (1, 1, 0, 0) without one
     glm::vec4 uv_specular;   // specular map: the same
 };

@@ -175,6 +175,8 @@ std::string exportGlsl(const Scene& scene) {
     line("uniform vec3 u_ks = " + glslVec3(m.specular, "material.specular") + ";  // k_s, specular reflectance");
     line("uniform float u_shininess = " + exportNumber(m.shininess, "material.shininess") + ";  // " +
          model.shininess_ascii);
+    line("uniform float u_roughness = " + exportNumber(m.roughness, "material.roughness") +
+         ";  // r of the microfacet models, alpha = r^2");
     line("uniform vec3 u_ambient_light = " + glslVec3(scene.ambient_light, "ambient_light") + ";  // I_a");
     line("uniform bool u_energy_normalized = " + glslBool(scene.options.energy_normalized) + ";  // lobe times " +
          energy_factors);
@@ -305,6 +307,8 @@ std::string exportCpp(const Scene& scene, std::string_view variable) {
         line("                                      .diffuse = " + cppVec3(m.diffuse, field("material.diffuse")) + ",");
         line("                                      .specular = " + cppVec3(m.specular, field("material.specular")) + ",");
         line("                                      .shininess = " + exportNumber(m.shininess, field("material.shininess")) +
+             ",");
+        line("                                      .roughness = " + exportNumber(m.roughness, field("material.roughness")) +
              ",");
         line("                                      .diffuse_map = " + cppMap(m.diffuse_map, field("material.diffuse_map")) + ",");
         line("                                      .specular_map = " + cppMap(m.specular_map, field("material.specular_map")) +

@@ -17,14 +17,14 @@ double phongEnergy(double s) { return (s + 2.0) / (2.0 * std::numbers::pi); }
 double blinnPhongEnergy(double s) { return (s + 8.0) / (8.0 * std::numbers::pi); }
 
 double phongBase(const LobeGeometry& g) { return g.r_dot_v; }
-double phongLobe(const LobeGeometry& g, SpecularApprox approx, double s) {
-    return specularPower(approx, g.r_dot_v, s);
+double phongLobe(const LobeGeometry& g, SpecularApprox approx, const Material& m) {
+    return specularPower(approx, g.r_dot_v, m.shininess);
 }
 double blinnPhongBase(const LobeGeometry& g) { return g.n_dot_h; }
 // Outside the lecture's n.v gate l = -v gets through; the lobe is defined as 0 there (normalize(0)
 // would be NaN in GLSL), shininess 0 included.
-double blinnPhongLobe(const LobeGeometry& g, SpecularApprox approx, double s) {
-    return g.half_defined ? specularPower(approx, g.n_dot_h, s) : 0.0;
+double blinnPhongLobe(const LobeGeometry& g, SpecularApprox approx, const Material& m) {
+    return g.half_defined ? specularPower(approx, g.n_dot_h, m.shininess) : 0.0;
 }
 
 constexpr std::array kModels{
@@ -41,6 +41,7 @@ constexpr std::array kModels{
                       .glsl_file = "model_phong.glsl",
                       .lobe_base = phongBase,
                       .reference_lobe = phongLobe,
+                      .microfacet = nullptr,
                       .energy_factor = phongEnergy,
                       .energy_formula = "(α+2)/2π",
                       .energy_formula_ascii = "(alpha+2)/(2 pi)"},
@@ -57,6 +58,7 @@ constexpr std::array kModels{
                       .glsl_file = "model_blinn_phong.glsl",
                       .lobe_base = blinnPhongBase,
                       .reference_lobe = blinnPhongLobe,
+                      .microfacet = nullptr,
                       .energy_factor = blinnPhongEnergy,
                       .energy_formula = "(β+8)/8π",
                       .energy_formula_ascii = "(beta+8)/(8 pi)"},

@@ -24,7 +24,7 @@ constexpr double kTableShininessScale = 128.0;  // the teapots table lists shini
 // Aggregate initialisation keeps each row on one line, in the published column order:
 // ambient, diffuse, specular, shininess (the table has no texture maps).
 NamedMaterial entry(std::string_view name, Vec3 ambient, Vec3 diffuse, Vec3 specular, double shininess) {
-    return {name, Material{ambient, diffuse, specular, shininess, {}, {}}};
+    return {name, Material{ambient, diffuse, specular, shininess, Material{}.roughness, {}, {}}};
 }
 
 const std::array<NamedMaterial, 28>& table() {

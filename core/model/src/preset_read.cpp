@@ -40,6 +40,10 @@ void readMaterial(const Json& value, const std::string& path, ReadContext& conte
         material.shininess = readNumber(*v, object.pathOf("shininess"));
         failIf(object.pathOf("shininess"), checkShininess(material.shininess));
     }
+    if (const Json* v = object.find("roughness")) {
+        material.roughness = readNumber(*v, object.pathOf("roughness"));
+        failIf(object.pathOf("roughness"), checkRoughness(material.roughness));
+    }
     const std::pair<const char*, std::optional<TextureMap>*> maps[] = {{"diffuse_map", &material.diffuse_map},
                                                                       {"specular_map", &material.specular_map}};
     for (const auto& [key, field] : maps) {

@@ -41,6 +41,9 @@ Json materialJson(const Material& m) {
               {"diffuse", vec3Json(m.diffuse)},
               {"specular", vec3Json(m.specular)},
               {"shininess", m.shininess}};
+    // Optional like a light's unused fields: written only when it differs from the default, so a
+    // file without it saves without it.
+    if (m.roughness != Material{}.roughness) j["roughness"] = m.roughness;
     if (m.diffuse_map) j["diffuse_map"] = textureMapJson(*m.diffuse_map);
     if (m.specular_map) j["specular_map"] = textureMapJson(*m.specular_map);
     return j;

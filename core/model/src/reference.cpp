@@ -113,9 +113,10 @@ LightTerms evaluateLight(const Scene& scene, const Material& material, const Lig
             t.n_dot_h = glm::dot(n, t.h);
         }
         if (specularPasses(scene.options.convention, t.n_dot_l, glm::dot(n, v))) {
-            const LobeGeometry geometry{t.n_dot_l, t.r_dot_v, t.n_dot_h, half.defined};
-            specular_factor =
-                info(scene.model).reference_lobe(geometry, scene.options.specular_approx, material.shininess);
+            t.n_dot_v = glm::dot(n, v);
+            t.v_dot_h = half.defined ? glm::dot(v, t.h) : 0.0;
+            const LobeGeometry geometry{t.n_dot_l, t.r_dot_v, t.n_dot_h, half.defined, t.n_dot_v, t.v_dot_h};
+            specular_factor = info(scene.model).reference_lobe(geometry, scene.options.specular_approx, material);
             if (scene.options.energy_normalized)
                 specular_factor *= energyNormalization(scene.model, material.shininess);
         }
@@ -124,7 +125,9 @@ LightTerms evaluateLight(const Scene& scene, const Material& material, const Lig
 
     const Vec3 arriving = light.color * reach;
     t.diffuse = terms.diffuse ? arriving * material.diffuse * std::max(t.n_dot_l, 0.0) : Vec3{0.0};
-    t.specular = terms.specular ? arriving * material.specular * specular_factor : Vec3{0.0};
+    // The microfacet models weight the lobe by Schlick's F, F0 = k_s; the others by k_s itself.
+    t.specular_weight = info(scene.model).microfacet ? schlickFresnel(material.specular, t.v_dot_h) : material.specular;
+    t.specular = terms.specular ? arriving * t.specular_weight * specular_factor : Vec3{0.0};
     // Non-finite intensities or materials (an invalid scene) or an overflowing product: drop the light
     // rather than poison the whole colour.
     if (!isFinite(t.diffuse) || !isFinite(t.specular)) {
@@ -168,6 +171,12 @@ double specularPower(SpecularApprox approx, double x, double s) {
         case SpecularApprox::SphericalGaussian: return std::exp2(s * std::numbers::log2e * (x - 1.0));
     }
     return 0.0;
+}
+
+Vec3 schlickFresnel(const Vec3& f0, double v_dot_h) {
+    const double x = 1.0 - std::clamp(v_dot_h, 0.0, 1.0);
+    const double x2 = x * x;
+    return f0 + (Vec3{1.0} - f0) * (x2 * x2 * x);
 }
 
 double energyNormalization(LightingModel model, double shininess) {

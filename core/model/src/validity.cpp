@@ -47,6 +47,13 @@ std::string checkColor(const Vec3& c) {
 
 std::string checkShininess(double s) { return nonNegativeProblem(s); }
 
+std::string checkRoughness(double r) {
+    if (std::string problem = checkNumber(r); !problem.empty()) return problem;
+    if (!(r >= kMinRoughness && r <= kMaxRoughness))
+        return "must be in [" + number(kMinRoughness) + ", " + number(kMaxRoughness) + "], got " + number(r);
+    return {};
+}
+
 std::string checkSpotCutoff(double cutoff, double soft_edge) {
     if (!(cutoff > 0.0 && cutoff <= 90.0)) return "must be in (0, 90], got " + number(cutoff);
     if (cutoff < soft_edge) return "must be ≥ soft_edge_deg = " + number(soft_edge) + ", got " + number(cutoff);

@@ -17,7 +17,7 @@ inline Scene unusualScene() {
     s.name = "Quote \" backslash \\ tab\t newline\n bell\a then 7 digits \x01" "234 and UTF-8: αβ·²";
     s.shading = ShadingModel::Gouraud;
     s.model = LightingModel::Phong;
-    s.objects[0].material = Material{{1.0 / 3.0, 0.1, 2.0 / 3.0}, {0.1 + 0.2, 1e-300, 123456789.125}, {-0.0, 5e-324, 1e9}, 1e-7, {}, {}};
+    s.objects[0].material = Material{{1.0 / 3.0, 0.1, 2.0 / 3.0}, {0.1 + 0.2, 1e-300, 123456789.125}, {-0.0, 5e-324, 1e9}, 1e-7, 0.5, {}, {}};
     s.ambient_light = {0.30000000000000004, 0.0, 1.0};
     Light directional;
     directional.type = LightType::Directional;

@@ -6,6 +6,8 @@
 //   colour = I_a k_a + sum_p (I_p / A(d_p)) * spot_p * (k_d max(n.l, 0) + k_s spec_p)
 //   Phong:       spec = (max(r.v, 0))^alpha,  r = 2(l.n)n - l
 //   Blinn-Phong: spec = (max(n.h, 0))^beta,   h = (l+v)/|l+v|
+//   Cook-Torrance, GGX (microfacet, lighting_models.h): spec = D V (n.l) with alpha = roughness^2, and
+//   k_s replaced by Schlick's F with F0 = k_s; 0 where n.l <= 0 or n.v <= 0 under every convention.
 //   spec = 0 wherever n.l <= 0 (no highlights on the unlit side) or n.v <= 0 (surface seen edge-on or
 //   from behind its normal); both models use both gates, which also rules out l = -v.
 //   Energy-normalised (option): spec *= (alpha+2)/(2pi) for Phong, (beta+8)/(8pi) for Blinn-Phong.
@@ -63,6 +65,8 @@ struct LightTerms {
     double n_dot_l = 0.0;       // raw n.l (not clamped)
     double r_dot_v = 0.0;       // raw r.v
     double n_dot_h = 0.0;       // raw n.h
+    double n_dot_v = 0.0;       // raw n.v, where the lobe was evaluated (the convention's gate passed)
+    double v_dot_h = 0.0;       // raw v.h, there and where h is defined
     double distance = 0.0;      // d_p (0 for directional lights)
     double attenuation = 1.0;   // A(d_p) (1 for directional lights)
     double spot = 1.0;          // spot factor in [0,1] (1 for non-spot lights)
@@ -71,7 +75,8 @@ struct LightTerms {
                                 // conventions). Needs no normal, so it is kept where the normal is
                                 // undefined (contributes is false there)
     Vec3 diffuse{0.0};          // I_p/A * spot * k_d max(n.l,0)
-    Vec3 specular{0.0};         // I_p/A * spot * k_s spec_p
+    Vec3 specular_weight{0.0};  // what weights spec_p: k_s, or for a microfacet model Schlick's F
+    Vec3 specular{0.0};         // I_p/A * spot * specular_weight * spec_p
 };
 
 struct ShadeResult {
@@ -107,6 +112,10 @@ const Material& firstMaterial(const Scene& scene);
 
 // x^s as the chosen approximation evaluates it, for x in [0,1], s >= 0 (x < 0 is treated as 0).
 double specularPower(SpecularApprox approx, double x, double s);
+
+// Schlick's Fresnel factor F = F0 + (1 - F0)(1 - v.h)^5, per channel, v.h clamped to [0, 1]; the
+// microfacet models' F with F0 = k_s. Between F0 and 1 for F0 in [0, 1].
+Vec3 schlickFresnel(const Vec3& f0, double v_dot_h);
 
 // The energy-normalisation factor for the model and shininess: the model's energy_factor
 // (lighting_models.h), 1 for a model without one, 0 for a shininess that is negative or not finite.

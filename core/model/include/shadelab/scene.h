@@ -66,6 +66,9 @@ struct Material {
     Vec3 diffuse{0.8, 0.8, 0.8};   // k_d
     Vec3 specular{0.5, 0.5, 0.5};  // k_s
     double shininess = 32.0;       // alpha (Phong) or beta (Blinn-Phong); must be >= 0
+    // r of the microfacet models (Cook-Torrance, GGX), in [kMinRoughness, 1]; their alpha is r^2.
+    // The Phong models ignore it.
+    double roughness = 0.5;
     // Texture maps (docs/textures.md), sampled at the mesh's uv; the mesh must have uvs. A colour map D
     // (sRGB file, decoded to linear) gives k_a' = D * k_a and k_d' = D * k_d; a data map S (linear file)
     // gives k_s' = S * k_s, channel by channel. Paths are as written; ResolvedObjs::texture resolves them.

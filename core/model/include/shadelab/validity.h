@@ -25,6 +25,11 @@ inline constexpr double kMinUpSine = 1e-6;
 std::string checkNumber(double value);                           // finite, within ±1e9
 std::string checkColor(const Vec3& color);                       // every component in [0, 1e9]
 std::string checkShininess(double shininess);                    // in [0, 1e9]
+// The microfacet roughness r: [0.01, 1]. Below 0.01 the distributions' peak (~1/(pi r^8)) leaves
+// float's range of useful precision; above 1 alpha = r^2 would exceed 1, outside the models' fits.
+inline constexpr double kMinRoughness = 0.01;
+inline constexpr double kMaxRoughness = 1.0;
+std::string checkRoughness(double roughness);                    // in [0.01, 1]
 std::string checkSpotCutoff(double cutoff_deg, double soft_edge_deg);   // (0, 90], >= soft edge
 std::string checkSpotExponent(double exponent);                  // in [0, 1e9]
 std::string checkSoftEdge(double soft_edge_deg, double cutoff_deg);     // [0, cutoff]
