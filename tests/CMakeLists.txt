@@ -15,6 +15,7 @@ include_directories(${CMAKE_CURRENT_SOURCE_DIR}/support)
 add_executable(shadelab_model_tests
     model/test_scene.cpp
     model/test_lighting_models.cpp
+    model/test_microfacet.cpp
     model/test_reference.cpp
     model/test_materials.cpp
     model/test_camera.cpp
@@ -47,6 +48,7 @@ add_executable(shadelab_gl_tests
     gl/test_gl_texture_reference.cpp
     gl/test_gl_variants.cpp
     gl/test_gl_model_files.cpp
+    gl/test_gl_microfacet.cpp
     gl/test_gl_reference.cpp
     gl/test_gl_wireframe.cpp
 )

@@ -2,6 +2,7 @@
 // how panes divide the viewport and map window points to pixels.
 #include "compare_scenes.h"
 
+#include "shadelab/lighting_models.h"
 #include "shadelab/materials.h"
 
 #include <gtest/gtest.h>
@@ -71,7 +72,7 @@ TEST(CompareScenes, AFreshComparisonContrastsTheLightingModel) {
     EXPECT_EQ(deriveSceneB(a, contrastingOverrides(a)).model, LightingModel::BlinnPhong);
     a.model = LightingModel::BlinnPhong;
     const SceneOverrides o = contrastingOverrides(a);
-    EXPECT_EQ(o.model, LightingModel::Phong);
+    EXPECT_EQ(o.model, nextModel(LightingModel::BlinnPhong));
     EXPECT_FALSE(o.shading.has_value());
     EXPECT_FALSE(o.material.has_value());
 }

@@ -4,6 +4,7 @@
 // constant-colour floor is exactly k_d, precompile() leaves nothing to compile, and renderImage's alpha
 // is coverage. Speed itself is measured by shadelab-bench (docs/performance.md), not here.
 #include "face_culling.h"
+#include "shadelab/lighting_models.h"
 #include "shadelab/gl_api.h"
 #include "shadelab/gl_objects.h"
 #include "light_culling.h"
@@ -591,7 +592,7 @@ TEST_F(GlPerfBehaviour, NeighbourKeysAreOneEditAwayAndDistinct) {
     }
     auto has = [&](gl::VariantKey k) { return bits.contains(k.bits()); };
     gl::VariantKey other_model = key;
-    other_model.model = LightingModel::Phong;
+    other_model.model = nextModel(key.model);  // the model B steps to
     gl::VariantKey gouraud = key;
     gouraud.shading = ShadingModel::Gouraud;
     gl::VariantKey one_more = key;
@@ -643,10 +644,10 @@ TEST_F(GlPerfBehaviour, PrecompileBuildsTheNeighboursSoAnEditCompilesNothing) {
     EXPECT_EQ(rest.remaining, 0);
     EXPECT_EQ(renderer.precompile(scene, 1000).compiled, 0) << "everything was built";
 
-    // One edit away: another lighting model, shading model, a light more or fewer, k_s = 0.
+    // One edit away: the next lighting model (B), another shading model, a light more or fewer, k_s = 0.
     const std::uint64_t compiles = renderer.stats().programs_compiled;
     std::vector<Scene> edits(6, scene);
-    edits[0].model = LightingModel::Phong;
+    edits[0].model = nextModel(scene.model);
     edits[1].shading = ShadingModel::Gouraud;
     edits[2].shading = ShadingModel::Flat;
     edits[3].lights.push_back(pointLight({-2.0, 1.0, 2.0}, {0.3, 0.3, 0.3}));

@@ -283,7 +283,8 @@ TEST(ContactSheetPlan, ABadValueNamesTheSweepTheValueAndThePresetField) {
         << negative;
     const std::string name = planError(base, {"model=phong,blin"});
     EXPECT_NE(name.find("value blin"), std::string::npos) << name;
-    EXPECT_NE(name.find("model: expected \"phong\" or \"blinn-phong\", got \"blin\""), std::string::npos) << name;
+    EXPECT_NE(name.find("model: expected \"phong\", \"blinn-phong\""), std::string::npos) << name;  // every key
+    EXPECT_NE(name.find(", got \"blin\""), std::string::npos) << name;
     const std::string type = planError(base, {"material.shininess=high"});
     EXPECT_NE(type.find("material.shininess: expected a number, got \"high\""), std::string::npos) << type;
     const std::string colour = planError(base, {"lights[0].color=[1,0]"});

@@ -233,7 +233,7 @@ TEST_F(GlContactSheet, TheCommandLineRefusesBadSweepsWithoutWritingAnything) {
     const Case cases[] = {
         {{"--sweep", "material.shinyness=5,10"}, 2, {"--sweep material.shinyness=5,10", "did you mean \"shininess\""}},
         {{"--sweep", "material.shininess=5,-1"}, 2, {"value -1", "material.shininess: must be ≥ 0, got -1"}},
-        {{"--sweep", "model=phong,blin"}, 2, {"value blin", "model: expected \"phong\" or \"blinn-phong\""}},
+        {{"--sweep", "model=phong,blin"}, 2, {"value blin", "model: expected \"phong\", \"blinn-phong\"", ", got \"blin\""}},
         {{"--sweep", "lights[9].color=[1,0,0]"}, 2, {"lights[9]: no such element"}},
         {{"--sweep", "material.shininess=" + many, "--sweep", "camera.fov_deg=" + many}, 2, {"over the limit of 256"}},
         {{"--sweep", "model=phong", "--model", "phong"}, 2, {"--sweep model=phong and --model both set"}},

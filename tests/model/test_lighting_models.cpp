@@ -67,7 +67,8 @@ TEST(LightingModels, NextModelVisitsEveryModelOnceAndWraps) {
         EXPECT_EQ(seen.size(), lightingModels().size());
     }
     EXPECT_EQ(nextModel(LightingModel::Phong), LightingModel::BlinnPhong);
-    EXPECT_EQ(nextModel(LightingModel::BlinnPhong), LightingModel::Phong);
+    EXPECT_EQ(nextModel(LightingModel::BlinnPhong), LightingModel::CookTorrance);
+    EXPECT_EQ(nextModel(lightingModels().back().id), LightingModel::Phong);
 }
 
 TEST(LightingModels, AValueOutsideTheEnumHasNoEntry) {

@@ -120,7 +120,7 @@ std::vector<BadPreset> badPresets() {
         {"duplicate-key.json", "material.diffuse: given twice"},
         {"name-number.json", "name: expected a string, got 42"},
         {"shading-smooth.json", "shading: expected \"flat\", \"gouraud\" or \"phong\", got \"smooth\""},
-        {"model-unknown.json", "model: expected \"phong\" or \"blinn-phong\", got \"cook-torrance\""},
+        {"model-unknown.json", "model: expected \"phong\", \"blinn-phong\""},  // ..., then every other key
         {"material-string.json", "material: expected an object, got \"gold\""},
         {"shininess-negative.json", "material.shininess: must be ≥ 0, got -3"},
         {"shininess-string.json", "material.shininess: expected a number, got \"high\""},

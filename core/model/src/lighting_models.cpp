@@ -2,7 +2,9 @@
 
 #include "shadelab/reference.h"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -25,6 +27,38 @@ double blinnPhongBase(const LobeGeometry& g) { return g.n_dot_h; }
 // would be NaN in GLSL), shininess 0 included.
 double blinnPhongLobe(const LobeGeometry& g, SpecularApprox approx, const Material& m) {
     return g.half_defined ? specularPower(approx, g.n_dot_h, m.shininess) : 0.0;
+}
+
+// Where n.l and n.v are both a rounding away from 0 the visibility's 4 (n.l)(n.v) would divide a
+// finite G by almost 0; the shaders' MICROFACET_MIN_DENOMINATOR (lighting.glsl) is the same bound.
+constexpr double kMinVisibilityDenominator = 1e-12;
+
+// The microfacet lobe D V (n.l) of `terms` at alpha = r^2, 0 outside n.l > 0 and n.v > 0 (the models'
+// own gate, under every convention; it also rules out l = -v, so h exists).
+double microfacetLobe(const MicrofacetTerms& terms, const LobeGeometry& g, const Material& m) {
+    if (!(g.n_dot_l > 0.0 && g.n_dot_v > 0.0) || !g.half_defined) return 0.0;
+    if (!(m.roughness > 0.0) || !std::isfinite(m.roughness)) return 0.0;  // invalid: no lobe
+    const double alpha = m.roughness * m.roughness;
+    return terms.distribution(g.n_dot_h, alpha) * terms.visibility(g, alpha) * g.n_dot_l;
+}
+
+// Beckmann: exp(((n.h)^2 - 1) / (alpha^2 (n.h)^2)) / (pi alpha^2 (n.h)^4), 0 for n.h <= 0. Below
+// (n.h)^2 = 1e-8 the exponential is below exp(-1e8) for every alpha <= 1, 0 in double, while (n.h)^4
+// may underflow to 0 and make it 0/0; it is 0 there (model_cook_torrance.glsl makes the same cut).
+double beckmannDistribution(double c, double alpha) {
+    const double c2 = c * c;
+    if (!(c > 0.0) || c2 < 1e-8) return 0.0;
+    const double a2 = alpha * alpha;
+    return std::exp((c2 - 1.0) / (a2 * c2)) / (std::numbers::pi * a2 * c2 * c2);
+}
+// Cook and Torrance's G = min(1, 2(n.h)(n.v)/(v.h), 2(n.h)(n.l)/(v.h)) over 4 (n.l)(n.v).
+double cookTorranceVisibility(const LobeGeometry& g, double) {
+    const double shadowing = std::min({1.0, 2.0 * g.n_dot_h * g.n_dot_v / g.v_dot_h, 2.0 * g.n_dot_h * g.n_dot_l / g.v_dot_h});
+    return shadowing / std::max(4.0 * g.n_dot_l * g.n_dot_v, kMinVisibilityDenominator);
+}
+constexpr MicrofacetTerms kCookTorrance{beckmannDistribution, cookTorranceVisibility, "Beckmann", "Cook-Torrance G"};
+double cookTorranceLobe(const LobeGeometry& g, SpecularApprox, const Material& m) {
+    return microfacetLobe(kCookTorrance, g, m);
 }
 
 constexpr std::array kModels{
@@ -62,6 +96,23 @@ constexpr std::array kModels{
                       .energy_factor = blinnPhongEnergy,
                       .energy_formula = "(β+8)/8π",
                       .energy_formula_ascii = "(beta+8)/(8 pi)"},
+    LightingModelInfo{.id = LightingModel::CookTorrance,
+                      .key = "cook-torrance",
+                      .name = "Cook-Torrance",
+                      .shininess_symbol = "r",
+                      .shininess_ascii = "roughness",
+                      .base_symbol = "n·h",
+                      .formula = "F D V (n·l), D Beckmann, V = G/(4 n·l n·v)",
+                      .formula_ascii = "F D V (n.l), D Beckmann, V = G/(4 n.l n.v)",
+                      .vectors = "h = (l+v)/|l+v|",
+                      .lobe_vector = "h",
+                      .glsl_file = "model_cook_torrance.glsl",
+                      .lobe_base = blinnPhongBase,
+                      .reference_lobe = cookTorranceLobe,
+                      .microfacet = &kCookTorrance,
+                      .energy_factor = nullptr,
+                      .energy_formula = "",
+                      .energy_formula_ascii = ""},
 };
 
 constexpr bool inEnumOrder() {
