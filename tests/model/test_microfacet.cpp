@@ -166,3 +166,16 @@ TEST(Microfacet, CookTorranceIsBeckmannWithCookAndTorrancesG) {
     const LobeGeometry normal{.n_dot_l = 1.0, .r_dot_v = 1.0, .n_dot_h = 1.0, .half_defined = true, .n_dot_v = 1.0, .v_dot_h = 1.0};
     EXPECT_DOUBLE_EQ(ct.visibility(normal, 0.25), 0.25);
 }
+
+TEST(Microfacet, GgxIsTrowbridgeReitzWithTheHeightCorrelatedSmithTerm) {
+    const MicrofacetTerms& ggx = *info(LightingModel::Ggx).microfacet;
+    for (double alpha : {0.01, 0.25, 1.0}) {
+        // At n.h = 1 the denominator's (alpha^2 - 1) + 1 rounds: equal to 1e-12 of itself.
+        EXPECT_NEAR(ggx.distribution(1.0, alpha), 1.0 / (std::numbers::pi * alpha * alpha), 1e-12 / (alpha * alpha));
+        const double c = 0.8, k = c * c * (alpha * alpha - 1.0) + 1.0;
+        EXPECT_DOUBLE_EQ(ggx.distribution(c, alpha), alpha * alpha / (std::numbers::pi * k * k));
+    }
+    // alpha = 1: both square roots are 1, so V = 0.5 / (n.l + n.v).
+    const LobeGeometry g{.n_dot_l = 0.6, .r_dot_v = 0.0, .n_dot_h = 0.9, .half_defined = true, .n_dot_v = 0.3, .v_dot_h = 0.7};
+    EXPECT_DOUBLE_EQ(ggx.visibility(g, 1.0), 0.5 / 0.9);
+}

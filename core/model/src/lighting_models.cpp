@@ -61,6 +61,23 @@ double cookTorranceLobe(const LobeGeometry& g, SpecularApprox, const Material& m
     return microfacetLobe(kCookTorrance, g, m);
 }
 
+// GGX (Trowbridge-Reitz): alpha^2 / (pi ((n.h)^2 (alpha^2 - 1) + 1)^2), 0 for n.h <= 0.
+double ggxDistribution(double c, double alpha) {
+    if (!(c > 0.0)) return 0.0;
+    const double a2 = alpha * alpha;
+    const double k = c * c * (a2 - 1.0) + 1.0;
+    return a2 / (std::numbers::pi * k * k);
+}
+// The height-correlated Smith term over 4 (n.l)(n.v) (Heitz 2014, eq. 99, as Filament writes it).
+double smithGgxVisibility(const LobeGeometry& g, double alpha) {
+    const double a2 = alpha * alpha;
+    const double nl = g.n_dot_l, nv = g.n_dot_v;
+    const double smith = nl * std::sqrt(nv * nv * (1.0 - a2) + a2) + nv * std::sqrt(nl * nl * (1.0 - a2) + a2);
+    return 0.5 / std::max(smith, kMinVisibilityDenominator);
+}
+constexpr MicrofacetTerms kGgx{ggxDistribution, smithGgxVisibility, "GGX", "height-correlated Smith"};
+double ggxLobe(const LobeGeometry& g, SpecularApprox, const Material& m) { return microfacetLobe(kGgx, g, m); }
+
 constexpr std::array kModels{
     LightingModelInfo{.id = LightingModel::Phong,
                       .key = "phong",
@@ -110,6 +127,23 @@ constexpr std::array kModels{
                       .lobe_base = blinnPhongBase,
                       .reference_lobe = cookTorranceLobe,
                       .microfacet = &kCookTorrance,
+                      .energy_factor = nullptr,
+                      .energy_formula = "",
+                      .energy_formula_ascii = ""},
+    LightingModelInfo{.id = LightingModel::Ggx,
+                      .key = "ggx",
+                      .name = "GGX",
+                      .shininess_symbol = "r",
+                      .shininess_ascii = "roughness",
+                      .base_symbol = "n·h",
+                      .formula = "F D V (n·l), D GGX, V Smith (height-correlated)",
+                      .formula_ascii = "F D V (n.l), D GGX, V Smith (height-correlated)",
+                      .vectors = "h = (l+v)/|l+v|",
+                      .lobe_vector = "h",
+                      .glsl_file = "model_ggx.glsl",
+                      .lobe_base = blinnPhongBase,
+                      .reference_lobe = ggxLobe,
+                      .microfacet = &kGgx,
                       .energy_factor = nullptr,
                       .energy_formula = "",
                       .energy_formula_ascii = ""},

@@ -37,6 +37,7 @@ enum class LightingModel {
     Phong,       // k_s (r·v)^alpha,  r = 2(l·n)n - l
     BlinnPhong,  // k_s (n·h)^beta,   h = (l+v)/|l+v|
     CookTorrance,  // F D V (n·l): Beckmann D, Cook and Torrance's G (lighting_models.h)
+    Ggx,           // F D V (n·l): GGX D, height-correlated Smith V (lighting_models.h)
 };
 
 // How x^s is evaluated for the specular lobe. Pow is exact; the others trade error for speed. The
