@@ -231,6 +231,7 @@ void materialSection(Scene& scene, PanelState& state) {
         m = makePlastic(m, grey > 0.0 ? std::min(grey, 1.0) : 0.5);
     }
     shininessEditor(m, state);
+    roughnessEditor(m, state);
 }
 
 void lightEditor(Light& light, const Scene& scene, PanelState& state, float ui_scale) {

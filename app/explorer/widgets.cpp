@@ -4,6 +4,7 @@
 #include "shadelab/validity.h"
 #include "slider_mappings.h"
 
+#include "shadelab/lighting_models.h"
 #include "shadelab/materials.h"
 #include "shadelab/number_format.h"
 #include "shadelab/reference.h"
@@ -180,18 +181,27 @@ void animateFieldMenu(PanelState& state, const std::string& field, const std::st
     ImGui::EndPopup();
 }
 
+// What follows a material number's slider: its "animate" menu over the selected object's `field`, its
+// rect under `field`'s last part, and its label with a help marker.
+void materialSliderTail(PanelState& state, const char* field, double value, const std::string& animate_to,
+                        const char* label, const char* help) {
+    animateFieldMenu(state, "objects[" + std::to_string(state.selected_object) + "].material." + field,
+                     formatRoundTrip(value), animate_to);
+    recordRect(state, field);
+    ImGui::SameLine(0.0f, ImGui::GetStyle().ItemInnerSpacing.x);
+    ImGui::TextUnformatted(label);
+    helpMarker(help);
+}
+
 void shininessEditor(Material& material, PanelState& state) {
     const float width = ImGui::CalcItemWidth();
     ImGui::SetNextItemWidth(width);
     shininessSlider("##shininess", material.shininess);
-    animateFieldMenu(state, "objects[" + std::to_string(state.selected_object) + "].material.shininess",
-                     formatRoundTrip(material.shininess), formatRoundTrip(std::min(1000.0, material.shininess * 8.0)));
     const ImVec2 frame_min = ImGui::GetItemRectMin();
-    recordRect(state, "shininess");
-    ImGui::SameLine(0.0f, ImGui::GetStyle().ItemInnerSpacing.x);
-    ImGui::TextUnformatted("Shininess");
-    helpMarker("Logarithmic from 1 to 1000. Phong uses it as alpha in (r.v)^alpha, Blinn-Phong as beta in "
-               "(n.h)^beta. The lecture: plastics 5-10, metals 100-200.");
+    materialSliderTail(state, "shininess", material.shininess, formatRoundTrip(std::min(1000.0, material.shininess * 8.0)),
+                       "Shininess",
+                       "Logarithmic from 1 to 1000. Phong uses it as alpha in (r.v)^alpha, Blinn-Phong as beta in "
+                       "(n.h)^beta. The lecture: plastics 5-10, metals 100-200.");
     shininessBands(frame_min, width);
 
     double exact = material.shininess;
@@ -203,6 +213,30 @@ void shininessEditor(Material& material, PanelState& state) {
     if (!shininessOnSlider(material.shininess)) {
         ImGui::TextDisabled("%.4g is outside the slider's 1-1000 range (kept as typed).", material.shininess);
     }
+}
+
+void roughnessEditor(Material& material, PanelState& state) {
+    double r = material.roughness;
+    const double lo = kMinRoughness, hi = kMaxRoughness;
+    const ImGuiID id = ImGui::GetID("##roughness");
+    const bool moved = ImGui::SliderScalar("##roughness", ImGuiDataType_Double, &r, &lo, &hi, "roughness %.3f");
+    if (accept(state, id, moved, moved ? checkRoughness(r) : std::string())) material.roughness = r;
+    materialSliderTail(state, "roughness", material.roughness, "1", "Roughness",
+                       "r of the microfacet models (Cook-Torrance, GGX), 0.01 to 1; their alpha is r^2. Phong and "
+                       "Blinn-Phong ignore it.");
+    showRefusal(state, id);
+    // Walter et al.'s alpha = sqrt(2 / (beta + 2)) ties the two highlights, both ways.
+    if (ImGui::SmallButton("Match the Blinn-Phong highlight: r from beta")) {
+        const double matched = std::sqrt(beckmannAlphaForBlinnPhong(material.shininess));
+        if (checkRoughness(matched).empty()) material.roughness = matched;
+    }
+    recordRect(state, "roughness.from_beta");
+    ImGui::SameLine();
+    if (ImGui::SmallButton("beta from r")) {
+        const double alpha = material.roughness * material.roughness;
+        material.shininess = blinnPhongExponentForBeckmann(alpha);
+    }
+    recordRect(state, "roughness.to_beta");
 }
 
 // ---- attenuation ---------------------------------------------------------------------------------

@@ -90,6 +90,9 @@ bool shininessSlider(const char* id, double& shininess);
 void shininessBands(ImVec2 frame_min, float frame_width);
 // The panel's shininess editor: the slider, its bands and an exact field checked by checkShininess.
 void shininessEditor(Material& material, PanelState& state);
+// The microfacet roughness: a linear slider over validity.h's range and the "match the Blinn-Phong
+// highlight" buttons, r from the shininess (beta) and beta from r.
+void roughnessEditor(Material& material, PanelState& state);
 
 // ---- attenuation ----
 // The curve 1/A(d) of `light` from d = 0 to attenuationPlotRange(the light's distance to the object)

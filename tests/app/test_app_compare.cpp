@@ -70,11 +70,20 @@ TEST(CompareScenes, AFreshComparisonContrastsTheLightingModel) {
     Scene a = defaultScene();
     a.model = LightingModel::Phong;
     EXPECT_EQ(deriveSceneB(a, contrastingOverrides(a)).model, LightingModel::BlinnPhong);
+    EXPECT_FALSE(contrastingOverrides(a).material.has_value());
+    // Blinn-Phong beta = 64 against Cook-Torrance at the matching alpha = sqrt(2 / 66).
     a.model = LightingModel::BlinnPhong;
+    a.objects[0].material.shininess = 64.0;
     const SceneOverrides o = contrastingOverrides(a);
-    EXPECT_EQ(o.model, nextModel(LightingModel::BlinnPhong));
+    EXPECT_EQ(o.model, LightingModel::CookTorrance);
     EXPECT_FALSE(o.shading.has_value());
-    EXPECT_FALSE(o.material.has_value());
+    ASSERT_TRUE(o.material.has_value());
+    EXPECT_DOUBLE_EQ(o.material->roughness * o.material->roughness, std::sqrt(2.0 / 66.0));
+    EXPECT_EQ(o.material->shininess, 64.0);
+    // From the last model the comparison wraps to the first and keeps A's material.
+    a.model = lightingModels().back().id;
+    EXPECT_EQ(contrastingOverrides(a).model, lightingModels().front().id);
+    EXPECT_FALSE(contrastingOverrides(a).material.has_value());
 }
 
 TEST(CompareScenes, TriptychIsFlatGouraudPhongOfTheSameScene) {

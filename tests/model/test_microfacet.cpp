@@ -2,6 +2,7 @@
 // distribution integrates to 1 against n.h over the hemisphere, the shadowing G = 4 V (n.l)(n.v) lies
 // in [0, 1], Schlick's F between F0 and 1, and the BRDF spec / (n.l) = D V F is symmetric in l and v.
 #include "shadelab/lighting_models.h"
+#include "shadelab/preset.h"
 #include "shadelab/reference.h"
 
 #include <glm/geometric.hpp>
@@ -178,4 +179,37 @@ TEST(Microfacet, GgxIsTrowbridgeReitzWithTheHeightCorrelatedSmithTerm) {
     // alpha = 1: both square roots are 1, so V = 0.5 / (n.l + n.v).
     const LobeGeometry g{.n_dot_l = 0.6, .r_dot_v = 0.0, .n_dot_h = 0.9, .half_defined = true, .n_dot_v = 0.3, .v_dot_h = 0.7};
     EXPECT_DOUBLE_EQ(ggx.visibility(g, 1.0), 0.5 / 0.9);
+}
+
+TEST(Microfacet, BlinnPhongAndBeckmannHighlightsMatchBothWays) {
+    EXPECT_DOUBLE_EQ(beckmannAlphaForBlinnPhong(64.0), std::sqrt(2.0 / 66.0));
+    EXPECT_DOUBLE_EQ(beckmannAlphaForBlinnPhong(0.0), 1.0);
+    for (double beta : {0.0, 8.0, 64.0, 1000.0, 1e6})
+        EXPECT_NEAR(blinnPhongExponentForBeckmann(beckmannAlphaForBlinnPhong(beta)), beta, 1e-9 * std::max(1.0, beta));
+    // Near the peak both lobes fall off alike: (n.h)^beta against Beckmann's exp(-tan^2 / alpha^2)
+    // (without its 1/(n.h)^4), within 2 % of the peak at n.h = 0.99 for beta = 64.
+    const double alpha = beckmannAlphaForBlinnPhong(64.0), c = 0.99;
+    const double blinn = std::pow(c, 64.0);
+    const double beckmann = std::exp((c * c - 1.0) / (alpha * alpha * c * c));
+    EXPECT_NEAR(blinn, beckmann, 0.02);
+}
+
+TEST(Microfacet, RoughnessIsAnOptionalPresetFieldInItsRange) {
+    for (const char* bad : {"0", "0.005", "1.5", "-1"}) {
+        const std::string json = std::string(R"({"shadelab": 1, "material": {"roughness": )") + bad + "}}";
+        try {
+            parsePreset(json);
+            ADD_FAILURE() << bad << " was accepted";
+        } catch (const PresetError& e) {
+            EXPECT_NE(std::string(e.what()).find("material.roughness: must be in [0.01, 1], got"), std::string::npos) << e.what();
+        }
+    }
+    // A file without it loads the default and saves without it; one with it keeps it exactly.
+    const Scene plain = parsePreset(R"({"shadelab": 1, "model": "ggx"})").scene;
+    EXPECT_EQ(plain.objects[0].material.roughness, 0.5);
+    EXPECT_EQ(presetToJson(plain).find("roughness"), std::string::npos);
+    const Scene rough = parsePreset(R"({"shadelab": 1, "model": "cook-torrance", "material": {"roughness": 0.3}})").scene;
+    EXPECT_EQ(rough.objects[0].material.roughness, 0.3);
+    EXPECT_EQ(parsePreset(presetToJson(rough)).scene, rough);
+    EXPECT_NE(presetToJson(rough).find("\"roughness\": 0.3"), std::string::npos);
 }

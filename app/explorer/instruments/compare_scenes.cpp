@@ -2,6 +2,7 @@
 
 #include "shadelab/materials.h"
 #include "shadelab/lighting_models.h"
+#include "shadelab/validity.h"
 
 #include <algorithm>
 #include <cmath>
@@ -32,6 +33,17 @@ Scene deriveSceneB(const Scene& a, const SceneOverrides& overrides, OverrideTarg
 SceneOverrides contrastingOverrides(const Scene& a) {
     SceneOverrides overrides;
     overrides.model = nextModel(a.model);
+    // From a Phong model to a microfacet one, B's first material gets the roughness of A's highlight
+    // (Walter et al.'s alpha = sqrt(2 / (beta + 2))), so the heat map shows the two models' shapes
+    // rather than an arbitrary roughness.
+    if (info(*overrides.model).microfacet && !info(a.model).microfacet && !a.objects.empty()) {
+        Material matched = a.objects.front().material;
+        const double r = std::sqrt(beckmannAlphaForBlinnPhong(matched.shininess));
+        if (checkRoughness(r).empty()) {
+            matched.roughness = r;
+            overrides.material = matched;
+        }
+    }
     return overrides;
 }
 

@@ -40,8 +40,10 @@ Scene deriveSceneB(const Scene& a, const SceneOverrides& overrides, OverrideTarg
 // The index deriveSceneB gives B's material to (the first, with `all`); 0 for an empty scene.
 std::size_t overriddenObject(const Scene& a, OverrideTarget target);
 
-// The overrides a fresh comparison starts with: the other lighting model (Phong <-> Blinn-Phong), so
-// the two halves differ the moment the split opens; shading and material follow A.
+// The overrides a fresh comparison starts with: the next lighting model (nextModel), so the two halves
+// differ the moment the split opens; shading follows A, and so does the material, except that from
+// Phong or Blinn-Phong to a microfacet model B's first material gets the roughness matching A's
+// shininess (beckmannAlphaForBlinnPhong: Blinn-Phong beta = 64 against Cook-Torrance at its alpha).
 SceneOverrides contrastingOverrides(const Scene& a);
 
 // A in flat, Gouraud and Phong shading, in that order (left to right).

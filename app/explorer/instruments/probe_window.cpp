@@ -252,7 +252,7 @@ void ProbeTool::drawWindow(const Scene& scene, Renderer& renderer, const Resolve
     ImGui::Text("pixel (%d, %d)   p = (%s, %s, %s)", point_->pixel_x, point_->pixel_y,
                 formatProbeNumber(report.position.x).c_str(), formatProbeNumber(report.position.y).c_str(),
                 formatProbeNumber(report.position.z).c_str());
-    ImGui::Text("%s, %s = %s   n·v = %s", info(report.model).name, info(report.model).shininess_symbol, formatProbeNumber(report.material.shininess).c_str(),
+    ImGui::Text("%s, %s = %s   n·v = %s", info(report.model).name, info(report.model).shininess_symbol, formatProbeNumber(report.material.*info(report.model).parameter).c_str(),
                 formatProbeNumber(report.n_dot_v).c_str());
     if (!report.note.empty()) ImGui::TextWrapped("Note: %s", report.note.c_str());
     if (!pixel_lost_.empty()) ImGui::TextWrapped("%s", pixel_lost_.c_str());

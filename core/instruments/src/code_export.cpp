@@ -173,8 +173,9 @@ std::string exportGlsl(const Scene& scene) {
     line("uniform vec3 u_ka = " + glslVec3(m.ambient, "material.ambient") + ";  // k_a, ambient reflectance");
     line("uniform vec3 u_kd = " + glslVec3(m.diffuse, "material.diffuse") + ";  // k_d, diffuse reflectance");
     line("uniform vec3 u_ks = " + glslVec3(m.specular, "material.specular") + ";  // k_s, specular reflectance");
+    const bool shininess_model = model.parameter == &Material::shininess;
     line("uniform float u_shininess = " + exportNumber(m.shininess, "material.shininess") + ";  // " +
-         model.shininess_ascii);
+         (shininess_model ? model.shininess_ascii : "alpha (Phong) or beta (Blinn-Phong)"));
     line("uniform float u_roughness = " + exportNumber(m.roughness, "material.roughness") +
          ";  // r of the microfacet models, alpha = r^2");
     line("uniform vec3 u_ambient_light = " + glslVec3(scene.ambient_light, "ambient_light") + ";  // I_a");

@@ -61,6 +61,12 @@ std::string specularLine(const ProbeReport& report, const ProbeLight& p) {
     const std::string shininess = formatProbeNumber(report.material.shininess);
     if (!(p.n_dot_l > 0.0)) return "spec = 0 (gated: n·l ≤ 0)";
     if (isZero(report.v) || !(report.n_dot_v > 0.0)) return "spec = 0 (gated: n·v ≤ 0)";
+    if (const MicrofacetTerms* terms = info(report.model).microfacet) {
+        return std::string("spec = D·V·(n·l) = ") + formatProbeNumber(p.microfacet_d) + " [D, " + terms->distribution_name +
+               ", r = " + formatProbeNumber(report.material.roughness) + "] · " + formatProbeNumber(p.microfacet_v) + " [V, " +
+               terms->visibility_name + "] · " + formatProbeNumber(p.n_dot_l) + " = " + formatProbeNumber(p.specular_factor) +
+               "; F (Schlick, F0 = k_s) = " + vec(p.fresnel);
+    }
     const double x = std::clamp(p.specular_base, 0.0, 1.0);
     const std::string base = std::string("(") + info(report.model).base_symbol + ")";
     std::string line = "spec = ";
@@ -246,6 +252,13 @@ ProbeReport probeWith(const Scene& scene, const Vec3& world_position, const Vec3
         }
         p.specular_base = info(scene.model).lobe_base(LobeGeometry{t.n_dot_l, t.r_dot_v, t.n_dot_h, !isZero(t.h)});
         p.specular_factor = t.specular_factor;
+        if (const MicrofacetTerms* terms = info(scene.model).microfacet; terms && t.specular_factor > 0.0) {
+            const double alpha = material.roughness * material.roughness;
+            const LobeGeometry g{t.n_dot_l, t.r_dot_v, t.n_dot_h, !isZero(t.h), t.n_dot_v, t.v_dot_h};
+            p.microfacet_d = terms->distribution(t.n_dot_h, alpha);
+            p.microfacet_v = terms->visibility(g, alpha);
+            p.fresnel = t.specular_weight;
+        }
         p.intensity = light.color;
         p.arriving = t.contributes ? light.color * (t.spot / t.attenuation) : Vec3{0.0};
         p.diffuse = t.diffuse;
@@ -284,7 +297,7 @@ std::string formatProbe(const ProbeReport& report) {
          (report.object_name.empty() ? std::string() : " \"" + report.object_name + "\""));
     line("p = " + vec(report.position) + "  n = " + vec(report.n) + "  v = " + vec(report.v) +
          "  n·v = " + formatProbeNumber(report.n_dot_v));
-    line(std::string(model.name) + ": " + model.formula + ", " + model.shininess_symbol + " = " + formatProbeNumber(report.material.shininess) + "; " + toString(report.shading) + " shading");
+    line(std::string(model.name) + ": " + model.formula + ", " + model.shininess_symbol + " = " + formatProbeNumber(report.material.*model.parameter) + "; " + toString(report.shading) + " shading");
     if (!report.note.empty()) line("note: " + report.note);
     for (const std::string& l : textureLines(report)) line(l);
     const bool per_light_ambient = report.convention == Convention::OpenGL;
@@ -321,7 +334,9 @@ std::string formatProbe(const ProbeReport& report) {
         line("  I/A·spot = " + vec(p.intensity) + " / " + formatProbeNumber(p.attenuation) + " · " +
              formatProbeNumber(p.spot) + " = " + vec(p.arriving));
         line(report.terms.diffuse ? "  diffuse  = I/A·spot·k_d·max(n·l, 0) = " + vec(p.diffuse) : "  diffuse  = off");
-        line(report.terms.specular ? "  specular = I/A·spot·k_s·spec = " + vec(p.specular) : "  specular = off");
+        const char* weight = info(report.model).microfacet ? "F" : "k_s";
+        line(report.terms.specular ? std::string("  specular = I/A·spot·") + weight + "·spec = " + vec(p.specular)
+                                   : "  specular = off");
     }
     line("sum = ambient + Σ (diffuse + specular) = " + vec(report.ambient) + " + " + vec(report.diffuse) + " + " +
          vec(report.specular) + " = " + vec(report.reference));

@@ -78,12 +78,41 @@ double smithGgxVisibility(const LobeGeometry& g, double alpha) {
 constexpr MicrofacetTerms kGgx{ggxDistribution, smithGgxVisibility, "GGX", "height-correlated Smith"};
 double ggxLobe(const LobeGeometry& g, SpecularApprox, const Material& m) { return microfacetLobe(kGgx, g, m); }
 
+// A microfacet model's entry: its roughness r in place of a shininess, measured like Blinn-Phong's lobe
+// against h, no energy factor (its lobe is a BRDF value already).
+constexpr LightingModelInfo microfacetEntry(LightingModel id, const char* key, const char* name, const char* formula,
+                                            const char* formula_ascii, const char* glsl_file,
+                                            double (*lobe)(const LobeGeometry&, SpecularApprox, const Material&),
+                                            const MicrofacetTerms& terms) {
+    return LightingModelInfo{.id = id,
+                             .key = key,
+                             .name = name,
+                             .shininess_symbol = "r",
+                             .shininess_ascii = "roughness",
+                             .parameter = &Material::roughness,
+                             .parameter_field = "material.roughness",
+                             .base_symbol = "n·h",
+                             .formula = formula,
+                             .formula_ascii = formula_ascii,
+                             .vectors = "h = (l+v)/|l+v|",
+                             .lobe_vector = "h",
+                             .glsl_file = glsl_file,
+                             .lobe_base = blinnPhongBase,
+                             .reference_lobe = lobe,
+                             .microfacet = &terms,
+                             .energy_factor = nullptr,
+                             .energy_formula = "",
+                             .energy_formula_ascii = ""};
+}
+
 constexpr std::array kModels{
     LightingModelInfo{.id = LightingModel::Phong,
                       .key = "phong",
                       .name = "Phong",
                       .shininess_symbol = "α",
                       .shininess_ascii = "alpha",
+                      .parameter = &Material::shininess,
+                      .parameter_field = "material.shininess",
                       .base_symbol = "r·v",
                       .formula = "k_s (r·v)^α",
                       .formula_ascii = "k_s (r.v)^alpha",
@@ -101,6 +130,8 @@ constexpr std::array kModels{
                       .name = "Blinn-Phong",
                       .shininess_symbol = "β",
                       .shininess_ascii = "beta",
+                      .parameter = &Material::shininess,
+                      .parameter_field = "material.shininess",
                       .base_symbol = "n·h",
                       .formula = "k_s (n·h)^β",
                       .formula_ascii = "k_s (n.h)^beta",
@@ -113,40 +144,11 @@ constexpr std::array kModels{
                       .energy_factor = blinnPhongEnergy,
                       .energy_formula = "(β+8)/8π",
                       .energy_formula_ascii = "(beta+8)/(8 pi)"},
-    LightingModelInfo{.id = LightingModel::CookTorrance,
-                      .key = "cook-torrance",
-                      .name = "Cook-Torrance",
-                      .shininess_symbol = "r",
-                      .shininess_ascii = "roughness",
-                      .base_symbol = "n·h",
-                      .formula = "F D V (n·l), D Beckmann, V = G/(4 n·l n·v)",
-                      .formula_ascii = "F D V (n.l), D Beckmann, V = G/(4 n.l n.v)",
-                      .vectors = "h = (l+v)/|l+v|",
-                      .lobe_vector = "h",
-                      .glsl_file = "model_cook_torrance.glsl",
-                      .lobe_base = blinnPhongBase,
-                      .reference_lobe = cookTorranceLobe,
-                      .microfacet = &kCookTorrance,
-                      .energy_factor = nullptr,
-                      .energy_formula = "",
-                      .energy_formula_ascii = ""},
-    LightingModelInfo{.id = LightingModel::Ggx,
-                      .key = "ggx",
-                      .name = "GGX",
-                      .shininess_symbol = "r",
-                      .shininess_ascii = "roughness",
-                      .base_symbol = "n·h",
-                      .formula = "F D V (n·l), D GGX, V Smith (height-correlated)",
-                      .formula_ascii = "F D V (n.l), D GGX, V Smith (height-correlated)",
-                      .vectors = "h = (l+v)/|l+v|",
-                      .lobe_vector = "h",
-                      .glsl_file = "model_ggx.glsl",
-                      .lobe_base = blinnPhongBase,
-                      .reference_lobe = ggxLobe,
-                      .microfacet = &kGgx,
-                      .energy_factor = nullptr,
-                      .energy_formula = "",
-                      .energy_formula_ascii = ""},
+    microfacetEntry(LightingModel::CookTorrance, "cook-torrance", "Cook-Torrance",
+                    "F D V (n·l), D Beckmann, V = G/(4 n·l n·v)", "F D V (n.l), D Beckmann, V = G/(4 n.l n.v)",
+                    "model_cook_torrance.glsl", cookTorranceLobe, kCookTorrance),
+    microfacetEntry(LightingModel::Ggx, "ggx", "GGX", "F D V (n·l), D GGX, V Smith (height-correlated)",
+                    "F D V (n.l), D GGX, V Smith (height-correlated)", "model_ggx.glsl", ggxLobe, kGgx),
 };
 
 constexpr bool inEnumOrder() {
@@ -174,6 +176,10 @@ const LightingModelInfo& info(LightingModel model) {
         throw std::invalid_argument("LightingModel: no such model (" + std::to_string(index) + ")");
     return kModels[index];
 }
+
+double beckmannAlphaForBlinnPhong(double beta) { return std::sqrt(2.0 / (beta + 2.0)); }
+
+double blinnPhongExponentForBeckmann(double alpha) { return 2.0 / (alpha * alpha) - 2.0; }
 
 LightingModel nextModel(LightingModel model) {
     const auto index = static_cast<std::size_t>(model);

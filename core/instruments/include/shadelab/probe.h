@@ -62,6 +62,11 @@ struct ProbeLight {
     // n·v > 0 gates and the optional energy normalisation (LightTerms::specular_factor).
     double specular_base = 0.0;
     double specular_factor = 0.0;
+    // A microfacet model's terms (lighting_models.h), where its gates let the lobe through: D, V
+    // (per steradian) and Schlick's F, which weights spec in place of k_s (LightTerms::specular_weight).
+    double microfacet_d = 0.0;
+    double microfacet_v = 0.0;
+    Vec3 fresnel{0.0};
     Vec3 intensity{0.0};  // I_p (the light's colour)
     Vec3 arriving{0.0};   // I_p / A(d) · spot, the light reaching the point (0 when it does not contribute)
     Vec3 diffuse{0.0};    // I_p/A · spot · k_d · max(n·l, 0)

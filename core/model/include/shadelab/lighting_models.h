@@ -40,8 +40,12 @@ struct LightingModelInfo {
     LightingModel id;
     const char* key;               // preset and command-line spelling: "phong", "blinn-phong"
     const char* name;              // shown in the UI: "Phong", "Blinn-Phong"
-    const char* shininess_symbol;  // the exponent's letter: "α" (Phong), "β" (Blinn-Phong)
-    const char* shininess_ascii;   // the same spelt out in ASCII: "alpha", "beta"
+    const char* shininess_symbol;  // its parameter's letter: "α" (Phong), "β" (Blinn-Phong), "r" (microfacet)
+    const char* shininess_ascii;   // the same spelt out in ASCII: "alpha", "beta", "roughness"
+    // The material number that shapes its lobe (&Material::shininess or &Material::roughness) and that
+    // number's preset field ("material.shininess"), for the probe, the code export and the panel.
+    double Material::*parameter;
+    const char* parameter_field;
     const char* base_symbol;       // what is raised to the exponent: "r·v", "n·h" (UTF-8)
     const char* formula;           // the specular term, UTF-8: "k_s (r·v)^α"
     const char* formula_ascii;     // the same in ASCII, for tooltips and code comments: "k_s (r.v)^alpha"
@@ -64,6 +68,12 @@ struct LightingModelInfo {
     const char* energy_formula;        // UTF-8: "(α+2)/2π"
     const char* energy_formula_ascii;  // ASCII: "(alpha+2)/(2 pi)"
 };
+
+// Blinn-Phong's exponent and Beckmann's alpha that give about the same highlight (Walter et al.
+// 2007): alpha = sqrt(2 / (beta + 2)), beta = 2 / alpha^2 - 2, for beta >= 0 and alpha in (0, 1].
+// The roughness r of a material is sqrt(alpha).
+double beckmannAlphaForBlinnPhong(double beta);
+double blinnPhongExponentForBeckmann(double alpha);
 
 // Every model, in the order of the enum (lightingModels()[i].id == LightingModel(i)).
 std::span<const LightingModelInfo> lightingModels();
