@@ -123,6 +123,7 @@ struct Measured {
     TextureTiming texture;
     double ratio7 = 0;              // with the renderer's default filter: the target
     double ratio7_trilinear16 = 0;  // not a target: with maps naming trilinear at anisotropy 16
+    double ggx_ms = 0, blinn_phong_ms = 0, ratio8 = 0;  // 8: a GGX frame against the Blinn-Phong one
 };
 
 // Target 5: what returning the picture costs on top of the render. renderImage into one reused Image
@@ -188,6 +189,14 @@ Measured measureOnce(int width, int height, int run) {
         m.lit_ms = v[0].median_ms;
         m.constant_ms = v[1].median_ms;
         m.ratio3 = pairedRatio(v[0], v[1]);
+
+        // 8. The same frame under GGX (r = 0.5) against Blinn-Phong: what the microfacet terms cost.
+        Scene ggx = lit;
+        ggx.model = LightingModel::Ggx;
+        const auto g = timeInterleaved(renderer, {{ggx, specialised()}, {lit, specialised()}}, 800, 600, plan);
+        m.ggx_ms = g[0].median_ms;
+        m.blinn_phong_ms = g[1].median_ms;
+        m.ratio8 = pairedRatio(g[0], g[1]);
         renderer.options() = specialised();
         measureReadBack(renderer, lit, plan, m);
         m.texture = measureTexturedPhong(renderer, plan);
@@ -293,6 +302,8 @@ void printRun(const Measured& m, int run, int width, int height) {
     std::printf("  3. 800x600, Phong shading, 1 attenuated Blinn-Phong light: %.3f ms; constant colour: %.3f ms"
                 " -> %.2fx\n",
                 m.lit_ms, m.constant_ms, m.ratio3);
+    std::printf("  8. 800x600, Phong shading, 1 attenuated light: GGX %.3f ms, Blinn-Phong %.3f ms -> %.3fx\n",
+                m.ggx_ms, m.blinn_phong_ms, m.ratio8);
     std::printf("  4. new key: first frame %.2f ms (compile + link %.2f ms, the rest is llvmpipe's JIT and the "
                 "draw; a steady frame takes %.3f ms); %d cache-hit frames compiled %llu programs\n"
                 "     draw() of a key not compiled ahead (16x16 default framebuffer): first frame %.2f ms\n"
@@ -372,6 +383,7 @@ int runTargets(int width, int height, int repeats) {
         {"7. textured Phong / untextured (800x600)", collect(&Measured::ratio7), 1.3, false},
         {"   the same, trilinear + anisotropy 16 (not a target)", collect(&Measured::ratio7_trilinear16), 1.3, false,
          false},
+        {"8. GGX / Blinn-Phong (800x600, Phong shading, 1 light)", collect(&Measured::ratio8), 1.3, false},
     };
     std::printf("\n%-52s %8s %18s %10s %s\n", "target", "median", "range", "target", "");
     bool all = true;
