@@ -86,6 +86,7 @@ add_executable(shadelab_stress_gpu_tests
     stress/test_stress_gpu.cpp
     stress/test_float_vs_double.cpp
     stress/test_bad_obj_render.cpp
+    stress/test_stress_microfacet.cpp
 )
 target_link_libraries(shadelab_stress_gpu_tests PRIVATE shadelab_gl shadelab_teaching shadelab_headless shadelab_shaders
                                                         GTest::gtest_main shadelab_warnings)
