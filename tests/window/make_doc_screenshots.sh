@@ -4,7 +4,7 @@
 #
 #   tests/window/make_doc_screenshots.sh BUILD_DIR
 #
-# Writes docs/screenshots/explorer-{probe,compare-heat-map,flat-gouraud-phong,lobe-plot,lecture-step,
+# Writes docs/screenshots/explorer-{probe,probe-ggx,compare-heat-map,flat-gouraud-phong,lobe-plot,lecture-step,
 # false-color-{n-dot-l,attenuation,spot,normal},live-shader-compiled,live-shader-error}.png, each the
 # whole 1280x720 window as `shadelab --screenshot` writes it, and explorer-missing-model.png (960x540).
 set -euo pipefail
@@ -35,6 +35,7 @@ shot() {  # name args...
 examples="$root/examples"
 data="$root/tests/window/data"
 shot explorer-probe "$examples/red-plastic.json" --open probe --probe 0.60,0.40
+shot explorer-probe-ggx "$examples/blinn-phong-vs-ggx.json" --open probe --probe 0.62,0.37
 shot explorer-compare-heat-map "$examples/gold-sphere.json" --open compare,difference
 shot explorer-flat-gouraud-phong "$data/coarse_highlight.json" --open shading,wireframe
 shot explorer-lobe-plot "$examples/gold-sphere.json" --open plots --plots-tab 0
