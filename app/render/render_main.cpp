@@ -6,6 +6,7 @@
 #include "progress_line.h"
 #include "render_animation.h"
 #include "common/data_dir.h"
+#include "shadelab/lighting_models.h"
 #include "shadelab/animation.h"
 #include "shadelab/contact_sheet.h"
 #include "shadelab/file_writer.h"
@@ -412,7 +413,9 @@ int main(int argc, char** argv) {
                                        "Image size WxH in pixels (with --sweep: the size of each cell, default 320x240)")
                             ->capture_default_str();
     cli.add_option("--shading", overrides.shading, "Override the shading model: flat|gouraud|phong");
-    cli.add_option("--model", overrides.model, "Override the lighting model: phong|blinn-phong");
+    std::string model_keys;
+    for (const shadelab::LightingModelInfo& m : shadelab::lightingModels()) model_keys += (model_keys.empty() ? "" : "|") + std::string(m.key);
+    cli.add_option("--model", overrides.model, "Override the lighting model: " + model_keys);
     cli.add_option("--specular", overrides.specular, "Override the specular evaluation: pow|schlick|spherical-gaussian");
     cli.add_option("--raw", raw_path, "Also write the linear float image as .pfm (bottom row first) or .hdr");
     cli.add_flag("--srgb", overrides.srgb, "Encode the PNG with the sRGB curve (default: linear, unless the preset asks)");
