@@ -243,3 +243,19 @@ TEST(AttenuationTable, DistanceForFractionByHand) {
 
 }  // namespace
 }  // namespace shadelab
+
+namespace shadelab {
+
+TEST(Lobe, BeckmannAtTheMatchingAlphaHugsTheBlinnPhongLobe) {
+    for (double beta : {16.0, 64.0, 256.0}) {
+        EXPECT_DOUBLE_EQ(beckmannLobe(0.0, beta), 1.0);
+        // Near the peak the two fall off alike (Walter et al. 2007): within 3 % of the peak out to
+        // where the Blinn-Phong lobe has fallen to a half.
+        for (double angle = 0.0; blinnLobe(angle, beta) > 0.5; angle += 0.25)
+            EXPECT_NEAR(beckmannLobe(angle, beta), blinnLobe(angle, beta), 0.03) << "beta " << beta << " at " << angle;
+    }
+    EXPECT_EQ(beckmannLobe(180.0, 64.0), 0.0);
+    EXPECT_THROW(beckmannLobe(10.0, -1.0), std::invalid_argument);
+}
+
+}  // namespace shadelab

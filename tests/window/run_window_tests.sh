@@ -262,15 +262,18 @@ run_controls() {
     done
     ((settled == 1)) || fail "the idle explorer used more than 0.15 s of CPU in every 3 s for 36 s"
 
-    step "keys: B toggles Phong / Blinn-Phong"
+    step "keys: B steps Phong -> Blinn-Phong -> Cook-Torrance -> GGX -> Phong"
     shot phong_s8
     keys b
     shot blinn_s8
     expect "Phong and Blinn-Phong differ at the same shininess" differ "$work/phong_s8.png" "$work/blinn_s8.png" 0.01
     expect "Blinn-Phong's highlight is wider than Phong's at the same exponent" narrower "$work/blinn_s8.png" "$work/phong_s8.png"
     keys b
+    shot cook_torrance
+    expect "B then gives Cook-Torrance, a picture of its own" differ "$work/blinn_s8.png" "$work/cook_torrance.png" 0.005
+    keys b b
     shot phong_again
-    expect "B twice gives back the Phong picture" same "$work/phong_s8.png" "$work/phong_again.png"
+    expect "B through every model gives back the Phong picture" same "$work/phong_s8.png" "$work/phong_again.png"
 
     step "keys: ] raises the shininess (8 -> 64)"
     keys bracketright bracketright bracketright

@@ -4,6 +4,7 @@
 
 #include "plot_canvas.h"
 
+#include "shadelab/lighting_models.h"
 #include "shadelab/lobe.h"
 #include "shadelab/reference.h"
 
@@ -87,9 +88,16 @@ void lobeTab(const Scene& scene, PlotsState& state) {
     canvas.curve(xs, phong, phongColour(), phong_scene ? 5.0f : 2.0f);
     canvas.curve(xs, blinn, blinnColour(), phong_scene ? 2.0f : 5.0f);
     if (state.show_matched) canvas.curve(xs, other, matchedColour(), 1.5f);
+    // Cook-Torrance's Beckmann distribution at Walter et al.'s alpha = sqrt(2/(β+2)) for β = s, as a
+    // fraction of its peak: it hugs the Blinn-Phong lobe near the peak, which is what ties the two.
+    const ImU32 beckmann_colour = IM_COL32(200, 130, 255, 255);
+    std::vector<double> beckmann;
+    for (double x : xs) beckmann.push_back(beckmannLobe(x, s));
+    canvas.curve(xs, beckmann, beckmann_colour, 1.5f);
     std::vector<std::pair<ImU32, std::string>> legend{
         {phongColour(), "Phong (r·v)^α, α = " + format("%g", s)},
-        {blinnColour(), "Blinn-Phong (n·h)^β, β = " + format("%g", s)}};
+        {blinnColour(), "Blinn-Phong (n·h)^β, β = " + format("%g", s)},
+        {beckmann_colour, "Beckmann D / D(0), α = √(2/(β+2)) = " + format("%.3g", beckmannAlphaForBlinnPhong(s))}};
     if (state.show_matched)
         legend.push_back({matchedColour(), phong_scene ? "Blinn-Phong, β = 4α = " + format("%g", matched)
                                                        : "Phong, α = β/4 = " + format("%g", matched)});

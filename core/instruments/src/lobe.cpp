@@ -2,6 +2,7 @@
 // (specularPower, energyNormalization, shadeReference), so the plots cannot disagree with it.
 #include "shadelab/lobe.h"
 
+#include "shadelab/lighting_models.h"
 #include "shadelab/number_format.h"
 #include "shadelab/preset.h"
 #include "shadelab/reference.h"
@@ -70,6 +71,14 @@ double phongLobe(double angle_deg, double alpha, const Options& options) {
     requireAngle("angle_deg", angle_deg, 0.0, 180.0, false);
     // specularPower treats a negative base (past 90°) as no highlight.
     return lobe(LightingModel::Phong, std::cos(radians(angle_deg)), alpha, options);
+}
+
+double beckmannLobe(double angle_deg, double beta) {
+    requireShininess("beta", beta);
+    requireAngle("angle_deg", angle_deg, 0.0, 180.0, false);
+    const auto distribution = info(LightingModel::CookTorrance).microfacet->distribution;
+    const double alpha = beckmannAlphaForBlinnPhong(beta);
+    return distribution(std::cos(radians(angle_deg) / 2.0), alpha) / distribution(1.0, alpha);
 }
 
 double blinnLobe(double angle_deg, double beta, const Options& options) {

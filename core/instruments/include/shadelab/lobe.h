@@ -42,6 +42,11 @@ double phongLobe(double angle_deg, double alpha, const Options& options = {});
 // Blinn-Phong's lobe at θ_r, in the plane of incidence (θ_h = θ_r/2).
 double blinnLobe(double angle_deg, double beta, const Options& options = {});
 
+// Beckmann's distribution (Cook-Torrance's D, lighting_models.h) at the alpha that matches Blinn-Phong's
+// beta (beckmannAlphaForBlinnPhong), at θ_r in the plane of incidence (θ_h = θ_r/2), divided by its
+// peak D(n·h = 1): the microfacet lobe drawn beside (n·h)^β. 0 from θ_r = 180° on.
+double beckmannLobe(double angle_deg, double beta);
+
 // `count` samples of both lobes at θ_r = 0 … max_angle_deg (both ends included, evenly spaced).
 // max_angle_deg in (0, 180].
 std::vector<LobeSample> sampleLobes(double alpha, double beta, int count, double max_angle_deg = 90.0,
