@@ -2,6 +2,7 @@
 #include "shadelab/preset.h"
 
 #include "shadelab/mesh.h"
+#include "shadelab/validity.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -119,7 +120,7 @@ std::vector<BadPreset> badPresets() {
         {"duplicate-key.json", "material.diffuse: given twice"},
         {"name-number.json", "name: expected a string, got 42"},
         {"shading-smooth.json", "shading: expected \"flat\", \"gouraud\" or \"phong\", got \"smooth\""},
-        {"model-unknown.json", "model: expected \"phong\" or \"blinn-phong\", got \"cook-torrance\""},
+        {"model-unknown.json", "model: expected \"phong\", \"blinn-phong\""},  // ..., then every other key
         {"material-string.json", "material: expected an object, got \"gold\""},
         {"shininess-negative.json", "material.shininess: must be ≥ 0, got -3"},
         {"shininess-string.json", "material.shininess: expected a number, got \"high\""},
@@ -645,7 +646,7 @@ Scene randomScene(RandomDoubles& r, int index) {
     scene.name = "random scene " + std::to_string(index) + " \"quoted\" \\ ünïcode";
     scene.shading = static_cast<ShadingModel>(r.bits() % 3);
     scene.model = static_cast<LightingModel>(r.bits() % 2);
-    scene.objects[0].material = {r.colour(), r.colour(), r.colour(), r.nonNegative(), {}, {}};
+    scene.objects[0].material = {r.colour(), r.colour(), r.colour(), r.nonNegative(), r.in(kMinRoughness, kMaxRoughness), {}, {}};
     scene.ambient_light = r.colour();
     const int light_count = static_cast<int>(r.bits() % 9);
     for (int i = 0; i < light_count; ++i) {

@@ -36,6 +36,8 @@ enum class ShadingModel {
 enum class LightingModel {
     Phong,       // k_s (r·v)^alpha,  r = 2(l·n)n - l
     BlinnPhong,  // k_s (n·h)^beta,   h = (l+v)/|l+v|
+    CookTorrance,  // F D V (n·l): Beckmann D, Cook and Torrance's G (lighting_models.h)
+    Ggx,           // F D V (n·l): GGX D, height-correlated Smith V (lighting_models.h)
 };
 
 // How x^s is evaluated for the specular lobe. Pow is exact; the others trade error for speed. The
@@ -66,6 +68,9 @@ struct Material {
     Vec3 diffuse{0.8, 0.8, 0.8};   // k_d
     Vec3 specular{0.5, 0.5, 0.5};  // k_s
     double shininess = 32.0;       // alpha (Phong) or beta (Blinn-Phong); must be >= 0
+    // r of the microfacet models (Cook-Torrance, GGX), in [kMinRoughness, 1]; their alpha is r^2.
+    // The Phong models ignore it.
+    double roughness = 0.5;
     // Texture maps (docs/textures.md), sampled at the mesh's uv; the mesh must have uvs. A colour map D
     // (sRGB file, decoded to linear) gives k_a' = D * k_a and k_d' = D * k_d; a data map S (linear file)
     // gives k_s' = S * k_s, channel by channel. Paths are as written; ResolvedObjs::texture resolves them.
