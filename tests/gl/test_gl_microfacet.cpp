@@ -231,7 +231,7 @@ protected:
 
     static void compareVertices(Renderer& renderer, const Scene& scene, const std::string& what, Errors& errors) {
         for (std::size_t object = 0; object < scene.objects.size(); ++object) {
-            const std::vector<VertexLighting> vertices = renderer.captureVertexLighting(scene, {}, object);
+            const std::vector<VertexLighting> vertices = renderer.captureVertexLighting(scene, object);
             expectNoGlError(what);
             ASSERT_FALSE(vertices.empty()) << what;
             for (std::size_t i = 0; i < vertices.size(); ++i) {
