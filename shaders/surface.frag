@@ -13,6 +13,13 @@
 #include "lights.glsl"
 
 #define TEXTURED (HAS_DIFFUSE_MAP || HAS_SPECULAR_MAP)
+// The triangle id + 1 of the debug outputs; 0 ("unknown") where the profile has no gl_PrimitiveID
+// (GLSL ES 3.00, HAS_PRIMITIVE_ID from the prelude, gl_profile.h).
+#if HAS_PRIMITIVE_ID
+#define PRIMITIVE_ID_PLUS_ONE (float(gl_PrimitiveID) + 1.0)
+#else
+#define PRIMITIVE_ID_PLUS_ONE 0.0
+#endif
 #if TEXTURED
 in vec2 v_uv;
 #endif
@@ -111,11 +118,11 @@ void main() {
 #elif SHADING_GOURAUD
     vec3 debug_normal = safeNormalize(v_normal);  // interpolated: the colour was lit at the vertices
     if (!gl_FrontFacing) debug_normal = -debug_normal;
-    float polygon = float(gl_PrimitiveID) + 1.0;
+    float polygon = PRIMITIVE_ID_PLUS_ONE;
 #else
     vec3 debug_normal = safeNormalize(v_normal);  // the n lit above (the compiler shares the work)
     if (!gl_FrontFacing) debug_normal = -debug_normal;
-    float polygon = float(gl_PrimitiveID) + 1.0;
+    float polygon = PRIMITIVE_ID_PLUS_ONE;
 #endif
     o_position = vec4(v_position, 1.0);
     o_normal = vec4(debug_normal, 1.0);

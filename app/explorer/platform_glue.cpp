@@ -4,6 +4,7 @@
 #include "ui_font.h"
 
 #include "shadelab/font_lookup.h"
+#include "shadelab/gl_profile.h"
 
 #include <GLFW/glfw3.h>
 #include <imgui_impl_glfw.h>
@@ -40,7 +41,7 @@ PlatformGlue::PlatformGlue(GLFWwindow* window, PlatformListener& listener) : win
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;  // ImGui writes no file itself: the explorer's settings do
     ImGui_ImplGlfw_InitForOpenGL(window_, /*install_callbacks=*/false);
-    ImGui_ImplOpenGL3_Init("#version 410 core");
+    ImGui_ImplOpenGL3_Init(shadelab::gl_profile::kImGuiGlslVersion);
     buildFonts();
 }
 

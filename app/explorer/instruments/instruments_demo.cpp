@@ -24,6 +24,7 @@
 
 #include "shadelab/font_lookup.h"
 #include "shadelab/gl_loader.h"
+#include "shadelab/gl_profile.h"
 #include "shadelab/image.h"
 #include "shadelab/image_size.h"
 #include "shadelab/preset.h"
@@ -227,7 +228,7 @@ int main(int argc, char** argv) {
         ImGuiIO& io = ImGui::GetIO();
         io.IniFilename = nullptr;
         ImGui_ImplGlfw_InitForOpenGL(window, true);
-        ImGui_ImplOpenGL3_Init("#version 410 core");
+        ImGui_ImplOpenGL3_Init(shadelab::gl_profile::kImGuiGlslVersion);
         if (const fs::path font = uiFontPath(); !font.empty()) {
             io.Fonts->AddFontFromFileTTF(font.c_str(), app::kUiFontPixels, nullptr, app::kUiGlyphRanges.data());
         } else {

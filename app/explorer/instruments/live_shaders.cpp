@@ -124,7 +124,7 @@ void LiveShaders::drawWindow(InstrumentFrame& frame) {
         return;
     }
     if (ImGui::BeginTabItem("Active program, as compiled")) {
-        // What the driver compiled for the variant above: "#version 410 core", the variant's #define
+        // What the driver compiled for the variant above: the profile's "#version" prelude, the variant's #define
         // block and the files joined with #line directives (so an error's "file:line" is findable).
         const ShaderSources active = main.activeShaderSources();
         ImGui::RadioButton("vertex stage", &compiled_stage_, 0);
@@ -145,7 +145,7 @@ void LiveShaders::drawWindow(InstrumentFrame& frame) {
         ImGui::End();
         return;
     }
-    // The sources: the files of the folder (the renderer prepends "#version 410 core" and the
+    // The sources: the files of the folder (the renderer prepends the profile's "#version" prelude and the
     // variant's #defines, which the key above names).
     const fs::path folder = folder_in_use_.empty() ? fs::path(folder_input_) : folder_in_use_;
     const std::vector<std::string>& files = filesOf(folder);

@@ -1,9 +1,11 @@
-// gl_loader.cpp — glad's loader behind loadGlFunctions(), loaded once per provider.
+// gl_loader.cpp — glad's loader behind loadGlFunctions(), loaded once per provider; on the ES 3.0
+// profile (gl_profile.h) the functions are linked directly and only the context's version is checked.
 #include "shadelab/gl_loader.h"
 
-#include <glad/gl.h>
+#include "shadelab/gl_api.h"
 
 #include <stdexcept>
+#include <string_view>
 
 namespace shadelab {
 namespace {
@@ -14,7 +16,9 @@ namespace {
 GlProcLoader loaded_with = nullptr;
 
 std::string glString(GLenum name) {
+#if !SHADELAB_GL_ES3
     if (glad_glGetString == nullptr) return "?";
+#endif
     const auto* text = reinterpret_cast<const char*>(glGetString(name));
     return text ? text : "?";
 }
@@ -24,6 +28,15 @@ std::string glString(GLenum name) {
 void loadGlFunctions(GlProcLoader get_proc_address) {
     if (get_proc_address == nullptr) throw std::invalid_argument("loadGlFunctions: no getProcAddress");
     if (get_proc_address == loaded_with) return;
+#if SHADELAB_GL_ES3
+    // Linked directly: nothing to load, but the context must be ES 3.0 or later (WebGL2, not WebGL1).
+    const std::string version = glString(GL_VERSION);
+    if (std::string_view(version).rfind("OpenGL ES 3", 0) != 0) {
+        throw std::runtime_error("GL loader: the current context is " + version +
+                                 "; shadelab's shaders need OpenGL ES 3.0 (WebGL2, GLSL ES 3.00)");
+    }
+    loaded_with = get_proc_address;
+#else
     loaded_with = nullptr;
     const int version = gladLoadGL(get_proc_address);
     if (version == 0) {
@@ -45,6 +58,7 @@ void loadGlFunctions(GlProcLoader get_proc_address) {
                                  " but its getProcAddress gives no GL 4.1 entry points");
     }
     loaded_with = get_proc_address;
+#endif
 }
 
 std::string currentGlRenderer() { return glString(GL_RENDERER); }

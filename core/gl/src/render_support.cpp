@@ -77,7 +77,7 @@ SavedState::SavedState() {
     depth_test_ = glIsEnabled(GL_DEPTH_TEST);
     cull_face_ = glIsEnabled(GL_CULL_FACE);
     blend_ = glIsEnabled(GL_BLEND);
-    program_point_size_ = glIsEnabled(GL_PROGRAM_POINT_SIZE);
+    program_point_size_ = gl_profile::kHasProgramPointSizeSwitch && glIsEnabled(GL_PROGRAM_POINT_SIZE);
 }
 SavedState::~SavedState() {
     glUseProgram(static_cast<GLuint>(program_));
@@ -93,7 +93,7 @@ SavedState::~SavedState() {
     setCapability(GL_DEPTH_TEST, depth_test_);
     setCapability(GL_CULL_FACE, cull_face_);
     setCapability(GL_BLEND, blend_);
-    setCapability(GL_PROGRAM_POINT_SIZE, program_point_size_);
+    if (gl_profile::kHasProgramPointSizeSwitch) setCapability(GL_PROGRAM_POINT_SIZE, program_point_size_);
 }
 SavedFramebuffer::SavedFramebuffer() {
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw_);

@@ -249,7 +249,7 @@ void Renderer::Impl::drawMarkers(const Scene& scene, double aspect) {
     const gl::FrameBlock frame = gl::packFrame(scene, aspect, {});
     glUniformMatrix4fv(marker.clip_from_relative, 1, GL_FALSE, &frame.clip_from_relative[0][0]);
     glUniform1f(marker.point_size, 9.0f);
-    glEnable(GL_PROGRAM_POINT_SIZE);
+    if (gl_profile::kHasProgramPointSizeSwitch) glEnable(GL_PROGRAM_POINT_SIZE);
     for (std::size_t i = 0; i < positions.size(); ++i) {
         glUniform3f(marker.color, colors[i].x, colors[i].y, colors[i].z);
         glDrawArrays(GL_POINTS, static_cast<GLint>(i), 1);

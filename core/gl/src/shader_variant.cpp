@@ -2,6 +2,7 @@
 #include "shader_variant.h"
 
 #include "shadelab/embedded_shaders.h"
+#include "shadelab/gl_profile.h"
 #include "shadelab/gl_interface.h"
 #include "shadelab/lighting_models.h"
 
@@ -327,8 +328,8 @@ ShaderSource assembleStage(const ShaderLibrary& library, std::string_view main_f
     ShaderSource source;
     source.label = label;
     source.file_names.push_back("<variant defines>");
-    // The version line must come first; the defines follow it, still in source string 0.
-    source.text = "#version 410 core\n" + defines;
+    // The profile's version line must come first; the defines follow it, still in source string 0.
+    source.text = gl_profile::kShaderPrelude + defines;
     StageAssembler(library, lighting_model).append(main_file, source.text, source.file_names);
     return source;
 }

@@ -5,7 +5,7 @@
 // model (model_*.glsl, named by lighting_models.h) that lighting.glsl pulls in through
 // `#include "<lighting model>"` (lightingModelChunk). A VariantKey (Filament's
 // Variant bits) says which features a program has; variantDefines() turns it into the #define block
-// inserted right after `#version 410 core`, and assembleStage() joins the chunks with `#line`
+// inserted right after the profile's prelude (`#version 410 core`, gl_profile.h), and assembleStage() joins the chunks with `#line`
 // directives so the driver's "string:line" positions map back to file names.
 #pragma once
 
@@ -126,7 +126,7 @@ private:
 
 // Joins `main_file` and its includes (each file at most once: a repeated #include is dropped, which
 // also rules out cycles; "#include" lines must stand alone) after
-// "#version 410 core" and `defines`. Source string 0 is the version + defines block ("<variant
+// the profile's prelude (gl_profile.h: the #version line) and `defines`. Source string 0 is the prelude + defines block ("<variant
 // defines>"), 1 the main file, 2.. the includes in first-use order; `#include "<lighting model>"`
 // takes its text from `lighting_model` (lightingModelChunk). Throws std::runtime_error for an
 // include of an unknown file, or of "<lighting model>" when `lighting_model` is empty.

@@ -112,7 +112,7 @@ struct RenderOptions {
 };
 
 // The GLSL of one surface program, for the explorer's live-shader panel: each stage as it was handed to
-// the driver (the "#version 410 core" line, the variant's #define block, then the shader files joined
+// the driver (the profile's "#version" prelude, gl_profile.h, the variant's #define block, then the shader files joined
 // with #line directives; the n of "#line L n" indexes the file names in order of first use, 0 being the
 // define block).
 struct ShaderSources {
