@@ -24,12 +24,21 @@ target_compile_options(shadelab_warnings INTERFACE -Wall -Wextra $<$<BOOL:${SHAD
 include(GNUInstallDirs)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/third_party)
-include(shadelab_dependencies)
+if(EMSCRIPTEN)
+    # The web build (cmake --preset web, docs/web.md): the core and the explorer only, on WebGL2.
+    set(SHADELAB_BUILD_TESTS OFF)
+    set(SHADELAB_BUILD_BENCH OFF)
+    include(shadelab_web_dependencies)
+else()
+    include(shadelab_dependencies)
+endif()
 
 add_subdirectory(shaders)
 add_subdirectory(core)
 add_subdirectory(app)
-add_subdirectory(packaging)  # cmake --install: the layout is described there
+if(NOT EMSCRIPTEN)
+    add_subdirectory(packaging)  # cmake --install: the layout is described there
+endif()
 
 if(SHADELAB_BUILD_TESTS)
     enable_testing()
@@ -40,4 +49,6 @@ if(SHADELAB_BUILD_FUZZ)
     add_subdirectory(tests/fuzz)
 endif()
 
-include(packaging/cpack.cmake)  # cpack -G DEB
+if(NOT EMSCRIPTEN)
+    include(packaging/cpack.cmake)  # cpack -G DEB
+endif()

@@ -22,7 +22,24 @@ packages=(
     python3
     help2man dpkg-dev file desktop-file-utils  # man pages; the .deb and its Depends; .ci/package.sh
     debootstrap                     # .ci/debian13.sh makes a fresh Debian 13 with it
+    emscripten binaryen nodejs      # the web build (cmake --preset web, docs/web.md)
+    chromium                        # its tests, in headless Chromium (tests/web)
 )
+
+# puppeteer-core, pinned, drives Debian's chromium in the web tests; npm puts it into the ignored
+# node_modules/ of the source tree (it downloads no browser). 24.x runs on Node 18 and later.
+kPuppeteer=puppeteer-core@24.43.1
+install_puppeteer() {
+    if [[ -f node_modules/puppeteer-core/package.json ]] &&
+        grep -q "\"version\": \"${kPuppeteer#*@}\"" node_modules/puppeteer-core/package.json; then
+        return 0
+    fi
+    # Debian's nodejs comes without npm; a Node from elsewhere (NodeSource) brings its own.
+    if ! command -v npm >/dev/null; then $sudo apt-get install -y -qq --no-install-recommends npm; fi
+    echo "install-deps: npm: $kPuppeteer into $(pwd)/node_modules"
+    npm install --no-save --no-audit --no-fund --loglevel=error --prefix . "$kPuppeteer"
+}
+cd "$(dirname "$0")/.."
 
 sudo=""
 if [[ $(id -u) -ne 0 ]]; then sudo="sudo"; fi
@@ -79,6 +96,7 @@ for entry in "${packages[@]}"; do
 done
 if ((${#missing[@]} == 0)); then
     echo "install-deps: all ${#packages[@]} packages present ($release)"
+    install_puppeteer
     exit 0
 fi
 
@@ -92,3 +110,4 @@ if ! $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"; then
     done
     exit 1
 fi
+install_puppeteer

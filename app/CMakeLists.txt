@@ -12,9 +12,11 @@ add_library(shadelab_animation_job STATIC common/animation_job.cpp)
 target_include_directories(shadelab_animation_job PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shadelab_animation_job PUBLIC shadelab_gl shadelab_teaching PRIVATE shadelab_warnings)
 
-add_executable(shadelab-render render/render_main.cpp render/render_animation.cpp render/progress_line.cpp)
-target_link_libraries(shadelab-render PRIVATE shadelab_animation_job shadelab_gl shadelab_teaching shadelab_headless shadelab_cli
-                                              shadelab_warnings)
+if(NOT EMSCRIPTEN)
+    add_executable(shadelab-render render/render_main.cpp render/render_animation.cpp render/progress_line.cpp)
+    target_link_libraries(shadelab-render PRIVATE shadelab_animation_job shadelab_gl shadelab_teaching shadelab_headless
+                                                  shadelab_cli shadelab_warnings)
+endif()
 
 if(SHADELAB_BUILD_APP)
     # Dear ImGui's GLFW and OpenGL3 backends are compiled from the sources that libimgui-dev ships.
@@ -23,11 +25,17 @@ if(SHADELAB_BUILD_APP)
         ${SHADELAB_IMGUI_BACKENDS_DIR}/imgui_impl_opengl3.cpp)
     target_include_directories(shadelab_imgui_backends PUBLIC ${SHADELAB_IMGUI_BACKENDS_INCLUDE_DIR})
     target_link_libraries(shadelab_imgui_backends PUBLIC shadelab::imgui glfw OpenGL::OpenGL)
-    # GL through libOpenGL's exported prototypes, not the backend's embedded loader, which overflows
-    # its function table in 1.86 (imgui_backend_gl.h). The core's own calls go through its loaded
-    # table (glad's glad_gl* pointers), so the two never share a symbol.
-    target_compile_definitions(shadelab_imgui_backends PRIVATE IMGUI_IMPL_OPENGL_LOADER_CUSTOM)
-    target_compile_options(shadelab_imgui_backends PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/explorer/imgui_backend_gl.h)
+    if(EMSCRIPTEN)
+        # WebGL2: the backend's ES 3.0 flavour ("#version 300 es", gl_profile.h), linked directly.
+        target_compile_definitions(shadelab_imgui_backends PRIVATE IMGUI_IMPL_OPENGL_ES3)
+        target_compile_options(shadelab_imgui_backends PRIVATE -w)
+    else()
+        # GL through libOpenGL's exported prototypes, not the backend's embedded loader, which overflows
+        # its function table in 1.86 (imgui_backend_gl.h). The core's own calls go through its loaded
+        # table (glad's glad_gl* pointers), so the two never share a symbol.
+        target_compile_definitions(shadelab_imgui_backends PRIVATE IMGUI_IMPL_OPENGL_LOADER_CUSTOM)
+        target_compile_options(shadelab_imgui_backends PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/explorer/imgui_backend_gl.h)
+    endif()
 
     # Where the binaries find the examples and shaders: the source tree from the build tree, else
     # PREFIX/share/shadelab next to PREFIX/bin (common/data_dir.h).
@@ -97,15 +105,23 @@ if(SHADELAB_BUILD_APP)
     target_link_libraries(shadelab_instruments PUBLIC shadelab_app_logic shadelab_gl shadelab_teaching shadelab::imgui
                                                PRIVATE shadelab_data_dir shadelab_warnings)
 
-    # The instruments in a window of their own, for trying them out and for the window tests' screenshots.
-    # glfw_window.cpp for readBackBuffer, the whole-window screenshot the explorer takes too.
-    add_executable(shadelab-instruments-demo explorer/instruments/instruments_demo.cpp explorer/glfw_window.cpp)
-    target_link_libraries(shadelab-instruments-demo PRIVATE shadelab_instruments shadelab_imgui_backends glfw
-                                                            OpenGL::OpenGL shadelab_cli nlohmann_json::nlohmann_json
-                                                            shadelab_warnings)
+    if(NOT EMSCRIPTEN)
+        # The instruments in a window of their own, for trying them out and for the window tests' screenshots.
+        # glfw_window.cpp for readBackBuffer, the whole-window screenshot the explorer takes too.
+        add_executable(shadelab-instruments-demo explorer/instruments/instruments_demo.cpp explorer/glfw_window.cpp)
+        target_link_libraries(shadelab-instruments-demo PRIVATE shadelab_instruments shadelab_imgui_backends glfw
+                                                                OpenGL::OpenGL shadelab_cli nlohmann_json::nlohmann_json
+                                                                shadelab_warnings)
+    endif()
 
     # The explorer: the platform glue (GLFW window, ImGui backends), the main loop, the documents, the
-    # screenshots and the panel that edits a Scene.
+    # screenshots and the panel that edits a Scene. What differs between the desktop and the page
+    # (platform_files.h; the headless fallback is the desktop's only):
+    if(EMSCRIPTEN)
+        set(SHADELAB_PLATFORM_SOURCES explorer/web_platform.cpp)
+    else()
+        set(SHADELAB_PLATFORM_SOURCES explorer/platform_files_desktop.cpp explorer/headless_fallback.cpp)
+    endif()
     add_executable(shadelab
         explorer/explorer_main.cpp
         explorer/explorer_app.cpp
@@ -120,15 +136,19 @@ if(SHADELAB_BUILD_APP)
         explorer/texture_slots.cpp
         explorer/dialogs.cpp
         explorer/glfw_window.cpp
-        explorer/headless_fallback.cpp
         explorer/animate_window.cpp
+        ${SHADELAB_PLATFORM_SOURCES}
     )
     target_link_libraries(shadelab PRIVATE shadelab_app_logic shadelab_instruments shadelab_animation_job shadelab_gl
                                            shadelab_backend_names
                                            shadelab_imgui_backends
                                            glfw OpenGL::OpenGL shadelab_cli shadelab_warnings)
-    # The headless fallback runs the sibling shadelab-render, so build it with the explorer.
-    add_dependencies(shadelab shadelab-render)
+    if(EMSCRIPTEN)
+        include(${PROJECT_SOURCE_DIR}/app/web/site.cmake)  # build/web/site/: the page and what it preloads
+    else()
+        # The headless fallback runs the sibling shadelab-render, so build it with the explorer.
+        add_dependencies(shadelab shadelab-render)
+    endif()
     # --- end explorer ---
 endif()
 

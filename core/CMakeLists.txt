@@ -62,23 +62,30 @@ add_library(shadelab_teaching STATIC
 target_include_directories(shadelab_teaching PUBLIC instruments/include)
 target_link_libraries(shadelab_teaching PUBLIC shadelab_model PRIVATE shadelab_warnings shadelab::stb shadelab::fontconfig)
 
-# glad 2 writes include/glad/gl.h, include/KHR/khrplatform.h and src/gl.c: GL 4.1 core, no
-# extensions (the core uses none), from the specification bundled with python3-glad (--reproducible:
-# nothing is fetched). Generated, never committed.
-set(SHADELAB_GLAD_DIR ${CMAKE_CURRENT_BINARY_DIR}/glad)
-set(SHADELAB_GLAD_OUTPUTS ${SHADELAB_GLAD_DIR}/src/gl.c ${SHADELAB_GLAD_DIR}/include/glad/gl.h
-                          ${SHADELAB_GLAD_DIR}/include/KHR/khrplatform.h)
-add_custom_command(
-    OUTPUT ${SHADELAB_GLAD_OUTPUTS}
-    COMMAND ${SHADELAB_GLAD_EXECUTABLE} --api gl:core=4.1 --extensions= --reproducible --quiet
-            --out-path ${SHADELAB_GLAD_DIR} c
-    COMMENT "Generating the GL 4.1 core loader with glad"
-    VERBATIM)
-add_library(shadelab_gl_loader STATIC ${SHADELAB_GLAD_OUTPUTS} gl/src/gl_loader.cpp)
-target_include_directories(shadelab_gl_loader PUBLIC gl/include ${SHADELAB_GLAD_DIR}/include)
-target_link_libraries(shadelab_gl_loader PRIVATE shadelab_warnings)
-# The generated C is not ours: no -Werror for it.
-set_source_files_properties(${SHADELAB_GLAD_DIR}/src/gl.c PROPERTIES COMPILE_OPTIONS "-w")
+if(EMSCRIPTEN)
+    # The ES 3.0 profile (gl_profile.h): the functions are linked directly, nothing is generated.
+    add_library(shadelab_gl_loader STATIC gl/src/gl_loader.cpp)
+    target_include_directories(shadelab_gl_loader PUBLIC gl/include)
+    target_link_libraries(shadelab_gl_loader PRIVATE shadelab_warnings)
+else()
+    # glad 2 writes include/glad/gl.h, include/KHR/khrplatform.h and src/gl.c: GL 4.1 core, no
+    # extensions (the core uses none), from the specification bundled with python3-glad (--reproducible:
+    # nothing is fetched). Generated, never committed.
+    set(SHADELAB_GLAD_DIR ${CMAKE_CURRENT_BINARY_DIR}/glad)
+    set(SHADELAB_GLAD_OUTPUTS ${SHADELAB_GLAD_DIR}/src/gl.c ${SHADELAB_GLAD_DIR}/include/glad/gl.h
+                              ${SHADELAB_GLAD_DIR}/include/KHR/khrplatform.h)
+    add_custom_command(
+        OUTPUT ${SHADELAB_GLAD_OUTPUTS}
+        COMMAND ${SHADELAB_GLAD_EXECUTABLE} --api gl:core=4.1 --extensions= --reproducible --quiet
+                --out-path ${SHADELAB_GLAD_DIR} c
+        COMMENT "Generating the GL 4.1 core loader with glad"
+        VERBATIM)
+    add_library(shadelab_gl_loader STATIC ${SHADELAB_GLAD_OUTPUTS} gl/src/gl_loader.cpp)
+    target_include_directories(shadelab_gl_loader PUBLIC gl/include ${SHADELAB_GLAD_DIR}/include)
+    target_link_libraries(shadelab_gl_loader PRIVATE shadelab_warnings)
+    # The generated C is not ours: no -Werror for it.
+    set_source_files_properties(${SHADELAB_GLAD_DIR}/src/gl.c PROPERTIES COMPILE_OPTIONS "-w")
+endif()
 
 add_library(shadelab_gl STATIC
     # --- GL pipelines ---
@@ -104,6 +111,7 @@ add_library(shadelab_backend_names STATIC backends/src/gl_backend_names.cpp)
 target_include_directories(shadelab_backend_names PUBLIC backends/include)
 target_link_libraries(shadelab_backend_names PUBLIC shadelab_gl_loader PRIVATE shadelab_warnings)
 
+if(NOT EMSCRIPTEN)  # headless contexts: the page has its canvas
 add_library(shadelab_headless STATIC backends/src/headless_context.cpp)
 target_link_libraries(shadelab_headless PUBLIC shadelab_backend_names shadelab_gl_loader PRIVATE shadelab_warnings)
 if(SHADELAB_HAVE_OSMESA)
@@ -119,4 +127,5 @@ if(SHADELAB_HAVE_EGL)
     target_link_libraries(shadelab_egl PUBLIC shadelab::egl shadelab_gl_loader PRIVATE shadelab_warnings)
     target_link_libraries(shadelab_headless PUBLIC shadelab_egl)
     target_compile_definitions(shadelab_headless PRIVATE SHADELAB_HAVE_EGL=1)
+endif()
 endif()

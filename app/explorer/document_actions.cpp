@@ -4,6 +4,7 @@
 #include "document_actions.h"
 
 #include "explorer_app.h"
+#include "platform_files.h"
 #include "overlay_geometry.h"
 #include "scene_objects.h"
 #include "shortcuts.h"
@@ -247,6 +248,7 @@ bool ExplorerApp::saveAs(const fs::path& requested) {
         std::cerr << "shadelab: not saved: " << e.what() << "\n";
         return false;
     }
+    platform_files::fileWritten(path);
     scene_ = to_save;
     docs_.document.markSaved(scene_, path);
     docs_.last_good_meshes = meshesOf(scene_);

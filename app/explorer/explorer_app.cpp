@@ -55,6 +55,7 @@ ExplorerApp::ExplorerApp(GlfwWindow& window, ExplorerOptions options, Scene scen
     docs_.home_camera = scene_.camera;
     docs_.last_good_meshes = meshesOf(scene_);  // an edit the renderer refuses goes back to the preset's own mesh
     panel_.resetFor(scene_);
+    view_.presentation = options_.presentation;
     view_.screenshot_folder = options_.screenshot_folder.string();
     status_.gl_renderer = Renderer::glRendererString();
     status_.map_filter = defaultFilterText(status_.gl_renderer);

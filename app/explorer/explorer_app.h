@@ -55,6 +55,7 @@ struct ExplorerOptions {
     std::optional<std::filesystem::path> window_screenshot;  // the WHOLE window, panel included
     std::filesystem::path screenshot_folder;                 // viewport screenshots (S); empty: cwd
     std::optional<std::filesystem::path> layout_file;        // hidden: widget rectangles for the tests
+    bool presentation = false;                               // start with only the scene (Tab)
     InstrumentOptions instruments;                           // instruments to open at start-up
     // display.json as read at start-up (explorer_main.cpp); the explorer applies its scale and theme and
     // writes it back on quit with the window's place and the open instruments.
@@ -116,8 +117,15 @@ public:
     ExplorerApp& operator=(const ExplorerApp&) = delete;
 
     // Runs until the window closes (or the requested frames are drawn). Returns the exit status
-    // (main_loop.cpp).
+    // (main_loop.cpp): start(), tick() until it returns false, finish().
     int run();
+    // The loop in steps, for a caller that owns the loop (the browser's emscripten_set_main_loop):
+    // start() once; tick() is one turn (take the events, draw a frame if one is due) and returns false
+    // once the explorer is done; finish() prints the scripted runs' summary and returns the exit status.
+    void start();
+    bool tick();
+    int finish();
+    int framesDrawn() const { return loop_.frames_drawn; }
 
 private:
     static constexpr int kFramesAfterInput = PlatformGlue::kFramesAfterInput;

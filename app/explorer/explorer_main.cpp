@@ -11,7 +11,11 @@
 #include "explorer_app.h"
 #include "instrument_host.h"
 #include "glfw_window.h"
+#if !defined(__EMSCRIPTEN__)
 #include "headless_fallback.h"
+#else
+#include <emscripten.h>
+#endif
 
 #include "shadelab/false_color.h"
 #include "shadelab/image_size.h"
@@ -24,6 +28,7 @@
 
 #include <cstdlib>
 #include <iostream>
+#include <memory>
 #include <algorithm>
 #include <array>
 #include <cstdio>
@@ -125,6 +130,8 @@ int main(int argc, char** argv) {
                    "texture");
     auto* view_light_option =
         cli.add_option("--view-light", view_light, "With --view: the light it shows, numbered from 1 as in the panel");
+    bool presentation = false;
+    cli.add_flag("--presentation", presentation, "Start in presentation mode: only the scene (Tab shows everything)");
     std::string backend;
     cli.add_option("--backend", backend, "Without a display: the backend shadelab-render renders with (egl, osmesa or auto)");
     bool print_data_dir = false;
@@ -193,6 +200,13 @@ int main(int argc, char** argv) {
         start_light = view_light - 1;
     }
 
+#if defined(__EMSCRIPTEN__)
+    // The page: its canvas is the window, and there is always one.
+    const auto fallBack = [&](const std::string& why) {
+        std::cerr << "shadelab: no WebGL2 canvas (" << why << ")\n";
+        return shadelab::cli::kExitFailure;
+    };
+#else
     const auto fallBack = [&](const std::string& why) {
         std::cout << "shadelab: no display available (" << why << "); rendering headless with shadelab-render instead"
                   << std::endl;
@@ -224,6 +238,7 @@ int main(int argc, char** argv) {
     if ((display == nullptr || *display == '\0') && (wayland == nullptr || *wayland == '\0')) {
         return fallBack("DISPLAY is not set");
     }
+#endif
     std::string glfw_error;
     app::GlfwLibrary glfw = app::GlfwLibrary::tryInit(glfw_error);
     if (!glfw.ok()) return fallBack(glfw_error);
@@ -237,6 +252,7 @@ int main(int argc, char** argv) {
         if (options.frames == 0) options.frames = 5;
     }
     options.screenshot_folder = screenshot_dir;
+    options.presentation = presentation;
     if (!open_instruments.empty()) {
         std::string error;
         const auto names = parseInstruments(open_instruments, error);
@@ -284,16 +300,36 @@ int main(int argc, char** argv) {
         }
     }
 
-    std::optional<app::GlfwWindow> window;
+    // On the heap: in the browser they outlive main(), which returns to the page's event loop.
+    std::unique_ptr<app::GlfwWindow> window;
     try {
-        window.emplace(options.width, options.height, "shadelab");
+        window = std::make_unique<app::GlfwWindow>(options.width, options.height, "shadelab");
     } catch (const std::exception& e) {
         return fallBack(e.what());
     }
     if (place_window) window->place(*remembered.window);
     try {
-        app::ExplorerApp explorer(*window, options, scene, preset.empty() ? fs::path() : fs::path(preset), obj_error);
-        return explorer.run();
+        auto explorer = std::make_unique<app::ExplorerApp>(*window, options, scene,
+                                                           preset.empty() ? fs::path() : fs::path(preset), obj_error);
+#if defined(__EMSCRIPTEN__)
+        // The browser owns the loop: one tick() per animation frame, for as long as the page is open.
+        explorer->start();
+        static app::GlfwLibrary page_glfw = std::move(glfw);
+        static std::unique_ptr<app::GlfwWindow> page_window = std::move(window);
+        static std::unique_ptr<app::ExplorerApp> page_explorer = std::move(explorer);
+        emscripten_set_main_loop([] {
+            try {
+                page_explorer->tick();
+            } catch (const std::exception& e) {
+                std::cerr << "shadelab: " << e.what() << "\n";
+            }
+            // For the page's readers (its tests wait on it rather than on the clock).
+            EM_ASM({ shadelabPage.framesDrawn = $0; }, page_explorer->framesDrawn());
+        }, 0, false);
+        return 0;
+#else
+        return explorer->run();
+#endif
     } catch (const std::exception& e) {
         std::cerr << "shadelab: " << e.what() << "\n";
         return 1;

@@ -11,6 +11,34 @@
 
 #include <cstdlib>
 
+// GLFW 3.2 (Emscripten's own JavaScript GLFW in the web build) lacks four 3.3 functions the explorer
+// calls. They are given here with 3.3's names and a browser's answers: the content scale is 1 (the
+// page sizes the canvas in device pixels itself), the work area is the screen, and errors come as
+// exceptions from the calls that fail. The web build includes this header in every explorer source.
+#if GLFW_VERSION_MAJOR == 3 && GLFW_VERSION_MINOR < 3
+#define GLFW_SCALE_TO_MONITOR 0x0002200C          // window hints 3.2 does not know, and ignores
+#define GLFW_COCOA_RETINA_FRAMEBUFFER 0x00023001
+inline int glfwGetError(const char** description) {
+    if (description != nullptr) *description = nullptr;
+    return 0;
+}
+inline void glfwGetWindowContentScale(GLFWwindow*, float* x, float* y) {
+    if (x != nullptr) *x = 1.0f;
+    if (y != nullptr) *y = 1.0f;
+}
+using GLFWwindowcontentscalefun = void (*)(GLFWwindow*, float, float);
+inline GLFWwindowcontentscalefun glfwSetWindowContentScaleCallback(GLFWwindow*, GLFWwindowcontentscalefun) {
+    return nullptr;
+}
+inline void glfwGetMonitorWorkarea(GLFWmonitor* monitor, int* x, int* y, int* width, int* height) {
+    const GLFWvidmode* mode = glfwGetVideoMode(monitor);
+    if (x != nullptr) *x = 0;
+    if (y != nullptr) *y = 0;
+    if (width != nullptr) *width = mode != nullptr ? mode->width : 0;
+    if (height != nullptr) *height = mode != nullptr ? mode->height : 0;
+}
+#endif
+
 namespace shadelab::app::glfw_compat {
 
 // Call before glfwInit(). On 3.4, picks X11 where DISPLAY is set and WAYLAND_DISPLAY is not, so GLFW

@@ -3,6 +3,7 @@
 #include "glfw_compat.h"
 
 #include "shadelab/gl_loader.h"
+#include "shadelab/gl_profile.h"
 
 // GLFW brings in <GL/gl.h> (GL 1.x declarations): enough for the few calls the platform layer makes.
 #include <GLFW/glfw3.h>
@@ -32,8 +33,8 @@ GlfwLibrary GlfwLibrary::tryInit(std::string& error) {
 
 GlfwWindow::GlfwWindow(int width, int height, const std::string& title) {
     glfwDefaultWindowHints();
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 1);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, gl_profile::kContextMajor);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, gl_profile::kContextMinor);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);  // required for a core context on macOS
     glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);

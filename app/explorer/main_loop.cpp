@@ -2,6 +2,7 @@
 // while idle.
 #include "explorer_app.h"
 #include "main_loop.h"
+#include "platform_files.h"
 
 #include "imgui_compat.h"
 
@@ -41,45 +42,72 @@ void ExplorerApp::precompileWhileIdle() {
     }
 }
 
-int ExplorerApp::run() {
+namespace {
+
+// Sleeps until the next event (at most `timeout_s` seconds, < 0: no limit) where the loop may block;
+// in the browser, which calls tick() once per animation frame, it only takes the events there are.
+void waitEvents(double timeout_s) {
+    if (!kTickMayWait) {
+        glfwPollEvents();
+    } else if (timeout_s < 0.0) {
+        glfwWaitEvents();
+    } else {
+        glfwWaitEventsTimeout(timeout_s);
+    }
+}
+
+}  // namespace
+
+void ExplorerApp::start() { requestFrames(kFramesAfterInput); }
+
+bool ExplorerApp::tick() {
     GLFWwindow* handle = window_.handle();
     const bool scripted = options_.frames > 0;
-    requestFrames(kFramesAfterInput);
-    while (!glfwWindowShouldClose(handle)) {
-        // ImGui applies queued input one change per frame: a burst of typed text needs a frame each.
-        if (loop_.frames_pending == 0 && imgui_compat::inputEventsPending()) requestFrames(1);
-        if (scripted || loop_.frames_pending > 0) {
-            glfwPollEvents();
-        } else if (instruments_.outlinePending(scene_, resolvedObjects())) {
-            // Idle with the selection's outline out of date: its id image is rendered now, after the
-            // frames input asked for, so a key pressed meanwhile waits for one render, not a frame.
-            glfwPollEvents();
-            if (loop_.frames_pending == 0 && !glfwWindowShouldClose(handle) &&
-                instruments_.refreshOutline(scene_, renderer_, resolvedObjects()))
-                requestFrames(1);
-        } else if (loop_.precompile_pending) {
-            // Idle, with programs still to build ahead: one per turn, then look at the events again,
-            // so input waits at most one compile (~15 ms on llvmpipe). Scripted runs skip this: their
-            // frame times would include the compiles.
-            glfwPollEvents();
-            if (loop_.frames_pending == 0 && !glfwWindowShouldClose(handle)) precompileWhileIdle();
-        } else if (instruments_.watchingShaders()) {
-            // Watching shader files: wake a few times a second to look at them (a stat() per file).
-            glfwWaitEventsTimeout(std::chrono::duration<double>(InstrumentHost::kShaderPollInterval).count());
-        } else if (ImGui::GetIO().WantTextInput) {
-            glfwWaitEventsTimeout(0.5);  // keep the text cursor blinking, at two frames a second
+    if (glfwWindowShouldClose(handle)) return false;
+    // ImGui applies queued input one change per frame: a burst of typed text needs a frame each.
+    if (loop_.frames_pending == 0 && imgui_compat::inputEventsPending()) requestFrames(1);
+    if (scripted || loop_.frames_pending > 0) {
+        glfwPollEvents();
+    } else if (instruments_.outlinePending(scene_, resolvedObjects())) {
+        // Idle with the selection's outline out of date: its id image is rendered now, after the
+        // frames input asked for, so a key pressed meanwhile waits for one render, not a frame.
+        glfwPollEvents();
+        if (loop_.frames_pending == 0 && !glfwWindowShouldClose(handle) &&
+            instruments_.refreshOutline(scene_, renderer_, resolvedObjects()))
             requestFrames(1);
-        } else {
-            glfwWaitEvents();  // idle: sleep until the next event
-        }
-        if (glfwWindowShouldClose(handle)) break;
-        if (instruments_.pollShaders(renderer_)) requestFrames(kFramesAfterInput);
-        if (!scripted && loop_.frames_pending == 0) continue;
-        if (loop_.frames_pending > 0) --loop_.frames_pending;
-        frame();
-        if (scripted && loop_.frames_drawn >= options_.frames) break;
+    } else if (loop_.precompile_pending) {
+        // Idle, with programs still to build ahead: one per turn, then look at the events again,
+        // so input waits at most one compile (~15 ms on llvmpipe). Scripted runs skip this: their
+        // frame times would include the compiles.
+        glfwPollEvents();
+        if (loop_.frames_pending == 0 && !glfwWindowShouldClose(handle)) precompileWhileIdle();
+    } else if (instruments_.watchingShaders()) {
+        // Watching shader files: wake a few times a second to look at them (a stat() per file).
+        waitEvents(std::chrono::duration<double>(InstrumentHost::kShaderPollInterval).count());
+    } else if (ImGui::GetIO().WantTextInput) {
+        // Keep the text cursor blinking, at two frames a second. The browser ticks at its display's
+        // rate without waiting, so there the half second is counted from the last frame.
+        waitEvents(0.5);
+        if (kTickMayWait || std::chrono::steady_clock::now() - loop_.last_frame >= std::chrono::milliseconds(500))
+            requestFrames(1);
+    } else {
+        waitEvents(-1.0);  // idle: sleep until the next event
     }
-    if (scripted) {
+    if (glfwWindowShouldClose(handle)) return false;
+    if (std::vector<std::filesystem::path> chosen = platform_files::takeChosenFiles(); !chosen.empty()) {
+        filesDropped(chosen);
+        requestFrames(kFramesAfterInput);
+    }
+    if (instruments_.pollShaders(renderer_)) requestFrames(kFramesAfterInput);
+    if (!scripted && loop_.frames_pending == 0) return true;
+    if (loop_.frames_pending > 0) --loop_.frames_pending;
+    loop_.last_frame = std::chrono::steady_clock::now();
+    frame();
+    return !(scripted && loop_.frames_drawn >= options_.frames);
+}
+
+int ExplorerApp::finish() {
+    if (options_.frames > 0) {
         // The first frames compile shader variants; the median is the steady state.
         std::printf("shadelab: %d frames, median frame %.2f ms, median scene draw %.2f ms (%s)\n", loop_.frames_drawn,
                     loop_.frame_ms.overallMedian(), loop_.scene_ms.overallMedian(), status_.gl_renderer.c_str());
@@ -87,6 +115,13 @@ int ExplorerApp::run() {
         if (!probe.empty()) std::printf("shadelab: %s\n", probe.c_str());
     }
     return loop_.exit_status;
+}
+
+int ExplorerApp::run() {
+    start();
+    while (tick()) {
+    }
+    return finish();
 }
 
 }  // namespace shadelab::app

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <algorithm>
+#include <chrono>
 #include <cstddef>
 #include <deque>
 #include <vector>
@@ -31,12 +32,21 @@ private:
 // mean for a minute.
 double median(std::vector<double> values);
 
+// Whether tick() may block waiting for events. The browser calls tick() once per animation frame
+// (emscripten_set_main_loop) and must get control back at once, so there the loop only polls.
+#if defined(__EMSCRIPTEN__)
+inline constexpr bool kTickMayWait = false;
+#else
+inline constexpr bool kTickMayWait = true;
+#endif
+
 struct FrameLoop {
     int frames_pending = 0;
     int frames_drawn = 0;
     bool precompile_pending = false;  // a frame was drawn since the neighbours were last all built
     int programs_built_ahead = 0;     // by precompiles while idle, since start-up
     int exit_status = 0;
+    std::chrono::steady_clock::time_point last_frame;  // when tick() last drew a frame
     FrameTimes frame_ms;
     FrameTimes scene_ms;
 

@@ -4,6 +4,7 @@
 // probe can never disagree: the unit vectors are made exactly as reference.cpp makes them (hypot, and
 // "undefined" for a zero or non-finite length), A(d) is attenuationAt and the spot factor is
 // spotFactor with the scene's convention.
+#include "shadelab/std_compat.h"
 #include "shadelab/false_color.h"
 
 #include "shadelab/number_format.h"
@@ -231,7 +232,7 @@ FalseColorField computeFalseColor(const Scene& scene, FalseColorView view, int l
                                                       std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 8));
     std::vector<BandStats> band_stats(bands);
     {
-        std::vector<std::jthread> workers;
+        std::vector<std_compat::JoiningThread> workers;
         for (std::size_t b = 1; b < bands; ++b)
             workers.emplace_back(evaluate, count * b / bands, count * (b + 1) / bands, std::ref(band_stats[b]));
         evaluate(0, count / bands, band_stats[0]);

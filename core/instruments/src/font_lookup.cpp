@@ -1,6 +1,10 @@
 #include "shadelab/font_lookup.h"
 
+// The web build has no fontconfig: its page preloads fonts-dejavu-core's file at Debian's fixed path
+// into the virtual file system (docs/web.md), where the fixed-path lookup below finds it.
+#if !defined(__EMSCRIPTEN__)
 #include <fontconfig/fontconfig.h>
+#endif
 
 #include <array>
 #include <memory>
@@ -22,6 +26,7 @@ bool isRegularFile(const fs::path& path) {
     return fs::is_regular_file(path, error);
 }
 
+#if !defined(__EMSCRIPTEN__)
 // fontconfig's best match for "family:style=Book" (DejaVu's regular face is "Book"), kept only when
 // the match's family is the one asked for and it is not bold or slanted.
 std::optional<fs::path> askFontconfig(std::string_view family) {
@@ -57,6 +62,9 @@ std::optional<fs::path> askFontconfig(std::string_view family) {
     if (!isRegularFile(path)) return std::nullopt;
     return path;
 }
+#else
+std::optional<fs::path> askFontconfig(std::string_view) { return std::nullopt; }
+#endif
 
 }  // namespace
 

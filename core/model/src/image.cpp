@@ -7,6 +7,7 @@
 
 #include "shadelab/file_writer.h"
 #include "shadelab/srgb.h"
+#include "shadelab/std_compat.h"
 
 #include "file_reader.h"
 
@@ -82,7 +83,7 @@ std::string encodePfm(const Image& image) {
         for (int x = 0; x < image.width; ++x) {
             const glm::vec4& p = image.at(x, row);
             for (const float channel : {p.r, p.g, p.b}) {
-                const std::uint32_t bits = toLittleEndian(std::bit_cast<std::uint32_t>(channel));
+                const std::uint32_t bits = toLittleEndian(std_compat::bitCast<std::uint32_t>(channel));
                 char raw[4];
                 std::memcpy(raw, &bits, 4);
                 bytes.append(raw, 4);
@@ -291,7 +292,7 @@ Image readPfm(const std::filesystem::path& path) {
                 std::memcpy(&bits, bytes.data() + pos, 4);
                 pos += 4;
                 if (swap) bits = byteSwap(bits);
-                const float value = std::bit_cast<float>(bits);
+                const float value = std_compat::bitCast<float>(bits);
                 if (channels == 1) {
                     p = glm::vec4(value, value, value, 1.0f);
                 } else {

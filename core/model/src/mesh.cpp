@@ -1,6 +1,8 @@
 // mesh.cpp — the built-in shapes, area-weighted normals, the flat expansion and bounding spheres.
 #include "shadelab/mesh.h"
 
+#include "shadelab/std_compat.h"
+
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
@@ -494,9 +496,9 @@ std::vector<MeshEdge> polygonEdges(const MeshData& mesh) {
     for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
         const Vertex& v = mesh.vertices[i];
         const std::array<std::uint32_t, 6> key = {
-            std::bit_cast<std::uint32_t>(v.position.x), std::bit_cast<std::uint32_t>(v.position.y),
-            std::bit_cast<std::uint32_t>(v.position.z), std::bit_cast<std::uint32_t>(v.normal.x),
-            std::bit_cast<std::uint32_t>(v.normal.y),   std::bit_cast<std::uint32_t>(v.normal.z)};
+            std_compat::bitCast<std::uint32_t>(v.position.x), std_compat::bitCast<std::uint32_t>(v.position.y),
+            std_compat::bitCast<std::uint32_t>(v.position.z), std_compat::bitCast<std::uint32_t>(v.normal.x),
+            std_compat::bitCast<std::uint32_t>(v.normal.y),   std_compat::bitCast<std::uint32_t>(v.normal.z)};
         canonical[i] = first_like.try_emplace(key, toIndex(i)).first->second;
     }
     std::map<std::pair<std::uint32_t, std::uint32_t>, Uses> uses;

@@ -8,6 +8,7 @@
 #include "shadelab/mesh.h"
 
 #include "file_reader.h"
+#include "shadelab/std_compat.h"
 
 #include <tiny_obj_loader.h>
 
@@ -56,7 +57,7 @@ NumberStatus parseNumber(std::string_view token, double& value) {
     const char* first = token.data();
     const char* last = token.data() + token.size();
     if (first != last && *first == '+') ++first;  // from_chars rejects a leading '+', OBJ allows it
-    const auto [end, ec] = std::from_chars(first, last, value);
+    const auto [end, ec] = std_compat::fromChars(first, last, value);
     if (ec == std::errc::result_out_of_range) return NumberStatus::NotFinite;
     if (ec != std::errc() || end != last) return NumberStatus::NotANumber;
     // tinyobjloader and the GPU hold coordinates as float: past float's range (1e39) they become inf.

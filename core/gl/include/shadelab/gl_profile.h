@@ -33,6 +33,10 @@ inline constexpr const char* kShaderPrelude =
     kEs3 ? "#version 300 es\nprecision highp float;\nprecision highp int;\n#define HAS_PRIMITIVE_ID 0\n"
          : "#version 410 core\n#define HAS_PRIMITIVE_ID 1\n";
 
+// The context version a window asks for (GLFW's hints; Emscripten's GLFW makes 3.0 a WebGL2 context).
+inline constexpr int kContextMajor = kEs3 ? 3 : 4;
+inline constexpr int kContextMinor = kEs3 ? 0 : 1;
+
 // The version line Dear ImGui's OpenGL3 backend compiles its own shaders with.
 inline constexpr const char* kImGuiGlslVersion = kEs3 ? "#version 300 es" : "#version 410 core";
 

@@ -9,6 +9,8 @@
 // messages about an edit, legends and labels.
 #pragma once
 
+#include "shadelab/std_compat.h"
+
 #include <glm/vec3.hpp>
 
 #include <array>
@@ -20,8 +22,7 @@ namespace shadelab {
 
 inline std::string formatRoundTrip(double value) {
     std::array<char, 64> buffer{};
-    const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-    return std::string(buffer.data(), result.ptr);
+    return std::string(buffer.data(), std_compat::toChars(buffer.data(), buffer.data() + buffer.size(), value));
 }
 
 inline std::string formatShort(double value, int significant = 6) {

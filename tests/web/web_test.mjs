@@ -1,0 +1,112 @@
+// web_test.mjs — the web site in headless Chromium (Debian's chromium, driven by puppeteer-core):
+//   node tests/web/web_test.mjs SITE_URL REFERENCE_DIR
+// REFERENCE_DIR holds NAME.png for every example (NAME with '/' written as '__'), rendered by the
+// desktop shadelab-render --backend egl at 320x240 (tests/web/run.sh makes them). Checks:
+//   - every example loads in embed mode with no console error, and its canvas equals the desktop
+//     render within the bound below (SwiftShader against llvmpipe), printed per example;
+//   - embed mode gives a canvas of exactly the asked size; a bad parameter and an unknown preset
+//     are named in the page's message over a drawn default scene.
+import puppeteer from 'puppeteer-core';
+import fs from 'node:fs';
+import path from 'node:path';
+
+const [site, referenceDir] = process.argv.slice(2);
+const kWidth = 320, kHeight = 240;
+// The bound: a pixel matches when no channel differs by more than kChannelTolerance (of 255), and
+// at least kMatchingFraction of the pixels must match (docs/web.md gives the measured figures).
+const kChannelTolerance = 2;
+const kMatchingFraction = 0.999;
+
+const browser = await puppeteer.launch({
+  executablePath: process.env.CHROMIUM || '/usr/lib/chromium/chromium',
+  headless: true,
+  args: ['--no-sandbox', '--use-gl=angle', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
+         '--hide-scrollbars', '--force-device-scale-factor=1', `--window-size=${kWidth + 100},${kHeight + 100}`],
+});
+let failures = 0;
+function fail(message) { failures += 1; console.log(`FAIL ${message}`); }
+
+async function openPage(query) {
+  const page = await browser.newPage();
+  const errors = [];
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  page.on('pageerror', (e) => errors.push(String(e)));
+  await page.goto(`${site}/?${query}`);
+  // The explorer draws kFramesAfterInput (3) frames after start-up, then idles: wait for them.
+  await page.waitForFunction(() => window.shadelabPage && shadelabPage.framesDrawn >= 3, { timeout: 60000 });
+  return { page, errors };
+}
+
+// The canvas's RGBA bytes, and the reference PNG's, decoded by the browser (no colour management:
+// the PNGs carry no colour profile).
+async function compare(page, pngPath) {
+  const png = 'data:image/png;base64,' + fs.readFileSync(pngPath).toString('base64');
+  return page.evaluate(async (png) => {
+    const read = (source, w, h) => {
+      const c = document.createElement('canvas');
+      c.width = w; c.height = h;
+      const g = c.getContext('2d');
+      g.drawImage(source, 0, 0);
+      return g.getImageData(0, 0, w, h).data;
+    };
+    const canvas = document.getElementById('canvas');
+    const image = new Image();
+    image.src = png;
+    await image.decode();
+    if (image.width !== canvas.width || image.height !== canvas.height)
+      return { error: `canvas ${canvas.width}x${canvas.height}, reference ${image.width}x${image.height}` };
+    const a = read(canvas, canvas.width, canvas.height), b = read(image, image.width, image.height);
+    let worst = 0, within = 0;
+    const pixels = a.length / 4;
+    for (let i = 0; i < pixels; ++i) {
+      let d = 0;
+      for (let c = 0; c < 3; ++c) d = Math.max(d, Math.abs(a[4 * i + c] - b[4 * i + c]));
+      worst = Math.max(worst, d);
+      if (d <= 2) within += 1;
+    }
+    return { worst, fraction: within / pixels };
+  }, png);
+}
+
+const names = fs.readdirSync(referenceDir).filter((f) => f.endsWith('.png')).map((f) => f.slice(0, -4)).sort();
+let minFraction = 1, maxWorst = 0;
+for (const file of names) {
+  const name = file.replaceAll('__', '/');
+  const { page, errors } = await openPage(`preset=${encodeURIComponent(name)}&ui=0&size=${kWidth}x${kHeight}`);
+  const result = await compare(page, path.join(referenceDir, file + '.png'));
+  const messages = await page.evaluate(() => shadelabPage.messages.concat(shadelabPage.errors));
+  if (result.error) {
+    fail(`${name}: ${result.error}`);
+  } else {
+    minFraction = Math.min(minFraction, result.fraction);
+    maxWorst = Math.max(maxWorst, result.worst);
+    const ok = result.fraction >= kMatchingFraction;
+    console.log(`${ok ? 'ok  ' : 'FAIL'} ${name}: ${(100 * result.fraction).toFixed(3)}% of pixels within ` +
+                `${kChannelTolerance}/255, largest difference ${result.worst}/255`);
+    if (!ok) failures += 1;
+  }
+  if (errors.length || messages.length) fail(`${name}: console errors or page messages: ${errors.concat(messages).join(' | ')}`);
+  await page.close();
+}
+console.log(`examples: ${names.length}, least matching ${(100 * minFraction).toFixed(3)}%, largest difference ${maxWorst}/255`);
+
+{  // embed mode: the canvas is exactly the asked size
+  const { page } = await openPage('preset=gold-sphere&ui=0&size=320x240');
+  const size = await page.evaluate(() => [canvas.width, canvas.height]);
+  if (size[0] !== 320 || size[1] !== 240) fail(`embed: canvas ${size[0]}x${size[1]}, expected 320x240`);
+  else console.log('ok   embed: canvas 320x240');
+  await page.close();
+}
+for (const [query, expected] of [['preset=no-such-example', /no such example/], ['size=12xfoo', /expected WxH/],
+                                 ['ui=2', /expected 0/], ['colour=red', /unknown parameter "colour"/]]) {
+  const { page } = await openPage(query);  // waits for drawn frames: never a blank canvas
+  const text = await page.evaluate(() => document.getElementById('message').textContent);
+  const visible = await page.evaluate(() => getComputedStyle(document.getElementById('message')).display !== 'none');
+  if (!visible || !expected.test(text)) fail(`${query}: message "${text}" (visible: ${visible})`);
+  else console.log(`ok   ${query}: "${text}" over the default scene`);
+  await page.close();
+}
+
+await browser.close();
+console.log(failures ? `web_test: ${failures} FAILED` : 'web_test: all passed');
+process.exit(failures ? 1 : 0);
