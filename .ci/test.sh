@@ -8,6 +8,8 @@
 #   5. the libFuzzer preset target for FUZZ_SECONDS (default 60) over the examples and the regression
 #      corpus (.ci/fuzz.sh);
 #   6. the whole suite again under AddressSanitizer + UndefinedBehaviorSanitizer (.ci/sanitizers.sh);
+#   then, after 1-2 and with SHADELAB_QUICK too: the web site (cmake --preset web, .ci/web.sh
+#      --build-only) and its tests in headless Chromium (tests/web/run.sh, docs/web.md);
 #   7. Debian 13 in a fresh debootstrap'd system (.ci/debian13.sh): the README's first command, a full
 #      build, the cpu, gl, window and stress tiers, and the .deb installed with apt. Its system is made
 #      and its packages installed in the background while steps 1-6 run (that part waits on the
@@ -42,6 +44,10 @@ bash .ci/build.sh default
 ./build/default/app/shadelab-bench grid --quick --csv build/default/bench-quick.csv
 status=0
 ctest --preset default || status=$?
+echo "== test.sh: the web site and its browser tests"
+web_start=$SECONDS
+{ bash .ci/web.sh --build-only && bash tests/web/run.sh build/default build/web/screenshots; } || status=$?
+echo "test.sh: web step took $((SECONDS - web_start)) s"
 if [[ -z ${SHADELAB_QUICK:-} ]]; then
     bash .ci/backends.sh || status=$?
     bash .ci/package.sh || status=$?

@@ -263,11 +263,12 @@ void drawColourBar(ImDrawList* list, ImVec2 min, float width, float height, cons
     }
 }
 
-void drawCaptionBox(ImDrawList* list, ImVec2 at, const char* text) {
+WidgetRect drawCaptionBox(ImDrawList* list, ImVec2 at, const char* text) {
     const ImVec2 size = ImGui::CalcTextSize(text);
     list->AddRectFilled(ImVec2(at.x - 4.0f, at.y - 2.0f), ImVec2(at.x + size.x + 4.0f, at.y + size.y + 2.0f),
                         IM_COL32(0, 0, 0, 150), 3.0f);
     list->AddText(at, IM_COL32(235, 235, 235, 255), text);
+    return WidgetRect{at.x - 4.0f, at.y - 2.0f, size.x + 8.0f, size.y + 4.0f};
 }
 
 }  // namespace shadelab::app

@@ -103,6 +103,6 @@ void attenuationCurve(const Light& light, const Scene& scene, float ui_scale, st
 // its right edge, blended between neighbours (at least 2 colours; fewer draw nothing).
 void drawColourBar(ImDrawList* list, ImVec2 min, float width, float height, const std::vector<glm::vec3>& colours);
 // `text` at `at` on a dark translucent box (the panes' captions).
-void drawCaptionBox(ImDrawList* list, ImVec2 at, const char* text);
+WidgetRect drawCaptionBox(ImDrawList* list, ImVec2 at, const char* text);  // returns the box it drew
 
 }  // namespace shadelab::app

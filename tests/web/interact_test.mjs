@@ -79,6 +79,11 @@ async function viewportPixels(page, rect) {
   let rects = await layout(page);
   const view = rects.viewport, slider = rects.shininess;
   if (!view || !slider) throw new Error('the layout file names no viewport or shininess slider');
+  // Light markers off (L, a view setting, not an edit), as the desktop render that the round trip
+  // compares with has none.
+  await page.mouse.move(view[0] + view[2] / 2, view[1] + view[3] / 2);
+  await page.keyboard.press('KeyL');
+  await settle(page);
   const first = await viewportPixels(page, view);
   const y = slider[1] + slider[3] / 2, x0 = slider[0] + slider[2] * 0.5;
   await page.mouse.move(x0, y);
@@ -162,9 +167,10 @@ async function viewportPixels(page, rect) {
   await chart.page.close();
   const probe = await open('preset=gold-sphere');
   const view = (await layout(probe.page)).viewport;
-  await probe.page.keyboard.down('Control');
-  await probe.page.mouse.click(view[0] + view[2] * 0.45, view[1] + view[3] * 0.4);
-  await probe.page.keyboard.up('Control');
+  await probe.page.mouse.move(view[0] + view[2] / 2, view[1] + view[3] / 2);
+  await probe.page.keyboard.press('KeyV');  // the vector probe tool: the next click probes
+  await settle(probe.page);
+  await probe.page.mouse.click(view[0] + view[2] * 0.6, view[1] + view[3] * 0.3);  // clear of the probe window
   await settle(probe.page);
   await probe.page.screenshot({ path: path.join(shots, 'web-probe.png') });
   if (probe.errors.length) fail(`probe: console errors: ${probe.errors.join(' | ')}`);

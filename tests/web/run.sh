@@ -1,11 +1,16 @@
 #!/usr/bin/env bash
-# The web tests (tests/web/web_test.mjs) against build/web/site/: renders every example with the
+# The web tests against build/web/site/, in headless Chromium: renders every example with the
 # desktop shadelab-render --backend egl at 320x240 as the references, serves the site on 127.0.0.1
-# (a free port; the server is stopped by its PID on every exit) and runs the browser tests.
-#   tests/web/run.sh [DESKTOP_BUILD_DIR]   (default build/default)
+# (a free port; the server is stopped by its PID on every exit), and runs
+#   web_test.mjs       every example against its reference, embed mode, bad parameters;
+#   interact_test.mjs  slider, undo and redo, Save and Open, random input, screenshots; then the
+#                      downloaded preset is rendered with the desktop shadelab-render and compared
+#                      with the page's picture of it, within web_test's bound.
+#   tests/web/run.sh [DESKTOP_BUILD_DIR [SCREENSHOT_DIR]]   (defaults: build/default, docs/screenshots)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 desktop=${1:-build/default}
+shots=${2:-docs/screenshots}
 work=$(mktemp -d /tmp/shadelab-web-test.XXXXXX)
 server=""
 cleanup() {
@@ -29,4 +34,17 @@ for _ in $(seq 1 100); do
     if python3 -c "import urllib.request; urllib.request.urlopen('http://127.0.0.1:$port/')" 2>/dev/null; then break; fi
     sleep 0.1
 done
-node tests/web/web_test.mjs "http://127.0.0.1:$port" "$work/ref"
+status=0
+node tests/web/web_test.mjs "http://127.0.0.1:$port" "$work/ref" || status=1
+mkdir -p "$work/interact" "$shots"
+if node tests/web/interact_test.mjs "http://127.0.0.1:$port" "$work/interact" "$shots"; then
+    # The downloaded preset, rendered on the desktop, against the page's picture of the same scene.
+    mkdir -p "$work/roundtrip"
+    "$desktop/app/shadelab-render" --backend egl --size "$(cat "$work/interact/viewport-size.txt")" \
+        "$work/interact/downloaded.json" -o "$work/roundtrip/downloaded.png" >/dev/null
+    cp "$work/interact/page-viewport.png" "$work/roundtrip/page.png"
+    node tests/web/compare_png.mjs "$work/roundtrip/page.png" "$work/roundtrip/downloaded.png" || status=1
+else
+    status=1
+fi
+exit "$status"

@@ -13,9 +13,15 @@ import path from 'node:path';
 const [site, referenceDir] = process.argv.slice(2);
 const kWidth = 320, kHeight = 240;
 // The bound: a pixel matches when no channel differs by more than kChannelTolerance (of 255), and
-// at least kMatchingFraction of the pixels must match (docs/web.md gives the measured figures).
+// at least kMatchingFraction of the pixels must match (docs/web.md gives the measured figures). The
+// pixels that differ more lie on silhouettes, where SwiftShader and llvmpipe decide differently
+// which pixel centres a triangle edge covers. Texture maps are sampled trilinearly and anisotropically,
+// whose footprints GL leaves to the implementation: there the bound is kTexturedFraction.
+// The explorer's own captions over the viewport (layout names *.caption) are left out and its light
+// markers switched off (L): the desktop render has neither.
 const kChannelTolerance = 2;
 const kMatchingFraction = 0.999;
+const kTexturedFraction = 0.85;
 
 const browser = await puppeteer.launch({
   executablePath: process.env.CHROMIUM || '/usr/lib/chromium/chromium',
@@ -41,7 +47,11 @@ async function openPage(query) {
 // the PNGs carry no colour profile).
 async function compare(page, pngPath) {
   const png = 'data:image/png;base64,' + fs.readFileSync(pngPath).toString('base64');
-  return page.evaluate(async (png) => {
+  return page.evaluate(async (png, tolerance) => {
+    const masks = new TextDecoder().decode(Module.FS.readFile('/tmp/shadelab-layout.txt')).split('\n')
+      .map((l) => l.trim().split(/\s+/)).filter((p) => p.length === 5 && p[0].endsWith('.caption'))
+      .map((p) => p.slice(1).map(Number));
+    const masked = (x, y) => masks.some((r) => x >= r[0] - 1 && y >= r[1] - 1 && x <= r[0] + r[2] + 1 && y <= r[1] + r[3] + 1);
     const read = (source, w, h) => {
       const c = document.createElement('canvas');
       c.width = w; c.height = h;
@@ -56,16 +66,17 @@ async function compare(page, pngPath) {
     if (image.width !== canvas.width || image.height !== canvas.height)
       return { error: `canvas ${canvas.width}x${canvas.height}, reference ${image.width}x${image.height}` };
     const a = read(canvas, canvas.width, canvas.height), b = read(image, image.width, image.height);
-    let worst = 0, within = 0;
-    const pixels = a.length / 4;
-    for (let i = 0; i < pixels; ++i) {
+    let worst = 0, within = 0, pixels = 0;
+    for (let i = 0; i < a.length / 4; ++i) {
+      if (masked(i % canvas.width, Math.floor(i / canvas.width))) continue;
+      pixels += 1;
       let d = 0;
       for (let c = 0; c < 3; ++c) d = Math.max(d, Math.abs(a[4 * i + c] - b[4 * i + c]));
       worst = Math.max(worst, d);
-      if (d <= 2) within += 1;
+      if (d <= tolerance) within += 1;
     }
-    return { worst, fraction: within / pixels };
-  }, png);
+    return { worst, fraction: within / pixels, masked: a.length / 4 - pixels };
+  }, png, kChannelTolerance);
 }
 
 const names = fs.readdirSync(referenceDir).filter((f) => f.endsWith('.png')).map((f) => f.slice(0, -4)).sort();
@@ -73,6 +84,10 @@ let minFraction = 1, maxWorst = 0;
 for (const file of names) {
   const name = file.replaceAll('__', '/');
   const { page, errors } = await openPage(`preset=${encodeURIComponent(name)}&ui=0&size=${kWidth}x${kHeight}`);
+  // The light markers off (L, a real key press), as the desktop render has none; a key asks for 3 frames.
+  const drawn = await page.evaluate(() => shadelabPage.framesDrawn);
+  await page.keyboard.press('KeyL');
+  await page.waitForFunction((n) => shadelabPage.framesDrawn >= n + 3, { timeout: 60000 }, drawn);
   const result = await compare(page, path.join(referenceDir, file + '.png'));
   const messages = await page.evaluate(() => shadelabPage.messages.concat(shadelabPage.errors));
   if (result.error) {
@@ -80,9 +95,12 @@ for (const file of names) {
   } else {
     minFraction = Math.min(minFraction, result.fraction);
     maxWorst = Math.max(maxWorst, result.worst);
-    const ok = result.fraction >= kMatchingFraction;
+    const textured =
+                     /"(diffuse|specular)_map"/.test(fs.readFileSync(`examples/${name}.json`, 'utf8'));
+    const ok = result.fraction >= (textured ? kTexturedFraction : kMatchingFraction);
     console.log(`${ok ? 'ok  ' : 'FAIL'} ${name}: ${(100 * result.fraction).toFixed(3)}% of pixels within ` +
-                `${kChannelTolerance}/255, largest difference ${result.worst}/255`);
+                `${kChannelTolerance}/255, largest difference ${result.worst}/255` +
+                `${textured ? ' (texture maps)' : ''}${result.masked ? `, ${result.masked} caption pixels left out` : ''}`);
     if (!ok) failures += 1;
   }
   if (errors.length || messages.length) fail(`${name}: console errors or page messages: ${errors.concat(messages).join(' | ')}`);

@@ -92,8 +92,14 @@ void CompareInstrument::drawCaption(const PaneView& pane) {
         const std::string terms = view ? std::string(label(*view)) + " = " + formula(*view) : "some terms switched off";
         caption += (caption.empty() ? "" : "\n") + terms;
     }
-    if (!caption.empty())
-        drawCaptionBox(pane.list, ImVec2(pane.rect.x + 8.0f * pane.ui_scale, pane.rect.y + 6.0f * pane.ui_scale), caption.c_str());
+    const std::string key = "pane." + std::to_string(pane.index) + ".caption";
+    if (caption.empty()) {
+        rects_.erase(key);
+        return;
+    }
+    // Where the caption covers the picture (the layout file's readers, such as the web tests, leave it out).
+    rects_[key] = drawCaptionBox(pane.list, ImVec2(pane.rect.x + 8.0f * pane.ui_scale, pane.rect.y + 6.0f * pane.ui_scale),
+                                 caption.c_str());
 }
 
 void CompareInstrument::compareWindow(Scene& scene, float ui_scale) {
