@@ -84,6 +84,7 @@ std::string AnimationJob::finish() {
     std::ostringstream messages;
     if (request_.output.gif) {
         const GifError8 error = gif_.finish(request_.output.path);
+        finished_ = true;
         messages << "wrote " << std::filesystem::absolute(request_.output.path).string() << " (" << next_ << " frames at "
                  << request_.fps << " fps, " << request_.width << "x" << request_.height
                  << "; one 256-colour palette: largest difference from the 8-bit frames " << error.max_abs << "/255, RMSE "
@@ -94,6 +95,13 @@ std::string AnimationJob::finish() {
     }
     messages << frames_.front().label << " ... " << frames_[next_ > 0 ? next_ - 1 : 0].label << "\n";
     return messages.str();
+}
+
+std::vector<std::filesystem::path> AnimationJob::writtenFiles() const {
+    if (request_.output.gif) return finished_ ? std::vector<std::filesystem::path>{request_.output.path} : std::vector<std::filesystem::path>{};
+    std::vector<std::filesystem::path> files;
+    for (std::size_t i = 0; i < next_; ++i) files.emplace_back(framePath(request_.output.path, static_cast<int>(i) + 1));
+    return files;
 }
 
 }  // namespace shadelab::app

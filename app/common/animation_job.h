@@ -61,10 +61,13 @@ public:
     // After every frame: writes the GIF. Returns what was written, in a line or two ("wrote ... (30
     // frames at 25 fps, 800x600; one 256-colour palette: ...)", then the first and last frame's label).
     std::string finish();
+    // The files the job has written so far: the GIF once finish() wrote it, else the numbered images.
+    std::vector<std::filesystem::path> writtenFiles() const;
 
 private:
     std::vector<AnimationFrame> frames_;
     AnimationRequest request_;
+    bool finished_ = false;  // finish() wrote the GIF
     bool srgb_;
     std::size_t next_ = 0;
     Image image_;  // reused: renderImage allocates nothing once it has the size

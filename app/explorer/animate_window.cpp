@@ -1,5 +1,6 @@
 // animate_window.cpp — see animate_window.h.
 #include "animate_window.h"
+#include "platform_files.h"
 
 #include "glfw_window.h"
 #include "widgets.h"
@@ -76,6 +77,7 @@ bool SlideTools::draw(const Scene& scene, const fs::path& base_dir, const std::s
             } while (!job_->allRendered() && Clock::now() - start < kRenderBudget);
             if (job_->allRendered()) {
                 std::string written = job_->finish();
+                for (const fs::path& file : job_->writtenFiles()) platform_files::fileWritten(file);
                 if (!written.empty() && written.back() == '\n') written.pop_back();
                 say(written);
                 std::cout << "shadelab: " << message_ << std::endl;
@@ -222,6 +224,7 @@ void SlideTools::stopRecording() {
     try {
         record_path_ = claimNumberedFile(record_folder_.empty() ? fs::path(".") : record_folder_, "recording", ".gif");
         const GifError8 error = gif->finish(record_path_);
+        platform_files::fileWritten(record_path_);
         say("wrote " + fs::absolute(record_path_).string() + " (" + std::to_string(count) + " frames, " +
                    std::to_string(recorded_w_) + "x" + std::to_string(recorded_h_) + ", largest palette difference " +
                    std::to_string(error.max_abs) + "/255)");

@@ -1,6 +1,7 @@
 // The explorer's screenshots (screenshots.h). Every file goes through the core's writer
 // (shadelab/file_writer.h via writePng); a failure is shown, never dropped.
 #include "screenshots.h"
+#include "platform_files.h"
 
 #include "explorer_app.h"
 
@@ -59,6 +60,7 @@ void ExplorerApp::takeViewportScreenshot() {
         const fs::path folder = view_.screenshot_folder.empty() ? fs::current_path() : fs::path(view_.screenshot_folder);
         path = claimNumberedFile(folder, "shadelab", ".png");
         writePng(image, path, scene_.srgb_output);
+        platform_files::fileWritten(path);
         shots_.last_path = path.string();
         status_.message = "Screenshot " + std::to_string(width) + "x" + std::to_string(height) + " written to " + path.string();
         std::cout << "shadelab: screenshot written to " << path.string() << std::endl;

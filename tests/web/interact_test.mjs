@@ -170,7 +170,12 @@ async function viewportPixels(page, rect) {
   await probe.page.mouse.move(view[0] + view[2] / 2, view[1] + view[3] / 2);
   await probe.page.keyboard.press('KeyV');  // the vector probe tool: the next click probes
   await settle(probe.page);
-  await probe.page.mouse.click(view[0] + view[2] * 0.6, view[1] + view[3] * 0.3);  // clear of the probe window
+  // A click clear of the probe window, held until the explorer has drawn a frame with it down.
+  await probe.page.mouse.move(view[0] + view[2] * 0.6, view[1] + view[3] * 0.3);
+  const before = await probe.page.evaluate(() => shadelabPage.framesDrawn);
+  await probe.page.mouse.down();
+  await probe.page.waitForFunction((n) => shadelabPage.framesDrawn > n, { timeout: 30000 }, before);
+  await probe.page.mouse.up();
   await settle(probe.page);
   await probe.page.screenshot({ path: path.join(shots, 'web-probe.png') });
   if (probe.errors.length) fail(`probe: console errors: ${probe.errors.join(' | ')}`);
