@@ -30,7 +30,7 @@ std::string refusal(const std::string& link) {
 
 TEST(LinkLoader, FieldsAreSetOnTopOfAnExamplePreset) {
     const LoadedLink link =
-        loadLink("http://127.0.0.1:8000/index.html?preset=lecture/03-plus-specular&material.shininess=64&model=blinn-phong",
+        loadLink("http://127.0.0.1:8080/index.html?preset=lecture/03-plus-specular&material.shininess=64&model=blinn-phong",
                  kExamples);
     Scene expected = loadPreset(kExamples / "lecture" / "03-plus-specular.json").scene;
     expected.objects[0].material.shininess = 64.0;

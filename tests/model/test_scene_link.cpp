@@ -282,7 +282,7 @@ std::vector<Damage> damagedLinks() {
          "link: objects[0].material.diffuse_map:"},
         {"scene given twice", "#scene=jAA&scene=jAA", "scene= is given twice"},
         {"parameter without a value", "#scene", "expected NAME=VALUE"},
-        {"a site without a scene", "http://127.0.0.1:8000/", "has no '#scene=...' nor '?preset=...'"},
+        {"a site without a scene", "http://127.0.0.1:8080/", "has no '#scene=...' nor '?preset=...'"},
     };
     return cases;
 }

@@ -40,7 +40,7 @@
 namespace shadelab {
 
 // The site's address when SHADELAB_WEB_URL is not set: what `.ci/web.sh` serves.
-inline constexpr std::string_view kDefaultWebUrl = "http://127.0.0.1:8000/";
+inline constexpr std::string_view kDefaultWebUrl = "http://127.0.0.1:8080/";
 inline constexpr const char* kWebUrlVariable = "SHADELAB_WEB_URL";
 // The page a link opens, appended to the site's address.
 inline constexpr std::string_view kLinkPage = "index.html";
