@@ -227,7 +227,10 @@ bool ExplorerApp::save() {
 
 void ExplorerApp::copyLink() {
     const LinkOffer offer = offerLink(scene_, resolvedObjects(), examplesDir(), webSiteUrl());
-    if (!offer.url.empty()) glfwSetClipboardString(window_.handle(), offer.url.c_str());
+    if (!offer.url.empty()) {
+        glfwSetClipboardString(window_.handle(), offer.url.c_str());
+        platform_files::linkCopied(offer.url);
+    }
     if (!offer.local_files.empty()) dialogs_.copy_link_refusal = offer.local_files;
     status_.message = offer.status;
 }

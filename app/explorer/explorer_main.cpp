@@ -12,6 +12,7 @@
 #include "explorer_app.h"
 #include "instrument_host.h"
 #include "glfw_window.h"
+#include "platform_files.h"
 #if !defined(__EMSCRIPTEN__)
 #include "headless_fallback.h"
 #else
@@ -182,7 +183,8 @@ int main(int argc, char** argv) {
             scene = app::withFullFilePaths(loaded.scene, loaded.files);
         } catch (const std::exception& e) {
             std::cerr << "shadelab: " << e.what() << "\n";
-            return shadelab::cli::kExitFailure;
+            if (!app::platform_files::kBadStartSceneOpensDefault) return shadelab::cli::kExitFailure;
+            preset.clear();
         }
     } else if (!preset.empty()) {
         try {

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 #include <vector>
 
 namespace shadelab::app::platform_files {
@@ -19,5 +20,15 @@ void fileWritten(const std::filesystem::path& path);
 
 // Files the user picked in the page since the last call, taken once (always empty on the desktop).
 std::vector<std::filesystem::path> takeChosenFiles();
+
+// File > Copy link put `url` in GLFW's clipboard, which in the browser stays inside the page: there the
+// link also goes into the system clipboard (where the browser allows it) and into the address bar, so
+// it can be copied or bookmarked from there. The desktop has nothing more to do.
+void linkCopied(const std::string& url);
+
+// A preset or link named at start-up that cannot be read: the desktop explorer exits with its error (a
+// command line's convention); the page, whose reader sees no terminal, opens the default scene with the
+// error shown over it.
+extern const bool kBadStartSceneOpensDefault;
 
 }  // namespace shadelab::app::platform_files

@@ -7,4 +7,8 @@ void fileWritten(const std::filesystem::path&) {}
 
 std::vector<std::filesystem::path> takeChosenFiles() { return {}; }
 
+void linkCopied(const std::string&) {}
+
+const bool kBadStartSceneOpensDefault = false;
+
 }  // namespace shadelab::app::platform_files

@@ -25,4 +25,19 @@ void fileWritten(const std::filesystem::path& path) {
 
 std::vector<std::filesystem::path> takeChosenFiles() { return std::exchange(chosen_files, {}); }
 
+void linkCopied(const std::string& url) {
+    // The menu click that asked for it is the user's gesture, which the Clipboard API wants; where the
+    // browser still refuses, the address bar holds the link.
+    EM_ASM(
+        {
+            const link = UTF8ToString($0);
+            history.replaceState(null, document.title, link);
+            shadelabPage.copiedLink = link;
+            if (navigator.clipboard) navigator.clipboard.writeText(link).catch(() => {});
+        },
+        url.c_str());
+}
+
+const bool kBadStartSceneOpensDefault = true;
+
 }  // namespace shadelab::app::platform_files

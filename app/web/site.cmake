@@ -23,7 +23,7 @@ target_compile_options(shadelab_app_logic PRIVATE -include ${PROJECT_SOURCE_DIR}
 target_link_options(shadelab PRIVATE
     -sALLOW_MEMORY_GROWTH=1
     -sINITIAL_MEMORY=67108864
-    -sEXPORTED_RUNTIME_METHODS=ccall,cwrap,UTF8ToString,FS
+    -sEXPORTED_RUNTIME_METHODS=ccall,cwrap,UTF8ToString,FS,ENV
     -sEXPORTED_FUNCTIONS=_main,_shadelab_file_chosen
     -sFORCE_FILESYSTEM=1
     "SHELL:--preload-file ${PROJECT_SOURCE_DIR}/examples@/usr/share/shadelab/examples"

@@ -25,6 +25,8 @@ while IFS= read -r preset; do
     # The lecture's and the challenges' own lists are not presets.
     if [[ $name == lecture/lecture || $name == challenges/challenges ]]; then continue; fi
     "$desktop/app/shadelab-render" --backend egl --size 320x240 "$preset" -o "$work/ref/${name//\//__}.png" >/dev/null
+    # Its link (File > Copy link's), which the page must draw exactly as it draws the preset.
+    "$desktop/app/shadelab-render" "$preset" --link >"$work/ref/${name//\//__}.link"
 done < <(find examples -name '*.json' -not -path '*/models/*' | sort)
 port=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
 python3 -m http.server --bind 127.0.0.1 --directory build/web/site "$port" >"$work/server.log" 2>&1 &

@@ -4,8 +4,10 @@
 // desktop shadelab-render --backend egl at 320x240 (tests/web/run.sh makes them). Checks:
 //   - every example loads in embed mode with no console error, and its canvas equals the desktop
 //     render within the bound below (SwiftShader against llvmpipe), printed per example;
-//   - embed mode gives a canvas of exactly the asked size; a bad parameter and an unknown preset
-//     are named in the page's message over a drawn default scene.
+//   - the example's link (NAME.link, shadelab-render --link) draws exactly the same canvas as the
+//     preset does (docs/links.md);
+//   - embed mode gives a canvas of exactly the asked size; a bad parameter, an unknown preset and a
+//     damaged or forged link are named in the page's message over a drawn default scene.
 import puppeteer from 'puppeteer-core';
 import fs from 'node:fs';
 import path from 'node:path';
@@ -79,15 +81,37 @@ async function compare(page, pngPath) {
   }, png, kChannelTolerance);
 }
 
+// The canvas's pixels as a digest, and how many colours it holds (a blank canvas holds one).
+async function canvasPixels(page) {
+  return page.evaluate(async () => {
+    const canvas = document.getElementById('canvas');
+    const c = document.createElement('canvas');
+    c.width = canvas.width; c.height = canvas.height;
+    const g = c.getContext('2d');
+    g.drawImage(canvas, 0, 0);
+    const data = g.getImageData(0, 0, c.width, c.height).data;
+    const colours = new Set();
+    for (let i = 0; i < data.length && colours.size < 64; i += 4 * 97) colours.add(data[i] << 16 | data[i + 1] << 8 | data[i + 2]);
+    const digest = new Uint8Array(await crypto.subtle.digest('SHA-256', data));
+    return { digest: Array.from(digest, (b) => b.toString(16).padStart(2, '0')).join(''), colours: colours.size };
+  });
+}
+
+// Opens QUERY (with a fragment, if any) in embed mode with the light markers off (L, a real key press,
+// as the desktop render has none; a key asks for 3 frames).
+async function openEmbedded(query) {
+  const opened = await openPage(query);
+  const drawn = await opened.page.evaluate(() => shadelabPage.framesDrawn);
+  await opened.page.keyboard.press('KeyL');
+  await opened.page.waitForFunction((n) => shadelabPage.framesDrawn >= n + 3, { timeout: 60000 }, drawn);
+  return opened;
+}
+
 const names = fs.readdirSync(referenceDir).filter((f) => f.endsWith('.png')).map((f) => f.slice(0, -4)).sort();
 let minFraction = 1, maxWorst = 0;
 for (const file of names) {
   const name = file.replaceAll('__', '/');
-  const { page, errors } = await openPage(`preset=${encodeURIComponent(name)}&ui=0&size=${kWidth}x${kHeight}`);
-  // The light markers off (L, a real key press), as the desktop render has none; a key asks for 3 frames.
-  const drawn = await page.evaluate(() => shadelabPage.framesDrawn);
-  await page.keyboard.press('KeyL');
-  await page.waitForFunction((n) => shadelabPage.framesDrawn >= n + 3, { timeout: 60000 }, drawn);
+  const { page, errors } = await openEmbedded(`preset=${encodeURIComponent(name)}&ui=0&size=${kWidth}x${kHeight}`);
   const result = await compare(page, path.join(referenceDir, file + '.png'));
   const messages = await page.evaluate(() => shadelabPage.messages.concat(shadelabPage.errors));
   if (result.error) {
@@ -104,7 +128,17 @@ for (const file of names) {
     if (!ok) failures += 1;
   }
   if (errors.length || messages.length) fail(`${name}: console errors or page messages: ${errors.concat(messages).join(' | ')}`);
+  const fromPreset = await canvasPixels(page);
   await page.close();
+  const link = fs.readFileSync(path.join(referenceDir, file + '.link'), 'utf8').trim();
+  const linked = await openEmbedded(`ui=0&size=${kWidth}x${kHeight}${link.slice(link.indexOf('#'))}`);
+  const fromLink = await canvasPixels(linked.page);
+  const linkMessages = await linked.page.evaluate(() => shadelabPage.messages.concat(shadelabPage.errors));
+  if (fromLink.digest !== fromPreset.digest || linkMessages.length || linked.errors.length)
+    fail(`${name}: its link (${link.length} characters) draws another picture than the preset` +
+         ` ${linkMessages.concat(linked.errors).join(' | ')}`);
+  else console.log(`ok   ${name}: its link (${link.length} characters) draws the same pixels`);
+  await linked.page.close();
 }
 console.log(`examples: ${names.length}, least matching ${(100 * minFraction).toFixed(3)}%, largest difference ${maxWorst}/255`);
 
@@ -115,13 +149,25 @@ console.log(`examples: ${names.length}, least matching ${(100 * minFraction).toF
   else console.log('ok   embed: canvas 320x240');
   await page.close();
 }
-for (const [query, expected] of [['preset=no-such-example', /no such example/], ['size=12xfoo', /expected WxH/],
-                                 ['ui=2', /expected 0/], ['colour=red', /unknown parameter "colour"/]]) {
-  const { page } = await openPage(query);  // waits for drawn frames: never a blank canvas
+// Damaged and forged links, beside bad page parameters (tests/model/test_scene_link.cpp has the
+// codec's whole list; these check that the page shows the loader's words over a drawn scene).
+const goldLink = fs.readFileSync(path.join(referenceDir, 'gold-sphere.link'), 'utf8').trim();
+const goldFragment = goldLink.slice(goldLink.indexOf('#'));
+for (const [query, expected] of [
+       ['preset=no-such-example', /no such example/], ['size=12xfoo', /expected WxH/], ['ui=2', /expected 0/],
+       ['colour=red', /names no scene/], ['preset=gold-sphere&colour=red', /colour: unknown key/], ['preset=gold-sphere&material.shininess=-1', /shininess/],
+       ['preset=no-such-example&material.shininess=8', /no-such-example/],
+       [goldFragment.slice(0, Math.floor(goldFragment.length / 2)), /cut/],
+       [goldFragment + goldFragment.slice('#scene='.length), /more than|second|length/],
+       ['#scene=z+AAA', /standard base64/], ['#scene=q1234', /unknown format/], ['#scene=', /scene=/],
+       ['#scene=jAA%', /%|character/]]) {
+  const { page } = await openPage(query);  // waits for drawn frames
   const text = await page.evaluate(() => document.getElementById('message').textContent);
   const visible = await page.evaluate(() => getComputedStyle(document.getElementById('message')).display !== 'none');
-  if (!visible || !expected.test(text)) fail(`${query}: message "${text}" (visible: ${visible})`);
-  else console.log(`ok   ${query}: "${text}" over the default scene`);
+  const { colours } = await canvasPixels(page);
+  const shown = query.length > 60 ? `${query.slice(0, 40)}… (${query.length} characters)` : query;
+  if (!visible || !expected.test(text) || colours < 8) fail(`${shown}: message "${text}" (visible: ${visible}, ${colours} colours)`);
+  else console.log(`ok   ${shown}: "${text}" over the default scene`);
   await page.close();
 }
 
