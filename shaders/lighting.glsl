@@ -131,6 +131,11 @@ vec3 schlickFresnel(vec3 f0, float v_dot_h) {
 
 // modelSpecular(n_dot_l, n, l, v, k_s): the key's lighting model (model_phong.glsl states the contract).
 #include "<lighting model>"
+// MODEL_FRESNEL: 1 where the model weights its lobe with Schlick's F (model_cook_torrance.glsl,
+// model_ggx.glsl define it), 0 where k_s weights it.
+#ifndef MODEL_FRESNEL
+#define MODEL_FRESNEL 0
+#endif
 
 // k_d max(n.l, 0) + k_s spec for unit n, l, v (n may be 0: then nothing but the ambient terms light the
 // point). The light's colour, attenuation and spot factor are applied by the caller.
@@ -143,10 +148,21 @@ vec3 surfaceResponse(vec3 n, vec3 l, vec3 v) {
 }
 
 // The same split for texturing: returns k_d max(n.l, 0) and adds `arriving` * k_s spec to `specular`.
-vec3 surfaceResponseSplit(vec3 arriving, inout vec3 specular, vec3 n, vec3 l, vec3 v) {
+// A microfacet model's F0 is S k_s (S: the specular texel, known only per fragment), and Schlick's F is
+// affine in F0: F(S k_s) spec = S (F(k_s) - F(0)) spec + F(0) spec. So `specular` gets the part S
+// scales and `grazing` the part it does not, F(0) spec = (1 - v.h)^5 spec; without F, grazing stays 0.
+vec3 surfaceResponseSplit(vec3 arriving, inout vec3 specular, inout vec3 grazing, vec3 n, vec3 l, vec3 v) {
     float n_dot_l = dot(n, l);
     vec3 response = vec3(0.0);
     if (LIGHTING_HAS_DIFFUSE) response += u_diffuse.rgb * max(n_dot_l, 0.0);
-    if (LIGHTING_HAS_SPECULAR && specularPasses(n_dot_l, n, v)) specular += arriving * modelSpecular(n_dot_l, n, l, v, u_specular.rgb);
+    if (LIGHTING_HAS_SPECULAR && specularPasses(n_dot_l, n, v)) {
+#if MODEL_FRESNEL
+        vec3 at_zero = modelSpecular(n_dot_l, n, l, v, vec3(0.0));
+        specular += arriving * (modelSpecular(n_dot_l, n, l, v, u_specular.rgb) - at_zero);
+        grazing += arriving * at_zero;
+#else
+        specular += arriving * modelSpecular(n_dot_l, n, l, v, u_specular.rgb);
+#endif
+    }
     return response;
 }

@@ -113,14 +113,17 @@ vec3 shadeSurface(vec3 p, vec3 n) {
 
 #if HAS_DIFFUSE_MAP || HAS_SPECULAR_MAP
 // shadeSurface split by what a texel scales (docs/textures.md): the result holds every ambient and
-// diffuse term (the diffuse map's texel multiplies it), `specular` every specular term (the specular
-// map's texel multiplies it). Untextured variants keep shadeSurface, whose sums round as before.
-vec3 shadeSurfaceSplit(vec3 p, vec3 n, out vec3 specular) {
+// diffuse term (the diffuse map's texel multiplies it), `specular` every specular term the specular
+// map's texel multiplies, `grazing` the specular part it leaves alone (a microfacet model's F at
+// F0 = 0; 0 for the other models; see surfaceResponseSplit). Untextured variants keep shadeSurface,
+// whose sums round as before.
+vec3 shadeSurfaceSplit(vec3 p, vec3 n, out vec3 specular, out vec3 grazing) {
     specular = vec3(0.0);
+    grazing = vec3(0.0);
     vec3 v = LIGHTING_NON_LOCAL_VIEWER ? u_view_direction.xyz : safeNormalize(-p);
     vec3 color = LIGHTING_HAS_AMBIENT ? u_ambient_term.rgb : vec3(0.0);
     for (int i = 0; i < LIGHT_COUNT_DIRECTIONAL; ++i) {
-        color += u_directional[i].color.rgb * surfaceResponseSplit(u_directional[i].color.rgb, specular, n, u_directional[i].to_light.xyz, v);
+        color += u_directional[i].color.rgb * surfaceResponseSplit(u_directional[i].color.rgb, specular, grazing, n, u_directional[i].to_light.xyz, v);
         if (LIGHTING_HAS_LIGHT_AMBIENT) color += u_directional[i].ambient.rgb;
     }
     for (int i = 0; i < LIGHT_COUNT_POINT; ++i) {
@@ -128,7 +131,7 @@ vec3 shadeSurfaceSplit(vec3 p, vec3 n, out vec3 specular) {
         vec3 l = towardsLight(u_point[i].position.xyz, p, d);
         float reach = inverseAttenuation(u_point[i].attenuation.xyz, d);
         vec3 arriving = u_point[i].color.rgb * reach;
-        color += arriving * surfaceResponseSplit(arriving, specular, n, l, v);
+        color += arriving * surfaceResponseSplit(arriving, specular, grazing, n, l, v);
         if (LIGHTING_HAS_LIGHT_AMBIENT && d > 0.0) color += u_point[i].ambient.rgb * reach;
     }
     for (int i = 0; i < LIGHT_COUNT_SPOT; ++i) {
@@ -137,7 +140,7 @@ vec3 shadeSurfaceSplit(vec3 p, vec3 n, out vec3 specular) {
         float spot = spotFactor(-l, u_spot[i].axis.xyz, u_spot[i].cone, u_spot[i].ramp);
         float reach = spot * inverseAttenuation(u_spot[i].attenuation.xyz, d);
         vec3 arriving = u_spot[i].color.rgb * reach;
-        color += arriving * surfaceResponseSplit(arriving, specular, n, l, v);
+        color += arriving * surfaceResponseSplit(arriving, specular, grazing, n, l, v);
         if (LIGHTING_HAS_LIGHT_AMBIENT && d > 0.0) color += u_spot[i].ambient.rgb * reach;
     }
     return color;

@@ -4,6 +4,7 @@
 //   G = min(1, 2(n.h)(n.v)/(v.h), 2(n.h)(n.l)/(v.h)),  V = G / (4 (n.l)(n.v))
 //   F = F0 + (1 - F0)(1 - v.h)^5, F0 = k_s per channel (schlickFresnel, lighting.glsl)
 // 0 where n.l <= 0 or n.v <= 0, under every convention. modelSpecular's contract is in model_phong.glsl.
+#define MODEL_FRESNEL 1  // lighting.glsl: the specular map scales F0
 vec3 modelSpecular(float n_dot_l, vec3 n, vec3 l, vec3 v, vec3 k_s) {
     float n_dot_v = dot(n, v);
     if (!(n_dot_l > 0.0 && n_dot_v > 0.0)) return vec3(0.0);

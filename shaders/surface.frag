@@ -8,7 +8,8 @@
 // the polygon (flat) or triangle (others) id + 1 and the object id + 1 into float targets. CONSTANT_COLOR variants write k_d
 // instead of lighting, with the same inputs: the floor the benchmark compares the lit variants with.
 // Textured variants multiply the ambient + diffuse part by the diffuse map's texel and the specular
-// part by the specular map's (docs/textures.md); st = uv * uv_scale + uv_offset per map.
+// part by the specular map's, which for a microfacet model scales F0 instead (docs/textures.md,
+// shadeSurfaceSplit); st = uv * uv_scale + uv_offset per map.
 #include "interface.glsl"
 #include "lights.glsl"
 
@@ -57,6 +58,10 @@ flat in uint v_polygon_id;
 #if TEXTURED
 flat in vec3 v_specular_front;
 flat in vec3 v_specular_back;
+#if MODEL_FRESNEL
+flat in vec3 v_grazing_front;
+flat in vec3 v_grazing_back;
+#endif
 #endif
 #else
 in vec3 v_normal;
@@ -65,6 +70,10 @@ in vec3 v_color_back;
 #if TEXTURED
 in vec3 v_specular_front;
 in vec3 v_specular_back;
+#if MODEL_FRESNEL
+in vec3 v_grazing_front;
+in vec3 v_grazing_back;
+#endif
 #endif
 #endif
 
@@ -93,14 +102,20 @@ void main() {
     vec3 n = safeNormalize(v_normal);
     if (!gl_FrontFacing) n = -n;
 #if TEXTURED
-    vec3 specular;
-    vec3 color = shadeSurfaceSplit(v_position, n, specular) * diffuseTexel() + specular * specularTexel();
+    vec3 specular, grazing;
+    vec3 color = shadeSurfaceSplit(v_position, n, specular, grazing) * diffuseTexel() + specular * specularTexel();
+#if MODEL_FRESNEL
+    color += grazing;
+#endif
 #else
     vec3 color = shadeSurface(v_position, n);
 #endif
 #elif TEXTURED
     vec3 color = (gl_FrontFacing ? v_color_front : v_color_back) * diffuseTexel() +
                  (gl_FrontFacing ? v_specular_front : v_specular_back) * specularTexel();
+#if MODEL_FRESNEL
+    color += gl_FrontFacing ? v_grazing_front : v_grazing_back;
+#endif
 #else
     vec3 color = gl_FrontFacing ? v_color_front : v_color_back;
 #endif

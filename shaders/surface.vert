@@ -13,7 +13,8 @@
 // picks one with gl_FrontFacing. ONE_SIDED variants (back faces culled) light the front side only.
 // Textured variants (HAS_DIFFUSE_MAP, HAS_SPECULAR_MAP) pass the mesh's uv on; flat and Gouraud then
 // output the ambient + diffuse light factor (v_color_*) and the specular colour (v_specular_*)
-// separately, for the fragment stage to multiply the first by the diffuse texel and add the second.
+// separately, for the fragment stage to multiply the first by the diffuse texel and add the second
+// (times the specular texel; a microfacet model adds v_grazing_*, the part the texel leaves, too).
 #define TEXTURED (HAS_DIFFUSE_MAP || HAS_SPECULAR_MAP)
 #include "interface.glsl"
 #include "lights.glsl"
@@ -45,6 +46,10 @@ VERTEX_LIT_INTERPOLATION out vec3 v_color_back;
 #if TEXTURED
 VERTEX_LIT_INTERPOLATION out vec3 v_specular_front;
 VERTEX_LIT_INTERPOLATION out vec3 v_specular_back;
+#if MODEL_FRESNEL
+VERTEX_LIT_INTERPOLATION out vec3 v_grazing_front;  // the specular part the map leaves (shadeSurfaceSplit)
+VERTEX_LIT_INTERPOLATION out vec3 v_grazing_back;
+#endif
 #endif
 #endif
 #if SHADING_FLAT
@@ -72,13 +77,16 @@ void main() {
 #else
     vec3 lit_position = relative.xyz;
 #endif
+#if TEXTURED
+    vec3 grazing_front, grazing_back = vec3(0.0);
+#endif
 #if TEXTURED && ONE_SIDED
-    v_color_front = shadeSurfaceSplit(lit_position, n, v_specular_front);
+    v_color_front = shadeSurfaceSplit(lit_position, n, v_specular_front, grazing_front);
     v_color_back = vec3(0.0);
     v_specular_back = vec3(0.0);
 #elif TEXTURED
-    v_color_front = shadeSurfaceSplit(lit_position, n, v_specular_front);
-    v_color_back = shadeSurfaceSplit(lit_position, -n, v_specular_back);
+    v_color_front = shadeSurfaceSplit(lit_position, n, v_specular_front, grazing_front);
+    v_color_back = shadeSurfaceSplit(lit_position, -n, v_specular_back, grazing_back);
 #elif ONE_SIDED
     // Back faces are culled (the renderer's face_culling.h): no fragment ever reads the back colour.
     v_color_front = shadeSurface(lit_position, n);
@@ -86,6 +94,10 @@ void main() {
 #else
     v_color_front = shadeSurface(lit_position, n);
     v_color_back = shadeSurface(lit_position, -n);
+#endif
+#if TEXTURED && MODEL_FRESNEL
+    v_grazing_front = grazing_front;
+    v_grazing_back = grazing_back;
 #endif
 #if CAPTURE_VERTICES
     v_lit_position = lit_position;

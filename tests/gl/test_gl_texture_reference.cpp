@@ -1,10 +1,11 @@
 // Textured objects against the CPU reference, per pixel (gl tier): renderDebug reads back the
 // interpolated uv beside the position and normal, the reference samples the same map in double
-// (texture_reference.h) and lights the point; every convention and light kind, Phong shading, with
+// (texture_reference.h) and lights the point; every convention, lighting model and light kind, Phong shading, with
 // linear filtering (no mipmaps) and, separately, nearest.
 #include "shadelab/gl_api.h"
 #include "shadelab/gl_objects.h"
 #include "shadelab/image.h"
+#include "shadelab/lighting_models.h"
 #include "shadelab/srgb.h"
 #include "shadelab/preset.h"
 #include "shadelab/reference.h"
@@ -114,12 +115,28 @@ protected:
         return result;
     }
 
+    // max |b - texel a| over the pixels `a` covers, and how many it covers.
+    static std::pair<double, std::size_t> maxScaledDifference(const Scene& a_scene, const Scene& b_scene, double texel) {
+        Renderer renderer;
+        const Image a = renderer.renderImage(a_scene, kWidth, kHeight);
+        const Image b = renderer.renderImage(b_scene, kWidth, kHeight);
+        double max_error = 0.0;
+        std::size_t covered = 0;
+        for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+            if (a.pixels[i].w == 0.0f) continue;
+            ++covered;
+            for (int c = 0; c < 3; ++c)
+                max_error = std::max(max_error, std::abs(double(b.pixels[i][c]) - texel * a.pixels[i][c]));
+        }
+        return {max_error, covered};
+    }
 };
 
 
 TEST_F(GlTextureReference, LinearFilteringWithoutMipmapsMatchesPerPixel) {
     for (Convention convention : {Convention::Lecture, Convention::OpenGL, Convention::LearnOpenGL}) {
-        for (LightingModel model : {LightingModel::Phong, LightingModel::BlinnPhong}) {
+        for (const LightingModelInfo& info : lightingModels()) {
+            const LightingModel model = info.id;
             Scene scene = texturedScene(Filter::Linear, convention);
             scene.model = model;
             const Result r = compare(scene, Filter::Linear);
@@ -174,21 +191,49 @@ TEST_F(GlTextureReference, GouraudAndFlatScaleTheirTwoPartsByTheTexels) {
             Material& t = textured.objects[0].material;
             (part == 0 ? t.diffuse_map : t.specular_map) = TextureMap{grey.string(), {1.0, 1.0}, {0.0, 0.0}, Wrap::Repeat, Filter::Linear};
             const double texel = part == 0 ? srgb_texel : linear_texel;
-            Renderer renderer;
-            const Image a = renderer.renderImage(plain, kWidth, kHeight);
-            const Image b = renderer.renderImage(textured, kWidth, kHeight);
-            double max_error = 0.0;
-            std::size_t covered = 0;
-            for (std::size_t i = 0; i < a.pixels.size(); ++i) {
-                if (a.pixels[i].w == 0.0f) continue;
-                ++covered;
-                for (int c = 0; c < 3; ++c)
-                    max_error = std::max(max_error, std::abs(double(b.pixels[i][c]) - texel * a.pixels[i][c]));
-            }
+            const auto [max_error, covered] = maxScaledDifference(plain, textured, texel);
             std::cout << "[ measured ] " << toString(shading) << (part == 0 ? ", diffuse map" : ", specular map")
                       << ": max |textured - texel x untextured| = " << max_error << "\n";
             EXPECT_GT(covered, 2000u);
             EXPECT_LE(max_error, 1e-5) << toString(shading) << " part " << part;
+        }
+    }
+    std::filesystem::remove(grey);
+}
+
+// Under a microfacet model the specular texel S scales F0 (docs/textures.md), also where Gouraud and
+// flat light per vertex: a constant specular map S renders as the untextured object with k_s' = S k_s
+// (and differs from S times the untextured render, F's (1 - v.h)^5 part being left unscaled).
+TEST_F(GlTextureReference, GouraudAndFlatScaleMicrofacetF0ByTheSpecularTexel) {
+    const float level = 128.0f / 255.0f;
+    const std::filesystem::path grey = writeGreyPng("shadelab-grey-f0-map.png", level);
+    const double texel = 128.0 / 255.0;
+    for (LightingModel model : {LightingModel::CookTorrance, LightingModel::Ggx}) {
+        for (ShadingModel shading : {ShadingModel::Gouraud, ShadingModel::Flat}) {
+            Scene scaled = texturedScene(Filter::Linear, Convention::Lecture);
+            scaled.model = model;
+            scaled.shading = shading;
+            scaled.objects.resize(1);  // the sphere
+            Material& m = scaled.objects[0].material;
+            m.diffuse_map.reset();
+            m.specular_map.reset();
+            m.ambient = m.diffuse = {0.0, 0.0, 0.0};
+            m.roughness = 0.3;
+            Scene textured = scaled;
+            textured.objects[0].material.specular_map =
+                TextureMap{grey.string(), {1.0, 1.0}, {0.0, 0.0}, Wrap::Repeat, Filter::Linear};
+            const Scene plain = scaled;
+            m.specular *= texel;
+            const auto [max_error, covered] = maxScaledDifference(scaled, textured, 1.0);
+            const double after_f = maxScaledDifference(plain, textured, texel).first;
+            std::cout << "[ measured ] " << toString(model) << ", " << toString(shading)
+                      << ": max |textured - untextured with S k_s| = " << max_error
+                      << ", max |textured - S untextured| = " << after_f << "\n";
+            EXPECT_GT(after_f, 1e-3) << "the grazing part of F is not scaled by S";
+            EXPECT_GT(covered, 2000u);
+            // Gouraud interpolates the two specular parts apart and sums them per pixel: a float rounding
+            // of the highlight's size, below the GPU bound of docs/accuracy.md.
+            EXPECT_LE(max_error, 1e-4) << toString(model) << " " << toString(shading);
         }
     }
     std::filesystem::remove(grey);

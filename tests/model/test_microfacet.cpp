@@ -4,6 +4,7 @@
 #include "shadelab/lighting_models.h"
 #include "shadelab/preset.h"
 #include "shadelab/reference.h"
+#include "shadelab/texture_reference.h"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -117,6 +118,41 @@ TEST(Microfacet, SchlickFresnelLiesBetweenF0AndOne) {
         }
     EXPECT_EQ(schlickFresnel(Vec3{0.04}, 1.0), Vec3{0.04});  // at normal incidence: F0
     EXPECT_EQ(schlickFresnel(Vec3{0.04}, 0.0), Vec3{1.0});   // at grazing: 1
+}
+
+// The specular map's texel S scales F0 (docs/textures.md): materialAt makes k_s' = S k_s and the
+// reference's F starts from it. At S = 0.5 that F differs from 0.5 F(k_s): Schlick's (1 - v.h)^5 part
+// stays whole, so F(0.5 k_s) - 0.5 F(k_s) = 0.5 (1 - v.h)^5.
+TEST(Microfacet, TheSpecularMapScalesF0NotF) {
+    Scene scene;
+    scene.model = LightingModel::Ggx;
+    scene.lights.resize(1);
+    scene.lights[0].type = LightType::Directional;
+    scene.lights[0].direction = {-0.9, 0.0, -0.3};  // l = (0.949, 0, 0.316)
+    Material material;
+    material.specular = {0.8, 0.4, 0.04};
+    material.roughness = 0.6;
+    material.specular_map = TextureMap{"half.png"};
+    MaterialMaps maps;
+    maps.specular = MipChain{};
+    TextureImage half;
+    half.width = half.height = 1;
+    half.texels.assign(1, glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
+    maps.specular->levels.push_back(half);
+    const Material at = materialAt(material, maps, {0.5, 0.5});
+    ASSERT_EQ(at.specular, 0.5 * material.specular);
+    const Vec3 eye{-4.9, 0.0, 1.0};  // v and l about 150 degrees apart: v.h near 0.26
+    const ShadeResult r = shadeReference(scene, at, Vec3{0.0}, Vec3{0.0, 0.0, 1.0}, eye);
+    const LightTerms& t = r.lights[0];
+    ASSERT_TRUE(t.contributes);
+    const double grazing = std::pow(1.0 - t.v_dot_h, 5.0);
+    ASSERT_GT(grazing, 1e-3) << "a view where Schlick's grazing part shows";
+    for (int c = 0; c < 3; ++c) {
+        const double f0 = 0.5 * material.specular[c];
+        EXPECT_NEAR(t.specular_weight[c], f0 + (1.0 - f0) * grazing, 1e-12) << c;  // F from F0' = S k_s
+        const double scaled_after = 0.5 * (material.specular[c] + (1.0 - material.specular[c]) * grazing);
+        EXPECT_NEAR(t.specular_weight[c] - scaled_after, 0.5 * grazing, 1e-12) << c;
+    }
 }
 
 TEST(Microfacet, TheBrdfIsSymmetricInLAndV) {
