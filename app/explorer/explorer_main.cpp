@@ -2,7 +2,7 @@
 //
 //   shadelab [PRESET.json] [--screenshot OUT.png] [--frames N] [--size WxH] [--screenshot-dir DIR]
 //            [--open INSTRUMENT,...] [--probe FX,FY] [--shader-dir DIR] [--watch-shaders] [--plots-tab N]
-//            [--lecture-step N] [--view n-dot-l|attenuation|spot|normal [--view-light N]]
+//            [--lecture-step N] [--view VIEW [--view-light N]]
 //   shadelab --print-data-dir
 //
 // Where no display is available it says so in one line and renders the preset headlessly with the
@@ -132,8 +132,8 @@ int main(int argc, char** argv) {
     std::string view_name;
     int view_light = 0;
     cli.add_option("--view", view_name,
-                   "Show a false-colour term view from the start: n-dot-l, attenuation, spot or normal (keys 8 9 0 -), uv or "
-                   "texture");
+                   "Show a false-colour term view from the start: n-dot-l, attenuation, spot or normal (keys 8 9 0 -), uv, "
+                   "texture, distribution (a microfacet model's D) or fresnel (its Schlick F)");
     auto* view_light_option =
         cli.add_option("--view-light", view_light, "With --view: the light it shows, numbered from 1 as in the panel");
     bool presentation = false;
@@ -202,7 +202,7 @@ int main(int argc, char** argv) {
     if (!view_name.empty()) {
         FalseColorView view = FalseColorView::NDotL;
         if (!parse(view_name, view)) {
-            std::cerr << "shadelab: --view: expected n-dot-l, attenuation, spot, normal, uv or texture, got \"" << view_name
+            std::cerr << "shadelab: --view: expected " << falseColorViewNames(", ", " or ") << ", got \"" << view_name
                       << "\"\n";
             return 2;
         }

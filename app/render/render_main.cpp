@@ -189,7 +189,7 @@ int renderView(const BaseScene& base, const Size& size, const ViewRequest& reque
             return shadelab::computeMapFalseColor(base.scene, request.view, images.relative_position, images.uv,
                                                   images.polygon, maps);
         return shadelab::computeFalseColor(base.scene, request.view, request.light, images.relative_position,
-                                           images.normal, base.scene.camera.eye);
+                                           images.normal, base.scene.camera.eye, &images.polygon);
     };
     shadelab::FalseColorField field = compute();
     if (timing) {
@@ -374,8 +374,8 @@ int main(int argc, char** argv) {
                  "With one or more --sweep FIELD=V1,V2,... it renders every combination into one labelled\n"
                  "contact sheet: the last --sweep varies along the columns, the others along the rows.\n"
                  "Example: --sweep material.shininess=5,10,50,150 --sweep model=phong,blinn-phong\n"
-                 "With --view n-dot-l|attenuation|spot|normal|uv|texture [--view-light N] it writes that false-colour term\n"
-                 "view instead: the values come from the CPU reference at each pixel's rendered position and\n"
+                 "With --view " + shadelab::falseColorViewNames("|", "|") + " [--view-light N]\n"
+                 "it writes that false-colour term view instead: the values come from the CPU reference at each pixel's rendered position and\n"
                  "normal, and a labelled scale is drawn below the picture (no sRGB curve).",
                  "shadelab-render"};
     std::string preset_path;
@@ -442,11 +442,12 @@ int main(int argc, char** argv) {
     int view_light = 0;
     cli.add_option("--view", view_name,
                    "Write a false-colour term view instead of the shaded picture: n-dot-l (n·l, -1..1), attenuation "
-                   "(1/A(d)), spot (the spot factor), normal (n*0.5+0.5), uv (the mesh uv as fract(u), fract(v)) or texture (the "
-                   "diffuse map's texel, unlit). The picture is --size, with its "
+                   "(1/A(d)), spot (the spot factor), normal (n*0.5+0.5), uv (the mesh uv as fract(u), fract(v)), texture (the "
+                   "diffuse map's texel, unlit), distribution (a microfacet model's D) or fresnel (its Schlick F, the mean "
+                   "of R, G, B). The picture is --size, with its "
                    "labelled scale in a strip below it");
     auto* view_light_option =
-        cli.add_option("--view-light", view_light, "With --view n-dot-l, attenuation or spot: the light, numbered from 1 "
+        cli.add_option("--view-light", view_light, "With --view n-dot-l, attenuation, spot, distribution or fresnel: the light, numbered from 1 "
                                                    "(default 1)");
     cli.add_option("--font", font_path,
                    std::string("TrueType font for contact-sheet labels (default: ") +
@@ -500,7 +501,7 @@ int main(int argc, char** argv) {
     if (!view_name.empty()) {
         ViewRequest request;
         if (!shadelab::parse(view_name, request.view)) {
-            std::cerr << "shadelab-render: --view: expected n-dot-l, attenuation, spot, normal, uv or texture, got \""
+            std::cerr << "shadelab-render: --view: expected " << shadelab::falseColorViewNames(", ", " or ") << ", got \""
                       << view_name << "\"\n";
             return 2;
         }
@@ -516,7 +517,7 @@ int main(int argc, char** argv) {
         request.light = view_light_option->count() > 0 ? view_light - 1 : 0;
         view_request = request;
     } else if (view_light_option->count() > 0) {
-        std::cerr << "shadelab-render: --view-light needs --view n-dot-l, attenuation or spot\n";
+        std::cerr << "shadelab-render: --view-light needs --view n-dot-l, attenuation, spot, distribution or fresnel\n";
         return 2;
     }
     if (!sheet && !font_path.empty()) {

@@ -27,8 +27,9 @@ TEST(FalseColorViews, KeysEightNineZeroMinusToggleTheFourViews) {
     EXPECT_EQ(commandForKey(GLFW_KEY_MINUS, 0), Command::FalseColorNormal);
     std::set<std::string> keys;
     for (FalseColorView view : kFalseColorViews) {
-        // The uv and texture views have no key (menu, window and --view only).
-        if (usesMaps(view)) EXPECT_STREQ(falseColorKey(view), "");
+        // The uv, texture, D and F views have no key (menu, window and --view only).
+        if (usesMaps(view) || view == FalseColorView::Distribution || view == FalseColorView::Fresnel)
+            EXPECT_STREQ(falseColorKey(view), "");
         else keys.insert(falseColorKey(view));
         EXPECT_NE(std::string(falseColorDescription(view)), "");
     }

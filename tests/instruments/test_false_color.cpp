@@ -517,5 +517,56 @@ TEST(FalseColorPictures, TheLegendStripShowsTheBarEndsOnAWidePicture) {
     EXPECT_GT(high_x - low_x, picture.width / 2) << "the bar spans the picture's width";
 }
 
+// D and F by hand at a point of the plane z = 0 (normal +z) seen from (-3, 0, 1): v = (-3, 0, 1)/√10,
+// n·v = 1/√10. Light 1 is v's mirror image, so h = n: n·h = 1 and D is its peak 1/(π α²) for both
+// distributions; v·h = 1/√10. Light 2 shines straight down, l = n: h bisects n and v, so
+// n·h = v·h = cos(θ/2) = √((1 + 1/√10)/2). F = F0 + (1 - F0)(1 - v·h)^5, its mean over R, G, B.
+TEST(FalseColorMicrofacet, DistributionAndFresnelEqualTheirFormulasByHand) {
+    Scene scene = sceneWith({directionalLight({-3.0, 0.0, -1.0}), directionalLight({0.0, 0.0, -1.0})});
+    Material& m = scene.objects.front().material;
+    m.roughness = 0.5;  // alpha = 0.25
+    m.specular = {0.8, 0.4, 0.03};
+    const double a2 = 0.25 * 0.25, mean_f0 = (0.8 + 0.4 + 0.03) / 3.0;
+    const double c_mirror = 1.0, c_between = std::sqrt((1.0 + 1.0 / std::sqrt(10.0)) / 2.0);
+    const double vh_mirror = 1.0 / std::sqrt(10.0), vh_between = c_between;
+    const auto ggx = [&](double c) { return a2 / (std::numbers::pi * std::pow(c * c * (a2 - 1.0) + 1.0, 2.0)); };
+    const auto beckmann = [&](double c) {
+        return std::exp((c * c - 1.0) / (a2 * c * c)) / (std::numbers::pi * a2 * std::pow(c, 4.0));
+    };
+    const auto fresnel = [&](double vh) { return mean_f0 + (1.0 - mean_f0) * std::pow(1.0 - vh, 5.0); };
+    const Surface s = surfaceOf({{Vec3{0.0}, Vec3{0.0, 0.0, 1.0}, true}}, Vec3{-3.0, 0.0, 1.0});
+    for (LightingModel model : {LightingModel::Ggx, LightingModel::CookTorrance}) {
+        scene.model = model;
+        const auto d = [&](double c) { return model == LightingModel::Ggx ? ggx(c) : beckmann(c); };
+        for (int light : {0, 1}) {
+            const FalseColorField dv = viewOf(scene, FalseColorView::Distribution, light, s);
+            const FalseColorField fv = viewOf(scene, FalseColorView::Fresnel, light, s);
+            ASSERT_EQ(dv.states[0], PixelState::Value);
+            ASSERT_EQ(fv.states[0], PixelState::Value);
+            EXPECT_NEAR(dv.values[0], d(light == 0 ? c_mirror : c_between), 1e-6) << toString(model) << " light " << light;
+            EXPECT_NEAR(fv.values[0], fresnel(light == 0 ? vh_mirror : vh_between), 1e-7) << "light " << light;
+        }
+        EXPECT_NEAR(viewOf(scene, FalseColorView::Distribution, 0, s).values[0], 1.0 / (std::numbers::pi * a2), 1e-6);
+        EXPECT_EQ(scaleTop(viewOf(scene, FalseColorView::Fresnel, 0, s)), 1.0);
+    }
+}
+
+TEST(FalseColorMicrofacet, PhongAndBlinnPhongSayTheyHaveNoDOrF) {
+    Scene scene = sceneWith({pointLight({1.5, 2.0, 2.5})});
+    const Surface s = surfaceOf(spherePoints(), kEye);
+    for (LightingModel model : {LightingModel::Phong, LightingModel::BlinnPhong}) {
+        scene.model = model;
+        for (FalseColorView view : {FalseColorView::Distribution, FalseColorView::Fresnel}) {
+            const FalseColorField field = viewOf(scene, view, 0, s);
+            EXPECT_FALSE(field.applies);
+            EXPECT_EQ(field.undefined, field.covered);
+            const FalseColorLegend legend = falseColorLegend(scene, field);
+            EXPECT_TRUE(legend.bar.empty()) << "no scale for a quantity the model lacks";
+            ASSERT_FALSE(legend.lines.empty());
+            EXPECT_NE(legend.lines[0].find("is not a microfacet model: it has no"), std::string::npos) << legend.lines[0];
+        }
+    }
+}
+
 }  // namespace
 }  // namespace shadelab

@@ -345,7 +345,7 @@ TEST_F(GlFalseColorRender, RefusesABadViewOrLightWithAClearMessage) {
     };
     CommandResult run = render({"--view", "ndotl"}, "a.txt");
     EXPECT_EQ(run.exit_code, 2);
-    EXPECT_NE(run.output.find("--view: expected n-dot-l, attenuation, spot, normal, uv or texture"), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("--view: expected n-dot-l, attenuation, spot, normal, uv, texture, distribution or fresnel"), std::string::npos) << run.output;
     run = render({"--view", "spot", "--view-light", "3"}, "b.txt");
     EXPECT_EQ(run.exit_code, 2);
     EXPECT_NE(run.output.find("--view-light 3: the scene has 2 light(s)"), std::string::npos) << run.output;

@@ -723,7 +723,7 @@ run_false_color() {
     if "$shadelab" "$scene" --view n-dot-1 --screenshot "$work/bad.png" --frames 2 >"$work/bad.out" 2>&1; then
         fail "--view n-dot-1 was accepted"
     fi
-    grep -q "expected n-dot-l, attenuation, spot, normal, uv or texture" "$work/bad.out" || fail "no message: $(cat "$work/bad.out")"
+    grep -q "expected n-dot-l, attenuation, spot, normal, uv, texture, distribution or fresnel" "$work/bad.out" || fail "no message: $(cat "$work/bad.out")"
     if "$shadelab" "$scene" --view spot --view-light 3 --screenshot "$work/bad.png" --frames 2 >"$work/bad.out" 2>&1; then
         fail "--view-light 3 was accepted for a scene of 2 lights"
     fi

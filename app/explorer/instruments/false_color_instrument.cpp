@@ -159,7 +159,8 @@ void FalseColorInstrument::update(const Scene& a, Renderer& main, const Resolved
                 loadMaps(p, s, obj);
                 p.field = computeMapFalseColor(s, *view_, p.images.relative_position, p.images.uv, p.images.polygon, p.maps);
             } else {
-                p.field = computeFalseColor(s, *view_, light, p.images.relative_position, p.images.normal, s.camera.eye);
+                p.field = computeFalseColor(s, *view_, light, p.images.relative_position, p.images.normal, s.camera.eye,
+                                            &p.images.polygon);
             }
             p.legend = falseColorLegend(s, p.field);
             p.texture.upload(falseColorRgba(p.field), p.field.width, p.field.height);
@@ -185,7 +186,7 @@ void FalseColorInstrument::window(const Scene& a, float ui_scale) {
         return;
     }
     recordWindow(rects_, "falsecolor.window");
-    static constexpr std::array<const char*, 6> kShortNames{"n·l", "1/A(d)", "spot", "normal", "uv", "texture"};
+    static constexpr std::array<const char*, 8> kShortNames{"n·l", "1/A(d)", "spot", "normal", "uv", "texture", "D", "F"};
     static_assert(kShortNames.size() == kFalseColorViews.size());
     for (std::size_t k = 0; k < kFalseColorViews.size(); ++k) {
         const FalseColorView view = kFalseColorViews[k];

@@ -50,7 +50,9 @@ const char* falseColorKey(FalseColorView view) {
     case FalseColorView::Spot: return "0";
     case FalseColorView::Normal: return "-";
     case FalseColorView::Uv:
-    case FalseColorView::Texture: return "";  // menu and window only
+    case FalseColorView::Texture:
+    case FalseColorView::Distribution:
+    case FalseColorView::Fresnel: return "";  // menu and window only
     }
     return "";
 }
@@ -65,6 +67,11 @@ const char* falseColorDescription(FalseColorView view) {
         return "the mesh uv as colour (fract u, fract v, 0): u→R v→G; objects without maps are grey";
     case FalseColorView::Texture:
         return "the diffuse map's texel alone, unlit (sRGB as in the file); objects without one are grey";
+    case FalseColorView::Distribution:
+        return "the microfacet distribution D(n·h) of one light: 0 .. the largest in the pane, per sr; Phong "
+               "and Blinn-Phong have none";
+    case FalseColorView::Fresnel:
+        return "Schlick's F of one light, the mean of R, G, B: 0 .. 1, F0 = k_s; Phong and Blinn-Phong have none";
     }
     return "";
 }
@@ -78,7 +85,9 @@ bool suits(const Light& light, FalseColorView view) {
     case FalseColorView::NDotL:
     case FalseColorView::Normal:
     case FalseColorView::Uv:
-    case FalseColorView::Texture: return true;
+    case FalseColorView::Texture:
+    case FalseColorView::Distribution:
+    case FalseColorView::Fresnel: return true;
     }
     return true;
 }

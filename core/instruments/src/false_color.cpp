@@ -1,12 +1,15 @@
-// false_color.cpp — per-pixel n·l, 1/A(d), spot factor and normal colours from a rendered surface.
+// false_color.cpp — per-pixel n·l, 1/A(d), spot factor, microfacet D and F and normal colours from a
+// rendered surface.
 //
 // Every quantity goes through the reference's own definitions (reference.h) so that the view and the
 // probe can never disagree: the unit vectors are made exactly as reference.cpp makes them (hypot, and
 // "undefined" for a zero or non-finite length), A(d) is attenuationAt and the spot factor is
-// spotFactor with the scene's convention.
+// spotFactor with the scene's convention, D the model's own distribution (lighting_models.h) and F
+// schlickFresnel.
 #include "shadelab/std_compat.h"
 #include "shadelab/false_color.h"
 
+#include "shadelab/lighting_models.h"
 #include "shadelab/number_format.h"
 #include "shadelab/reference.h"
 
@@ -17,6 +20,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <numbers>
 #include <functional>
 #include <span>
 #include <stdexcept>
@@ -86,8 +90,19 @@ const char* toString(FalseColorView view) {
     case FalseColorView::Normal: return "normal";
     case FalseColorView::Uv: return "uv";
     case FalseColorView::Texture: return "texture";
+    case FalseColorView::Distribution: return "distribution";
+    case FalseColorView::Fresnel: return "fresnel";
     }
     return "?";
+}
+
+std::string falseColorViewNames(const std::string& separator, const std::string& last_separator) {
+    std::string names;
+    for (std::size_t k = 0; k < kFalseColorViews.size(); ++k) {
+        if (k > 0) names += k + 1 == kFalseColorViews.size() ? last_separator : separator;
+        names += toString(kFalseColorViews[k]);
+    }
+    return names;
 }
 
 bool parse(const std::string& name, FalseColorView& out) {
@@ -108,22 +123,36 @@ const char* label(FalseColorView view) {
     case FalseColorView::Normal: return "normal as colour";
     case FalseColorView::Uv: return "uv as colour";
     case FalseColorView::Texture: return "texture (unlit)";
+    case FalseColorView::Distribution: return "distribution D";
+    case FalseColorView::Fresnel: return "Fresnel F (mean of RGB)";
     }
     return "?";
 }
 
 bool usesLight(FalseColorView view) {
-    return view == FalseColorView::NDotL || view == FalseColorView::Attenuation || view == FalseColorView::Spot;
+    return view == FalseColorView::NDotL || view == FalseColorView::Attenuation || view == FalseColorView::Spot ||
+           view == FalseColorView::Distribution || view == FalseColorView::Fresnel;
 }
+
+namespace {
+bool isMicrofacetView(FalseColorView view) {
+    return view == FalseColorView::Distribution || view == FalseColorView::Fresnel;
+}
+}  // namespace
 
 bool usesMaps(FalseColorView view) { return view == FalseColorView::Uv || view == FalseColorView::Texture; }
 
 FalseColorField computeFalseColor(const Scene& scene, FalseColorView view, int light_index,
-                                  const Image& relative_position, const Image& normal, const Vec3& eye) {
+                                  const Image& relative_position, const Image& normal, const Vec3& eye,
+                                  const Image* polygon) {
     checkPixelCount(relative_position, "position");
     checkPixelCount(normal, "normal");
     if (relative_position.width != normal.width || relative_position.height != normal.height) {
         throw std::invalid_argument("computeFalseColor: the position (" + sizeText(relative_position) + ") and normal (" +
+                                    sizeText(normal) + ") images differ in size");
+    }
+    if (polygon && (polygon->width != normal.width || polygon->height != normal.height || polygon->pixels.size() != normal.pixels.size())) {
+        throw std::invalid_argument("computeFalseColor: the polygon (" + sizeText(*polygon) + ") and normal (" +
                                     sizeText(normal) + ") images differ in size");
     }
     if (usesMaps(view)) {
@@ -148,8 +177,13 @@ FalseColorField computeFalseColor(const Scene& scene, FalseColorView view, int l
 
     const Light* light = usesLight(view) ? &scene.lights[static_cast<std::size_t>(light_index)] : nullptr;
     const std::string light_name = light ? "light " + std::to_string(light_index + 1) : std::string();
+    const LightingModelInfo& model = info(scene.model);
     if (light) {
-        if (view == FalseColorView::Attenuation && light->type == LightType::Directional) {
+        if (isMicrofacetView(view) && !model.microfacet) {
+            field.applies = false;
+            field.message = std::string(model.name) + " is not a microfacet model: it has no " +
+                            (view == FalseColorView::Distribution ? "distribution D" : "Fresnel factor F");
+        } else if (view == FalseColorView::Attenuation && light->type == LightType::Directional) {
             field.applies = false;
             field.message = light_name + " is directional: no attenuation (directional)";
         } else if (view == FalseColorView::Spot && light->type != LightType::Spot) {
@@ -167,6 +201,12 @@ FalseColorField computeFalseColor(const Scene& scene, FalseColorView view, int l
     const Direction directional_l =
         light && light->type == LightType::Directional ? directionOf(-light->direction) : Direction{};
     const SpotCone cone = light ? spotConeOf(*light, scene.options.convention) : SpotCone{};
+    const auto materialOf = [&](std::size_t i) -> const Material& {
+        const double id = polygon ? polygon->pixels[i].y : 0.0;
+        if (id >= 1.0 && id <= static_cast<double>(scene.objects.size()))
+            return scene.objects[static_cast<std::size_t>(id) - 1].material;
+        return firstMaterial(scene);
+    };
 
     // Each pixel is independent: the picture is cut into bands evaluated on their own threads (a
     // spot factor costs a few cosines and a pow per pixel), each with its own statistics, merged after.
@@ -217,6 +257,23 @@ FalseColorField computeFalseColor(const Scene& scene, FalseColorView view, int l
                 if (!l.defined) continue;  // the light on the point: no direction to compare with the axis
                 value = spotFactor(cone, -l.unit);  // the reference's spotFactor, its cone computed once
                 break;
+            case FalseColorView::Distribution:
+            case FalseColorView::Fresnel: {
+                if (!n.defined || !l.defined) continue;
+                const Vec3 v = viewVector(scene, position, eye);
+                const Direction h = directionOf(l.unit + v);  // the half vector as the reference makes it
+                if (!h.defined) continue;                     // l = -v, or v undefined
+                const Material& material = materialOf(i);
+                if (view == FalseColorView::Fresnel) {
+                    const Vec3 f = schlickFresnel(material.specular, glm::dot(v, h.unit));
+                    value = (f.x + f.y + f.z) / 3.0;
+                } else {
+                    const double alpha = material.roughness * material.roughness;
+                    if (!(alpha > 0.0) || !std::isfinite(alpha)) continue;  // an invalid roughness has no lobe
+                    value = model.microfacet->distribution(glm::dot(n.unit, h.unit), alpha);
+                }
+                break;
+            }
             case FalseColorView::Normal:
             case FalseColorView::Uv:
             case FalseColorView::Texture: break;
@@ -299,8 +356,10 @@ glm::vec3 normalColour(const Vec3& unit_normal) {
 double scaleTop(const FalseColorField& field) {
     switch (field.view) {
     case FalseColorView::NDotL:
-    case FalseColorView::Spot: return 1.0;
-    case FalseColorView::Attenuation: return field.max > 0.0 ? field.max : 1.0;
+    case FalseColorView::Spot:
+    case FalseColorView::Fresnel: return 1.0;
+    case FalseColorView::Attenuation:
+    case FalseColorView::Distribution: return field.max > 0.0 ? field.max : 1.0;
     case FalseColorView::Normal:
     case FalseColorView::Uv:
     case FalseColorView::Texture: return 0.0;
@@ -312,8 +371,10 @@ glm::vec3 pixelColour(const FalseColorField& field, std::size_t i) {
     if (field.states.at(i) != PixelState::Value) return kNoDataColour;
     switch (field.view) {
     case FalseColorView::NDotL: return nDotLColour(field.values[i]);
-    case FalseColorView::Attenuation: return sequentialColour(field.values[i] / scaleTop(field));
-    case FalseColorView::Spot: return sequentialColour(field.values[i]);
+    case FalseColorView::Attenuation:
+    case FalseColorView::Distribution: return sequentialColour(field.values[i] / scaleTop(field));
+    case FalseColorView::Spot:
+    case FalseColorView::Fresnel: return sequentialColour(field.values[i]);
     case FalseColorView::Normal: return normalColour(field.normals[i]);
     case FalseColorView::Uv:
     case FalseColorView::Texture: return field.colours[i];
@@ -400,6 +461,24 @@ FalseColorLegend falseColorLegend(const Scene& scene, const FalseColorField& fie
             legend.lines.push_back(cone + " (" + conventionName(scene.options.convention) + ")");
         }
         break;
+    case FalseColorView::Distribution: {
+        legend.title = std::string(label(field.view)) + " (" + info(scene.model).microfacet->distribution_name + ")" + light_part;
+        const double top = scaleTop(field);
+        fill_bar([](double t) { return sequentialColour(t); });
+        legend.ticks = {{0.0, "0"}, {0.5, number(0.5 * top)}, {1.0, number(top)}};
+        if (has_values) legend.lines.push_back("min " + number(field.min) + "   max " + number(field.max) + " per sr");
+        const double alpha = firstMaterial(scene).roughness * firstMaterial(scene).roughness;
+        legend.lines.push_back("peak 1/(π α²) = " + number(1.0 / (std::numbers::pi * alpha * alpha)) + " at n·h = 1 (object 1, α = " +
+                               number(alpha) + ")");
+        break;
+    }
+    case FalseColorView::Fresnel:
+        legend.title = std::string(label(field.view)) + light_part;
+        fill_bar([](double t) { return sequentialColour(t); });
+        legend.ticks = {{0.0, "0"}, {0.5, "0.5"}, {1.0, "1"}};
+        if (has_values) legend.lines.push_back("min " + number(field.min) + "   max " + number(field.max));
+        legend.lines.push_back("F = F0 + (1 − F0)(1 − v·h)^5, F0 = k_s (no map)");
+        break;
     case FalseColorView::Normal:
         legend.title = "normal as colour: n·0.5 + 0.5";
         legend.swatches = {{normalColour(Vec3(1, 0, 0)), "+x"}, {normalColour(Vec3(-1, 0, 0)), "-x"},
@@ -431,6 +510,7 @@ FalseColorLegend falseColorLegend(const Scene& scene, const FalseColorField& fie
         legend.lines.push_back(std::to_string(field.undefined) + " pixel(s) without a value (grey): " +
                                (field.view == FalseColorView::Attenuation ? "A(d) not positive"
                                 : field.view == FalseColorView::Spot  ? "the light on the point"
+                                : isMicrofacetView(field.view)        ? "zero normal, or no half vector (l = -v)"
                                                                       : "zero normal or the light on the point"));
     }
     return legend;

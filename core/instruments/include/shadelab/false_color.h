@@ -1,5 +1,6 @@
-// false_color.h — the false-colour term views: n·l, the attenuation factor 1/A(d) and the
-// spot factor of one light, and the normal as a colour, per pixel of a rendered picture. No GL.
+// false_color.h — the false-colour term views: n·l, the attenuation factor 1/A(d), the spot factor
+// and, for a microfacet model, the distribution D and the Fresnel factor F of one light, and the
+// normal as a colour, per pixel of a rendered picture. No GL.
 //
 // How a view is made:
 //  1. The GPU renders the pane's surface once (Renderer::renderDebug): for every pixel the
@@ -26,6 +27,16 @@
 //   Spot         the spot factor in [0, 1] exactly as spotFactor defines it under the scene's
 //                convention (hard cone, soft edge, LearnOpenGL ramp). Sequential map 0 .. 1. Spot
 //                lights only.
+//   Distribution the microfacet distribution D(n·h) of the scene's model (lighting_models.h: Beckmann
+//                for Cook-Torrance, GGX for GGX) at alpha = r² of the pixel's object, h = (l+v)/|l+v|
+//                with v the reference's viewVector, per steradian, in [0, 1/(π α²)] (its peak, at
+//                n·h = 1). Sequential map from 0 to the largest value in the picture. Wherever h is
+//                defined, on the unlit side too (the lobe's gates are the spec term's, not D's).
+//   Fresnel      Schlick's F = F0 + (1 - F0)(1 - v·h)^5 with F0 = the object's k_s, shown as the mean
+//                of its three channels, in [0, 1]. Sequential map 0 .. 1. The specular map is not
+//                applied: F0 is the material's k_s. Both views apply to microfacet models only: for
+//                Phong and Blinn-Phong the field does not apply and its message says the model has
+//                no D (or F).
 //   Normal       the unit world-space normal n as the colour n·0.5 + 0.5 (x→R, y→G, z→B).
 //   Uv           the mesh uv read back per pixel (DebugImages::uv, before a map's uv_scale and
 //                uv_offset) as (fract(u), fract(v), 0): u→R, v→G. fract keeps repeating uvs (a uv
@@ -65,20 +76,27 @@ enum class FalseColorView {
     Normal,       // the unit normal as n·0.5 + 0.5
     Uv,           // the mesh uv as (fract u, fract v, 0)
     Texture,      // the diffuse map's texel, unlit
+    Distribution, // the microfacet D(n·h) of one light, [0, 1/(π α²)]
+    Fresnel,      // Schlick's F of one light, mean over channels, [0, 1]
 };
 
-inline constexpr std::array<FalseColorView, 6> kFalseColorViews{FalseColorView::NDotL, FalseColorView::Attenuation,
-                                                                FalseColorView::Spot,  FalseColorView::Normal,
-                                                                FalseColorView::Uv,    FalseColorView::Texture};
+inline constexpr std::array<FalseColorView, 8> kFalseColorViews{
+    FalseColorView::NDotL, FalseColorView::Attenuation,  FalseColorView::Spot,    FalseColorView::Normal,
+    FalseColorView::Uv,    FalseColorView::Texture,      FalseColorView::Distribution, FalseColorView::Fresnel};
 
-// Command-line names: "n-dot-l", "attenuation", "spot", "normal", "uv", "texture".
+// Command-line names: "n-dot-l", "attenuation", "spot", "normal", "uv", "texture", "distribution",
+// "fresnel".
 const char* toString(FalseColorView view);
+// Every view's command-line name in kFalseColorViews order, joined by `separator` and, before the
+// last, `last_separator`: ("|", "|") gives "n-dot-l|attenuation|...|fresnel", (", ", " or ") a list
+// for an error message.
+std::string falseColorViewNames(const std::string& separator, const std::string& last_separator);
 // False (and `out` untouched) for an unknown name.
 bool parse(const std::string& name, FalseColorView& out);
 // What the UI calls it: "n·l", "attenuation 1/A(d)", "spot factor", "normal as colour", "uv as colour",
-// "texture (unlit)".
+// "texture (unlit)", "distribution D", "Fresnel F (mean of RGB)".
 const char* label(FalseColorView view);
-// Whether the view belongs to one light (n·l, attenuation, spot).
+// Whether the view belongs to one light (n·l, attenuation, spot, D, F).
 bool usesLight(FalseColorView view);
 // Whether the view reads the uv image and the maps (Uv, Texture: computeMapFalseColor).
 bool usesMaps(FalseColorView view);
@@ -122,14 +140,16 @@ struct FalseColorField {
 // rendered from `eye`: the world position of a pixel is eye + relative_position (in double), as
 // Renderer::renderDebug's DebugImages::relative_position holds it (xyz; alpha > 0.5 means covered),
 // and `normal` is DebugImages::normal (xyz world space, any length). Uses scene.lights and
-// scene.options.convention; ignores the rest of the scene (the images stand for the mesh and camera).
+// scene.options.convention; D and F also scene.model, scene.options (the view vector) and the
+// material of the pixel's object, which `polygon` (DebugImages::polygon, y = object id + 1) names
+// (without it, or for an id out of range: firstMaterial). The images stand for the mesh and camera.
 // Throws std::invalid_argument naming the problem when the images differ in size, a pixel count is
 // not width*height, or the view needs a light and `light` is not an index into scene.lights.
 // Large pictures are evaluated in bands on up to 8 threads (joined before it returns); the result
 // does not depend on how many.
 // Uv and Texture views, which it refuses (std::invalid_argument): they need computeMapFalseColor.
 FalseColorField computeFalseColor(const Scene& scene, FalseColorView view, int light, const Image& relative_position,
-                                  const Image& normal, const Vec3& eye);
+                                  const Image& normal, const Vec3& eye, const Image* polygon = nullptr);
 
 // The Uv and Texture views. `relative_position` gives the coverage (alpha > 0.5), `uv` is
 // DebugImages::uv (alpha > 0.5: the uv was read back), `polygon` DebugImages::polygon (y = object id
@@ -160,9 +180,9 @@ glm::vec3 sequentialColour(double t);
 // n·0.5 + 0.5 per channel for a unit normal (each channel clamped to [0, 1]).
 glm::vec3 normalColour(const Vec3& unit_normal);
 
-// The value at the right end of the view's scale bar: 1 for n·l (whose bar runs from -1) and the spot
-// factor; the largest value in the picture for the attenuation factor (1 when there is none); 0 for
-// the normal view, which has no bar.
+// The value at the right end of the view's scale bar: 1 for n·l (whose bar runs from -1), the spot
+// factor and F; the largest value in the picture for the attenuation factor and D (1 when there is
+// none); 0 for the normal, uv and texture views, which have no bar.
 double scaleTop(const FalseColorField& field);
 // The colour of pixel i (top row first): the view's map, or kNoDataColour.
 glm::vec3 pixelColour(const FalseColorField& field, std::size_t i);
