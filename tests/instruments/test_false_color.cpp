@@ -551,6 +551,23 @@ TEST(FalseColorMicrofacet, DistributionAndFresnelEqualTheirFormulasByHand) {
     }
 }
 
+// The polygon image names each pixel's object, whose k_s is F0: two pixels at the same point, one per
+// object, get F = F0 at normal incidence (h = n = v: the light and the eye straight above).
+TEST(FalseColorMicrofacet, FresnelTakesF0FromThePixelsObject) {
+    Scene scene = sceneWith({directionalLight({0.0, 0.0, -1.0})});
+    scene.model = LightingModel::Ggx;
+    scene.objects.resize(2, scene.objects.front());
+    scene.objects[0].material.specular = Vec3{0.9};
+    scene.objects[1].material.specular = Vec3{0.04};
+    const Surface s = surfaceOf({{Vec3{0.0}, Vec3{0.0, 0.0, 1.0}, true}, {Vec3{0.0}, Vec3{0.0, 0.0, 1.0}, true}}, kEye);
+    Image polygon = s.normal;
+    polygon.pixels[0].y = 1.0f;  // object id + 1
+    polygon.pixels[1].y = 2.0f;
+    const FalseColorField f = computeFalseColor(scene, FalseColorView::Fresnel, 0, s.relative_position, s.normal, s.eye, &polygon);
+    EXPECT_NEAR(f.values[0], 0.9, 1e-12);
+    EXPECT_NEAR(f.values[1], 0.04, 1e-12);
+}
+
 TEST(FalseColorMicrofacet, PhongAndBlinnPhongSayTheyHaveNoDOrF) {
     Scene scene = sceneWith({pointLight({1.5, 2.0, 2.5})});
     const Surface s = surfaceOf(spherePoints(), kEye);

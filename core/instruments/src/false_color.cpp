@@ -467,9 +467,13 @@ FalseColorLegend falseColorLegend(const Scene& scene, const FalseColorField& fie
         fill_bar([](double t) { return sequentialColour(t); });
         legend.ticks = {{0.0, "0"}, {0.5, number(0.5 * top)}, {1.0, number(top)}};
         if (has_values) legend.lines.push_back("min " + number(field.min) + "   max " + number(field.max) + " per sr");
-        const double alpha = firstMaterial(scene).roughness * firstMaterial(scene).roughness;
-        legend.lines.push_back("peak 1/(π α²) = " + number(1.0 / (std::numbers::pi * alpha * alpha)) + " at n·h = 1 (object 1, α = " +
-                               number(alpha) + ")");
+        if (scene.objects.size() <= 1) {
+            const double alpha = firstMaterial(scene).roughness * firstMaterial(scene).roughness;
+            legend.lines.push_back("peak 1/(π α²) = " + number(1.0 / (std::numbers::pi * alpha * alpha)) +
+                                   " at n·h = 1 (α = " + number(alpha) + ")");
+        } else {
+            legend.lines.push_back("α = r² of each object; peak 1/(π α²) at n·h = 1");
+        }
         break;
     }
     case FalseColorView::Fresnel:
