@@ -8,7 +8,8 @@
 #                                  into ROOT/src and runs there, as steps: the README's first command
 #                                  (without a display its headless fallback must write a PNG), a full
 #                                  build, the cpu, gl, window and stress tiers (the gl and stress
-#                                  tiers again on OSMesa, Mesa 25.0 still has it), and the .deb built,
+#                                  tiers again on OSMesa, Mesa 25.0 still has it), the web site with
+#                                  this release's Emscripten and ImGui and its browser tests, and the .deb built,
 #                                  installed with `apt install ./shadelab_*.deb` and rendering an example
 #   .ci/debian13.sh remove ROOT    unmounts anything left under ROOT and removes it
 #
@@ -96,6 +97,14 @@ prepare)
     fi
     echo "debian13: $(cat "$root/etc/debian_version") in $root ($((SECONDS - start)) s)"
     mount_all
+    # The new system trusts the certificate authorities the host was given locally (a proxy's, on a CI
+    # machine that reaches the package registries through one): without them npm, which the install
+    # step runs for the web tests, cannot reach its registry. ca-certificates adds them when installed.
+    if compgen -G "/usr/local/share/ca-certificates/*.crt" >/dev/null; then
+        mkdir -p "$root/usr/local/share/ca-certificates"
+        cp /usr/local/share/ca-certificates/*.crt "$root/usr/local/share/ca-certificates/"
+        if [[ -x $root/usr/sbin/update-ca-certificates ]]; then chroot "$root" /usr/sbin/update-ca-certificates >/dev/null; fi
+    fi
     mkdir -p "$root/src/shadelab/.ci"
     cp .ci/install-deps.sh "$root/src/shadelab/.ci/"
     inside "bash .ci/install-deps.sh" || { echo "debian13: the install step failed inside Debian 13" >&2; exit 1; }
@@ -113,6 +122,8 @@ test)
     step "full build" 'bash .ci/build.sh default'
     step "cpu, gl, window and stress tiers" "ctest --preset default -L 'cpu|gl|window|stress'"
     step "gl and stress tiers on OSMesa" "SHADELAB_GL_BACKEND=osmesa ctest --preset default -L 'gl|stress'"
+    # The web build follows this release: Emscripten 3.1.69 and Dear ImGui 1.90.1's sources.
+    step "web site and its browser tests" 'bash .ci/web.sh --build-only && bash tests/web/run.sh build/default build/web/screenshots'
     step ".deb built and installed with apt" \
         'rm -f build/default/packages/shadelab_*.deb && cpack --preset default >build/default/cpack.log &&
          cd build/default/packages && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq ./shadelab_*.deb >/dev/null &&
