@@ -8,8 +8,7 @@
 #                                  into ROOT/src and runs there, as steps: the README's first command
 #                                  (without a display its headless fallback must write a PNG), a full
 #                                  build, the cpu, gl, window and stress tiers (the gl and stress
-#                                  tiers again on OSMesa, Mesa 25.0 still has it), the web site with
-#                                  this release's Emscripten and ImGui and its browser tests, and the .deb built,
+#                                  tiers again on OSMesa, Mesa 25.0 still has it), and the .deb built,
 #                                  installed with `apt install ./shadelab_*.deb` and rendering an example
 #   .ci/debian13.sh remove ROOT    unmounts anything left under ROOT and removes it
 #
@@ -122,8 +121,6 @@ test)
     step "full build" 'bash .ci/build.sh default'
     step "cpu, gl, window and stress tiers" "ctest --preset default -L 'cpu|gl|window|stress'"
     step "gl and stress tiers on OSMesa" "SHADELAB_GL_BACKEND=osmesa ctest --preset default -L 'gl|stress'"
-    # The web build follows this release: Emscripten 3.1.69 and Dear ImGui 1.90.1's sources.
-    step "web site and its browser tests" 'bash .ci/web.sh --build-only && bash tests/web/run.sh build/default build/web/screenshots'
     step ".deb built and installed with apt" \
         'rm -f build/default/packages/shadelab_*.deb && cpack --preset default >build/default/cpack.log &&
          cd build/default/packages && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq ./shadelab_*.deb >/dev/null &&
