@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Fetches the C sources the web build compiles itself, from Debian's own source packages, into
-# third_party/web-src/ (ignored, never committed):
+# build/web-src/ (ignored, never committed):
 #   imgui   Dear ImGui with its backends, the version libimgui-dev has on this release (1.86 on
 #           Debian 12, 1.90.1 on Debian 13), so the desktop and the page run the same ImGui;
 #   giflib  the GIF encoder behind animated GIFs (libgif-dev ships no sources).
@@ -9,7 +9,7 @@
 # checksums when it unpacks. Run again, it does nothing once both folders are there.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-dest=third_party/web-src
+dest=build/web-src
 if [[ -f $dest/imgui/imgui.cpp && -f $dest/giflib/egif_lib.c ]]; then exit 0; fi
 mkdir -p "$dest"
 work=$(mktemp -d /tmp/shadelab-web-src.XXXXXX)
