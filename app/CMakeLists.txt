@@ -129,6 +129,7 @@ if(SHADELAB_BUILD_APP)
         explorer/explorer_app.cpp
         explorer/menu_bar.cpp
         explorer/viewport_click.cpp
+        explorer/viewport_menu.cpp
         explorer/main_loop.cpp
         explorer/platform_glue.cpp
         explorer/screenshots.cpp

@@ -56,6 +56,7 @@ ExplorerApp::ExplorerApp(GlfwWindow& window, ExplorerOptions options, Scene scen
     docs_.last_good_meshes = meshesOf(scene_);  // an edit the renderer refuses goes back to the preset's own mesh
     panel_.resetFor(scene_);
     view_.presentation = options_.presentation;
+    if (options_.touch) glue_.setTouchInput(true);
     view_.screenshot_folder = options_.screenshot_folder.string();
     status_.gl_renderer = Renderer::glRendererString();
     status_.map_filter = defaultFilterText(status_.gl_renderer);
@@ -140,6 +141,7 @@ void ExplorerApp::startViewportGestures() {
     const ImGuiIO& io = ImGui::GetIO();
     const bool imgui_wants_mouse = io.WantCaptureMouse;  // up to date: called after ImGui::NewFrame()
     if (const auto click = viewport_.click.takeClick()) selectAt((*click)[0], (*click)[1]);
+    if (const auto click = viewport_.context_click.takeClick()) viewport_.menu.requested = *click;
     if (const double scroll = glue_.takeScroll(); scroll != 0.0) {
         double x = 0.0, y = 0.0;
         glfwGetCursorPos(window_.handle(), &x, &y);
@@ -154,6 +156,7 @@ void ExplorerApp::startViewportGestures() {
         // Pressed and released before this frame: a click, unless the probe takes it.
         const bool click = press.released && !imgui_wants_mouse && viewport_.contains(press.x, press.y);
         if (click && press.button == GLFW_MOUSE_BUTTON_LEFT && !instruments_.claimsPress(press.mods)) selectAt(press.x, press.y);
+        if (click && press.button == GLFW_MOUSE_BUTTON_RIGHT) viewport_.menu.requested = std::array<double, 2>{press.x, press.y};
         return;
     }
     if (press.button == GLFW_MOUSE_BUTTON_LEFT && instruments_.claimsPress(press.mods)) {
@@ -169,6 +172,7 @@ void ExplorerApp::startViewportGestures() {
     else if (press.button != GLFW_MOUSE_BUTTON_LEFT) return;
     viewport_.camera.beginDrag(which, press.x, press.y, scene_.camera);
     if (which == MouseButton::Left) viewport_.click.pressed(press.x, press.y);  // a click if released where it was pressed
+    if (which == MouseButton::Right) viewport_.context_click.pressed(press.x, press.y);
     if (viewport_.camera.gesture() == CameraGesture::None) return;
     glue_.startDrag(press.button);
     // Catch up with the motion that arrived between the press and this frame.
@@ -400,6 +404,12 @@ void ExplorerApp::writeLayoutFile() {
             text += line;
         }
     }
+    for (const auto& [name, r] : viewport_.menu.widget_rects) {
+        std::snprintf(line, sizeof line, "%s %.1f %.1f %.1f %.1f\n", name.c_str(), r.x, r.y, r.w, r.h);
+        text += line;
+    }
+    std::snprintf(line, sizeof line, "selected_object %zu\n", clampSelection(scene_, panel_.selected_object));
+    text += line;
     std::snprintf(line, sizeof line, "grab_min_size %.1f\n", ImGui::GetStyle().GrabMinSize);
     text += line;
     std::snprintf(line, sizeof line, "text_height %.1f\n", ImGui::GetTextLineHeight());
@@ -458,6 +468,7 @@ void ExplorerApp::frame() {
         instruments_.drawWindows(scene_, renderer_, resolvedObjects(), panel_.selected_light, glue_.uiScale(), presenting);
     if (options_.frames > 0) instruments_.idleWork(InstrumentContext{scene_, renderer_, resolvedObjects()});  // no idle turns
     instruments_.drawOverlays(scene_, glue_.uiScale());
+    carryOut(drawViewportMenu(viewport_.menu, scene_, presenting, docs_.history.canUndo(), docs_.history.canRedo()));
     if (panel_.animate_request) slides_.openAnimate(*std::exchange(panel_.animate_request, std::nullopt), scene_);
     slides_.setRecordingFolder(view_.screenshot_folder);
     if (slides_.draw(scene_, docs_.document.baseDirectory(), docs_.document.hasPath() ? docs_.document.path().string() : "untitled",

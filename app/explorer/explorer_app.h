@@ -28,6 +28,7 @@
 #include "panel.h"
 #include "platform_glue.h"
 #include "screenshots.h"
+#include "viewport_menu.h"
 
 #include "shadelab/renderer.h"
 #include "shadelab/scene.h"
@@ -56,6 +57,7 @@ struct ExplorerOptions {
     std::filesystem::path screenshot_folder;                 // viewport screenshots (S); empty: cwd
     std::optional<std::filesystem::path> layout_file;        // hidden: widget rectangles for the tests
     bool presentation = false;                               // start with only the scene (Tab)
+    bool touch = false;                                      // larger hit areas (PlatformGlue::setTouchInput)
     InstrumentOptions instruments;                           // instruments to open at start-up
     // display.json as read at start-up (explorer_main.cpp); the explorer applies its scale and theme and
     // writes it back on quit with the window's place and the open instruments.
@@ -91,6 +93,8 @@ struct ViewportState {
     float fb_scale_y = 1.0f;
     CameraControl camera;     // an orbit (left) or pan (right, middle) drag in progress
     ClickTracker click;       // a left press that may be a click (select) rather than an orbit
+    ClickTracker context_click;  // a right press that may be a click (the context menu) rather than a pan
+    ViewportMenuState menu;      // the context menu (viewport_menu.h)
     bool contains(double x, double y) const {
         return x >= rect.x && y >= rect.y && x < rect.x + rect.z && y < rect.y + rect.w;
     }
@@ -141,6 +145,8 @@ private:
     void startViewportGestures();
     // A click at window point (x, y) selects the object under it (viewport_click.cpp).
     void selectAt(double x, double y);
+    // What the viewport's context menu chose (viewport_click.cpp).
+    void carryOut(const ViewportMenuChoice& choice);
     // No widget is held and no mouse button is down: the scene is not in the middle of an edit.
     bool sceneSettled() const;
 

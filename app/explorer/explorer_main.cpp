@@ -139,6 +139,10 @@ int main(int argc, char** argv) {
         cli.add_option("--view-light", view_light, "With --view: the light it shows, numbered from 1 as in the panel");
     bool presentation = false;
     cli.add_flag("--presentation", presentation, "Start in presentation mode: only the scene (Tab shows everything)");
+    bool touch = false;
+    cli.add_flag("--touch", touch,
+                 "For a touch screen: larger hit areas around every widget (the web page sets it where the pointer is a "
+                 "finger)");
     std::string backend;
     cli.add_option("--backend", backend, "Without a display: the backend shadelab-render renders with (egl, osmesa or auto)");
     bool print_data_dir = false;
@@ -272,6 +276,7 @@ int main(int argc, char** argv) {
     }
     options.screenshot_folder = screenshot_dir;
     options.presentation = presentation;
+    options.touch = touch;
     if (!open_instruments.empty()) {
         std::string error;
         const auto names = parseInstruments(open_instruments, error);

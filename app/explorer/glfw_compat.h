@@ -11,10 +11,17 @@
 
 #include <cstdlib>
 
+#ifdef __EMSCRIPTEN__
+#include <emscripten/html5.h>
+#include <emscripten/version.h>
+#endif
+
 // GLFW 3.2 (Emscripten's own JavaScript GLFW in the web build) lacks four 3.3 functions the explorer
-// calls. They are given here with 3.3's names and a browser's answers: the content scale is 1 (the
-// page sizes the canvas in device pixels itself), the work area is the screen, and errors come as
-// exceptions from the calls that fail. The web build includes this header in every explorer source.
+// calls. They are given here with 3.3's names and a browser's answers: the content scale is the
+// page's devicePixelRatio (the page sizes the canvas in device pixels, and window units are canvas
+// pixels, so a phone's or a tablet's UI is enlarged as a HiDPI monitor's is), the work area is the
+// screen, and errors come as exceptions from the calls that fail. The web build includes this header
+// in every explorer source.
 #if GLFW_VERSION_MAJOR == 3 && GLFW_VERSION_MINOR < 3
 #define GLFW_SCALE_TO_MONITOR 0x0002200C          // window hints 3.2 does not know, and ignores
 #define GLFW_COCOA_RETINA_FRAMEBUFFER 0x00023001
@@ -23,8 +30,9 @@ inline int glfwGetError(const char** description) {
     return 0;
 }
 inline void glfwGetWindowContentScale(GLFWwindow*, float* x, float* y) {
-    if (x != nullptr) *x = 1.0f;
-    if (y != nullptr) *y = 1.0f;
+    const float ratio = static_cast<float>(emscripten_get_device_pixel_ratio());
+    if (x != nullptr) *x = ratio > 0.0f ? ratio : 1.0f;
+    if (y != nullptr) *y = ratio > 0.0f ? ratio : 1.0f;
 }
 using GLFWwindowcontentscalefun = void (*)(GLFWwindow*, float, float);
 inline GLFWwindowcontentscalefun glfwSetWindowContentScaleCallback(GLFWwindow*, GLFWwindowcontentscalefun) {
@@ -51,6 +59,18 @@ inline void hintPlatformFromEnvironment() {
     const bool has_wayland = wayland != nullptr && *wayland != '\0';
     const bool has_x11 = x11 != nullptr && *x11 != '\0';
     glfwInitHint(GLFW_PLATFORM, has_x11 && !has_wayland ? GLFW_PLATFORM_X11 : GLFW_ANY_PLATFORM);
+#endif
+}
+
+// A scroll callback's offset (either axis) in wheel steps, positive away from the user (zoom in, scroll
+// up), as desktop GLFW gives it. Emscripten's GLFW before 3.1.8 passes the browser's WheelEvent.deltaY
+// instead: CSS pixels (100 per notch in Chromium), positive towards the user. From 3.1.8 it passes
+// steps, as the desktop does.
+inline double wheelSteps(double offset) {
+#if defined(__EMSCRIPTEN__) && (__EMSCRIPTEN_major__ * 10000 + __EMSCRIPTEN_minor__ * 100 + __EMSCRIPTEN_tiny__) < 30108
+    return -offset / 100.0;
+#else
+    return offset;
 #endif
 }
 

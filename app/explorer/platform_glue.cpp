@@ -1,5 +1,6 @@
 #include "platform_glue.h"
 
+#include "glfw_compat.h"
 #include "imgui_compat.h"
 #include "ui_font.h"
 
@@ -95,6 +96,7 @@ void PlatformGlue::buildFonts() {
     style.WindowRounding = 0.0f;
     style.FrameRounding = 2.0f;
     style.Colors[ImGuiCol_WindowBg].w = 1.0f;
+    if (touch_input_) style.TouchExtraPadding = ImVec2(4.0f, 4.0f);
     style.ScaleAllSizes(ui_scale_);
     ImGui::GetStyle() = style;
     if (fonts_built_) {
@@ -142,6 +144,12 @@ void PlatformGlue::setUserScale(float scale) {
 
 void PlatformGlue::setLightTheme(bool light) {
     light_theme_ = light;
+    fonts_dirty_ = true;
+    listener_.requestFrames(kFramesAfterInput);
+}
+
+void PlatformGlue::setTouchInput(bool touch) {
+    touch_input_ = touch;
     fonts_dirty_ = true;
     listener_.requestFrames(kFramesAfterInput);
 }
@@ -228,7 +236,8 @@ void PlatformGlue::onCursorPos(GLFWwindow* window, double x, double y) {
     glue.listener_.cursorMoved(x, y);
 }
 
-void PlatformGlue::onScroll(GLFWwindow* window, double dx, double dy) {
+void PlatformGlue::onScroll(GLFWwindow* window, double raw_dx, double raw_dy) {
+    const double dx = glfw_compat::wheelSteps(raw_dx), dy = glfw_compat::wheelSteps(raw_dy);
     ImGui_ImplGlfw_ScrollCallback(window, dx, dy);
     PlatformGlue& glue = from(window);
     glue.listener_.requestFrames(kFramesAfterInput);

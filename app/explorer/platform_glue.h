@@ -85,6 +85,9 @@ public:
     void setUserScale(float scale);
     // The high-contrast light theme instead of the dark one (applied at the start of the next frame).
     void setLightTheme(bool light);
+    // Fingers rather than a mouse point at the widgets: every widget's hit area grows by ImGui's
+    // TouchExtraPadding, 4 window units (times the UI scale) on each side, without moving anything.
+    void setTouchInput(bool touch);
     // Fullscreen on the monitor the window overlaps most, or back to the size and position it had.
     void toggleFullscreen();
     bool fullscreen() const;
@@ -127,6 +130,7 @@ private:
     float fb_scale_ = 1.0f;
     float user_scale_ = 1.0f;
     bool light_theme_ = false;
+    bool touch_input_ = false;
     WindowPlacement windowed_;  // where the window was before fullscreen
     bool fonts_built_ = false;
     bool fonts_dirty_ = false;  // the content scale changed: rebuild the font atlas

@@ -65,6 +65,11 @@ constexpr std::array kShortcuts{
 
 std::span<const Shortcut> shortcutTable() { return kShortcuts; }
 
+const Shortcut* shortcutFor(Command command) {
+    const auto found = std::find_if(kShortcuts.begin(), kShortcuts.end(), [&](const Shortcut& s) { return s.command == command; });
+    return found == kShortcuts.end() ? nullptr : &*found;
+}
+
 std::optional<Command> commandForKey(int key, int mods) {
     const int relevant = mods & (kModShift | kModControl | kModAlt);
     for (const Shortcut& s : kShortcuts) {

@@ -75,6 +75,9 @@ struct Shortcut {
 // Every shortcut, in the order the help window lists them.
 std::span<const Shortcut> shortcutTable();
 
+// The first shortcut of `command` in the table (its keys and description); nullptr when it has none.
+const Shortcut* shortcutFor(Command command);
+
 // The command bound to a key press, if any. Only Shift, Ctrl and Alt count: Caps Lock, Num Lock and
 // Super are ignored, so "B" works with Caps Lock on.
 std::optional<Command> commandForKey(int key, int mods);

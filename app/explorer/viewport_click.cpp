@@ -1,6 +1,7 @@
-// viewport_click.cpp — a click in the viewport selects the object under the cursor (explorer_app.h,
-// selection_outline.h). Selection is the explorer's state, like the panel's selected light: it is not
-// a scene edit and makes no step in the edit history.
+// viewport_click.cpp — clicks on the viewport: a left click selects the object under the cursor
+// (explorer_app.h, selection_outline.h), a right click opens the context menu (viewport_menu.h).
+// Selection is the explorer's state, like the panel's selected light: it is not a scene edit and
+// makes no step in the edit history.
 #include "explorer_app.h"
 
 #include "scene_objects.h"
@@ -15,6 +16,7 @@ void ExplorerApp::dragEnded() {
     double x = 0.0, y = 0.0;
     glfwGetCursorPos(window_.handle(), &x, &y);
     viewport_.click.released(x, y);  // a left press released where it was pressed: selectAt on the next frame
+    viewport_.context_click.released(x, y);  // a right one: the context menu on the next frame
 }
 
 bool ExplorerApp::sceneSettled() const {
@@ -40,6 +42,13 @@ void ExplorerApp::selectAt(double x, double y) {
         status_.message = "Selected " + scene_.objects[*pick.object].name;
     }
     requestFrames(kFramesAfterInput);
+}
+
+void ExplorerApp::carryOut(const ViewportMenuChoice& choice) {
+    if (choice.select) selectAt(viewport_.menu.at[0], viewport_.menu.at[1]);
+    if (choice.model) scene_.model = *choice.model;
+    if (choice.command) runCommand(*choice.command);
+    if (choice.copy_link) copyLink();
 }
 
 }  // namespace shadelab::app

@@ -1,6 +1,7 @@
 # The web site (cmake --preset web, docs/web.md): the explorer linked for WebGL2, with its page and
 # the files it preloads into the virtual file system, all in build/web/site/:
 #   index.html      app/web/shell.html: the canvas, the Open button, the URL parameters
+#   touch.js        app/web/touch.js: fingers on the canvas as the explorer's mouse input
 #   shadelab.js     Emscripten's runtime and the page glue
 #   shadelab.wasm   the explorer
 #   shadelab.data   the preloaded files, at the paths the desktop's installed layout has:
@@ -33,5 +34,7 @@ target_link_options(shadelab PRIVATE
 # htmlmin patch, which crashes).
 add_custom_command(TARGET shadelab POST_BUILD
     COMMAND ${CMAKE_COMMAND} -E copy ${PROJECT_SOURCE_DIR}/app/web/shell.html ${SHADELAB_SITE_DIR}/index.html
+    COMMAND ${CMAKE_COMMAND} -E copy ${PROJECT_SOURCE_DIR}/app/web/touch.js ${SHADELAB_SITE_DIR}/touch.js
     VERBATIM)
-set_property(TARGET shadelab APPEND PROPERTY LINK_DEPENDS ${PROJECT_SOURCE_DIR}/app/web/shell.html)
+set_property(TARGET shadelab APPEND PROPERTY LINK_DEPENDS ${PROJECT_SOURCE_DIR}/app/web/shell.html
+                                                          ${PROJECT_SOURCE_DIR}/app/web/touch.js)

@@ -3,6 +3,7 @@
 # desktop shadelab-render --backend egl at 320x240 as the references, serves the site on 127.0.0.1
 # (a free port; the server is stopped by its PID on every exit), and runs
 #   web_test.mjs       every example against its reference, embed mode, bad parameters;
+#   touch_test.mjs     an emulated tablet: orbit, pinch, tap, long press, the panel by touch, the wheel;
 #   interact_test.mjs  slider, undo and redo, Save and Open, random input, screenshots; then the
 #                      downloaded preset is rendered with the desktop shadelab-render and compared
 #                      with the page's picture of it, within web_test's bound.
@@ -39,6 +40,7 @@ done
 status=0
 node tests/web/web_test.mjs "http://127.0.0.1:$port" "$work/ref" || status=1
 mkdir -p "$work/interact" "$shots"
+node tests/web/touch_test.mjs "http://127.0.0.1:$port" "$shots" || status=1
 if node tests/web/interact_test.mjs "http://127.0.0.1:$port" "$work/interact" "$shots"; then
     # The downloaded preset, rendered on the desktop, against the page's picture of the same scene.
     mkdir -p "$work/roundtrip"

@@ -1,0 +1,209 @@
+// touch_test.mjs — the explorer on an emulated tablet (768x1024 CSS pixels at devicePixelRatio 2, a
+// touch screen), driven with puppeteer's touch events only (app/web/touch.js):
+//   node tests/web/touch_test.mjs SITE_URL SCREENSHOT_DIR
+//   - the page reads the finger as a coarse pointer and the UI scale follows devicePixelRatio;
+//   - one finger dragged across the viewport orbits: the camera's direction changes, its distance
+//     to the target does not;
+//   - two fingers spread apart zoom in by the steps the pinch makes (0.9 per step), pinched together
+//     zoom out;
+//   - a tap on the blue cube and one on the green knot select them;
+//   - a long press on the viewport opens its context menu, and a tap on an entry carries it out; a long
+//     press on the shininess slider opens the slider's own menu;
+//   - a one-finger drag on the shininess slider changes the shininess (the panel works by touch);
+//   - the mouse wheel zooms by 100 CSS pixels of deltaY per step (glfw_compat.h: wheelSteps);
+//   - SCREENSHOT_DIR/web-tablet.png: the explorer on the tablet with its panel.
+// The scene is read back through Copy link (the context menu's), decoded here as docs/links.md says.
+import fs from 'node:fs';
+import path from 'node:path';
+import zlib from 'node:zlib';
+import { launchBrowser, settle, layout } from './page_helpers.mjs';
+
+const [site, shots] = process.argv.slice(2);
+const kCssW = 768, kCssH = 1024, kRatio = 2;
+const kLongPressMs = 500;  // touch.js
+const browser = await launchBrowser([`--window-size=${kCssW},${kCssH}`]);
+let failures = 0;
+const fail = (m) => { failures += 1; console.log(`FAIL ${m}`); };
+const check = (ok, m) => (ok ? console.log(`ok   ${m}`) : fail(m));
+
+// A link's scene: '#scene=' + format letter + base64url of LEB128 lengths and the JSON (j) or a zlib
+// stream of it (z).
+function sceneOfLink(link) {
+  const payload = decodeURIComponent(link.slice(link.indexOf('#scene=') + '#scene='.length));
+  const bytes = Buffer.from(payload.slice(1), 'base64url');
+  let at = 0;
+  const leb = () => { let v = 0, shift = 0, b; do { b = bytes[at++]; v += (b & 127) * 2 ** shift; shift += 7; } while (b & 128); return v; };
+  const n = leb();
+  if (payload[0] === 'j') return JSON.parse(bytes.subarray(at, at + n).toString('utf8'));
+  leb();  // the JSON's length
+  return JSON.parse(zlib.inflateSync(bytes.subarray(at, at + n)).toString('utf8'));
+}
+const sub = (a, b) => a.map((v, i) => v - b[i]);
+const norm = (a) => Math.hypot(...a);
+
+const page = await browser.newPage();
+await page.setViewport({ width: kCssW, height: kCssH, deviceScaleFactor: kRatio, hasTouch: true, isMobile: true });
+const errors = [];
+page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+page.on('pageerror', (e) => errors.push(String(e)));
+await page.goto(`${site}/?preset=spot-floor-objects`);
+await settle(page);
+const touch = page.touchscreen;
+// Window units (canvas pixels) to the CSS pixels touches are given in.
+const css = (x, y) => [x / kRatio, y / kRatio];
+const centreOf = (r) => css(r[0] + r[2] / 2, r[1] + r[3] / 2);
+
+async function waitForLayout(predicate, what) {
+  for (let i = 0; i < 100; ++i) {
+    const rects = await layout(page);
+    if (predicate(rects)) return rects;
+    await new Promise((r) => setTimeout(r, 100));
+  }
+  throw new Error(`the layout file never showed ${what}`);
+}
+async function longPress(x, y) {
+  const finger = await touch.touchStart(x, y);
+  await new Promise((r) => setTimeout(r, kLongPressMs + 300));
+  await finger.end();
+  await settle(page);
+}
+// The scene now: Copy link from the viewport's context menu, opened by a long press at (x, y).
+async function currentScene(x, y) {
+  await page.evaluate(() => { shadelabPage.copiedLink = null; });
+  await longPress(x, y);
+  const rects = await waitForLayout((r) => r['viewport_menu.copy_link'], 'the context menu');
+  await touch.tap(...centreOf(rects['viewport_menu.copy_link']));
+  try {
+    await page.waitForFunction(() => shadelabPage.copiedLink, { timeout: 30000 });
+  } catch (error) {
+    await page.screenshot({ path: path.join(shots, 'web-tablet-failed.png') });
+    throw new Error(`Copy link from the context menu gave no link (screenshot: web-tablet-failed.png): ${error.message}`);
+  }
+  await settle(page);
+  return sceneOfLink(await page.evaluate(() => shadelabPage.copiedLink));
+}
+async function drag(from, to, steps = 12) {
+  const finger = await touch.touchStart(...from);
+  for (let i = 1; i <= steps; ++i) await finger.move(from[0] + (to[0] - from[0]) * i / steps, from[1] + (to[1] - from[1]) * i / steps);
+  await finger.end();
+  await settle(page);
+}
+async function pinch(centre, fromGap, toGap, steps = 10) {
+  const a = await touch.touchStart(centre[0] - fromGap / 2, centre[1]);
+  const b = await touch.touchStart(centre[0] + fromGap / 2, centre[1]);
+  for (let i = 1; i <= steps; ++i) {
+    const gap = fromGap + (toGap - fromGap) * i / steps;
+    await a.move(centre[0] - gap / 2, centre[1]);
+    await b.move(centre[0] + gap / 2, centre[1]);
+  }
+  await a.end();
+  await b.end();
+  await settle(page);
+}
+
+const coarse = await page.evaluate(() => matchMedia('(pointer: coarse)').matches);
+let rects = await layout(page);
+const view = rects.viewport;
+check(coarse, `the emulated tablet's pointer is coarse (the page passes --touch)`);
+// The UI scale follows devicePixelRatio: ImGui's text line is twice its desktop height (DejaVu Sans
+// at 15 px: 17 px at scale 1).
+check(rects.text_height && rects.text_height[0] >= 30, `text line ${rects.text_height} window units at devicePixelRatio ${kRatio}`);
+await page.screenshot({ path: path.join(shots, 'web-tablet.png') });
+const middle = css(view[0] + view[2] * 0.5, view[1] + view[3] * 0.35);
+// Where Copy link's menu is opened: the viewport's top left corner, clear of the objects.
+const menuCorner = css(view[0] + 40, view[1] + 40);
+// The centroid of the canvas pixels `match` accepts, in CSS pixels, within the viewport.
+async function colourCentre(match) {
+  return page.evaluate((view, matchText) => {
+    const match = new Function('r', 'g', 'b', `return ${matchText};`);
+    const canvas = document.getElementById('canvas');
+    const c = document.createElement('canvas');
+    c.width = canvas.width; c.height = canvas.height;
+    const g = c.getContext('2d');
+    g.drawImage(canvas, 0, 0);
+    const d = g.getImageData(0, 0, c.width, c.height).data;
+    let sx = 0, sy = 0, n = 0;
+    for (let y = Math.ceil(view[1]); y < view[1] + view[3]; y += 2)
+      for (let x = Math.ceil(view[0]); x < view[0] + view[2]; x += 2) {
+        const i = 4 * (y * c.width + x);
+        if (match(d[i], d[i + 1], d[i + 2])) { sx += x; sy += y; n += 1; }
+      }
+    return n ? [sx / n / devicePixelRatio, sy / n / devicePixelRatio, n] : null;
+  }, view, match);
+}
+{  // tap to select: the blue cube (object 2) and the green knot (object 4); the red sphere is cut by
+   // the narrow viewport's edge
+  for (const [name, index, match] of [['cube', 2, 'b > 100 && r < 60 && g < 100'], ['knot', 4, 'g > 80 && r < 60 && b < 80']]) {
+    const at = await colourCentre(match);
+    if (!at) { fail(`no ${name} pixels found to tap`); continue; }
+    await touch.tap(at[0], at[1]);
+    await settle(page);
+    const selected = (await layout(page)).selected_object;
+    check(selected && selected[0] === index, `a tap on the ${name} at (${at[0].toFixed(0)}, ${at[1].toFixed(0)}) selects object ${selected} (expected ${index})`);
+  }
+}
+const start = await currentScene(...menuCorner);
+const startDistance = norm(sub(start.camera.eye, start.camera.target));
+
+{  // orbit
+  await drag(middle, [middle[0] + 120, middle[1] + 40]);
+  const after = await currentScene(...menuCorner);
+  const d = norm(sub(after.camera.eye, after.camera.target));
+  const moved = norm(sub(after.camera.eye, start.camera.eye));
+  check(moved > 0.5 && Math.abs(d - startDistance) < 1e-3 * startDistance,
+        `one finger orbits: the eye moved ${moved.toFixed(3)}, the distance ${startDistance.toFixed(4)} -> ${d.toFixed(4)}`);
+  start.camera = after.camera;
+}
+{  // pinch: 100 -> 200 CSS pixels apart is ln 2 / ln(1/0.9) = 6.6 steps, of which 6 whole ones
+  await pinch(middle, 100, 200);
+  const zoomedIn = await currentScene(...menuCorner);
+  const ratioIn = norm(sub(zoomedIn.camera.eye, zoomedIn.camera.target)) / norm(sub(start.camera.eye, start.camera.target));
+  check(Math.abs(ratioIn - 0.9 ** 6) < 1e-3, `two fingers spread 100 -> 200 px: distance x${ratioIn.toFixed(4)} (0.9^6 = ${(0.9 ** 6).toFixed(4)})`);
+  await pinch(middle, 200, 100);
+  const zoomedOut = await currentScene(...menuCorner);
+  const ratioOut = norm(sub(zoomedOut.camera.eye, zoomedOut.camera.target)) / norm(sub(zoomedIn.camera.eye, zoomedIn.camera.target));
+  check(ratioOut > 1.5, `two fingers pinched 200 -> 100 px: distance x${ratioOut.toFixed(4)} (zoom out)`);
+}
+
+{  // the context menu's entries, tapped: GGX
+  await longPress(...middle);
+  rects = await waitForLayout((r) => r['viewport_menu.model.ggx'], 'the context menu');
+  await touch.tap(...centreOf(rects['viewport_menu.model.ggx']));
+  await settle(page);
+  const scene = await currentScene(...menuCorner);
+  check(scene.model === 'ggx', `long press, then a tap on the menu's GGX: the model is ${scene.model}`);
+  start.objects = scene.objects;
+}
+{  // the panel by touch: a drag on the shininess slider, and a long press on it
+  rects = await layout(page);
+  const slider = rects.shininess;
+  if (!slider) throw new Error('the layout file names no shininess slider');
+  const y = slider[1] + slider[3] / 2;
+  await drag(css(slider[0] + slider[2] * 0.5, y), css(slider[0] + slider[2] * 0.8, y));
+  const scene = await currentScene(...menuCorner);
+  const shininessOf = (objects) => objects.map((o) => o.material.shininess).join(', ');
+  check(shininessOf(scene.objects) !== shininessOf(start.objects),
+        `a drag on the shininess slider: shininess ${shininessOf(start.objects)} -> ${shininessOf(scene.objects)}`);
+  await longPress(...css(slider[0] + slider[2] * 0.3, y));
+  const menu = await waitForLayout((r) => r['animate.menu_item'], "the slider's context menu");
+  check(Boolean(menu['animate.menu_item']), `a long press on the shininess slider opens its menu ("Animate this field...")`);
+  await touch.tap(...menuCorner);  // a tap outside closes it, as a click does
+  await settle(page);
+}
+{  // beside touch, the mouse: a wheel event of deltaY CSS pixels is -deltaY / 100 zoom steps (one
+   // notch of a mouse is 100 in Chromium at devicePixelRatio 1), as glfw_compat.h's wheelSteps says
+  const before = await currentScene(...menuCorner);
+  await page.evaluate(() => window.addEventListener('wheel', (e) => { window.__wheelDeltaY = e.deltaY; }, { capture: true }));
+  await page.mouse.move(...middle);
+  await page.mouse.wheel({ deltaY: -100 });
+  await settle(page);
+  const deltaY = await page.evaluate(() => window.__wheelDeltaY);
+  const after = await currentScene(...menuCorner);
+  const ratio = norm(sub(after.camera.eye, after.camera.target)) / norm(sub(before.camera.eye, before.camera.target));
+  const expected = 0.9 ** (-deltaY / 100);
+  check(Math.abs(ratio - expected) < 1e-3, `a wheel event of deltaY ${deltaY}: distance x${ratio.toFixed(4)} (expected ${expected.toFixed(4)})`);
+}
+check(errors.length === 0, `no console errors${errors.length ? ': ' + errors.join(' | ') : ''}`);
+await browser.close();
+console.log(failures ? `touch_test: ${failures} FAILED` : 'touch_test: all passed');
+process.exit(failures ? 1 : 0);
