@@ -45,12 +45,16 @@ void helpWindow(DialogState& state, float ui_scale) {
         ImGui::BulletText("Left drag: orbit around the target");
         ImGui::BulletText("Right or middle drag: pan");
         ImGui::BulletText("Wheel: zoom");
+        ImGui::BulletText("Click: select the object under the cursor");
+        ImGui::BulletText("Right click: the viewport's menu (model, shading, instruments, camera, Copy link)");
         ImGui::BulletText("Ctrl+click (or click with the probe tool, V): probe the point: n, l, v, r, h and the numbers");
         ImGui::Spacing();
         ImGui::TextWrapped("Right-click a slider of the panel (shininess, field of view, a light's position or cutoff, the "
                            "eye) for \"Animate this field...\": a GIF or numbered PNGs of it moving. View > Record "
                            "viewport records what the viewport shows into a GIF.");
         ImGui::TextWrapped("Drop a .json preset or an .obj file on the window to open it.");
+        ImGui::TextWrapped("On a touch screen (the web page): one finger orbits or drags a slider, two fingers pinch to "
+                           "zoom, a tap clicks, and a long press is a right click.");
     }
     ImGui::End();
 }

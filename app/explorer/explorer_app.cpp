@@ -408,8 +408,6 @@ void ExplorerApp::writeLayoutFile() {
         std::snprintf(line, sizeof line, "%s %.1f %.1f %.1f %.1f\n", name.c_str(), r.x, r.y, r.w, r.h);
         text += line;
     }
-    std::snprintf(line, sizeof line, "selected_object %zu\n", clampSelection(scene_, panel_.selected_object));
-    text += line;
     std::snprintf(line, sizeof line, "grab_min_size %.1f\n", ImGui::GetStyle().GrabMinSize);
     text += line;
     std::snprintf(line, sizeof line, "text_height %.1f\n", ImGui::GetTextLineHeight());

@@ -462,7 +462,7 @@ void objectSection(Scene& scene, PanelState& state, const PanelEnvironment& env)
 }
 
 void cameraSection(Scene& scene, PanelState& state, PanelRequests& requests) {
-    ImGui::TextDisabled("Viewport: left drag orbits, right/middle drag pans, wheel zooms.");
+    ImGui::TextDisabled("Viewport: left drag orbits, right/middle drag pans, wheel zooms, right click: menu.");
     Camera& c = scene.camera;
     const ImGuiID fov_id = ImGui::GetID("Field of view");
     double fov = c.fov_deg;

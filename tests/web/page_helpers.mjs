@@ -25,7 +25,7 @@ export async function settle(page) {
 }
 
 // The layout file's lines by name: widget rectangles [x, y, w, h] in window units (canvas pixels),
-// and single values (selected_object, text_height) as [value].
+// and single values (text_height) as [value].
 export async function layout(page) {
   const text = await page.evaluate(() => new TextDecoder().decode(Module.FS.readFile('/tmp/shadelab-layout.txt')));
   const rects = {};

@@ -138,8 +138,9 @@ async function colourCentre(match) {
     if (!at) { fail(`no ${name} pixels found to tap`); continue; }
     await touch.tap(at[0], at[1]);
     await settle(page);
-    const selected = (await layout(page)).selected_object;
-    check(selected && selected[0] === index, `a tap on the ${name} at (${at[0].toFixed(0)}, ${at[1].toFixed(0)}) selects object ${selected} (expected ${index})`);
+    // The selected object's outline names it (selection.<index>.pane0).
+    const selected = Object.keys(await layout(page)).filter((k) => /^selection\.[0-9]+\.pane0$/.test(k)).map((k) => Number(k.split('.')[1]));
+    check(selected.length === 1 && selected[0] === index, `a tap on the ${name} at (${at[0].toFixed(0)}, ${at[1].toFixed(0)}) selects object ${selected} (expected ${index})`);
   }
 }
 const start = await currentScene(...menuCorner);

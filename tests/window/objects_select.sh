@@ -1,7 +1,8 @@
 # objects_select.sh — sourced by run_window_tests.sh (mode "objects"): a scene of two objects. The
 # normal glyphs are drawn on both. The first object starts selected and outlined; a click on the second selects it (the
 # layout file's "selection.<index>.pane0" line moves to it) and moves the outline; a click on the
-# background and an orbit drag that starts on the first object keep the selection. The outline is an
+# background and an orbit drag that starts on the first object keep the selection. A right click opens
+# the viewport's context menu (viewport_menu.h), whose entries select and set the model. The outline is an
 # explorer overlay: the window shows it, the viewport screenshot (S) does not.
 
 outline_colour="255,160,40"  # selection_outline.cpp: kOutlineColour
@@ -82,5 +83,26 @@ run_objects() {
     expect_selection 1 "after Ctrl+Z"
     click_at "$bx" "$by"
     expect_selection 0 "after clicking the ball"
+
+    step "a right click on the cube opens the viewport's menu; its Select entry selects the cube, its GGX entry sets the model"
+    read -r cx cy <<<"$(point_of pane.0 0.74 0.52)"
+    xdotool mousemove --window "$wid" "$cx" "$cy"
+    sleep 0.3
+    xdotool click 3
+    wait_for_widget viewport_menu.select 10 || fail "a right click on the viewport opened no menu"
+    click_widget viewport_menu.select
+    expect_selection 1 "after the menu's Select on the cube"
+    wait_for_widget ! viewport_menu 10 || fail "the menu stayed open after its entry was chosen"
+    xdotool mousemove --window "$wid" "$cx" "$cy"
+    sleep 0.3
+    xdotool click 3
+    wait_for_widget viewport_menu.model.ggx 10 || fail "the second right click opened no menu"
+    click_widget viewport_menu.model.ggx
+    local deadline=$((SECONDS + 10))
+    until [[ $(title_of) == *modified* ]]; do
+        ((SECONDS < deadline)) || fail "the menu's GGX did not change the scene (title: $(title_of))"
+        sleep 0.2
+    done
+    echo "after the menu's GGX: $(title_of)"
     completed=1
 }
