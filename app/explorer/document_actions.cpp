@@ -13,6 +13,7 @@
 #include "shortcuts.h"
 
 #include "shadelab/file_writer.h"
+#include "shadelab/link_loader.h"
 #include "shadelab/mesh.h"
 #include "shadelab/preset.h"
 #include "shadelab/scene_link.h"
@@ -142,6 +143,19 @@ void ExplorerApp::openPreset(const fs::path& path, bool discard_changes) {
             persistRecent();
         }
     }
+}
+
+void ExplorerApp::openLink(const std::string& link) {
+    try {
+        const LoadedLink loaded = loadLink(link, examplesDir());
+        for (const std::string& warning : loaded.warnings) std::cerr << "shadelab: link: " << warning << "\n";
+        useScene(withFullFilePaths(loaded.scene, loaded.files), {}, "open a link");
+        status_.message = "Opened a link";
+    } catch (const std::exception& e) {
+        std::cerr << "shadelab: " << e.what() << " (the scene on screen stays)\n";
+        dialogs_.errors.push_back(std::string("Cannot open the link.\n\n") + e.what());
+    }
+    requestFrames(kFramesAfterInput);
 }
 
 void ExplorerApp::useScene(const Scene& scene, const fs::path& path, const std::string& label) {

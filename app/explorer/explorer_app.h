@@ -180,6 +180,10 @@ private:
     // load is reported in an error dialog and leaves the current scene as it was; a preset that loads
     // but whose OBJ does not opens with its reference kept (noteMeshRefused).
     void openPreset(const std::filesystem::path& path, bool discard_changes = false);
+    // A link (links.md) opened while running: the scene replaces the current one as an untitled document,
+    // a step of the edit history that Ctrl+Z undoes, as a dropped preset does. A link that cannot be read
+    // leaves the scene as it is; its message goes to stderr (the page shows it) and into an error dialog.
+    void openLink(const std::string& link);
     // Makes `scene` the document; a `path` under an example folder opens read-only. It is a step of
     // the edit history, named `label` (default: "open <file name>").
     void useScene(const Scene& scene, const std::filesystem::path& path, const std::string& label = {});

@@ -99,6 +99,7 @@ bool ExplorerApp::tick() {
         filesDropped(chosen);
         requestFrames(kFramesAfterInput);
     }
+    for (const std::string& link : platform_files::takeOpenedLinks()) openLink(link);
     if (instruments_.poll(renderer_)) requestFrames(kFramesAfterInput);
     if (!scripted && loop_.frames_pending == 0) return true;
     if (loop_.frames_pending > 0) --loop_.frames_pending;

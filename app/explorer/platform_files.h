@@ -21,6 +21,11 @@ void fileWritten(const std::filesystem::path& path);
 // Files the user picked in the page since the last call, taken once (always empty on the desktop).
 std::vector<std::filesystem::path> takeChosenFiles();
 
+// Links the page was sent to while open (a link pasted into the address bar changes only its
+// fragment, so the page is not loaded again), since the last call, taken once; each is the page's whole
+// address. Always empty on the desktop. Any length arrives: the link reader refuses what is too long.
+std::vector<std::string> takeOpenedLinks();
+
 // File > Copy link put `url` in GLFW's clipboard, which in the browser stays inside the page: there the
 // link also goes into the system clipboard (where the browser allows it) and into the address bar, so
 // it can be copied or bookmarked from there. The desktop has nothing more to do.

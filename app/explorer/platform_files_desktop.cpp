@@ -7,6 +7,8 @@ void fileWritten(const std::filesystem::path&) {}
 
 std::vector<std::filesystem::path> takeChosenFiles() { return {}; }
 
+std::vector<std::string> takeOpenedLinks() { return {}; }
+
 void linkCopied(const std::string&) {}
 
 const bool kBadStartSceneOpensDefault = false;

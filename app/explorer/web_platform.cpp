@@ -3,17 +3,30 @@
 
 #include <emscripten.h>
 
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <utility>
 
 namespace {
 
 std::vector<std::filesystem::path> chosen_files;
+std::vector<std::string> opened_links;
 
 }  // namespace
 
 // Called by the page once a file picked with its Open button is in the virtual file system.
 extern "C" EMSCRIPTEN_KEEPALIVE void shadelab_file_chosen(const char* path) { chosen_files.emplace_back(path); }
+
+// Called by the page when its address changed to another link while open: the address is in the file
+// `path` of the virtual file system (a file, not an argument, since a forged one may be megabytes
+// long, more than the stack that carries arguments).
+extern "C" EMSCRIPTEN_KEEPALIVE void shadelab_link_opened(const char* path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    opened_links.push_back(text.str());
+}
 
 namespace shadelab::app::platform_files {
 
@@ -24,6 +37,8 @@ void fileWritten(const std::filesystem::path& path) {
 }
 
 std::vector<std::filesystem::path> takeChosenFiles() { return std::exchange(chosen_files, {}); }
+
+std::vector<std::string> takeOpenedLinks() { return std::exchange(opened_links, {}); }
 
 void linkCopied(const std::string& url) {
     // The menu click that asked for it is the user's gesture, which the Clipboard API wants; where the

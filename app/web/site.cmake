@@ -25,7 +25,7 @@ target_link_options(shadelab PRIVATE
     -sALLOW_MEMORY_GROWTH=1
     -sINITIAL_MEMORY=67108864
     -sEXPORTED_RUNTIME_METHODS=ccall,cwrap,UTF8ToString,FS,ENV
-    -sEXPORTED_FUNCTIONS=_main,_shadelab_file_chosen
+    -sEXPORTED_FUNCTIONS=_main,_shadelab_file_chosen,_shadelab_link_opened
     -sFORCE_FILESYSTEM=1
     "SHELL:--preload-file ${PROJECT_SOURCE_DIR}/examples@/usr/share/shadelab/examples"
     "SHELL:--preload-file ${PROJECT_SOURCE_DIR}/shaders@/usr/share/shadelab/shaders"

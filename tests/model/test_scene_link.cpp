@@ -7,9 +7,11 @@
 #include "shadelab/preset.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -308,5 +310,23 @@ TEST(SceneLink, AnUnknownKeyIsOnlyAWarningAndNothingElseHappens) {
     EXPECT_EQ(loaded.scene.name, "x");
 }
 
+// The same damaged links for the page's test (tests/web/web_test.mjs), which sends each to the open
+// page and expects the same fault in its message: written as JSON lines {what, link, fault} to the
+// file SHADELAB_WRITE_DAMAGED_LINKS names (tests/web/run.sh sets it).
+TEST(SceneLink, DamagedLinksAreWrittenForThePage) {
+    const char* path = std::getenv("SHADELAB_WRITE_DAMAGED_LINKS");
+    if (path == nullptr || *path == '\0') GTEST_SKIP() << "SHADELAB_WRITE_DAMAGED_LINKS is not set";
+    std::ofstream out(path, std::ios::binary);
+    std::size_t written = 0;
+    for (const Damage& c : damagedLinks()) {
+        out << nlohmann::json{{"what", c.what}, {"link", c.link}, {"fault", c.fault}}.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+        ++written;
+    }
+    out.close();
+    EXPECT_TRUE(out.good()) << "cannot write " << path;
+    EXPECT_EQ(written, damagedLinks().size());
+}
+
 }  // namespace
 }  // namespace shadelab
+
