@@ -142,11 +142,12 @@ if(TARGET shadelab_app_logic)
     # window.explorer-presentation (Tab, the UI scale and F11); window.explorer-hall (the light theme,
     # animations from the explorer, the remembered window and instruments); window.explorer-objects
     # (click to select, the outline, the glyphs on every object); window.explorer-texture-slots (the
-    # panel's texture slots); window.explorer-links (File > Copy link, and a link opened).
+    # panel's texture slots); window.explorer-links (File > Copy link, and a link opened);
+    # window.explorer-start-modes (--lecture-step and --challenge, as the web page's ?lecture= and ?challenge=).
     foreach(window_test IN ITEMS startup controls instruments instrument-input live-shaders presentation wysiwyg hall objects
-                                 texture-slots links)
+                                 texture-slots links start-modes)
         set(test_name window.${window_test})
-        if(window_test MATCHES "^(instruments|instrument-input|live-shaders|presentation|wysiwyg|hall|objects|texture-slots|links)$")
+        if(window_test MATCHES "^(instruments|instrument-input|live-shaders|presentation|wysiwyg|hall|objects|texture-slots|links|start-modes)$")
             set(test_name window.explorer-${window_test})
         endif()
         add_test(NAME ${test_name}

@@ -2,15 +2,17 @@
 //
 //   shadelab [PRESET.json] [--screenshot OUT.png] [--frames N] [--size WxH] [--screenshot-dir DIR]
 //            [--open INSTRUMENT,...] [--probe FX,FY] [--shader-dir DIR] [--watch-shaders] [--plots-tab N]
-//            [--lecture-step N] [--view VIEW [--view-light N]]
+//            [--lecture-step N] [--challenge NAME] [--view VIEW [--view-light N]]
 //   shadelab --print-data-dir
 //
 // Where no display is available it says so in one line and renders the preset headlessly with the
 // sibling shadelab-render instead.
 #include "common/data_dir.h"
+#include "challenge_window.h"
 #include "copy_link.h"
 #include "explorer_app.h"
 #include "instrument_host.h"
+#include "lecture_window.h"
 #include "glfw_window.h"
 #include "platform_files.h"
 #if !defined(__EMSCRIPTEN__)
@@ -127,9 +129,15 @@ int main(int argc, char** argv) {
                  "Draw with the shader files of --shader-dir and reload them when they change on disk");
     cli.add_option("--plots-tab", plots_tab, "With --open plots: 0 lobe, 1 polar, 2 alpha <-> beta, 3 attenuation table")
         ->check(CLI::Range(0, 3));
-    int lecture_step = 1;
-    cli.add_option("--lecture-step", lecture_step, "With --open lecture: the step to start at (1 = the first)")
-        ->check(CLI::Range(1, 1000));
+    // Text, checked against the lecture below (a bad value from the page must not stop the explorer).
+    std::string lecture_step;
+    cli.add_option("--lecture-step", lecture_step,
+                   "Start lecture mode at this step, 1 (the first) to the lecture's last; opens the Lecture window "
+                   "(--open lecture alone starts at the first)");
+    std::string challenge;
+    cli.add_option("--challenge", challenge,
+                   "Start challenge mode with this challenge, named by its file in the examples' challenges folder "
+                   "without .json, e.g. gold (an unknown name gets the list); opens the Challenge window");
     std::string view_name;
     int view_light = 0;
     cli.add_option("--view", view_name,
@@ -195,6 +203,20 @@ int main(int argc, char** argv) {
         } catch (const std::exception& e) {
             std::cerr << "shadelab: " << e.what() << "\n";
             return shadelab::cli::kExitFailure;
+        }
+    }
+
+    // --lecture-step and --challenge are checked against the built-in lecture and challenges; the page,
+    // whose reader sees no terminal, names a bad one over the scene and goes on without it.
+    std::optional<int> start_step;
+    std::optional<std::size_t> start_challenge;
+    {
+        std::string error;
+        if (!lecture_step.empty()) start_step = instruments::parseLectureStep(lecture_step, error);
+        if (!challenge.empty() && error.empty()) start_challenge = instruments::findChallenge(challenge, error);
+        if (!error.empty()) {
+            std::cerr << "shadelab: " << error << "\n";
+            if (!app::platform_files::kBadStartSceneOpensDefault) return shadelab::cli::kExitUsage;
         }
     }
 
@@ -281,6 +303,14 @@ int main(int argc, char** argv) {
         }
         options.instruments.open = *names;
     }
+    if (start_step) {
+        options.instruments.lecture_step = *start_step;
+        if (!options.instruments.opens("lecture")) options.instruments.open.emplace_back("lecture");
+    }
+    if (start_challenge) {
+        options.instruments.challenge = start_challenge;
+        if (!options.instruments.opens("challenge")) options.instruments.open.emplace_back("challenge");
+    }
     if (!probe_fraction.empty()) {
         std::string error;
         options.instruments.probe_fraction = parseFraction(probe_fraction, error);
@@ -292,7 +322,6 @@ int main(int argc, char** argv) {
     options.instruments.shader_dir = shader_dir;
     options.instruments.watch_shaders = watch_shaders;
     options.instruments.plots_tab = plots_tab;
-    options.instruments.lecture_step = lecture_step;
     options.instruments.false_color_view = start_view;
     options.instruments.false_color_light = start_light;
     if (!layout_file.empty()) options.layout_file = fs::path(layout_file);

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # run_window_tests.sh — the explorer in a real window under Xvfb, checked from its screenshots.
 #
-#   run_window_tests.sh startup|controls|instruments|instrument-input|live-shaders|false-color|document|presentation|wysiwyg|hall|objects|texture-slots|links SHADELAB SCREENSHOT_CHECK DATA_DIR
+#   run_window_tests.sh startup|controls|instruments|instrument-input|live-shaders|false-color|document|presentation|wysiwyg|hall|objects|texture-slots|links|start-modes SHADELAB SCREENSHOT_CHECK DATA_DIR
 #
 # startup   Without a display, shadelab says so in one line and falls back to the headless render.
 #           Under Xvfb, `shadelab --screenshot OUT --frames N` writes the whole window; the picture
@@ -49,6 +49,8 @@
 #           nothing (texture_slots.sh).
 # links     File > Copy link puts shadelab-render's --link in the clipboard, and the explorer opened on
 #           that link shows the preset's viewport (links.sh).
+# start-modes  --lecture-step N and --challenge NAME open lecture mode at a step and challenge mode
+#           with a challenge started; bad values are refused with the valid ones (start_modes.sh).
 #
 # Each run starts its own Xvfb (-displayfd picks a free display, so parallel runs do not collide) and
 # its own settings folder (XDG_CONFIG_HOME). Exit 77 (CTest: skipped) where Xvfb or xdotool is
@@ -766,6 +768,7 @@ case "$mode" in
     objects) source "$(dirname "${BASH_SOURCE[0]}")/objects_select.sh"; run_objects ;;
     texture-slots) source "$(dirname "${BASH_SOURCE[0]}")/texture_slots.sh"; run_texture_slots ;;
     links) source "$(dirname "${BASH_SOURCE[0]}")/links.sh"; run_links ;;
+    start-modes) source "$(dirname "${BASH_SOURCE[0]}")/start_modes.sh"; run_start_modes ;;
     *) fail "unknown mode $mode" ;;
 esac
 [[ $completed -eq 1 ]] || fail "the test stopped before its end"

@@ -2,6 +2,7 @@
 
 #include "common/data_dir.h"
 #include "image_view.h"
+#include "widgets.h"
 
 #include <imgui.h>
 
@@ -51,6 +52,23 @@ bool openChallenges(ChallengeWindowState& state, const std::filesystem::path& in
     }
 }
 
+std::string challengeName(const Challenge& challenge) { return std::filesystem::path(challenge.file).stem().string(); }
+
+std::optional<std::size_t> findChallenge(const std::string& name, std::string& error) {
+    ChallengeWindowState state;
+    if (!openChallenges(state, defaultChallengeIndex())) {
+        error = "--challenge: " + state.error;
+        return std::nullopt;
+    }
+    std::string known;
+    for (std::size_t i = 0; i < state.challenges.size(); ++i) {
+        if (challengeName(state.challenges[i]) == name) return i;
+        known += (known.empty() ? "" : ", ") + challengeName(state.challenges[i]);
+    }
+    error = "--challenge " + name + ": no such challenge; the challenges: " + known;
+    return std::nullopt;
+}
+
 bool startChallenge(ChallengeWindowState& state, std::size_t index, Scene& scene, Renderer& renderer) {
     if (index >= state.challenges.size()) return false;
     const Challenge& challenge = state.challenges[index];
@@ -70,7 +88,8 @@ bool startChallenge(ChallengeWindowState& state, std::size_t index, Scene& scene
     return true;
 }
 
-bool drawChallengeWindow(ChallengeWindowState& state, Scene& scene, Renderer& renderer, bool* open) {
+bool drawChallengeWindow(ChallengeWindowState& state, Scene& scene, Renderer& renderer, bool* open,
+                         app::WidgetRects* rects) {
     if (open != nullptr && !*open) return false;
     if (state.challenges.empty() && state.error.empty()) openChallenges(state, defaultChallengeIndex());
     bool replaced = false;
@@ -81,6 +100,7 @@ bool drawChallengeWindow(ChallengeWindowState& state, Scene& scene, Renderer& re
         ImGui::End();
         return false;
     }
+    if (rects != nullptr) app::recordWindow(*rects, "challenge.window");
     if (!state.error.empty()) {
         ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.4f, 0.35f, 1.0f));
         ImGui::TextWrapped("%s", state.error.c_str());
@@ -151,8 +171,22 @@ bool drawChallengeWindow(ChallengeWindowState& state, Scene& scene, Renderer& re
 
 namespace shadelab::app {
 
+std::string ChallengeInstrument::report(const Scene&) const {
+    if (!state_.active) return {};
+    char score[32];
+    std::snprintf(score, sizeof score, "%.1f", state_.score.score);
+    return "challenge " + state_.active->file + " score=" + score;
+}
+
 void ChallengeInstrument::drawOpenWindow(InstrumentFrame& frame) {
-    if (instruments::drawChallengeWindow(state_, frame.scene, frame.main, &open_)) frame.requests.scene_replaced = true;
+    if (pending_start_) {
+        // The challenge the command line named (the page's ?challenge=), started as Start would.
+        if (state_.challenges.empty()) instruments::openChallenges(state_, instruments::defaultChallengeIndex());
+        state_.selected = static_cast<int>(*pending_start_);
+        if (instruments::startChallenge(state_, *pending_start_, frame.scene, frame.main)) frame.requests.scene_replaced = true;
+        pending_start_.reset();
+    }
+    if (instruments::drawChallengeWindow(state_, frame.scene, frame.main, &open_, &rects_)) frame.requests.scene_replaced = true;
 }
 
 }  // namespace shadelab::app

@@ -12,6 +12,7 @@
 
 #include "instrument.h"
 #include "pane_split.h"
+#include "widget_rects.h"
 
 #include "shadelab/challenge.h"
 #include "shadelab/image.h"
@@ -46,11 +47,23 @@ std::filesystem::path defaultChallengeIndex();
 // Loads an index (replacing the list); on failure sets state.error and returns false.
 bool openChallenges(ChallengeWindowState& state, const std::filesystem::path& index);
 
+// What a challenge is called on the command line (explorer --challenge) and in the page's ?challenge=:
+// its file's name without the folder and ".json" ("gold", "ggx-highlight"; app/web/start_list.py names
+// the start page's links the same way).
+std::string challengeName(const Challenge& challenge);
+
+// The index in the built-in challenges of the one called `name`. Otherwise nullopt, with `error`
+// naming it and every known name ("--challenge nope: no such challenge; the challenges: gold, ..."),
+// or the index's own load error.
+std::optional<std::size_t> findChallenge(const std::string& name, std::string& error);
+
 // Starts challenge `index` of the list: renders its target and sets `scene` to the starting scene.
 // Returns false (scene untouched) when the index is out of range or the target cannot be rendered.
 bool startChallenge(ChallengeWindowState& state, std::size_t index, Scene& scene, Renderer& renderer);
 
-bool drawChallengeWindow(ChallengeWindowState& state, Scene& scene, Renderer& renderer, bool* open);
+// With `rects`, the window's rectangle goes there as "challenge.window".
+bool drawChallengeWindow(ChallengeWindowState& state, Scene& scene, Renderer& renderer, bool* open,
+                         app::WidgetRects* rects = nullptr);
 
 }  // namespace shadelab::instruments
 
@@ -59,14 +72,24 @@ namespace shadelab::app {
 // Challenge mode as an explorer instrument: starting a challenge replaces the scene.
 class ChallengeInstrument final : public WindowInstrument {
 public:
-    explicit ChallengeInstrument(const PaneSplit& split)
-        : WindowInstrument(split, "challenge", {"Challenge mode"}, {}) {}
+    ChallengeInstrument(const PaneSplit& split, WidgetRects& rects)
+        : WindowInstrument(split, "challenge", {"Challenge mode"}, {}), rects_(rects) {}
+    // "challenge" in InstrumentOptions::open opens the window; InstrumentOptions::challenge also starts
+    // that challenge in the window's first frame.
+    void start(const InstrumentOptions& options) override {
+        WindowInstrument::start(options);
+        pending_start_ = options.challenge;
+    }
     // None: starting a challenge replaces the scene, so it is not reopened at start-up.
     void appendOpenNames(std::vector<std::string>&) const override {}
+    // "challenge gold.json score=12.3" while a challenge is being played.
+    std::string report(const Scene& scene) const override;
 
 private:
     void drawOpenWindow(InstrumentFrame& frame) override;
+    WidgetRects& rects_;
     instruments::ChallengeWindowState state_;
+    std::optional<std::size_t> pending_start_;
 };
 
 }  // namespace shadelab::app

@@ -49,6 +49,8 @@ struct InstrumentOptions {
     bool watch_shaders = false;
     int plots_tab = -1;                // 0 lobe, 1 polar, 2 alpha <-> beta, 3 attenuation
     int lecture_step = 1;              // with "lecture": the step to open first (1-based; past the end: the last)
+    // With "challenge": the built-in challenge to start at once (its index in challenges.json's list).
+    std::optional<std::size_t> challenge;
     // A false-colour view to show from the start (explorer --view), and its light (0-based; unset:
     // the first light that suits the view, see preferredLight in term_views.h).
     std::optional<FalseColorView> false_color_view;

@@ -32,8 +32,8 @@ InstrumentHost::InstrumentHost(const InstrumentOptions& options) {
     auto shaders = std::make_unique<LiveShaders>(split_, rects_, options.shader_dir.empty() ? shaderSourceDir() : options.shader_dir);
     auto plots = std::make_unique<PlotsInstrument>(split_, options.plots_tab);
     auto exporter = std::make_unique<ExportInstrument>(split_);
-    auto lecture = std::make_unique<LectureInstrument>(split_);
-    auto challenge = std::make_unique<ChallengeInstrument>(split_);
+    auto lecture = std::make_unique<LectureInstrument>(split_, rects_);
+    auto challenge = std::make_unique<ChallengeInstrument>(split_, rects_);
     auto outline = std::make_unique<SelectionOutline>(split_, rects_);
 
     menu_ = {probe.get(), compare.get(), overlays.get(), outline.get(), false_color.get(), plots.get(),

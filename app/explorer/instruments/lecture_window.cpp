@@ -2,6 +2,7 @@
 
 #include "common/data_dir.h"
 #include "imgui_compat.h"
+#include "widgets.h"
 
 #include <imgui.h>
 
@@ -27,7 +28,24 @@ bool openLecture(LectureWindowState& state, const std::filesystem::path& index) 
     }
 }
 
-std::optional<std::filesystem::path> drawLectureWindow(LectureWindowState& state, bool* open) {
+std::optional<int> parseLectureStep(const std::string& text, std::string& error) {
+    LectureWindowState lecture;
+    if (!openLecture(lecture, defaultLectureIndex())) {
+        error = "--lecture-step: " + lecture.error;
+        return std::nullopt;
+    }
+    const std::size_t steps = lecture.lecture->size();
+    std::size_t step = 0;
+    // Digits only (no sign, no spaces), and few enough of them to fit.
+    const bool digits = !text.empty() && text.size() <= 9 && text.find_first_not_of("0123456789") == std::string::npos;
+    if (digits) step = std::stoul(text);
+    if (step >= 1 && step <= steps) return static_cast<int>(step);
+    error = "--lecture-step " + text + ": the lecture has " + std::to_string(steps) + " steps: give 1 to " +
+            std::to_string(steps);
+    return std::nullopt;
+}
+
+std::optional<std::filesystem::path> drawLectureWindow(LectureWindowState& state, bool* open, app::WidgetRects* rects) {
     if (open != nullptr && !*open) return std::nullopt;
     LectureSequence* lecture = state.lecture ? &*state.lecture : nullptr;
     bool moved = false;
@@ -39,6 +57,7 @@ std::optional<std::filesystem::path> drawLectureWindow(LectureWindowState& state
 
     ImGui::SetNextWindowSize(ImVec2(560, 300), ImGuiCond_FirstUseEver);
     if (ImGui::Begin("Lecture", open)) {
+        if (rects != nullptr) app::recordWindow(*rects, "lecture.window");
         if (!state.error.empty()) {
             ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.4f, 0.35f, 1.0f));
             ImGui::TextWrapped("%s", state.error.c_str());
@@ -109,8 +128,15 @@ void LectureInstrument::openAt(int step) {
     }
 }
 
+std::string LectureInstrument::report(const Scene&) const {
+    if (!open_ || !state_.lecture) return {};
+    const LectureSequence& lecture = *state_.lecture;
+    return "lecture step=" + std::to_string(lecture.index() + 1) + " of=" + std::to_string(lecture.size()) +
+           " file=" + lecture.current().file;
+}
+
 void LectureInstrument::drawOpenWindow(InstrumentFrame& frame) {
-    if (auto step = instruments::drawLectureWindow(state_, &open_)) {
+    if (auto step = instruments::drawLectureWindow(state_, &open_, &rects_)) {
         frame.requests.open_preset = *step;
         frame.requests.lecture_step = true;
     }

@@ -14,6 +14,8 @@
 #include "instrument.h"
 #include "pane_split.h"
 
+#include "widget_rects.h"
+
 #include "shadelab/lecture.h"
 
 #include <filesystem>
@@ -38,9 +40,15 @@ std::filesystem::path defaultLectureIndex();
 // Returns whether it loaded. A loaded lecture starts at its first step and asks for it to be opened.
 bool openLecture(LectureWindowState& state, const std::filesystem::path& index);
 
+// The step of the built-in lecture that `text` names (explorer --lecture-step, the page's ?lecture=),
+// 1-based. Otherwise nullopt, with `error` naming the text and the valid range
+// ("--lecture-step 99: the lecture has 17 steps: give 1 to 17") or the lecture's own load error.
+std::optional<int> parseLectureStep(const std::string& text, std::string& error);
+
 // Draws the "Lecture" window (nothing while *open is false; the keys are then off too). Returns the
-// preset to open now, if any.
-std::optional<std::filesystem::path> drawLectureWindow(LectureWindowState& state, bool* open);
+// preset to open now, if any. With `rects`, the window's rectangle goes there as "lecture.window".
+std::optional<std::filesystem::path> drawLectureWindow(LectureWindowState& state, bool* open,
+                                                       app::WidgetRects* rects = nullptr);
 
 }  // namespace shadelab::instruments
 
@@ -49,9 +57,9 @@ namespace shadelab::app {
 // Lecture mode as an explorer instrument: moving to a step opens the step's preset.
 class LectureInstrument final : public WindowInstrument {
 public:
-    explicit LectureInstrument(const PaneSplit& split)
-        : WindowInstrument(split, "lecture", {"Lecture mode"}, {.bottom_left = true}) {}
-    // Opens the built-in lecture at `step` (1-based; past the end: the last).
+    LectureInstrument(const PaneSplit& split, WidgetRects& rects)
+        : WindowInstrument(split, "lecture", {"Lecture mode"}, {.bottom_left = true}), rects_(rects) {}
+    // Opens the built-in lecture at `step` (1-based, as parseLectureStep checks it; past the end: the last).
     void openAt(int step);
     // "lecture" in InstrumentOptions::open: the lecture at InstrumentOptions::lecture_step.
     void start(const InstrumentOptions& options) override {
@@ -59,10 +67,13 @@ public:
     }
     // None: opening lecture mode replaces the scene, so it is not reopened at start-up.
     void appendOpenNames(std::vector<std::string>&) const override {}
+    // "lecture step=4 of=17 file=04-blinn-phong-same-exponent.json" while the window shows a lecture.
+    std::string report(const Scene& scene) const override;
 
 private:
     void drawOpenWindow(InstrumentFrame& frame) override;
 
+    WidgetRects& rects_;
     instruments::LectureWindowState state_;
 };
 
