@@ -1,9 +1,12 @@
 // web_platform.cpp — platform_files.h in the browser (the page's JavaScript is app/web/shell.html).
 #include "platform_files.h"
 
+#include "shadelab/scene_link.h"
+
 #include <emscripten.h>
 
 #include <string>
+#include <string_view>
 #include <utility>
 
 namespace {
@@ -14,6 +17,18 @@ std::vector<std::filesystem::path> chosen_files;
 
 // Called by the page once a file picked with its Open button is in the virtual file system.
 extern "C" EMSCRIPTEN_KEEPALIVE void shadelab_file_chosen(const char* path) { chosen_files.emplace_back(path); }
+
+// The page's own parameters (kPageParameters), comma-separated: the page tells them from a link's
+// fields with this list rather than a copy of it.
+extern "C" EMSCRIPTEN_KEEPALIVE const char* shadelab_page_parameters() {
+    static const std::string names = [] {
+        std::string joined;
+        for (const std::string_view name : shadelab::kPageParameters)
+            joined += (joined.empty() ? "" : ",") + std::string(name);
+        return joined;
+    }();
+    return names.c_str();
+}
 
 namespace shadelab::app::platform_files {
 

@@ -40,6 +40,13 @@ TEST(LinkLoader, FieldsAreSetOnTopOfAnExamplePreset) {
     EXPECT_EQ(link.source_name, (kExamples / "lecture" / "03-plus-specular.json").string());
 }
 
+TEST(LinkLoader, ThePagesOwnParametersAreNotFields) {
+    // The page's ui, size, lecture and challenge (kPageParameters) choose how it shows the scene: the
+    // scene is the preset's, as shadelab-render reads the same link.
+    const LoadedLink link = loadLink("?preset=gold-sphere&ui=0&size=320x240&lecture=3&challenge=gold", kExamples);
+    EXPECT_EQ(link.scene, loadPreset(kExamples / "gold-sphere.json").scene);
+}
+
 TEST(LinkLoader, AFieldGivesTheSameSceneAsASweepOfThatValue) {
     const LoadedPreset gold = loadPreset(kExamples / "gold-sphere.json");
     const std::string argument = "lights[0].color=[0.5,1,0.25]";

@@ -152,10 +152,13 @@ TEST(SceneLink, ParametersComeFromAWholeUrlAFragmentOrAQuery) {
     EXPECT_EQ(whole.fields[0], (std::pair<std::string, std::string>{"material.shininess", "64"}));
     EXPECT_EQ(whole.fields[1], (std::pair<std::string, std::string>{"model", "blinn-phong"}));
     EXPECT_EQ(whole.fields[2], (std::pair<std::string, std::string>{"name", "\"a b\""}));
-    const LinkParameters embedded = parseLinkParameters("?preset=gold-sphere&ui=0&size=320x240&model=phong");
-    ASSERT_EQ(embedded.page.size(), 2u);
+    const LinkParameters embedded =
+        parseLinkParameters("?preset=gold-sphere&ui=0&size=320x240&model=phong#lecture=3&challenge=gold");
+    ASSERT_EQ(embedded.page.size(), 4u);
     EXPECT_EQ(embedded.page[0], (std::pair<std::string, std::string>{"ui", "0"}));
     EXPECT_EQ(embedded.page[1], (std::pair<std::string, std::string>{"size", "320x240"}));
+    EXPECT_EQ(embedded.page[2], (std::pair<std::string, std::string>{"lecture", "3"}));
+    EXPECT_EQ(embedded.page[3], (std::pair<std::string, std::string>{"challenge", "gold"}));
     ASSERT_EQ(embedded.fields.size(), 1u);
     EXPECT_EQ(parseLinkParameters("#scene=jAA").scene, "jAA");
     EXPECT_EQ(parseLinkParameters("scene=jAA").scene, "jAA");

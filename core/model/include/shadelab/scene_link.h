@@ -47,9 +47,10 @@ inline constexpr std::string_view kLinkPage = "index.html";
 // Parameter names: the scene itself, or an example preset to start from; any other name is a field.
 inline constexpr std::string_view kSceneParameter = "scene";
 inline constexpr std::string_view kPresetParameter = "preset";
-// Parameters the web page reads for itself (how it shows the scene), not scene fields: no preset has a
-// top-level key of these names. A link's reader keeps them apart (LinkParameters::page).
-inline constexpr std::array<std::string_view, 2> kPageParameters = {"ui", "size"};
+// Parameters the web page reads for itself (how it shows the scene, the lecture step or challenge it
+// starts), not scene fields: no preset has a top-level key of these names. A link's reader keeps them
+// apart (LinkParameters::page); the page asks the explorer for this list (web_platform.cpp).
+inline constexpr std::array<std::string_view, 4> kPageParameters = {"ui", "size", "lecture", "challenge"};
 // Format letters (the payload's first character).
 inline constexpr char kRawJsonFormat = 'j';
 inline constexpr char kDeflatedJsonFormat = 'z';
