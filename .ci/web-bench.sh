@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The web site's budgets (docs/web.md), measured and reported, never asserted:
-#   - the site gzipped (every file of build/web/site/, gzip -9), budget 3 MB;
+#   - the site gzipped (every file of build/web/site/, gzip -9), budget 3 MB, and the thumbnails' part;
 #   - navigation to the first frame in headless Chromium, budget 3 s;
 #   - the default scene's frame time in the page against the desktop explorer (under Xvfb, the same
 #     1280x720 window), as a ratio measured in this one run.
@@ -9,11 +9,19 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 site=build/web/site
 total=0
-for f in "$site"/*; do
+thumbnails=0
+count=0
+while IFS= read -r f; do
     size=$(gzip -9 -c "$f" | wc -c)
-    printf 'web-bench: %-16s %8d bytes, gzipped %8d\n' "$(basename "$f")" "$(stat -c %s "$f")" "$size"
     total=$((total + size))
-done
+    if [[ $f == "$site"/thumbnails/* ]]; then
+        thumbnails=$((thumbnails + size))
+        count=$((count + 1))
+    else
+        printf 'web-bench: %-16s %8d bytes, gzipped %8d\n' "${f#"$site"/}" "$(stat -c %s "$f")" "$size"
+    fi
+done < <(find "$site" -type f | sort)
+echo "web-bench: thumbnails/ ($count files) gzipped $thumbnails bytes"
 echo "web-bench: the site gzipped: $total bytes ($(awk "BEGIN {printf \"%.2f\", $total / 1048576}") MiB; budget 3 MB)"
 port=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
 python3 -m http.server --bind 127.0.0.1 --directory "$site" "$port" >/dev/null 2>&1 &

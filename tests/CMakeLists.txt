@@ -319,4 +319,10 @@ if(SHADELAB_PYTHON3)
     add_test(NAME example_textures.reproducible
              COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_example_textures.sh ${PROJECT_SOURCE_DIR}/examples/textures)
     set_tests_properties(example_textures.reproducible PROPERTIES LABELS cpu TIMEOUT 120)
+    # docs/web.md's list of the lecture's steps, the challenges and the examples is the start page's
+    # (app/web/start_list.py, the list's one home); the message names the command that updates it.
+    add_test(NAME docs.web_start_list
+             COMMAND ${SHADELAB_PYTHON3} ${PROJECT_SOURCE_DIR}/app/web/start_list.py ${PROJECT_SOURCE_DIR}/examples
+                     --check-doc ${PROJECT_SOURCE_DIR}/docs/web.md)
+    set_tests_properties(docs.web_start_list PROPERTIES LABELS cpu TIMEOUT 60)
 endif()

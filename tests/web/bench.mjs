@@ -15,7 +15,8 @@ let frameMs = 0;
 for (let run = 0; run < 3; ++run) {
   const page = await browser.newPage();
   await page.setViewport({ width: 1280, height: 720 });
-  await page.goto(`${site}/`);
+  // ui=1: the explorer itself (the bare address is the start page).
+  await page.goto(`${site}/?ui=1`);
   await page.waitForFunction(() => window.shadelabPage && shadelabPage.framesDrawn >= 1, { polling: 'raf', timeout: 60000 });
   firsts.push(await page.evaluate(() => performance.now()));
   if (run === 2) {

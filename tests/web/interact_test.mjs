@@ -74,7 +74,8 @@ async function viewportPixels(page, rect) {
 }
 
 {  // the slider, undo and redo; Save, download, Open
-  const { page, errors } = await open('');
+  // ui=1: the explorer on the default scene (the bare address is the start page, start_page_test.mjs).
+  const { page, errors } = await open('ui=1');
   await page.screenshot({ path: path.join(shots, 'web-default.png') });
   let rects = await layout(page);
   const view = rects.viewport, slider = rects.shininess;
@@ -119,7 +120,7 @@ async function viewportPixels(page, rect) {
   ok(`Save offered ${download.name} (${download.text.length} bytes) as a download`);
 
   // Open it again in a fresh page, through the Open button: the same picture, exactly.
-  const again = await open('');
+  const again = await open('ui=1');
   const drawn = await again.page.evaluate(() => shadelabPage.framesDrawn);
   await (await again.page.$('#file')).uploadFile(path.join(work, 'downloaded.json'));
   // The opened preset names the window (the page's title) and draws new frames.
