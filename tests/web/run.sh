@@ -5,7 +5,9 @@
 #   web_test.mjs       every example against its reference, embed mode, bad parameters;
 #   interact_test.mjs  slider, undo and redo, Save and Open, random input, screenshots; then the
 #                      downloaded preset is rendered with the desktop shadelab-render and compared
-#                      with the page's picture of it, within web_test's bound.
+#                      with the page's picture of it, within web_test's bound;
+#   start_page_test.mjs  the start page: every step, challenge and example with its thumbnail, the
+#                      links followed, bad steps and challenges, its screenshots.
 #   tests/web/run.sh [DESKTOP_BUILD_DIR [SCREENSHOT_DIR]]   (defaults: build/default, docs/screenshots)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -39,6 +41,7 @@ done
 status=0
 node tests/web/web_test.mjs "http://127.0.0.1:$port" "$work/ref" || status=1
 mkdir -p "$work/interact" "$shots"
+node tests/web/start_page_test.mjs "http://127.0.0.1:$port" "$shots" || status=1
 if node tests/web/interact_test.mjs "http://127.0.0.1:$port" "$work/interact" "$shots"; then
     # The downloaded preset, rendered on the desktop, against the page's picture of the same scene.
     mkdir -p "$work/roundtrip"
