@@ -126,6 +126,7 @@ if(TARGET shadelab_app_logic)
         app/test_app_object_pick.cpp
         app/test_app_texture_slots.cpp
         app/test_app_copy_link.cpp
+        app/test_app_start_modes.cpp
     )
     target_link_libraries(shadelab_app_tests PRIVATE shadelab_app_logic shadelab_instruments shadelab_model shadelab_teaching GTest::gtest_main shadelab_warnings)
     target_compile_definitions(shadelab_app_tests PRIVATE SHADELAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
