@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # The explorer in the browser (docs/web.md): installs what is missing, fetches Dear ImGui's and
 # giflib's sources from Debian, builds the desktop shadelab-render (the start page's thumbnails are
-# rendered with it: the web preset's SHADELAB_HOST_RENDER), builds the static site into build/web/site/ and serves it on
-# 127.0.0.1 only, until Ctrl+C. PORT (default 8080) picks the port. With --build-only it stops after
-# the build (the test step, .ci/test.sh, serves the site itself).
+# rendered with it: the web preset's SHADELAB_HOST_RENDER), builds the static site into
+# build/web/site/ and serves it on 127.0.0.1 only, until Ctrl+C. PORT (default 8080) picks the port.
+# With --build-only it stops after the build (the test step, .ci/test.sh, serves the site itself).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash .ci/install-deps.sh

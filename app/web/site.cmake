@@ -1,6 +1,7 @@
 # The web site (cmake --preset web, docs/web.md): the explorer linked for WebGL2, with its page and
 # the files it preloads into the virtual file system, all in build/web/site/:
 #   index.html      app/web/shell.html: the canvas, the Open button, the URL parameters
+#   start_page.js, start_page.css, start.json, thumbnails/   the start page (below)
 #   shadelab.js     Emscripten's runtime and the page glue
 #   shadelab.wasm   the explorer
 #   shadelab.data   the preloaded files, at the paths the desktop's installed layout has:
