@@ -67,7 +67,11 @@ window.shadelabStartPage = (() => {
         if (!response.ok) throw new Error(`${response.status} ${response.statusText}`);
         return response.json();
       })
-      .then((data) => { list.replaceChildren(); build(list, data); })
+      .then((data) => {
+        list.replaceChildren();
+        build(list, data);
+        document.title = `shadelab \u2014 ${data.title}`;  // the explorer names its scene there once it runs
+      })
       .catch((error) => {
         list.replaceChildren(element('p', { class: 'start-error', role: 'alert' },
                                      `start.json could not be read (${error.message}); the explorer still opens.`));
