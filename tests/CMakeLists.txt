@@ -126,6 +126,7 @@ if(TARGET shadelab_app_logic)
         app/test_app_object_pick.cpp
         app/test_app_texture_slots.cpp
         app/test_app_copy_link.cpp
+        app/test_app_start_modes.cpp
     )
     target_link_libraries(shadelab_app_tests PRIVATE shadelab_app_logic shadelab_instruments shadelab_model shadelab_teaching GTest::gtest_main shadelab_warnings)
     target_compile_definitions(shadelab_app_tests PRIVATE SHADELAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
@@ -142,11 +143,12 @@ if(TARGET shadelab_app_logic)
     # window.explorer-presentation (Tab, the UI scale and F11); window.explorer-hall (the light theme,
     # animations from the explorer, the remembered window and instruments); window.explorer-objects
     # (click to select, the outline, the glyphs on every object); window.explorer-texture-slots (the
-    # panel's texture slots); window.explorer-links (File > Copy link, and a link opened).
+    # panel's texture slots); window.explorer-links (File > Copy link, and a link opened);
+    # window.explorer-start-modes (--lecture-step and --challenge, as the web page's ?lecture= and ?challenge=).
     foreach(window_test IN ITEMS startup controls instruments instrument-input live-shaders presentation wysiwyg hall objects
-                                 texture-slots links)
+                                 texture-slots links start-modes)
         set(test_name window.${window_test})
-        if(window_test MATCHES "^(instruments|instrument-input|live-shaders|presentation|wysiwyg|hall|objects|texture-slots|links)$")
+        if(window_test MATCHES "^(instruments|instrument-input|live-shaders|presentation|wysiwyg|hall|objects|texture-slots|links|start-modes)$")
             set(test_name window.explorer-${window_test})
         endif()
         add_test(NAME ${test_name}
@@ -318,4 +320,10 @@ if(SHADELAB_PYTHON3)
     add_test(NAME example_textures.reproducible
              COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_example_textures.sh ${PROJECT_SOURCE_DIR}/examples/textures)
     set_tests_properties(example_textures.reproducible PROPERTIES LABELS cpu TIMEOUT 120)
+    # docs/web.md's list of the lecture's steps, the challenges and the examples is the start page's
+    # (app/web/start_list.py, the list's one home); the message names the command that updates it.
+    add_test(NAME docs.web_start_list
+             COMMAND ${SHADELAB_PYTHON3} ${PROJECT_SOURCE_DIR}/app/web/start_list.py ${PROJECT_SOURCE_DIR}/examples
+                     --check-doc ${PROJECT_SOURCE_DIR}/docs/web.md)
+    set_tests_properties(docs.web_start_list PROPERTIES LABELS cpu TIMEOUT 60)
 endif()

@@ -1,11 +1,14 @@
 // web_platform.cpp — platform_files.h in the browser (the page's JavaScript is app/web/shell.html).
 #include "platform_files.h"
 
+#include "shadelab/scene_link.h"
+
 #include <emscripten.h>
 
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <utility>
 
 namespace {
@@ -26,6 +29,18 @@ extern "C" EMSCRIPTEN_KEEPALIVE void shadelab_link_opened(const char* path) {
     std::ostringstream text;
     text << in.rdbuf();
     opened_links.push_back(text.str());
+}
+
+// The page's own parameters (kPageParameters), comma-separated: the page tells them from a link's
+// fields with this list rather than a copy of it.
+extern "C" EMSCRIPTEN_KEEPALIVE const char* shadelab_page_parameters() {
+    static const std::string names = [] {
+        std::string joined;
+        for (const std::string_view name : shadelab::kPageParameters)
+            joined += (joined.empty() ? "" : ",") + std::string(name);
+        return joined;
+    }();
+    return names.c_str();
 }
 
 namespace shadelab::app::platform_files {
