@@ -2,7 +2,8 @@
 # The web tests against build/web/site/, in headless Chromium: renders every example with the
 # desktop shadelab-render --backend egl at 320x240 as the references, serves the site on 127.0.0.1
 # (a free port; the server is stopped by its PID on every exit), and runs
-#   web_test.mjs       every example against its reference, embed mode, bad parameters;
+#   web_test.mjs       every example against its reference, embed mode, bad parameters, and the link
+#                      reader's damaged links pasted into an open page;
 #   touch_test.mjs     an emulated tablet: orbit, pinch, tap, long press, the panel by touch, the wheel;
 #   interact_test.mjs  slider, undo and redo, Save and Open, random input, screenshots; then the
 #                      downloaded preset is rendered with the desktop shadelab-render and compared
@@ -40,7 +41,10 @@ for _ in $(seq 1 100); do
     sleep 0.1
 done
 status=0
-node tests/web/web_test.mjs "http://127.0.0.1:$port" "$work/ref" || status=1
+# The link reader's damaged and forged links (tests/model/test_scene_link.cpp), for the page to refuse.
+SHADELAB_WRITE_DAMAGED_LINKS="$work/damaged-links.jsonl" "$desktop/tests/shadelab_model_tests" \
+    --gtest_filter=SceneLink.DamagedLinksAreWrittenForThePage >/dev/null
+node tests/web/web_test.mjs "http://127.0.0.1:$port" "$work/ref" "$work/damaged-links.jsonl" || status=1
 mkdir -p "$work/interact" "$shots"
 node tests/web/touch_test.mjs "http://127.0.0.1:$port" "$shots" || status=1
 node tests/web/start_page_test.mjs "http://127.0.0.1:$port" "$shots" || status=1

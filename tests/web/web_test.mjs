@@ -1,5 +1,5 @@
 // web_test.mjs — the web site in headless Chromium (Debian's chromium, driven by puppeteer-core):
-//   node tests/web/web_test.mjs SITE_URL REFERENCE_DIR
+//   node tests/web/web_test.mjs SITE_URL REFERENCE_DIR DAMAGED_LINKS
 // REFERENCE_DIR holds NAME.png for every example (NAME with '/' written as '__'), rendered by the
 // desktop shadelab-render --backend egl at 320x240 (tests/web/run.sh makes them). Checks:
 //   - every example loads in embed mode with no console error, and its canvas equals the desktop
@@ -7,12 +7,15 @@
 //   - the example's link (NAME.link, shadelab-render --link) draws exactly the same canvas as the
 //     preset does (docs/links.md);
 //   - embed mode gives a canvas of exactly the asked size; a bad parameter, an unknown preset and a
-//     damaged or forged link are named in the page's message over a drawn default scene.
+//     damaged or forged link are named in the page's message over a drawn default scene;
+//   - every damaged or forged link of the link reader's own test (DAMAGED_LINKS: JSON lines {what,
+//     link, fault} that tests/model/test_scene_link.cpp writes), pasted into the address bar of an
+//     open page, gets the same fault in the page's message, and the scene on screen stays drawn.
 import puppeteer from 'puppeteer-core';
 import fs from 'node:fs';
 import path from 'node:path';
 
-const [site, referenceDir] = process.argv.slice(2);
+const [site, referenceDir, damagedLinksFile] = process.argv.slice(2);
 const kWidth = 320, kHeight = 240;
 // The bound: a pixel matches when no channel differs by more than kChannelTolerance (of 255), and
 // at least kMatchingFraction of the pixels must match (docs/web.md gives the measured figures). The
@@ -168,6 +171,51 @@ for (const [query, expected] of [
   const shown = query.length > 60 ? `${query.slice(0, 40)}… (${query.length} characters)` : query;
   if (!visible || !expected.test(text) || colours < 8) fail(`${shown}: message "${text}" (visible: ${visible}, ${colours} colours)`);
   else console.log(`ok   ${shown}: "${text}" over the default scene`);
+  await page.close();
+}
+
+{  // the link reader's damaged links, each pasted into the open page's address bar (a new fragment)
+  const cases = fs.readFileSync(damagedLinksFile, 'utf8').split('\n').filter((l) => l).map((l) => JSON.parse(l));
+  const { page, errors } = await openEmbedded(`preset=gold-sphere&ui=0&size=${kWidth}x${kHeight}`);
+  let refused = 0, repaired = 0, skipped = 0;
+  for (const c of cases) {
+    // The page gets a fragment: a link's own, or the fragment of a whole address. Text that is no
+    // address of the page (an empty link, another parameter) cannot be pasted as one.
+    const at = c.link.indexOf('#');
+    if (at < 0 || !(c.link.startsWith('#') || c.link.startsWith('http'))) {
+      skipped += 1;
+      console.log(`--   ${c.what}: not a fragment of the page's address; the link reader's test covers it`);
+      continue;
+    }
+    const hash = c.link.slice(at);
+    // The URL standard removes tabs and line breaks from an address: the browser repairs such a link,
+    // which then opens (its scene is named "g").
+    const repairs = /[\t\n\r]/.test(hash);
+    const result = await page.evaluate(async (hash, repairs) => {
+      const before = shadelabPage.messages.length;
+      location.hash = hash;
+      const deadline = performance.now() + 20000;
+      const done = () => (repairs ? document.title.startsWith('g ') : shadelabPage.messages.length > before);
+      while (performance.now() < deadline && !done()) await new Promise((r) => setTimeout(r, 50));
+      return { message: shadelabPage.messages.slice(before).join(' | '), title: document.title };
+    }, hash, repairs);
+    const { colours } = await canvasPixels(page);
+    const shown = c.what;
+    if (repairs) {
+      repaired += 1;
+      if (result.message || !result.title.startsWith('g ') || colours < 8) fail(`${shown}: the browser repairs it, yet: "${result.message}" (${colours} colours)`);
+      else console.log(`ok   ${shown}: the address drops the line break, and the link opens (${result.title})`);
+    } else if (!result.message.includes(c.fault) || colours < 8) {
+      fail(`${shown}: message "${result.message.slice(0, 300)}" (expected …${c.fault}…; ${colours} colours)`);
+    } else {
+      refused += 1;
+      console.log(`ok   ${shown}: "${result.message.slice(0, 160)}" over the drawn scene`);
+    }
+  }
+  console.log(`damaged links in the page: ${refused} refused with the reader's fault, ${repaired} repaired by the browser, ` +
+              `${skipped} not a page address (of ${cases.length})`);
+  if (refused < 50) fail(`only ${refused} damaged links were refused in the page (at least 50)`);
+  if (errors.length) fail(`damaged links: console errors: ${errors.join(' | ')}`);
   await page.close();
 }
 
