@@ -176,7 +176,9 @@ for (const [query, expected] of [
 
 {  // the link reader's damaged links, each pasted into the open page's address bar (a new fragment)
   const cases = fs.readFileSync(damagedLinksFile, 'utf8').split('\n').filter((l) => l).map((l) => JSON.parse(l));
-  const { page, errors } = await openEmbedded(`preset=gold-sphere&ui=0&size=${kWidth}x${kHeight}`);
+  // Opened at the gold sphere's link: a page opened at ?preset= and given a fragment holds both, which
+  // the reader refuses as such.
+  const { page, errors } = await openEmbedded(`ui=0&size=${kWidth}x${kHeight}${goldFragment}`);
   let refused = 0, repaired = 0, skipped = 0;
   for (const c of cases) {
     // The page gets a fragment: a link's own, or the fragment of a whole address. Text that is no
@@ -201,11 +203,13 @@ for (const [query, expected] of [
     }, hash, repairs);
     const { colours } = await canvasPixels(page);
     const shown = c.what;
+    // A space reaches the page as %20, which the reader decodes and names with the scene data's own
+    // position rather than the link's.
     if (repairs) {
       repaired += 1;
       if (result.message || !result.title.startsWith('g ') || colours < 8) fail(`${shown}: the browser repairs it, yet: "${result.message}" (${colours} colours)`);
       else console.log(`ok   ${shown}: the address drops the line break, and the link opens (${result.title})`);
-    } else if (!result.message.includes(c.fault) || colours < 8) {
+    } else if (!(hash.includes(' ') ? /holds no whitespace/.test(result.message) : result.message.includes(c.fault)) || colours < 8) {
       fail(`${shown}: message "${result.message.slice(0, 300)}" (expected …${c.fault}…; ${colours} colours)`);
     } else {
       refused += 1;
