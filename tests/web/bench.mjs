@@ -2,14 +2,10 @@
 //   first frame: navigation start to the explorer's first drawn frame (performance.now() then);
 //   frame time:  the default scene at 1280x720 with the panel, while the mouse moves over the
 //                viewport (each move asks for frames), frames drawn over the time taken.
-import puppeteer from 'puppeteer-core';
+import { launchBrowser } from './page_helpers.mjs';
 
 const site = process.argv[2];
-const browser = await puppeteer.launch({
-  executablePath: process.env.CHROMIUM || '/usr/lib/chromium/chromium', headless: true,
-  args: ['--no-sandbox', '--use-gl=angle', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
-         '--hide-scrollbars', '--force-device-scale-factor=1', '--window-size=1280,720'],
-});
+const browser = await launchBrowser(['--force-device-scale-factor=1', '--window-size=1280,720']);
 const firsts = [];
 let frameMs = 0;
 for (let run = 0; run < 3; ++run) {

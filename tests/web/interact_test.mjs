@@ -8,18 +8,13 @@
 //   - 300 random keys, clicks and drags raise no unhandled exception, and the page still draws;
 //   - screenshots of the page: SCREENSHOT_DIR/web-default.png (the default scene with its panel),
 //     web-material-chart.png, web-probe.png.
-import puppeteer from 'puppeteer-core';
 import fs from 'node:fs';
 import path from 'node:path';
+import { launchBrowser, settle, layout } from './page_helpers.mjs';
 
 const [site, work, shots] = process.argv.slice(2);
 const kW = 1280, kH = 720;
-const browser = await puppeteer.launch({
-  executablePath: process.env.CHROMIUM || '/usr/lib/chromium/chromium',
-  headless: true,
-  args: ['--no-sandbox', '--use-gl=angle', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
-         '--hide-scrollbars', '--force-device-scale-factor=1', `--window-size=${kW},${kH}`],
-});
+const browser = await launchBrowser(['--force-device-scale-factor=1', `--window-size=${kW},${kH}`]);
 let failures = 0;
 const fail = (m) => { failures += 1; console.log(`FAIL ${m}`); };
 const ok = (m) => console.log(`ok   ${m}`);
@@ -33,29 +28,6 @@ async function open(query) {
   await page.goto(`${site}/?${query}`);
   await settle(page);
   return { page, errors };
-}
-
-// Waits until the explorer has drawn its frames and gone idle: no new frame for 400 ms of the
-// page's own clock (it draws only while something changes).
-async function settle(page) {
-  await page.waitForFunction(() => window.shadelabPage && shadelabPage.framesDrawn >= 3, { timeout: 60000 });
-  await page.waitForFunction(() => {
-    const now = performance.now();
-    const s = window.__settle || (window.__settle = { frames: -1, since: now });
-    if (s.frames !== shadelabPage.framesDrawn) { s.frames = shadelabPage.framesDrawn; s.since = now; }
-    return now - s.since > 400;
-  }, { timeout: 60000, polling: 50 });
-}
-
-// The widget rectangles the explorer writes for tests (its --layout-file), by name.
-async function layout(page) {
-  const text = await page.evaluate(() => new TextDecoder().decode(Module.FS.readFile('/tmp/shadelab-layout.txt')));
-  const rects = {};
-  for (const line of text.split('\n')) {
-    const parts = line.trim().split(/\s+/);
-    if (parts.length === 5) rects[parts[0]] = parts.slice(1).map(Number);
-  }
-  return rects;
 }
 
 // A digest of the viewport's pixels (x, y, w, h in CSS pixels = device pixels here).

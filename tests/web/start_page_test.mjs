@@ -13,7 +13,7 @@
 //   - lecture=0, lecture=99, one past the last step, lecture=two and challenge=nope name the valid steps or the known challenges over a
 //     drawn default scene;
 //   - screenshots: SCREENSHOT_DIR/web-start-page.png (1280x720), web-start-page-tablet.png (768x1024).
-import puppeteer from 'puppeteer-core';
+import { launchBrowser } from './page_helpers.mjs';
 import fs from 'node:fs';
 import path from 'node:path';
 
@@ -28,12 +28,7 @@ const expected = [
   ...examples.map((e) => ({ href: `?preset=${e}`, name: presetName(`examples/${e}.json`) })),
 ];
 
-const browser = await puppeteer.launch({
-  executablePath: process.env.CHROMIUM || '/usr/lib/chromium/chromium',
-  headless: true,
-  args: ['--no-sandbox', '--use-gl=angle', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
-         '--hide-scrollbars', '--force-device-scale-factor=1', '--window-size=1280,720'],
-});
+const browser = await launchBrowser(['--force-device-scale-factor=1', '--window-size=1280,720']);
 let failures = 0;
 const fail = (m) => { failures += 1; console.log(`FAIL ${m}`); };
 const ok = (m) => console.log(`ok   ${m}`);

@@ -1,5 +1,5 @@
 // touch_test.mjs — the explorer on an emulated tablet (768x1024 CSS pixels at devicePixelRatio 2, a
-// touch screen), driven with puppeteer's touch events only (app/web/touch.js):
+// touch screen), driven with touch events only, through puppeteer's CDP session (app/web/touch.js):
 //   node tests/web/touch_test.mjs SITE_URL SCREENSHOT_DIR
 //   - the page reads the finger as a coarse pointer and the UI scale follows devicePixelRatio;
 //   - one finger dragged across the viewport orbits: the camera's direction changes, its distance
@@ -11,7 +11,8 @@
 //     press on the shininess slider opens the slider's own menu;
 //   - a one-finger drag on the shininess slider changes the shininess (the panel works by touch);
 //   - the mouse wheel zooms by 100 CSS pixels of deltaY per step (glfw_compat.h: wheelSteps);
-//   - SCREENSHOT_DIR/web-tablet.png: the explorer on the tablet with its panel.
+//   - SCREENSHOT_DIR/web-tablet.png: the explorer on the tablet with its panel; web-tablet-menu.png:
+//     the viewport's menu after a long press.
 // The scene is read back through Copy link (the context menu's), decoded here as docs/links.md says.
 import fs from 'node:fs';
 import path from 'node:path';
@@ -48,7 +49,6 @@ page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
 page.on('pageerror', (e) => errors.push(String(e)));
 await page.goto(`${site}/?preset=spot-floor-objects`);
 await settle(page);
-const touch = page.touchscreen;
 // Window units (canvas pixels) to the CSS pixels touches are given in.
 const css = (x, y) => [x / kRatio, y / kRatio];
 const centreOf = (r) => css(r[0] + r[2] / 2, r[1] + r[3] / 2);
@@ -61,10 +61,23 @@ async function waitForLayout(predicate, what) {
   }
   throw new Error(`the layout file never showed ${what}`);
 }
+// Touch events through puppeteer's CDP session, stamped with the times a finger would give them (in
+// seconds): a tap lifts 60 ms after it lands however late a busy page takes the events, so touch.js's
+// own timing (a long press is a hold of kLongPressMs) sees what the finger did, not the page's load.
+const cdp = await page.createCDPSession();
+async function touchEvent(type, points, timestamp) {
+  await cdp.send('Input.dispatchTouchEvent', { type, timestamp, touchPoints: points.map(([x, y], id) => ({ x, y, id })) });
+}
+async function tap(x, y) {
+  const t = Date.now() / 1000;
+  await touchEvent('touchStart', [[x, y]], t);
+  await touchEvent('touchEnd', [], t + 0.06);
+}
 async function longPress(x, y) {
-  const finger = await touch.touchStart(x, y);
+  const t = Date.now() / 1000;
+  await touchEvent('touchStart', [[x, y]], t);
   await new Promise((r) => setTimeout(r, kLongPressMs + 300));
-  await finger.end();
+  await touchEvent('touchEnd', [], t + (kLongPressMs + 300) / 1000);
   await settle(page);
 }
 // The scene now: Copy link from the viewport's context menu, opened by a long press at (x, y).
@@ -72,7 +85,7 @@ async function currentScene(x, y) {
   await page.evaluate(() => { shadelabPage.copiedLink = null; });
   await longPress(x, y);
   const rects = await waitForLayout((r) => r['viewport_menu.copy_link'], 'the context menu');
-  await touch.tap(...centreOf(rects['viewport_menu.copy_link']));
+  await tap(...centreOf(rects['viewport_menu.copy_link']));
   try {
     await page.waitForFunction(() => shadelabPage.copiedLink, { timeout: 30000 });
   } catch (error) {
@@ -82,22 +95,23 @@ async function currentScene(x, y) {
   await settle(page);
   return sceneOfLink(await page.evaluate(() => shadelabPage.copiedLink));
 }
+// A finger moved from `from` to `to` in `steps` moves 16 ms apart; then lifted.
 async function drag(from, to, steps = 12) {
-  const finger = await touch.touchStart(...from);
-  for (let i = 1; i <= steps; ++i) await finger.move(from[0] + (to[0] - from[0]) * i / steps, from[1] + (to[1] - from[1]) * i / steps);
-  await finger.end();
+  const t = Date.now() / 1000;
+  await touchEvent('touchStart', [from], t);
+  for (let i = 1; i <= steps; ++i)
+    await touchEvent('touchMove', [[from[0] + (to[0] - from[0]) * i / steps, from[1] + (to[1] - from[1]) * i / steps]], t + 0.016 * i);
+  await touchEvent('touchEnd', [], t + 0.016 * (steps + 1));
   await settle(page);
 }
+// Two fingers landing together `fromGap` CSS pixels apart on a horizontal line through `centre`,
+// moved to `toGap` apart, and lifted.
 async function pinch(centre, fromGap, toGap, steps = 10) {
-  const a = await touch.touchStart(centre[0] - fromGap / 2, centre[1]);
-  const b = await touch.touchStart(centre[0] + fromGap / 2, centre[1]);
-  for (let i = 1; i <= steps; ++i) {
-    const gap = fromGap + (toGap - fromGap) * i / steps;
-    await a.move(centre[0] - gap / 2, centre[1]);
-    await b.move(centre[0] + gap / 2, centre[1]);
-  }
-  await a.end();
-  await b.end();
+  const at = (gap) => [[centre[0] - gap / 2, centre[1]], [centre[0] + gap / 2, centre[1]]];
+  const t = Date.now() / 1000;
+  await touchEvent('touchStart', at(fromGap), t);
+  for (let i = 1; i <= steps; ++i) await touchEvent('touchMove', at(fromGap + (toGap - fromGap) * i / steps), t + 0.016 * i);
+  await touchEvent('touchEnd', [], t + 0.016 * (steps + 1));
   await settle(page);
 }
 
@@ -136,7 +150,7 @@ async function colourCentre(match) {
   for (const [name, index, match] of [['cube', 2, 'b > 100 && r < 60 && g < 100'], ['knot', 4, 'g > 80 && r < 60 && b < 80']]) {
     const at = await colourCentre(match);
     if (!at) { fail(`no ${name} pixels found to tap`); continue; }
-    await touch.tap(at[0], at[1]);
+    await tap(at[0], at[1]);
     await settle(page);
     // The selected object's outline names it (selection.<index>.pane0).
     const selected = Object.keys(await layout(page)).filter((k) => /^selection\.[0-9]+\.pane0$/.test(k)).map((k) => Number(k.split('.')[1]));
@@ -169,7 +183,9 @@ const startDistance = norm(sub(start.camera.eye, start.camera.target));
 {  // the context menu's entries, tapped: GGX
   await longPress(...middle);
   rects = await waitForLayout((r) => r['viewport_menu.model.ggx'], 'the context menu');
-  await touch.tap(...centreOf(rects['viewport_menu.model.ggx']));
+  await settle(page);
+  await page.screenshot({ path: path.join(shots, 'web-tablet-menu.png') });
+  await tap(...centreOf(rects['viewport_menu.model.ggx']));
   await settle(page);
   const scene = await currentScene(...menuCorner);
   check(scene.model === 'ggx', `long press, then a tap on the menu's GGX: the model is ${scene.model}`);
@@ -188,7 +204,7 @@ const startDistance = norm(sub(start.camera.eye, start.camera.target));
   await longPress(...css(slider[0] + slider[2] * 0.3, y));
   const menu = await waitForLayout((r) => r['animate.menu_item'], "the slider's context menu");
   check(Boolean(menu['animate.menu_item']), `a long press on the shininess slider opens its menu ("Animate this field...")`);
-  await touch.tap(...menuCorner);  // a tap outside closes it, as a click does
+  await tap(...menuCorner);  // a tap outside closes it, as a click does
   await settle(page);
 }
 {  // beside touch, the mouse: a wheel event of deltaY CSS pixels is -deltaY / 100 zoom steps (one

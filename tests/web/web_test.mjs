@@ -11,7 +11,7 @@
 //   - every damaged or forged link of the link reader's own test (DAMAGED_LINKS: JSON lines {what,
 //     link, fault} that tests/model/test_scene_link.cpp writes), pasted into the address bar of an
 //     open page, gets the same fault in the page's message, and the scene on screen stays drawn.
-import puppeteer from 'puppeteer-core';
+import { launchBrowser } from './page_helpers.mjs';
 import fs from 'node:fs';
 import path from 'node:path';
 
@@ -28,12 +28,7 @@ const kChannelTolerance = 2;
 const kMatchingFraction = 0.999;
 const kTexturedFraction = 0.85;
 
-const browser = await puppeteer.launch({
-  executablePath: process.env.CHROMIUM || '/usr/lib/chromium/chromium',
-  headless: true,
-  args: ['--no-sandbox', '--use-gl=angle', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
-         '--hide-scrollbars', '--force-device-scale-factor=1', `--window-size=${kWidth + 100},${kHeight + 100}`],
-});
+const browser = await launchBrowser(['--force-device-scale-factor=1', `--window-size=${kWidth + 100},${kHeight + 100}`]);
 let failures = 0;
 function fail(message) { failures += 1; console.log(`FAIL ${message}`); }
 
