@@ -30,6 +30,18 @@ async function open(query) {
   return { page, errors };
 }
 
+// A key pressed with modifiers and held until the explorer has drawn a frame with it down, as a
+// person's key press lasts a frame or more; a press and release between two frames of a busy page
+// would be seen only as far as the explorer's key deferral goes.
+async function chord(page, modifiers, key) {
+  for (const m of modifiers) await page.keyboard.down(m);
+  const before = await page.evaluate(() => shadelabPage.framesDrawn);
+  await page.keyboard.down(key);
+  await page.waitForFunction((n) => shadelabPage.framesDrawn > n, { timeout: 30000 }, before);
+  await page.keyboard.up(key);
+  for (const m of [...modifiers].reverse()) await page.keyboard.up(m);
+}
+
 // A digest of the viewport's pixels (x, y, w, h in CSS pixels = device pixels here).
 async function viewportPixels(page, rect) {
   return page.evaluate((r) => {
@@ -68,22 +80,21 @@ async function viewportPixels(page, rect) {
   if (dragged.hash === first.hash) fail('dragging the shininess slider did not change the picture');
   else ok('a drag on the shininess slider changes the highlight');
   await page.mouse.move(view[0] + view[2] / 2, view[1] + view[3] / 2);  // off the panel
-  await page.keyboard.down('Control'); await page.keyboard.press('KeyZ'); await page.keyboard.up('Control');
+  await chord(page, ['Control'], 'KeyZ');
   await settle(page);
   const undone = await viewportPixels(page, view);
   if (undone.hash !== first.hash) fail('Ctrl+Z did not give the first picture back'); else ok('Ctrl+Z: the first picture');
-  await page.keyboard.down('Control'); await page.keyboard.down('Shift');
-  await page.keyboard.press('KeyZ');
-  await page.keyboard.up('Shift'); await page.keyboard.up('Control');
+  await chord(page, ['Control', 'Shift'], 'KeyZ');
   await settle(page);
   const redone = await viewportPixels(page, view);
   if (redone.hash !== dragged.hash) fail('Ctrl+Shift+Z did not give the dragged picture back');
   else ok('Ctrl+Shift+Z: the dragged picture');
 
   // Save: untitled, so Save As proposes the presets folder; Enter accepts; the page offers a download.
-  await page.keyboard.down('Control'); await page.keyboard.press('KeyS'); await page.keyboard.up('Control');
+  await chord(page, ['Control'], 'KeyS');
   await settle(page);
-  await page.keyboard.press('Enter');
+  if (!(await layout(page))['save_as.path']) throw new Error('Ctrl+S opened no Save As dialog');
+  await chord(page, [], 'Enter');
   await page.waitForFunction(() => shadelabPage.downloads.length > 0, { timeout: 30000 });
   const download = await page.evaluate(() => shadelabPage.downloads[0]);
   fs.writeFileSync(path.join(work, 'downloaded.json'), download.text);
