@@ -397,16 +397,13 @@ void ExplorerApp::writeLayoutFile() {
                   viewport_.rect.z, viewport_.rect.w);
     text += line;
     const std::initializer_list<const WidgetRects*> all_rects{&panel_.widget_rects, &dialogs_.widget_rects,
-                                                              &instruments_.widgetRects(), &slides_.widgetRects()};
+                                                              &instruments_.widgetRects(), &slides_.widgetRects(),
+                                                              &viewport_.menu.widget_rects};
     for (const WidgetRects* rects : all_rects) {
         for (const auto& [name, r] : *rects) {
             std::snprintf(line, sizeof line, "%s %.1f %.1f %.1f %.1f\n", name.c_str(), r.x, r.y, r.w, r.h);
             text += line;
         }
-    }
-    for (const auto& [name, r] : viewport_.menu.widget_rects) {
-        std::snprintf(line, sizeof line, "%s %.1f %.1f %.1f %.1f\n", name.c_str(), r.x, r.y, r.w, r.h);
-        text += line;
     }
     std::snprintf(line, sizeof line, "grab_min_size %.1f\n", ImGui::GetStyle().GrabMinSize);
     text += line;

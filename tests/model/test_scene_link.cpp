@@ -320,14 +320,15 @@ TEST(SceneLink, DamagedLinksAreWrittenForThePage) {
     const char* path = std::getenv("SHADELAB_WRITE_DAMAGED_LINKS");
     if (path == nullptr || *path == '\0') GTEST_SKIP() << "SHADELAB_WRITE_DAMAGED_LINKS is not set";
     std::ofstream out(path, std::ios::binary);
+    const std::vector<Damage> cases = damagedLinks();
     std::size_t written = 0;
-    for (const Damage& c : damagedLinks()) {
+    for (const Damage& c : cases) {
         out << nlohmann::json{{"what", c.what}, {"link", c.link}, {"fault", c.fault}}.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
         ++written;
     }
     out.close();
     EXPECT_TRUE(out.good()) << "cannot write " << path;
-    EXPECT_EQ(written, damagedLinks().size());
+    EXPECT_EQ(written, cases.size());
 }
 
 }  // namespace

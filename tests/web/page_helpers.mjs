@@ -1,5 +1,5 @@
 // page_helpers.mjs — what the browser tests share: Debian's chromium under puppeteer-core, waiting for
-// the explorer to go idle, and the widget rectangles it writes (its --layout-file).
+// the explorer to go idle, the widget rectangles it writes (its --layout-file), and the canvas's pixels.
 import puppeteer from 'puppeteer-core';
 
 // Headless Chromium with WebGL2 on SwiftShader (docs/web.md). `args` adds to the common flags.
@@ -34,4 +34,21 @@ export async function layout(page) {
     if (parts.length >= 2) rects[parts[0]] = parts.slice(1).map(Number);
   }
   return rects;
+}
+
+// The explorer's canvas as it shows now: { width, height, data }, data its RGBA bytes (a Buffer, rows
+// from the top), read through a 2D canvas in the page and handed over as base64.
+export async function canvasRgba(page) {
+  const { width, height, base64 } = await page.evaluate(() => {
+    const canvas = document.getElementById('canvas');
+    const c = document.createElement('canvas');
+    c.width = canvas.width; c.height = canvas.height;
+    const g = c.getContext('2d');
+    g.drawImage(canvas, 0, 0);
+    const data = g.getImageData(0, 0, c.width, c.height).data;
+    let binary = '';
+    for (let i = 0; i < data.length; i += 0x8000) binary += String.fromCharCode.apply(null, data.subarray(i, i + 0x8000));
+    return { width: c.width, height: c.height, base64: btoa(binary) };
+  });
+  return { width, height, data: Buffer.from(base64, 'base64') };
 }

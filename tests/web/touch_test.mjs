@@ -17,7 +17,7 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import zlib from 'node:zlib';
-import { launchBrowser, settle, layout } from './page_helpers.mjs';
+import { launchBrowser, settle, layout, canvasRgba } from './page_helpers.mjs';
 
 const [site, shots] = process.argv.slice(2);
 const kCssW = 768, kCssH = 1024, kRatio = 2;
@@ -126,28 +126,22 @@ await page.screenshot({ path: path.join(shots, 'web-tablet.png') });
 const middle = css(view[0] + view[2] * 0.5, view[1] + view[3] * 0.35);
 // Where Copy link's menu is opened: the viewport's top left corner, clear of the objects.
 const menuCorner = css(view[0] + 40, view[1] + 40);
-// The centroid of the canvas pixels `match` accepts, in CSS pixels, within the viewport.
+// The centroid of the canvas pixels `match(r, g, b)` accepts, in CSS pixels, within the viewport
+// (every second pixel of every second row).
 async function colourCentre(match) {
-  return page.evaluate((view, matchText) => {
-    const match = new Function('r', 'g', 'b', `return ${matchText};`);
-    const canvas = document.getElementById('canvas');
-    const c = document.createElement('canvas');
-    c.width = canvas.width; c.height = canvas.height;
-    const g = c.getContext('2d');
-    g.drawImage(canvas, 0, 0);
-    const d = g.getImageData(0, 0, c.width, c.height).data;
-    let sx = 0, sy = 0, n = 0;
-    for (let y = Math.ceil(view[1]); y < view[1] + view[3]; y += 2)
-      for (let x = Math.ceil(view[0]); x < view[0] + view[2]; x += 2) {
-        const i = 4 * (y * c.width + x);
-        if (match(d[i], d[i + 1], d[i + 2])) { sx += x; sy += y; n += 1; }
-      }
-    return n ? [sx / n / devicePixelRatio, sy / n / devicePixelRatio, n] : null;
-  }, view, match);
+  const { width, data } = await canvasRgba(page);
+  let sx = 0, sy = 0, n = 0;
+  for (let y = Math.ceil(view[1]); y < view[1] + view[3]; y += 2)
+    for (let x = Math.ceil(view[0]); x < view[0] + view[2]; x += 2) {
+      const i = 4 * (y * width + x);
+      if (match(data[i], data[i + 1], data[i + 2])) { sx += x; sy += y; n += 1; }
+    }
+  return n ? [sx / n / kRatio, sy / n / kRatio, n] : null;
 }
 {  // tap to select: the blue cube (object 2) and the green knot (object 4); the red sphere is cut by
    // the narrow viewport's edge
-  for (const [name, index, match] of [['cube', 2, 'b > 100 && r < 60 && g < 100'], ['knot', 4, 'g > 80 && r < 60 && b < 80']]) {
+  for (const [name, index, match] of [['cube', 2, (r, g, b) => b > 100 && r < 60 && g < 100],
+                                      ['knot', 4, (r, g, b) => g > 80 && r < 60 && b < 80]]) {
     const at = await colourCentre(match);
     if (!at) { fail(`no ${name} pixels found to tap`); continue; }
     await tap(at[0], at[1]);

@@ -11,7 +11,8 @@
 //   - every damaged or forged link of the link reader's own test (DAMAGED_LINKS: JSON lines {what,
 //     link, fault} that tests/model/test_scene_link.cpp writes), pasted into the address bar of an
 //     open page, gets the same fault in the page's message, and the scene on screen stays drawn.
-import { launchBrowser } from './page_helpers.mjs';
+import { launchBrowser, canvasRgba } from './page_helpers.mjs';
+import crypto from 'node:crypto';
 import fs from 'node:fs';
 import path from 'node:path';
 
@@ -81,18 +82,10 @@ async function compare(page, pngPath) {
 
 // The canvas's pixels as a digest, and how many colours it holds (a blank canvas holds one).
 async function canvasPixels(page) {
-  return page.evaluate(async () => {
-    const canvas = document.getElementById('canvas');
-    const c = document.createElement('canvas');
-    c.width = canvas.width; c.height = canvas.height;
-    const g = c.getContext('2d');
-    g.drawImage(canvas, 0, 0);
-    const data = g.getImageData(0, 0, c.width, c.height).data;
-    const colours = new Set();
-    for (let i = 0; i < data.length && colours.size < 64; i += 4 * 97) colours.add(data[i] << 16 | data[i + 1] << 8 | data[i + 2]);
-    const digest = new Uint8Array(await crypto.subtle.digest('SHA-256', data));
-    return { digest: Array.from(digest, (b) => b.toString(16).padStart(2, '0')).join(''), colours: colours.size };
-  });
+  const { data } = await canvasRgba(page);
+  const colours = new Set();
+  for (let i = 0; i < data.length && colours.size < 64; i += 4 * 97) colours.add(data[i] << 16 | data[i + 1] << 8 | data[i + 2]);
+  return { digest: crypto.createHash('sha256').update(data).digest('hex'), colours: colours.size };
 }
 
 // Opens QUERY (with a fragment, if any) in embed mode with the light markers off (L, a real key press,
